@@ -1,0 +1,57 @@
+# Helpers so each folder's CMakeLists.txt stays a few lines.
+#
+#   negrasp_library(NAME negrasp_geometry SOURCES a.cc b.cc DEPS Eigen3::Eigen)
+#   negrasp_executable(NAME negrasp-parser SOURCES main.cc DEPS negrasp_parser)
+#   negrasp_test(NAME geometry_test SOURCES geometry_test.cc DEPS negrasp_geometry)
+#   negrasp_benchmark(NAME sampler_bench SOURCES sampler_bench.cc DEPS ...)
+
+set(NEGRASP_WARNINGS -Wall -Wextra -Wno-unused-parameter)
+if(NEGRASP_WERROR)
+  list(APPEND NEGRASP_WARNINGS -Werror)
+endif()
+
+function(_negrasp_common target)
+  target_compile_options(${target} PRIVATE ${NEGRASP_WARNINGS})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+endfunction()
+
+function(negrasp_library)
+  cmake_parse_arguments(A "" "NAME" "SOURCES;DEPS" ${ARGN})
+  add_library(${A_NAME} STATIC ${A_SOURCES})
+  _negrasp_common(${A_NAME})
+  target_link_libraries(${A_NAME} PUBLIC ${A_DEPS})
+endfunction()
+
+function(negrasp_executable)
+  cmake_parse_arguments(A "" "NAME" "SOURCES;DEPS" ${ARGN})
+  add_executable(${A_NAME} ${A_SOURCES})
+  _negrasp_common(${A_NAME})
+  target_link_libraries(${A_NAME} PRIVATE ${A_DEPS})
+  set_target_properties(${A_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endfunction()
+
+# LABELS: unit (default) or integration. TIMEOUT in seconds (default 300).
+function(negrasp_test)
+  cmake_parse_arguments(A "" "NAME;TIMEOUT;LABELS" "SOURCES;DEPS" ${ARGN})
+  add_executable(${A_NAME} ${A_SOURCES})
+  _negrasp_common(${A_NAME})
+  target_link_libraries(${A_NAME} PRIVATE ${A_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
+  set_target_properties(${A_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  if(NOT A_TIMEOUT)
+    set(A_TIMEOUT 300)
+  endif()
+  if(NOT A_LABELS)
+    set(A_LABELS unit)
+  endif()
+  add_test(NAME ${A_NAME} COMMAND ${A_NAME})
+  set_tests_properties(${A_NAME} PROPERTIES TIMEOUT ${A_TIMEOUT} LABELS "${A_LABELS}"
+    ENVIRONMENT "NEGRASP_BIN_DIR=${PROJECT_BINARY_DIR}/bin;NEGRASP_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=1")
+endfunction()
+
+function(negrasp_benchmark)
+  cmake_parse_arguments(A "" "NAME" "SOURCES;DEPS" ${ARGN})
+  add_executable(${A_NAME} ${A_SOURCES})
+  _negrasp_common(${A_NAME})
+  target_link_libraries(${A_NAME} PRIVATE ${A_DEPS} benchmark::benchmark)
+  set_target_properties(${A_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endfunction()
