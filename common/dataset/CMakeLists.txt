@@ -1,0 +1,3 @@
+negrasp_library(NAME negrasp_dataset SOURCES dataset.cc
+  DEPS negrasp_status absl::status absl::statusor absl::strings nlohmann_json::nlohmann_json)
+negrasp_test(NAME dataset_test SOURCES dataset_test.cc DEPS negrasp_dataset)
