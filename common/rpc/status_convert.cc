@@ -14,7 +14,7 @@ absl::Status FromGrpcStatus(const grpc::Status& status) {
   return absl::Status(static_cast<absl::StatusCode>(status.error_code()), status.error_message());
 }
 
-absl::Status Annotate(const absl::Status& status, std::string_view stage) {
+absl::Status Annotate(const absl::Status& status, absl::string_view stage) {
   if (status.ok()) return status;
   return absl::Status(status.code(), std::string(stage) + ": " + std::string(status.message()));
 }

@@ -1,0 +1,1 @@
+negrasp_library(NAME negrasp_convert SOURCES convert.cc DEPS negrasp_proto negrasp_geometry)

@@ -1,0 +1,337 @@
+#include "services/gateway/gateway_service.h"
+
+#include <grpcpp/grpcpp.h>
+#include <prometheus/counter.h>
+#include <prometheus/histogram.h>
+#include <prometheus/registry.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <thread>
+
+#include "absl/strings/str_cat.h"
+#include "absl/time/clock.h"
+#include "common/rpc/server.h"
+#include "common/rpc/status_convert.h"
+#include "common/status/status_macros.h"
+#include "services/gateway/example_object.h"
+#include "services/gateway/request_validation.h"
+
+namespace negrasp::gateway {
+namespace {
+
+std::string CodeName(absl::StatusCode code) { return absl::StatusCodeToString(code); }
+
+double Seconds(absl::Time since) { return absl::ToDoubleSeconds(absl::Now() - since); }
+
+}  // namespace
+
+struct GatewayService::Metrics {
+  prometheus::Family<prometheus::Histogram>* stage_seconds;
+  prometheus::Family<prometheus::Counter>* stage_results;
+  prometheus::Family<prometheus::Counter>* no_region;
+  prometheus::Family<prometheus::Counter>* stream_requests;
+};
+
+GatewayService::GatewayService(GatewayOptions options, rpc::ServiceHost* host,
+                               std::unique_ptr<v1::InstructionParser::StubInterface> parser,
+                               std::unique_ptr<v1::PartGrounding::StubInterface> grounding,
+                               std::unique_ptr<v1::GraspSampler::StubInterface> sampler,
+                               std::unique_ptr<v1::PhysicsValidator::StubInterface> physics,
+                               prometheus::Registry* registry)
+    : options_(std::move(options)),
+      host_(host),
+      parser_(std::move(parser)),
+      grounding_(std::move(grounding)),
+      sampler_(std::move(sampler)),
+      physics_(std::move(physics)),
+      metrics_(std::make_unique<Metrics>()) {
+  metrics_->stage_seconds = &prometheus::BuildHistogram()
+                                 .Name("negrasp_gateway_stage_duration_seconds")
+                                 .Help("Time spent in each pipeline stage, retries included")
+                                 .Register(*registry);
+  metrics_->stage_results = &prometheus::BuildCounter()
+                                 .Name("negrasp_gateway_stage_results_total")
+                                 .Help("Stage outcomes by status code")
+                                 .Register(*registry);
+  metrics_->no_region = &prometheus::BuildCounter()
+                             .Name("negrasp_gateway_no_region_total")
+                             .Help("Requests whose forbidden part grounded to no point")
+                             .Register(*registry);
+  metrics_->stream_requests = &prometheus::BuildCounter()
+                                   .Name("negrasp_gateway_stream_requests_total")
+                                   .Help("Requests received on GraspStream")
+                                   .Register(*registry);
+}
+
+GatewayService::~GatewayService() = default;
+
+namespace {
+
+// Calls one stage with the caller's deadline and cancellation propagated, retrying UNAVAILABLE
+// on another replica (round_robin moves on) with backoff, never past the caller's deadline.
+template <typename Call>
+absl::Status CallStage(grpc::ServerContext* server_context, const char* stage, int max_attempts,
+                       double backoff_s, v1::StageReport* report, Call call) {
+  const absl::Time start = absl::Now();
+  grpc::Status status;
+  int attempt = 0;
+  for (attempt = 1; attempt <= max_attempts; ++attempt) {
+    std::unique_ptr<grpc::ClientContext> ctx =
+        server_context != nullptr ? grpc::ClientContext::FromServerContext(*server_context)
+                                  : std::make_unique<grpc::ClientContext>();
+    if (server_context == nullptr) {
+      ctx->set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(600));
+    }
+    status = call(ctx.get());
+    if (status.error_code() != grpc::StatusCode::UNAVAILABLE || attempt == max_attempts) break;
+    const auto wake = std::chrono::system_clock::now() +
+                      std::chrono::microseconds(static_cast<int64_t>(
+                          backoff_s * 1e6 * (1 << (attempt - 1))));
+    if (server_context != nullptr &&
+        (server_context->IsCancelled() || wake >= server_context->deadline())) {
+      break;
+    }
+    std::this_thread::sleep_until(wake);
+  }
+  report->set_stage(stage);
+  report->set_attempts(std::min(attempt, max_attempts));
+  report->set_duration_s(Seconds(start));
+  report->set_code(CodeName(static_cast<absl::StatusCode>(status.error_code())));
+  report->set_message(status.error_message());
+  return rpc::Annotate(rpc::FromGrpcStatus(status), stage);
+}
+
+}  // namespace
+
+absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
+                                         const v1::GraspRequest& request,
+                                         v1::GraspResponse* response) {
+  const absl::Time start = absl::Now();
+  response->set_request_id(request.request_id());
+  RETURN_IF_ERROR(ValidateGraspRequest(request));
+
+  auto record = [&](const v1::StageReport& report) {
+    metrics_->stage_seconds
+        ->Add({{"stage", report.stage()}},
+              prometheus::Histogram::BucketBoundaries{0.001, 0.005, 0.01, 0.05, 0.1, 0.25, 0.5,
+                                                      1, 2.5, 5, 10, 30})
+        .Observe(report.duration_s());
+    metrics_->stage_results->Add({{"stage", report.stage()}, {"code", report.code()}})
+        .Increment();
+  };
+
+  // The object the stages see: the caller's, or the built-in example of its category.
+  v1::ObjectModel object = request.object();
+  RETURN_IF_ERROR(CompleteObject(request.example_seed(), options_.mesh_sample_points, &object));
+
+  // 1. Parse.
+  v1::ParseRequest parse_request;
+  parse_request.set_category(object.category());
+  parse_request.set_instruction(request.instruction());
+  parse_request.set_backend(request.parser_backend());
+  v1::ParseResponse* parse = response->mutable_parse();
+  {
+    v1::StageReport* report = response->add_stages();
+    absl::Status s = CallStage(context, "parse", options_.max_stage_attempts,
+                               options_.retry_backoff_s, report, [&](grpc::ClientContext* ctx) {
+                                 return parser_->Parse(ctx, parse_request, parse);
+                               });
+    record(*report);
+    RETURN_IF_ERROR(s);
+  }
+
+  // 2. Ground: every flagged part forms F (paper Sec. 3.2).
+  std::vector<int> forbidden_indices;
+  std::string prompt_b = parse->prompt_b();
+  bool any_forbidden = false;
+  for (const auto& part : parse->parts()) any_forbidden = any_forbidden || part.forbidden();
+  if (any_forbidden) {
+    v1::GroundRequest ground_request;
+    *ground_request.mutable_points() = object.points();
+    ground_request.set_category(object.category());
+    for (const auto& part : parse->parts()) {
+      ground_request.add_vocabulary(part.name());
+      if (part.forbidden()) ground_request.add_forbidden(part.name());
+    }
+    if (object.point_labels_size() > 0) {
+      *ground_request.mutable_object_point_labels() = object.point_labels();
+      *ground_request.mutable_object_part_names() = object.part_names();
+    }
+    v1::GroundResponse ground;
+    v1::StageReport* report = response->add_stages();
+    absl::Status s = CallStage(context, "ground", options_.max_stage_attempts,
+                               options_.retry_backoff_s, report, [&](grpc::ClientContext* ctx) {
+                                 return grounding_->Ground(ctx, ground_request, &ground);
+                               });
+    record(*report);
+    RETURN_IF_ERROR(s);
+    forbidden_indices.assign(ground.forbidden_indices().begin(), ground.forbidden_indices().end());
+    if (forbidden_indices.empty()) {
+      // Counted like the paper's ungrounded cases (Appendix "Metrics"): sample unsteered.
+      response->set_no_region(true);
+      metrics_->no_region->Add({}).Increment();
+      prompt_b.clear();
+    }
+  } else {
+    v1::StageReport* report = response->add_stages();
+    report->set_stage("ground");
+    report->set_code("SKIPPED");
+    report->set_message("instruction forbids no part");
+    prompt_b.clear();
+  }
+  response->set_forbidden_points(static_cast<int>(forbidden_indices.size()));
+
+  // 3. Sample.
+  v1::SampleRequest sample_request;
+  *sample_request.mutable_points() = object.points();
+  sample_request.set_prompt_a(parse->prompt_a());
+  sample_request.set_prompt_b(prompt_b);
+  for (int idx : forbidden_indices) sample_request.add_forbidden_indices(idx);
+  *sample_request.mutable_steering() = request.steering();
+  if (request.steering().mode() == v1::STEERING_MODE_SINGLE) {
+    // The baseline row conditions on the raw (mixed) instruction, unsteered.
+    sample_request.set_prompt_a(request.instruction());
+    sample_request.set_prompt_b("");
+  }
+  v1::SampleResponse* sample = response->mutable_sample();
+  {
+    v1::StageReport* report = response->add_stages();
+    absl::Status s = CallStage(context, "sample", options_.max_stage_attempts,
+                               options_.retry_backoff_s, report, [&](grpc::ClientContext* ctx) {
+                                 return sampler_->Sample(ctx, sample_request, sample);
+                               });
+    record(*report);
+    RETURN_IF_ERROR(s);
+  }
+  if (sample->particles_size() == 0 || sample->selected() < 0 ||
+      sample->selected() >= sample->particles_size()) {
+    return absl::InternalError("sample: sampler returned no selected particle");
+  }
+  const v1::Particle& chosen = sample->particles(sample->selected());
+  *response->mutable_pose() = chosen.pose();
+  *response->mutable_contacts() = chosen.contacts();
+  if (!request.return_all_particles()) {
+    v1::Particle keep = chosen;
+    sample->clear_particles();
+    *sample->add_particles() = std::move(keep);
+    sample->set_selected(0);
+  }
+
+  // 4. Validate (optional).
+  v1::PhysicsStatus* physics = response->mutable_physics();
+  if (!request.validate()) {
+    physics->set_state("skipped");
+  } else if (object.mesh().triangles_size() == 0) {
+    if (request.physics_required()) {
+      return absl::InvalidArgumentError("validate: object.mesh is required for physics");
+    }
+    physics->set_state("unavailable");
+  } else {
+    v1::ValidateRequest validate_request;
+    *validate_request.mutable_object() = object;
+    *validate_request.add_poses() = chosen.pose();
+    *validate_request.mutable_config() = request.sim();
+    v1::ValidateResponse validated;
+    v1::StageReport* report = response->add_stages();
+    absl::Status s = CallStage(context, "validate", options_.max_stage_attempts,
+                               options_.retry_backoff_s, report, [&](grpc::ClientContext* ctx) {
+                                 return physics_->Validate(ctx, validate_request, &validated);
+                               });
+    record(*report);
+    if (s.ok() && validated.results_size() == 1) {
+      physics->set_state("validated");
+      *physics->mutable_result() = validated.results(0);
+    } else if (request.physics_required() || s.code() == absl::StatusCode::kInvalidArgument ||
+               s.code() == absl::StatusCode::kDeadlineExceeded ||
+               s.code() == absl::StatusCode::kCancelled) {
+      return s.ok() ? absl::InternalError("validate: wrong result count") : s;
+    } else {
+      physics->set_state("unavailable");
+    }
+  }
+  response->set_total_s(Seconds(start));
+  return absl::OkStatus();
+}
+
+grpc::Status GatewayService::Grasp(grpc::ServerContext* context, const v1::GraspRequest* request,
+                                   v1::GraspResponse* response) {
+  rpc::ServiceHost::Ticket ticket;
+  if (host_ != nullptr) {
+    absl::Status admitted = host_->Admit(context, &ticket);
+    if (!admitted.ok()) return rpc::ToGrpcStatus(admitted);
+  }
+  absl::Status status = RunPipeline(context, *request, response);
+  response->set_code(static_cast<int>(status.code()));
+  if (!status.ok()) response->set_error(std::string(status.message()));
+  return rpc::ToGrpcStatus(status);
+}
+
+grpc::Status GatewayService::GraspStream(
+    grpc::ServerContext* context,
+    grpc::ServerReaderWriter<v1::GraspResponse, v1::GraspRequest>* stream) {
+  // Reader on this thread, a bounded pool of workers; every request read gets exactly one
+  // response written (errors included), so a batch client can account for each.
+  std::mutex mu;
+  std::condition_variable cv;
+  std::deque<v1::GraspRequest> queue;
+  bool done_reading = false;
+  std::mutex write_mu;
+  std::atomic<int64_t> counter{0};
+
+  auto worker = [&] {
+    for (;;) {
+      v1::GraspRequest request;
+      {
+        std::unique_lock<std::mutex> lock(mu);
+        cv.wait(lock, [&] { return !queue.empty() || done_reading; });
+        if (queue.empty()) return;
+        request = std::move(queue.front());
+        queue.pop_front();
+      }
+      cv.notify_all();
+      v1::GraspResponse response;
+      absl::Status status;
+      rpc::ServiceHost::Ticket ticket;
+      if (host_ != nullptr) status = host_->Admit(context, &ticket);
+      if (status.ok()) status = RunPipeline(context, request, &response);
+      response.set_request_id(request.request_id());
+      response.set_code(static_cast<int>(status.code()));
+      if (!status.ok()) response.set_error(std::string(status.message()));
+      std::lock_guard<std::mutex> lock(write_mu);
+      stream->Write(response);
+    }
+  };
+  const int workers = std::max(1, options_.stream_concurrency);
+  std::vector<std::thread> pool;
+  pool.reserve(workers);
+  for (int i = 0; i < workers; ++i) pool.emplace_back(worker);
+
+  v1::GraspRequest request;
+  while (stream->Read(&request)) {
+    metrics_->stream_requests->Add({}).Increment();
+    if (request.request_id().empty()) {
+      request.set_request_id(absl::StrCat("stream-", counter.fetch_add(1)));
+    }
+    std::unique_lock<std::mutex> lock(mu);
+    // Back-pressure: hold reading while the queue is deep.
+    cv.wait(lock, [&] { return queue.size() < static_cast<size_t>(2 * workers); });
+    queue.push_back(std::move(request));
+    lock.unlock();
+    cv.notify_all();
+  }
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    done_reading = true;
+  }
+  cv.notify_all();
+  for (auto& t : pool) t.join();
+  if (context->IsCancelled()) return grpc::Status(grpc::StatusCode::CANCELLED, "stream cancelled");
+  return grpc::Status::OK;
+}
+
+}  // namespace negrasp::gateway

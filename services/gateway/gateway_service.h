@@ -1,0 +1,78 @@
+#pragma once
+// GatewayService: the one service robot software calls. Grasp runs
+//   parse -> ground (all flagged parts form F) -> sample -> validate (when asked)
+// over one channel per downstream service (each a round_robin list of replicas with a retry
+// policy for UNAVAILABLE), propagating the caller's deadline and cancellation to every hop, and
+// returns every stage's output, status and timing. A failing stage names itself in the error.
+// GraspStream runs a batch: one response per request, matched by request_id.
+//
+// Thread safety: all methods may be called concurrently (gRPC's sync server does).
+
+#include <memory>
+#include <string>
+
+#include "absl/status/statusor.h"
+#include "gateway.grpc.pb.h"
+#include "grounding.grpc.pb.h"
+#include "parser.grpc.pb.h"
+#include "physics.grpc.pb.h"
+#include "sampler.grpc.pb.h"
+
+namespace prometheus {
+class Registry;
+}
+
+namespace negrasp::rpc {
+class ServiceHost;
+}
+
+namespace negrasp::gateway {
+
+struct GatewayOptions {
+  std::string parser_target;
+  std::string grounding_target;
+  std::string sampler_target;
+  std::string physics_target;
+  // Bounds the per-stage retry loop on UNAVAILABLE (on top of the channel's transparent retry):
+  // each attempt may land on another replica via round_robin.
+  int max_stage_attempts = 3;
+  double retry_backoff_s = 0.05;
+  // Concurrent requests of one GraspStream.
+  int stream_concurrency = 8;
+  // Points sampled from a mesh when the object carries none.
+  int mesh_sample_points = 2048;
+};
+
+class GatewayService final : public v1::GraspGateway::Service {
+ public:
+  // The stubs may point at any implementation (the tests pass real channels).
+  GatewayService(GatewayOptions options, rpc::ServiceHost* host,
+                 std::unique_ptr<v1::InstructionParser::StubInterface> parser,
+                 std::unique_ptr<v1::PartGrounding::StubInterface> grounding,
+                 std::unique_ptr<v1::GraspSampler::StubInterface> sampler,
+                 std::unique_ptr<v1::PhysicsValidator::StubInterface> physics,
+                 prometheus::Registry* registry);
+  ~GatewayService() override;
+
+  grpc::Status Grasp(grpc::ServerContext* context, const v1::GraspRequest* request,
+                     v1::GraspResponse* response) override;
+  grpc::Status GraspStream(
+      grpc::ServerContext* context,
+      grpc::ServerReaderWriter<v1::GraspResponse, v1::GraspRequest>* stream) override;
+
+ private:
+  struct Metrics;
+  // Runs one request end to end; `deadline` is the caller's.
+  absl::Status RunPipeline(grpc::ServerContext* context, const v1::GraspRequest& request,
+                           v1::GraspResponse* response);
+
+  GatewayOptions options_;
+  rpc::ServiceHost* host_;
+  std::unique_ptr<v1::InstructionParser::StubInterface> parser_;
+  std::unique_ptr<v1::PartGrounding::StubInterface> grounding_;
+  std::unique_ptr<v1::GraspSampler::StubInterface> sampler_;
+  std::unique_ptr<v1::PhysicsValidator::StubInterface> physics_;
+  std::unique_ptr<Metrics> metrics_;
+};
+
+}  // namespace negrasp::gateway

@@ -1,0 +1,65 @@
+// negrasp-gateway: the entry point robot software calls (see gateway_service.h).
+#include <grpcpp/grpcpp.h>
+
+#include <iostream>
+
+#include "absl/flags/flag.h"
+#include "absl/flags/parse.h"
+#include "absl/flags/usage.h"
+#include "common/rpc/client.h"
+#include "common/rpc/server.h"
+#include "services/gateway/gateway_service.h"
+
+ABSL_FLAG(std::string, parser, "127.0.0.1:7101",
+          "Parser replicas: host:port[,host:port...] or a dns: target");
+ABSL_FLAG(std::string, grounding, "127.0.0.1:7201", "Grounding replicas");
+ABSL_FLAG(std::string, sampler, "127.0.0.1:7301", "Sampler replicas");
+ABSL_FLAG(std::string, physics, "127.0.0.1:7401", "Physics replicas");
+ABSL_FLAG(int, stage_attempts, 3, "Attempts per stage on UNAVAILABLE (1 = no retry)");
+ABSL_FLAG(int, stream_concurrency, 8, "Concurrent requests per GraspStream");
+ABSL_FLAG(std::string, upstream_ca, "", "PEM CA that signed the workers' certificates (TLS)");
+ABSL_FLAG(std::string, upstream_cert, "", "PEM client certificate for mTLS to the workers");
+ABSL_FLAG(std::string, upstream_key, "", "PEM client key for mTLS to the workers");
+ABSL_FLAG(std::string, upstream_server_name, "",
+          "Expected name in the workers' certificates (default: from the target)");
+
+int main(int argc, char** argv) {
+  absl::SetProgramUsageMessage(
+      "negrasp-gateway --listen=HOST:PORT --parser=... --grounding=... --sampler=... "
+      "--physics=...");
+  absl::ParseCommandLine(argc, argv);
+  using namespace negrasp;
+
+  rpc::ChannelOptions channel_options;
+  channel_options.max_attempts = 1;  // The gateway's own stage loop retries on another replica.
+  channel_options.ca_file = absl::GetFlag(FLAGS_upstream_ca);
+  channel_options.cert_file = absl::GetFlag(FLAGS_upstream_cert);
+  channel_options.key_file = absl::GetFlag(FLAGS_upstream_key);
+  channel_options.server_name_override = absl::GetFlag(FLAGS_upstream_server_name);
+
+  gateway::GatewayOptions options;
+  options.parser_target = absl::GetFlag(FLAGS_parser);
+  options.grounding_target = absl::GetFlag(FLAGS_grounding);
+  options.sampler_target = absl::GetFlag(FLAGS_sampler);
+  options.physics_target = absl::GetFlag(FLAGS_physics);
+  options.max_stage_attempts = std::max(1, absl::GetFlag(FLAGS_stage_attempts));
+  options.stream_concurrency = absl::GetFlag(FLAGS_stream_concurrency);
+
+  rpc::ServiceHost host(rpc::ServerOptionsFromFlags("gateway"));
+  gateway::GatewayService service(
+      options, &host,
+      v1::InstructionParser::NewStub(rpc::MakeChannel(options.parser_target, channel_options)),
+      v1::PartGrounding::NewStub(rpc::MakeChannel(options.grounding_target, channel_options)),
+      v1::GraspSampler::NewStub(rpc::MakeChannel(options.sampler_target, channel_options)),
+      v1::PhysicsValidator::NewStub(rpc::MakeChannel(options.physics_target, channel_options)),
+      &host.metrics());
+  host.AddService(&service, "negrasp.v1.GraspGateway");
+  if (absl::Status s = host.Start(); !s.ok()) {
+    std::cerr << "negrasp-gateway: " << s << std::endl;
+    return 1;
+  }
+  // The gateway holds no model; it serves as soon as it listens. Downstream health is the
+  // launcher's and the orchestrator's concern (each worker has its own probe).
+  host.SetServing(true);
+  return host.WaitForShutdown();
+}

@@ -1,0 +1,183 @@
+#include "services/gateway/request_validation.h"
+
+#include <cmath>
+#include <google/protobuf/unknown_field_set.h>
+
+#include "absl/strings/str_cat.h"
+#include "common/status/status_macros.h"
+
+namespace negrasp::gateway {
+namespace {
+
+absl::Status Invalid(absl::string_view field, absl::string_view what) {
+  return absl::InvalidArgumentError(absl::StrCat(field, ": ", what));
+}
+
+absl::Status CheckFinite(const google::protobuf::RepeatedField<float>& values,
+                         absl::string_view field) {
+  for (int i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) {
+      return Invalid(absl::StrCat(field, "[", i, "]"), "not finite");
+    }
+  }
+  return absl::OkStatus();
+}
+
+absl::Status CheckText(const std::string& text, absl::string_view field, size_t max_chars) {
+  if (text.size() > max_chars) {
+    return Invalid(field, absl::StrCat("longer than ", max_chars, " bytes (", text.size(), ")"));
+  }
+  for (size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 && c != '\t') {
+      return Invalid(field, absl::StrCat("control character 0x", absl::Hex(c), " at byte ", i));
+    }
+  }
+  return absl::OkStatus();
+}
+
+absl::Status CheckNoUnknownFields(const google::protobuf::Message& message,
+                                  absl::string_view field) {
+  const auto& unknown = message.GetReflection()->GetUnknownFields(message);
+  if (!unknown.empty()) {
+    return Invalid(field, absl::StrCat("unknown field number ", unknown.field(0).number(),
+                                       " (client built against a newer contract?)"));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::Status ValidatePointCloud(const v1::PointCloud& cloud, const char* field, bool required) {
+  const std::string xyz = absl::StrCat(field, ".xyz");
+  if (cloud.xyz_size() % 3 != 0) {
+    return Invalid(xyz, absl::StrCat("length ", cloud.xyz_size(), " is not a multiple of 3"));
+  }
+  const int n = cloud.xyz_size() / 3;
+  if (required && n == 0) return Invalid(field, "empty point cloud");
+  if (n > kMaxPoints) {
+    return Invalid(field, absl::StrCat(n, " points exceed the limit of ", kMaxPoints));
+  }
+  RETURN_IF_ERROR(CheckFinite(cloud.xyz(), xyz));
+  if (cloud.normals_size() != 0 && cloud.normals_size() != cloud.xyz_size()) {
+    return Invalid(absl::StrCat(field, ".normals"),
+                   absl::StrCat("length ", cloud.normals_size(), " differs from xyz length ",
+                                cloud.xyz_size()));
+  }
+  return CheckFinite(cloud.normals(), absl::StrCat(field, ".normals"));
+}
+
+absl::Status ValidateMesh(const v1::Mesh& mesh, const char* field) {
+  const std::string vertices = absl::StrCat(field, ".vertices");
+  const std::string triangles = absl::StrCat(field, ".triangles");
+  if (mesh.vertices_size() % 3 != 0) {
+    return Invalid(vertices, absl::StrCat("length ", mesh.vertices_size(),
+                                          " is not a multiple of 3"));
+  }
+  if (mesh.triangles_size() % 3 != 0) {
+    return Invalid(triangles, absl::StrCat("length ", mesh.triangles_size(),
+                                           " is not a multiple of 3"));
+  }
+  const int nv = mesh.vertices_size() / 3;
+  if (nv > kMaxMeshVertices) {
+    return Invalid(vertices, absl::StrCat(nv, " vertices exceed the limit of ", kMaxMeshVertices));
+  }
+  if (mesh.triangles_size() / 3 > kMaxMeshTriangles) {
+    return Invalid(triangles, absl::StrCat(mesh.triangles_size() / 3,
+                                           " triangles exceed the limit of ", kMaxMeshTriangles));
+  }
+  if (nv > 0 && mesh.triangles_size() == 0) return Invalid(triangles, "mesh has no triangles");
+  RETURN_IF_ERROR(CheckFinite(mesh.vertices(), vertices));
+  for (int i = 0; i < mesh.triangles_size(); ++i) {
+    if (static_cast<int64_t>(mesh.triangles(i)) >= nv) {
+      return Invalid(absl::StrCat(triangles, "[", i, "]"),
+                     absl::StrCat("index ", mesh.triangles(i), " >= vertex count ", nv));
+    }
+  }
+  return absl::OkStatus();
+}
+
+absl::Status ValidateObject(const v1::ObjectModel& object) {
+  RETURN_IF_ERROR(CheckNoUnknownFields(object, "object"));
+  RETURN_IF_ERROR(CheckText(object.category(), "object.category", kMaxCategoryChars));
+  RETURN_IF_ERROR(CheckText(object.id(), "object.id", kMaxRequestIdChars));
+  RETURN_IF_ERROR(ValidateMesh(object.mesh(), "object.mesh"));
+  RETURN_IF_ERROR(ValidatePointCloud(object.points(), "object.points", /*required=*/false));
+  const int n = object.points().xyz_size() / 3;
+  if (object.point_labels_size() != 0) {
+    if (object.point_labels_size() != n) {
+      return Invalid("object.point_labels",
+                     absl::StrCat(object.point_labels_size(), " labels for ", n, " points"));
+    }
+    for (int i = 0; i < n; ++i) {
+      const int label = object.point_labels(i);
+      if (label < 0 || label >= object.part_names_size()) {
+        return Invalid(absl::StrCat("object.point_labels[", i, "]"),
+                       absl::StrCat("label ", label, " outside part_names (",
+                                    object.part_names_size(), ")"));
+      }
+    }
+  }
+  return absl::OkStatus();
+}
+
+absl::Status ValidateSteering(const v1::SteeringConfig& s) {
+  RETURN_IF_ERROR(CheckNoUnknownFields(s, "steering"));
+  if (s.num_particles() < 0 || s.num_particles() > kMaxParticles) {
+    return Invalid("steering.num_particles",
+                   absl::StrCat(s.num_particles(), " outside [0, ", kMaxParticles, "]"));
+  }
+  if (s.num_steps() < 0 || s.num_steps() > kMaxSteps) {
+    return Invalid("steering.num_steps",
+                   absl::StrCat(s.num_steps(), " outside [0, ", kMaxSteps, "]"));
+  }
+  const float values[] = {s.guidance_weight(), s.gate_m(), s.lambda(), s.churn_eta(),
+                          s.tau_m(),           s.delta_m(), s.margin_m()};
+  const char* names[] = {"guidance_weight", "gate_m", "lambda", "churn_eta",
+                         "tau_m",           "delta_m", "margin_m"};
+  for (int i = 0; i < 7; ++i) {
+    if (!std::isfinite(values[i]) || values[i] < 0) {
+      return Invalid(absl::StrCat("steering.", names[i]),
+                     absl::StrCat(values[i], " must be finite and >= 0"));
+    }
+  }
+  return absl::OkStatus();
+}
+
+absl::Status ValidateHandPose(const v1::HandPose& pose, const char* field) {
+  const struct {
+    const google::protobuf::RepeatedField<float>* values;
+    const char* name;
+    int expected;
+  } parts[] = {{&pose.translation(), "translation", 3},
+               {&pose.axis_angle(), "axis_angle", 3},
+               {&pose.joints(), "joints", 22}};
+  for (const auto& p : parts) {
+    const std::string name = absl::StrCat(field, ".", p.name);
+    if (p.values->size() != p.expected) {
+      return Invalid(name, absl::StrCat("expected ", p.expected, " values, got ", p.values->size()));
+    }
+    RETURN_IF_ERROR(CheckFinite(*p.values, name));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status ValidateGraspRequest(const v1::GraspRequest& request) {
+  RETURN_IF_ERROR(CheckNoUnknownFields(request, "request"));
+  RETURN_IF_ERROR(CheckText(request.request_id(), "request_id", kMaxRequestIdChars));
+  if (request.instruction().empty()) return Invalid("instruction", "empty");
+  RETURN_IF_ERROR(CheckText(request.instruction(), "instruction", kMaxInstructionChars));
+  bool blank = true;
+  for (char c : request.instruction()) blank = blank && (c == ' ' || c == '\t');
+  if (blank) return Invalid("instruction", "only whitespace");
+  RETURN_IF_ERROR(ValidateObject(request.object()));
+  if (request.object().category().empty()) return Invalid("object.category", "empty");
+  RETURN_IF_ERROR(ValidateSteering(request.steering()));
+  const std::string& backend = request.parser_backend();
+  if (!backend.empty() && backend != "rules" && backend != "llm") {
+    return Invalid("parser_backend", absl::StrCat("'", backend, "' is not one of '', rules, llm"));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace negrasp::gateway

@@ -1,0 +1,30 @@
+#pragma once
+// Validation of what robot software sends the gateway, before any stage runs. Every failure is
+// INVALID_ARGUMENT with a message naming the field ("object.points.xyz[7]: not finite").
+// The limits are explicit and shared with the tests.
+
+#include "absl/status/status.h"
+#include "common.pb.h"
+#include "gateway.pb.h"
+
+namespace negrasp::gateway {
+
+inline constexpr int kMaxPoints = 20000;
+inline constexpr int kMaxMeshVertices = 200000;
+inline constexpr int kMaxMeshTriangles = 400000;
+inline constexpr int kMaxInstructionChars = 1000;
+inline constexpr int kMaxCategoryChars = 64;
+inline constexpr int kMaxRequestIdChars = 128;
+inline constexpr int kMaxParticles = 256;
+inline constexpr int kMaxSteps = 200;
+
+absl::Status ValidatePointCloud(const v1::PointCloud& cloud, const char* field, bool required);
+absl::Status ValidateMesh(const v1::Mesh& mesh, const char* field);
+absl::Status ValidateObject(const v1::ObjectModel& object);
+absl::Status ValidateSteering(const v1::SteeringConfig& steering);
+absl::Status ValidateHandPose(const v1::HandPose& pose, const char* field);
+// Checks the whole request; `has_example` says whether a built-in example object may stand in
+// for an object with neither mesh nor points.
+absl::Status ValidateGraspRequest(const v1::GraspRequest& request);
+
+}  // namespace negrasp::gateway

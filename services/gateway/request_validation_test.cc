@@ -1,0 +1,105 @@
+#include "services/gateway/request_validation.h"
+
+#include <cmath>
+#include <limits>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+
+namespace negrasp::gateway {
+namespace {
+
+using ::testing::HasSubstr;
+
+v1::GraspRequest GoodRequest() {
+  v1::GraspRequest r;
+  r.set_instruction("Grasp the mug by the body but never touch the handle");
+  r.mutable_object()->set_category("mug");
+  for (int i = 0; i < 30; ++i) r.mutable_object()->mutable_points()->add_xyz(0.01f * i);
+  return r;
+}
+
+void ExpectInvalid(const v1::GraspRequest& r, const std::string& field) {
+  absl::Status s = ValidateGraspRequest(r);
+  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << s;
+  EXPECT_THAT(std::string(s.message()), HasSubstr(field));
+}
+
+TEST(RequestValidationTest, AcceptsGoodRequest) { EXPECT_TRUE(ValidateGraspRequest(GoodRequest()).ok()); }
+
+TEST(RequestValidationTest, RejectsNanCoordinates) {
+  auto r = GoodRequest();
+  r.mutable_object()->mutable_points()->set_xyz(4, std::nanf(""));
+  ExpectInvalid(r, "object.points.xyz[4]: not finite");
+  r = GoodRequest();
+  r.mutable_object()->mutable_points()->set_xyz(0, std::numeric_limits<float>::infinity());
+  ExpectInvalid(r, "object.points.xyz[0]");
+}
+
+TEST(RequestValidationTest, RejectsBadShapes) {
+  auto r = GoodRequest();
+  r.mutable_object()->mutable_points()->add_xyz(1.f);
+  ExpectInvalid(r, "object.points.xyz: length 31 is not a multiple of 3");
+  r = GoodRequest();
+  r.mutable_object()->mutable_points()->add_normals(0.f);
+  ExpectInvalid(r, "object.points.normals");
+  r = GoodRequest();
+  r.mutable_object()->mutable_mesh()->add_vertices(0);
+  r.mutable_object()->mutable_mesh()->add_vertices(0);
+  r.mutable_object()->mutable_mesh()->add_vertices(0);
+  for (int i = 0; i < 3; ++i) r.mutable_object()->mutable_mesh()->add_triangles(i);
+  ExpectInvalid(r, "object.mesh.triangles[1]: index 1 >= vertex count 1");
+}
+
+TEST(RequestValidationTest, RejectsEmptyAndHostileInstruction) {
+  auto r = GoodRequest();
+  r.set_instruction("");
+  ExpectInvalid(r, "instruction: empty");
+  r.set_instruction("   ");
+  ExpectInvalid(r, "instruction: only whitespace");
+  r.set_instruction(std::string(1001, 'a'));
+  ExpectInvalid(r, "instruction: longer than 1000");
+  r.set_instruction("grasp\x01 it");
+  ExpectInvalid(r, "instruction: control character");
+}
+
+TEST(RequestValidationTest, RejectsTooManyPoints) {
+  auto r = GoodRequest();
+  r.mutable_object()->mutable_points()->Clear();
+  for (int i = 0; i < 3 * (kMaxPoints + 1); ++i) r.mutable_object()->mutable_points()->add_xyz(0);
+  ExpectInvalid(r, "exceed the limit of 20000");
+}
+
+TEST(RequestValidationTest, RejectsSteeringOutOfRange) {
+  auto r = GoodRequest();
+  r.mutable_steering()->set_num_particles(257);
+  ExpectInvalid(r, "steering.num_particles");
+  r = GoodRequest();
+  r.mutable_steering()->set_churn_eta(-1);
+  ExpectInvalid(r, "steering.churn_eta");
+}
+
+TEST(RequestValidationTest, RejectsWrongLengthPose) {
+  v1::HandPose pose;
+  for (int i = 0; i < 3; ++i) pose.add_translation(0);
+  for (int i = 0; i < 3; ++i) pose.add_axis_angle(0);
+  for (int i = 0; i < 21; ++i) pose.add_joints(0);
+  absl::Status s = ValidateHandPose(pose, "pose");
+  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(s.message()), HasSubstr("pose.joints: expected 22 values, got 21"));
+}
+
+TEST(RequestValidationTest, RejectsUnknownFields) {
+  auto r = GoodRequest();
+  r.GetReflection()->MutableUnknownFields(&r)->AddVarint(999, 1);
+  ExpectInvalid(r, "unknown field number 999");
+}
+
+TEST(RequestValidationTest, RejectsLabelMismatch) {
+  auto r = GoodRequest();
+  r.mutable_object()->add_point_labels(0);
+  ExpectInvalid(r, "object.point_labels: 1 labels for 10 points");
+}
+
+}  // namespace
+}  // namespace negrasp::gateway
