@@ -1,0 +1,12 @@
+# Torch-free parts (config, codec, final selection): cheap for services to include and link.
+negrasp_library(NAME negrasp_steering_config
+  SOURCES state_codec.cc steering_config.cc final_selection.cc
+  DEPS negrasp_status absl::status absl::statusor absl::strings)
+# Algorithm 1 (paper Sec. 3.3-3.4) over any VelocityField.
+negrasp_library(NAME negrasp_steering
+  SOURCES steering.cc
+  DEPS negrasp_steering_config negrasp_geometry ${TORCH_LIBRARIES})
+# The closed-form Gaussian flow used by tests and benchmarks (and usable by other helpers' tests).
+negrasp_library(NAME negrasp_steering_gaussian_flow SOURCES gaussian_flow.cc DEPS negrasp_steering)
+negrasp_test(NAME steering_config_test SOURCES steering_config_test.cc
+  DEPS negrasp_steering_config TIMEOUT 60)
