@@ -1,0 +1,2 @@
+negrasp_library(NAME negrasp_instructions SOURCES instructions.cc DEPS negrasp_ontology)
+negrasp_test(NAME instructions_test SOURCES instructions_test.cc DEPS negrasp_instructions)
