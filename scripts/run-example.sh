@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The main job: builds negrasp if needed, starts the five services with the embedded defaults
+# (rule parser, shipped model), grasps the built-in example mug while forbidding its handle,
+# prints the result, and stops the services.
+#
+#   scripts/run-example.sh ["instruction"] [category]
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+instruction="${1:-Grasp the mug by the body but never touch the handle}"
+category="${2:-mug}"
+if [ ! -x "$here/build/bin/negrasp-gateway" ] || [ ! -x "$here/build/bin/negrasp-cli" ]; then
+  bash "$here/scripts/build.sh"
+fi
+trap 'bash "$here/scripts/negrasp-local.sh" down >/dev/null 2>&1 || true' EXIT
+bash "$here/scripts/negrasp-local.sh" up
+echo "negrasp: grasping the example $category: \"$instruction\""
+"$here/build/bin/negrasp-cli" grasp --target=127.0.0.1:7000 --category="$category" \
+  --instruction="$instruction" --validate --timeout_s=300 | tee /tmp/negrasp-example.json
