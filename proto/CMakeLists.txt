@@ -38,6 +38,15 @@ add_library(negrasp_proto STATIC ${_srcs})
 target_include_directories(negrasp_proto PUBLIC ${_gen})
 target_link_libraries(negrasp_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
 
+# Client stubs of server reflection, for tests and tools only. Kept out of negrasp_proto: the
+# reflection plugin (gRPC::grpc++_reflection, linked by every server) registers the same proto
+# symbols, and two registrations in one process abort at start-up.
+set(_srcs)
+_negrasp_protoc(grpc/reflection/v1alpha/reflection.proto)
+add_library(negrasp_reflection_client_proto STATIC ${_srcs})
+target_include_directories(negrasp_reflection_client_proto PUBLIC ${_gen})
+target_link_libraries(negrasp_reflection_client_proto PUBLIC negrasp_proto)
+
 # Python stubs for clients/python (python3-grpc-tools, REFERENCE.md section 8).
 find_program(NEGRASP_PY3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NEGRASP_PY3)

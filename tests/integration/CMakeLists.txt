@@ -1,0 +1,2 @@
+negrasp_test(NAME services_integration_test SOURCES services_test.cc TIMEOUT 600 LABELS integration
+  DEPS negrasp_testing negrasp_reflection_client_proto negrasp_proto absl::strings)

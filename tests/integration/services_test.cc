@@ -1,0 +1,292 @@
+// Integration tests of the five real service binaries on ephemeral loopback ports: health,
+// reflection, metrics, bad input, message limits, deadlines, graceful drain and round robin.
+#include <grpcpp/grpcpp.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "common/testing/service_process.h"
+#include "gateway.grpc.pb.h"
+#include "gmock/gmock.h"
+#include "grpc/reflection/v1alpha/reflection.grpc.pb.h"
+#include "gtest/gtest.h"
+#include "physics.grpc.pb.h"
+#include "sampler.grpc.pb.h"
+
+namespace negrasp {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::ServiceProcess;
+
+std::unique_ptr<ServiceProcess> MustStart(const std::string& binary,
+                                          std::vector<std::string> args = {}) {
+  auto process = ServiceProcess::Start(binary, args);
+  EXPECT_TRUE(process.ok()) << process.status();
+  if (!process.ok()) return nullptr;
+  absl::Status serving = (*process)->WaitServing(std::chrono::seconds(120));
+  EXPECT_TRUE(serving.ok()) << binary << ": " << serving;
+  return std::move(*process);
+}
+
+std::shared_ptr<grpc::Channel> ChannelTo(const ServiceProcess& p) {
+  grpc::ChannelArguments args;
+  args.SetMaxSendMessageSize(64 << 20);
+  args.SetMaxReceiveMessageSize(64 << 20);
+  return grpc::CreateCustomChannel(p.address(), grpc::InsecureChannelCredentials(), args);
+}
+
+void SetDeadline(grpc::ClientContext* ctx, std::chrono::milliseconds ms) {
+  ctx->set_deadline(std::chrono::system_clock::now() + ms);
+}
+
+// The sampler runs the tiny model shipped with the tests' data when present, else its default.
+std::vector<std::string> SamplerArgs() { return {"--intra_op_threads=1"}; }
+
+class ServicesTest : public ::testing::Test {
+ protected:
+  void StartAll(int sampler_replicas = 1, std::vector<std::string> gateway_args = {}) {
+    parser_ = MustStart("negrasp-parser");
+    grounding_ = MustStart("negrasp-grounding");
+    for (int i = 0; i < sampler_replicas; ++i) samplers_.push_back(MustStart("negrasp-sampler", SamplerArgs()));
+    physics_ = MustStart("negrasp-physics");
+    ASSERT_TRUE(parser_ && grounding_ && physics_);
+    std::vector<std::string> sampler_addresses;
+    for (auto& s : samplers_) {
+      ASSERT_TRUE(s);
+      sampler_addresses.push_back(s->address());
+    }
+    std::vector<std::string> args = {"--parser=" + parser_->address(),
+                                     "--grounding=" + grounding_->address(),
+                                     "--sampler=" + absl::StrJoin(sampler_addresses, ","),
+                                     "--physics=" + physics_->address()};
+    args.insert(args.end(), gateway_args.begin(), gateway_args.end());
+    gateway_ = MustStart("negrasp-gateway", args);
+    ASSERT_TRUE(gateway_);
+    stub_ = v1::GraspGateway::NewStub(ChannelTo(*gateway_));
+  }
+
+  static v1::GraspRequest MugRequest() {
+    v1::GraspRequest r;
+    r.set_request_id("it-1");
+    r.set_instruction("Grasp the mug by the body but never touch the handle");
+    r.mutable_object()->set_category("mug");
+    r.set_example_seed(3);
+    r.mutable_steering()->set_seed(7);
+    return r;
+  }
+
+  std::unique_ptr<ServiceProcess> parser_, grounding_, physics_, gateway_;
+  std::vector<std::unique_ptr<ServiceProcess>> samplers_;
+  std::unique_ptr<v1::GraspGateway::Stub> stub_;
+};
+
+TEST_F(ServicesTest, EveryServiceServesHealthReflectionAndMetrics) {
+  StartAll();
+  const std::vector<std::pair<ServiceProcess*, std::string>> services = {
+      {gateway_.get(), "negrasp.v1.GraspGateway"},
+      {parser_.get(), "negrasp.v1.InstructionParser"},
+      {grounding_.get(), "negrasp.v1.PartGrounding"},
+      {samplers_[0].get(), "negrasp.v1.GraspSampler"},
+      {physics_.get(), "negrasp.v1.PhysicsValidator"}};
+  for (const auto& [process, name] : services) {
+    // Per-service health status.
+    EXPECT_TRUE(process->WaitServing(std::chrono::seconds(5), name).ok()) << name;
+    // Reflection lists the service.
+    auto reflection = grpc::reflection::v1alpha::ServerReflection::NewStub(ChannelTo(*process));
+    grpc::ClientContext ctx;
+    SetDeadline(&ctx, std::chrono::seconds(5));
+    auto stream = reflection->ServerReflectionInfo(&ctx);
+    grpc::reflection::v1alpha::ServerReflectionRequest request;
+    request.set_list_services("");
+    ASSERT_TRUE(stream->Write(request));
+    stream->WritesDone();
+    grpc::reflection::v1alpha::ServerReflectionResponse response;
+    ASSERT_TRUE(stream->Read(&response)) << name;
+    std::vector<std::string> listed;
+    for (const auto& s : response.list_services_response().service()) listed.push_back(s.name());
+    EXPECT_THAT(listed, ::testing::Contains(name));
+    EXPECT_TRUE(stream->Finish().ok());
+    // /metrics shows the request counter, with the health and reflection calls just made.
+    auto metrics = testing::HttpGet(absl::StrCat("http://127.0.0.1:", process->metrics_port(),
+                                                 "/metrics"));
+    ASSERT_TRUE(metrics.ok()) << metrics.status();
+    EXPECT_THAT(*metrics, HasSubstr("negrasp_rpc_requests_total{"));
+    EXPECT_THAT(*metrics, HasSubstr("method=\"/grpc.health.v1.Health/Check\""));
+    EXPECT_THAT(*metrics, HasSubstr("negrasp_rpc_duration_seconds_bucket"));
+    EXPECT_THAT(*metrics, HasSubstr("negrasp_build_info"));
+  }
+}
+
+TEST_F(ServicesTest, BadInputGetsInvalidArgumentNamingTheField) {
+  StartAll();
+  struct Case {
+    std::string name;
+    std::function<void(v1::GraspRequest*)> mutate;
+    std::string field;
+  };
+  const std::vector<Case> cases = {
+      {"nan", [](v1::GraspRequest* r) {
+         for (int i = 0; i < 9; ++i) r->mutable_object()->mutable_points()->add_xyz(0.01f * i);
+         r->mutable_object()->mutable_points()->set_xyz(5, std::nanf(""));
+       }, "object.points.xyz[5]: not finite"},
+      {"empty instruction", [](v1::GraspRequest* r) { r->set_instruction(""); }, "instruction"},
+      {"ragged cloud", [](v1::GraspRequest* r) {
+         r->mutable_object()->mutable_points()->add_xyz(1.f);
+       }, "object.points.xyz"},
+      {"no category", [](v1::GraspRequest* r) { r->mutable_object()->set_category(""); },
+       "object.category"},
+  };
+  for (const Case& c : cases) {
+    v1::GraspRequest request = MugRequest();
+    c.mutate(&request);
+    grpc::ClientContext ctx;
+    SetDeadline(&ctx, std::chrono::seconds(10));
+    v1::GraspResponse response;
+    grpc::Status s = stub_->Grasp(&ctx, request, &response);
+    EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << c.name;
+    EXPECT_THAT(s.error_message(), HasSubstr(c.field)) << c.name;
+  }
+  // An empty cloud straight at the sampler, and a wrong-length pose at physics.
+  {
+    auto sampler = v1::GraspSampler::NewStub(ChannelTo(*samplers_[0]));
+    grpc::ClientContext ctx;
+    SetDeadline(&ctx, std::chrono::seconds(10));
+    v1::SampleRequest request;
+    request.set_prompt_a("Grasp the mug by the body");
+    v1::SampleResponse response;
+    grpc::Status s = sampler->Sample(&ctx, request, &response);
+    EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_THAT(s.error_message(), HasSubstr("points"));
+  }
+  {
+    auto physics = v1::PhysicsValidator::NewStub(ChannelTo(*physics_));
+    grpc::ClientContext ctx;
+    SetDeadline(&ctx, std::chrono::seconds(10));
+    v1::ValidateRequest request;
+    auto* mesh = request.mutable_object()->mutable_mesh();
+    const float v[] = {0, 0, 0, 0.05f, 0, 0, 0, 0.05f, 0, 0, 0, 0.05f};
+    for (float x : v) mesh->add_vertices(x);
+    const uint32_t t[] = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
+    for (uint32_t i : t) mesh->add_triangles(i);
+    auto* pose = request.add_poses();
+    for (int i = 0; i < 3; ++i) pose->add_translation(0);
+    for (int i = 0; i < 3; ++i) pose->add_axis_angle(0);
+    for (int i = 0; i < 21; ++i) pose->add_joints(0);
+    v1::ValidateResponse response;
+    grpc::Status s = physics->Validate(&ctx, request, &response);
+    EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_THAT(s.error_message(), HasSubstr("joints"));
+  }
+}
+
+TEST_F(ServicesTest, OversizedMessageIsResourceExhausted) {
+  StartAll(1, {"--max_message_bytes=1000000"});
+  v1::GraspRequest request = MugRequest();
+  for (int i = 0; i < 3 * 100000; ++i) request.mutable_object()->mutable_points()->add_xyz(0.f);
+  ASSERT_GT(request.ByteSizeLong(), 1000000u);
+  grpc::ClientContext ctx;
+  SetDeadline(&ctx, std::chrono::seconds(10));
+  v1::GraspResponse response;
+  grpc::Status s = stub_->Grasp(&ctx, request, &response);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << s.error_message();
+}
+
+TEST_F(ServicesTest, GraspRunsEveryStageAndReportsIt) {
+  StartAll();
+  grpc::ClientContext ctx;
+  SetDeadline(&ctx, std::chrono::seconds(120));
+  v1::GraspRequest request = MugRequest();
+  request.set_validate(true);
+  v1::GraspResponse response;
+  grpc::Status s = stub_->Grasp(&ctx, request, &response);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  EXPECT_EQ(response.parse().forbidden_part(), "mug_handle");
+  EXPECT_GT(response.forbidden_points(), 0);
+  ASSERT_EQ(response.pose().joints_size(), 22);
+  std::vector<std::string> stages;
+  for (const auto& st : response.stages()) stages.push_back(st.stage() + ":" + st.code());
+  EXPECT_THAT(stages, ::testing::ElementsAre("parse:OK", "ground:OK", "sample:OK", "validate:OK"));
+  EXPECT_EQ(response.physics().state(), "validated");
+  EXPECT_GT(response.sample().diagnostics().unique_particles_size(), 0);
+}
+
+TEST_F(ServicesTest, ShortDeadlinePropagatesAsDeadlineExceeded) {
+  StartAll();
+  v1::GraspRequest request = MugRequest();
+  request.mutable_steering()->set_num_particles(256);
+  request.mutable_steering()->set_num_steps(200);
+  grpc::ClientContext ctx;
+  SetDeadline(&ctx, std::chrono::milliseconds(500));
+  v1::GraspResponse response;
+  const auto start = std::chrono::steady_clock::now();
+  grpc::Status s = stub_->Grasp(&ctx, request, &response);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED) << s.error_message();
+  EXPECT_LT(seconds, 5.0);
+  // The sampler saw the propagated deadline and stopped: its log records DEADLINE_EXCEEDED or
+  // CANCELLED for Sample rather than finishing the whole 256 x 200 run.
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  const std::string log = samplers_[0]->ReadLog();
+  EXPECT_TRUE(log.find("\"code\":\"DEADLINE_EXCEEDED\"") != std::string::npos ||
+              log.find("\"code\":\"CANCELLED\"") != std::string::npos)
+      << log;
+}
+
+TEST_F(ServicesTest, SigtermDrainsInFlightCallAndExitsZero) {
+  StartAll();
+  v1::GraspRequest request = MugRequest();
+  request.mutable_steering()->set_num_particles(64);
+  request.mutable_steering()->set_num_steps(50);
+  grpc::Status status;
+  v1::GraspResponse response;
+  std::thread call([&] {
+    grpc::ClientContext ctx;
+    SetDeadline(&ctx, std::chrono::seconds(120));
+    status = stub_->Grasp(&ctx, request, &response);
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const int gateway_exit = gateway_->Terminate(std::chrono::seconds(60));
+  call.join();
+  EXPECT_TRUE(status.ok()) << status.error_message();
+  EXPECT_EQ(gateway_exit, 0);
+  EXPECT_THAT(gateway_->ReadLog(), HasSubstr("\"event\":\"draining\""));
+}
+
+TEST_F(ServicesTest, RoundRobinUsesBothReplicasAndSurvivesOneDying) {
+  StartAll(/*sampler_replicas=*/2);
+  auto sample_count = [](const ServiceProcess& p) {
+    auto metrics = testing::HttpGet(absl::StrCat("http://127.0.0.1:", p.metrics_port(), "/metrics"));
+    if (!metrics.ok()) return -1.0;
+    const std::string key = "method=\"/negrasp.v1.GraspSampler/Sample\",service=\"sampler\"} ";
+    const size_t at = metrics->find(key);
+    return at == std::string::npos ? 0.0 : std::stod(metrics->substr(at + key.size()));
+  };
+  auto grasp = [&] {
+    grpc::ClientContext ctx;
+    SetDeadline(&ctx, std::chrono::seconds(60));
+    v1::GraspRequest request = MugRequest();
+    request.mutable_steering()->set_num_particles(4);
+    request.mutable_steering()->set_num_steps(5);
+    v1::GraspResponse response;
+    return stub_->Grasp(&ctx, request, &response);
+  };
+  for (int i = 0; i < 6; ++i) {
+    grpc::Status s = grasp();
+    EXPECT_TRUE(s.ok()) << s.error_message();
+  }
+  EXPECT_GT(sample_count(*samplers_[0]), 0);
+  EXPECT_GT(sample_count(*samplers_[1]), 0);
+  samplers_[0]->Kill();
+  for (int i = 0; i < 4; ++i) {
+    grpc::Status s = grasp();
+    EXPECT_TRUE(s.ok()) << "after one replica died: " << s.error_message();
+  }
+}
+
+}  // namespace
+}  // namespace negrasp
