@@ -7,13 +7,16 @@
 //   double depth = collider->PenetrationDepth(Capsule{a, b, 0.01}); // 0 when apart
 //   double sd = collider->SignedDistance(Capsule{a, b, 0.01});   // >0 apart, <0 penetrating
 //
-// Penetration depth comes from FCL's contacts between the primitive and the mesh triangles
-// (fcl::collide with enable_contact) and is the largest contact depth. FCL treats a mesh as a
-// surface, so a primitive wholly inside a closed mesh touches no triangle; for watertight meshes
-// this is detected with a ray-parity inside test and reported as depth = distance to the surface
-// + the primitive's thickness (2 r for a capsule, twice the smallest half extent for a box), an
-// estimate that grows with the depth. FCL's triangle-level depths saturate near the primitive's
-// radius for deep overlaps: treat depths beyond a few millimetres as "deep", not as exact.
+// Penetration depth, for a primitive whose core (capsule segment end points, box centre) lies
+// outside the mesh, is the depth of the mesh surface inside the primitive: the largest shrink of
+// the primitive (radius, or half extents, minus d) that still meets the surface, found by
+// bisection over fcl::collide to 10 microns; exact for shallow contacts (a capsule 5 mm into a
+// face reports 5 mm). When a core point is inside a watertight mesh (ray-parity test), the depth
+// is the radius (smallest half extent) plus the largest distance of such a point below the
+// surface, which also covers primitives wholly inside (FCL sees a mesh as a surface, so those
+// touch no triangle). The depth grows monotonically as a primitive is pushed in. FCL's own
+// contact depths are not used (libccd's MPR reports depths along the centre direction, several
+// times too large for face contacts).
 //
 // Thread safety: const queries may run concurrently (each builds its own FCL request objects).
 // What it is not: a broadphase over many meshes.
