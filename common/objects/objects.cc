@@ -1,0 +1,278 @@
+#include "common/objects/objects.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "absl/strings/str_cat.h"
+#include "common/objects/internal/rng.h"
+#include "common/objects/internal/shapes.h"
+#include "common/ontology/ontology.h"
+
+namespace negrasp::objects {
+namespace {
+
+constexpr double kFourPi = 4.0 * 3.14159265358979323846;
+
+// Offset (m) along the normal at which a sample is tested for lying inside another shell: far
+// above float rounding at object scale (~1e-8 m), far below the thinnest wall (~1.5 mm).
+constexpr float kBuriedTestOffsetM = 2e-5f;
+
+struct ShellBounds {
+  int first = 0, last = 0;  // face range [first, last)
+  Eigen::Vector3f min, max;
+};
+
+std::vector<ShellBounds> Shells(const ObjectInstance& instance) {
+  std::vector<ShellBounds> out;
+  const auto& mesh = instance.mesh;
+  const int num_faces = static_cast<int>(mesh.triangles.size());
+  for (size_t c = 0; c < instance.component_first_face.size(); ++c) {
+    ShellBounds s;
+    s.first = instance.component_first_face[c];
+    s.last = c + 1 < instance.component_first_face.size() ? instance.component_first_face[c + 1]
+                                                          : num_faces;
+    s.min = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+    s.max = Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest());
+    for (int f = s.first; f < s.last; ++f) {
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3f& v = mesh.vertices[mesh.triangles[f][k]];
+        s.min = s.min.cwiseMin(v);
+        s.max = s.max.cwiseMax(v);
+      }
+    }
+    out.push_back(s);
+  }
+  if (out.empty() && num_faces > 0) {  // treat an instance without shell table as one shell
+    ShellBounds s;
+    s.first = 0;
+    s.last = num_faces;
+    s.min = Eigen::Vector3f::Constant(-1e30f);
+    s.max = Eigen::Vector3f::Constant(1e30f);
+    out.push_back(s);
+  }
+  return out;
+}
+
+// Winding number of faces [first, last) at q: the sum of signed solid angles over 4 pi
+// (Van Oosterom and Strackee's formula for the solid angle of a triangle).
+double ShellWinding(const geometry::TriangleMesh& mesh, int first, int last,
+                    const Eigen::Vector3d& q) {
+  double total = 0.0;
+  for (int f = first; f < last; ++f) {
+    const Eigen::Vector3i& t = mesh.triangles[f];
+    const Eigen::Vector3d a = mesh.vertices[t[0]].cast<double>() - q;
+    const Eigen::Vector3d b = mesh.vertices[t[1]].cast<double>() - q;
+    const Eigen::Vector3d c = mesh.vertices[t[2]].cast<double>() - q;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    const double det = a.dot(b.cross(c));
+    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    total += 2.0 * std::atan2(det, den);
+  }
+  return total / kFourPi;
+}
+
+bool InBox(const ShellBounds& s, const Eigen::Vector3f& p, float pad) {
+  return (p.array() >= s.min.array() - pad).all() && (p.array() <= s.max.array() + pad).all();
+}
+
+double Winding(const geometry::TriangleMesh& mesh, const std::vector<ShellBounds>& shells,
+               const Eigen::Vector3f& q) {
+  double w = 0.0;
+  const Eigen::Vector3d qd = q.cast<double>();
+  for (const ShellBounds& s : shells) {
+    // Outside a shell's box its winding number is 0 (the shell is closed).
+    if (InBox(s, q, 1e-6f)) w += ShellWinding(mesh, s.first, s.last, qd);
+  }
+  return w;
+}
+
+}  // namespace
+
+absl::StatusOr<ObjectInstance> MakeObject(std::string_view category, uint64_t seed) {
+  const ontology::CategorySpec* spec = ontology::FindCategory(category);
+  if (spec == nullptr) {
+    return absl::NotFoundError(absl::StrCat("unknown object category '", std::string(category), "'"));
+  }
+  const internal::BuildFn build = internal::FindBuilder(spec->name);
+  if (build == nullptr) {
+    return absl::UnimplementedError(
+        absl::StrCat("no procedural builder for category '", spec->name, "'"));
+  }
+  internal::Rng rng(internal::MixSeed(seed, internal::HashName(spec->name)));
+  internal::Assembly assembly(*spec);
+  build(rng, &assembly);
+  if (!assembly.status().ok()) return assembly.status();
+
+  ObjectInstance out;
+  out.id = absl::StrCat(spec->name, "_s", seed);
+  out.category = ontology::CategoryIndex(spec->name);
+  out.category_name = spec->name;
+  out.seed = seed;
+  for (const auto& part : spec->parts) out.part_names.push_back(part.name);
+  // Concatenated by hand rather than with geometry::MergeMeshes: labels must stay the ontology's
+  // part indices, whatever order the builder added the shells in.
+  geometry::TriangleMesh& mesh = out.mesh;
+  for (size_t i = 0; i < assembly.shells().size(); ++i) {
+    const geometry::TriangleMesh& shell = assembly.shells()[i];
+    const int base = static_cast<int>(mesh.vertices.size());
+    out.component_first_face.push_back(static_cast<int>(mesh.triangles.size()));
+    mesh.vertices.insert(mesh.vertices.end(), shell.vertices.begin(), shell.vertices.end());
+    for (const Eigen::Vector3i& t : shell.triangles) {
+      mesh.triangles.push_back(t + Eigen::Vector3i::Constant(base));
+      mesh.face_labels.push_back(assembly.labels()[i]);
+    }
+  }
+  mesh.part_names = out.part_names;
+  // DexGYSNet convention: the bounding-box centre is the origin (REFERENCE.md §5).
+  geometry::Translate(&mesh, -geometry::BoundingBox(mesh).center());
+  return out;
+}
+
+std::string InstanceId(std::string_view category, int instance_index) {
+  char digits[16];
+  std::snprintf(digits, sizeof(digits), "%04d", instance_index);
+  return absl::StrCat(std::string(category), "_", digits);
+}
+
+uint64_t InstanceSeed(std::string_view category, int instance_index, uint64_t dataset_seed) {
+  return internal::MixSeed(internal::MixSeed(dataset_seed, internal::HashName(category)),
+                           static_cast<uint64_t>(instance_index));
+}
+
+absl::StatusOr<ObjectInstance> MakeInstance(std::string_view category, int instance_index,
+                                            uint64_t dataset_seed) {
+  const ontology::CategorySpec* spec = ontology::FindCategory(category);
+  if (spec == nullptr) {
+    return absl::NotFoundError(absl::StrCat("unknown object category '", std::string(category), "'"));
+  }
+  auto object = MakeObject(spec->name, InstanceSeed(spec->name, instance_index, dataset_seed));
+  if (!object.ok()) return object.status();
+  object->id = InstanceId(spec->name, instance_index);
+  return object;
+}
+
+bool IsTestInstance(std::string_view category, int instance_index) {
+  if (instance_index < 0) return false;
+  const int block = instance_index / kSplitBlock, slot = instance_index % kSplitBlock;
+  const uint64_t h = internal::MixSeed(internal::HashName(category), static_cast<uint64_t>(block));
+  // kTestPerBlock (2) distinct slots of the block.
+  const int first = static_cast<int>(h % kSplitBlock);
+  const int second = (first + 1 + static_cast<int>((h >> 32) % (kSplitBlock - 1))) % kSplitBlock;
+  static_assert(kTestPerBlock == 2, "IsTestInstance picks exactly two slots per block");
+  return slot == first || slot == second;
+}
+
+absl::StatusOr<std::vector<ObjectInstance>> MakeSplit(std::string_view category,
+                                                      int num_instances, ObjectSplit split,
+                                                      uint64_t dataset_seed) {
+  if (num_instances < 0) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("num_instances must be >= 0, got ", num_instances));
+  }
+  const ontology::CategorySpec* spec = ontology::FindCategory(category);
+  if (spec == nullptr) {
+    return absl::NotFoundError(absl::StrCat("unknown object category '", std::string(category), "'"));
+  }
+  std::vector<ObjectInstance> out;
+  for (int i = 0; i < num_instances; ++i) {
+    const bool test = IsTestInstance(spec->name, i);
+    if (split == ObjectSplit::kTrain && test) continue;
+    if (split == ObjectSplit::kTest && !test) continue;
+    auto object = MakeInstance(spec->name, i, dataset_seed);
+    if (!object.ok()) return object.status();
+    out.push_back(*std::move(object));
+  }
+  return out;
+}
+
+double WindingNumber(const ObjectInstance& instance, const Eigen::Vector3f& query) {
+  return Winding(instance.mesh, Shells(instance), query);
+}
+
+geometry::PointCloud SampleObjectPoints(const ObjectInstance& instance, int num_points,
+                                        uint64_t seed) {
+  geometry::PointCloud out;
+  out.part_names = instance.part_names;
+  if (num_points <= 0 || instance.mesh.triangles.empty()) return out;
+  const std::vector<ShellBounds> shells = Shells(instance);
+  out.points.reserve(num_points);
+  out.normals.reserve(num_points);
+  out.labels.reserve(num_points);
+  // Draw in rounds, each oversampled a little, until enough samples survive the filter. Rounds
+  // are capped so a degenerate object cannot loop forever.
+  for (int round = 0; round < 64 && static_cast<int>(out.points.size()) < num_points; ++round) {
+    const int missing = num_points - static_cast<int>(out.points.size());
+    const int draw = missing + missing / 3 + 16;
+    const geometry::PointCloud batch =
+        geometry::SampleSurface(instance.mesh, draw, internal::MixSeed(seed, round));
+    for (size_t i = 0; i < batch.points.size(); ++i) {
+      if (static_cast<int>(out.points.size()) >= num_points) break;
+      const Eigen::Vector3f& p = batch.points[i];
+      const Eigen::Vector3f& n = batch.normals[i];
+      // Just outside its own shell; inside the object only if buried in another shell.
+      if (Winding(instance.mesh, shells, p + kBuriedTestOffsetM * n) > 0.5) continue;
+      out.points.push_back(p);
+      out.normals.push_back(n);
+      out.labels.push_back(batch.labels[i]);
+    }
+  }
+  return out;
+}
+
+std::vector<PartRegion> PartRegions(const geometry::PointCloud& cloud) {
+  const int num_parts = static_cast<int>(cloud.part_names.size());
+  std::vector<PartRegion> out(num_parts);
+  for (int part = 0; part < num_parts; ++part) {
+    PartRegion& r = out[part];
+    r.label = part;
+    r.name = cloud.part_names[part];
+    std::vector<Eigen::Vector3d> pts;
+    for (size_t i = 0; i < cloud.points.size() && i < cloud.labels.size(); ++i) {
+      if (cloud.labels[i] == part) pts.push_back(cloud.points[i].cast<double>());
+    }
+    r.num_points = static_cast<int>(pts.size());
+    r.area_fraction =
+        cloud.points.empty() ? 0.f : static_cast<float>(pts.size()) / cloud.points.size();
+    if (pts.empty()) continue;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& p : pts) mean += p;
+    mean /= static_cast<double>(pts.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const auto& p : pts) cov += (p - mean) * (p - mean).transpose();
+    cov /= static_cast<double>(pts.size());
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    // Eigen sorts ascending; reorder major first and keep the frame right-handed.
+    Eigen::Matrix3d axes;
+    axes.col(0) = eig.eigenvectors().col(2);
+    axes.col(1) = eig.eigenvectors().col(1);
+    axes.col(2) = axes.col(0).cross(axes.col(1));
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = Eigen::Vector3d::Constant(-1e30);
+    for (const auto& p : pts) {
+      const Eigen::Vector3d q = axes.transpose() * (p - mean);
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    r.centre_m = mean.cast<float>();
+    r.axes = axes.cast<float>();
+    r.extent_m = (hi - lo).cast<float>();
+    // A part whose centre is near the object's centre (a bowl's body) gets its least principal
+    // direction instead, pointing up where that is ambiguous.
+    if (mean.norm() > 0.1 * (hi - lo).maxCoeff()) {
+      r.outward_hint = mean.normalized().cast<float>();
+    } else {
+      Eigen::Vector3d minor = axes.col(2);
+      if (minor.z() < 0) minor = -minor;
+      r.outward_hint = minor.cast<float>();
+    }
+  }
+  return out;
+}
+
+std::vector<PartRegion> PartRegions(const ObjectInstance& instance) {
+  return PartRegions(SampleObjectPoints(instance, 4096, /*seed=*/0x5EED));
+}
+
+}  // namespace negrasp::objects
