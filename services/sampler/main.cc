@@ -1,33 +1,80 @@
-// negrasp-sampler: the steered particle sampler (Algorithm 1).
-// Until the steered-sampler issue lands, Sample answers UNIMPLEMENTED saying what is missing.
+// negrasp-sampler: the steered particle sampler (Algorithm 1) behind negrasp.v1.GraspSampler.
 #include <grpcpp/grpcpp.h>
+#include <torch/torch.h>
+#include <unistd.h>
 
+#include <cstdlib>
 #include <iostream>
 
+#include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
+#include "absl/flags/usage.h"
+#include "common/model/grasp_generator.h"
 #include "common/rpc/server.h"
-#include "sampler.grpc.pb.h"
+#include "services/sampler/sampler_service.h"
+#include "services/sampler/velocity_batcher.h"
+
+ABSL_FLAG(std::string, model_dir, "",
+          "Checkpoint directory (default: $NEGRASP_MODEL_DIR, else models/small of the source "
+          "tree or /opt/negrasp/models/small)");
+ABSL_FLAG(int, intra_op_threads, 2, "libtorch intra-op threads");
+ABSL_FLAG(bool, batching, true, "Batch the particles of concurrent requests into one forward");
+ABSL_FLAG(int, max_batch_rows, 512, "Rows of one batched forward pass");
+ABSL_FLAG(int, max_queue_delay_us, 2000, "How long a forward waits for concurrent requests");
+ABSL_FLAG(int, max_queued_jobs, 256, "Batcher queue bound; beyond it RESOURCE_EXHAUSTED");
 
 namespace {
-class PlaceholderSampler final : public negrasp::v1::GraspSampler::Service {
-  grpc::Status Sample(grpc::ServerContext*, const negrasp::v1::SampleRequest*,
-                      negrasp::v1::SampleResponse*) override {
-    return grpc::Status(grpc::StatusCode::UNIMPLEMENTED,
-                        "sampler: the steered sampler is not built yet (issue: "
-                        "steered particle sampler)");
+
+std::string DefaultModelDir() {
+  if (const char* env = std::getenv("NEGRASP_MODEL_DIR")) return env;
+  char self[4096] = {0};
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
+  std::string exe(self, n > 0 ? n : 0);
+  // build/bin/negrasp-sampler -> <source>/models/small
+  const std::string bin_dir = exe.substr(0, exe.rfind('/'));
+  for (const std::string candidate :
+       {bin_dir + "/../../models/small", bin_dir + "/../models/small",
+        std::string("/opt/negrasp/models/small")}) {
+    if (access((candidate + "/config.json").c_str(), R_OK) == 0) return candidate;
   }
-};
+  return bin_dir + "/../../models/small";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  absl::SetProgramUsageMessage("negrasp-sampler --listen=HOST:PORT [--model_dir=DIR]");
   absl::ParseCommandLine(argc, argv);
-  negrasp::rpc::ServiceHost host(negrasp::rpc::ServerOptionsFromFlags("sampler"));
-  PlaceholderSampler service;
+  using namespace negrasp;
+  torch::set_num_threads(std::max(1, absl::GetFlag(FLAGS_intra_op_threads)));
+
+  rpc::ServiceHost host(rpc::ServerOptionsFromFlags("sampler"));
+  sampler::SamplerService service(&host, &host.metrics());
   host.AddService(&service, "negrasp.v1.GraspSampler");
   if (absl::Status s = host.Start(); !s.ok()) {
     std::cerr << "negrasp-sampler: " << s << std::endl;
     return 1;
   }
+  std::string model_dir = absl::GetFlag(FLAGS_model_dir);
+  if (model_dir.empty()) model_dir = DefaultModelDir();
+  auto generator = model::GraspGenerator::Load(model_dir);
+  if (!generator.ok()) {
+    // Stay up and NOT_SERVING so orchestrators see why, rather than crash-looping.
+    std::cerr << "{\"service\":\"sampler\",\"event\":\"model_load_failed\",\"model_dir\":\""
+              << model_dir << "\",\"error\":\"" << generator.status().message() << "\"}"
+              << std::endl;
+    return host.WaitForShutdown();
+  }
+  sampler::BatcherOptions batcher;
+  batcher.enabled = absl::GetFlag(FLAGS_batching);
+  batcher.max_batch_rows = absl::GetFlag(FLAGS_max_batch_rows);
+  batcher.max_queue_delay_us = absl::GetFlag(FLAGS_max_queue_delay_us);
+  batcher.max_queued_jobs = absl::GetFlag(FLAGS_max_queued_jobs);
+  const std::string name = model_dir.substr(model_dir.find_last_of('/') + 1) + " (" +
+                           std::to_string((*generator)->NumParameters()) + " parameters)";
+  service.SetModel(std::move(*generator), name, batcher);
+  std::cerr << "{\"service\":\"sampler\",\"event\":\"model_loaded\",\"model_dir\":\"" << model_dir
+            << "\"}" << std::endl;
   host.SetServing(true);
   return host.WaitForShutdown();
 }

@@ -1,0 +1,285 @@
+#include "services/sampler/sampler_service.h"
+
+#include <grpcpp/grpcpp.h>
+#include <torch/torch.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "absl/strings/str_cat.h"
+#include "absl/time/clock.h"
+#include "common/convert/convert.h"
+#include "common/geometry/point_kdtree.h"
+#include "common/hand/hand_object.h"
+#include "common/hand/shadow_hand.h"
+#include "common/model/grasp_generator.h"
+#include "common/model/velocity_field.h"
+#include "common/rpc/server.h"
+#include "common/rpc/status_convert.h"
+#include "common/status/status_macros.h"
+#include "common/steering/steering.h"
+#include "services/sampler/velocity_batcher.h"
+
+namespace negrasp::sampler {
+namespace {
+
+absl::Status Invalid(const std::string& field, const std::string& what) {
+  return absl::InvalidArgumentError(absl::StrCat(field, ": ", what));
+}
+
+absl::Status ValidateRequest(const v1::SampleRequest& r) {
+  const auto& xyz = r.points().xyz();
+  if (xyz.size() % 3 != 0) {
+    return Invalid("points.xyz", absl::StrCat("length ", xyz.size(), " is not a multiple of 3"));
+  }
+  const int n = xyz.size() / 3;
+  if (n == 0) return Invalid("points", "empty point cloud");
+  if (n > kMaxPoints) {
+    return Invalid("points", absl::StrCat(n, " points exceed the limit of ", kMaxPoints));
+  }
+  for (int i = 0; i < xyz.size(); ++i) {
+    if (!std::isfinite(xyz[i])) return Invalid(absl::StrCat("points.xyz[", i, "]"), "not finite");
+  }
+  for (const auto* prompt : {&r.prompt_a(), &r.prompt_b()}) {
+    if (static_cast<int>(prompt->size()) > kMaxPromptChars) {
+      return Invalid(prompt == &r.prompt_a() ? "prompt_a" : "prompt_b",
+                     absl::StrCat("longer than ", kMaxPromptChars, " bytes"));
+    }
+  }
+  for (int i = 0; i < r.forbidden_indices_size(); ++i) {
+    const int idx = r.forbidden_indices(i);
+    if (idx < 0 || idx >= n) {
+      return Invalid(absl::StrCat("forbidden_indices[", i, "]"),
+                     absl::StrCat(idx, " outside [0, ", n, ")"));
+    }
+  }
+  return absl::OkStatus();
+}
+
+// Links whose distance to the object measures "closeness" in the final selection: the palm and
+// the five distal links, the parts of a hand that hold an object.
+constexpr int kHoldingLinks[] = {hand::kPalm,     hand::kFfDistal, hand::kMfDistal,
+                                 hand::kRfDistal, hand::kLfDistal, hand::kThDistal};
+
+}  // namespace
+
+absl::StatusOr<steering::SteeringConfig> SteeringConfigFromProto(const v1::SteeringConfig& p) {
+  steering::SteeringConfig c;
+  if (p.num_particles() < 0) return Invalid("steering.num_particles", "negative");
+  if (p.num_steps() < 0) return Invalid("steering.num_steps", "negative");
+  if (p.num_particles() > 0) c.num_particles = p.num_particles();
+  if (p.num_steps() > 0) {
+    c.num_steps = p.num_steps();
+    // The paper's window and schedule are stated for S = 25: keep their relative placement.
+    c.window_lo = 0;
+    c.window_hi = c.num_steps - 1;
+    c.resample_steps.clear();
+    for (int r : {10, 20}) {
+      const int step = static_cast<int>(std::lround(r * c.num_steps / 25.0));
+      if (step >= 1 && step < c.num_steps &&
+          (c.resample_steps.empty() || step > c.resample_steps.back())) {
+        c.resample_steps.push_back(step);
+      }
+    }
+  }
+  if (p.guidance_weight_set() || p.guidance_weight() != 0) c.guidance_weight = p.guidance_weight();
+  if (p.gate_m() != 0) c.gate_m = p.gate_m();
+  if (p.window_set()) {
+    c.window_lo = p.window_lo();
+    c.window_hi = p.window_hi();
+  }
+  if (p.resample_set()) c.resample_steps.assign(p.resample_steps().begin(), p.resample_steps().end());
+  if (p.lambda() != 0) c.lambda = p.lambda();
+  if (p.churn_eta_set() || p.churn_eta() != 0) c.churn_eta = p.churn_eta();
+  if (p.tau_m() != 0) c.tau_m = p.tau_m();
+  if (p.delta_m() != 0) c.delta_m = p.delta_m();
+  if (p.margin_set() || p.margin_m() != 0) c.margin_m = p.margin_m();
+  c.seed = p.seed();
+  steering::SteeringMode mode = steering::SteeringMode::kFull;
+  switch (p.mode()) {
+    case v1::STEERING_MODE_BON: mode = steering::SteeringMode::kBestOfN; break;
+    case v1::STEERING_MODE_CFG: mode = steering::SteeringMode::kCfg; break;
+    case v1::STEERING_MODE_SMC: mode = steering::SteeringMode::kSmc; break;
+    case v1::STEERING_MODE_SINGLE: mode = steering::SteeringMode::kSingle; break;
+    default: break;
+  }
+  c = steering::ConfigForMode(mode, c);
+  absl::Status valid = steering::ValidateSteeringConfig(c);
+  if (!valid.ok()) return valid;
+  return c;
+}
+
+SamplerService::SamplerService(rpc::ServiceHost* host, prometheus::Registry* registry)
+    : host_(host), registry_(registry) {}
+
+SamplerService::~SamplerService() = default;
+
+void SamplerService::SetModel(std::unique_ptr<model::GraspGenerator> generator,
+                              std::string model_name, const BatcherOptions& batcher) {
+  generator_ = std::move(generator);
+  model_name_ = std::move(model_name);
+  batcher_ = std::make_unique<VelocityBatcher>(*generator_, batcher, registry_);
+}
+
+grpc::Status SamplerService::Sample(grpc::ServerContext* context,
+                                    const v1::SampleRequest* request,
+                                    v1::SampleResponse* response) {
+  rpc::ServiceHost::Ticket ticket;
+  if (host_ != nullptr) {
+    absl::Status admitted = host_->Admit(context, &ticket);
+    if (!admitted.ok()) return rpc::ToGrpcStatus(admitted);
+  }
+  auto cancelled = [context] {
+    return context->IsCancelled() || context->deadline() < std::chrono::system_clock::now();
+  };
+  absl::Status status = Run(*request, cancelled, response);
+  if (!status.ok() && cancelled()) {
+    return grpc::Status(context->IsCancelled() ? grpc::StatusCode::CANCELLED
+                                               : grpc::StatusCode::DEADLINE_EXCEEDED,
+                        absl::StrCat("sampler: stopped: ", status.message()));
+  }
+  return rpc::ToGrpcStatus(status);
+}
+
+absl::Status SamplerService::Run(const v1::SampleRequest& request,
+                                 const std::function<bool()>& cancelled,
+                                 v1::SampleResponse* response) {
+  const absl::Time start = absl::Now();
+  if (!generator_) return absl::UnavailableError("sampler: no model loaded");
+  RETURN_IF_ERROR(ValidateRequest(request));
+  ASSIGN_OR_RETURN(steering::SteeringConfig config, SteeringConfigFromProto(request.steering()));
+  if (config.seed == 0) config.seed = std::random_device{}() | 1ull;
+  const bool has_b = !request.prompt_b().empty() && request.forbidden_indices_size() > 0;
+  if (!has_b) config.enable_guidance = false;
+
+  const int n = request.points().xyz_size() / 3;
+  std::vector<Eigen::Vector3f> object_points(n), forbidden_points;
+  for (int i = 0; i < n; ++i) {
+    object_points[i] = Eigen::Vector3f(request.points().xyz(3 * i), request.points().xyz(3 * i + 1),
+                                       request.points().xyz(3 * i + 2));
+  }
+  forbidden_points.reserve(request.forbidden_indices_size());
+  for (int idx : request.forbidden_indices()) forbidden_points.push_back(object_points[idx]);
+  const geometry::PointKdTree object_tree(object_points);
+  const geometry::PointKdTree forbidden_tree(forbidden_points);
+
+  // Conditioning once per request: geometry tokens and every block's K/V (DESIGN.md section 5).
+  const absl::Time encode_start = absl::Now();
+  torch::Tensor points =
+      torch::from_blob(const_cast<float*>(request.points().xyz().data()), {n, 3}, torch::kFloat)
+          .clone();
+  std::vector<std::string> prompts = {request.prompt_a()};
+  if (has_b) prompts.push_back(request.prompt_b());
+  ASSIGN_OR_RETURN(std::shared_ptr<const model::CachedMemory> memory,
+                   generator_->PrepareMemory(points, prompts));
+  const double encode_s = absl::ToDoubleSeconds(absl::Now() - encode_start);
+  ASSIGN_OR_RETURN(steering::StateCodec codec, model::MakeStateCodec(*generator_));
+
+  // Final selection by forward kinematics of the hand surface (paper Sec. 3.4 "Final selection").
+  const hand::ShadowHandModel& hand_model = hand::ShadowHandModel::Default();
+  const at::Tensor& point_links = hand_model.SurfacePointLinks();
+  std::vector<int64_t> link_of_point(point_links.data_ptr<int64_t>(),
+                                     point_links.data_ptr<int64_t>() + point_links.numel());
+  auto final_geometry = [&](const at::Tensor& states) -> absl::StatusOr<std::vector<steering::ParticleGeometry>> {
+    at::Tensor s = states.to(torch::kDouble).contiguous();
+    std::vector<steering::ParticleGeometry> out(s.size(0));
+    for (int64_t k = 0; k < s.size(0); ++k) {
+      const double* pose = s.data_ptr<double>() + k * s.size(1);
+      if (!forbidden_tree.empty()) {
+        hand::SurfacePointDistances df = hand::SurfacePointDistancesToCloud(forbidden_tree, pose);
+        float clearance = std::numeric_limits<float>::infinity();
+        for (float d : df.distance_m) clearance = std::min(clearance, d);
+        out[k].clearance_m = clearance;
+      } else {
+        out[k].clearance_m = std::numeric_limits<float>::infinity();
+      }
+      hand::SurfacePointDistances d_o = hand::SurfacePointDistancesToCloud(object_tree, pose);
+      std::array<float, hand::kNumLinks> link_min;
+      link_min.fill(std::numeric_limits<float>::infinity());
+      for (size_t p = 0; p < d_o.distance_m.size(); ++p) {
+        float& m = link_min[link_of_point[p]];
+        m = std::min(m, d_o.distance_m[p]);
+      }
+      float sum = 0;
+      for (int link : kHoldingLinks) sum += link_min[link];
+      out[k].object_distance_m = sum / static_cast<float>(std::size(kHoldingLinks));
+    }
+    return out;
+  };
+
+  BatchedField field(batcher_.get(), memory, cancelled);
+  steering::SamplerOptions options;
+  options.b_pass = steering::SamplerOptions::BPass::kWithA;
+  options.before_step = [&](int step) -> absl::Status {
+    if (cancelled && cancelled()) {
+      return absl::DeadlineExceededError(absl::StrCat("cancelled or past deadline at step ", step));
+    }
+    return absl::OkStatus();
+  };
+  ASSIGN_OR_RETURN(steering::SteeringResult result,
+                   steering::RunSteeredSampler(field, config, codec, forbidden_tree, object_tree,
+                                               final_geometry, options));
+
+  // Link predictions of the final particles (one extra forward under prompt A).
+  std::vector<int> prompt_a_rows(result.states.size(0), 0);
+  const float t_last = 1.f - 1.f / static_cast<float>(config.num_steps);
+  ASSIGN_OR_RETURN(model::VelocityOutput last,
+                   generator_->Velocity(result.states, t_last, *memory, prompt_a_rows));
+  at::Tensor links = last.link_logits.argmax(-1).to(torch::kLong).contiguous();  // [N, 8]
+
+  at::Tensor states = result.states_denormalised.to(torch::kFloat).contiguous();
+  const int N = static_cast<int>(states.size(0));
+  const auto& diag = result.diagnostics;
+  for (int k = 0; k < N; ++k) {
+    const float* s = states.data_ptr<float>() + k * states.size(1);
+    v1::Particle* particle = response->add_particles();
+    convert::PoseToProto(s, particle->mutable_pose());
+    for (int slot = 0; slot < 8; ++slot) {
+      const float* c = s + 28 + 4 * slot;
+      v1::ContactSlot* contact = particle->add_contacts();
+      for (int d = 0; d < 3; ++d) contact->add_xyz(c[d]);
+      contact->set_occupancy(c[3]);
+      const int link = static_cast<int>(links[k][slot].item<int64_t>());
+      contact->set_link(link);
+      contact->set_link_name(std::string(hand::LinkName(link)));
+    }
+    particle->set_max_potential(result.phi_max[k]);
+    const auto& g = diag.final_geometry[k];
+    particle->set_clearance_m(std::isfinite(g.clearance_m) ? g.clearance_m : 1e9f);
+    particle->set_object_distance_m(std::isfinite(g.object_distance_m) ? g.object_distance_m : 1e9f);
+  }
+  response->set_selected(result.selected);
+  response->set_model(model_name_);
+
+  v1::SamplerDiagnostics* d = response->mutable_diagnostics();
+  for (int u : diag.unique_particles) d->add_unique_particles(u);
+  for (float r : diag.guidance_fire_rate) d->add_guidance_firing_rate(r);
+  for (const auto& ev : diag.resampling) {
+    v1::ResamplingEvent* e = d->add_resampling();
+    e->set_step(ev.step);
+    e->set_effective_sample_size(static_cast<float>(ev.ess));
+    for (int64_t a : ev.ancestors) e->add_ancestors(static_cast<int>(a));
+  }
+  if (!diag.phi.empty()) {
+    for (float p : diag.phi.back()) d->add_potential(p);
+  }
+  d->set_selection_margin_m(std::isfinite(result.selection.margin_used_m)
+                                ? result.selection.margin_used_m
+                                : 0.f);
+  d->set_seed(config.seed);
+  d->set_forward_passes(diag.model_calls);
+  d->set_prompt_b_rows(static_cast<int>(diag.model_rows_b));
+  v1::StageTimings* t = d->mutable_timings();
+  t->set_encode_s(encode_s);
+  t->set_model_s(diag.timings.model_s);
+  t->set_guidance_s(diag.timings.guidance_s);
+  t->set_distance_s(diag.timings.distances_s);
+  t->set_resample_s(diag.timings.resampling_s);
+  t->set_selection_s(diag.timings.selection_s);
+  t->set_total_s(absl::ToDoubleSeconds(absl::Now() - start));
+  return absl::OkStatus();
+}
+
+}  // namespace negrasp::sampler

@@ -1,0 +1,66 @@
+#pragma once
+// SamplerService: negrasp.v1.GraspSampler.Sample — Algorithm 1 (common/steering) over the
+// shipped DiT (common/model), with forward kinematics of the ShadowHand (common/hand) for the
+// final selection, and the particles of concurrent requests batched into shared forward passes
+// (velocity_batcher.h).
+//
+// Limits (explicit, tested): points <= kMaxPoints, prompts <= kMaxPromptChars, N <= 256,
+// S <= 200 (common/steering). The service stays NOT_SERVING until a model is set.
+//
+// Thread safety: Sample may run concurrently; SetModel once, before serving.
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "absl/status/statusor.h"
+#include "common/steering/steering_config.h"
+#include "sampler.grpc.pb.h"
+
+namespace prometheus {
+class Registry;
+}
+namespace negrasp::model {
+class GraspGenerator;
+}
+namespace negrasp::rpc {
+class ServiceHost;
+}
+
+namespace negrasp::sampler {
+
+class VelocityBatcher;
+struct BatcherOptions;
+
+inline constexpr int kMaxPoints = 20000;
+inline constexpr int kMaxPromptChars = 1000;
+
+// The request's knobs over the paper defaults (fields at zero keep the default; see
+// proto/common.proto). InvalidArgument naming the field when out of range.
+absl::StatusOr<steering::SteeringConfig> SteeringConfigFromProto(const v1::SteeringConfig& proto);
+
+class SamplerService final : public v1::GraspSampler::Service {
+ public:
+  SamplerService(rpc::ServiceHost* host, prometheus::Registry* registry);
+  ~SamplerService() override;
+
+  // Takes the loaded model and starts the batcher.
+  void SetModel(std::unique_ptr<model::GraspGenerator> generator, std::string model_name,
+                const BatcherOptions& batcher);
+
+  grpc::Status Sample(grpc::ServerContext* context, const v1::SampleRequest* request,
+                      v1::SampleResponse* response) override;
+
+  // The whole request without gRPC (benchmarks, tests). `cancelled` may be null.
+  absl::Status Run(const v1::SampleRequest& request, const std::function<bool()>& cancelled,
+                   v1::SampleResponse* response);
+
+ private:
+  rpc::ServiceHost* host_;
+  prometheus::Registry* registry_;
+  std::unique_ptr<model::GraspGenerator> generator_;
+  std::unique_ptr<VelocityBatcher> batcher_;
+  std::string model_name_;
+};
+
+}  // namespace negrasp::sampler

@@ -1,0 +1,211 @@
+#include "services/sampler/velocity_batcher.h"
+
+#include <prometheus/counter.h>
+#include <prometheus/gauge.h>
+#include <prometheus/histogram.h>
+#include <prometheus/registry.h>
+#include <torch/torch.h>
+
+#include <map>
+
+#include "absl/strings/str_cat.h"
+#include "absl/time/clock.h"
+
+namespace negrasp::sampler {
+
+struct VelocityBatcher::Job {
+  std::shared_ptr<const model::CachedMemory> memory;
+  at::Tensor x;
+  float t = 0;
+  std::vector<int> prompt_of_row;
+  std::function<bool()> cancelled;
+  // Filled by the worker.
+  std::mutex mu;
+  std::condition_variable cv;
+  bool done = false;
+  absl::StatusOr<at::Tensor> result = absl::UnknownError("not run");
+};
+
+VelocityBatcher::VelocityBatcher(const model::GraspGenerator& generator, BatcherOptions options,
+                                 prometheus::Registry* registry)
+    : generator_(generator), options_(options) {
+  if (registry != nullptr) {
+    queue_depth_gauge_ = &prometheus::BuildGauge()
+                              .Name("negrasp_sampler_queue_depth")
+                              .Help("Velocity jobs waiting for the batcher")
+                              .Register(*registry)
+                              .Add({});
+    batch_rows_ = &prometheus::BuildHistogram()
+                       .Name("negrasp_sampler_batch_size")
+                       .Help("Rows (particle evaluations) per forward pass")
+                       .Register(*registry)
+                       .Add({}, prometheus::Histogram::BucketBoundaries{1, 2, 4, 8, 16, 32, 64,
+                                                                         128, 256, 512, 1024});
+    batch_jobs_ = &prometheus::BuildHistogram()
+                       .Name("negrasp_sampler_batch_requests")
+                       .Help("Concurrent requests merged into one forward pass")
+                       .Register(*registry)
+                       .Add({}, prometheus::Histogram::BucketBoundaries{1, 2, 3, 4, 6, 8, 12, 16,
+                                                                         32});
+    dropped_ = &prometheus::BuildCounter()
+                    .Name("negrasp_sampler_dropped_jobs_total")
+                    .Help("Queued jobs dropped before the model because their call was over")
+                    .Register(*registry)
+                    .Add({});
+  }
+  worker_ = std::thread([this] { WorkerLoop(); });
+}
+
+VelocityBatcher::~VelocityBatcher() {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  worker_.join();
+}
+
+int VelocityBatcher::queue_depth() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return static_cast<int>(queue_.size());
+}
+
+absl::StatusOr<at::Tensor> VelocityBatcher::Submit(
+    std::shared_ptr<const model::CachedMemory> memory, at::Tensor x, float t,
+    std::vector<int> prompt_of_row, std::function<bool()> cancelled) {
+  auto job = std::make_shared<Job>();
+  job->memory = std::move(memory);
+  job->x = std::move(x);
+  job->t = t;
+  job->prompt_of_row = std::move(prompt_of_row);
+  job->cancelled = std::move(cancelled);
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (static_cast<int>(queue_.size()) >= options_.max_queued_jobs) {
+      return absl::ResourceExhaustedError(absl::StrCat(
+          "sampler: batcher queue full (", queue_.size(), " jobs, limit ",
+          options_.max_queued_jobs, ")"));
+    }
+    queue_.push_back(job);
+    if (queue_depth_gauge_) queue_depth_gauge_->Set(static_cast<double>(queue_.size()));
+  }
+  cv_.notify_all();
+  std::unique_lock<std::mutex> lock(job->mu);
+  job->cv.wait(lock, [&] { return job->done; });
+  return job->result;
+}
+
+void VelocityBatcher::WorkerLoop() {
+  for (;;) {
+    std::vector<std::shared_ptr<Job>> batch;
+    {
+      std::unique_lock<std::mutex> lock(mu_);
+      cv_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+      if (stop_ && queue_.empty()) return;
+      if (options_.enabled && options_.max_queue_delay_us > 0) {
+        // Give concurrent requests a moment to join; stop waiting once the batch is full.
+        const auto until = std::chrono::steady_clock::now() +
+                           std::chrono::microseconds(options_.max_queue_delay_us);
+        auto rows_queued = [&] {
+          int64_t rows = 0;
+          for (const auto& j : queue_) rows += j->x.size(0);
+          return rows;
+        };
+        cv_.wait_until(lock, until,
+                       [&] { return stop_ || rows_queued() >= options_.max_batch_rows; });
+      }
+      int64_t rows = 0;
+      while (!queue_.empty()) {
+        const int64_t next = queue_.front()->x.size(0);
+        if (!batch.empty() && (!options_.enabled || rows + next > options_.max_batch_rows)) break;
+        rows += next;
+        batch.push_back(std::move(queue_.front()));
+        queue_.pop_front();
+      }
+      if (queue_depth_gauge_) queue_depth_gauge_->Set(static_cast<double>(queue_.size()));
+    }
+    RunBatch(batch);
+  }
+}
+
+void VelocityBatcher::RunBatch(std::vector<std::shared_ptr<Job>>& jobs) {
+  // Drop jobs whose call is already over: they must not use the model.
+  std::vector<std::shared_ptr<Job>> live;
+  for (auto& job : jobs) {
+    if (job->cancelled && job->cancelled()) {
+      if (dropped_) dropped_->Increment();
+      std::lock_guard<std::mutex> lock(job->mu);
+      job->result = absl::CancelledError("sampler: call ended while queued");
+      job->done = true;
+      job->cv.notify_all();
+    } else {
+      live.push_back(job);
+    }
+  }
+  if (live.empty()) return;
+
+  // One memory made of every job's prompts; each job's prompt ids are offset into it, and each
+  // row keeps its own job's flow time.
+  model::CachedMemory merged;
+  std::vector<at::Tensor> xs;
+  std::vector<int> prompts;
+  std::vector<float> times;
+  for (const auto& job : live) {
+    const int offset = static_cast<int>(merged.prompts.size());
+    merged.prompts.insert(merged.prompts.end(), job->memory->prompts.begin(),
+                          job->memory->prompts.end());
+    xs.push_back(job->x);
+    for (int p : job->prompt_of_row) prompts.push_back(p + offset);
+    times.insert(times.end(), job->prompt_of_row.size(), job->t);
+  }
+  absl::StatusOr<model::VelocityOutput> out;
+  try {
+    out = generator_.VelocityPerRowTime(torch::cat(xs, 0), times, merged, prompts);
+  } catch (const c10::Error& e) {
+    out = absl::InternalError(absl::StrCat("sampler: batch forward failed: ", e.what_without_backtrace()));
+  }
+  if (batch_rows_) batch_rows_->Observe(static_cast<double>(prompts.size()));
+  if (batch_jobs_) batch_jobs_->Observe(static_cast<double>(live.size()));
+  int64_t offset = 0;
+  for (auto& job : live) {
+    const int64_t n = job->x.size(0);
+    std::lock_guard<std::mutex> lock(job->mu);
+    if (out.ok()) {
+      job->result = out->velocity.narrow(0, offset, n).contiguous();
+    } else {
+      job->result = out.status();
+    }
+    offset += n;
+    job->done = true;
+    job->cv.notify_all();
+  }
+}
+
+absl::StatusOr<steering::VelocityBatch> BatchedField::Velocity(const at::Tensor& x, float t,
+                                                               const at::Tensor& rows_a,
+                                                               const at::Tensor& rows_b) {
+  const absl::Time start = absl::Now();
+  const int64_t na = rows_a.defined() ? rows_a.numel() : 0;
+  const int64_t nb = rows_b.defined() ? rows_b.numel() : 0;
+  std::vector<at::Tensor> parts;
+  std::vector<int> prompt_of_row;
+  if (na > 0) {
+    parts.push_back(x.index_select(0, rows_a));
+    prompt_of_row.insert(prompt_of_row.end(), na, 0);
+  }
+  if (nb > 0) {
+    parts.push_back(x.index_select(0, rows_b));
+    prompt_of_row.insert(prompt_of_row.end(), nb, 1);
+  }
+  steering::VelocityBatch out;
+  if (parts.empty()) return out;
+  absl::StatusOr<at::Tensor> v =
+      batcher_->Submit(memory_, torch::cat(parts, 0), t, std::move(prompt_of_row), cancelled_);
+  model_seconds_ += absl::ToDoubleSeconds(absl::Now() - start);
+  if (!v.ok()) return v.status();
+  if (na > 0) out.a = v->narrow(0, 0, na);
+  if (nb > 0) out.b = v->narrow(0, na, nb);
+  return out;
+}
+
+}  // namespace negrasp::sampler
