@@ -1,0 +1,73 @@
+# syntax=docker/dockerfile:1
+# negrasp: one image for all five services (and negrasp-cli); the container's command picks the
+# binary, e.g. `docker run negrasp negrasp-sampler --listen=0.0.0.0:7301 ...`.
+#
+# Stage 1 builds from Debian bookworm packages with the project's own installer; stage 2 carries
+# only the runtime shared libraries, the binaries and models/, and runs as an unprivileged user.
+# deploy/compose.yaml and deploy/k8s/ run this image; tests/deploy/deploy_config_test.py checks
+# that every binary they run is built and copied here.
+
+FROM debian:bookworm AS build
+ARG NEGRASP_JOBS=2
+ENV DEBIAN_FRONTEND=noninteractive
+WORKDIR /src
+# Dependencies first so this layer is cached across source edits.
+COPY scripts/install-deps.sh scripts/install-deps.sh
+RUN bash scripts/install-deps.sh && rm -rf /var/lib/apt/lists/*
+COPY . .
+# Only the shipped binaries: tests and benchmarks are CI's job, not the image's.
+RUN cmake -S . -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release -DNEGRASP_STRICT=ON \
+        -DNEGRASP_WERROR=OFF \
+ && ninja -C /build -j "${NEGRASP_JOBS}" \
+        negrasp-gateway negrasp-parser negrasp-grounding negrasp-sampler negrasp-physics \
+        negrasp-cli \
+ && strip --strip-unneeded /build/bin/negrasp-*
+
+FROM debian:bookworm-slim AS runtime
+ENV DEBIAN_FRONTEND=noninteractive
+# Runtime shared libraries only (the -dev packages of scripts/install-deps.sh without headers,
+# compilers or Python). libopenblas0-openmp, not -pthread: its threads obey
+# torch::set_num_threads (REFERENCE.md section 8), and it provides libblas.so.3/liblapack.so.3
+# so libtorch does not fall back to the 20x slower reference BLAS.
+RUN apt-get update \
+ && apt-get install -y --no-install-recommends \
+        ca-certificates \
+        libabsl20220623 \
+        libprotobuf32 \
+        libgrpc29 \
+        libgrpc++1.51 \
+        libprometheus-cpp-core1.0 \
+        libprometheus-cpp-pull1.0 \
+        libcivetweb1 \
+        libcurl4 \
+        libtorch1.13 \
+        libopenblas0-openmp \
+        libgomp1 \
+        libode8 \
+        libfcl0.7 \
+        libccd2 \
+ && rm -rf /var/lib/apt/lists/*
+
+# A fixed numeric uid so Kubernetes' runAsNonRoot can verify it without /etc/passwd lookups.
+RUN groupadd --system --gid 10001 negrasp \
+ && useradd --system --uid 10001 --gid 10001 --home-dir /nonexistent --no-create-home \
+        --shell /usr/sbin/nologin negrasp
+
+COPY --from=build /build/bin/negrasp-gateway /usr/local/bin/negrasp-gateway
+COPY --from=build /build/bin/negrasp-parser /usr/local/bin/negrasp-parser
+COPY --from=build /build/bin/negrasp-grounding /usr/local/bin/negrasp-grounding
+COPY --from=build /build/bin/negrasp-sampler /usr/local/bin/negrasp-sampler
+COPY --from=build /build/bin/negrasp-physics /usr/local/bin/negrasp-physics
+COPY --from=build /build/bin/negrasp-cli /usr/local/bin/negrasp-cli
+# The shipped checkpoint (models/small) and its config; owned by root, read-only for the user.
+COPY models/ /opt/negrasp/models/
+
+WORKDIR /opt/negrasp
+USER 10001:10001
+# The gRPC port the health check asks; compose and Kubernetes set their own per service.
+ENV NEGRASP_GRPC_PORT=7000
+EXPOSE 7000 9000
+HEALTHCHECK --interval=10s --timeout=5s --start-period=60s --retries=3 \
+    CMD negrasp-cli health --target=127.0.0.1:${NEGRASP_GRPC_PORT} --timeout_s=3 || exit 1
+# No ENTRYPOINT: the command names the binary, so one image runs every service.
+CMD ["negrasp-gateway", "--listen=0.0.0.0:7000", "--metrics_listen=0.0.0.0:9000"]
