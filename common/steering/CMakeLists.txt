@@ -10,3 +10,5 @@ negrasp_library(NAME negrasp_steering
 negrasp_library(NAME negrasp_steering_gaussian_flow SOURCES gaussian_flow.cc DEPS negrasp_steering)
 negrasp_test(NAME steering_config_test SOURCES steering_config_test.cc
   DEPS negrasp_steering_config TIMEOUT 60)
+negrasp_test(NAME steering_test SOURCES steering_test.cc
+  DEPS negrasp_steering_gaussian_flow TIMEOUT 120)

@@ -14,16 +14,14 @@ namespace {
 absl::StatusOr<at::Tensor> ToRow(const std::vector<float>& values, const char* name,
                                  bool positive) {
   if (values.size() != kStateDim) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("GaussianTarget.", name, " must have ", kStateDim, " entries, got ",
-                     values.size()));
+    return absl::InvalidArgumentError(absl::StrCat("GaussianTarget.", name, " must have ",
+                                                   kStateDim, " entries, got ", values.size()));
   }
   for (size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i]) || (positive && !(values[i] > 0.f))) {
       return absl::InvalidArgumentError(absl::StrCat("GaussianTarget.", name, "[", i,
-                                                     "] must be finite",
-                                                     positive ? " and > 0" : "", ", got ",
-                                                     values[i]));
+                                                     "] must be finite", positive ? " and > 0" : "",
+                                                     ", got ", values[i]));
     }
   }
   return torch::tensor(values, torch::kFloat).reshape({1, kStateDim});

@@ -24,9 +24,9 @@
 
 namespace negrasp::steering {
 
-inline constexpr int kGraspDim = 28;         // x_g: translation 3 + axis-angle 3 + 22 joints.
-inline constexpr int kNumContactSlots = 8;   // x_c: 8 slots (paper Eq. 1).
-inline constexpr int kContactSlotDim = 4;    // xyz (m) + occupancy.
+inline constexpr int kGraspDim = 28;        // x_g: translation 3 + axis-angle 3 + 22 joints.
+inline constexpr int kNumContactSlots = 8;  // x_c: 8 slots (paper Eq. 1).
+inline constexpr int kContactSlotDim = 4;   // xyz (m) + occupancy.
 inline constexpr int kContactDim = kNumContactSlots * kContactSlotDim;  // 32.
 inline constexpr int kContactOffset = kGraspDim;                        // x_c starts at 28.
 inline constexpr int kStateDim = kGraspDim + kContactDim;               // 60.
@@ -49,9 +49,7 @@ class StateCodec {
   const std::array<float, kStateDim>& std() const { return std_; }
   bool is_identity() const { return is_identity_; }
 
-  float Denormalise(int dim, float normalised) const {
-    return normalised * std_[dim] + mean_[dim];
-  }
+  float Denormalise(int dim, float normalised) const { return normalised * std_[dim] + mean_[dim]; }
   float Normalise(int dim, float metres) const { return (metres - mean_[dim]) / std_[dim]; }
 
  private:

@@ -40,8 +40,8 @@ at::Tensor EmptyRows() { return torch::empty({0}, torch::kLong); }
 
 at::Tensor RowsTensor(const std::vector<int64_t>& rows) {
   if (rows.empty()) return EmptyRows();
-  return torch::from_blob(const_cast<int64_t*>(rows.data()),
-                          {static_cast<int64_t>(rows.size())}, torch::kLong)
+  return torch::from_blob(const_cast<int64_t*>(rows.data()), {static_cast<int64_t>(rows.size())},
+                          torch::kLong)
       .clone();
 }
 
@@ -68,10 +68,10 @@ at::Generator MakeSteeringGenerator(uint64_t seed) { return at::detail::createCP
 
 at::Tensor DenormaliseStates(const at::Tensor& x, const StateCodec& codec) {
   if (codec.is_identity()) return x.clone();
-  auto mean = torch::from_blob(const_cast<float*>(codec.mean().data()), {1, kStateDim},
-                               torch::kFloat);
-  auto std = torch::from_blob(const_cast<float*>(codec.std().data()), {1, kStateDim},
-                              torch::kFloat);
+  auto mean =
+      torch::from_blob(const_cast<float*>(codec.mean().data()), {1, kStateDim}, torch::kFloat);
+  auto std =
+      torch::from_blob(const_cast<float*>(codec.std().data()), {1, kStateDim}, torch::kFloat);
   return x * std + mean;
 }
 
@@ -206,8 +206,8 @@ std::vector<int64_t> DrawAncestors(const std::vector<double>& weights, at::Gener
   const int64_t n = static_cast<int64_t>(weights.size());
   const at::Tensor w =
       torch::from_blob(const_cast<double*>(weights.data()), {n}, torch::kDouble).clone();
-  const at::Tensor drawn = std::get<0>(
-      torch::multinomial(w, n, /*replacement=*/true, generator).sort());
+  const at::Tensor drawn =
+      std::get<0>(torch::multinomial(w, n, /*replacement=*/true, generator).sort());
   std::vector<int64_t> ancestors(drawn.data_ptr<int64_t>(), drawn.data_ptr<int64_t>() + n);
   return ancestors;
 }
@@ -218,9 +218,9 @@ absl::StatusOr<std::vector<int64_t>> MultinomialResample(const std::vector<doubl
   const int64_t n = particles->x.size(0);
   if (static_cast<int64_t>(weights.size()) != n ||
       static_cast<int64_t>(particles->phi_max.size()) != n || particles->v.size(0) != n) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "MultinomialResample: sizes disagree: weights ", weights.size(), ", x ", n, ", v ",
-        particles->v.size(0), ", phi_max ", particles->phi_max.size()));
+    return absl::InvalidArgumentError(
+        absl::StrCat("MultinomialResample: sizes disagree: weights ", weights.size(), ", x ", n,
+                     ", v ", particles->v.size(0), ", phi_max ", particles->phi_max.size()));
   }
   double sum = 0.0;
   for (double w : weights) {
@@ -264,9 +264,8 @@ int CountUniqueParticles(const at::Tensor& x) {
   std::vector<int64_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   auto row = [&](int64_t k) { return base + k * row_bytes; };
-  std::sort(order.begin(), order.end(), [&](int64_t a, int64_t b) {
-    return std::memcmp(row(a), row(b), row_bytes) < 0;
-  });
+  std::sort(order.begin(), order.end(),
+            [&](int64_t a, int64_t b) { return std::memcmp(row(a), row(b), row_bytes) < 0; });
   int unique = 1;
   for (int64_t k = 1; k < n; ++k) {
     if (std::memcmp(row(order[k - 1]), row(order[k]), row_bytes) != 0) ++unique;
@@ -276,8 +275,8 @@ int CountUniqueParticles(const at::Tensor& x) {
 
 FinalGeometryFn MakeContactProxyGeometryFn(const geometry::PointKdTree& forbidden,
                                            const geometry::PointKdTree& object) {
-  return [&forbidden, &object](
-             const at::Tensor& states) -> absl::StatusOr<std::vector<ParticleGeometry>> {
+  return [&forbidden,
+          &object](const at::Tensor& states) -> absl::StatusOr<std::vector<ParticleGeometry>> {
     if (states.dim() != 2 || states.size(1) != kStateDim) {
       return absl::InvalidArgumentError("contact proxy geometry: states must be [N, 60]");
     }
@@ -314,13 +313,10 @@ FinalGeometryFn MakeContactProxyGeometryFn(const geometry::PointKdTree& forbidde
 
 namespace {
 
-absl::StatusOr<SteeringResult> RunSteeredSamplerImpl(VelocityField& field,
-                                                     const SteeringConfig& config,
-                                                     const StateCodec& codec,
-                                                     const geometry::PointKdTree& forbidden,
-                                                     const geometry::PointKdTree& object,
-                                                     const FinalGeometryFn& final_geometry,
-                                                     const SamplerOptions& options) {
+absl::StatusOr<SteeringResult> RunSteeredSamplerImpl(
+    VelocityField& field, const SteeringConfig& config, const StateCodec& codec,
+    const geometry::PointKdTree& forbidden, const geometry::PointKdTree& object,
+    const FinalGeometryFn& final_geometry, const SamplerOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const int n = config.num_particles;
   const int num_steps = config.num_steps;
@@ -344,8 +340,8 @@ absl::StatusOr<SteeringResult> RunSteeredSamplerImpl(VelocityField& field,
   particles.x = at::randn({n, kStateDim}, generator, torch::kFloat);
   particles.phi_max.assign(n, 0.f);
 
-  auto call_field = [&](const at::Tensor& rows_a,
-                        const at::Tensor& rows_b, float t) -> absl::StatusOr<VelocityBatch> {
+  auto call_field = [&](const at::Tensor& rows_a, const at::Tensor& rows_b,
+                        float t) -> absl::StatusOr<VelocityBatch> {
     StageTimer timer(&timings.model_s);
     ASSIGN_OR_RETURN(VelocityBatch out, field.Velocity(particles.x, t, rows_a, rows_b));
     ++diag.model_calls;
@@ -406,8 +402,7 @@ absl::StatusOr<SteeringResult> RunSteeredSamplerImpl(VelocityField& field,
     diag.guidance_fire_rate.push_back(fire_rate);
 
     // Lines 11-14: at i ∈ R, Φ_max ← max(Φ_max, Φ(x̂_c)), then resample x, v (Eq. 5).
-    if (next_resample < config.resample_steps.size() &&
-        config.resample_steps[next_resample] == i) {
+    if (next_resample < config.resample_steps.size() && config.resample_steps[next_resample] == i) {
       ++next_resample;
       StageTimer timer(&timings.resampling_s);
       for (int k = 0; k < n; ++k) {
@@ -453,15 +448,13 @@ absl::StatusOr<SteeringResult> RunSteeredSamplerImpl(VelocityField& field,
     result.selected = result.selection.index;
   }
   result.phi_max = particles.phi_max;
-  timings.total_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  timings.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 
 }  // namespace
 
-absl::StatusOr<SteeringResult> RunSteeredSampler(VelocityField& field,
-                                                 const SteeringConfig& config,
+absl::StatusOr<SteeringResult> RunSteeredSampler(VelocityField& field, const SteeringConfig& config,
                                                  const StateCodec& codec,
                                                  const geometry::PointKdTree& forbidden,
                                                  const geometry::PointKdTree& object,
@@ -472,10 +465,10 @@ absl::StatusOr<SteeringResult> RunSteeredSampler(VelocityField& field,
     return absl::InvalidArgumentError("RunSteeredSampler: final_geometry function is empty");
   }
   try {
-    return RunSteeredSamplerImpl(field, config, codec, forbidden, object, final_geometry,
-                                 options);
+    return RunSteeredSamplerImpl(field, config, codec, forbidden, object, final_geometry, options);
   } catch (const c10::Error& e) {
-    return absl::InternalError(absl::StrCat("steering: libtorch error: ", e.what_without_backtrace()));
+    return absl::InternalError(
+        absl::StrCat("steering: libtorch error: ", e.what_without_backtrace()));
   } catch (const std::exception& e) {
     return absl::InternalError(absl::StrCat("steering: ", e.what()));
   }

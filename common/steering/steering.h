@@ -200,9 +200,9 @@ struct StageTimings {
 };
 
 struct SteeringDiagnostics {
-  std::vector<int> unique_particles;       // [S] distinct particles after each step.
-  std::vector<float> guidance_fire_rate;   // [S] fraction of particles gated (0 outside window).
-  std::vector<std::vector<float>> phi;     // [S][N] Φ(x̂_c) of each step, before resampling.
+  std::vector<int> unique_particles;      // [S] distinct particles after each step.
+  std::vector<float> guidance_fire_rate;  // [S] fraction of particles gated (0 outside window).
+  std::vector<std::vector<float>> phi;    // [S][N] Φ(x̂_c) of each step, before resampling.
   std::vector<std::vector<float>> forbidden_distance_m;  // [S][N] d(x̂_c, F), same order.
   std::vector<ResamplingEvent> resampling;               // one per executed resampling.
   std::vector<ParticleGeometry> final_geometry;          // [N] from the FinalGeometryFn.
@@ -213,11 +213,11 @@ struct SteeringDiagnostics {
 };
 
 struct SteeringResult {
-  at::Tensor states;                // [N, 60] final particles, normalised.
-  at::Tensor states_denormalised;   // [N, 60] the same in metres / radians.
-  std::vector<float> phi_max;       // [N] running max potential along each ancestry.
-  int selected = 0;                 // index of the chosen particle.
-  Selection selection;              // how it was chosen.
+  at::Tensor states;               // [N, 60] final particles, normalised.
+  at::Tensor states_denormalised;  // [N, 60] the same in metres / radians.
+  std::vector<float> phi_max;      // [N] running max potential along each ancestry.
+  int selected = 0;                // index of the chosen particle.
+  Selection selection;             // how it was chosen.
   SteeringDiagnostics diagnostics;
 };
 
@@ -238,8 +238,7 @@ struct SamplerOptions {
 // the score they would have been resampled on; only enable_resampling moves particles.
 // Errors from the field or the FinalGeometryFn are returned as they are; libtorch exceptions
 // become Internal.
-absl::StatusOr<SteeringResult> RunSteeredSampler(VelocityField& field,
-                                                 const SteeringConfig& config,
+absl::StatusOr<SteeringResult> RunSteeredSampler(VelocityField& field, const SteeringConfig& config,
                                                  const StateCodec& codec,
                                                  const geometry::PointKdTree& forbidden,
                                                  const geometry::PointKdTree& object,

@@ -107,10 +107,10 @@ absl::Status ValidateSteeringConfig(const SteeringConfig& c) {
                       absl::StrCat(c.window_lo));
   }
   if (c.window_hi < c.window_lo || c.window_hi > last_step) {
-    return FieldError("window_hi",
-                      absl::StrCat("in [window_lo = ", c.window_lo,
-                                   ", num_steps - 1 = ", last_step, "]"),
-                      absl::StrCat(c.window_hi));
+    return FieldError(
+        "window_hi",
+        absl::StrCat("in [window_lo = ", c.window_lo, ", num_steps - 1 = ", last_step, "]"),
+        absl::StrCat(c.window_hi));
   }
   for (size_t j = 0; j < c.resample_steps.size(); ++j) {
     const int step = c.resample_steps[j];
@@ -146,10 +146,9 @@ std::string DebugString(const SteeringConfig& c) {
                       " guidance=", c.enable_guidance ? "on" : "off", " w=", c.guidance_weight,
                       " gate=", c.gate_m, "m window=[", c.window_lo, ",", c.window_hi, "]",
                       " resampling=", c.enable_resampling ? "on" : "off", " R={",
-                      absl::StrJoin(c.resample_steps, ","), "} lambda=", c.lambda,
-                      " tau=", c.tau_m, "m delta=", c.delta_m, "m eta=", c.churn_eta,
-                      " margin=", c.margin_m, "m relax=", c.margin_relaxations,
-                      " seed=", c.seed);
+                      absl::StrJoin(c.resample_steps, ","), "} lambda=", c.lambda, " tau=", c.tau_m,
+                      "m delta=", c.delta_m, "m eta=", c.churn_eta, " margin=", c.margin_m,
+                      "m relax=", c.margin_relaxations, " seed=", c.seed);
 }
 
 }  // namespace negrasp::steering

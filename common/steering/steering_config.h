@@ -61,9 +61,9 @@ struct SteeringConfig {
   // Max-potential SMC (Eq. 4-5).
   bool enable_resampling = true;
   std::vector<int> resample_steps = {10, 20};  // R, strictly increasing step indices.
-  float lambda = 20.f;                          // weight sharpness λ.
-  float tau_m = 0.02f;                          // saturation distance τ for F.
-  float delta_m = 0.03f;                        // saturation distance δ for O.
+  float lambda = 20.f;                         // weight sharpness λ.
+  float tau_m = 0.02f;                         // saturation distance τ for F.
+  float delta_m = 0.03f;                       // saturation distance δ for O.
 
   // Churn (Eq. 6); 0 is the deterministic Euler ODE, bit for bit.
   float churn_eta = 0.1f;

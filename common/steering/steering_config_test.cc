@@ -1,11 +1,12 @@
 // Tests of the torch-free parts of steering: config validation and modes, the state codec, and
 // the final selection of Algorithm 1.
+#include "common/steering/steering_config.h"
+
 #include <cmath>
 #include <limits>
 
 #include "common/steering/final_selection.h"
 #include "common/steering/state_codec.h"
-#include "common/steering/steering_config.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
@@ -105,9 +106,15 @@ TEST(SteeringConfigTest, ValidationNamesTheField) {
       {"window_hi", [](SteeringConfig& c) { c.window_hi = 25; }},
       {"window_hi", [](SteeringConfig& c) { c.window_lo = 10, c.window_hi = 5; }},
       {"window_hi", [](SteeringConfig& c) { c.num_steps = 10; }},  // default hi 24 > 9.
-      {"resample_steps[1]", [](SteeringConfig& c) { c.resample_steps = {10, 25}; }},
+      {"resample_steps[1]",
+       [](SteeringConfig& c) {
+         c.resample_steps = {10, 25};
+       }},
       {"resample_steps[0]", [](SteeringConfig& c) { c.resample_steps = {-1}; }},
-      {"resample_steps[1]", [](SteeringConfig& c) { c.resample_steps = {10, 10}; }},
+      {"resample_steps[1]",
+       [](SteeringConfig& c) {
+         c.resample_steps = {10, 10};
+       }},
       {"lambda", [](SteeringConfig& c) { c.lambda = -20.f; }},
       {"tau_m", [](SteeringConfig& c) { c.tau_m = 0.f; }},
       {"delta_m", [](SteeringConfig& c) { c.delta_m = kInf; }},
@@ -121,7 +128,8 @@ TEST(SteeringConfigTest, ValidationNamesTheField) {
     bad.mutate(c);
     const absl::Status s = ValidateSteeringConfig(c);
     EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << bad.field;
-    EXPECT_THAT(std::string(s.message()), StartsWith(std::string("SteeringConfig.") + bad.field + " "))
+    EXPECT_THAT(std::string(s.message()),
+                StartsWith(std::string("SteeringConfig.") + bad.field + " "))
         << s.message();
   }
 }
@@ -242,8 +250,7 @@ TEST(SelectBestTest, TiesAndNaNDistances) {
 
 TEST(SelectBestTest, RejectsBadArguments) {
   EXPECT_EQ(SelectBest({}, 0.01f, 3).status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_EQ(SelectBest({{0.f, 0.f}}, -1.f, 3).status().code(),
-            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(SelectBest({{0.f, 0.f}}, -1.f, 3).status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(SelectBest({{0.f, 0.f}}, 0.01f, 17).status().code(),
             absl::StatusCode::kInvalidArgument);
 }
