@@ -39,7 +39,7 @@ std::shared_ptr<grpc::Channel> MakeChannel(const std::string& target,
   args.SetInt(GRPC_ARG_INITIAL_RECONNECT_BACKOFF_MS, 100);
   args.SetInt(GRPC_ARG_MAX_RECONNECT_BACKOFF_MS, 1000);
   args.SetInt(GRPC_ARG_ENABLE_RETRIES, options.max_attempts > 1 ? 1 : 0);
-  std::string config = R"({"loadBalancingConfig": [{"round_robin": {}}])";
+  std::string config = R"({"loadBalancingConfig": [{"round_robin": {}}]})";
   if (options.max_attempts > 1) {
     config = absl::StrCat(
         R"({"loadBalancingConfig": [{"round_robin": {}}], "methodConfig": [{"name": [{}],)",

@@ -260,6 +260,9 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
 
 grpc::Status GatewayService::Grasp(grpc::ServerContext* context, const v1::GraspRequest* request,
                                    v1::GraspResponse* response) {
+  if (absl::Status auth = options_.auth.Check(*context); !auth.ok()) {
+    return rpc::ToGrpcStatus(auth);
+  }
   rpc::ServiceHost::Ticket ticket;
   if (host_ != nullptr) {
     absl::Status admitted = host_->Admit(context, &ticket);
@@ -274,6 +277,9 @@ grpc::Status GatewayService::Grasp(grpc::ServerContext* context, const v1::Grasp
 grpc::Status GatewayService::GraspStream(
     grpc::ServerContext* context,
     grpc::ServerReaderWriter<v1::GraspResponse, v1::GraspRequest>* stream) {
+  if (absl::Status auth = options_.auth.Check(*context); !auth.ok()) {
+    return rpc::ToGrpcStatus(auth);
+  }
   // Reader on this thread, a bounded pool of workers; every request read gets exactly one
   // response written (errors included), so a batch client can account for each.
   std::mutex mu;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "absl/status/statusor.h"
+#include "common/rpc/auth.h"
 #include "gateway.grpc.pb.h"
 #include "grounding.grpc.pb.h"
 #include "parser.grpc.pb.h"
@@ -41,6 +42,8 @@ struct GatewayOptions {
   int stream_concurrency = 8;
   // Points sampled from a mesh when the object carries none.
   int mesh_sample_points = 2048;
+  // Bearer tokens / API keys admitted; empty = authentication off.
+  rpc::TokenAuthenticator auth;
 };
 
 class GatewayService final : public v1::GraspGateway::Service {

@@ -20,6 +20,8 @@ ABSL_FLAG(int, stream_concurrency, 8, "Concurrent requests per GraspStream");
 ABSL_FLAG(std::string, upstream_ca, "", "PEM CA that signed the workers' certificates (TLS)");
 ABSL_FLAG(std::string, upstream_cert, "", "PEM client certificate for mTLS to the workers");
 ABSL_FLAG(std::string, upstream_key, "", "PEM client key for mTLS to the workers");
+ABSL_FLAG(std::string, auth_tokens_file, "",
+          "File of accepted bearer tokens / API keys, one per line (empty = no authentication)");
 ABSL_FLAG(std::string, upstream_server_name, "",
           "Expected name in the workers' certificates (default: from the target)");
 
@@ -44,6 +46,15 @@ int main(int argc, char** argv) {
   options.physics_target = absl::GetFlag(FLAGS_physics);
   options.max_stage_attempts = std::max(1, absl::GetFlag(FLAGS_stage_attempts));
   options.stream_concurrency = absl::GetFlag(FLAGS_stream_concurrency);
+
+  if (const std::string tokens = absl::GetFlag(FLAGS_auth_tokens_file); !tokens.empty()) {
+    auto auth = rpc::TokenAuthenticator::FromFile(tokens);
+    if (!auth.ok()) {
+      std::cerr << "negrasp-gateway: " << auth.status() << std::endl;
+      return 1;
+    }
+    options.auth = std::move(*auth);
+  }
 
   rpc::ServiceHost host(rpc::ServerOptionsFromFlags("gateway"));
   gateway::GatewayService service(

@@ -1,2 +1,4 @@
 negrasp_test(NAME services_integration_test SOURCES services_test.cc TIMEOUT 600 LABELS integration
   DEPS negrasp_testing negrasp_reflection_client_proto negrasp_proto absl::strings)
+negrasp_test(NAME security_integration_test SOURCES security_test.cc TIMEOUT 300 LABELS integration
+  DEPS negrasp_testing negrasp_rpc negrasp_proto)
