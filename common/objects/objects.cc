@@ -89,6 +89,27 @@ double Winding(const geometry::TriangleMesh& mesh, const std::vector<ShellBounds
   return w;
 }
 
+// Faces [first, last) of `mesh` as a labelled mesh of their own.
+geometry::TriangleMesh ShellMesh(const geometry::TriangleMesh& mesh, int first, int last) {
+  geometry::TriangleMesh out;
+  out.part_names = mesh.part_names;
+  std::vector<int> remap(mesh.vertices.size(), -1);
+  for (int f = first; f < last; ++f) {
+    Eigen::Vector3i t;
+    for (int k = 0; k < 3; ++k) {
+      int& v = remap[mesh.triangles[f][k]];
+      if (v < 0) {
+        v = static_cast<int>(out.vertices.size());
+        out.vertices.push_back(mesh.vertices[mesh.triangles[f][k]]);
+      }
+      t[k] = v;
+    }
+    out.triangles.push_back(t);
+    out.face_labels.push_back(mesh.face_labels.empty() ? -1 : mesh.face_labels[f]);
+  }
+  return out;
+}
+
 }  // namespace
 
 absl::StatusOr<ObjectInstance> MakeObject(std::string_view category, uint64_t seed) {
@@ -198,26 +219,59 @@ geometry::PointCloud SampleObjectPoints(const ObjectInstance& instance, int num_
   out.part_names = instance.part_names;
   if (num_points <= 0 || instance.mesh.triangles.empty()) return out;
   const std::vector<ShellBounds> shells = Shells(instance);
-  out.points.reserve(num_points);
-  out.normals.reserve(num_points);
-  out.labels.reserve(num_points);
-  // Draw in rounds, each oversampled a little, until enough samples survive the filter. Rounds
-  // are capped so a degenerate object cannot loop forever.
-  for (int round = 0; round < 64 && static_cast<int>(out.points.size()) < num_points; ++round) {
-    const int missing = num_points - static_cast<int>(out.points.size());
-    const int draw = missing + missing / 3 + 16;
-    const geometry::PointCloud batch =
-        geometry::SampleSurface(instance.mesh, draw, internal::MixSeed(seed, round));
-    for (size_t i = 0; i < batch.points.size(); ++i) {
-      if (static_cast<int>(out.points.size()) >= num_points) break;
-      const Eigen::Vector3f& p = batch.points[i];
-      const Eigen::Vector3f& n = batch.normals[i];
-      // Just outside its own shell; inside the object only if buried in another shell.
-      if (Winding(instance.mesh, shells, p + kBuriedTestOffsetM * n) > 0.5) continue;
-      out.points.push_back(p);
-      out.normals.push_back(n);
-      out.labels.push_back(batch.labels[i]);
+  // Each shell is sampled on its own, so a sample is only tested against the other shells: it
+  // lies just outside its own one by construction.
+  std::vector<geometry::TriangleMesh> parts;
+  std::vector<double> areas;
+  double total_area = 0.0;
+  for (const ShellBounds& s : shells) {
+    parts.push_back(ShellMesh(instance.mesh, s.first, s.last));
+    areas.push_back(geometry::SurfaceArea(parts.back()));
+    total_area += areas.back();
+  }
+  if (total_area <= 0.0) return out;
+  std::vector<Eigen::Vector3f> points, normals;
+  std::vector<int> labels;
+  // Rounds, each drawing a little more than is missing (spread over the shells by area), until
+  // enough samples survive; capped so a degenerate object cannot loop forever.
+  for (int round = 0; round < 64 && static_cast<int>(points.size()) < num_points; ++round) {
+    const int missing = num_points - static_cast<int>(points.size());
+    const double draw = missing + missing / 3 + 16;
+    for (size_t c = 0; c < parts.size(); ++c) {
+      // Stochastic rounding keeps the expected count exactly area-proportional.
+      const double want = draw * areas[c] / total_area;
+      internal::Rng rng(internal::MixSeed(internal::MixSeed(seed, round), c));
+      const int count = static_cast<int>(want) + (rng.Unit() < want - std::floor(want) ? 1 : 0);
+      if (count == 0) continue;
+      const geometry::PointCloud batch =
+          geometry::SampleSurface(parts[c], count, internal::MixSeed(rng.Next(), round));
+      for (size_t i = 0; i < batch.points.size(); ++i) {
+        const Eigen::Vector3f q = batch.points[i] + kBuriedTestOffsetM * batch.normals[i];
+        bool buried = false;
+        for (size_t d = 0; d < shells.size() && !buried; ++d) {
+          if (d == c || !InBox(shells[d], q, 1e-6f)) continue;
+          buried = ShellWinding(instance.mesh, shells[d].first, shells[d].last, q.cast<double>()) > 0.5;
+        }
+        if (buried) continue;
+        points.push_back(batch.points[i]);
+        normals.push_back(batch.normals[i]);
+        labels.push_back(batch.labels[i]);
+      }
     }
+  }
+  // Shuffle (samples came shell by shell) and keep the first num_points: any prefix of the
+  // cloud is then an unbiased subsample.
+  internal::Rng shuffle(internal::MixSeed(seed, 0xC0FFEE));
+  std::vector<int> order(points.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  for (size_t i = order.size(); i > 1; --i) {
+    std::swap(order[i - 1], order[shuffle.Next() % i]);
+  }
+  const size_t keep = std::min(order.size(), static_cast<size_t>(num_points));
+  for (size_t k = 0; k < keep; ++k) {
+    out.points.push_back(points[order[k]]);
+    out.normals.push_back(normals[order[k]]);
+    out.labels.push_back(labels[order[k]]);
   }
   return out;
 }

@@ -232,7 +232,7 @@ void BuildFryingPan(Rng& rng, Assembly* a) {
   const V3 dir(std::cos(elev), 0.0, std::sin(elev));
   const V3 end = p0 + V3(0.02, 0.0, 0.0) + dir * len;
   const std::vector<V3> path = CubicBezier(p0, p0 + n0 * 0.03, end - dir * 0.5 * len, end, 30);
-  const V2 root(0.0035, 0.009), grip(rng.Uniform(0.0065, 0.0085), rng.Uniform(0.011, 0.014));
+  const V2 root(0.0035, 0.009), grip(rng.Uniform(0.008, 0.011), rng.Uniform(0.012, 0.016));
   std::vector<V2> sections;
   for (size_t i = 0; i < path.size(); ++i) {
     const double s = static_cast<double>(i) / (path.size() - 1);

@@ -1,0 +1,180 @@
+#include "tools/export_objects/raster.h"
+
+#include <zlib.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+
+#include "absl/strings/str_cat.h"
+
+namespace negrasp::tools {
+
+Image::Image(int w, int h, Rgb background) : width(w), height(h), rgb(3 * w * h) {
+  for (int i = 0; i < w * h; ++i) std::copy(background.begin(), background.end(), &rgb[3 * i]);
+}
+
+void Image::Set(int x, int y, Rgb c) {
+  if (x < 0 || y < 0 || x >= width || y >= height) return;
+  std::copy(c.begin(), c.end(), &rgb[3 * (y * width + x)]);
+}
+
+Rgb Image::Get(int x, int y) const {
+  const uint8_t* p = &rgb[3 * (std::clamp(y, 0, height - 1) * width + std::clamp(x, 0, width - 1))];
+  return {p[0], p[1], p[2]};
+}
+
+Rgb PartColour(int label) {
+  static constexpr Rgb kPalette[] = {{86, 134, 196}, {232, 128, 48}, {84, 172, 92},
+                                     {168, 92, 188}, {200, 70, 80},  {60, 170, 170}};
+  constexpr int n = sizeof(kPalette) / sizeof(kPalette[0]);
+  return kPalette[((label % n) + n) % n];
+}
+
+double DrawMesh(const geometry::TriangleMesh& mesh, const std::vector<Rgb>& face_colours,
+                const View& view, const Cell& cell, Image* image) {
+  constexpr int kSuper = 2;  // supersampling factor per axis
+  const Eigen::Vector3d c(std::cos(view.elevation_rad) * std::cos(view.azimuth_rad),
+                          std::cos(view.elevation_rad) * std::sin(view.azimuth_rad),
+                          std::sin(view.elevation_rad));
+  const Eigen::Vector3d r(-std::sin(view.azimuth_rad), std::cos(view.azimuth_rad), 0.0);
+  const Eigen::Vector3d u = c.cross(r);
+  // Key light from the upper left of the camera, so faces turned to the viewer are bright.
+  const Eigen::Vector3d light = (c + 0.6 * u - 0.5 * r).normalized();
+
+  const int w = cell.width * kSuper, h = cell.height * kSuper;
+  std::vector<Eigen::Vector3d> screen(mesh.vertices.size());
+  double xmin = 1e30, xmax = -1e30, ymin = 1e30, ymax = -1e30;
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Eigen::Vector3d p = mesh.vertices[i].cast<double>();
+    screen[i] = Eigen::Vector3d(p.dot(r), p.dot(u), p.dot(c));
+    xmin = std::min(xmin, screen[i].x());
+    xmax = std::max(xmax, screen[i].x());
+    ymin = std::min(ymin, screen[i].y());
+    ymax = std::max(ymax, screen[i].y());
+  }
+  const double scale = 0.84 * std::min(w / std::max(xmax - xmin, 1e-6),
+                                        h / std::max(ymax - ymin, 1e-6));
+  const double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax);
+  for (auto& s : screen) {
+    s.x() = 0.5 * w + scale * (s.x() - cx);
+    s.y() = 0.5 * h - scale * (s.y() - cy);
+  }
+
+  std::vector<Rgb> colour(w * h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) colour[y * w + x] = image->Get(cell.x0 + x / kSuper, cell.y0 + y / kSuper);
+  }
+  std::vector<double> depth(w * h, -std::numeric_limits<double>::infinity());
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const Eigen::Vector3i& t = mesh.triangles[f];
+    const Eigen::Vector3d n = geometry::FaceNormal(mesh, static_cast<int>(f)).cast<double>();
+    if (n.dot(c) <= 0.0) continue;  // back face of a closed shell
+    const Eigen::Vector3d &a = screen[t[0]], &b = screen[t[1]], &d = screen[t[2]];
+    const double area = (b.x() - a.x()) * (d.y() - a.y()) - (b.y() - a.y()) * (d.x() - a.x());
+    if (std::abs(area) < 1e-12) continue;
+    const double shade = 0.38 + 0.62 * std::max(0.0, n.dot(light));
+    const Rgb base = f < face_colours.size() ? face_colours[f] : Rgb{160, 160, 160};
+    const Rgb lit = {static_cast<uint8_t>(std::min(255.0, base[0] * shade)),
+                     static_cast<uint8_t>(std::min(255.0, base[1] * shade)),
+                     static_cast<uint8_t>(std::min(255.0, base[2] * shade))};
+    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({a.x(), b.x(), d.x()}))));
+    const int x1 = std::min(w - 1, static_cast<int>(std::ceil(std::max({a.x(), b.x(), d.x()}))));
+    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({a.y(), b.y(), d.y()}))));
+    const int y1 = std::min(h - 1, static_cast<int>(std::ceil(std::max({a.y(), b.y(), d.y()}))));
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const double px = x + 0.5, py = y + 0.5;
+        // Barycentric weights from edge functions (either winding on screen).
+        const double w0 = ((b.x() - px) * (d.y() - py) - (b.y() - py) * (d.x() - px)) / area;
+        const double w1 = ((d.x() - px) * (a.y() - py) - (d.y() - py) * (a.x() - px)) / area;
+        const double w2 = 1.0 - w0 - w1;
+        if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+        const double z = w0 * a.z() + w1 * b.z() + w2 * d.z();
+        if (z <= depth[y * w + x]) continue;
+        depth[y * w + x] = z;
+        colour[y * w + x] = lit;
+      }
+    }
+  }
+  // Box-filter down to the cell.
+  for (int y = 0; y < cell.height; ++y) {
+    for (int x = 0; x < cell.width; ++x) {
+      int sum[3] = {0, 0, 0};
+      for (int sy = 0; sy < kSuper; ++sy) {
+        for (int sx = 0; sx < kSuper; ++sx) {
+          const Rgb& s = colour[(y * kSuper + sy) * w + x * kSuper + sx];
+          for (int k = 0; k < 3; ++k) sum[k] += s[k];
+        }
+      }
+      constexpr int n = kSuper * kSuper;
+      image->Set(cell.x0 + x, cell.y0 + y,
+                 {static_cast<uint8_t>(sum[0] / n), static_cast<uint8_t>(sum[1] / n),
+                  static_cast<uint8_t>(sum[2] / n)});
+    }
+  }
+  // 5 cm scale bar.
+  const double px_per_m = scale / kSuper;
+  const int bar = static_cast<int>(std::lround(0.05 * px_per_m));
+  for (int x = 0; x < bar; ++x) {
+    for (int y = 0; y < 3; ++y) image->Set(cell.x0 + 8 + x, cell.y0 + cell.height - 10 + y, {60, 60, 60});
+  }
+  for (int y = -3; y < 6; ++y) {
+    image->Set(cell.x0 + 8, cell.y0 + cell.height - 10 + y, {60, 60, 60});
+    image->Set(cell.x0 + 8 + bar - 1, cell.y0 + cell.height - 10 + y, {60, 60, 60});
+  }
+  return px_per_m;
+}
+
+namespace {
+
+void PutU32(std::string* out, uint32_t v) {
+  for (int s = 24; s >= 0; s -= 8) out->push_back(static_cast<char>((v >> s) & 0xFF));
+}
+
+void Chunk(std::string* png, const char type[4], const std::string& data) {
+  PutU32(png, static_cast<uint32_t>(data.size()));
+  std::string body(type, 4);
+  body += data;
+  png->append(body);
+  PutU32(png, static_cast<uint32_t>(
+                  crc32(0L, reinterpret_cast<const Bytef*>(body.data()), body.size())));
+}
+
+}  // namespace
+
+absl::Status WritePng(const std::string& path, const Image& image) {
+  // Raw scanlines, each prefixed with filter type 0 (none).
+  std::string raw;
+  raw.reserve((3 * image.width + 1) * image.height);
+  for (int y = 0; y < image.height; ++y) {
+    raw.push_back('\0');
+    raw.append(reinterpret_cast<const char*>(&image.rgb[3 * y * image.width]), 3 * image.width);
+  }
+  uLongf packed_size = compressBound(raw.size());
+  std::string packed(packed_size, '\0');
+  if (compress2(reinterpret_cast<Bytef*>(&packed[0]), &packed_size,
+                reinterpret_cast<const Bytef*>(raw.data()), raw.size(), 9) != Z_OK) {
+    return absl::InternalError("zlib compression failed");
+  }
+  packed.resize(packed_size);
+  std::string png("\x89PNG\r\n\x1a\n", 8);
+  std::string ihdr;
+  PutU32(&ihdr, static_cast<uint32_t>(image.width));
+  PutU32(&ihdr, static_cast<uint32_t>(image.height));
+  ihdr += std::string("\x08\x02\x00\x00\x00", 5);  // 8-bit, RGB, deflate, no filter, no interlace
+  Chunk(&png, "IHDR", ihdr);
+  Chunk(&png, "IDAT", packed);
+  Chunk(&png, "IEND", "");
+  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
+  if (!file) return absl::NotFoundError(absl::StrCat("cannot open '", path, "' for writing"));
+  if (std::fwrite(png.data(), 1, png.size(), file.get()) != png.size()) {
+    return absl::DataLossError(absl::StrCat("short write to '", path, "'"));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace negrasp::tools
