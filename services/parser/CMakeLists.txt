@@ -1,0 +1,8 @@
+# Instruction parser (paper Sec. 3.2, Appendix "LLM Instruction Parser").
+negrasp_library(NAME negrasp_parser
+  SOURCES input_validation.cc negation_cues.cc rule_parser.cc prompts.cc reply_validator.cc
+          circuit_breaker.cc chat_client.cc parser_metrics.cc llm_parser.cc
+          instruction_parser.cc
+  DEPS negrasp_status negrasp_ontology absl::strings absl::status absl::statusor
+       absl::synchronization absl::time CURL::libcurl nlohmann_json::nlohmann_json
+       prometheus-cpp::core)
