@@ -1,0 +1,271 @@
+// negrasp-bench: batch load benchmark of the gateway, over unary Grasp or GraspStream.
+//
+//   negrasp-bench --target=127.0.0.1:7000 --concurrency=1,2,4,8 --count=32 --mode=unary
+//                 [--duration_s=0] [--rate=0] [--csv=sweep.csv] [--steering=full]
+//                 [--particles=16] [--steps=25] [--mix=examples|FILE.tsv]
+//
+// For every concurrency level it prints a ghz-style report (count, total, requests/s,
+// fastest/slowest/average, quantiles over successful requests, histogram, status and error
+// distributions), checks that every request sent got exactly one response, and appends a CSV row.
+// Exit status 0 only when nothing was lost or duplicated at every level.
+#include <grpcpp/grpcpp.h>
+
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "absl/flags/flag.h"
+#include "absl/flags/parse.h"
+#include "absl/status/status.h"
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_split.h"
+#include "clients/bench/load_report.h"
+#include "common/ontology/ontology.h"
+#include "common/rpc/client.h"
+#include "gateway.grpc.pb.h"
+
+ABSL_FLAG(std::string, target, "127.0.0.1:7000", "Gateway address");
+ABSL_FLAG(std::string, mode, "unary", "unary | stream");
+ABSL_FLAG(std::string, concurrency, "1", "Comma-separated concurrency levels (a sweep)");
+ABSL_FLAG(int, count, 16, "Requests per level (ignored when --duration_s > 0)");
+ABSL_FLAG(double, duration_s, 0, "Run each level for this long instead of --count");
+ABSL_FLAG(double, rate, 0, "Requests per second across all workers (0 = as fast as possible)");
+ABSL_FLAG(std::string, csv, "", "Append one CSV row per level to this file");
+ABSL_FLAG(std::string, steering, "full", "full | bon | cfg | smc | single");
+ABSL_FLAG(int, particles, 0, "Particles N (0 = default)");
+ABSL_FLAG(int, steps, 0, "Steps S (0 = default)");
+ABSL_FLAG(bool, validate, false, "Ask for physics validation");
+ABSL_FLAG(double, timeout_s, 300, "Deadline of each request (unary) or of each stream");
+ABSL_FLAG(std::string, mix, "examples",
+          "'examples' (built-in objects of every multi-part category) or a TSV file of "
+          "category<TAB>instruction lines");
+ABSL_FLAG(std::string, token_file, "", "Bearer token file for the gateway");
+
+namespace {
+
+using namespace negrasp;
+
+struct MixEntry {
+  std::string category;
+  std::string instruction;
+};
+
+std::vector<MixEntry> LoadMix(const std::string& mix) {
+  std::vector<MixEntry> out;
+  if (mix == "examples") {
+    for (const auto& c : ontology::Categories()) {
+      if (c.parts.size() < 2) continue;
+      out.push_back({c.name, absl::StrCat("Grasp the ", c.display, " by the ", c.parts[0].display,
+                                          " but never touch the ", c.parts[1].display)});
+    }
+    return out;
+  }
+  std::ifstream in(mix);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cols = absl::StrSplit(line, '\t');
+    if (cols.size() >= 2 && !cols[0].empty()) out.push_back({cols[0], cols[1]});
+  }
+  return out;
+}
+
+v1::SteeringMode Mode(const std::string& m) {
+  if (m == "bon") return v1::STEERING_MODE_BON;
+  if (m == "cfg") return v1::STEERING_MODE_CFG;
+  if (m == "smc") return v1::STEERING_MODE_SMC;
+  if (m == "single") return v1::STEERING_MODE_SINGLE;
+  return v1::STEERING_MODE_FULL;
+}
+
+v1::GraspRequest MakeRequest(const std::vector<MixEntry>& mix, int64_t index, int level) {
+  const MixEntry& e = mix[index % mix.size()];
+  v1::GraspRequest r;
+  r.set_request_id(absl::StrCat("bench-c", level, "-", index));
+  r.set_instruction(e.instruction);
+  r.mutable_object()->set_category(e.category);
+  r.set_example_seed(1 + index % 7);
+  r.mutable_steering()->set_mode(Mode(absl::GetFlag(FLAGS_steering)));
+  r.mutable_steering()->set_num_particles(absl::GetFlag(FLAGS_particles));
+  r.mutable_steering()->set_num_steps(absl::GetFlag(FLAGS_steps));
+  r.mutable_steering()->set_seed(1000 + index);
+  r.set_validate(absl::GetFlag(FLAGS_validate));
+  return r;
+}
+
+std::string Token() {
+  const std::string path = absl::GetFlag(FLAGS_token_file);
+  if (path.empty()) return "";
+  std::ifstream in(path);
+  std::string token;
+  std::getline(in, token);
+  return token;
+}
+
+// Paces request starts at --rate across workers; no-op when the rate is 0.
+class Pacer {
+ public:
+  explicit Pacer(double rate) : rate_(rate), start_(std::chrono::steady_clock::now()) {}
+  void Wait() {
+    if (rate_ <= 0) return;
+    const int64_t n = issued_.fetch_add(1);
+    std::this_thread::sleep_until(start_ + std::chrono::microseconds(
+                                               static_cast<int64_t>(1e6 * n / rate_)));
+  }
+
+ private:
+  double rate_;
+  std::chrono::steady_clock::time_point start_;
+  std::atomic<int64_t> issued_{0};
+};
+
+std::string CodeName(grpc::StatusCode code) {
+  return absl::StatusCodeToString(static_cast<absl::StatusCode>(code));
+}
+
+void RunUnary(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, int level,
+              bench::LoadReport* report) {
+  const int count = absl::GetFlag(FLAGS_count);
+  const double duration = absl::GetFlag(FLAGS_duration_s);
+  const auto stop_at = std::chrono::steady_clock::now() +
+                       std::chrono::milliseconds(static_cast<int64_t>(duration * 1000));
+  std::atomic<int64_t> next{0};
+  Pacer pacer(absl::GetFlag(FLAGS_rate));
+  const std::string token = Token();
+  auto worker = [&] {
+    for (;;) {
+      if (duration > 0 && std::chrono::steady_clock::now() >= stop_at) return;
+      const int64_t i = next.fetch_add(1);
+      if (duration <= 0 && i >= count) return;
+      pacer.Wait();
+      v1::GraspRequest request = MakeRequest(mix, i, level);
+      grpc::ClientContext ctx;
+      ctx.set_deadline(std::chrono::system_clock::now() +
+                       std::chrono::milliseconds(
+                           static_cast<int64_t>(absl::GetFlag(FLAGS_timeout_s) * 1000)));
+      ctx.AddMetadata("x-request-id", request.request_id());
+      if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
+      report->Sent(request.request_id());
+      v1::GraspResponse response;
+      const auto t0 = std::chrono::steady_clock::now();
+      grpc::Status s = stub->Grasp(&ctx, request, &response);
+      const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      report->Record(request.request_id(), dt, CodeName(s.error_code()), s.error_message());
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int w = 0; w < level; ++w) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+}
+
+void RunStream(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, int level,
+               bench::LoadReport* report) {
+  // `level` streams, each writing its share and reading responses matched by request_id.
+  const int count = absl::GetFlag(FLAGS_count);
+  const double duration = absl::GetFlag(FLAGS_duration_s);
+  const std::string token = Token();
+  Pacer pacer(absl::GetFlag(FLAGS_rate));
+  std::atomic<int64_t> next{0};
+  auto one_stream = [&] {
+    grpc::ClientContext ctx;
+    ctx.set_deadline(std::chrono::system_clock::now() +
+                     std::chrono::milliseconds(
+                         static_cast<int64_t>(absl::GetFlag(FLAGS_timeout_s) * 1000)));
+    if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
+    auto stream = stub->GraspStream(&ctx);
+    std::mutex mu;
+    std::map<std::string, std::chrono::steady_clock::time_point> started;
+    std::thread reader([&] {
+      v1::GraspResponse response;
+      while (stream->Read(&response)) {
+        std::chrono::steady_clock::time_point t0;
+        {
+          std::lock_guard<std::mutex> lock(mu);
+          auto it = started.find(response.request_id());
+          t0 = it == started.end() ? std::chrono::steady_clock::now() : it->second;
+        }
+        const double dt =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        report->Record(response.request_id(), dt,
+                       CodeName(static_cast<grpc::StatusCode>(response.code())), response.error());
+      }
+    });
+    const auto stop_at = std::chrono::steady_clock::now() +
+                         std::chrono::milliseconds(static_cast<int64_t>(duration * 1000));
+    for (;;) {
+      if (duration > 0 && std::chrono::steady_clock::now() >= stop_at) break;
+      const int64_t i = next.fetch_add(1);
+      if (duration <= 0 && i >= count) break;
+      pacer.Wait();
+      v1::GraspRequest request = MakeRequest(mix, i, level);
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        started[request.request_id()] = std::chrono::steady_clock::now();
+      }
+      report->Sent(request.request_id());
+      if (!stream->Write(request)) break;
+    }
+    stream->WritesDone();
+    reader.join();
+    grpc::Status s = stream->Finish();
+    if (!s.ok()) std::cerr << "stream finished with " << CodeName(s.error_code()) << ": "
+                           << s.error_message() << "\n";
+  };
+  std::vector<std::thread> threads;
+  for (int w = 0; w < level; ++w) threads.emplace_back(one_stream);
+  for (auto& t : threads) t.join();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  absl::ParseCommandLine(argc, argv);
+  const std::vector<MixEntry> mix = LoadMix(absl::GetFlag(FLAGS_mix));
+  if (mix.empty()) {
+    std::cerr << "negrasp-bench: empty request mix " << absl::GetFlag(FLAGS_mix) << "\n";
+    return 2;
+  }
+  rpc::ChannelOptions channel_options;
+  channel_options.max_attempts = 1;
+  auto stub = v1::GraspGateway::NewStub(rpc::MakeChannel(absl::GetFlag(FLAGS_target), channel_options));
+  std::vector<int> levels;
+  for (absl::string_view part : absl::StrSplit(absl::GetFlag(FLAGS_concurrency), ',')) {
+    int level = 0;
+    if (!absl::SimpleAtoi(part, &level) || level <= 0) {
+      std::cerr << "negrasp-bench: bad --concurrency entry '" << part << "'\n";
+      return 2;
+    }
+    levels.push_back(level);
+  }
+  std::ofstream csv;
+  if (!absl::GetFlag(FLAGS_csv).empty()) {
+    const bool fresh = !std::ifstream(absl::GetFlag(FLAGS_csv)).good();
+    csv.open(absl::GetFlag(FLAGS_csv), std::ios::app);
+    if (fresh) csv << bench::LoadReport::CsvHeader() << "\n";
+  }
+  std::cout << bench::LoadReport::CsvHeader() << "\n";
+  bool complete = true;
+  std::vector<std::string> rows;
+  for (int level : levels) {
+    bench::LoadReport report;
+    const auto t0 = std::chrono::steady_clock::now();
+    if (absl::GetFlag(FLAGS_mode) == "stream") {
+      RunStream(stub.get(), mix, level, &report);
+    } else {
+      RunUnary(stub.get(), mix, level, &report);
+    }
+    report.SetWallTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    std::cout << report.Text(absl::StrCat("== ", absl::GetFlag(FLAGS_mode), ", concurrency ",
+                                          level, " =="));
+    rows.push_back(report.CsvRow(level));
+    if (csv.is_open()) csv << rows.back() << "\n";
+    complete = complete && report.Complete();
+  }
+  std::cout << "\n" << bench::LoadReport::CsvHeader() << "\n";
+  for (const auto& row : rows) std::cout << row << "\n";
+  std::cout << (complete ? "negrasp-bench: every request got exactly one response\n"
+                         : "negrasp-bench: LOST OR DUPLICATED RESPONSES\n");
+  return complete ? 0 : 1;
+}
