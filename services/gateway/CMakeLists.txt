@@ -1,6 +1,6 @@
 negrasp_library(NAME negrasp_gateway_lib
   SOURCES gateway_service.cc request_validation.cc example_object.cc
-  DEPS negrasp_rpc negrasp_proto negrasp_convert negrasp_geometry negrasp_status
+  DEPS negrasp_rpc negrasp_proto negrasp_convert negrasp_geometry negrasp_objects negrasp_status
        prometheus-cpp::core)
 negrasp_executable(NAME negrasp-gateway SOURCES main.cc
   DEPS negrasp_gateway_lib absl::flags absl::flags_parse absl::flags_usage)
