@@ -6,3 +6,7 @@ negrasp_library(NAME negrasp_objects
 negrasp_test(NAME objects_test
   SOURCES objects_test.cc
   DEPS negrasp_objects)
+
+negrasp_benchmark(NAME objects_bench
+  SOURCES objects_bench.cc
+  DEPS negrasp_objects negrasp_ontology)

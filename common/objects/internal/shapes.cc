@@ -483,11 +483,11 @@ void BuildHammer(Rng& rng, Assembly* a) {
   const double hw = rng.Uniform(0.022, 0.03);           // head size along x
   const double head_half_y = rng.Uniform(0.010, 0.013);  // wider than the slim handle end
   const double xc = len - 0.5 * hw;
-  const double face_r = rng.Uniform(0.0125, 0.016), face_len = rng.Uniform(0.045, 0.06);
+  const double face_r = rng.Uniform(0.0125, 0.016), face_len = rng.Uniform(0.05, 0.065);
   a->Add("hammer_head", Rev({{0.0, -0.005}, {face_r, -0.005}, {face_r, face_len - 0.003},
                              {face_r - 0.003, face_len}, {0.0, face_len}},
                             kSegSmall * 2, Tr(xc, 0, 0)));
-  const double claw = rng.Uniform(0.04, 0.055);
+  const double claw = rng.Uniform(0.045, 0.06);
   std::vector<Eigen::Vector2f> wedge = {
       {static_cast<float>(xc - 0.5 * hw), 0.002f},
       {static_cast<float>(xc - 0.5 * hw), static_cast<float>(-0.3 * claw)},
