@@ -73,6 +73,8 @@ services:
       - negrasp-sampler
       - --listen=0.0.0.0:7301
       - --metrics_listen=0.0.0.0:9301
+      # Match the CPU limit below; the checkpoint is the image's /opt/negrasp/models/small.
+      - --intra_op_threads=2
     expose:
       - "7301"
       - "9301"
@@ -94,6 +96,7 @@ services:
       - negrasp-physics
       - --listen=0.0.0.0:7401
       - --metrics_listen=0.0.0.0:9401
+      - --threads=2
     expose:
       - "7401"
       - "9401"

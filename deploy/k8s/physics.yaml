@@ -38,6 +38,8 @@ spec:
             - --listen=0.0.0.0:7401
             - --metrics_listen=0.0.0.0:9401
             - --flagfile=/etc/negrasp/common.flags
+            # one simulation thread per direction, capped at the CPU limit
+            - --threads=2
           ports:
             - name: grpc
               containerPort: 7401

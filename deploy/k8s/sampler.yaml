@@ -38,6 +38,9 @@ spec:
             - --listen=0.0.0.0:7301
             - --metrics_listen=0.0.0.0:9301
             - --flagfile=/etc/negrasp/common.flags
+            # libtorch threads = the CPU limit; the checkpoint is the image's /opt/negrasp/models/small
+            # (the sampler's default --model_dir).
+            - --intra_op_threads=2
           ports:
             - name: grpc
               containerPort: 7301

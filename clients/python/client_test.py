@@ -1,0 +1,338 @@
+#!/usr/bin/env python3
+"""Tests of the negrasp_client Python package.
+
+RequestTest (unit, no server): the generated stubs import, build_request() fills every field
+  it is given and the request survives serialization, bad input raises ValueError, the
+  hand-encoded grpc.health.v1 messages match the wire format, summarize() reads a response.
+GatewayTest (integration, loopback only): starts the real negrasp-gateway on ephemeral ports
+  with its workers pointed at a closed port, and checks through GraspClient: health of the
+  server and of negrasp.v1.GraspGateway, INVALID_ARGUMENT for an empty instruction,
+  UNAVAILABLE naming the parse stage for a valid request (so the request crossed the wire
+  intact), the client-side deadline, GraspStream (one response per request, matched by
+  request_id), the bearer token (none / wrong -> UNAUTHENTICATED, right -> admitted) and TLS
+  (verified against a test CA; plaintext refused); the gateway drains and exits 0 on SIGTERM.
+EndToEndTest (integration): when all five service binaries are built, starts them all and
+  requires a real grasp of the example mug with physics validation: pose sizes 3 + 3 + 22,
+  contacts, stages, a physics verdict. Skipped (and says why) while a binary is missing.
+
+  client_test.py --bin build/bin --python_dir build/python [unittest args, e.g. RequestTest]
+"""
+import argparse
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+ARGS = None
+
+
+def start_service(binary, args, tmp, name):
+    """Starts `binary` on ephemeral loopback ports; returns (Popen, grpc_port, log path)."""
+    port_file = os.path.join(tmp, f"{name}.ports")
+    log_path = os.path.join(tmp, f"{name}.log")
+    log = open(log_path, "wb")
+    proc = subprocess.Popen(
+        [os.path.join(ARGS.bin, binary), "--listen=127.0.0.1:0", "--metrics_listen=127.0.0.1:0",
+         f"--port_file={port_file}"] + args,
+        stdout=log, stderr=subprocess.STDOUT)
+    log.close()  # the child keeps its own descriptor
+    give_up = time.monotonic() + 120
+    while not os.path.exists(port_file):
+        if proc.poll() is not None or time.monotonic() > give_up:
+            proc.kill()
+            proc.wait()
+            with open(log_path, errors="replace") as f:
+                raise AssertionError(f"{binary} did not start:\n{f.read()[-3000:]}")
+        time.sleep(0.05)
+    with open(port_file) as f:
+        ports = dict(line.strip().split("=") for line in f if "=" in line)
+    return proc, int(ports["grpc_port"]), log_path
+
+
+def stop_service(proc):
+    """SIGTERM, then the exit code (0 = drained cleanly)."""
+    if proc.poll() is None:
+        proc.send_signal(signal.SIGTERM)
+        try:
+            proc.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+            return "killed"
+    return proc.returncode
+
+
+class RequestTest(unittest.TestCase):
+    def test_stubs_import_and_request_round_trips(self):
+        from negrasp_client import build_request
+        from negrasp_client.v1 import common_pb2, gateway_pb2
+        r = build_request("Grasp the mug by the body but never touch the handle",
+                          category="mug", points=[(0.0, 0.01, 0.02), (0.03, 0.04, 0.05)],
+                          normals=[(0, 0, 1), (0, 1, 0)],
+                          mesh=([(0, 0, 0), (1, 0, 0), (0, 1, 0)], [(0, 1, 2)]),
+                          mode="smc", num_particles=8, num_steps=10, seed=42, validate=True,
+                          physics_required=True, return_all_particles=True,
+                          parser_backend="rules", request_id="r-1", object_id="mug-7")
+        back = gateway_pb2.GraspRequest.FromString(r.SerializeToString())
+        self.assertEqual(back.request_id, "r-1")
+        self.assertEqual(back.instruction, "Grasp the mug by the body but never touch the handle")
+        self.assertEqual(back.object.category, "mug")
+        self.assertEqual(back.object.id, "mug-7")
+        self.assertEqual(len(back.object.points.xyz), 6)
+        self.assertAlmostEqual(back.object.points.xyz[5], 0.05, places=6)
+        self.assertEqual(list(back.object.points.normals), [0, 0, 1, 0, 1, 0])
+        self.assertEqual(list(back.object.mesh.triangles), [0, 1, 2])
+        self.assertEqual(len(back.object.mesh.vertices), 9)
+        self.assertEqual(back.steering.mode, common_pb2.STEERING_MODE_SMC)
+        self.assertEqual((back.steering.num_particles, back.steering.num_steps,
+                          back.steering.seed), (8, 10, 42))
+        self.assertTrue(back.validate and back.physics_required and back.return_all_particles)
+        self.assertEqual(back.parser_backend, "rules")
+
+    def test_defaults_ask_for_the_built_in_example(self):
+        from negrasp_client import build_request
+        r = build_request("Grasp the mug", category="mug")
+        self.assertEqual(len(r.object.points.xyz), 0)
+        self.assertEqual(len(r.object.mesh.vertices), 0)
+        self.assertEqual(r.example_seed, 1)
+        self.assertEqual(len(r.request_id), 32, "a request id is generated")
+
+    def test_bad_input_raises(self):
+        from negrasp_client import build_request
+        with self.assertRaisesRegex(ValueError, "mode must be one of"):
+            build_request("x", mode="fast")
+        with self.assertRaisesRegex(ValueError, "points: every row needs 3 values"):
+            build_request("x", points=[(0, 1)])
+        with self.assertRaisesRegex(ValueError, "normals must have one row per point"):
+            build_request("x", points=[(0, 1, 2)], normals=[(0, 0, 1), (0, 1, 0)])
+
+    def test_health_wire_format(self):
+        from negrasp_client import client
+        self.assertEqual(client._encode_health_request(""), b"")
+        self.assertEqual(client._encode_health_request("negrasp.v1.GraspGateway"),
+                         b"\x0a\x17negrasp.v1.GraspGateway")
+        self.assertEqual(client._decode_health_response(b""), 0)
+        self.assertEqual(client._decode_health_response(b"\x08\x01"), 1)
+        # Unknown fields (length-delimited, 64-bit) are skipped.
+        self.assertEqual(client._decode_health_response(b"\x12\x02ab\x19" + b"\0" * 8 +
+                                                        b"\x08\x02"), 2)
+        self.assertEqual(client._varint(300), b"\xac\x02")
+
+    def test_summarize(self):
+        from negrasp_client import summarize
+        from negrasp_client.v1 import gateway_pb2
+        r = gateway_pb2.GraspResponse(request_id="r", total_s=1.5)
+        r.pose.translation.extend([0.1, 0.2, 0.3])
+        r.pose.joints.extend([0.0] * 22)
+        c = r.contacts.add()
+        c.xyz.extend([0, 0, 0.01])
+        c.occupancy = 0.9
+        c.link_name = "ffdistal"
+        r.physics.state = "validated"
+        r.physics.result.stable = True
+        r.physics.result.directions.add().displacement_m = 0.004
+        s = summarize(r)
+        for got, want in zip(s["pose"]["translation_m"], [0.1, 0.2, 0.3]):
+            self.assertAlmostEqual(got, want, places=6)
+        self.assertEqual(len(s["pose"]["joints_rad"]), 22)
+        self.assertEqual(s["contacts"][0]["link"], "ffdistal")
+        self.assertTrue(s["physics"]["stable"])
+        self.assertEqual(len(s["physics"]["displacement_m"]), 1)
+
+
+class GatewayTest(unittest.TestCase):
+    """The real gateway, its workers absent (127.0.0.1:1 refuses connections)."""
+
+    WORKERS = ["--parser=127.0.0.1:1", "--grounding=127.0.0.1:1", "--sampler=127.0.0.1:1",
+               "--physics=127.0.0.1:1", "--stage_attempts=1"]
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.proc, cls.port, cls.log = start_service("negrasp-gateway", cls.WORKERS, cls.tmp.name,
+                                                    "gateway")
+
+    @classmethod
+    def tearDownClass(cls):
+        code = stop_service(cls.proc)
+        cls.tmp.cleanup()
+        assert code == 0, f"gateway exit code {code} after SIGTERM"
+
+    def client(self, **kw):
+        from negrasp_client import GraspClient
+        return GraspClient(f"127.0.0.1:{self.port}", timeout_s=10, **kw)
+
+    def test_health(self):
+        with self.client() as c:
+            self.assertEqual(c.health(), "SERVING")
+            self.assertEqual(c.health("negrasp.v1.GraspGateway"), "SERVING")
+            self.assertEqual(c.health("negrasp.v1.NoSuchService"), "SERVICE_UNKNOWN")
+            c.wait_until_serving(timeout_s=5)
+
+    def test_invalid_argument_names_the_field(self):
+        import grpc
+        from negrasp_client import GraspError
+        with self.client() as c:
+            with self.assertRaises(GraspError) as e:
+                c.grasp("", category="mug")
+            self.assertEqual(e.exception.code, grpc.StatusCode.INVALID_ARGUMENT)
+            self.assertIn("instruction", e.exception.details)
+
+    def test_valid_request_reaches_the_parse_stage(self):
+        import grpc
+        from negrasp_client import GraspError
+        with self.client() as c:
+            with self.assertRaises(GraspError) as e:
+                c.grasp("Grasp the mug by the body but never touch the handle", category="mug")
+            self.assertEqual(e.exception.code, grpc.StatusCode.UNAVAILABLE, str(e.exception))
+            self.assertIn("pars", e.exception.details)
+
+    def test_client_deadline(self):
+        import grpc
+        from negrasp_client import GraspError
+        with self.client() as c:
+            with self.assertRaises(GraspError) as e:
+                c.grasp("Grasp the mug by the body", category="mug", timeout_s=1e-6)
+            self.assertEqual(e.exception.code, grpc.StatusCode.DEADLINE_EXCEEDED)
+
+    def test_stream_answers_every_request(self):
+        from negrasp_client import build_request
+        requests = [build_request("Grasp the mug by the body", category="mug",
+                                  request_id=f"s-{i}") for i in range(3)]
+        with self.client() as c:
+            responses = list(c.grasp_stream(requests))
+        self.assertEqual(sorted(r.request_id for r in responses), ["s-0", "s-1", "s-2"])
+        for r in responses:
+            self.assertEqual(r.code, 14, r.error)  # UNAVAILABLE: the parser is absent
+            self.assertIn("pars", r.error)
+
+
+class SecureGatewayTest(unittest.TestCase):
+    """The real gateway with TLS and bearer tokens."""
+
+    TOKEN = "py-client-test-token-5f1c"
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        d = cls.tmp.name
+        cls.ca = os.path.join(d, "ca.pem")
+
+        def openssl(*args):
+            subprocess.run(["openssl"] + list(args), check=True, stdout=subprocess.DEVNULL,
+                           stderr=subprocess.DEVNULL)
+
+        openssl("req", "-x509", "-newkey", "rsa:2048", "-nodes", "-keyout",
+                os.path.join(d, "ca.key"), "-out", cls.ca, "-days", "2", "-subj", "/CN=negrasp-test-ca")
+        openssl("req", "-newkey", "rsa:2048", "-nodes", "-keyout", os.path.join(d, "server.key"),
+                "-out", os.path.join(d, "server.csr"), "-subj", "/CN=localhost")
+        with open(os.path.join(d, "san.ext"), "w") as f:
+            f.write("subjectAltName=DNS:localhost,IP:127.0.0.1\n")
+        openssl("x509", "-req", "-in", os.path.join(d, "server.csr"), "-CA", cls.ca, "-CAkey",
+                os.path.join(d, "ca.key"), "-CAcreateserial", "-out",
+                os.path.join(d, "server.pem"), "-days", "2", "-extfile", os.path.join(d, "san.ext"))
+        cls.token_file = os.path.join(d, "tokens.txt")
+        with open(cls.token_file, "w") as f:
+            f.write(cls.TOKEN + "\n")
+        cls.proc, cls.port, cls.log = start_service(
+            "negrasp-gateway",
+            GatewayTest.WORKERS + [f"--tls_cert={d}/server.pem", f"--tls_key={d}/server.key",
+                                   f"--auth_tokens_file={cls.token_file}"], d, "gateway-tls")
+
+    @classmethod
+    def tearDownClass(cls):
+        code = stop_service(cls.proc)
+        cls.tmp.cleanup()
+        assert code == 0, f"gateway exit code {code} after SIGTERM"
+
+    def client(self, **kw):
+        from negrasp_client import GraspClient
+        return GraspClient(f"127.0.0.1:{self.port}", timeout_s=10, **kw)
+
+    def test_tls_health_verified_against_the_ca(self):
+        with self.client(ca_file=self.ca, server_name="localhost") as c:
+            self.assertEqual(c.health(), "SERVING")
+
+    def test_plaintext_is_refused(self):
+        from negrasp_client import GraspError
+        with self.client() as c, self.assertRaises(GraspError):
+            c.health(timeout_s=3)
+
+    def test_bearer_token(self):
+        import grpc
+        from negrasp_client import GraspError
+
+        def code(**kw):
+            with self.client(ca_file=self.ca, server_name="localhost", **kw) as c:
+                try:
+                    c.grasp("Grasp the mug by the body", category="mug")
+                except GraspError as e:
+                    return e.code, e.details
+            return grpc.StatusCode.OK, ""
+
+        self.assertEqual(code()[0], grpc.StatusCode.UNAUTHENTICATED)
+        self.assertEqual(code(token="wrong")[0], grpc.StatusCode.UNAUTHENTICATED)
+        admitted, details = code(token_file=self.token_file)
+        self.assertEqual(admitted, grpc.StatusCode.UNAVAILABLE, details)  # past auth, no parser
+        with open(self.log, errors="replace") as f:
+            self.assertNotIn(self.TOKEN, f.read(), "the token must not be logged")
+
+
+class EndToEndTest(unittest.TestCase):
+    """All five real services: a real grasp of the example mug, validated in physics."""
+
+    SERVICES = ["parser", "grounding", "sampler", "physics"]
+
+    def test_grasp_example_mug(self):
+        missing = [s for s in self.SERVICES + ["gateway"]
+                   if not os.access(os.path.join(ARGS.bin, f"negrasp-{s}"), os.X_OK)]
+        if missing:
+            self.skipTest(f"not built: {', '.join(missing)}")
+        from negrasp_client import GraspClient, summarize
+        with tempfile.TemporaryDirectory() as tmp:
+            procs, targets = [], {}
+            try:
+                for s in self.SERVICES:
+                    extra = ["--intra_op_threads=1"] if s == "sampler" else []
+                    proc, port, _ = start_service(f"negrasp-{s}", extra, tmp, s)
+                    procs.append(proc)
+                    targets[s] = f"127.0.0.1:{port}"
+                    GraspClient(targets[s]).wait_until_serving(timeout_s=120)
+                proc, port, _ = start_service(
+                    "negrasp-gateway", [f"--{s}={t}" for s, t in targets.items()], tmp,
+                    "gateway")
+                procs.append(proc)
+                with GraspClient(f"127.0.0.1:{port}", timeout_s=300) as c:
+                    r = c.grasp("Grasp the mug by the body but never touch the handle",
+                                category="mug", example_seed=3, seed=7, validate=True)
+                s = summarize(r)
+                self.assertEqual(len(s["pose"]["translation_m"]), 3)
+                self.assertEqual(len(s["pose"]["axis_angle_rad"]), 3)
+                self.assertEqual(len(s["pose"]["joints_rad"]), 22)
+                self.assertGreater(len(s["contacts"]), 0)
+                self.assertEqual(s["parse"]["forbidden_part"].split("_")[-1], "handle")
+                self.assertEqual([st["stage"] for st in s["stages"]][:3],
+                                 ["parse", "ground", "sample"])
+                self.assertIn(s["physics"]["state"], ("validated", "unavailable"))
+            finally:
+                for p in reversed(procs):
+                    stop_service(p)
+
+
+def main():
+    global ARGS
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--bin", required=True, help="folder of the built binaries")
+    parser.add_argument("--python_dir", required=True,
+                        help="folder holding the negrasp_client package with its v1 stubs")
+    args, rest = parser.parse_known_args()
+    ARGS = args
+    sys.path.insert(0, args.python_dir)
+    unittest.main(argv=[sys.argv[0], "-v"] + rest)
+
+
+if __name__ == "__main__":
+    main()

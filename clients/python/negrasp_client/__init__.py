@@ -1,0 +1,14 @@
+"""negrasp_client: Python client for the negrasp gateway (negrasp.v1.GraspGateway).
+
+`GraspClient` (client.py) is the entry point; the generated protobuf/gRPC modules are in
+`negrasp_client.v1` (built by CMake into build/python/negrasp_client/v1 from proto/). With
+PYTHONPATH=build/python the package is complete; with the source folder clients/python first on
+the path, the generated v1 package is found under build/python too (pkgutil.extend_path).
+"""
+import pkgutil
+
+__path__ = pkgutil.extend_path(__path__, __name__)
+
+from .client import GraspClient, GraspError, MODES, build_request, summarize  # noqa: E402
+
+__all__ = ["GraspClient", "GraspError", "MODES", "build_request", "summarize"]

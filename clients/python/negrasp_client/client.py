@@ -1,0 +1,330 @@
+"""GraspClient: a small, blocking Python client for the negrasp gateway.
+
+It wraps the generated `negrasp.v1.GraspGateway` stubs with what a robot integrator needs and
+nothing more: a channel (plaintext or TLS, optionally mTLS), a bearer token sent with every
+call, a deadline on every call, request building from plain Python values, and errors as one
+exception type that carries the gRPC code.
+
+    from negrasp_client import GraspClient
+
+    with GraspClient("127.0.0.1:7000", timeout_s=60) as client:
+        client.wait_until_serving(timeout_s=30)
+        response = client.grasp("Grasp the mug by the body but never touch the handle",
+                                category="mug", validate=True)
+        print(list(response.pose.translation), response.physics.state)
+
+It is not an asynchronous client (use grpc.aio with the stubs in negrasp_client.v1 for that),
+and it does not retry: the gateway already retries each stage on another replica.
+"""
+import time
+import uuid
+
+import grpc
+
+from .v1 import common_pb2, gateway_pb2, gateway_pb2_grpc
+
+# Steering modes by name (common.proto SteeringMode).
+MODES = {
+    "full": common_pb2.STEERING_MODE_FULL,
+    "bon": common_pb2.STEERING_MODE_BON,
+    "cfg": common_pb2.STEERING_MODE_CFG,
+    "smc": common_pb2.STEERING_MODE_SMC,
+    "single": common_pb2.STEERING_MODE_SINGLE,
+}
+
+# grpc.health.v1.HealthCheckResponse.ServingStatus. Debian ships no Python health stubs, and the
+# two messages have one field each, so they are encoded here (protobuf wire format: field 1).
+_HEALTH_STATUS = {0: "UNKNOWN", 1: "SERVING", 2: "NOT_SERVING", 3: "SERVICE_UNKNOWN"}
+_HEALTH_CHECK = "/grpc.health.v1.Health/Check"
+
+DEFAULT_MAX_MESSAGE_BYTES = 64 << 20  # the servers' --max_message_bytes default
+
+
+class GraspError(Exception):
+    """A failed call: `code` is the grpc.StatusCode, `details` the server's message.
+
+    The gateway names the failing stage in the message ("parse: ...", "sampler: ...").
+    """
+
+    def __init__(self, code, details):
+        super().__init__(f"{code.name}: {details}")
+        self.code = code
+        self.details = details
+
+
+def _varint(n):
+    out = bytearray()
+    while True:
+        byte = n & 0x7F
+        n >>= 7
+        if n:
+            out.append(byte | 0x80)
+        else:
+            out.append(byte)
+            return bytes(out)
+
+
+def _encode_health_request(service):
+    data = service.encode("utf-8")
+    return (b"\x0a" + _varint(len(data)) + data) if data else b""
+
+
+def _decode_health_response(data):
+    """Returns the ServingStatus number of a HealthCheckResponse (0 when absent)."""
+    i, status = 0, 0
+    while i < len(data):
+        key, i = _read_varint(data, i)
+        field, wire = key >> 3, key & 7
+        if wire == 0:
+            value, i = _read_varint(data, i)
+            if field == 1:
+                status = value
+        elif wire == 2:
+            length, i = _read_varint(data, i)
+            i += length
+        elif wire == 1:
+            i += 8
+        elif wire == 5:
+            i += 4
+        else:
+            raise ValueError(f"health response: unsupported wire type {wire}")
+    return status
+
+
+def _read_varint(data, i):
+    shift, value = 0, 0
+    while True:
+        byte = data[i]
+        i += 1
+        value |= (byte & 0x7F) << shift
+        if not byte & 0x80:
+            return value, i
+        shift += 7
+
+
+def _read(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+class GraspClient:
+    """A connection to the negrasp gateway (or, for health(), any negrasp service).
+
+    Args:
+      target: "host:port", or any gRPC target ("dns:///gateway.example:7000").
+      timeout_s: default deadline of each call, seconds; the gateway propagates it to every
+        stage, so a call never outlives it.
+      token / token_file: bearer token sent as `authorization: Bearer <token>` (the gateway's
+        --auth_tokens_file). Send tokens over TLS only; plaintext is for loopback tests.
+      tls: use TLS. ca_file verifies the server (default: the system roots); cert_file and
+        key_file present a client certificate (mTLS); server_name overrides the name expected
+        in the server certificate (e.g. "localhost" when dialling 127.0.0.1).
+    Thread safety: one client may be shared by threads; gRPC channels are thread-safe.
+    """
+
+    def __init__(self, target="127.0.0.1:7000", *, timeout_s=60.0, token=None, token_file=None,
+                 tls=False, ca_file=None, cert_file=None, key_file=None, server_name=None,
+                 max_message_bytes=DEFAULT_MAX_MESSAGE_BYTES):
+        if token is not None and token_file is not None:
+            raise ValueError("give token or token_file, not both")
+        if token_file is not None:
+            token = _read(token_file).decode("utf-8").strip()
+        if (cert_file is None) != (key_file is None):
+            raise ValueError("mTLS needs both cert_file and key_file")
+        self.target = target
+        self.timeout_s = float(timeout_s)
+        self._metadata = (("authorization", f"Bearer {token}"),) if token else ()
+        options = [
+            ("grpc.max_send_message_length", max_message_bytes),
+            ("grpc.max_receive_message_length", max_message_bytes),
+            ("grpc.keepalive_time_ms", 30000),
+            ("grpc.keepalive_timeout_ms", 10000),
+        ]
+        if tls or ca_file or cert_file:
+            if server_name:
+                options.append(("grpc.ssl_target_name_override", server_name))
+            credentials = grpc.ssl_channel_credentials(
+                root_certificates=_read(ca_file) if ca_file else None,
+                private_key=_read(key_file) if key_file else None,
+                certificate_chain=_read(cert_file) if cert_file else None)
+            self._channel = grpc.secure_channel(target, credentials, options=options)
+        else:
+            self._channel = grpc.insecure_channel(target, options=options)
+        self._stub = gateway_pb2_grpc.GraspGatewayStub(self._channel)
+        self._health = self._channel.unary_unary(
+            _HEALTH_CHECK, request_serializer=_encode_health_request,
+            response_deserializer=_decode_health_response)
+
+    # -- lifecycle ----------------------------------------------------------------------------
+
+    def close(self):
+        self._channel.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    # -- calls ---------------------------------------------------------------------------------
+
+    def _metadata_with(self, request_id=None):
+        md = list(self._metadata)
+        if request_id:
+            md.append(("x-request-id", request_id))
+        return md
+
+    def health(self, service="", timeout_s=5.0):
+        """grpc.health.v1 status of `service` ("" = the whole server): "SERVING",
+        "NOT_SERVING", "SERVICE_UNKNOWN" or "UNKNOWN". Raises GraspError when unreachable."""
+        try:
+            status = self._health(service, timeout=timeout_s, metadata=self._metadata)
+        except grpc.RpcError as e:
+            if e.code() == grpc.StatusCode.NOT_FOUND:
+                return "SERVICE_UNKNOWN"
+            raise GraspError(e.code(), e.details()) from None
+        return _HEALTH_STATUS.get(status, "UNKNOWN")
+
+    def wait_until_serving(self, service="", timeout_s=60.0):
+        """Blocks until health(service) is SERVING; raises GraspError(DEADLINE_EXCEEDED)."""
+        give_up = time.monotonic() + timeout_s
+        last = "no answer"
+        while True:
+            try:
+                last = self.health(service, timeout_s=2.0)
+                if last == "SERVING":
+                    return
+            except GraspError as e:
+                last = str(e)
+            if time.monotonic() > give_up:
+                raise GraspError(grpc.StatusCode.DEADLINE_EXCEEDED,
+                                 f"{self.target} not SERVING after {timeout_s} s ({last})")
+            time.sleep(0.2)
+
+    def grasp(self, instruction, *, timeout_s=None, **request_fields):
+        """One grasp. Keyword arguments are those of build_request(). Returns the
+        gateway_pb2.GraspResponse; raises GraspError with the call's gRPC code on failure."""
+        request = build_request(instruction, **request_fields)
+        try:
+            return self._stub.Grasp(request, timeout=self._timeout(timeout_s),
+                                    metadata=self._metadata_with(request.request_id))
+        except grpc.RpcError as e:
+            raise GraspError(e.code(), e.details()) from None
+
+    def grasp_stream(self, requests, *, timeout_s=None):
+        """Batch form: yields one GraspResponse per request (GraspRequest messages, e.g. from
+        build_request), in completion order, matched by request_id. A failed request comes
+        back with a non-zero `code` and `error`; a failed stream raises GraspError. timeout_s
+        bounds the whole stream."""
+        try:
+            for response in self._stub.GraspStream(iter(requests),
+                                                   timeout=self._timeout(timeout_s),
+                                                   metadata=self._metadata_with()):
+                yield response
+        except grpc.RpcError as e:
+            raise GraspError(e.code(), e.details()) from None
+
+    def _timeout(self, timeout_s):
+        return self.timeout_s if timeout_s is None else float(timeout_s)
+
+
+def build_request(instruction, *, category=None, points=None, normals=None, mesh=None,
+                  object_id="", example_seed=1, mode="full", num_particles=0, num_steps=0,
+                  seed=1, validate=False, physics_required=False, return_all_particles=False,
+                  parser_backend="", request_id=None, steering=None):
+    """A gateway_pb2.GraspRequest from plain values.
+
+    Args:
+      instruction: e.g. "Grasp the mug by the body but never touch the handle".
+      category: object category ("mug", "frying_pan", ...; see the ontology).
+      points: object surface points in metres, object frame: an iterable of (x, y, z) or a
+        numpy array of shape (N, 3). normals: the same shape, optional.
+      mesh: (vertices, triangles): vertices (V, 3) metres, triangles (T, 3) vertex indices;
+        needed for physics validation. With neither points nor mesh, the gateway builds its
+        built-in procedural instance of `category` with `example_seed`.
+      mode: "full", "bon", "cfg", "smc" or "single"; num_particles / num_steps 0 = defaults
+        (16, 25); seed 0 = random (echoed back in the response).
+      steering: a common_pb2.SteeringConfig for the other knobs; mode, num_particles,
+        num_steps and seed above are written into it.
+      validate: run physics on the chosen grasp; physics_required: fail the request if
+        physics is down (otherwise the grasp comes back marked "unavailable").
+    """
+    if mode not in MODES:
+        raise ValueError(f"mode must be one of {sorted(MODES)}, got {mode!r}")
+    request = gateway_pb2.GraspRequest(
+        request_id=request_id or uuid.uuid4().hex,
+        instruction=instruction,
+        validate=validate,
+        physics_required=physics_required,
+        return_all_particles=return_all_particles,
+        parser_backend=parser_backend,
+        example_seed=example_seed)
+    obj = request.object
+    obj.id = object_id
+    if category:
+        obj.category = category
+    if points is not None:
+        obj.points.xyz.extend(_flatten3(points, "points"))
+        if normals is not None:
+            obj.points.normals.extend(_flatten3(normals, "normals"))
+            if len(obj.points.normals) != len(obj.points.xyz):
+                raise ValueError("normals must have one row per point")
+    if mesh is not None:
+        vertices, triangles = mesh
+        obj.mesh.vertices.extend(_flatten3(vertices, "mesh vertices"))
+        obj.mesh.triangles.extend(int(i) for i in _flatten3(triangles, "mesh triangles"))
+    if steering is not None:
+        request.steering.CopyFrom(steering)
+    request.steering.mode = MODES[mode]
+    request.steering.num_particles = num_particles
+    request.steering.num_steps = num_steps
+    request.steering.seed = seed
+    return request
+
+
+def _flatten3(rows, what):
+    flat = []
+    for row in rows:
+        row = list(row)
+        if len(row) != 3:
+            raise ValueError(f"{what}: every row needs 3 values, got {len(row)}")
+        flat.extend(float(v) for v in row)
+    return flat
+
+
+def summarize(response):
+    """A plain dict of what an integrator acts on: pose, contacts, parse, physics, timings."""
+    pose = response.pose
+    out = {
+        "request_id": response.request_id,
+        "pose": {
+            "translation_m": list(pose.translation),
+            "axis_angle_rad": list(pose.axis_angle),
+            "joints_rad": list(pose.joints),
+        },
+        "contacts": [{"xyz_m": list(c.xyz), "occupancy": c.occupancy,
+                      "link": c.link_name or c.link} for c in response.contacts],
+        "parse": {
+            "prompt_a": response.parse.prompt_a,
+            "prompt_b": response.parse.prompt_b,
+            "forbidden_part": response.parse.forbidden_part,
+            "backend": response.parse.backend,
+        },
+        "forbidden_points": response.forbidden_points,
+        "physics": {"state": response.physics.state or "skipped"},
+        "stages": [{"stage": s.stage, "code": s.code, "duration_s": s.duration_s,
+                    "attempts": s.attempts} for s in response.stages],
+        "total_s": response.total_s,
+    }
+    if response.physics.HasField("result"):
+        r = response.physics.result
+        out["physics"].update({
+            "stable": r.stable,
+            "max_penetration_m": r.max_penetration_m,
+            "reason": r.reason,
+            "displacement_m": [d.displacement_m for d in r.directions],
+        })
+    return out
+
+
+__all__ = ["GraspClient", "GraspError", "MODES", "build_request", "summarize"]
