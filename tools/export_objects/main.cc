@@ -7,8 +7,10 @@
 // Writes <out_dir>/<id>.ply (coloured mesh, labels as the face property "label", part names in
 // header comments) for seeds 0..seeds-1 of every category (or --categories=mug,knife), and
 // <id>_points.ply when --points > 0. The contact sheet shows one instance (--png_seed) per
-// category in ontology order, each cell scaled to fit, with a 5 cm scale bar.
+// category in ontology order (--png_count instances each, from --png_instance), each cell
+// scaled to fit, with a 5 cm scale bar.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -29,7 +31,8 @@ ABSL_FLAG(int, seeds, 2, "instances per category (instance indices 0..seeds-1)")
 ABSL_FLAG(uint64_t, dataset_seed, 0, "dataset seed passed to MakeInstance");
 ABSL_FLAG(int, points, 0, "also write this many sampled points per object (0: none)");
 ABSL_FLAG(std::string, png, "", "write a contact sheet PNG here (empty: none)");
-ABSL_FLAG(int, png_instance, 0, "instance index drawn on the contact sheet");
+ABSL_FLAG(int, png_instance, 0, "first instance index drawn on the contact sheet");
+ABSL_FLAG(int, png_count, 1, "instances per category on the contact sheet");
 ABSL_FLAG(int, cell_px, 220, "contact sheet cell size in pixels");
 ABSL_FLAG(int, columns, 7, "contact sheet columns");
 
@@ -84,10 +87,14 @@ int Run() {
   const std::string png = absl::GetFlag(FLAGS_png);
   if (!png.empty()) {
     const int cell = absl::GetFlag(FLAGS_cell_px), cols = absl::GetFlag(FLAGS_columns);
-    const int rows = (static_cast<int>(categories.size()) + cols - 1) / cols;
+    const int count = std::max(1, absl::GetFlag(FLAGS_png_count));
+    const int cells = static_cast<int>(categories.size()) * count;
+    const int rows = (cells + cols - 1) / cols;
     Image sheet(cols * cell, rows * cell, {250, 250, 250});
-    for (size_t k = 0; k < categories.size(); ++k) {
-      auto object = objects::MakeInstance(categories[k], absl::GetFlag(FLAGS_png_instance), dataset_seed);
+    for (int k = 0; k < cells; ++k) {
+      auto object = objects::MakeInstance(categories[k / count],
+                                          absl::GetFlag(FLAGS_png_instance) + k % count,
+                                          dataset_seed);
       if (!object.ok()) return Fail(object.status());
       std::vector<Rgb> colours;
       for (int label : object->mesh.face_labels) colours.push_back(PartColour(label));

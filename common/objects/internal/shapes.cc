@@ -186,7 +186,13 @@ void BuildMug(Rng& rng, Assembly* a) {
   const double h = rng.Uniform(0.085, 0.11);
   const double wall = rng.Uniform(0.003, 0.0045);
   const double floor = rng.Uniform(0.006, 0.009);
-  const RadiusFn radius = [=](double z) { return r0 * (1.0 + (taper - 1.0) * z / h); };
+  // Two styles: straight or tapered walls, or a barrel bulging 5-12 % at mid-height.
+  const bool barrel = rng.Bernoulli(0.3);
+  const double bulge = barrel ? rng.Uniform(0.05, 0.12) : 0.0;
+  const RadiusFn radius = [=](double z) {
+    if (barrel) return r0 * (1.0 + bulge * std::sin(kPi * std::clamp(z / h, 0.0, 1.0)));
+    return r0 * (1.0 + (taper - 1.0) * z / h);
+  };
   a->Add("mug_body", Rev(HollowProfile(radius, h, wall, floor, 0.003, 20), kSegLarge));
 
   const double z_lo = h * rng.Uniform(0.15, 0.25), z_hi = h * rng.Uniform(0.72, 0.85);
@@ -287,8 +293,13 @@ void BuildTeapot(Rng& rng, Assembly* a) {
 }
 
 void BuildKettle(Rng& rng, Assembly* a) {
-  const double rb = rng.Uniform(0.075, 0.09), rt = rb * rng.Uniform(0.75, 0.92);
-  const double h = rng.Uniform(0.17, 0.23), shoulder = 0.014;
+  // Two styles: an electric jug kettle with a tall side handle, or a squat stovetop kettle with
+  // an arched handle over the lid.
+  const bool stovetop = rng.Bernoulli(0.35);
+  const double rb = stovetop ? rng.Uniform(0.085, 0.1) : rng.Uniform(0.075, 0.09);
+  const double rt = rb * (stovetop ? rng.Uniform(0.6, 0.75) : rng.Uniform(0.75, 0.92));
+  const double h = stovetop ? rng.Uniform(0.12, 0.17) : rng.Uniform(0.17, 0.23);
+  const double shoulder = 0.014;
   // Straight taper, then a rounded shoulder into the flat top.
   const RadiusFn radius = [=](double z) {
     const double zs = h - shoulder;
@@ -298,7 +309,8 @@ void BuildKettle(Rng& rng, Assembly* a) {
   };
   a->Add("kettle_body", Rev(SolidProfile(radius, h, 0.006, 28), kSegLarge));
 
-  const double lid_r = (rt - shoulder) * rng.Uniform(0.6, 0.8);
+  const double top_r = rt - shoulder;  // radius of the flat top
+  const double lid_r = top_r * (stovetop ? rng.Uniform(0.5, 0.6) : rng.Uniform(0.6, 0.8));
   a->Add("kettle_lid", Rev({{0.0, h - 0.005}, {lid_r, h - 0.005}, {lid_r, h + 0.006},
                             {0.8 * lid_r, h + 0.011}, {0.0, h + 0.011}},
                            kSegLarge));
@@ -311,6 +323,17 @@ void BuildKettle(Rng& rng, Assembly* a) {
   const double r0 = rng.Uniform(0.012, 0.016);
   a->Add("kettle_spout", Spout(start, tip, V3(-0.8, 0.0, 0.6), r0, 0.6 * r0, 1.25));
 
+  if (stovetop) {
+    // Arch across the top in the yz-plane (clear of the spout), its feet sunk into the body.
+    const double foot = top_r - 0.012, rise = rng.Uniform(0.06, 0.085);
+    const V3 p0(0.0, -foot, h - 0.01), p3(0.0, foot, h - 0.01), up(0.0, 0.0, 1.3 * rise);
+    SweepOptions opt;
+    opt.exponent = 2.6;
+    a->Add("kettle_handle",
+           MakeSweep(CubicBezier(p0, p0 + up, p3 + up, p3, 30),
+                     {V2(rng.Uniform(0.007, 0.009), rng.Uniform(0.01, 0.014))}, V3::UnitX(), opt));
+    return;
+  }
   const V2 section(rng.Uniform(0.008, 0.011), rng.Uniform(0.011, 0.015));
   a->Add("kettle_handle", WallHandle(radius, 0.01, h * rng.Uniform(0.25, 0.35), h - 0.025,
                                      rng.Uniform(0.035, 0.05), section, 2.8));
