@@ -6,3 +6,6 @@ negrasp_library(NAME negrasp_parser
   DEPS negrasp_status negrasp_ontology absl::strings absl::status absl::statusor
        absl::synchronization absl::time CURL::libcurl nlohmann_json::nlohmann_json
        prometheus-cpp::core)
+
+negrasp_test(NAME parser_rule_test SOURCES rule_parser_test.cc
+  DEPS negrasp_parser negrasp_instructions absl::strings)

@@ -252,7 +252,8 @@ const WordSet& ExtensionWords() {
       "steering", "your",   "the",     "every",   "each",    "any",      "a",        "single",
       "one",     "of",      "my",      "fingers", "finger",  "hand",     "hands",    "palm",
       "thumb",   "fingertips", "digits", "because", "since",  "ensure",  "ensuring", "at",
-      "all",     "times",   "let",     "lay",     "put",     "place",    "robot",    "gripper"};
+      "all",     "times",   "let",     "lay",     "put",     "place",    "robot",    "gripper",
+      "with"};
   return *k;
 }
 
@@ -829,9 +830,9 @@ size_t Analysis::ScopeEnd(size_t s) const {
       if (t.kind == Kind::kComma && CommaContinuesList(j)) continue;
       break;
     }
+    if (In(ClauseConnectives(), t.lower)) break;
+    if (t.lower == "as" && (WordAt(j + 1, "it") || WordAt(j + 1, "they"))) break;
     if (j > s) {
-      if (In(ClauseConnectives(), t.lower)) break;
-      if (t.lower == "as" && (WordAt(j + 1, "it") || WordAt(j + 1, "they"))) break;
       if ((t.lower == "and" || t.lower == "or") && j + 1 < tokens_.size()) {
         Cue next_cue;
         if (CueAt(j + 1, &next_cue)) break;
@@ -1249,7 +1250,11 @@ std::string Analysis::Rewrite(const std::string& display) const {
           {"gripping", "grip"},  {"picking", "pick"},   {"taking", "take"},
           {"grabbing", "grab"},  {"carrying", "carry"}, {"securing", "secure"}};
       const std::string& w0 = clean[0][0]->lower;
-      if (w0 == "while" || w0 == "whilst" || w0 == "when") {
+      if ((w0 == "while" || w0 == "whilst" || w0 == "when") && clean[0][1]->lower == "you" &&
+          clean[0].size() > 2) {
+        // "while you lift the mug" → "lift the mug".
+        sentence = sentence.substr(clean[0][0]->text.size() + 1 + 4);
+      } else if (w0 == "while" || w0 == "whilst" || w0 == "when") {
         for (const auto& [ing, base] : *kBase) {
           if (clean[0][1]->lower == ing) {
             sentence = base + sentence.substr(clean[0][0]->text.size() + 1 + ing.size());
