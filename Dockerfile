@@ -15,8 +15,11 @@ WORKDIR /src
 COPY scripts/install-deps.sh scripts/install-deps.sh
 RUN bash scripts/install-deps.sh && rm -rf /var/lib/apt/lists/*
 COPY . .
-# Only the shipped binaries: tests and benchmarks are CI's job, not the image's.
-RUN cmake -S . -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release -DNEGRASP_STRICT=ON \
+# Only the shipped binaries: tests and benchmarks are CI's job, not the image's. The ccache
+# directory is a BuildKit cache mount, so a rebuild after a source edit recompiles little.
+ENV CCACHE_DIR=/ccache
+RUN --mount=type=cache,target=/ccache \
+    cmake -S . -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release -DNEGRASP_STRICT=ON \
         -DNEGRASP_WERROR=OFF \
  && ninja -C /build -j "${NEGRASP_JOBS}" \
         negrasp-gateway negrasp-parser negrasp-grounding negrasp-sampler negrasp-physics \

@@ -106,6 +106,11 @@ services:
       timeout: 5s
       retries: 3
       start_period: 30s
+    deploy:
+      resources:
+        limits:
+          cpus: "2"
+          memory: 1g
 
   gateway:
     <<: *negrasp-service
@@ -169,6 +174,8 @@ services:
       GF_PATHS_PROVISIONING: /etc/grafana/provisioning
       GF_DASHBOARDS_DEFAULT_HOME_DASHBOARD_PATH: /etc/grafana/dashboards/negrasp.json
       GF_USERS_ALLOW_SIGN_UP: "false"
+      # The root filesystem is read-only: log to stdout only.
+      GF_LOG_MODE: console
     volumes:
       - ./grafana/provisioning:/etc/grafana/provisioning:ro
       - ./grafana/dashboards:/etc/grafana/dashboards:ro

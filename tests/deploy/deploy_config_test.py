@@ -850,7 +850,8 @@ class ShippedConfigTest(unittest.TestCase):
         errors, notes = check(ARGS.root)
         for n in notes:
             print(f"note: {n}", file=sys.stderr)
-        self.assertEqual(errors, [], "\n" + "\n".join(errors))
+        if errors:
+            self.fail(f"{len(errors)} problems:\n" + "\n".join(errors))
 
 
 def _replace(path, old, new, count=1):
