@@ -18,6 +18,7 @@
 
 #include "common/geometry/mesh_collision.h"
 #include "common/geometry/point_kdtree.h"
+#include "common/geometry/triangle_mesh.h"
 #include "common/hand/shadow_hand.h"
 
 namespace negrasp::hand {
@@ -64,6 +65,13 @@ struct LinkContacts {
 // the shapes exactly.
 LinkContacts LinkContactsWithCloud(const geometry::PointKdTree& object_points,
                                    const double* pose28, double threshold_m);
+
+// Contact record of a grasp: for each part label p in [0, max label] of a labelled object cloud,
+// the exact per-link distances (m) to that part's points (LinkContactsWithCloud per part; +inf
+// for parts without points). Links touching part p within 4 mm: result[p][l] < 0.004.
+// REQUIRES: object.has_labels().
+std::vector<std::array<double, kNumLinks>> LinkDistancesPerPart(const geometry::PointCloud& object,
+                                                                const double* pose28);
 
 // Per hand surface point (ShadowHandModel::surface_points_local order): distance (m) to the
 // nearest object point and its index. The cheap approximation used by batched metrics.

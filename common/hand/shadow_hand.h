@@ -24,11 +24,14 @@
 // concurrently. Default() is initialised once, thread-safely.
 //
 // Torch is kept out of this header: at::Tensor (== torch::Tensor) is only forward-declared.
-// Callers of the torch methods include <torch/types.h> (or torch.h) themselves.
+// Callers of the torch methods include <torch/types.h> (or torch.h) themselves. Libraries:
+// negrasp_hand_kinematics (tables, plain path, no libtorch) and negrasp_hand (adds the torch
+// methods). Torch methods throw c10::Error on malformed input (wrong shape): catch at the edge.
 
 #include <Eigen/Geometry>
 #include <array>
 #include <memory>
+#include <mutex>
 #include <string_view>
 #include <vector>
 
@@ -167,13 +170,17 @@ class ShadowHandModel {
 
  private:
   ShadowHandModel();
-  struct TorchData;  // cached torch constants, defined in shadow_hand_torch.cc
+  // Torch constants, built on first use of a torch method (shadow_hand_torch.cc), so that the
+  // plain path links without libtorch.
+  struct TorchData;
   const TorchData& torch_data() const;
+  std::shared_ptr<const TorchData> BuildTorchData() const;
 
   std::vector<CollisionShape> shapes_;
   std::vector<Eigen::Vector3d> points_local_;
   std::vector<int> point_links_;
-  std::unique_ptr<TorchData> torch_;
+  mutable std::once_flag torch_once_;
+  mutable std::shared_ptr<const TorchData> torch_;  // shared_ptr: deleter bound where built
 };
 
 }  // namespace negrasp::hand
