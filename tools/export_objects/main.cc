@@ -33,6 +33,8 @@ ABSL_FLAG(int, points, 0, "also write this many sampled points per object (0: no
 ABSL_FLAG(std::string, png, "", "write a contact sheet PNG here (empty: none)");
 ABSL_FLAG(int, png_instance, 0, "first instance index drawn on the contact sheet");
 ABSL_FLAG(int, png_count, 1, "instances per category on the contact sheet");
+ABSL_FLAG(int, png_points, 0,
+          "draw this many sampled points per object on the sheet instead of the mesh (0: mesh)");
 ABSL_FLAG(int, cell_px, 220, "contact sheet cell size in pixels");
 ABSL_FLAG(int, columns, 7, "contact sheet columns");
 
@@ -96,9 +98,15 @@ int Run() {
                                           absl::GetFlag(FLAGS_png_instance) + k % count,
                                           dataset_seed);
       if (!object.ok()) return Fail(object.status());
-      std::vector<Rgb> colours;
-      for (int label : object->mesh.face_labels) colours.push_back(PartColour(label));
       const Cell c{static_cast<int>(k % cols) * cell, static_cast<int>(k / cols) * cell, cell, cell};
+      std::vector<Rgb> colours;
+      if (const int n = absl::GetFlag(FLAGS_png_points); n > 0) {
+        const geometry::PointCloud cloud = objects::SampleObjectPoints(*object, n, /*seed=*/1);
+        for (int label : cloud.labels) colours.push_back(PartColour(label));
+        DrawPoints(cloud, colours, View{}, c, std::max(1, cell / 160), &sheet);
+        continue;
+      }
+      for (int label : object->mesh.face_labels) colours.push_back(PartColour(label));
       DrawMesh(object->mesh, colours, View{}, c, &sheet);
     }
     if (auto s = WritePng(png, sheet); !s.ok()) return Fail(s);

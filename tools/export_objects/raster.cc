@@ -129,6 +129,54 @@ double DrawMesh(const geometry::TriangleMesh& mesh, const std::vector<Rgb>& face
   return px_per_m;
 }
 
+double DrawPoints(const geometry::PointCloud& cloud, const std::vector<Rgb>& point_colours,
+                  const View& view, const Cell& cell, int radius_px, Image* image) {
+  const Eigen::Vector3d c(std::cos(view.elevation_rad) * std::cos(view.azimuth_rad),
+                          std::cos(view.elevation_rad) * std::sin(view.azimuth_rad),
+                          std::sin(view.elevation_rad));
+  const Eigen::Vector3d r(-std::sin(view.azimuth_rad), std::cos(view.azimuth_rad), 0.0);
+  const Eigen::Vector3d u = c.cross(r);
+  const Eigen::Vector3d light = (c + 0.6 * u - 0.5 * r).normalized();
+  double xmin = 1e30, xmax = -1e30, ymin = 1e30, ymax = -1e30;
+  std::vector<Eigen::Vector3d> screen;
+  for (const auto& p : cloud.points) {
+    const Eigen::Vector3d q = p.cast<double>();
+    screen.emplace_back(q.dot(r), q.dot(u), q.dot(c));
+    xmin = std::min(xmin, screen.back().x());
+    xmax = std::max(xmax, screen.back().x());
+    ymin = std::min(ymin, screen.back().y());
+    ymax = std::max(ymax, screen.back().y());
+  }
+  const double scale = 0.84 * std::min(cell.width / std::max(xmax - xmin, 1e-6),
+                                        cell.height / std::max(ymax - ymin, 1e-6));
+  const double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax);
+  std::vector<double> depth(cell.width * cell.height, -std::numeric_limits<double>::infinity());
+  for (size_t i = 0; i < screen.size(); ++i) {
+    const double nc = cloud.has_normals() ? cloud.normals[i].cast<double>().dot(c) : 1.0;
+    if (nc <= 0.0) continue;
+    const double shade =
+        cloud.has_normals() ? 0.45 + 0.55 * std::max(0.0, cloud.normals[i].cast<double>().dot(light))
+                            : 1.0;
+    const Rgb base = i < point_colours.size() ? point_colours[i] : Rgb{160, 160, 160};
+    const Rgb lit = {static_cast<uint8_t>(base[0] * shade), static_cast<uint8_t>(base[1] * shade),
+                     static_cast<uint8_t>(base[2] * shade)};
+    const int px = static_cast<int>(0.5 * cell.width + scale * (screen[i].x() - cx));
+    const int py = static_cast<int>(0.5 * cell.height - scale * (screen[i].y() - cy));
+    for (int dy = -radius_px; dy <= radius_px; ++dy) {
+      for (int dx = -radius_px; dx <= radius_px; ++dx) {
+        const int x = px + dx, y = py + dy;
+        if (dx * dx + dy * dy > radius_px * radius_px || x < 0 || y < 0 || x >= cell.width ||
+            y >= cell.height || screen[i].z() <= depth[y * cell.width + x]) {
+          continue;
+        }
+        depth[y * cell.width + x] = screen[i].z();
+        image->Set(cell.x0 + x, cell.y0 + y, lit);
+      }
+    }
+  }
+  return scale;
+}
+
 namespace {
 
 void PutU32(std::string* out, uint32_t v) {

@@ -44,6 +44,11 @@ struct Cell {
 double DrawMesh(const geometry::TriangleMesh& mesh, const std::vector<Rgb>& face_colours,
                 const View& view, const Cell& cell, Image* image);
 
+// Draws points as z-buffered dots of `radius_px`, fitted into `cell` like DrawMesh; only points
+// whose normal faces the camera are drawn, shaded by that normal. Returns pixels per metre.
+double DrawPoints(const geometry::PointCloud& cloud, const std::vector<Rgb>& point_colours,
+                  const View& view, const Cell& cell, int radius_px, Image* image);
+
 // 8-bit RGB PNG (zlib-compressed).
 absl::Status WritePng(const std::string& path, const Image& image);
 
