@@ -12,3 +12,4 @@ negrasp_test(NAME steering_config_test SOURCES steering_config_test.cc
   DEPS negrasp_steering_config TIMEOUT 60)
 negrasp_test(NAME steering_test SOURCES steering_test.cc
   DEPS negrasp_steering_gaussian_flow TIMEOUT 120)
+negrasp_benchmark(NAME steering_bench SOURCES steering_bench.cc DEPS negrasp_steering_gaussian_flow)

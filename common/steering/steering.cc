@@ -356,8 +356,9 @@ absl::StatusOr<SteeringResult> RunSteeredSamplerImpl(
   for (int i = 0; i < num_steps; ++i) {
     if (options.before_step) RETURN_IF_ERROR(options.before_step(i));
     const float t = static_cast<float>(i) * dt;  // line 3.
-    const bool in_window = InGuidanceWindow(config, i) && config.guidance_weight > 0.f;
-    const bool speculative_b = in_window && b_with_a;
+    // Prompt B is needed only where guidance can change v (in the window, w > 0).
+    const bool guidance_active = InGuidanceWindow(config, i) && config.guidance_weight > 0.f;
+    const bool speculative_b = guidance_active && b_with_a;
 
     // Line 4: v ← v_θ(x, t; A) (and, with kWithA, prompt B for everyone in the same pass).
     ASSIGN_OR_RETURN(VelocityBatch velocity,
@@ -387,7 +388,7 @@ absl::StatusOr<SteeringResult> RunSteeredSamplerImpl(
         rows = GatedRows(d_forbidden, config.gate_m);
       }
       fire_rate = static_cast<float>(rows.numel()) / static_cast<float>(n);
-      if (in_window && rows.numel() > 0) {
+      if (guidance_active && rows.numel() > 0) {
         at::Tensor v_b_rows;
         if (speculative_b) {
           v_b_rows = velocity.b.index_select(0, rows);

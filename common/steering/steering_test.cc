@@ -533,6 +533,16 @@ TEST_F(SteeringTest, PhiMaxIsTheRunningMaximumAlongTheAncestry) {
   EXPECT_TRUE(max_mattered);  // some particle kept credit from an earlier checkpoint.
 }
 
+TEST_F(SteeringTest, CfgReportsPhiMaxWithoutResampling) {
+  // Φ_max is updated at the steps of R even when resampling is off; nothing is permuted.
+  const SteeringResult r = MustRun(ConfigForMode(SteeringMode::kCfg));
+  EXPECT_TRUE(r.diagnostics.resampling.empty());
+  for (int k = 0; k < 16; ++k) {
+    EXPECT_EQ(r.phi_max[k], std::max({0.f, r.diagnostics.phi[10][k], r.diagnostics.phi[20][k]}))
+        << k;
+  }
+}
+
 TEST_F(SteeringTest, DuplicatesStayIdenticalWithoutChurnAndSplitWithIt) {
   SteeringConfig c = ConfigForMode(SteeringMode::kSmc);
   c.lambda = 200.f;  // sharp weights force duplicates.

@@ -1,0 +1,172 @@
+// steering_bench: the cost of Algorithm 1 itself, per request, with the model taken out.
+//
+// The velocity field is the closed-form GaussianFlowField (a few elementwise ops on [N, 60]);
+// its time is reported as model_ms and subtracted, so overhead_ms is what steering adds on top
+// of whatever network is plugged in: look-ahead, gate, orth, k-d tree distances, Φ, weights,
+// resampling, churn, the unique count and final selection (contact-proxy geometry here; a real
+// FK FinalGeometryFn costs what it costs, in selection_ms). Scene: an object O of 2000 points
+// (sphere, r = 5 cm) and a forbidden region F of 2000 points (its upper cap), N 16, S 25.
+// torch runs with 1 intra-op thread (steering tensors are tiny).
+//
+//   build-*/bench/steering_bench [--benchmark_filter=Overhead]
+#include <benchmark/benchmark.h>
+#include <torch/torch.h>
+
+#include <cmath>
+#include <vector>
+
+#include "common/steering/gaussian_flow.h"
+#include "common/steering/steering.h"
+
+namespace negrasp::steering {
+namespace {
+
+constexpr float kRadius = 0.05f;
+constexpr float kContactScaleM = 0.05f;
+
+std::vector<Eigen::Vector3f> SpherePoints(int n, float r, float z_min) {
+  // Fibonacci lattice restricted to z >= z_min (as a fraction of r).
+  std::vector<Eigen::Vector3f> pts;
+  const float golden = static_cast<float>(M_PI) * (3.f - std::sqrt(5.f));
+  const float z_top = 1.f;
+  for (int i = 0; i < n; ++i) {
+    const float z = z_top - (z_top - z_min) * (i + 0.5f) / n;
+    const float rho = std::sqrt(1.f - z * z);
+    pts.emplace_back(r * rho * std::cos(golden * i), r * rho * std::sin(golden * i), r * z);
+  }
+  return pts;
+}
+
+StateCodec BenchCodec() {
+  std::vector<float> mean(kStateDim, 0.f), std(kStateDim, 1.f);
+  for (int s = 0; s < kNumContactSlots; ++s) {
+    const int base = kContactOffset + s * kContactSlotDim;
+    for (int d = 0; d < 3; ++d) std[base + d] = kContactScaleM;
+    mean[base + 3] = 0.5f;
+    std[base + 3] = 0.5f;
+  }
+  return *StateCodec::Create(mean, std);
+}
+
+GaussianTarget Target(const std::vector<Eigen::Vector3f>& slots_m) {
+  GaussianTarget g;
+  g.mean.assign(kStateDim, 0.f);
+  g.stddev.assign(kStateDim, 0.5f);
+  for (int s = 0; s < kNumContactSlots; ++s) {
+    const int base = kContactOffset + s * kContactSlotDim;
+    const bool occupied = s < static_cast<int>(slots_m.size());
+    for (int d = 0; d < 3; ++d) {
+      g.mean[base + d] = occupied ? slots_m[s][d] / kContactScaleM : 0.f;
+      g.stddev[base + d] = 0.2f;
+    }
+    g.mean[base + 3] = occupied ? 1.f : -1.f;
+    g.stddev[base + 3] = 0.1f;
+  }
+  return g;
+}
+
+struct Scene {
+  StateCodec codec = BenchCodec();
+  geometry::PointKdTree object{SpherePoints(2000, kRadius, -1.f)};
+  geometry::PointKdTree forbidden{SpherePoints(2000, kRadius, 0.8f)};
+  GaussianTarget a = Target({{kRadius, 0, 0},
+                             {0, kRadius, 0},
+                             {-kRadius, 0, 0},
+                             {0.035f, 0, 0.035f},
+                             {0, -kRadius, 0},
+                             {0.03f, 0.03f, 0.02f}});
+  GaussianTarget b = Target({{0.02f, 0, 0.045f}, {0, 0.02f, 0.045f}, {0, 0, kRadius}});
+};
+
+const Scene& GetScene() {
+  static const Scene* scene = new Scene();
+  return *scene;
+}
+
+void BM_SteeringOverhead(benchmark::State& state) {
+  const Scene& scene = GetScene();
+  const SteeringMode mode = static_cast<SteeringMode>(state.range(0));
+  SteeringConfig config = ConfigForMode(mode);
+  const FinalGeometryFn geometry_fn = MakeContactProxyGeometryFn(scene.forbidden, scene.object);
+  StageTimings sum;
+  double fire = 0.0;
+  int64_t rows_b = 0;
+  for (auto _ : state) {
+    auto field = *GaussianFlowField::Create(scene.a, scene.b);
+    auto r =
+        RunSteeredSampler(*field, config, scene.codec, scene.forbidden, scene.object, geometry_fn);
+    if (!r.ok()) {
+      state.SkipWithError(std::string(r.status().message()).c_str());
+      return;
+    }
+    const StageTimings& t = r->diagnostics.timings;
+    sum.total_s += t.total_s;
+    sum.model_s += t.model_s;
+    sum.guidance_s += t.guidance_s;
+    sum.distances_s += t.distances_s;
+    sum.resampling_s += t.resampling_s;
+    sum.integration_s += t.integration_s;
+    sum.selection_s += t.selection_s;
+    for (float f : r->diagnostics.guidance_fire_rate) fire += f;
+    rows_b += r->diagnostics.model_rows_b;
+    config.seed++;  // a fresh request each iteration.
+  }
+  const double n = static_cast<double>(state.iterations());
+  auto ms = [&](double s) { return benchmark::Counter(1e3 * s / n); };
+  state.counters["total_ms"] = ms(sum.total_s);
+  state.counters["model_ms"] = ms(sum.model_s);
+  state.counters["overhead_ms"] = ms(sum.total_s - sum.model_s);
+  state.counters["guidance_ms"] = ms(sum.guidance_s);
+  state.counters["distances_ms"] = ms(sum.distances_s);
+  state.counters["resampling_ms"] = ms(sum.resampling_s);
+  state.counters["integration_ms"] = ms(sum.integration_s);
+  state.counters["selection_ms"] = ms(sum.selection_s);
+  state.counters["fire_rate"] = benchmark::Counter(fire / (n * config.num_steps));
+  state.counters["rows_b"] = benchmark::Counter(static_cast<double>(rows_b) / n);
+  state.SetLabel(std::string(SteeringModeName(mode)));
+}
+BENCHMARK(BM_SteeringOverhead)
+    ->Arg(static_cast<int>(SteeringMode::kSingle))
+    ->Arg(static_cast<int>(SteeringMode::kBestOfN))
+    ->Arg(static_cast<int>(SteeringMode::kCfg))
+    ->Arg(static_cast<int>(SteeringMode::kSmc))
+    ->Arg(static_cast<int>(SteeringMode::kFull))
+    ->Unit(benchmark::kMillisecond);
+
+// The caller's once-per-request cost: building the two k-d trees.
+void BM_BuildTrees2000(benchmark::State& state) {
+  const std::vector<Eigen::Vector3f> o = SpherePoints(2000, kRadius, -1.f);
+  const std::vector<Eigen::Vector3f> f = SpherePoints(2000, kRadius, 0.8f);
+  for (auto _ : state) {
+    geometry::PointKdTree object(o), forbidden(f);
+    benchmark::DoNotOptimize(object.size() + forbidden.size());
+  }
+}
+BENCHMARK(BM_BuildTrees2000)->Unit(benchmark::kMicrosecond);
+
+// One step's distance work: d(x̂_c, F) and d(x̂_c, O) for N = 16 particles × 8 slots.
+void BM_ContactDistancesN16(benchmark::State& state) {
+  const Scene& scene = GetScene();
+  at::Generator gen = MakeSteeringGenerator(1);
+  at::Tensor contacts = at::randn({16, kContactDim}, gen, torch::kFloat);
+  for (int s = 0; s < kNumContactSlots; ++s) contacts.select(1, s * kContactSlotDim + 3).fill_(1.f);
+  for (auto _ : state) {
+    auto d_f = ContactSetDistance(contacts, scene.codec, scene.forbidden);
+    auto d_o = ContactSetDistance(contacts, scene.codec, scene.object);
+    benchmark::DoNotOptimize(d_f.data());
+    benchmark::DoNotOptimize(d_o.data());
+  }
+}
+BENCHMARK(BM_ContactDistancesN16)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace negrasp::steering
+
+int main(int argc, char** argv) {
+  torch::set_num_threads(1);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
