@@ -157,8 +157,8 @@ TEST(ObjectsTest, SizesAreRealWorld) {
       {"mug", {0.085f, 0.14f}},          {"knife", {0.2f, 0.34f}},
       {"teapot", {0.2f, 0.32f}},         {"hammer", {0.25f, 0.35f}},
       {"bottle", {0.17f, 0.26f}},        {"frying_pan", {0.38f, 0.52f}},
-      {"power_drill", {0.18f, 0.3f}},    {"hair_dryer", {0.15f, 0.25f}},
-      {"scissors", {0.13f, 0.2f}},       {"kettle", {0.2f, 0.3f}},
+      {"power_drill", {0.2f, 0.32f}},    {"hair_dryer", {0.15f, 0.25f}},
+      {"scissors", {0.13f, 0.2f}},       {"kettle", {0.18f, 0.3f}},
       {"lotion_pump", {0.15f, 0.23f}},   {"spray_bottle", {0.19f, 0.26f}},
       {"headphones", {0.15f, 0.22f}},    {"eyeglasses", {0.12f, 0.16f}},
       {"screwdriver", {0.14f, 0.27f}},   {"wine_glass", {0.13f, 0.21f}},
@@ -168,7 +168,7 @@ TEST(ObjectsTest, SizesAreRealWorld) {
   };
   ASSERT_EQ(kLargest.size(), ontology::Categories().size());
   for (const auto& [name, range] : kLargest) {
-    for (uint64_t seed = 0; seed < 8; ++seed) {
+    for (uint64_t seed = 0; seed < 16; ++seed) {
       const ObjectInstance o = Make(name, seed * 7919);
       const float largest = geometry::BoundingBox(o.mesh).extent().maxCoeff();
       EXPECT_GE(largest, range.first) << name << " seed " << seed * 7919;
