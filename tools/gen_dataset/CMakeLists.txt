@@ -4,3 +4,14 @@ negrasp_library(NAME negrasp_neggrasp_builder
   DEPS negrasp_dataset negrasp_instructions absl::strings absl::str_format)
 negrasp_test(NAME neggrasp_builder_test SOURCES neggrasp_builder_test.cc
   DEPS negrasp_neggrasp_builder)
+
+# Grasp synthesis and the generator need the hand model and the procedural objects.
+if(TARGET negrasp_hand_object AND TARGET negrasp_objects)
+  negrasp_library(NAME negrasp_gen_dataset
+    SOURCES grasp_synth.cc generate.cc
+    DEPS negrasp_neggrasp_builder negrasp_hand_object negrasp_hand_kinematics negrasp_objects
+         negrasp_geometry negrasp_ontology nlohmann_json::nlohmann_json absl::strings
+         absl::str_format)
+  negrasp_executable(NAME negrasp-gen-dataset SOURCES main.cc DEPS negrasp_gen_dataset)
+  negrasp_test(NAME generate_test SOURCES generate_test.cc DEPS negrasp_gen_dataset TIMEOUT 120)
+endif()

@@ -1,0 +1,103 @@
+#pragma once
+// Ground-truth ShadowHand grasp synthesis for the procedural objects, and the contact record
+// measured on any grasp (paper Appendix "Datasets"; DESIGN.md section 6).
+//
+// Synthesis is approach-and-close-until-contact: pick a target part, put the palm (hand −y,
+// fingers +z, REFERENCE.md §1) over a surface point of that part facing it, at a random roll
+// (fingers wrapping the part's major axis most of the time), slide the open hand in along the
+// surface normal until it touches, back off a random gap, then close each finger from an opened
+// DexGraspNet canonical μ by greedy coordinate descent on its links' signed distances until they
+// touch. A candidate is kept when its penetration is ≤ 5 mm, at least 3 links are within 4 mm
+// of the object, and the optional physics filter accepts it.
+//
+//   ContactRecorder recorder(cloud);                 // object points, normals, labels
+//   dataset::GraspRecord rec = recorder.Measure(pose28);
+//   SynthResult r = SynthesizeGrasps(instance, cloud, SynthConfig{}, /*seed=*/3);
+//
+// Not DexGraspNet's energy optimiser (no force-closure term, no annealing): grasps are
+// plausible contact configurations, stability is left to the physics filter hook.
+//
+// Thread safety: ContactRecorder is immutable after construction; SynthesizeGrasps is pure.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/dataset/dataset.h"
+#include "common/geometry/point_kdtree.h"
+#include "common/geometry/triangle_mesh.h"
+#include "common/objects/objects.h"
+
+namespace negrasp::gen_dataset {
+
+// Measures a grasp's contact record against an object point cloud (with labels and normals),
+// using the hand surface points of common/hand (the metrics' H_i).
+class ContactRecorder {
+ public:
+  // REQUIRES: cloud.labels sized like cloud.points, labels index cloud.part_names.
+  explicit ContactRecorder(const geometry::PointCloud& cloud,
+                           float contact_threshold_m = dataset::kContactThresholdM);
+  ~ContactRecorder();
+  ContactRecorder(const ContactRecorder&) = delete;
+  ContactRecorder& operator=(const ContactRecorder&) = delete;
+
+  // Contact slots, per-part clearance, touched parts, per-link contact part and penetration
+  // (max depth of object points inside the hand shapes). object_id is left empty.
+  dataset::GraspRecord Measure(const double* pose28) const;
+  // Number of links whose surface points come within the threshold.
+  static int NumContactLinks(const dataset::GraspRecord& record);
+
+  const geometry::PointKdTree& tree() const { return *tree_; }
+
+ private:
+  const geometry::PointCloud& cloud_;
+  float threshold_m_;
+  std::unique_ptr<geometry::PointKdTree> tree_;
+  std::vector<std::unique_ptr<geometry::PointKdTree>> part_trees_;
+};
+
+// Optional physics check: returns 1 stable, 0 unstable (grasp rejected), -1 unknown (kept).
+using PhysicsFilter =
+    std::function<int(const objects::ObjectInstance& object, const double* pose28)>;
+
+struct SynthConfig {
+  int grasps_per_object = 24;
+  // Candidates tried per wanted grasp before giving up on the object.
+  int candidates_per_grasp = 8;
+  float max_penetration_m = 0.005f;  // keep when penetration ≤ 5 mm
+  int min_contact_links = 3;         // and ≥ 3 links within 4 mm
+  float contact_threshold_m = dataset::kContactThresholdM;
+  // Greedy finger closing: iterations per finger and initial joint step (rad).
+  int close_iterations = 24;
+  double close_step_rad = 0.12;
+  PhysicsFilter physics;  // empty = no physics check (stable stays -1).
+};
+
+// How many candidates passed each filter (cumulative, in this order).
+struct FilterCounts {
+  int64_t candidates = 0;
+  int64_t placed = 0;            // approach found the surface.
+  int64_t pass_penetration = 0;  // ≤ max_penetration_m.
+  int64_t pass_contact = 0;      // ≥ min_contact_links.
+  int64_t pass_physics = 0;      // physics filter not 0.
+  int64_t kept = 0;
+  void Add(const FilterCounts& o);
+};
+
+struct SynthResult {
+  std::vector<dataset::GraspRecord> grasps;  // object_id set; target_part set.
+  FilterCounts counts;
+};
+
+// Synthesises up to config.grasps_per_object grasps for `object`, cycling target parts so the
+// grasps touch different parts. `cloud` is the object's labelled point cloud (the one stored
+// in the dataset); a denser internal cloud is used for approach and penetration.
+// Deterministic for (object, cloud, config, seed).
+SynthResult SynthesizeGrasps(const objects::ObjectInstance& object,
+                             const geometry::PointCloud& cloud, const SynthConfig& config,
+                             uint64_t seed);
+
+}  // namespace negrasp::gen_dataset
