@@ -1,0 +1,88 @@
+// negrasp-train: trains the grasp generator (paper Sec. 3.1) on a dataset directory's positive
+// instructions and writes a checkpoint directory GraspGenerator::Load() reads.
+//
+//   negrasp-train --data=data/small --out=models/small --preset=small --threads=2
+//   negrasp-train ... --resume          # continue from out/'s last checkpoint
+//
+// Prints a progress line (step, loss, steps/s, ETA) and periodic held-out validation.
+
+#include <torch/torch.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "absl/flags/flag.h"
+#include "absl/flags/parse.h"
+#include "common/dataset/dataset.h"
+#include "common/model/model_config.h"
+#include "tools/train/trainer.h"
+
+ABSL_FLAG(std::string, data, "data/small", "dataset directory (common/dataset format)");
+ABSL_FLAG(std::string, out, "models/small", "checkpoint directory to write");
+ABSL_FLAG(std::string, preset, "small", "model and training preset: tiny, small or paper");
+ABSL_FLAG(int, steps, 0, "override the preset's number of training steps (0: preset)");
+ABSL_FLAG(int, batch_size, 0, "override the preset's batch size (0: preset)");
+ABSL_FLAG(int, seg_steps, -1, "override point-encoder pretraining steps (-1: preset)");
+ABSL_FLAG(double, lr, 0, "override the preset's peak learning rate (0: preset)");
+ABSL_FLAG(int, warmup, -1, "override warmup steps (-1: preset)");
+ABSL_FLAG(int, threads, 2, "intra-op threads");
+ABSL_FLAG(uint64_t, seed, 0, "seed of every random draw");
+ABSL_FLAG(bool, resume, false, "continue from --out's checkpoint when present");
+ABSL_FLAG(std::string, point_encoder_torchscript, "",
+          "use this TorchScript point encoder instead of the builtin one");
+ABSL_FLAG(std::string, text_encoder_torchscript, "",
+          "use this TorchScript text encoder instead of the builtin one");
+
+namespace {
+
+int Fail(const absl::Status& s) {
+  std::fprintf(stderr, "negrasp-train: %s\n", s.ToString().c_str());
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  absl::ParseCommandLine(argc, argv);
+  torch::set_num_threads(absl::GetFlag(FLAGS_threads));
+  const std::string preset = absl::GetFlag(FLAGS_preset);
+  auto model = negrasp::model::ModelConfig::Preset(preset);
+  if (!model.ok()) return Fail(model.status());
+  auto train = negrasp::model::TrainConfig::Preset(preset);
+  if (!train.ok()) return Fail(train.status());
+  if (absl::GetFlag(FLAGS_steps) > 0) train->steps = absl::GetFlag(FLAGS_steps);
+  if (absl::GetFlag(FLAGS_batch_size) > 0) train->batch_size = absl::GetFlag(FLAGS_batch_size);
+  if (absl::GetFlag(FLAGS_seg_steps) >= 0) train->seg_steps = absl::GetFlag(FLAGS_seg_steps);
+  if (absl::GetFlag(FLAGS_lr) > 0) train->lr = absl::GetFlag(FLAGS_lr);
+  if (absl::GetFlag(FLAGS_warmup) >= 0) train->warmup_steps = absl::GetFlag(FLAGS_warmup);
+  train->seed = absl::GetFlag(FLAGS_seed);
+  if (!absl::GetFlag(FLAGS_point_encoder_torchscript).empty()) {
+    model->point.source = {"torchscript", absl::GetFlag(FLAGS_point_encoder_torchscript)};
+  }
+  if (!absl::GetFlag(FLAGS_text_encoder_torchscript).empty()) {
+    model->text.source = {"torchscript", absl::GetFlag(FLAGS_text_encoder_torchscript)};
+  }
+  torch::manual_seed(train->seed);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  auto data = negrasp::dataset::Dataset::Load(absl::GetFlag(FLAGS_data));
+  if (!data.ok()) return Fail(data.status());
+  std::fprintf(stderr, "loaded %s: %zu objects, %zu grasps, %zu positives\n",
+               absl::GetFlag(FLAGS_data).c_str(), data->objects.size(), data->grasps.size(),
+               data->positives.size());
+  auto trainer = negrasp::train::Trainer::Create(*data, *model, *train, absl::GetFlag(FLAGS_out),
+                                                 absl::GetFlag(FLAGS_resume));
+  if (!trainer.ok()) return Fail(trainer.status());
+  if (auto s = (*trainer)->Run(); !s.ok()) return Fail(s);
+  auto v = (*trainer)->Validate(train->val_batches);
+  const double secs =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (v.ok()) {
+    std::fprintf(stderr,
+                 "done in %.1f s: final held-out loss %.4f (grasp %.4f coord %.4f occ %.4f "
+                 "link %.4f), link accuracy %.3f; checkpoint in %s\n",
+                 secs, v->total, v->grasp, v->coord, v->occ, v->link, v->link_accuracy,
+                 absl::GetFlag(FLAGS_out).c_str());
+  }
+  return 0;
+}

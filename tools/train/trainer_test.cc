@@ -1,0 +1,118 @@
+#include "tools/train/trainer.h"
+
+#include <torch/torch.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "common/model/modules.h"
+#include "gtest/gtest.h"
+#include "tools/train/synthetic_dataset.h"
+
+namespace negrasp::train {
+namespace {
+
+using model::kStateDim;
+
+dataset::Dataset MakeDataset(int num_objects) { return MakeSyntheticDataset(num_objects, 1); }
+
+model::ModelConfig TinyModel() { return *model::ModelConfig::Preset("tiny"); }
+model::TrainConfig TinyTrain() {
+  auto c = *model::TrainConfig::Preset("tiny");
+  c.log_every = 0;
+  c.val_every = 0;
+  return c;
+}
+
+TEST(TrainerTest, StateStatsAndGraspState) {
+  auto ds = MakeDataset(3);
+  auto stats = ComputeStateStats(ds, {0, 1, 2});
+  EXPECT_NEAR(stats.mean[0], (ds.grasps[0].pose[0] + ds.grasps[1].pose[0] +
+                              ds.grasps[2].pose[0]) / 3, 1e-6);
+  // Slot 5 is never occupied: occupancy mean 0, std floored.
+  EXPECT_EQ(stats.mean[model::OccupancyDim(5)], 0.f);
+  EXPECT_FLOAT_EQ(stats.std[model::OccupancyDim(5)], 1e-3f);
+  auto x = GraspState(ds.grasps[1], stats);
+  ASSERT_EQ(x.size(), static_cast<size_t>(kStateDim));
+  EXPECT_EQ(x[model::OccupancyDim(0)], 1.f);
+  EXPECT_EQ(x[model::CoordinateDim(1, 2)], ds.grasps[1].contacts[1].xyz[2]);
+  // Unoccupied coordinates sit at the mean, i.e. normalise to zero.
+  EXPECT_EQ(x[model::CoordinateDim(6, 0)], stats.mean[model::CoordinateDim(6, 0)]);
+}
+
+TEST(TrainerTest, UsesPositivesOnlyAndSplitsByObject) {
+  auto ds = MakeDataset(4);
+  auto trainer = Trainer::Create(ds, TinyModel(), TinyTrain(), "", false);
+  ASSERT_TRUE(trainer.ok()) << trainer.status();
+  EXPECT_EQ((*trainer)->train_examples().size(), 3u);
+  EXPECT_EQ((*trainer)->test_examples().size(), 1u);
+  for (const auto& ex : (*trainer)->train_examples()) {
+    EXPECT_EQ(ex.text.find("never"), std::string::npos);
+  }
+  EXPECT_NEAR((*trainer)->LearningRate(0), TinyTrain().lr / TinyTrain().warmup_steps, 1e-12);
+  EXPECT_NEAR((*trainer)->LearningRate(TinyTrain().steps), 0.0, 1e-12);
+  EXPECT_FALSE((*trainer)->MakeBatch(false, 4, 1).ok() &&
+               (*trainer)->Loss(*(*trainer)->MakeBatch(false, 4, 1), 1, nullptr, false).ok())
+      << "loss needs cached geometry";
+}
+
+TEST(TrainerTest, OneStepLowersTheLossOnAFixedBatch) {
+  auto ds = MakeDataset(4);
+  auto trainer = Trainer::Create(ds, TinyModel(), TinyTrain(), "", false);
+  ASSERT_TRUE(trainer.ok());
+  ASSERT_TRUE((*trainer)->CacheGeometry().ok());
+  auto batch = (*trainer)->MakeBatch(false, 8, 5);
+  ASSERT_TRUE(batch.ok());
+  EXPECT_EQ(batch->x1.sizes(), (std::vector<int64_t>{8, kStateDim}));
+  auto before = (*trainer)->Loss(*batch, 9, nullptr, false);
+  ASSERT_TRUE(before.ok()) << before.status();
+  // Untrained: v = 0, so the flow terms equal E[(x1 - x0)^2] > 0.
+  EXPECT_GT(before->grasp, 0.5);
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE((*trainer)->Step(*batch, 9).ok());
+  auto after = (*trainer)->Loss(*batch, 9, nullptr, false);
+  ASSERT_TRUE(after.ok());
+  EXPECT_LT(after->total, before->total);
+  EXPECT_EQ((*trainer)->step(), 3);
+}
+
+// `tiny` overfits a handful of grasps: 25-step Euler samples reproduce each conditioned grasp.
+TEST(TrainerTest, TinyOverfitsAndEulerSamplingReproducesGrasps) {
+  torch::set_num_threads(1);
+  auto ds = MakeDataset(4);
+  auto cfg = TinyTrain();
+  cfg.steps = 700;
+  cfg.batch_size = 12;
+  cfg.seg_steps = 20;
+  cfg.grasps_per_object = 1;
+  cfg.text_dropout = 0.0;
+  const std::string dir = ::testing::TempDir() + "/trainer_overfit";
+  std::filesystem::remove_all(dir);
+  auto trainer = Trainer::Create(ds, TinyModel(), cfg, dir, false);
+  ASSERT_TRUE(trainer.ok());
+  ASSERT_TRUE((*trainer)->Run().ok());
+  auto& gen = (*trainer)->generator();
+  double worst = 0;
+  for (const auto& ex : (*trainer)->train_examples()) {
+    const auto& obj = ds.objects[ex.object];
+    auto points = torch::from_blob(const_cast<std::array<float, 3>*>(obj.points.data()),
+                                   {static_cast<int64_t>(obj.points.size()), 3}, torch::kFloat);
+    auto memory = gen.PrepareMemory(points, {ex.text});
+    ASSERT_TRUE(memory.ok());
+    auto x = gen.SampleEuler(**memory, 0, 4, 25, 123);
+    ASSERT_TRUE(x.ok());
+    auto truth = GraspState(ds.grasps[ex.grasp], gen.stats());
+    auto target = gen.Normalize(torch::tensor(truth).unsqueeze(0));
+    // Pose and occupancies everywhere; coordinates of occupied slots (the rest are free).
+    auto err = (*x - target).abs().narrow(1, 0, 40).mean().item<double>();
+    worst = std::max(worst, err);
+  }
+  EXPECT_LT(worst, 0.15) << "mean abs error in normalised units";
+
+  // The checkpoint it wrote loads and resumes at the final step.
+  auto resumed = Trainer::Create(ds, TinyModel(), cfg, dir, /*resume=*/true);
+  ASSERT_TRUE(resumed.ok()) << resumed.status();
+  EXPECT_EQ((*resumed)->step(), cfg.steps);
+}
+
+}  // namespace
+}  // namespace negrasp::train
