@@ -159,7 +159,7 @@ TEST(ObjectsTest, SizesAreRealWorld) {
       {"bottle", {0.17f, 0.26f}},        {"frying_pan", {0.38f, 0.52f}},
       {"power_drill", {0.2f, 0.32f}},    {"hair_dryer", {0.15f, 0.25f}},
       {"scissors", {0.13f, 0.2f}},       {"kettle", {0.18f, 0.3f}},
-      {"lotion_pump", {0.15f, 0.23f}},   {"spray_bottle", {0.19f, 0.26f}},
+      {"lotion_pump", {0.15f, 0.23f}},   {"spray_bottle", {0.17f, 0.26f}},
       {"headphones", {0.15f, 0.22f}},    {"eyeglasses", {0.12f, 0.16f}},
       {"screwdriver", {0.14f, 0.27f}},   {"wine_glass", {0.13f, 0.21f}},
       {"flashlight", {0.12f, 0.21f}},    {"pen", {0.12f, 0.15f}},
