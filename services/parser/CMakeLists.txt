@@ -9,3 +9,10 @@ negrasp_library(NAME negrasp_parser
 
 negrasp_test(NAME parser_rule_test SOURCES rule_parser_test.cc
   DEPS negrasp_parser negrasp_instructions absl::strings)
+
+# Test-only: a real HTTP/1.1 server on loopback with scripted replies.
+negrasp_library(NAME negrasp_parser_test_http SOURCES scripted_http_server.cc
+  DEPS negrasp_status absl::strings absl::statusor absl::synchronization absl::time
+       nlohmann_json::nlohmann_json Threads::Threads)
+negrasp_test(NAME parser_llm_test SOURCES llm_parser_test.cc TIMEOUT 120
+  DEPS negrasp_parser negrasp_parser_test_http)

@@ -1105,7 +1105,11 @@ std::string Analysis::Rewrite(const std::string& display) const {
       return false;
     }();
     const bool sentence_start = prev == n || IsTerminal(tokens_[prev]);
-    if (next < n && IsInnerPunct(tokens_[next]) && more_after) {
+    const bool prev_is_punct = prev != n && IsInnerPunct(tokens_[prev]);
+    if (next < n && IsInnerPunct(tokens_[next]) && more_after && !sentence_start &&
+        !prev_is_punct) {
+      // "do it without touching the handle; hold ..." keeps its ";".
+    } else if (next < n && IsInnerPunct(tokens_[next]) && more_after) {
       removed[next] = true;
       size_t after = next + 1;
       if (after < n && IsWord(tokens_[after]) &&
