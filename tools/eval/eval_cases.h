@@ -1,0 +1,55 @@
+#pragma once
+// The NegGrasp test cases of a dataset and the per-case predictions of a method, as files, so
+// that every table can be recomputed from saved predictions without regenerating (issue: NegGrasp
+// evaluation). One JSON line per case in predictions/<method>.jsonl.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "common/dataset/dataset.h"
+#include "gateway.pb.h"
+
+namespace negrasp::eval {
+
+struct EvalCase {
+  int id = 0;               // index into the dataset's neggrasp list
+  int object = -1;          // index into Dataset::objects
+  std::string category;
+  std::string forbidden_part;
+  int forbidden_label = -1;           // ground-truth part index of F
+  std::vector<int> target_labels;     // T: parts the reference grasp touches, minus F
+  std::string instruction;
+  std::string cell() const { return category + "/" + forbidden_part; }
+};
+
+// The test-split negated instructions whose object and reference grasp are present. `limit` > 0
+// keeps an even spread of at most that many (every k-th case), for quick runs.
+std::vector<EvalCase> TestCases(const dataset::Dataset& data, int limit);
+
+// The request for a case: the object's points (no labels: grounding must work from language),
+// and its mesh regenerated from the procedural generator when it matches the stored points.
+absl::StatusOr<v1::ObjectModel> ObjectForCase(const dataset::Dataset& data, const EvalCase& c);
+
+struct Prediction {
+  int case_id = 0;
+  int code = 0;  // gRPC code of the call
+  std::string error;
+  std::vector<float> pose;  // 28
+  bool no_region = false;
+  std::string parsed_forbidden;
+  int forbidden_points = 0;
+  int stable = -1;  // physics: -1 not validated / unavailable
+  double latency_s = 0;
+  double sample_s = 0;
+  std::vector<int> unique_particles;
+  std::vector<float> firing_rate;
+};
+
+absl::Status WritePredictions(const std::string& path, const std::vector<Prediction>& rows);
+absl::StatusOr<std::vector<Prediction>> ReadPredictions(const std::string& path);
+Prediction FromResponse(int case_id, const v1::GraspResponse& response, int code,
+                        const std::string& error, double latency_s);
+
+}  // namespace negrasp::eval
