@@ -115,7 +115,8 @@ geometry::TriangleMesh ShellMesh(const geometry::TriangleMesh& mesh, int first, 
 absl::StatusOr<ObjectInstance> MakeObject(std::string_view category, uint64_t seed) {
   const ontology::CategorySpec* spec = ontology::FindCategory(category);
   if (spec == nullptr) {
-    return absl::NotFoundError(absl::StrCat("unknown object category '", std::string(category), "'"));
+    return absl::NotFoundError(
+        absl::StrCat("unknown object category '", std::string(category), "'"));
   }
   const internal::BuildFn build = internal::FindBuilder(spec->name);
   if (build == nullptr) {
@@ -167,7 +168,8 @@ absl::StatusOr<ObjectInstance> MakeInstance(std::string_view category, int insta
                                             uint64_t dataset_seed) {
   const ontology::CategorySpec* spec = ontology::FindCategory(category);
   if (spec == nullptr) {
-    return absl::NotFoundError(absl::StrCat("unknown object category '", std::string(category), "'"));
+    return absl::NotFoundError(
+        absl::StrCat("unknown object category '", std::string(category), "'"));
   }
   auto object = MakeObject(spec->name, InstanceSeed(spec->name, instance_index, dataset_seed));
   if (!object.ok()) return object.status();
@@ -186,16 +188,16 @@ bool IsTestInstance(std::string_view category, int instance_index) {
   return slot == first || slot == second;
 }
 
-absl::StatusOr<std::vector<ObjectInstance>> MakeSplit(std::string_view category,
-                                                      int num_instances, ObjectSplit split,
-                                                      uint64_t dataset_seed) {
+absl::StatusOr<std::vector<ObjectInstance>> MakeSplit(std::string_view category, int num_instances,
+                                                      ObjectSplit split, uint64_t dataset_seed) {
   if (num_instances < 0) {
     return absl::InvalidArgumentError(
         absl::StrCat("num_instances must be >= 0, got ", num_instances));
   }
   const ontology::CategorySpec* spec = ontology::FindCategory(category);
   if (spec == nullptr) {
-    return absl::NotFoundError(absl::StrCat("unknown object category '", std::string(category), "'"));
+    return absl::NotFoundError(
+        absl::StrCat("unknown object category '", std::string(category), "'"));
   }
   std::vector<ObjectInstance> out;
   for (int i = 0; i < num_instances; ++i) {
@@ -250,7 +252,8 @@ geometry::PointCloud SampleObjectPoints(const ObjectInstance& instance, int num_
         bool buried = false;
         for (size_t d = 0; d < shells.size() && !buried; ++d) {
           if (d == c || !InBox(shells[d], q, 1e-6f)) continue;
-          buried = ShellWinding(instance.mesh, shells[d].first, shells[d].last, q.cast<double>()) > 0.5;
+          buried =
+              ShellWinding(instance.mesh, shells[d].first, shells[d].last, q.cast<double>()) > 0.5;
         }
         if (buried) continue;
         points.push_back(batch.points[i]);

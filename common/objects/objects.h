@@ -81,9 +81,8 @@ bool IsTestInstance(std::string_view category, int instance_index);
 enum class ObjectSplit { kTrain, kTest, kAll };
 // The instances among indices [0, num_instances) of `category` that belong to `split`, in index
 // order. NotFound for an unknown category, InvalidArgument for num_instances < 0.
-absl::StatusOr<std::vector<ObjectInstance>> MakeSplit(std::string_view category,
-                                                      int num_instances, ObjectSplit split,
-                                                      uint64_t dataset_seed = 0);
+absl::StatusOr<std::vector<ObjectInstance>> MakeSplit(std::string_view category, int num_instances,
+                                                      ObjectSplit split, uint64_t dataset_seed = 0);
 
 // ---- Surface points ----
 
@@ -112,7 +111,7 @@ struct PartRegion {
   // Suggested approach: unit direction from the object's centre (origin) towards the part's
   // centre, or the least principal direction when the part surrounds the centre.
   Eigen::Vector3f outward_hint = Eigen::Vector3f::UnitZ();
-  int num_points = 0;  // points of the part in the cloud used.
+  int num_points = 0;         // points of the part in the cloud used.
   float area_fraction = 0.f;  // share of the cloud's points on this part.
 };
 

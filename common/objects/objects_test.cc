@@ -39,7 +39,8 @@ std::vector<geometry::TriangleMesh> Shells(const ObjectInstance& o) {
   std::vector<geometry::TriangleMesh> out;
   const auto& first = o.component_first_face;
   for (size_t c = 0; c < first.size(); ++c) {
-    const int last = c + 1 < first.size() ? first[c + 1] : static_cast<int>(o.mesh.triangles.size());
+    const int last =
+        c + 1 < first.size() ? first[c + 1] : static_cast<int>(o.mesh.triangles.size());
     out.push_back(SubMesh(o.mesh, first[c], last));
   }
   return out;
@@ -88,9 +89,9 @@ TEST_P(CategoryTest, EveryShellIsClosedOutwardAndOfOnePart) {
     const auto shells = Shells(o);
     for (size_t c = 0; c < shells.size(); ++c) {
       const geometry::EdgeReport report = geometry::AnalyzeEdges(shells[c]);
-      EXPECT_TRUE(report.watertight()) << GetParam() << " shell " << c << ": "
-                                       << report.boundary_edges << " boundary, "
-                                       << report.nonmanifold_edges << " non-manifold edges";
+      EXPECT_TRUE(report.watertight())
+          << GetParam() << " shell " << c << ": " << report.boundary_edges << " boundary, "
+          << report.nonmanifold_edges << " non-manifold edges";
       EXPECT_TRUE(report.consistently_oriented) << GetParam() << " shell " << c;
       EXPECT_GT(geometry::SignedVolume(shells[c]), 1e-9) << GetParam() << " shell " << c;
       const int first = o.component_first_face[c];
@@ -154,16 +155,16 @@ INSTANTIATE_TEST_SUITE_P(AllCategories, CategoryTest, ::testing::ValuesIn(AllCat
 // Real-world size ranges (m) of the largest bounding-box side, over many seeds.
 TEST(ObjectsTest, SizesAreRealWorld) {
   const std::map<std::string, std::pair<float, float>> kLargest = {
-      {"mug", {0.085f, 0.14f}},          {"knife", {0.2f, 0.34f}},
-      {"teapot", {0.2f, 0.32f}},         {"hammer", {0.25f, 0.35f}},
-      {"bottle", {0.17f, 0.26f}},        {"frying_pan", {0.38f, 0.52f}},
-      {"power_drill", {0.2f, 0.32f}},    {"hair_dryer", {0.15f, 0.25f}},
-      {"scissors", {0.13f, 0.2f}},       {"kettle", {0.18f, 0.3f}},
-      {"lotion_pump", {0.15f, 0.23f}},   {"spray_bottle", {0.17f, 0.26f}},
-      {"headphones", {0.15f, 0.22f}},    {"eyeglasses", {0.12f, 0.16f}},
-      {"screwdriver", {0.14f, 0.27f}},   {"wine_glass", {0.13f, 0.21f}},
-      {"flashlight", {0.12f, 0.21f}},    {"pen", {0.12f, 0.15f}},
-      {"toothbrush", {0.145f, 0.18f}},   {"bowl", {0.13f, 0.18f}},
+      {"mug", {0.085f, 0.14f}},        {"knife", {0.2f, 0.34f}},
+      {"teapot", {0.2f, 0.32f}},       {"hammer", {0.25f, 0.35f}},
+      {"bottle", {0.17f, 0.26f}},      {"frying_pan", {0.38f, 0.52f}},
+      {"power_drill", {0.2f, 0.32f}},  {"hair_dryer", {0.15f, 0.25f}},
+      {"scissors", {0.13f, 0.2f}},     {"kettle", {0.18f, 0.3f}},
+      {"lotion_pump", {0.15f, 0.23f}}, {"spray_bottle", {0.17f, 0.26f}},
+      {"headphones", {0.15f, 0.22f}},  {"eyeglasses", {0.12f, 0.16f}},
+      {"screwdriver", {0.14f, 0.27f}}, {"wine_glass", {0.13f, 0.21f}},
+      {"flashlight", {0.12f, 0.21f}},  {"pen", {0.12f, 0.15f}},
+      {"toothbrush", {0.145f, 0.18f}}, {"bowl", {0.13f, 0.18f}},
       {"cup", {0.085f, 0.13f}},
   };
   ASSERT_EQ(kLargest.size(), ontology::Categories().size());
@@ -190,16 +191,14 @@ TEST(ObjectsTest, MugMatchesAMug) {
 }
 
 TEST(ObjectsTest, HandlesAndSidesAreWhereTheHeaderSays) {
-  const auto regions = [](const std::string& category) {
-    return PartRegions(Make(category, 4));
-  };
+  const auto regions = [](const std::string& category) { return PartRegions(Make(category, 4)); };
   const auto mug = regions("mug");  // body, handle
   EXPECT_GT(mug[1].centre_m.x(), mug[0].centre_m.x() + 0.03f);
   EXPECT_GT(mug[1].outward_hint.x(), 0.9f);
   const auto knife = regions("knife");  // blade, handle
   EXPECT_GT(knife[0].centre_m.x(), knife[1].centre_m.x());
   EXPECT_GT(std::abs(knife[1].axes.col(0).x()), 0.95f);  // handle's major axis along x
-  const auto phones = regions("headphones");  // headband, left, right
+  const auto phones = regions("headphones");             // headband, left, right
   EXPECT_GT(phones[1].centre_m.y(), 0.05f);
   EXPECT_LT(phones[2].centre_m.y(), -0.05f);
   EXPECT_GT(phones[0].centre_m.z(), phones[1].centre_m.z());
@@ -234,7 +233,8 @@ TEST(ObjectsTest, SplitIsObjectLevelAndAboutTwentyTwoPercent) {
     int test = 0;
     for (int block = 0; block < 100; ++block) {
       int in_block = 0;
-      for (int k = 0; k < kSplitBlock; ++k) in_block += IsTestInstance(category, block * kSplitBlock + k);
+      for (int k = 0; k < kSplitBlock; ++k)
+        in_block += IsTestInstance(category, block * kSplitBlock + k);
       EXPECT_EQ(in_block, kTestPerBlock);
       test += in_block;
     }

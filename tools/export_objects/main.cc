@@ -58,7 +58,8 @@ int Run() {
   if (absl::GetFlag(FLAGS_seeds) > 0) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) return Fail(absl::InternalError(absl::StrCat("cannot create ", dir, ": ", ec.message())));
+    if (ec)
+      return Fail(absl::InternalError(absl::StrCat("cannot create ", dir, ": ", ec.message())));
   }
   for (const std::string& name : categories) {
     for (int i = 0; i < absl::GetFlag(FLAGS_seeds); ++i) {
@@ -69,7 +70,8 @@ int Run() {
       coloured.colors.resize(object->mesh.vertices.size());
       for (size_t f = 0; f < object->mesh.triangles.size(); ++f) {
         const Rgb c = PartColour(object->mesh.face_labels[f]);
-        for (int k = 0; k < 3; ++k) coloured.colors[object->mesh.triangles[f][k]] << c[0], c[1], c[2];
+        for (int k = 0; k < 3; ++k)
+          coloured.colors[object->mesh.triangles[f][k]] << c[0], c[1], c[2];
       }
       const std::string path = absl::StrCat(dir, "/", object->id, ".ply");
       if (auto s = geometry::WriteColoredMeshPly(path, coloured); !s.ok()) return Fail(s);
@@ -94,11 +96,11 @@ int Run() {
     const int rows = (cells + cols - 1) / cols;
     Image sheet(cols * cell, rows * cell, {250, 250, 250});
     for (int k = 0; k < cells; ++k) {
-      auto object = objects::MakeInstance(categories[k / count],
-                                          absl::GetFlag(FLAGS_png_instance) + k % count,
-                                          dataset_seed);
+      auto object = objects::MakeInstance(
+          categories[k / count], absl::GetFlag(FLAGS_png_instance) + k % count, dataset_seed);
       if (!object.ok()) return Fail(object.status());
-      const Cell c{static_cast<int>(k % cols) * cell, static_cast<int>(k / cols) * cell, cell, cell};
+      const Cell c{static_cast<int>(k % cols) * cell, static_cast<int>(k / cols) * cell, cell,
+                   cell};
       std::vector<Rgb> colours;
       if (const int n = absl::GetFlag(FLAGS_png_points); n > 0) {
         const geometry::PointCloud cloud = objects::SampleObjectPoints(*object, n, /*seed=*/1);

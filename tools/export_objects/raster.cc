@@ -56,8 +56,8 @@ double DrawMesh(const geometry::TriangleMesh& mesh, const std::vector<Rgb>& face
     ymin = std::min(ymin, screen[i].y());
     ymax = std::max(ymax, screen[i].y());
   }
-  const double scale = 0.84 * std::min(w / std::max(xmax - xmin, 1e-6),
-                                        h / std::max(ymax - ymin, 1e-6));
+  const double scale =
+      0.84 * std::min(w / std::max(xmax - xmin, 1e-6), h / std::max(ymax - ymin, 1e-6));
   const double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax);
   for (auto& s : screen) {
     s.x() = 0.5 * w + scale * (s.x() - cx);
@@ -66,7 +66,8 @@ double DrawMesh(const geometry::TriangleMesh& mesh, const std::vector<Rgb>& face
 
   std::vector<Rgb> colour(w * h);
   for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) colour[y * w + x] = image->Get(cell.x0 + x / kSuper, cell.y0 + y / kSuper);
+    for (int x = 0; x < w; ++x)
+      colour[y * w + x] = image->Get(cell.x0 + x / kSuper, cell.y0 + y / kSuper);
   }
   std::vector<double> depth(w * h, -std::numeric_limits<double>::infinity());
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
@@ -120,7 +121,8 @@ double DrawMesh(const geometry::TriangleMesh& mesh, const std::vector<Rgb>& face
   const double px_per_m = scale / kSuper;
   const int bar = static_cast<int>(std::lround(0.05 * px_per_m));
   for (int x = 0; x < bar; ++x) {
-    for (int y = 0; y < 3; ++y) image->Set(cell.x0 + 8 + x, cell.y0 + cell.height - 10 + y, {60, 60, 60});
+    for (int y = 0; y < 3; ++y)
+      image->Set(cell.x0 + 8 + x, cell.y0 + cell.height - 10 + y, {60, 60, 60});
   }
   for (int y = -3; y < 6; ++y) {
     image->Set(cell.x0 + 8, cell.y0 + cell.height - 10 + y, {60, 60, 60});
@@ -148,15 +150,16 @@ double DrawPoints(const geometry::PointCloud& cloud, const std::vector<Rgb>& poi
     ymax = std::max(ymax, screen.back().y());
   }
   const double scale = 0.84 * std::min(cell.width / std::max(xmax - xmin, 1e-6),
-                                        cell.height / std::max(ymax - ymin, 1e-6));
+                                       cell.height / std::max(ymax - ymin, 1e-6));
   const double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax);
   std::vector<double> depth(cell.width * cell.height, -std::numeric_limits<double>::infinity());
   for (size_t i = 0; i < screen.size(); ++i) {
     const double nc = cloud.has_normals() ? cloud.normals[i].cast<double>().dot(c) : 1.0;
     if (nc <= 0.0) continue;
     const double shade =
-        cloud.has_normals() ? 0.45 + 0.55 * std::max(0.0, cloud.normals[i].cast<double>().dot(light))
-                            : 1.0;
+        cloud.has_normals()
+            ? 0.45 + 0.55 * std::max(0.0, cloud.normals[i].cast<double>().dot(light))
+            : 1.0;
     const Rgb base = i < point_colours.size() ? point_colours[i] : Rgb{160, 160, 160};
     const Rgb lit = {static_cast<uint8_t>(base[0] * shade), static_cast<uint8_t>(base[1] * shade),
                      static_cast<uint8_t>(base[2] * shade)};

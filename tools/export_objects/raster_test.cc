@@ -13,8 +13,8 @@ namespace {
 
 TEST(RasterTest, NearerShellHidesFartherOne) {
   // Two boxes on the camera axis (view from +x): the nearer (red) one must cover the centre.
-  geometry::TriangleMesh mesh = geometry::MakeBox(Eigen::Vector3f(0.01f, 0.05f, 0.05f),
-                                                  Eigen::Affine3f(Eigen::Translation3f(-0.1f, 0, 0)));
+  geometry::TriangleMesh mesh = geometry::MakeBox(
+      Eigen::Vector3f(0.01f, 0.05f, 0.05f), Eigen::Affine3f(Eigen::Translation3f(-0.1f, 0, 0)));
   const size_t far_faces = mesh.triangles.size();
   const geometry::TriangleMesh near = geometry::MakeBox(
       Eigen::Vector3f(0.01f, 0.02f, 0.02f), Eigen::Affine3f(Eigen::Translation3f(0.1f, 0, 0)));

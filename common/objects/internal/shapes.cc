@@ -20,15 +20,15 @@ void Assembly::Add(std::string_view part_name, geometry::TriangleMesh shell) {
   const int label = ontology::PartIndex(spec_, part_name);
   if (label < 0) {
     if (status_.ok()) {
-      status_ = absl::InternalError(
-          absl::StrCat("builder for '", spec_.name, "' used unknown part '", std::string(part_name), "'"));
+      status_ = absl::InternalError(absl::StrCat(
+          "builder for '", spec_.name, "' used unknown part '", std::string(part_name), "'"));
     }
     return;
   }
   if (shell.triangles.empty()) {
     if (status_.ok()) {
-      status_ = absl::InternalError(
-          absl::StrCat("builder for '", spec_.name, "' made an empty shell for '", std::string(part_name), "'"));
+      status_ = absl::InternalError(absl::StrCat(
+          "builder for '", spec_.name, "' made an empty shell for '", std::string(part_name), "'"));
     }
     return;
   }
@@ -58,12 +58,12 @@ Eigen::Affine3f AlongX() {
 }
 // Maps local +z onto +y.
 Eigen::Affine3f AlongY() {
-  return Eigen::Affine3f(
-      Eigen::AngleAxisf(static_cast<float>(-kPi / 2), Eigen::Vector3f::UnitX()));
+  return Eigen::Affine3f(Eigen::AngleAxisf(static_cast<float>(-kPi / 2), Eigen::Vector3f::UnitX()));
 }
 // Rotation about +z.
 Eigen::Affine3f RotZ(double angle_rad) {
-  return Eigen::Affine3f(Eigen::AngleAxisf(static_cast<float>(angle_rad), Eigen::Vector3f::UnitZ()));
+  return Eigen::Affine3f(
+      Eigen::AngleAxisf(static_cast<float>(angle_rad), Eigen::Vector3f::UnitZ()));
 }
 // Maps local +y onto +z (extruded polygons drawn in (x, height) standing up in the xz-plane).
 Eigen::Affine3f StandUp() {
@@ -126,7 +126,8 @@ std::vector<V2> HollowProfile(const RadiusFn& radius, double height, double wall
     if (radius(z) > 1e-6) p.emplace_back(radius(z), z);
   }
   auto inner = [&](double z) {
-    const double horizontal = std::min(3.0 * wall, wall * std::sqrt(1.0 + std::pow(Slope(radius, z), 2)));
+    const double horizontal =
+        std::min(3.0 * wall, wall * std::sqrt(1.0 + std::pow(Slope(radius, z), 2)));
     return std::max(radius(z) - horizontal, 0.2 * radius(z));
   };
   const std::vector<double> hs = Heights(floor, height, n);
@@ -181,8 +182,8 @@ TriangleMesh Spout(const V3& start, const V3& tip, const V3& tip_dir, double r0,
 // Vessels and containers (upright along +z).
 
 void BuildMug(Rng& rng, Assembly* a) {
-  const double r0 = rng.Uniform(0.036, 0.044);    // bottom outer radius
-  const double taper = rng.Uniform(1.0, 1.12);    // top radius / bottom radius
+  const double r0 = rng.Uniform(0.036, 0.044);  // bottom outer radius
+  const double taper = rng.Uniform(1.0, 1.12);  // top radius / bottom radius
   const double h = rng.Uniform(0.085, 0.11);
   const double wall = rng.Uniform(0.003, 0.0045);
   const double floor = rng.Uniform(0.006, 0.009);
@@ -199,8 +200,8 @@ void BuildMug(Rng& rng, Assembly* a) {
   // Width across the handle stays below sqrt(r * wall) so the flat end disc stays in the wall.
   const V2 section(rng.Uniform(0.004, 0.0055),
                    std::min(rng.Uniform(0.006, 0.009), 0.95 * std::sqrt(r0 * wall)));
-  a->Add("mug_handle", WallHandle(radius, 0.5 * wall, z_lo, z_hi, rng.Uniform(0.022, 0.032),
-                                  section, 2.4));
+  a->Add("mug_handle",
+         WallHandle(radius, 0.5 * wall, z_lo, z_hi, rng.Uniform(0.022, 0.032), section, 2.4));
 }
 
 void BuildCup(Rng& rng, Assembly* a) {
@@ -252,7 +253,8 @@ void BuildFryingPan(Rng& rng, Assembly* a) {
 // Radius of a body that widens from `bottom` to `widest` at z_max and narrows to `top` at h.
 RadiusFn BulgeRadius(double bottom, double widest, double top, double z_max, double h) {
   return [=](double z) {
-    if (z <= z_max) return bottom + (widest - bottom) * std::sin(0.5 * kPi * std::clamp(z / z_max, 0.0, 1.0));
+    if (z <= z_max)
+      return bottom + (widest - bottom) * std::sin(0.5 * kPi * std::clamp(z / z_max, 0.0, 1.0));
     const double s = std::clamp((z - z_max) / (h - z_max), 0.0, 1.0);
     return top + (widest - top) * std::cos(0.5 * kPi * s);
   };
@@ -287,9 +289,9 @@ void BuildTeapot(Rng& rng, Assembly* a) {
 
   // Handle on +x.
   const V2 section(rng.Uniform(0.005, 0.007), rng.Uniform(0.007, 0.01));
-  a->Add("teapot_handle", WallHandle(radius, 0.008, h * rng.Uniform(0.2, 0.3),
-                                     h * rng.Uniform(0.75, 0.88), rng.Uniform(0.03, 0.045),
-                                     section, 2.4));
+  a->Add("teapot_handle",
+         WallHandle(radius, 0.008, h * rng.Uniform(0.2, 0.3), h * rng.Uniform(0.75, 0.88),
+                    rng.Uniform(0.03, 0.045), section, 2.4));
 }
 
 void BuildKettle(Rng& rng, Assembly* a) {
@@ -311,8 +313,11 @@ void BuildKettle(Rng& rng, Assembly* a) {
 
   const double top_r = rt - shoulder;  // radius of the flat top
   const double lid_r = top_r * (stovetop ? rng.Uniform(0.5, 0.6) : rng.Uniform(0.6, 0.8));
-  a->Add("kettle_lid", Rev({{0.0, h - 0.005}, {lid_r, h - 0.005}, {lid_r, h + 0.006},
-                            {0.8 * lid_r, h + 0.011}, {0.0, h + 0.011}},
+  a->Add("kettle_lid", Rev({{0.0, h - 0.005},
+                            {lid_r, h - 0.005},
+                            {lid_r, h + 0.006},
+                            {0.8 * lid_r, h + 0.011},
+                            {0.0, h + 0.011}},
                            kSegLarge));
   a->Add("kettle_lid", geometry::MakeEllipsoid(Eigen::Vector3f(0.014f, 0.009f, 0.009f), 10,
                                                kSegSmall, Tr(0, 0, h + 0.015)));
@@ -356,9 +361,9 @@ void BuildBottle(Rng& rng, Assembly* a) {
   a->Add("bottle_body", Rev(SolidProfile(BottleRadius(r, neck, zs, zn), h, 0.004, 36), kSegLarge));
   const double cap_r = neck + rng.Uniform(0.0015, 0.003), cap_h = rng.Uniform(0.016, 0.024);
   const double z0 = h - 0.7 * cap_h, z1 = h + 0.3 * cap_h;
-  a->Add("bottle_cap", Rev({{0.0, z0}, {cap_r, z0}, {cap_r, z1 - 0.0015}, {cap_r - 0.0015, z1},
-                            {0.0, z1}},
-                           kSegLarge));
+  a->Add("bottle_cap",
+         Rev({{0.0, z0}, {cap_r, z0}, {cap_r, z1 - 0.0015}, {cap_r - 0.0015, z1}, {0.0, z1}},
+             kSegLarge));
 }
 
 void BuildLotionPump(Rng& rng, Assembly* a) {
@@ -368,19 +373,22 @@ void BuildLotionPump(Rng& rng, Assembly* a) {
   a->Add("lotion_body", Rev(SolidProfile(BottleRadius(r, neck, zs, zn), h, 0.004, 36), kSegLarge));
 
   const double collar_r = neck + rng.Uniform(0.002, 0.0035), collar_h = rng.Uniform(0.01, 0.016);
-  a->Add("lotion_pump", Rev({{0.0, h - 0.006}, {collar_r, h - 0.006}, {collar_r, h + collar_h},
-                             {0.0, h + collar_h}},
-                            kSegLarge));
+  a->Add(
+      "lotion_pump",
+      Rev({{0.0, h - 0.006}, {collar_r, h - 0.006}, {collar_r, h + collar_h}, {0.0, h + collar_h}},
+          kSegLarge));
   const double stem_r = rng.Uniform(0.0035, 0.005), stem_len = rng.Uniform(0.02, 0.035);
   const double z_top = h + collar_h + stem_len;
-  a->Add("lotion_pump", Rev({{0.0, h + collar_h - 0.002}, {stem_r, h + collar_h - 0.002},
-                             {stem_r, z_top}, {0.0, z_top}},
+  a->Add("lotion_pump", Rev({{0.0, h + collar_h - 0.002},
+                             {stem_r, h + collar_h - 0.002},
+                             {stem_r, z_top},
+                             {0.0, z_top}},
                             kSegSmall));
   const double head_r = rng.Uniform(0.011, 0.015), head_h = rng.Uniform(0.012, 0.018);
   const double zh0 = z_top - 0.002, zh1 = zh0 + head_h;
-  a->Add("lotion_pump", Rev({{0.0, zh0}, {head_r, zh0}, {head_r, zh1 - 0.003},
-                             {head_r - 0.003, zh1}, {0.0, zh1}},
-                            kSegLarge));
+  a->Add("lotion_pump",
+         Rev({{0.0, zh0}, {head_r, zh0}, {head_r, zh1 - 0.003}, {head_r - 0.003, zh1}, {0.0, zh1}},
+             kSegLarge));
   // Nozzle: a short tube out along +x from the head, bending slightly down.
   const double zn0 = zh0 + 0.55 * head_h, len = rng.Uniform(0.025, 0.04);
   const V3 p0(0.0, 0.0, zn0), p3(head_r + len, 0.0, zn0 - 0.004);
@@ -401,16 +409,21 @@ void BuildSprayBottle(Rng& rng, Assembly* a) {
   a->Add("spray_body", Rev(SolidProfile(BottleRadius(r, neck, zs, zn), h, 0.004, 36), kSegLarge));
 
   // Spray head: screw collar, a block on top, and the tip on its front (+x).
-  a->Add("spray_nozzle", Rev({{0.0, h - 0.015}, {neck + 0.0035, h - 0.015},
-                              {neck + 0.0035, h + 0.004}, {0.0, h + 0.004}},
+  a->Add("spray_nozzle", Rev({{0.0, h - 0.015},
+                              {neck + 0.0035, h - 0.015},
+                              {neck + 0.0035, h + 0.004},
+                              {0.0, h + 0.004}},
                              kSegLarge));
   const double front = rng.Uniform(0.03, 0.045), head_h = rng.Uniform(0.035, 0.05);
   const double half_w = rng.Uniform(0.013, 0.017), back = 0.016;
   a->Add("spray_nozzle", Box(V3(0.5 * (front - back), 0.0, h + 0.5 * head_h),
                              V3(0.5 * (front + back), half_w, 0.5 * head_h)));
   const double zt = h + 0.7 * head_h;
-  a->Add("spray_nozzle", Rev({{0.0, front - 0.004}, {0.0055, front - 0.004}, {0.0055, front + 0.006},
-                              {0.004, front + 0.009}, {0.0, front + 0.009}},
+  a->Add("spray_nozzle", Rev({{0.0, front - 0.004},
+                              {0.0055, front - 0.004},
+                              {0.0055, front + 0.006},
+                              {0.004, front + 0.009},
+                              {0.0, front + 0.009}},
                              kSegSmall, Tr(0, 0, zt) * AlongX()));
   // Trigger: a lever hanging from the head's underside in front of the neck.
   const V3 p0(front - 0.010, 0.0, h + 0.006), p3(front - 0.002, 0.0, h - trigger_len);
@@ -419,20 +432,26 @@ void BuildSprayBottle(Rng& rng, Assembly* a) {
   SweepOptions opt;
   opt.exponent = 2.6;
   a->Add("spray_trigger",
-         MakeSweep(path, {V2(rng.Uniform(0.0028, 0.0038), rng.Uniform(0.007, 0.009))},
-                   V3::UnitY(), opt));
+         MakeSweep(path, {V2(rng.Uniform(0.0028, 0.0038), rng.Uniform(0.007, 0.009))}, V3::UnitY(),
+                   opt));
 }
 
 void BuildWineGlass(Rng& rng, Assembly* a) {
   const double base_r = rng.Uniform(0.03, 0.04), base_t = rng.Uniform(0.003, 0.005);
   const double stem_r = rng.Uniform(0.0032, 0.0045), stem_len = rng.Uniform(0.055, 0.09);
-  a->Add("glass_base", Rev({{0.0, 0.0}, {base_r, 0.0}, {base_r, 0.5 * base_t},
-                            {base_r - 0.003, base_t}, {stem_r + 0.006, base_t + 0.002},
-                            {stem_r + 0.002, base_t + 0.006}, {0.0, base_t + 0.006}},
+  a->Add("glass_base", Rev({{0.0, 0.0},
+                            {base_r, 0.0},
+                            {base_r, 0.5 * base_t},
+                            {base_r - 0.003, base_t},
+                            {stem_r + 0.006, base_t + 0.002},
+                            {stem_r + 0.002, base_t + 0.006},
+                            {0.0, base_t + 0.006}},
                            kSegLarge));
   const double z0 = base_t + stem_len;  // bottom of the bowl
-  a->Add("glass_stem", Rev({{0.0, base_t + 0.003}, {stem_r, base_t + 0.003},
-                            {stem_r, z0 + 0.004}, {0.0, z0 + 0.004}},
+  a->Add("glass_stem", Rev({{0.0, base_t + 0.003},
+                            {stem_r, base_t + 0.003},
+                            {stem_r, z0 + 0.004},
+                            {0.0, z0 + 0.004}},
                            kSegSmall));
   const double widest = rng.Uniform(0.038, 0.045), bowl_h = rng.Uniform(0.075, 0.105);
   const double rim = widest * rng.Uniform(0.78, 0.95), z_max = bowl_h * rng.Uniform(0.38, 0.5);
@@ -446,8 +465,8 @@ void BuildWineGlass(Rng& rng, Assembly* a) {
     return widest + (rim - widest) * s * s;
   };
   const double wall = rng.Uniform(0.0015, 0.0022), floor = rng.Uniform(0.009, 0.014);
-  a->Add("glass_bowl", Rev(HollowProfile(radius, bowl_h, wall, floor, 0.0, 28), kSegLarge,
-                           Tr(0, 0, z0)));
+  a->Add("glass_bowl",
+         Rev(HollowProfile(radius, bowl_h, wall, floor, 0.0, 28), kSegLarge, Tr(0, 0, z0)));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -503,12 +522,15 @@ void BuildHammer(Rng& rng, Assembly* a) {
   a->Add("hammer_handle", MakeSweep(path, sections, V3::UnitZ(), opt));
 
   // Head across the handle's end, along z: a round striking face above, a tapering claw below.
-  const double hw = rng.Uniform(0.022, 0.03);           // head size along x
+  const double hw = rng.Uniform(0.022, 0.03);            // head size along x
   const double head_half_y = rng.Uniform(0.010, 0.013);  // wider than the slim handle end
   const double xc = len - 0.5 * hw;
   const double face_r = rng.Uniform(0.0125, 0.016), face_len = rng.Uniform(0.05, 0.065);
-  a->Add("hammer_head", Rev({{0.0, -0.005}, {face_r, -0.005}, {face_r, face_len - 0.003},
-                             {face_r - 0.003, face_len}, {0.0, face_len}},
+  a->Add("hammer_head", Rev({{0.0, -0.005},
+                             {face_r, -0.005},
+                             {face_r, face_len - 0.003},
+                             {face_r - 0.003, face_len},
+                             {0.0, face_len}},
                             kSegSmall * 2, Tr(xc, 0, 0)));
   const double claw = rng.Uniform(0.045, 0.06);
   std::vector<Eigen::Vector2f> wedge = {
@@ -554,16 +576,25 @@ void BuildFlashlight(Rng& rng, Assembly* a) {
   // Switch button on top of the barrel.
   a->Add("flashlight_body", Box(V3(0.65 * lb, 0.0, rb), V3(0.006, 0.004, 0.0018)));
   const double rh = rb * rng.Uniform(1.3, 1.7), lh = rng.Uniform(0.03, 0.045);
-  a->Add("flashlight_head",
-         Rev({{0.0, lb - 0.004}, {rb * 1.03, lb - 0.004}, {rh, lb + 0.5 * lh}, {rh, lb + lh},
-              {rh - 0.0025, lb + lh}, {0.85 * rh, lb + lh - 0.002}, {0.0, lb + lh - 0.002}},
-             kSegLarge, AlongX()));
+  a->Add("flashlight_head", Rev({{0.0, lb - 0.004},
+                                 {rb * 1.03, lb - 0.004},
+                                 {rh, lb + 0.5 * lh},
+                                 {rh, lb + lh},
+                                 {rh - 0.0025, lb + lh},
+                                 {0.85 * rh, lb + lh - 0.002},
+                                 {0.0, lb + lh - 0.002}},
+                                kSegLarge, AlongX()));
 }
 
 void BuildPen(Rng& rng, Assembly* a) {
   const double rp = rng.Uniform(0.0038, 0.005), lp = rng.Uniform(0.12, 0.135);
-  a->Add("pen_body", Rev({{0.0, 0.0}, {rp - 0.0008, 0.0}, {rp, 0.0015}, {rp, lp - 0.016},
-                          {0.45 * rp, lp - 0.002}, {0.0007, lp}, {0.0, lp}},
+  a->Add("pen_body", Rev({{0.0, 0.0},
+                          {rp - 0.0008, 0.0},
+                          {rp, 0.0015},
+                          {rp, lp - 0.016},
+                          {0.45 * rp, lp - 0.002},
+                          {0.0007, lp},
+                          {0.0, lp}},
                          kSegSmall, AlongX()));
   // Cap over the writing end, with a clip on its top.
   const double rc = rp + rng.Uniform(0.0006, 0.001), lc = rng.Uniform(0.045, 0.06);
@@ -614,8 +645,11 @@ void BuildPowerDrill(Rng& rng, Assembly* a) {
   a->Add("drill_body", Rev(body, kSegLarge, AlongX()));
 
   const double rc = rng.Uniform(0.012, 0.017), lc = rng.Uniform(0.035, 0.05);
-  a->Add("drill_chuck", Rev({{0.0, lb - 0.004}, {rc, lb - 0.004}, {rc, lb + 0.6 * lc},
-                             {0.75 * rc, lb + lc}, {0.0, lb + lc}},
+  a->Add("drill_chuck", Rev({{0.0, lb - 0.004},
+                             {rc, lb - 0.004},
+                             {rc, lb + 0.6 * lc},
+                             {0.75 * rc, lb + lc},
+                             {0.0, lb + lc}},
                             kSegLarge, AlongX()));
   const double bit_r = rng.Uniform(0.002, 0.003), bit_len = rng.Uniform(0.03, 0.06);
   const double b0 = lb + lc - 0.003, b1 = lb + lc + bit_len;
@@ -628,13 +662,13 @@ void BuildPowerDrill(Rng& rng, Assembly* a) {
   const V3 g0(xg, 0.0, 0.0), g1 = g0 + lg * V3(-std::sin(rake), 0.0, -std::cos(rake));
   SweepOptions opt;
   opt.exponent = 2.4;
-  a->Add("drill_grip", MakeSweep(Segment(g0, g1, 10),
-                                 {V2(rng.Uniform(0.017, 0.022), rng.Uniform(0.013, 0.017))},
-                                 V3::UnitY(), opt));
+  a->Add("drill_grip",
+         MakeSweep(Segment(g0, g1, 10), {V2(rng.Uniform(0.017, 0.022), rng.Uniform(0.013, 0.017))},
+                   V3::UnitY(), opt));
   const double bh = rng.Uniform(0.03, 0.045);
-  a->Add("drill_battery", Box(V3(g1.x() + rng.Uniform(0.0, 0.015), 0.0, g1.z() + 0.008 - 0.5 * bh),
-                              V3(0.5 * rng.Uniform(0.08, 0.1), 0.5 * rng.Uniform(0.06, 0.075),
-                                 0.5 * bh)));
+  a->Add("drill_battery",
+         Box(V3(g1.x() + rng.Uniform(0.0, 0.015), 0.0, g1.z() + 0.008 - 0.5 * bh),
+             V3(0.5 * rng.Uniform(0.08, 0.1), 0.5 * rng.Uniform(0.06, 0.075), 0.5 * bh)));
 }
 
 void BuildHairDryer(Rng& rng, Assembly* a) {
@@ -649,9 +683,9 @@ void BuildHairDryer(Rng& rng, Assembly* a) {
   a->Add("dryer_body", Rev(body, kSegLarge, AlongX()));
 
   const double ln = rng.Uniform(0.04, 0.065), rn = r * rng.Uniform(0.45, 0.65);
-  a->Add("dryer_nozzle", Rev({{0.0, lb - 0.005}, {0.9 * r, lb - 0.005}, {rn, lb + ln},
-                              {0.0, lb + ln}},
-                             kSegLarge, AlongX()));
+  a->Add("dryer_nozzle",
+         Rev({{0.0, lb - 0.005}, {0.9 * r, lb - 0.005}, {rn, lb + ln}, {0.0, lb + ln}}, kSegLarge,
+             AlongX()));
 
   const double xh = lb * rng.Uniform(0.3, 0.45), rake = rng.Uniform(5.0, 20.0) * kDeg;
   const double lh = rng.Uniform(0.1, 0.13);
@@ -660,8 +694,9 @@ void BuildHairDryer(Rng& rng, Assembly* a) {
   const V2 sec(rng.Uniform(0.014, 0.018), rng.Uniform(0.012, 0.015));
   SweepOptions opt;
   opt.exponent = 2.4;
-  a->Add("dryer_handle", MakeSweep(path, RampSections(sec, 0.9 * sec, static_cast<int>(path.size())),
-                                   V3::UnitY(), opt));
+  a->Add("dryer_handle",
+         MakeSweep(path, RampSections(sec, 0.9 * sec, static_cast<int>(path.size())), V3::UnitY(),
+                   opt));
 }
 
 void BuildScissors(Rng& rng, Assembly* a) {
@@ -686,11 +721,12 @@ void BuildScissors(Rng& rng, Assembly* a) {
 
   // The blades are stacked in z and overlap by 0.1 t, so they fuse at the pivot.
   const double za = 0.45 * t, zb = -0.45 * t;
-  a->Add("scissors_blades",
-         geometry::MakeExtrudedPolygon(blade, static_cast<float>(1.1 * t), Tr(0, 0, za) * RotZ(open)));
+  a->Add("scissors_blades", geometry::MakeExtrudedPolygon(blade, static_cast<float>(1.1 * t),
+                                                          Tr(0, 0, za) * RotZ(open)));
   a->Add("scissors_blades", geometry::MakeExtrudedPolygon(mirrored, static_cast<float>(1.1 * t),
                                                           Tr(0, 0, zb) * RotZ(-open)));
-  a->Add("scissors_blades", geometry::MakeCylinder(0.0032f, static_cast<float>(2.6 * t), kSegSmall));
+  a->Add("scissors_blades",
+         geometry::MakeCylinder(0.0032f, static_cast<float>(2.6 * t), kSegSmall));
 
   // Finger loops, each joined to its blade by a shank; piece A's loop is below the axis.
   for (int piece = 0; piece < 2; ++piece) {
@@ -719,8 +755,9 @@ void BuildScissors(Rng& rng, Assembly* a) {
     const std::vector<V3> shank = CubicBezier(s0, s0 + 0.35 * d, s1 - 0.35 * d, s1, 10);
     SweepOptions shank_opt;
     a->Add("scissors_handles",
-           MakeSweep(shank, RampSections(V2(0.0035, 0.45 * t), V2(0.85 * rt, 0.85 * rz),
-                                         static_cast<int>(shank.size())),
+           MakeSweep(shank,
+                     RampSections(V2(0.0035, 0.45 * t), V2(0.85 * rt, 0.85 * rz),
+                                  static_cast<int>(shank.size())),
                      V3::UnitZ(), shank_opt));
   }
 }
@@ -731,9 +768,9 @@ void BuildScissors(Rng& rng, Assembly* a) {
 void BuildHeadphones(Rng& rng, Assembly* a) {
   const double rc = rng.Uniform(0.035, 0.045), tc = rng.Uniform(0.025, 0.035);
   const double span = rng.Uniform(0.075, 0.09);  // cup centre distance from the midplane
-  const std::vector<V2> cup = {{0.0, -0.5 * tc},          {rc - 0.006, -0.5 * tc},
-                               {rc, -0.5 * tc + 0.006},   {rc, 0.5 * tc - 0.004},
-                               {rc - 0.004, 0.5 * tc},    {0.0, 0.5 * tc}};
+  const std::vector<V2> cup = {{0.0, -0.5 * tc},        {rc - 0.006, -0.5 * tc},
+                               {rc, -0.5 * tc + 0.006}, {rc, 0.5 * tc - 0.004},
+                               {rc - 0.004, 0.5 * tc},  {0.0, 0.5 * tc}};
   a->Add("headphones_left_ear_cup", Rev(cup, kSegLarge, Tr(0, span, 0) * AlongY()));
   a->Add("headphones_right_ear_cup", Rev(cup, kSegLarge, Tr(0, -span, 0) * AlongY()));
 

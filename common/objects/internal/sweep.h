@@ -21,9 +21,9 @@
 namespace negrasp::objects::internal {
 
 struct SweepOptions {
-  int segments = 16;        // vertices around each section ring.
-  double exponent = 2.0;    // superellipse exponent of the section: 2 ellipse, 4 rounded box.
-  bool closed_loop = false; // join the last ring to the first (no caps).
+  int segments = 16;         // vertices around each section ring.
+  double exponent = 2.0;     // superellipse exponent of the section: 2 ellipse, 4 rounded box.
+  bool closed_loop = false;  // join the last ring to the first (no caps).
 };
 
 // Solid swept along `path` (>= 2 points, metres, no consecutive duplicates). The section at path
