@@ -37,6 +37,9 @@ x-negrasp-service: &negrasp-service
 services:
   parser:
     <<: *negrasp-service
+    # Rules by default. For an OpenAI-compatible LLM add --llm_base_url=http://HOST:8000/v1,
+    # --llm_model=... and --llm_flavor=vllm|llamacpp|ollama, and set NEGRASP_LLM_API_KEY in
+    # `environment` (never as a flag).
     command:
       - negrasp-parser
       - --listen=0.0.0.0:7101

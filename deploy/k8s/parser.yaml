@@ -37,7 +37,14 @@ spec:
           args:
             - --listen=0.0.0.0:7101
             - --metrics_listen=0.0.0.0:9101
-            - --flagfile=/etc/negrasp/common.flags
+            - --flagfile=/etc/negrasp/common.flags,/etc/negrasp/parser.flags
+          env:
+            - name: NEGRASP_LLM_API_KEY
+              valueFrom:
+                secretKeyRef:
+                  name: negrasp-llm
+                  key: api-key
+                  optional: true
           ports:
             - name: grpc
               containerPort: 7101

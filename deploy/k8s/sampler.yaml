@@ -7,7 +7,8 @@ metadata:
     app.kubernetes.io/name: negrasp-sampler
     app.kubernetes.io/part-of: negrasp
 spec:
-  replicas: 2
+  # No replicas: the HorizontalPodAutoscaler below owns the count (minReplicas 2), and a
+  # re-apply must not reset it.
   selector:
     matchLabels:
       app.kubernetes.io/name: negrasp-sampler
