@@ -6,13 +6,17 @@
 // resampling, churn, the unique count and final selection (contact-proxy geometry here; a real
 // FK FinalGeometryFn costs what it costs, in selection_ms). Scene: an object O of 2000 points
 // (sphere, r = 5 cm) and a forbidden region F of 2000 points (its upper cap), N 16, S 25.
-// torch runs with 1 intra-op thread (steering tensors are tiny).
+// torch runs with 1 intra-op thread (steering tensors are tiny). Wall-clock stage counters come
+// from SteeringDiagnostics; cpu_overhead_ms (thread CPU time of the request minus that of the
+// field) is the figure to quote on a shared machine.
 //
 //   build-*/bench/steering_bench [--benchmark_filter=Overhead]
 #include <benchmark/benchmark.h>
+#include <time.h>
 #include <torch/torch.h>
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "common/steering/gaussian_flow.h"
@@ -78,6 +82,31 @@ struct Scene {
   GaussianTarget b = Target({{0.02f, 0, 0.045f}, {0, 0.02f, 0.045f}, {0, 0, kRadius}});
 };
 
+// Thread CPU seconds: robust to other processes competing for the 2 cores, unlike wall time.
+double ThreadCpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Wraps the closed-form field and books its CPU time, so the benchmark can subtract it.
+class CpuTimedField : public VelocityField {
+ public:
+  explicit CpuTimedField(std::unique_ptr<GaussianFlowField> inner) : inner_(std::move(inner)) {}
+  absl::StatusOr<VelocityBatch> Velocity(const at::Tensor& x, float t, const at::Tensor& rows_a,
+                                         const at::Tensor& rows_b) override {
+    const double start = ThreadCpuSeconds();
+    auto out = inner_->Velocity(x, t, rows_a, rows_b);
+    cpu_s_ += ThreadCpuSeconds() - start;
+    return out;
+  }
+  double cpu_s() const { return cpu_s_; }
+
+ private:
+  std::unique_ptr<GaussianFlowField> inner_;
+  double cpu_s_ = 0.0;
+};
+
 const Scene& GetScene() {
   static const Scene* scene = new Scene();
   return *scene;
@@ -89,12 +118,15 @@ void BM_SteeringOverhead(benchmark::State& state) {
   SteeringConfig config = ConfigForMode(mode);
   const FinalGeometryFn geometry_fn = MakeContactProxyGeometryFn(scene.forbidden, scene.object);
   StageTimings sum;
-  double fire = 0.0;
+  double fire = 0.0, cpu_total_s = 0.0, cpu_model_s = 0.0;
   int64_t rows_b = 0;
   for (auto _ : state) {
-    auto field = *GaussianFlowField::Create(scene.a, scene.b);
+    CpuTimedField field(*GaussianFlowField::Create(scene.a, scene.b));
+    const double cpu_start = ThreadCpuSeconds();
     auto r =
-        RunSteeredSampler(*field, config, scene.codec, scene.forbidden, scene.object, geometry_fn);
+        RunSteeredSampler(field, config, scene.codec, scene.forbidden, scene.object, geometry_fn);
+    cpu_total_s += ThreadCpuSeconds() - cpu_start;
+    cpu_model_s += field.cpu_s();
     if (!r.ok()) {
       state.SkipWithError(std::string(r.status().message()).c_str());
       return;
@@ -121,6 +153,7 @@ void BM_SteeringOverhead(benchmark::State& state) {
   state.counters["resampling_ms"] = ms(sum.resampling_s);
   state.counters["integration_ms"] = ms(sum.integration_s);
   state.counters["selection_ms"] = ms(sum.selection_s);
+  state.counters["cpu_overhead_ms"] = ms(cpu_total_s - cpu_model_s);
   state.counters["fire_rate"] = benchmark::Counter(fire / (n * config.num_steps));
   state.counters["rows_b"] = benchmark::Counter(static_cast<double>(rows_b) / n);
   state.SetLabel(std::string(SteeringModeName(mode)));
