@@ -190,8 +190,38 @@ MeshCollider::~MeshCollider() = default;
 
 bool MeshCollider::Contains(const Eigen::Vector3d& point) const {
   if (!watertight_) return false;
-  // Three rays in generic directions, majority vote, so that a ray grazing an edge or a vertex
-  // cannot flip the answer on its own.
+  // Ray parity, three rays in generic directions, majority vote, so that a ray grazing an edge
+  // or a vertex (counted twice or not at all) cannot flip the answer on its own. Each ray is a
+  // 1-nm capsule through the BVH: fcl::collide records one contact per crossed triangle.
+  static const Eigen::Vector3d kDirections[3] = {
+      Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized(),
+      Eigen::Vector3d(-0.6123, 0.2311, 0.7561).normalized(),
+      Eigen::Vector3d(0.1379, -0.8711, -0.4713).normalized()};
+  const Aabb box = BoundingBox(mesh_);
+  const Eigen::Vector3d lo = box.min.cast<double>(), hi = box.max.cast<double>();
+  if ((point.array() < lo.array()).any() || (point.array() > hi.array()).any()) return false;
+  const double length = 2.0 * (hi - lo).norm() + 1e-3;
+  fcl::CollisionObjectd mesh_object(impl_->bvh, fcl::Transform3d::Identity());
+  auto ray = std::make_shared<fcl::Capsuled>(1e-9, length);
+  int inside_votes = 0;
+  for (const auto& d : kDirections) {
+    fcl::Transform3d pose = fcl::Transform3d::Identity();
+    pose.linear() =
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
+    pose.translation() = point + 0.5 * length * d;
+    fcl::CollisionObjectd ray_object(ray, pose);
+    fcl::CollisionRequestd request(/*num_max_contacts=*/std::numeric_limits<int>::max(),
+                                   /*enable_contact=*/false);
+    fcl::CollisionResultd result;
+    fcl::collide(&mesh_object, &ray_object, request, result);
+    inside_votes += static_cast<int>(result.numContacts() % 2);
+  }
+  return inside_votes >= 2;
+}
+
+// Brute-force reference of Contains, for tests.
+bool MeshCollider::ContainsBruteForce(const Eigen::Vector3d& point) const {
+  if (!watertight_) return false;
   static const Eigen::Vector3d kDirections[3] = {
       Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized(),
       Eigen::Vector3d(-0.6123, 0.2311, 0.7561).normalized(),

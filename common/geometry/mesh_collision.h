@@ -66,6 +66,8 @@ class MeshCollider {
 
   // Ray-parity point-in-mesh test (meaningful for watertight meshes; false otherwise).
   bool Contains(const Eigen::Vector3d& point) const;
+  // The same test by brute force over all triangles (reference for tests; O(faces)).
+  bool ContainsBruteForce(const Eigen::Vector3d& point) const;
   bool watertight() const { return watertight_; }
   const TriangleMesh& mesh() const { return mesh_; }
 

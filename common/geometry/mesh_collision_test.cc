@@ -98,5 +98,31 @@ TEST(MeshColliderStandalone, SphereMeshDistanceMatchesAnalytic) {
   EXPECT_NEAR((*c)->Distance(side), 0.02, 2e-4);  // facets sit slightly inside the sphere
 }
 
+TEST(MeshColliderStandalone, ContainsAgreesWithBruteForceAndGeometry) {
+  auto c = MeshCollider::Create(MakeTorus(0.05f, 0.02f, 48, 24));
+  ASSERT_TRUE(c.ok());
+  uint64_t state = 12345;
+  auto uniform = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  int inside = 0, checked = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Eigen::Vector3d p(0.16 * uniform() - 0.08, 0.16 * uniform() - 0.08,
+                            0.06 * uniform() - 0.03);
+    // Distance from the tube's centre circle; skip points within 1 mm of the surface, where
+    // the tessellation and the analytic torus disagree.
+    const double ring = std::hypot(std::hypot(p.x(), p.y()) - 0.05, p.z());
+    if (std::abs(ring - 0.02) < 1e-3) continue;
+    ++checked;
+    const bool expected = ring < 0.02;
+    inside += expected;
+    EXPECT_EQ((*c)->Contains(p), expected) << p.transpose();
+    EXPECT_EQ((*c)->ContainsBruteForce(p), expected) << p.transpose();
+  }
+  EXPECT_GT(inside, 20);
+  EXPECT_GT(checked, 300);
+}
+
 }  // namespace
 }  // namespace negrasp::geometry

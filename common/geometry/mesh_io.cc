@@ -79,11 +79,11 @@ enum class PlyType { kInt8, kUInt8, kInt16, kUInt16, kInt32, kUInt32, kFloat32, 
 
 bool ParsePlyType(absl::string_view s, PlyType* t) {
   static const std::pair<const char*, PlyType> kTypes[] = {
-      {"char", PlyType::kInt8},     {"int8", PlyType::kInt8},     {"uchar", PlyType::kUInt8},
-      {"uint8", PlyType::kUInt8},   {"short", PlyType::kInt16},   {"int16", PlyType::kInt16},
-      {"ushort", PlyType::kUInt16}, {"uint16", PlyType::kUInt16}, {"int", PlyType::kInt32},
-      {"int32", PlyType::kInt32},   {"uint", PlyType::kUInt32},   {"uint32", PlyType::kUInt32},
-      {"float", PlyType::kFloat32}, {"float32", PlyType::kFloat32}, {"double", PlyType::kFloat64},
+      {"char", PlyType::kInt8},      {"int8", PlyType::kInt8},       {"uchar", PlyType::kUInt8},
+      {"uint8", PlyType::kUInt8},    {"short", PlyType::kInt16},     {"int16", PlyType::kInt16},
+      {"ushort", PlyType::kUInt16},  {"uint16", PlyType::kUInt16},   {"int", PlyType::kInt32},
+      {"int32", PlyType::kInt32},    {"uint", PlyType::kUInt32},     {"uint32", PlyType::kUInt32},
+      {"float", PlyType::kFloat32},  {"float32", PlyType::kFloat32}, {"double", PlyType::kFloat64},
       {"float64", PlyType::kFloat64}};
   for (const auto& [name, type] : kTypes) {
     if (s == name) {
@@ -97,17 +97,13 @@ bool ParsePlyType(absl::string_view s, PlyType* t) {
 int PlyTypeSize(PlyType t) {
   switch (t) {
     case PlyType::kInt8:
-    case PlyType::kUInt8:
-      return 1;
+    case PlyType::kUInt8: return 1;
     case PlyType::kInt16:
-    case PlyType::kUInt16:
-      return 2;
+    case PlyType::kUInt16: return 2;
     case PlyType::kInt32:
     case PlyType::kUInt32:
-    case PlyType::kFloat32:
-      return 4;
-    case PlyType::kFloat64:
-      return 8;
+    case PlyType::kFloat32: return 4;
+    case PlyType::kFloat64: return 8;
   }
   return 1;
 }
@@ -127,6 +123,13 @@ struct PlyElement {
   std::vector<PlyProperty> properties;
 };
 
+template <typename T>
+double Load(const char* p) {
+  T v;
+  std::memcpy(&v, p, sizeof(T));
+  return static_cast<double>(v);
+}
+
 // Reads scalar values from the data section, ASCII or binary little-endian.
 class PlyReader {
  public:
@@ -140,14 +143,14 @@ class PlyReader {
       const char* p = data_.data() + pos_;
       pos_ += size;
       switch (type) {
-        case PlyType::kInt8: { int8_t v; std::memcpy(&v, p, 1); *value = v; break; }
-        case PlyType::kUInt8: { uint8_t v; std::memcpy(&v, p, 1); *value = v; break; }
-        case PlyType::kInt16: { int16_t v; std::memcpy(&v, p, 2); *value = v; break; }
-        case PlyType::kUInt16: { uint16_t v; std::memcpy(&v, p, 2); *value = v; break; }
-        case PlyType::kInt32: { int32_t v; std::memcpy(&v, p, 4); *value = v; break; }
-        case PlyType::kUInt32: { uint32_t v; std::memcpy(&v, p, 4); *value = v; break; }
-        case PlyType::kFloat32: { float v; std::memcpy(&v, p, 4); *value = v; break; }
-        case PlyType::kFloat64: { double v; std::memcpy(&v, p, 8); *value = v; break; }
+        case PlyType::kInt8: *value = Load<int8_t>(p); break;
+        case PlyType::kUInt8: *value = Load<uint8_t>(p); break;
+        case PlyType::kInt16: *value = Load<int16_t>(p); break;
+        case PlyType::kUInt16: *value = Load<uint16_t>(p); break;
+        case PlyType::kInt32: *value = Load<int32_t>(p); break;
+        case PlyType::kUInt32: *value = Load<uint32_t>(p); break;
+        case PlyType::kFloat32: *value = Load<float>(p); break;
+        case PlyType::kFloat64: *value = Load<double>(p); break;
       }
       return absl::OkStatus();
     }
@@ -164,7 +167,8 @@ class PlyReader {
       return Invalid(name_, absl::StrCat("malformed number '", token, "'"));
     }
     if (IsIntegral(type) && std::isfinite(*value) && *value != std::floor(*value)) {
-      return Invalid(name_, absl::StrCat("non-integer value '", token, "' for an integer property"));
+      return Invalid(name_,
+                     absl::StrCat("non-integer value '", token, "' for an integer property"));
     }
     return absl::OkStatus();
   }
@@ -272,14 +276,15 @@ absl::StatusOr<PlyData> ParsePly(absl::string_view bytes, const std::string& nam
     const bool is_vertex = el.name == "vertex";
     const bool is_face = el.name == "face";
     if (is_vertex && el.count > limits.max_vertices) {
-      return Invalid(name, absl::StrCat(el.count, " vertices exceed the limit of ",
-                                        limits.max_vertices));
+      return Invalid(name,
+                     absl::StrCat(el.count, " vertices exceed the limit of ", limits.max_vertices));
     }
     if (is_face && el.count > limits.max_faces) {
       return Invalid(name, absl::StrCat(el.count, " faces exceed the limit of ", limits.max_faces));
     }
     // Never reserve more items than the remaining bytes could hold.
-    const int64_t reservable = std::min<int64_t>(el.count, static_cast<int64_t>(reader.remaining()));
+    const int64_t reservable =
+        std::min<int64_t>(el.count, static_cast<int64_t>(reader.remaining()));
     int ix = -1, iy = -1, iz = -1, inx = -1, iny = -1, inz = -1, ilabel = -1, iindices = -1;
     for (int p = 0; p < static_cast<int>(el.properties.size()); ++p) {
       const std::string& n = el.properties[p].name;
@@ -428,13 +433,15 @@ class PlyWriter {
   bool binary_;
 };
 
-std::string PlyMeshBytes(const TriangleMesh& mesh, const std::vector<Eigen::Matrix<uint8_t, 3, 1>>* colors,
+std::string PlyMeshBytes(const TriangleMesh& mesh,
+                         const std::vector<Eigen::Matrix<uint8_t, 3, 1>>* colors,
                          PlyFormat format) {
   PlyWriter w(format);
   std::vector<std::string> lines = {absl::StrCat("element vertex ", mesh.vertices.size()),
                                     "property float x", "property float y", "property float z"};
   if (colors) {
-    lines.insert(lines.end(), {"property uchar red", "property uchar green", "property uchar blue"});
+    lines.insert(lines.end(),
+                 {"property uchar red", "property uchar green", "property uchar blue"});
   }
   lines.push_back(absl::StrCat("element face ", mesh.triangles.size()));
   lines.push_back("property list uchar int vertex_indices");
@@ -491,12 +498,15 @@ absl::StatusOr<ObjData> ParseObj(absl::string_view text, const std::string& name
     }
     const size_t sp = line.find_first_of(" \t");
     const absl::string_view key = line.substr(0, sp);
-    const absl::string_view rest =
-        sp == absl::string_view::npos ? absl::string_view() : absl::StripAsciiWhitespace(line.substr(sp));
+    const absl::string_view rest = sp == absl::string_view::npos
+                                       ? absl::string_view()
+                                       : absl::StripAsciiWhitespace(line.substr(sp));
     auto where = [&]() { return absl::StrCat("line ", line_no); };
     if (key == "v" || key == "vn") {
-      std::vector<absl::string_view> tok = absl::StrSplit(rest, absl::ByAnyChar(" \t"), absl::SkipEmpty());
-      if (tok.size() < 3) return Invalid(name, absl::StrCat(where(), ": '", key, "' needs 3 numbers"));
+      std::vector<absl::string_view> tok =
+          absl::StrSplit(rest, absl::ByAnyChar(" \t"), absl::SkipEmpty());
+      if (tok.size() < 3)
+        return Invalid(name, absl::StrCat(where(), ": '", key, "' needs 3 numbers"));
       Eigen::Vector3f v;
       for (int k = 0; k < 3; ++k) {
         double x;
@@ -506,8 +516,8 @@ absl::StatusOr<ObjData> ParseObj(absl::string_view text, const std::string& name
         v[k] = static_cast<float>(x);
       }
       if (!v.allFinite()) {
-        return Invalid(name, absl::StrCat(where(), ": ", key == "v" ? "vertex" : "normal",
-                                          " is not finite"));
+        return Invalid(
+            name, absl::StrCat(where(), ": ", key == "v" ? "vertex" : "normal", " is not finite"));
       }
       if (key == "v") {
         if (static_cast<int64_t>(d.vertices.size()) >= limits.max_vertices) {
@@ -519,7 +529,8 @@ absl::StatusOr<ObjData> ParseObj(absl::string_view text, const std::string& name
       }
     } else if (key == "f" || key == "p") {
       poly.clear();
-      for (absl::string_view tok : absl::StrSplit(rest, absl::ByAnyChar(" \t"), absl::SkipEmpty())) {
+      for (absl::string_view tok :
+           absl::StrSplit(rest, absl::ByAnyChar(" \t"), absl::SkipEmpty())) {
         const absl::string_view first = tok.substr(0, tok.find('/'));
         int64_t idx;
         if (!absl::SimpleAtoi(first, &idx) || idx == 0) {
@@ -534,7 +545,8 @@ absl::StatusOr<ObjData> ParseObj(absl::string_view text, const std::string& name
         poly.push_back(static_cast<int>(resolved));
       }
       if (key == "f") {
-        if (poly.size() < 3) return Invalid(name, absl::StrCat(where(), ": face with < 3 vertices"));
+        if (poly.size() < 3)
+          return Invalid(name, absl::StrCat(where(), ": face with < 3 vertices"));
         for (size_t k = 1; k + 1 < poly.size(); ++k) {
           if (static_cast<int64_t>(d.triangles.size()) >= limits.max_faces) {
             return Invalid(name, absl::StrCat("faces exceed the limit of ", limits.max_faces));
@@ -718,8 +730,8 @@ absl::Status WriteColoredMeshPly(const std::string& path, const ColoredMesh& mes
                                  PlyFormat format) {
   RETURN_IF_ERROR(ValidateMesh(mesh.mesh));
   if (mesh.colors.size() != mesh.mesh.vertices.size()) {
-    return absl::InvalidArgumentError(absl::StrCat(mesh.colors.size(), " colours for ",
-                                                   mesh.mesh.vertices.size(), " vertices"));
+    return absl::InvalidArgumentError(
+        absl::StrCat(mesh.colors.size(), " colours for ", mesh.mesh.vertices.size(), " vertices"));
   }
   return WriteFileBytes(path, PlyMeshBytes(mesh.mesh, &mesh.colors, format));
 }
@@ -757,8 +769,8 @@ absl::StatusOr<PointCloud> ParsePointCloudObj(const std::string& text, const std
 absl::StatusOr<PointCloud> ReadPointCloud(const std::string& path, const ReadLimits& limits) {
   const std::string ext = Extension(path);
   if (ext != "ply" && ext != "obj") {
-    return absl::InvalidArgumentError(absl::StrCat(path, ": unknown point cloud extension '", ext,
-                                                   "'"));
+    return absl::InvalidArgumentError(
+        absl::StrCat(path, ": unknown point cloud extension '", ext, "'"));
   }
   ASSIGN_OR_RETURN(std::string bytes, ReadFileBytes(path));
   if (ext == "ply") return ParsePointCloudPly(bytes, path, limits);
@@ -809,8 +821,8 @@ absl::Status WritePointCloud(const std::string& path, const PointCloud& cloud) {
   const std::string ext = Extension(path);
   if (ext == "ply") return WritePointCloudPly(path, cloud);
   if (ext == "obj") return WritePointCloudObj(path, cloud);
-  return absl::InvalidArgumentError(absl::StrCat(path, ": unknown point cloud extension '", ext,
-                                                 "'"));
+  return absl::InvalidArgumentError(
+      absl::StrCat(path, ": unknown point cloud extension '", ext, "'"));
 }
 
 }  // namespace negrasp::geometry

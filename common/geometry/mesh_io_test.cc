@@ -12,17 +12,16 @@ namespace {
 
 std::string TempPath(const std::string& name) {
   const char* dir = std::getenv("TEST_TMPDIR");
-  return std::string(dir ? dir : "/tmp") + "/negrasp_geometry_" + std::to_string(::getpid()) +
-         "_" + name;
+  return std::string(dir ? dir : "/tmp") + "/negrasp_geometry_" + std::to_string(::getpid()) + "_" +
+         name;
 }
 
 TriangleMesh LabelledMug() {
   TriangleMesh body = MakeCylinder(0.04f, 0.1f, 24);
   SetAllFaceLabels(&body, 0, "mug_body");
-  TriangleMesh handle =
-      MakeTorusSegment(0.03f, 0.006f, -1.5f, 1.5f, 12, 8,
-                       Eigen::Translation3f(0.04f, 0, 0) *
-                           Eigen::AngleAxisf(1.5707963f, Eigen::Vector3f::UnitX()));
+  TriangleMesh handle = MakeTorusSegment(
+      0.03f, 0.006f, -1.5f, 1.5f, 12, 8,
+      Eigen::Translation3f(0.04f, 0, 0) * Eigen::AngleAxisf(1.5707963f, Eigen::Vector3f::UnitX()));
   SetAllFaceLabels(&handle, 1, "mug_handle");
   return MergeMeshes({body, handle});
 }
@@ -45,9 +44,10 @@ TEST(MeshIoTest, MeshRoundTripsInEveryFormat) {
     SCOPED_TRACE(name);
     const std::string path = TempPath(name);
     const std::string n(name);
-    absl::Status w = n == "mug.obj"        ? WriteMeshObj(path, mug)
-                     : n == "mug_ascii.ply" ? WriteMeshPly(path, mug, PlyFormat::kAscii)
-                                            : WriteMeshPly(path, mug, PlyFormat::kBinaryLittleEndian);
+    absl::Status w = n == "mug.obj" ? WriteMeshObj(path, mug)
+                     : n == "mug_ascii.ply"
+                         ? WriteMeshPly(path, mug, PlyFormat::kAscii)
+                         : WriteMeshPly(path, mug, PlyFormat::kBinaryLittleEndian);
     ASSERT_TRUE(w.ok()) << w;
     absl::StatusOr<TriangleMesh> back = ReadMesh(path);
     ASSERT_TRUE(back.ok()) << back.status();

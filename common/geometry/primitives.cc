@@ -129,7 +129,8 @@ TriangleMesh MakeRevolution(const std::vector<Eigen::Vector2f>& profile_rz, int 
   start_cap = Eigen::Vector3f(0.f, 0.f, profile[first > 0 ? first - 1 : first].y());
   end_cap = Eigen::Vector3f(0.f, 0.f, profile[last < profile.size() ? last : last - 1].y());
   std::vector<std::vector<Eigen::Vector3f>> rings;
-  for (size_t i = first; i < last; ++i) rings.push_back(Circle(profile[i].x(), profile[i].y(), segments));
+  for (size_t i = first; i < last; ++i)
+    rings.push_back(Circle(profile[i].x(), profile[i].y(), segments));
   return Finish(BuildRingMesh(rings, false, start_cap, end_cap), transform);
 }
 
@@ -145,7 +146,8 @@ TriangleMesh MakeFrustum(float bottom_radius, float top_radius, float height, in
     // Cone apex at the bottom: one ring at the top, pole at the bottom.
     return MakeRevolution({{0.f, -h}, {top_radius, h}}, segments, transform);
   }
-  if (top_radius <= 0.f) return MakeRevolution({{bottom_radius, -h}, {0.f, h}}, segments, transform);
+  if (top_radius <= 0.f)
+    return MakeRevolution({{bottom_radius, -h}, {0.f, h}}, segments, transform);
   return MakeRevolution({{bottom_radius, -h}, {top_radius, h}}, segments, transform);
 }
 
@@ -220,7 +222,8 @@ TriangleMesh MakeTorusSegment(float major, float minor, float begin, float end, 
   minor_segments = std::max(minor_segments, 3);
   std::vector<std::vector<Eigen::Vector3f>> rings(major_segments + 1);
   for (int i = 0; i <= major_segments; ++i) {
-    const float u = begin + (end - begin) * static_cast<float>(i) / static_cast<float>(major_segments);
+    const float u =
+        begin + (end - begin) * static_cast<float>(i) / static_cast<float>(major_segments);
     for (int j = 0; j < minor_segments; ++j) {
       const float v = 2.f * kPi * static_cast<float>(j) / static_cast<float>(minor_segments);
       const float rr = major + minor * std::cos(v);
@@ -252,8 +255,10 @@ TriangleMesh MakeTube(const std::vector<Eigen::Vector3f>& path, float radius, in
   for (int i = 0; i < n; ++i) {
     if (i > 0) {
       Eigen::Vector3f projected = normal - normal.dot(tangents[i]) * tangents[i];
-      if (projected.squaredNorm() > 1e-12f) normal = projected.normalized();
-      else normal = tangents[i].unitOrthogonal();
+      if (projected.squaredNorm() > 1e-12f)
+        normal = projected.normalized();
+      else
+        normal = tangents[i].unitOrthogonal();
     }
     const Eigen::Vector3f binormal = tangents[i].cross(normal);
     for (int j = 0; j < segments; ++j) {

@@ -35,8 +35,8 @@ TEST(PrimitivesTest, AllPrimitivesAreClosedWithTheRightVolume) {
   ExpectClosedSolid(MakeSphere(0.05f, 32, 64), 4.0 / 3 * kPi * 1.25e-4, 0.01, "sphere");
   ExpectClosedSolid(MakeEllipsoid({0.05f, 0.03f, 0.02f}, 32, 64), 4.0 / 3 * kPi * 3e-5, 0.01,
                     "ellipsoid");
-  ExpectClosedSolid(MakeCapsule(0.01f, 0.045f, 16, 64),
-                    kPi * 1e-4 * 0.045 + 4.0 / 3 * kPi * 1e-6, 0.01, "capsule");
+  ExpectClosedSolid(MakeCapsule(0.01f, 0.045f, 16, 64), kPi * 1e-4 * 0.045 + 4.0 / 3 * kPi * 1e-6,
+                    0.01, "capsule");
   ExpectClosedSolid(MakeCapsule(0.01f, 0.f, 16, 64), 4.0 / 3 * kPi * 1e-6, 0.01, "zero capsule");
   ExpectClosedSolid(MakeTorus(0.03f, 0.006f, 64, 32), 2 * kPi * kPi * 0.03 * 0.006 * 0.006, 0.01,
                     "torus");
@@ -44,19 +44,17 @@ TEST(PrimitivesTest, AllPrimitivesAreClosedWithTheRightVolume) {
                     kPi * kPi * 0.03 * 0.006 * 0.006, 0.01, "torus segment");
   ExpectClosedSolid(MakeTube({{0, 0, 0}, {0, 0, 0.1f}, {0.05f, 0, 0.15f}}, 0.005f, 32),
                     kPi * 2.5e-5 * (0.1 + std::sqrt(0.005)), 0.05, "tube");
-  ExpectClosedSolid(MakeRevolution({{0.f, 0.f}, {0.03f, 0.f}, {0.03f, 0.1f}, {0.01f, 0.12f},
-                                    {0.01f, 0.14f}},
-                                   64),
-                    kPi * (0.03 * 0.03 * 0.1 +
-                           0.02 / 3 * (0.03 * 0.03 + 0.03 * 0.01 + 0.01 * 0.01) +
-                           0.01 * 0.01 * 0.02),
-                    0.005, "bottle lathe");
+  ExpectClosedSolid(
+      MakeRevolution({{0.f, 0.f}, {0.03f, 0.f}, {0.03f, 0.1f}, {0.01f, 0.12f}, {0.01f, 0.14f}}, 64),
+      kPi * (0.03 * 0.03 * 0.1 + 0.02 / 3 * (0.03 * 0.03 + 0.03 * 0.01 + 0.01 * 0.01) +
+             0.01 * 0.01 * 0.02),
+      0.005, "bottle lathe");
 }
 
 TEST(PrimitivesTest, ExtrudedNonConvexPolygon) {
   // An L shape (area 3 unit squares of 1 cm), given clockwise on purpose.
-  std::vector<Eigen::Vector2f> l = {{0, 0}, {0, 0.02f}, {0.01f, 0.02f}, {0.01f, 0.01f},
-                                    {0.02f, 0.01f}, {0.02f, 0}};
+  std::vector<Eigen::Vector2f> l = {{0, 0},         {0, 0.02f},     {0.01f, 0.02f},
+                                    {0.01f, 0.01f}, {0.02f, 0.01f}, {0.02f, 0}};
   TriangleMesh m = MakeExtrudedPolygon(l, 0.004f);
   ExpectClosedSolid(m, 3e-4 * 0.004, 1e-4, "L prism");
   EXPECT_EQ(m.triangles.size(), 2u * 4 + 2u * 6);

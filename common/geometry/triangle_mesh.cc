@@ -20,14 +20,14 @@ absl::Status ValidateLabels(const std::vector<int>& labels, size_t expected,
                             const std::vector<std::string>& names, const char* what) {
   if (labels.empty()) return absl::OkStatus();
   if (labels.size() != expected) {
-    return absl::InvalidArgumentError(absl::StrCat(what, " labels: ", labels.size(),
-                                                   " labels for ", expected, " elements"));
+    return absl::InvalidArgumentError(
+        absl::StrCat(what, " labels: ", labels.size(), " labels for ", expected, " elements"));
   }
   if (names.empty()) return absl::OkStatus();
   for (size_t i = 0; i < labels.size(); ++i) {
     if (labels[i] < -1 || labels[i] >= static_cast<int>(names.size())) {
-      return absl::InvalidArgumentError(absl::StrCat(what, " label ", labels[i], " at ", i,
-                                                     " outside [-1, ", names.size(), ")"));
+      return absl::InvalidArgumentError(
+          absl::StrCat(what, " label ", labels[i], " at ", i, " outside [-1, ", names.size(), ")"));
     }
   }
   return absl::OkStatus();
@@ -50,8 +50,8 @@ absl::Status ValidateMesh(const TriangleMesh& mesh) {
     for (int k = 0; k < 3; ++k) {
       const int idx = mesh.triangles[t][k];
       if (idx < 0 || idx >= n) {
-        return absl::InvalidArgumentError(absl::StrCat("mesh triangle ", t, " index ", idx,
-                                                       " outside [0, ", n, ")"));
+        return absl::InvalidArgumentError(
+            absl::StrCat("mesh triangle ", t, " index ", idx, " outside [0, ", n, ")"));
       }
     }
   }
@@ -66,8 +66,8 @@ absl::Status ValidatePointCloud(const PointCloud& cloud) {
   }
   if (!cloud.normals.empty()) {
     if (cloud.normals.size() != cloud.points.size()) {
-      return absl::InvalidArgumentError(absl::StrCat(cloud.normals.size(), " normals for ",
-                                                     cloud.points.size(), " points"));
+      return absl::InvalidArgumentError(
+          absl::StrCat(cloud.normals.size(), " normals for ", cloud.points.size(), " points"));
     }
     for (size_t i = 0; i < cloud.normals.size(); ++i) {
       if (!Finite(cloud.normals[i])) {

@@ -84,7 +84,7 @@ TEST(TriangleMeshTest, MergeRemapsLabelsByName) {
   TriangleMesh b = MakeBox({0.05f, 0.05f, 0.05f});
   SetAllFaceLabels(&b, 1, "mug_handle");
   TriangleMesh c = MakeBox({0.02f, 0.02f, 0.02f});
-  SetAllFaceLabels(&c, 0, "mug_handle");  // same name, different local label
+  SetAllFaceLabels(&c, 0, "mug_handle");            // same name, different local label
   TriangleMesh d = MakeBox({0.01f, 0.01f, 0.01f});  // unlabelled
   TriangleMesh merged = MergeMeshes({a, b, c, d});
   ASSERT_TRUE(ValidateMesh(merged).ok()) << ValidateMesh(merged);
@@ -104,7 +104,8 @@ TEST(TriangleMeshTest, WeldJoinsSplitSeams) {
   TriangleMesh split;
   for (const auto& f : m.triangles) {
     const int base = static_cast<int>(split.vertices.size());
-    for (int k = 0; k < 3; ++k) split.vertices.push_back(m.vertices[f[k]] + Eigen::Vector3f::Constant(1e-8f));
+    for (int k = 0; k < 3; ++k)
+      split.vertices.push_back(m.vertices[f[k]] + Eigen::Vector3f::Constant(1e-8f));
     split.triangles.emplace_back(base, base + 1, base + 2);
   }
   EXPECT_FALSE(IsWatertight(split));

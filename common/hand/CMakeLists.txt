@@ -25,3 +25,7 @@ negrasp_test(NAME shadow_hand_test
 negrasp_test(NAME hand_object_test
   SOURCES hand_object_test.cc
   DEPS negrasp_hand_object)
+
+negrasp_benchmark(NAME hand_bench
+  SOURCES hand_bench.cc
+  DEPS negrasp_hand negrasp_hand_object)

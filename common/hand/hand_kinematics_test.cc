@@ -195,7 +195,8 @@ TEST(HandShapesTest, PosedMeshIsWatertightPerLinkAndLabelled) {
   std::array<float, kPoseDim> pose{};
   pose[0] = 0.1f;
   pose[4] = 0.5f;
-  for (int j = 0; j < kNumJoints; ++j) pose[kJointOffset + j] = static_cast<float>(CanonicalJoints()[j]);
+  for (int j = 0; j < kNumJoints; ++j)
+    pose[kJointOffset + j] = static_cast<float>(CanonicalJoints()[j]);
   const geometry::TriangleMesh mesh = hand.PosedMesh(pose.data());
   ASSERT_TRUE(geometry::ValidateMesh(mesh).ok());
   ASSERT_EQ(mesh.part_names.size(), static_cast<size_t>(kNumLinks));
@@ -215,7 +216,8 @@ TEST(HandShapesTest, PosedMeshIsWatertightPerLinkAndLabelled) {
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
     if (mesh.face_labels[t] == kFfProximal) ff.triangles.push_back(mesh.triangles[t]);
   }
-  EXPECT_NEAR(geometry::SignedVolume(ff), kPi * 1e-4 * 0.045 + 4.0 / 3 * kPi * 1e-6, 0.05 * 1.83e-5);
+  EXPECT_NEAR(geometry::SignedVolume(ff), kPi * 1e-4 * 0.045 + 4.0 / 3 * kPi * 1e-6,
+              0.05 * 1.83e-5);
 }
 
 TEST(HandPoseTest, ClampAndNormalise) {

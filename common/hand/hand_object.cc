@@ -29,8 +29,8 @@ PosedShapes PoseCollisionShapes(const double* pose28) {
   for (const CollisionShape& s : hand.CollisionShapes()) {
     const Eigen::Isometry3d& t = links[s.link];
     if (s.type == CollisionShape::Type::kCapsule) {
-      out.capsules.push_back({t * Eigen::Vector3d::Zero(), t * Eigen::Vector3d(0, 0, s.length_m),
-                              s.radius_m});
+      out.capsules.push_back(
+          {t * Eigen::Vector3d::Zero(), t * Eigen::Vector3d(0, 0, s.length_m), s.radius_m});
       out.capsule_links.push_back(s.link);
     } else {
       geometry::OrientedBox box;
@@ -92,8 +92,8 @@ double MaxObjectPointDepthInHand(const geometry::PointKdTree& object_points, con
   return deepest;
 }
 
-LinkContacts LinkContactsWithCloud(const geometry::PointKdTree& object_points,
-                                   const double* pose28, double threshold_m) {
+LinkContacts LinkContactsWithCloud(const geometry::PointKdTree& object_points, const double* pose28,
+                                   double threshold_m) {
   const ShadowHandModel& hand = ShadowHandModel::Default();
   LinkContacts out;
   out.min_distance_m.fill(kInf);

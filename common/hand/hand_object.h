@@ -33,7 +33,7 @@ struct PosedShapes {
 PosedShapes PoseCollisionShapes(const double* pose28);
 
 struct HandMeshPenetration {
-  double max_depth_m = 0.0;  // max over shapes of the penetration depth, >= 0
+  double max_depth_m = 0.0;    // max over shapes of the penetration depth, >= 0
   int deepest_link = kNoLink;  // link of that shape, kNoLink when nothing penetrates
   // Per link: signed distance (m) to the mesh (>0 apart, <0 penetrating; min over its shapes).
   std::array<double, kNumLinks> link_signed_distance_m{};
@@ -63,8 +63,8 @@ struct LinkContacts {
 // Exact per-link distances between the collision shapes and the object points. The hand surface
 // points give an upper bound per link; candidates within that bound are then measured against
 // the shapes exactly.
-LinkContacts LinkContactsWithCloud(const geometry::PointKdTree& object_points,
-                                   const double* pose28, double threshold_m);
+LinkContacts LinkContactsWithCloud(const geometry::PointKdTree& object_points, const double* pose28,
+                                   double threshold_m);
 
 // Contact record of a grasp: for each part label p in [0, max label] of a labelled object cloud,
 // the exact per-link distances (m) to that part's points (LinkContactsWithCloud per part; +inf

@@ -19,8 +19,8 @@ const Color kHand(150, 150, 150);
 
 // Part colours, none of them red (red is reserved for forbidden parts).
 Color PartColor(int label) {
-  static const Color kPalette[] = {{31, 119, 180},  {44, 160, 44},  {255, 187, 40},
-                                   {148, 103, 189}, {23, 190, 207}, {140, 86, 75},
+  static const Color kPalette[] = {{31, 119, 180},  {44, 160, 44},   {255, 187, 40},
+                                   {148, 103, 189}, {23, 190, 207},  {140, 86, 75},
                                    {188, 189, 34},  {227, 119, 194}, {90, 90, 200}};
   constexpr int n = sizeof(kPalette) / sizeof(kPalette[0]);
   return kPalette[((label % n) + n) % n];
@@ -107,7 +107,8 @@ absl::Status WriteScenePly(const std::string& path, const geometry::PointCloud& 
       scene.mesh.vertices.push_back(object.points[i] + corner);
       scene.colors.push_back(c);
     }
-    for (const auto& f : faces) scene.mesh.triangles.emplace_back(base + f[0], base + f[1], base + f[2]);
+    for (const auto& f : faces)
+      scene.mesh.triangles.emplace_back(base + f[0], base + f[1], base + f[2]);
   }
   AppendHand(pose28, options, &scene);
   return geometry::WriteColoredMeshPly(path, scene);

@@ -23,11 +23,11 @@ struct SceneExportOptions {
 
 // Object mesh coloured by face label. pose28 may be null (object only).
 absl::Status WriteScenePly(const std::string& path, const geometry::TriangleMesh& object,
-                           const absl::flat_hash_set<int>& forbidden_labels,
-                           const double* pose28, const SceneExportOptions& options = {});
+                           const absl::flat_hash_set<int>& forbidden_labels, const double* pose28,
+                           const SceneExportOptions& options = {});
 // Object point cloud coloured by `labels` (one per point; empty = uniform colour).
 absl::Status WriteScenePly(const std::string& path, const geometry::PointCloud& object,
-                           const absl::flat_hash_set<int>& forbidden_labels,
-                           const double* pose28, const SceneExportOptions& options = {});
+                           const absl::flat_hash_set<int>& forbidden_labels, const double* pose28,
+                           const SceneExportOptions& options = {});
 
 }  // namespace negrasp::hand

@@ -1,13 +1,14 @@
 // Plain (Eigen, double precision) half of the ShadowHand model: tables, forward kinematics,
 // collision shapes, surface points, posed meshes. The torch half is shadow_hand_torch.cc.
 
+#include "common/hand/shadow_hand.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
 
 #include "common/geometry/primitives.h"
-#include "common/hand/shadow_hand.h"
 #include "common/hand/shadow_hand_internal.h"
 
 namespace negrasp::hand {
@@ -22,20 +23,18 @@ struct JointRow {
 
 // REFERENCE.md section 1, "Joint order of the 22 joints" (DexGraspNet / DexGYS).
 constexpr JointRow kJoints[kNumJoints] = {
-    {"FFJ3", -0.349, 0.349}, {"FFJ2", 0.0, 1.571},    {"FFJ1", 0.0, 1.571},
-    {"FFJ0", 0.0, 1.571},    {"MFJ3", -0.349, 0.349}, {"MFJ2", 0.0, 1.571},
-    {"MFJ1", 0.0, 1.571},    {"MFJ0", 0.0, 1.571},    {"RFJ3", -0.349, 0.349},
-    {"RFJ2", 0.0, 1.571},    {"RFJ1", 0.0, 1.571},    {"RFJ0", 0.0, 1.571},
-    {"LFJ4", 0.0, 0.785},    {"LFJ3", -0.349, 0.349}, {"LFJ2", 0.0, 1.571},
-    {"LFJ1", 0.0, 1.571},    {"LFJ0", 0.0, 1.571},    {"THJ4", -1.047, 1.047},
-    {"THJ3", 0.0, 1.222},    {"THJ2", -0.209, 0.209}, {"THJ1", -0.524, 0.524},
-    {"THJ0", -1.571, 0.0},
+    {"FFJ3", -0.349, 0.349}, {"FFJ2", 0.0, 1.571},    {"FFJ1", 0.0, 1.571}, {"FFJ0", 0.0, 1.571},
+    {"MFJ3", -0.349, 0.349}, {"MFJ2", 0.0, 1.571},    {"MFJ1", 0.0, 1.571}, {"MFJ0", 0.0, 1.571},
+    {"RFJ3", -0.349, 0.349}, {"RFJ2", 0.0, 1.571},    {"RFJ1", 0.0, 1.571}, {"RFJ0", 0.0, 1.571},
+    {"LFJ4", 0.0, 0.785},    {"LFJ3", -0.349, 0.349}, {"LFJ2", 0.0, 1.571}, {"LFJ1", 0.0, 1.571},
+    {"LFJ0", 0.0, 1.571},    {"THJ4", -1.047, 1.047}, {"THJ3", 0.0, 1.222}, {"THJ2", -0.209, 0.209},
+    {"THJ1", -0.524, 0.524}, {"THJ0", -1.571, 0.0},
 };
 
 constexpr const char* kLinkNames[kNumLinks + 1] = {
-    "palm",       "ffproximal", "ffmiddle",   "ffdistal",     "mfproximal", "mfmiddle",
-    "mfdistal",   "rfproximal", "rfmiddle",   "rfdistal",     "lfmetacarpal", "lfproximal",
-    "lfmiddle",   "lfdistal",   "thproximal", "thmiddle",     "thdistal",   "none"};
+    "palm",     "ffproximal", "ffmiddle",   "ffdistal", "mfproximal",   "mfmiddle",
+    "mfdistal", "rfproximal", "rfmiddle",   "rfdistal", "lfmetacarpal", "lfproximal",
+    "lfmiddle", "lfdistal",   "thproximal", "thmiddle", "thdistal",     "none"};
 
 Eigen::Isometry3d RootTransform(const double* pose) {
   Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
@@ -43,9 +42,8 @@ Eigen::Isometry3d RootTransform(const double* pose) {
                            pose[kRotationOffset + 2]);
   const double angle = aa.norm();
   if (angle > 1e-12) root.linear() = Eigen::AngleAxisd(angle, aa / angle).toRotationMatrix();
-  root.translation() =
-      Eigen::Vector3d(pose[kTranslationOffset], pose[kTranslationOffset + 1],
-                      pose[kTranslationOffset + 2]);
+  root.translation() = Eigen::Vector3d(pose[kTranslationOffset], pose[kTranslationOffset + 1],
+                                       pose[kTranslationOffset + 2]);
   return root;
 }
 
@@ -58,9 +56,8 @@ std::array<Eigen::Isometry3d, internal::kNumBodies> BodyTransforms(const double*
     const internal::Body& body = bodies[b];
     Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
     local.translation() = body.pos;
-    local.linear() =
-        body.rot.toRotationMatrix() *
-        Eigen::AngleAxisd(pose[kJointOffset + b - 1], body.axis).toRotationMatrix();
+    local.linear() = body.rot.toRotationMatrix() *
+                     Eigen::AngleAxisd(pose[kJointOffset + b - 1], body.axis).toRotationMatrix();
     frames[b] = frames[body.parent] * local;
   }
   return frames;
@@ -123,15 +120,16 @@ int JointFromName(std::string_view name) {
 
 const std::array<double, kNumJoints>& CanonicalJoints() {
   // REFERENCE.md section 3: DexGraspNet's initial joint vector mu.
-  static const std::array<double, kNumJoints> mu = {0.1, 0, 0.6, 0,    0, 0,   0.6, 0,
-                                                    -0.1, 0, 0.6, 0,   0, -0.2, 0,  0.6,
-                                                    0,   0, 1.2, 0,    -0.2, 0};
+  static const std::array<double, kNumJoints> mu = {
+      0.1, 0, 0.6, 0, 0, 0, 0.6, 0, -0.1, 0, 0.6, 0, 0, -0.2, 0, 0.6, 0, 0, 1.2, 0, -0.2, 0};
   return mu;
 }
 
 void NormalizePose(const double* pose, double* out) {
-  for (int k = 0; k < 3; ++k) out[kTranslationOffset + k] = pose[kTranslationOffset + k] / kTranslationRange_m;
-  for (int k = 0; k < 3; ++k) out[kRotationOffset + k] = pose[kRotationOffset + k] / kRotationRange_rad;
+  for (int k = 0; k < 3; ++k)
+    out[kTranslationOffset + k] = pose[kTranslationOffset + k] / kTranslationRange_m;
+  for (int k = 0; k < 3; ++k)
+    out[kRotationOffset + k] = pose[kRotationOffset + k] / kRotationRange_rad;
   for (int j = 0; j < kNumJoints; ++j) {
     const double mid = 0.5 * (kJoints[j].upper + kJoints[j].lower);
     const double half = 0.5 * (kJoints[j].upper - kJoints[j].lower);
@@ -140,8 +138,10 @@ void NormalizePose(const double* pose, double* out) {
 }
 
 void DenormalizePose(const double* normalized, double* out) {
-  for (int k = 0; k < 3; ++k) out[kTranslationOffset + k] = normalized[kTranslationOffset + k] * kTranslationRange_m;
-  for (int k = 0; k < 3; ++k) out[kRotationOffset + k] = normalized[kRotationOffset + k] * kRotationRange_rad;
+  for (int k = 0; k < 3; ++k)
+    out[kTranslationOffset + k] = normalized[kTranslationOffset + k] * kTranslationRange_m;
+  for (int k = 0; k < 3; ++k)
+    out[kRotationOffset + k] = normalized[kRotationOffset + k] * kRotationRange_rad;
   for (int j = 0; j < kNumJoints; ++j) {
     const double mid = 0.5 * (kJoints[j].upper + kJoints[j].lower);
     const double half = 0.5 * (kJoints[j].upper - kJoints[j].lower);
@@ -323,7 +323,8 @@ std::array<Eigen::Isometry3d, kNumLinks> ShadowHandModel::LinkTransformsEigen(
 std::vector<Eigen::Vector3d> ShadowHandModel::SurfacePointsEigen(const double* pose28) const {
   const auto links = LinkTransformsEigen(pose28);
   std::vector<Eigen::Vector3d> out(points_local_.size());
-  for (size_t i = 0; i < points_local_.size(); ++i) out[i] = links[point_links_[i]] * points_local_[i];
+  for (size_t i = 0; i < points_local_.size(); ++i)
+    out[i] = links[point_links_[i]] * points_local_[i];
   return out;
 }
 

@@ -16,9 +16,9 @@ inline constexpr int kNumBodies = kNumJoints + 1;
 struct Body {
   const char* name;
   int parent;
-  Eigen::Vector3d pos;   // offset in the parent frame, metres
+  Eigen::Vector3d pos;     // offset in the parent frame, metres
   Eigen::Quaterniond rot;  // fixed rotation after the offset
-  Eigen::Vector3d axis;  // joint axis in this body's frame (unit)
+  Eigen::Vector3d axis;    // joint axis in this body's frame (unit)
 };
 
 const std::array<Body, kNumBodies>& Bodies();

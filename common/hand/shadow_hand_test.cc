@@ -76,7 +76,8 @@ TEST(ShadowHandTorchTest, SurfacePointsMatchEigenPathInFloat32) {
   for (int i = 0; i < hand.num_surface_points(); i += 37) {
     EXPECT_EQ(links[i].item<int64_t>(), hand.surface_point_links()[i]);
   }
-  EXPECT_EQ(hand.SurfacePointsLocal().sizes(), (std::vector<int64_t>{hand.num_surface_points(), 3}));
+  EXPECT_EQ(hand.SurfacePointsLocal().sizes(),
+            (std::vector<int64_t>{hand.num_surface_points(), 3}));
 }
 
 // Central differences of sum(W * SurfacePoints(pose)) in float64 against autograd.

@@ -48,11 +48,11 @@ torch::Tensor AxisAngleToMatrix(const torch::Tensor& aa) {
 
 struct ShadowHandModel::TorchData {
   // Float64 CPU constants; converted to the pose's dtype/device per call (small).
-  torch::Tensor fixed_rot;   // [22, 3, 3] Rot(quat) of each body
-  torch::Tensor fixed_pos;   // [22, 3]
-  torch::Tensor axis_k;      // [22, 3, 3] skew(axis)
-  torch::Tensor axis_k2;     // [22, 3, 3] skew(axis)^2
-  torch::Tensor lower, upper;  // [22]
+  torch::Tensor fixed_rot;         // [22, 3, 3] Rot(quat) of each body
+  torch::Tensor fixed_pos;         // [22, 3]
+  torch::Tensor axis_k;            // [22, 3, 3] skew(axis)
+  torch::Tensor axis_k2;           // [22, 3, 3] skew(axis)^2
+  torch::Tensor lower, upper;      // [22]
   torch::Tensor points_local_f32;  // [P, 3] float32
   torch::Tensor points_local;      // [P, 3] float64
   torch::Tensor point_links;       // [P] int64
@@ -70,8 +70,8 @@ std::shared_ptr<const ShadowHandModel::TorchData> ShadowHandModel::BuildTorchDat
   std::vector<torch::Tensor> rot, pos, k, k2;
   for (int b = 1; b < internal::kNumBodies; ++b) {
     rot.push_back(Matrix3(bodies[b].rot.toRotationMatrix()));
-    pos.push_back(torch::tensor({bodies[b].pos.x(), bodies[b].pos.y(), bodies[b].pos.z()},
-                                torch::kFloat64));
+    pos.push_back(
+        torch::tensor({bodies[b].pos.x(), bodies[b].pos.y(), bodies[b].pos.z()}, torch::kFloat64));
     const Eigen::Matrix3d s = Skew(bodies[b].axis);
     k.push_back(Matrix3(s));
     k2.push_back(Matrix3(s * s));
@@ -101,12 +101,10 @@ std::shared_ptr<const ShadowHandModel::TorchData> ShadowHandModel::BuildTorchDat
 namespace {
 
 // Link rotations [B, 17, 3, 3] and origins [B, 17, 3] in the object frame.
-std::pair<torch::Tensor, torch::Tensor> LinkFrames(const torch::Tensor& pose,
-                                                   const torch::Tensor& fixed_rot,
-                                                   const torch::Tensor& fixed_pos,
-                                                   const torch::Tensor& axis_k,
-                                                   const torch::Tensor& axis_k2,
-                                                   const std::array<int, internal::kNumBodies>& parents) {
+std::pair<torch::Tensor, torch::Tensor> LinkFrames(
+    const torch::Tensor& pose, const torch::Tensor& fixed_rot, const torch::Tensor& fixed_pos,
+    const torch::Tensor& axis_k, const torch::Tensor& axis_k2,
+    const std::array<int, internal::kNumBodies>& parents) {
   TORCH_CHECK(pose.dim() == 2 && pose.size(1) == kPoseDim, "ShadowHandModel: pose must be [B, ",
               kPoseDim, "], got ", pose.sizes());
   TORCH_CHECK(pose.is_floating_point(), "ShadowHandModel: pose must be floating point");
@@ -150,7 +148,8 @@ torch::Tensor ShadowHandModel::SurfacePoints(const torch::Tensor& pose) const {
   auto [rot, pos] = LinkFrames(pose, d.fixed_rot, d.fixed_pos, d.axis_k, d.axis_k2, d.parents);
   const torch::Tensor links = d.point_links.to(pose.device());
   const torch::Tensor local =
-      (pose.scalar_type() == torch::kFloat32 ? d.points_local_f32 : d.points_local).to(pose.options());
+      (pose.scalar_type() == torch::kFloat32 ? d.points_local_f32 : d.points_local)
+          .to(pose.options());
   const torch::Tensor r = rot.index_select(1, links);  // [B, P, 3, 3]
   const torch::Tensor t = pos.index_select(1, links);  // [B, P, 3]
   return torch::matmul(r, local.unsqueeze(-1)).squeeze(-1) + t;

@@ -24,7 +24,7 @@ torch::Tensor BatchGather(const torch::Tensor& table, const torch::Tensor& idx) 
 
 void XavierInit(torch::nn::Module& module) {
   torch::NoGradGuard no_grad;
-  for (auto& child : module.modules(/*include_self=*/true)) {
+  for (auto& child : module.modules(/*include_self=*/false)) {
     if (auto* linear = child->as<torch::nn::Linear>()) {
       torch::nn::init::xavier_uniform_(linear->weight);
       if (linear->bias.defined()) linear->bias.zero_();

@@ -32,6 +32,10 @@
 // initial state x ~ N(0, I) as randn({N, 60}) first, then per step the resampling draw (if any)
 // and the churn noise randn({N, 60}) (only when η > 0). Same seed, same result, bit for bit.
 //
+// Not a model and not a hand: the network sits behind VelocityField, forward kinematics behind
+// FinalGeometryFn. Disabling guidance when prompt B is empty is the caller's choice
+// (config.enable_guidance = false).
+//
 // Thread safety: RunSteeredSampler keeps all state on its stack; concurrent requests are safe as
 // long as each has its own VelocityField (or a thread-safe one).
 

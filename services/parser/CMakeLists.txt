@@ -16,3 +16,13 @@ negrasp_library(NAME negrasp_parser_test_http SOURCES scripted_http_server.cc
        nlohmann_json::nlohmann_json Threads::Threads)
 negrasp_test(NAME parser_llm_test SOURCES llm_parser_test.cc TIMEOUT 120
   DEPS negrasp_parser negrasp_parser_test_http)
+
+# The gRPC edge and the binary.
+negrasp_library(NAME negrasp_parser_service SOURCES parser_service.cc
+  DEPS negrasp_parser negrasp_rpc negrasp_proto gRPC::grpc++)
+negrasp_executable(NAME negrasp-parser SOURCES main.cc
+  DEPS negrasp_parser_service absl::flags absl::flags_parse)
+negrasp_test(NAME parser_service_test SOURCES parser_service_test.cc TIMEOUT 120
+  LABELS integration
+  DEPS negrasp_parser_service negrasp_parser_test_http negrasp_testing negrasp_proto)
+add_dependencies(parser_service_test negrasp-parser)

@@ -13,5 +13,10 @@ if(TARGET negrasp_hand_object AND TARGET negrasp_objects)
          negrasp_geometry negrasp_ontology nlohmann_json::nlohmann_json absl::strings
          absl::str_format)
   negrasp_executable(NAME negrasp-gen-dataset SOURCES main.cc DEPS negrasp_gen_dataset)
+  find_package(ZLIB)
+  if(ZLIB_FOUND)
+    negrasp_executable(NAME negrasp-render-grasps SOURCES render_grasps.cc
+      DEPS negrasp_dataset negrasp_hand_kinematics ZLIB::ZLIB)
+  endif()
   negrasp_test(NAME generate_test SOURCES generate_test.cc DEPS negrasp_gen_dataset TIMEOUT 120)
 endif()

@@ -269,7 +269,8 @@ absl::StatusOr<double> Trainer::PretrainPointEncoder() {
       adam.zero_grad();
       loss.backward();
       adam.step();
-      if ((s + 1) % std::max(1, config_.log_every) == 0 || s + 1 == config_.seg_steps) {
+      if (config_.log_every > 0 &&
+          ((s + 1) % config_.log_every == 0 || s + 1 == config_.seg_steps)) {
         const double el =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::fprintf(stderr, "[seg %d/%d] loss %.4f  %.1f steps/s\n", s + 1, config_.seg_steps,

@@ -85,6 +85,7 @@ TEST(TrainerTest, TinyOverfitsAndEulerSamplingReproducesGrasps) {
   cfg.seg_steps = 20;
   cfg.grasps_per_object = 1;
   cfg.text_dropout = 0.0;
+  cfg.log_every = 100;
   const std::string dir = ::testing::TempDir() + "/trainer_overfit";
   std::filesystem::remove_all(dir);
   auto trainer = Trainer::Create(ds, TinyModel(), cfg, dir, false);
