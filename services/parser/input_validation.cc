@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string>
 
+#include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 
 namespace negrasp::parser {
@@ -57,8 +58,10 @@ absl::Status ValidateTextField(std::string_view field_name, std::string_view val
           absl::StrCat(field, ": not valid UTF-8 at byte ", i));
     }
     if (cp < 0x20 || cp == 0x7F || (cp >= 0x80 && cp <= 0x9F)) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          field, ": control character U+", absl::Hex(cp, absl::kZeroPad4), " at byte ", i));
+      return absl::InvalidArgumentError(
+          absl::StrCat(field, ": control character U+",
+                       absl::AsciiStrToUpper(absl::StrCat(absl::Hex(cp, absl::kZeroPad4))),
+                       " at byte ", i));
     }
     if (cp != ' ') blank = false;
     ++chars;
