@@ -1,0 +1,166 @@
+// negrasp-render-grasps: a debugging aid that renders grasps of a dataset to a PNG (three
+// orthographic views per grasp: object points coloured by part, hand surface points in red,
+// links in contact in yellow), so synthesized grasps can be inspected without a 3-D viewer.
+//
+//   negrasp-render-grasps DIR OUT.png [first_grasp] [count]
+
+#include <zlib.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "common/dataset/dataset.h"
+#include "common/hand/shadow_hand.h"
+
+namespace {
+
+struct Image {
+  int w, h;
+  std::vector<uint8_t> rgb;
+  std::vector<float> depth;
+  Image(int w_, int h_) : w(w_), h(h_), rgb(w_ * h_ * 3, 255), depth(w_ * h_, 1e9f) {}
+  void Splat(int x, int y, float z, std::array<uint8_t, 3> c, int r) {
+    for (int dy = -r; dy <= r; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) {
+        const int px = x + dx, py = y + dy;
+        if (px < 0 || py < 0 || px >= w || py >= h) continue;
+        const int i = py * w + px;
+        if (z < depth[i]) {
+          depth[i] = z;
+          for (int k = 0; k < 3; ++k) rgb[3 * i + k] = c[k];
+        }
+      }
+    }
+  }
+};
+
+void PutU32(std::string* s, uint32_t v) {
+  for (int k = 3; k >= 0; --k) s->push_back(static_cast<char>((v >> (8 * k)) & 0xFF));
+}
+
+void Chunk(std::string* png, const char* type, const std::string& data) {
+  PutU32(png, static_cast<uint32_t>(data.size()));
+  std::string body(type, 4);
+  body += data;
+  *png += body;
+  PutU32(png, static_cast<uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()),
+                                          static_cast<uInt>(body.size()))));
+}
+
+bool WritePng(const std::string& path, const Image& img) {
+  std::string raw;
+  for (int y = 0; y < img.h; ++y) {
+    raw.push_back(0);
+    raw.append(reinterpret_cast<const char*>(&img.rgb[3 * y * img.w]), 3 * img.w);
+  }
+  uLongf size = compressBound(raw.size());
+  std::string z(size, '\0');
+  compress2(reinterpret_cast<Bytef*>(z.data()), &size, reinterpret_cast<const Bytef*>(raw.data()),
+            raw.size(), 6);
+  z.resize(size);
+  std::string png = "\x89PNG\r\n\x1a\n";
+  std::string ihdr;
+  PutU32(&ihdr, img.w);
+  PutU32(&ihdr, img.h);
+  ihdr += std::string("\x08\x02\x00\x00\x00", 5);
+  Chunk(&png, "IHDR", ihdr);
+  Chunk(&png, "IDAT", z);
+  Chunk(&png, "IEND", "");
+  std::ofstream out(path, std::ios::binary);
+  out << png;
+  return static_cast<bool>(out);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace negrasp;
+  if (argc < 3) {
+    std::cerr << "usage: negrasp-render-grasps DIR OUT.png [first_grasp] [count]\n";
+    return 2;
+  }
+  absl::StatusOr<dataset::Dataset> ds = dataset::Dataset::Load(argv[1]);
+  if (!ds.ok()) {
+    std::cerr << ds.status() << "\n";
+    return 1;
+  }
+  const int first = argc > 3 ? std::atoi(argv[3]) : 0;
+  const int count = argc > 4 ? std::atoi(argv[4]) : 4;
+  constexpr int kCell = 260;
+  Image img(3 * kCell, count * kCell);
+  const hand::ShadowHandModel& model = hand::ShadowHandModel::Default();
+  static const std::array<std::array<uint8_t, 3>, 5> kPart = {
+      {{120, 120, 120}, {60, 110, 220}, {40, 170, 80}, {170, 90, 200}, {200, 150, 60}}};
+  for (int row = 0; row < count; ++row) {
+    const int gi = first + row;
+    if (gi >= static_cast<int>(ds->grasps.size())) break;
+    const dataset::GraspRecord& g = ds->grasps[gi];
+    const dataset::ObjectRecord& o = ds->objects[ds->ObjectIndex(g.object_id)];
+    double pose[28];
+    for (int k = 0; k < 28; ++k) pose[k] = g.pose[k];
+    const std::vector<Eigen::Vector3d> hp = model.SurfacePointsEigen(pose);
+    const std::vector<int>& links = model.surface_point_links();
+    // Frame all points of this grasp.
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+    for (const auto& p : o.points) {
+      const Eigen::Vector3d v(p[0], p[1], p[2]);
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    for (const auto& v : hp) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    const Eigen::Vector3d c = 0.5 * (lo + hi);
+    const double scale = 0.9 * kCell / std::max(1e-6, (hi - lo).maxCoeff());
+    for (int view = 0; view < 3; ++view) {
+      // Views: look along -z (x right, y up), along +y (x right, z up), along -x (y right, z up).
+      auto project = [&](const Eigen::Vector3d& p, int* px, int* py, float* depth) {
+        const Eigen::Vector3d q = p - c;
+        double u, v, d;
+        if (view == 0) {
+          u = q.x(); v = q.y(); d = -q.z();
+        } else if (view == 1) {
+          u = q.x(); v = q.z(); d = q.y();
+        } else {
+          u = q.y(); v = q.z(); d = -q.x();
+        }
+        *px = view * kCell + kCell / 2 + static_cast<int>(u * scale);
+        *py = row * kCell + kCell / 2 - static_cast<int>(v * scale);
+        *depth = static_cast<float>(d);
+      };
+      for (size_t i = 0; i < o.points.size(); ++i) {
+        int px, py;
+        float d;
+        project({o.points[i][0], o.points[i][1], o.points[i][2]}, &px, &py, &d);
+        img.Splat(px, py, d, kPart[o.labels[i] % kPart.size()], 2);
+      }
+      for (size_t i = 0; i < hp.size(); ++i) {
+        int px, py;
+        float d;
+        project(hp[i], &px, &py, &d);
+        const bool touching = g.link_contact_part[links[i]] >= 0;
+        img.Splat(px, py, d, touching ? std::array<uint8_t, 3>{230, 200, 0}
+                                      : std::array<uint8_t, 3>{220, 40, 40},
+                  1);
+      }
+    }
+    std::printf("row %d: grasp %d object %s target %s touched", row, gi, o.id.c_str(),
+                g.target_part >= 0 ? o.part_names[g.target_part].c_str() : "-");
+    for (int p : g.touched_parts) std::printf(" %s", o.part_names[p].c_str());
+    std::printf(" pen %.1f mm\n", g.penetration_m * 1000);
+  }
+  if (!WritePng(argv[2], img)) {
+    std::cerr << "cannot write " << argv[2] << "\n";
+    return 1;
+  }
+  return 0;
+}
