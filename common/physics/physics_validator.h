@@ -1,0 +1,136 @@
+#pragma once
+// PhysicsValidator: is a ShadowHand grasp physically stable on an object? The
+// Isaac Gym protocol of DexGraspNet (REFERENCE.md section 2, constants in
+// protocol.h) run in ODE: the hand is fixed, posed by forward kinematics
+// (common/hand) as kinematic capsules and boxes and squeezed 1 mm into the
+// object; the object is a free trimesh body with density 500 kg/m^3 and
+// friction 3.0; gravity acts along +-x, +-y, +-z of the object frame in six
+// independent runs of 1.67 s. The paper's TSR (Appendix "Metrics") takes
+// Stable_i from this test.
+//
+//   std::unique_ptr<PhysicsValidator> validator = NewOdePhysicsValidator();
+//   ASSIGN_OR_RETURN(std::vector<PoseResult> results,
+//                    validator->Validate(object_mesh, poses, SimConfig{}));
+//   if (results[0].stable) ...
+//
+//   // or, in-process without keeping a validator (dataset generation):
+//   ASSIGN_OR_RETURN(auto results, ValidateGrasps(object_mesh, poses));
+//
+// Results are deterministic: the same inputs give bit-identical outputs,
+// whatever the thread count. Bad input (degenerate mesh, non-finite pose,
+// joints outside limits, > 64 poses) gives INVALID_ARGUMENT naming the field; a
+// simulation that blows up is reported as an unstable pose with a reason.
+//
+// What it is not: a dynamics model of the hand (no joint drive, no tendon
+// coupling) or a penetration metric for evaluation (see
+// common/hand/hand_object.h for DexGYS's).
+//
+// Thread safety: Validate may be called concurrently from many threads.
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "absl/types/span.h"
+#include "common/geometry/triangle_mesh.h"
+#include "common/physics/protocol.h"
+
+namespace negrasp::physics {
+
+// A grasp: translation (3, m), axis-angle (3, rad), 22 joints (rad) in the
+// DexGraspNet order (REFERENCE.md section 1; common/hand kPoseDim).
+using GraspPose = std::array<double, 28>;
+
+enum class StabilityCriterion {
+  // DexGraspNet: contact remains in all six runs, and max penetration below the
+  // threshold.
+  kContact,
+  // GenDexGrasp / MultiDex: the object moves less than the threshold in every
+  // direction.
+  kDisplacement,
+};
+
+// Settings of one Validate call; the defaults are the protocol of protocol.h.
+struct SimConfig {
+  StabilityCriterion criterion = StabilityCriterion::kContact;
+  double friction = kFriction;
+  double object_density_kg_m3 = kObjectDensity_kg_m3;
+  int steps = kStepsPerDirection; // control steps per direction
+  int substeps = kSubsteps;       // physics substeps per control step
+  double time_step_s = kTimeStep_s;
+  double displacement_threshold_m = kDisplacementThreshold_m;
+  double penetration_threshold_m = kPenetrationThreshold_m;
+  double squeeze_depth_m = kSqueezeDepth_m;
+  double squeeze_reach_m = kSqueezeReach_m;
+  double contact_stiffness_N_m = kContactStiffness_N_m;
+  double contact_damping_N_s_m = kContactDamping_N_s_m;
+  // Stop a run early at rest or once the object has fallen clear (protocol.h);
+  // off gives the full-length simulation (used by tests to check the exits
+  // change no outcome).
+  bool early_exit = true;
+};
+
+// One gravity direction.
+struct DirectionResult {
+  Eigen::Vector3d gravity =
+      Eigen::Vector3d::Zero(); // unit vector, object frame
+  double displacement_m = 0.0; // COM displacement at the end of the run
+  double rotation_rad =
+      0.0; // rotation angle of the object at the end of the run
+  int contact_count =
+      0;             // hand shapes touching the object at the end of the run
+  bool held = false; // this direction passes the criterion
+  std::string
+      failure; // why not held ("lost contact", "moved 3.1 cm", ...), or ""
+  int substeps_simulated = 0; // < the full count when an early exit fired
+};
+
+struct PoseResult {
+  bool stable = false;
+  double max_penetration_m =
+      0.0; // initial hand-object penetration (FCL), metres
+  int deepest_link =
+      -1; // link index of that penetration (common/hand), -1 if none
+  std::array<DirectionResult, kNumDirections> directions;
+  int directions_held = 0;
+  std::string reason; // why unstable, "" when stable
+  double sim_time_s =
+      0.0; // wall-clock seconds spent on this pose (all six runs)
+};
+
+class PhysicsValidator {
+public:
+  virtual ~PhysicsValidator() = default;
+  // Simulates every pose under the six directions. The mesh is in the object
+  // frame, metres.
+  virtual absl::StatusOr<std::vector<PoseResult>>
+  Validate(const geometry::TriangleMesh &object,
+           absl::Span<const GraspPose> poses,
+           const SimConfig &config) const = 0;
+};
+
+struct OdeValidatorOptions {
+  // Worker threads running the (pose, direction) simulations; 0 = the machine's
+  // cores, at most kNumDirections.
+  int num_threads = 0;
+};
+std::unique_ptr<PhysicsValidator>
+NewOdePhysicsValidator(OdeValidatorOptions options = {});
+
+// The plain library call: Validate on a process-wide ODE validator (created on
+// first use).
+absl::StatusOr<std::vector<PoseResult>>
+ValidateGrasps(const geometry::TriangleMesh &object,
+               absl::Span<const GraspPose> poses, const SimConfig &config = {});
+
+// ---- Input checks (used by Validate; public so the service can check before
+// queueing) ---- INVALID_ARGUMENT naming the field ("object.mesh.vertices[12]",
+// "poses[3].joints[5]", ...).
+absl::Status CheckMesh(const geometry::TriangleMesh &mesh);
+absl::Status CheckPoses(absl::Span<const GraspPose> poses);
+absl::Status CheckConfig(const SimConfig &config);
+
+} // namespace negrasp::physics
