@@ -8,7 +8,7 @@ negrasp_test(NAME neggrasp_builder_test SOURCES neggrasp_builder_test.cc
 # Grasp synthesis and the generator need the hand model and the procedural objects.
 if(TARGET negrasp_hand_object AND TARGET negrasp_objects)
   negrasp_library(NAME negrasp_gen_dataset
-    SOURCES grasp_synth.cc generate.cc
+    SOURCES grasp_synth.cc generate.cc real_data.cc
     DEPS negrasp_neggrasp_builder negrasp_hand_object negrasp_hand_kinematics negrasp_objects
          negrasp_geometry negrasp_ontology nlohmann_json::nlohmann_json absl::strings
          absl::str_format)
@@ -18,5 +18,6 @@ if(TARGET negrasp_hand_object AND TARGET negrasp_objects)
     negrasp_executable(NAME negrasp-render-grasps SOURCES render_grasps.cc
       DEPS negrasp_dataset negrasp_hand_kinematics ZLIB::ZLIB)
   endif()
+  negrasp_test(NAME real_data_test SOURCES real_data_test.cc DEPS negrasp_gen_dataset)
   negrasp_test(NAME generate_test SOURCES generate_test.cc DEPS negrasp_gen_dataset TIMEOUT 120)
 endif()
