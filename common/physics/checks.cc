@@ -15,15 +15,14 @@ namespace {
 
 bool Finite(const Eigen::Vector3f &v) { return v.allFinite(); }
 
-} // namespace
+}  // namespace
 
 absl::Status CheckMesh(const geometry::TriangleMesh &mesh) {
   if (mesh.vertices.empty()) {
     return absl::InvalidArgumentError("object.mesh.vertices is empty");
   }
   if (mesh.triangles.empty()) {
-    return absl::InvalidArgumentError(
-        "object.mesh.triangles is empty (no triangles)");
+    return absl::InvalidArgumentError("object.mesh.triangles is empty (no triangles)");
   }
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
     if (!Finite(mesh.vertices[i])) {
@@ -37,9 +36,9 @@ absl::Status CheckMesh(const geometry::TriangleMesh &mesh) {
     const Eigen::Vector3i &tri = mesh.triangles[t];
     for (int k = 0; k < 3; ++k) {
       if (tri[k] < 0 || tri[k] >= n) {
-        return absl::InvalidArgumentError(
-            absl::StrCat("object.mesh.triangles[", 3 * t + k, "] = ", tri[k],
-                         " is out of range (", n, " vertices)"));
+        return absl::InvalidArgumentError(absl::StrCat("object.mesh.triangles[", 3 * t + k,
+                                                       "] = ", tri[k], " is out of range (", n,
+                                                       " vertices)"));
       }
     }
     const Eigen::Vector3d a = mesh.vertices[tri[0]].cast<double>();
@@ -59,9 +58,8 @@ absl::Status CheckMesh(const geometry::TriangleMesh &mesh) {
 
 absl::Status CheckPoses(absl::Span<const GraspPose> poses) {
   if (static_cast<int>(poses.size()) > kMaxPosesPerCall) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("poses has ", poses.size(), " entries; at most ",
-                     kMaxPosesPerCall, " per call"));
+    return absl::InvalidArgumentError(absl::StrCat("poses has ", poses.size(), " entries; at most ",
+                                                   kMaxPosesPerCall, " per call"));
   }
   for (size_t p = 0; p < poses.size(); ++p) {
     const GraspPose &pose = poses[p];
@@ -78,19 +76,17 @@ absl::Status CheckPoses(absl::Span<const GraspPose> poses) {
     for (int j = 0; j < hand::kNumJoints; ++j) {
       const double q = pose[hand::kJointOffset + j];
       if (!std::isfinite(q)) {
-        return absl::InvalidArgumentError(
-            absl::StrCat("poses[", p, "].joints[", j, "] (",
-                         std::string(hand::JointName(j)), ") is not finite"));
+        return absl::InvalidArgumentError(absl::StrCat("poses[", p, "].joints[", j, "] (",
+                                                       std::string(hand::JointName(j)),
+                                                       ") is not finite"));
       }
       const double lo = hand::JointLower(j), hi = hand::JointUpper(j);
-      if (q < lo - kJointLimitTolerance_rad ||
-          q > hi + kJointLimitTolerance_rad) {
-        return absl::InvalidArgumentError(
-            absl::StrFormat("poses[%d].joints[%d] (%s) = %.4f rad is outside "
-                            "its limits [%.3f, %.3f] "
-                            "(tolerance %.3f rad)",
-                            p, j, std::string(hand::JointName(j)), q, lo, hi,
-                            kJointLimitTolerance_rad));
+      if (q < lo - kJointLimitTolerance_rad || q > hi + kJointLimitTolerance_rad) {
+        return absl::InvalidArgumentError(absl::StrFormat(
+            "poses[%d].joints[%d] (%s) = %.4f rad is outside "
+            "its limits [%.3f, %.3f] "
+            "(tolerance %.3f rad)",
+            p, j, std::string(hand::JointName(j)), q, lo, hi, kJointLimitTolerance_rad));
       }
     }
   }
@@ -112,38 +108,23 @@ absl::Status CheckConfig(const SimConfig &c) {
     }
     return absl::OkStatus();
   };
-  if (absl::Status s = non_negative(c.friction, "friction"); !s.ok())
-    return s;
-  if (absl::Status s = positive(c.object_density_kg_m3, "object_density_kg_m3");
-      !s.ok()) {
+  if (absl::Status s = non_negative(c.friction, "friction"); !s.ok()) return s;
+  if (absl::Status s = positive(c.object_density_kg_m3, "object_density_kg_m3"); !s.ok()) {
     return s;
   }
-  if (absl::Status s = positive(c.time_step_s, "time_step_s"); !s.ok())
-    return s;
-  if (absl::Status s =
-          positive(c.displacement_threshold_m, "displacement_threshold_m");
-      !s.ok()) {
+  if (absl::Status s = positive(c.time_step_s, "time_step_s"); !s.ok()) return s;
+  if (absl::Status s = positive(c.displacement_threshold_m, "displacement_threshold_m"); !s.ok()) {
     return s;
   }
-  if (absl::Status s =
-          positive(c.penetration_threshold_m, "penetration_threshold_m");
-      !s.ok()) {
+  if (absl::Status s = positive(c.penetration_threshold_m, "penetration_threshold_m"); !s.ok()) {
     return s;
   }
-  if (absl::Status s = non_negative(c.squeeze_depth_m, "squeeze_depth_m");
-      !s.ok())
-    return s;
-  if (absl::Status s = non_negative(c.squeeze_reach_m, "squeeze_reach_m");
-      !s.ok())
-    return s;
-  if (absl::Status s =
-          positive(c.contact_stiffness_N_m, "contact_stiffness_N_m");
-      !s.ok()) {
+  if (absl::Status s = non_negative(c.squeeze_depth_m, "squeeze_depth_m"); !s.ok()) return s;
+  if (absl::Status s = non_negative(c.squeeze_reach_m, "squeeze_reach_m"); !s.ok()) return s;
+  if (absl::Status s = positive(c.contact_stiffness_N_m, "contact_stiffness_N_m"); !s.ok()) {
     return s;
   }
-  if (absl::Status s =
-          non_negative(c.contact_damping_N_s_m, "contact_damping_N_s_m");
-      !s.ok()) {
+  if (absl::Status s = non_negative(c.contact_damping_N_s_m, "contact_damping_N_s_m"); !s.ok()) {
     return s;
   }
   // 10000 control steps (~3 minutes simulated) bounds the work of one call.
@@ -156,10 +137,10 @@ absl::Status CheckConfig(const SimConfig &c) {
         absl::StrCat("config.substeps must be in [1, 100], got ", c.substeps));
   }
   if (c.time_step_s > 0.1) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "config.time_step_s must be <= 0.1 s, got ", c.time_step_s));
+    return absl::InvalidArgumentError(
+        absl::StrCat("config.time_step_s must be <= 0.1 s, got ", c.time_step_s));
   }
   return absl::OkStatus();
 }
 
-} // namespace negrasp::physics
+}  // namespace negrasp::physics

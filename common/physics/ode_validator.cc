@@ -66,16 +66,15 @@ void OdeThreadStart() {
 void OdeThreadExit() { dCleanupODEAllDataForThread(); }
 
 const char *DirectionName(int d) {
-  static const char *const kNames[kNumDirections] = {"+x", "-x", "+y",
-                                                     "-y", "+z", "-z"};
+  static const char *const kNames[kNumDirections] = {"+x", "-x", "+y", "-y", "+z", "-z"};
   return kNames[d];
 }
 
 // ---- The object: trimesh data with the body origin at the centre of mass ----
 class OdeObject {
-public:
-  static absl::StatusOr<std::unique_ptr<OdeObject>>
-  Create(const geometry::TriangleMesh &mesh, double density_kg_m3) {
+ public:
+  static absl::StatusOr<std::unique_ptr<OdeObject>> Create(const geometry::TriangleMesh &mesh,
+                                                           double density_kg_m3) {
     auto object = std::unique_ptr<OdeObject>(new OdeObject);
     // Volume and centre of mass by the divergence theorem (signed tetrahedra to
     // the origin).
@@ -94,15 +93,13 @@ public:
       area += ar;
       area_centroid += ar * (a + b + c) / 3.0;
     }
-    const bool flip =
-        volume < 0; // inside-out mesh: wind it outwards for ODE's normals
+    const bool flip = volume < 0;  // inside-out mesh: wind it outwards for ODE's normals
     Eigen::Vector3d com;
-    const bool solid = std::abs(volume) > 1e-9; // 1 mm^3
+    const bool solid = std::abs(volume) > 1e-9;  // 1 mm^3
     if (solid) {
       com = moment / volume;
     } else {
-      com = area_centroid /
-            area; // open or flat mesh: fall back to the surface centroid
+      com = area_centroid / area;  // open or flat mesh: fall back to the surface centroid
     }
     object->com_ = com;
 
@@ -112,8 +109,7 @@ public:
       const Eigen::Vector3d p = v.cast<double>() - com;
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
-      for (int k = 0; k < 3; ++k)
-        object->vertices_.push_back(p[k]);
+      for (int k = 0; k < 3; ++k) object->vertices_.push_back(p[k]);
     }
     object->indices_.reserve(3 * mesh.triangles.size());
     for (const Eigen::Vector3i &t : mesh.triangles) {
@@ -122,12 +118,11 @@ public:
       object->indices_.push_back(static_cast<dTriIndex>(flip ? t[1] : t[2]));
     }
     object->data_ = dGeomTriMeshDataCreate();
-    dGeomTriMeshDataBuildDouble(
-        object->data_, object->vertices_.data(), 3 * sizeof(double),
-        static_cast<int>(mesh.vertices.size()), object->indices_.data(),
-        static_cast<int>(object->indices_.size()), 3 * sizeof(dTriIndex));
-    dGeomTriMeshDataPreprocess2(
-        object->data_, 1U << dTRIDATAPREPROCESS_BUILD_CONCAVE_EDGES, nullptr);
+    dGeomTriMeshDataBuildDouble(object->data_, object->vertices_.data(), 3 * sizeof(double),
+                                static_cast<int>(mesh.vertices.size()), object->indices_.data(),
+                                static_cast<int>(object->indices_.size()), 3 * sizeof(dTriIndex));
+    dGeomTriMeshDataPreprocess2(object->data_, 1U << dTRIDATAPREPROCESS_BUILD_CONCAVE_EDGES,
+                                nullptr);
 
     // Mass and inertia from the mesh (dMassSetTrimesh); the vertices are
     // already relative to the centre of mass, so only a rounding-level
@@ -135,8 +130,7 @@ public:
     dMass m;
     dMassSetZero(&m);
     if (solid) {
-      dGeomID probe =
-          dCreateTriMesh(nullptr, object->data_, nullptr, nullptr, nullptr);
+      dGeomID probe = dCreateTriMesh(nullptr, object->data_, nullptr, nullptr, nullptr);
       dMassSetTrimesh(&m, density_kg_m3, probe);
       dGeomDestroy(probe);
       dMassTranslate(&m, -m.c[0], -m.c[1], -m.c[2]);
@@ -147,8 +141,7 @@ public:
       // something).
       const Eigen::Vector3d ext = (hi - lo).cwiseMax(1e-3);
       const double box_volume = ext.prod();
-      const double v =
-          solid ? std::min(std::abs(volume), box_volume) : 0.5 * box_volume;
+      const double v = solid ? std::min(std::abs(volume), box_volume) : 0.5 * box_volume;
       dMassSetBoxTotal(&m, density_kg_m3 * v, ext.x(), ext.y(), ext.z());
       object->mass_fallback_ = true;
     }
@@ -160,19 +153,16 @@ public:
   }
 
   ~OdeObject() {
-    if (data_ != nullptr)
-      dGeomTriMeshDataDestroy(data_);
+    if (data_ != nullptr) dGeomTriMeshDataDestroy(data_);
   }
 
   dTriMeshDataID data() const { return data_; }
   const dMass &mass() const { return mass_; }
-  const Eigen::Vector3d &com() const { return com_; } // object frame, metres
-  double radius() const {
-    return std::max(local_min_.norm(), local_max_.norm());
-  }
+  const Eigen::Vector3d &com() const { return com_; }  // object frame, metres
+  double radius() const { return std::max(local_min_.norm(), local_max_.norm()); }
   bool mass_fallback() const { return mass_fallback_; }
 
-private:
+ private:
   OdeObject() = default;
   std::vector<double> vertices_;
   std::vector<dTriIndex> indices_;
@@ -203,25 +193,22 @@ struct ContactPoint {
 
 void ToOdeRotation(const Eigen::Matrix3d &r, dMatrix3 out) {
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j)
-      out[4 * i + j] = r(i, j);
+    for (int j = 0; j < 3; ++j) out[4 * i + j] = r(i, j);
     out[4 * i + 3] = 0;
   }
 }
 
 // One ODE world owned by one pool worker for one request.
 class WorkerSim {
-public:
-  WorkerSim(const OdeObject &object,
-            const std::vector<hand::CollisionShape> &shapes)
+ public:
+  WorkerSim(const OdeObject &object, const std::vector<hand::CollisionShape> &shapes)
       : object_(object), shapes_(shapes), per_shape_(shapes.size(), 0) {
     world_ = dWorldCreate();
     hand_space_ = dSimpleSpaceCreate(nullptr);
     contact_group_ = dJointGroupCreate(0);
     body_ = dBodyCreate(world_);
     dBodySetMass(body_, &object.mass());
-    object_geom_ =
-        dCreateTriMesh(nullptr, object.data(), nullptr, nullptr, nullptr);
+    object_geom_ = dCreateTriMesh(nullptr, object.data(), nullptr, nullptr, nullptr);
     dGeomSetBody(object_geom_, body_);
     dWorldSetAutoDisableFlag(world_, 0);
     dWorldSetQuickStepNumIterations(world_, kSolverIterations);
@@ -246,11 +233,9 @@ public:
 
   ~WorkerSim() {
     std::lock_guard<std::mutex> lock(Ode().mutex);
-    for (dGeomID p : probes_)
-      dGeomDestroy(p);
+    for (dGeomID p : probes_) dGeomDestroy(p);
     dGeomDestroy(object_geom_);
-    dSpaceDestroy(
-        hand_space_); // destroys the hand geoms it holds (cleanup mode on)
+    dSpaceDestroy(hand_space_);  // destroys the hand geoms it holds (cleanup mode on)
     dJointGroupDestroy(contact_group_);
     dBodyDestroy(body_);
     dWorldDestroy(world_);
@@ -262,23 +247,20 @@ public:
   // Phase 1: frames of every shape from FK, then the squeeze (protocol.h): each
   // shape within reach is moved along its contact normal until it overlaps the
   // object by squeeze_depth_m.
-  void PrepareHand(const GraspPose &pose,
-                   const geometry::MeshCollider &collider,
+  void PrepareHand(const GraspPose &pose, const geometry::MeshCollider &collider,
                    const SimConfig &config, PosedHand *out) {
     GraspPose clamped = pose;
     hand::ShadowHandModel::ClampJointsInPlace(clamped.data());
-    const auto frames =
-        hand::ShadowHandModel::Default().LinkTransformsEigen(clamped.data());
+    const auto frames = hand::ShadowHandModel::Default().LinkTransformsEigen(clamped.data());
     const size_t n = shapes_.size();
     out->position.resize(n);
     out->rotation.resize(n);
     for (size_t i = 0; i < n; ++i) {
       const hand::CollisionShape &s = shapes_[i];
       const Eigen::Isometry3d &t = frames[s.link];
-      const Eigen::Vector3d local =
-          s.type == hand::CollisionShape::Type::kCapsule
-              ? Eigen::Vector3d(0, 0, 0.5 * s.length_m)
-              : s.center_m;
+      const Eigen::Vector3d local = s.type == hand::CollisionShape::Type::kCapsule
+                                        ? Eigen::Vector3d(0, 0, 0.5 * s.length_m)
+                                        : s.center_m;
       out->position[i] = t * local;
       out->rotation[i] = t.linear();
       // Penetration of the unsqueezed shape into the object mesh (FCL).
@@ -304,8 +286,7 @@ public:
     const double reach = config.squeeze_reach_m;
     const double squeeze = config.squeeze_depth_m;
     out->squeezed_shapes = 0;
-    if (squeeze <= 0)
-      return;
+    if (squeeze <= 0) return;
     std::lock_guard<std::mutex> lock(Ode().mutex);
     for (size_t i = 0; i < n; ++i) {
       const hand::CollisionShape &s = shapes_[i];
@@ -313,50 +294,39 @@ public:
       if (s.type == hand::CollisionShape::Type::kCapsule) {
         dGeomCapsuleSetParams(probe, s.radius_m + reach, s.length_m);
       } else {
-        const Eigen::Vector3d full =
-            2 * (s.half_extents_m.array() + reach).matrix();
+        const Eigen::Vector3d full = 2 * (s.half_extents_m.array() + reach).matrix();
         dGeomBoxSetLengths(probe, full.x(), full.y(), full.z());
       }
       dMatrix3 r;
       ToOdeRotation(out->rotation[i], r);
-      dGeomSetPosition(probe, out->position[i].x(), out->position[i].y(),
-                       out->position[i].z());
+      dGeomSetPosition(probe, out->position[i].x(), out->position[i].y(), out->position[i].z());
       dGeomSetRotation(probe, r);
       dContactGeom contacts[kMaxContactsPerShape];
-      const int count = dCollide(probe, object_geom_, kMaxContactsPerShape,
-                                 contacts, sizeof(dContactGeom));
+      const int count =
+          dCollide(probe, object_geom_, kMaxContactsPerShape, contacts, sizeof(dContactGeom));
       int deepest = -1;
       for (int c = 0; c < count; ++c) {
-        if (!std::isfinite(contacts[c].depth))
-          continue;
-        if (deepest < 0 || contacts[c].depth > contacts[deepest].depth)
-          deepest = c;
+        if (!std::isfinite(contacts[c].depth)) continue;
+        if (deepest < 0 || contacts[c].depth > contacts[deepest].depth) deepest = c;
       }
-      if (deepest < 0)
-        continue;
-      const double gap_m =
-          reach - contacts[deepest].depth; // < 0 when already overlapping
+      if (deepest < 0) continue;
+      const double gap_m = reach - contacts[deepest].depth;  // < 0 when already overlapping
       const double shift_m = gap_m + squeeze;
-      if (shift_m <= 0)
-        continue;
+      if (shift_m <= 0) continue;
       // The normal points into the first geom (the shape): moving the shape
       // along -normal presses it into the object.
-      const Eigen::Vector3d normal(contacts[deepest].normal[0],
-                                   contacts[deepest].normal[1],
+      const Eigen::Vector3d normal(contacts[deepest].normal[0], contacts[deepest].normal[1],
                                    contacts[deepest].normal[2]);
-      if (!normal.allFinite() || normal.norm() < 0.5)
-        continue;
+      if (!normal.allFinite() || normal.norm() < 0.5) continue;
       out->position[i] -= shift_m * normal.normalized();
       ++out->squeezed_shapes;
     }
   }
 
   // Phase 2: one run under gravity direction `direction`.
-  DirectionResult Run(const PosedHand &posed, int direction,
-                      const SimConfig &config) {
+  DirectionResult Run(const PosedHand &posed, int direction, const SimConfig &config) {
     DirectionResult result;
-    const Eigen::Vector3d dir(kDirections[direction][0],
-                              kDirections[direction][1],
+    const Eigen::Vector3d dir(kDirections[direction][0], kDirections[direction][1],
                               kDirections[direction][2]);
     result.gravity = dir;
     const Eigen::Vector3d g = kGravity_m_s2 * dir;
@@ -369,8 +339,8 @@ public:
     for (size_t i = 0; i < hand_geoms_.size(); ++i) {
       dMatrix3 r;
       ToOdeRotation(posed.rotation[i], r);
-      dGeomSetPosition(hand_geoms_[i], posed.position[i].x(),
-                       posed.position[i].y(), posed.position[i].z());
+      dGeomSetPosition(hand_geoms_[i], posed.position[i].x(), posed.position[i].y(),
+                       posed.position[i].z());
       dGeomSetRotation(hand_geoms_[i], r);
       dReal aabb[6];
       dGeomGetAABB(hand_geoms_[i], aabb);
@@ -395,8 +365,7 @@ public:
     int simulated = 0;
     bool diverged = false;
     std::string divergence;
-    Eigen::Vector3d p = start, v = Eigen::Vector3d::Zero(),
-                    w = Eigen::Vector3d::Zero();
+    Eigen::Vector3d p = start, v = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
     Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
     Eigen::Vector3d window_p = p;
     Eigen::Quaterniond window_q = q;
@@ -412,8 +381,7 @@ public:
         // shape's point count (same ERP, CFM times the count), so the force
         // does not jump as triangles come and go.
         std::fill(per_shape_.begin(), per_shape_.end(), 0);
-        for (const ContactPoint &cp : contacts_)
-          ++per_shape_[cp.shape];
+        for (const ContactPoint &cp : contacts_) ++per_shape_[cp.shape];
         for (const ContactPoint &cp : contacts_) {
           dContact contact{};
           contact.surface = surface;
@@ -433,8 +401,7 @@ public:
       ++simulated;
       ReadState(&p, &q, &v, &w);
       const double t = (s + 1) * h;
-      if (!p.allFinite() || !v.allFinite() || !w.allFinite() ||
-          !q.coeffs().allFinite()) {
+      if (!p.allFinite() || !v.allFinite() || !w.allFinite() || !q.coeffs().allFinite()) {
         diverged = true;
         divergence = "simulation diverged (non-finite state)";
         break;
@@ -449,15 +416,13 @@ public:
         divergence = absl::StrFormat("object ejected at %.1f m/s", v.norm());
         break;
       }
-      if (!config.early_exit)
-        continue;
+      if (!config.early_exit) continue;
       if (contact_count == 0 && v.dot(dir) >= 0) {
         // Falling clear: wholly beyond the hand along gravity and moving along
         // it.
         dReal aabb[6];
         dGeomGetAABB(object_geom_, aabb);
-        const bool beyond =
-            sign > 0 ? aabb[2 * axis] > hand_hi : aabb[2 * axis + 1] < hand_lo;
+        const bool beyond = sign > 0 ? aabb[2 * axis] > hand_hi : aabb[2 * axis + 1] < hand_lo;
         if (beyond) {
           // Remaining n substeps of semi-implicit Euler: v += g h; p += v h.
           const double n = total - (s + 1);
@@ -470,8 +435,8 @@ public:
       if ((s + 1) % kRestWindowSubsteps == 0) {
         const double moved = (p - window_p).norm();
         const double turned = q.angularDistance(window_q);
-        if (contact_count > 0 && s + 1 >= 2 * kRestWindowSubsteps &&
-            moved < kRestDisplacement_m && turned < kRestRotation_rad) {
+        if (contact_count > 0 && s + 1 >= 2 * kRestWindowSubsteps && moved < kRestDisplacement_m &&
+            turned < kRestRotation_rad) {
           at_rest = true;
           break;
         }
@@ -494,29 +459,25 @@ public:
       std::lock_guard<std::mutex> lock(Ode().mutex);
       Collide(&contacts_);
     } else {
-      contacts_.clear(); // fell clear
+      contacts_.clear();  // fell clear
     }
     bool touching[hand::kNumLinks] = {};
-    for (const ContactPoint &cp : contacts_)
-      touching[shapes_[cp.shape].link] = true;
-    result.contact_count = static_cast<int>(
-        std::count(touching, touching + hand::kNumLinks, true));
+    for (const ContactPoint &cp : contacts_) touching[shapes_[cp.shape].link] = true;
+    result.contact_count = static_cast<int>(std::count(touching, touching + hand::kNumLinks, true));
 
     if (config.criterion == StabilityCriterion::kContact) {
       result.held = result.contact_count > 0;
-      if (!result.held)
-        result.failure = "lost contact";
+      if (!result.held) result.failure = "lost contact";
     } else {
       result.held = result.displacement_m < config.displacement_threshold_m;
       if (!result.held) {
-        result.failure =
-            absl::StrFormat("moved %.1f cm", 100 * result.displacement_m);
+        result.failure = absl::StrFormat("moved %.1f cm", 100 * result.displacement_m);
       }
     }
     return result;
   }
 
-private:
+ private:
   void ResetObject() {
     const Eigen::Vector3d &c = object_.com();
     dBodySetPosition(body_, c.x(), c.y(), c.z());
@@ -544,26 +505,21 @@ private:
   // REQUIRES: Ode().mutex held. Object-vs-hand contacts of the current state.
   void Collide(std::vector<ContactPoint> *out) {
     out->clear();
-    dSpaceCollide2(object_geom_, reinterpret_cast<dGeomID>(hand_space_), this,
-                   &NearCallback);
+    dSpaceCollide2(object_geom_, reinterpret_cast<dGeomID>(hand_space_), this, &NearCallback);
   }
 
   static void NearCallback(void *data, dGeomID o1, dGeomID o2) {
     auto *self = static_cast<WorkerSim *>(data);
     dGeomID shape_geom = o1 == self->object_geom_ ? o2 : o1;
-    const int shape =
-        static_cast<int>(reinterpret_cast<intptr_t>(dGeomGetData(shape_geom))) -
-        1;
-    if (shape < 0)
-      return;
+    const int shape = static_cast<int>(reinterpret_cast<intptr_t>(dGeomGetData(shape_geom))) - 1;
+    if (shape < 0) return;
     dContactGeom buf[kMaxContactsPerShape];
     // Object first: the normal points into the object body (body 1 of the
     // joint).
-    const int n = dCollide(self->object_geom_, shape_geom, kMaxContactsPerShape,
-                           buf, sizeof(dContactGeom));
+    const int n =
+        dCollide(self->object_geom_, shape_geom, kMaxContactsPerShape, buf, sizeof(dContactGeom));
     for (int i = 0; i < n; ++i) {
-      if (!std::isfinite(buf[i].depth) || !std::isfinite(buf[i].normal[0]))
-        continue;
+      if (!std::isfinite(buf[i].depth) || !std::isfinite(buf[i].normal[0])) continue;
       self->contacts_.push_back(ContactPoint{buf[i], shape});
     }
   }
@@ -578,8 +534,7 @@ private:
   std::vector<dGeomID> hand_geoms_;
   std::vector<dGeomID> probes_;
   std::vector<ContactPoint> contacts_;
-  std::vector<int>
-      per_shape_; // contact points per shape in the current substep
+  std::vector<int> per_shape_;  // contact points per shape in the current substep
 };
 
 std::string Reason(const PoseResult &r, const SimConfig &config) {
@@ -588,36 +543,31 @@ std::string Reason(const PoseResult &r, const SimConfig &config) {
     parts.push_back(absl::StrFormat(
         "penetration %.1f mm >= %.1f mm (%s)", 1000 * r.max_penetration_m,
         1000 * config.penetration_threshold_m,
-        r.deepest_link >= 0 ? std::string(hand::LinkName(r.deepest_link))
-                            : "hand"));
+        r.deepest_link >= 0 ? std::string(hand::LinkName(r.deepest_link)) : "hand"));
   }
   // Group the failing directions by their failure text: "lost contact under +x,
   // -z".
   std::vector<std::pair<std::string, std::vector<std::string>>> groups;
   for (int d = 0; d < kNumDirections; ++d) {
     const DirectionResult &dr = r.directions[d];
-    if (dr.held)
-      continue;
+    if (dr.held) continue;
     // "moved 3.1 cm" differs per direction; group on the first word pair only.
     std::string key = dr.failure;
-    if (key.rfind("moved", 0) == 0)
-      key = "moved";
-    auto it = std::find_if(groups.begin(), groups.end(),
-                           [&](const auto &gr) { return gr.first == key; });
+    if (key.rfind("moved", 0) == 0) key = "moved";
+    auto it =
+        std::find_if(groups.begin(), groups.end(), [&](const auto &gr) { return gr.first == key; });
     if (it == groups.end()) {
       groups.push_back({key, {}});
       it = groups.end() - 1;
     }
-    it->second.push_back(
-        key == "moved"
-            ? absl::StrCat(DirectionName(d), " (", dr.failure.substr(6), ")")
-            : DirectionName(d));
+    it->second.push_back(key == "moved"
+                             ? absl::StrCat(DirectionName(d), " (", dr.failure.substr(6), ")")
+                             : DirectionName(d));
   }
   for (const auto &[key, dirs] : groups) {
     if (key == "moved") {
       parts.push_back(absl::StrCat(
-          "moved more than ",
-          absl::StrFormat("%.1f cm", 100 * config.displacement_threshold_m),
+          "moved more than ", absl::StrFormat("%.1f cm", 100 * config.displacement_threshold_m),
           " under ", absl::StrJoin(dirs, ", ")));
     } else {
       parts.push_back(absl::StrCat(key, " under ", absl::StrJoin(dirs, ", ")));
@@ -627,35 +577,30 @@ std::string Reason(const PoseResult &r, const SimConfig &config) {
 }
 
 class OdePhysicsValidator final : public PhysicsValidator {
-public:
+ public:
   explicit OdePhysicsValidator(OdeValidatorOptions options) {
     Ode();
     int threads = options.num_threads;
-    if (threads <= 0)
-      threads = static_cast<int>(std::thread::hardware_concurrency());
+    if (threads <= 0) threads = static_cast<int>(std::thread::hardware_concurrency());
     threads = std::clamp(threads, 1, kNumDirections);
-    pool_ = std::make_unique<internal::ThreadPool>(threads, &OdeThreadStart,
-                                                   &OdeThreadExit);
+    pool_ = std::make_unique<internal::ThreadPool>(threads, &OdeThreadStart, &OdeThreadExit);
   }
 
-  absl::StatusOr<std::vector<PoseResult>>
-  Validate(const geometry::TriangleMesh &object,
-           absl::Span<const GraspPose> poses,
-           const SimConfig &config) const override {
+  absl::StatusOr<std::vector<PoseResult>> Validate(const geometry::TriangleMesh &object,
+                                                   absl::Span<const GraspPose> poses,
+                                                   const SimConfig &config) const override {
     RETURN_IF_ERROR(CheckConfig(config));
     RETURN_IF_ERROR(CheckMesh(object));
     RETURN_IF_ERROR(CheckPoses(poses));
     std::vector<PoseResult> results(poses.size());
-    if (poses.empty())
-      return results;
+    if (poses.empty()) return results;
 
     ASSIGN_OR_RETURN(std::unique_ptr<geometry::MeshCollider> collider,
                      geometry::MeshCollider::Create(object));
     std::unique_ptr<OdeObject> ode_object;
     {
       std::lock_guard<std::mutex> lock(Ode().mutex);
-      ASSIGN_OR_RETURN(ode_object,
-                       OdeObject::Create(object, config.object_density_kg_m3));
+      ASSIGN_OR_RETURN(ode_object, OdeObject::Create(object, config.object_density_kg_m3));
     }
     const std::vector<hand::CollisionShape> &shapes =
         hand::ShadowHandModel::Default().CollisionShapes();
@@ -674,20 +619,16 @@ public:
     pool_->ParallelFor(static_cast<int>(poses.size()), [&](int i, int worker) {
       const auto t0 = Clock::now();
       sim_for(worker).PrepareHand(poses[i], *collider, config, &posed[i]);
-      posed[i].prepare_s =
-          std::chrono::duration<double>(Clock::now() - t0).count();
+      posed[i].prepare_s = std::chrono::duration<double>(Clock::now() - t0).count();
     });
 
     std::vector<double> run_s(poses.size() * kNumDirections, 0.0);
-    pool_->ParallelFor(
-        static_cast<int>(poses.size()) * kNumDirections,
-        [&](int task, int worker) {
-          const int i = task / kNumDirections, d = task % kNumDirections;
-          const auto t0 = Clock::now();
-          results[i].directions[d] = sim_for(worker).Run(posed[i], d, config);
-          run_s[task] =
-              std::chrono::duration<double>(Clock::now() - t0).count();
-        });
+    pool_->ParallelFor(static_cast<int>(poses.size()) * kNumDirections, [&](int task, int worker) {
+      const int i = task / kNumDirections, d = task % kNumDirections;
+      const auto t0 = Clock::now();
+      results[i].directions[d] = sim_for(worker).Run(posed[i], d, config);
+      run_s[task] = std::chrono::duration<double>(Clock::now() - t0).count();
+    });
     sims.clear();
 
     for (size_t i = 0; i < poses.size(); ++i) {
@@ -698,8 +639,7 @@ public:
       r.directions_held = 0;
       for (int d = 0; d < kNumDirections; ++d) {
         r.sim_time_s += run_s[i * kNumDirections + d];
-        if (r.directions[d].held)
-          ++r.directions_held;
+        if (r.directions[d].held) ++r.directions_held;
       }
       r.stable = r.directions_held == kNumDirections &&
                  r.max_penetration_m < config.penetration_threshold_m;
@@ -708,22 +648,21 @@ public:
     return results;
   }
 
-private:
+ private:
   std::unique_ptr<internal::ThreadPool> pool_;
 };
 
-} // namespace
+}  // namespace
 
-std::unique_ptr<PhysicsValidator>
-NewOdePhysicsValidator(OdeValidatorOptions options) {
+std::unique_ptr<PhysicsValidator> NewOdePhysicsValidator(OdeValidatorOptions options) {
   return std::make_unique<OdePhysicsValidator>(options);
 }
 
-absl::StatusOr<std::vector<PoseResult>>
-ValidateGrasps(const geometry::TriangleMesh &object,
-               absl::Span<const GraspPose> poses, const SimConfig &config) {
+absl::StatusOr<std::vector<PoseResult>> ValidateGrasps(const geometry::TriangleMesh &object,
+                                                       absl::Span<const GraspPose> poses,
+                                                       const SimConfig &config) {
   static PhysicsValidator *const validator = NewOdePhysicsValidator().release();
   return validator->Validate(object, poses, config);
 }
 
-} // namespace negrasp::physics
+}  // namespace negrasp::physics

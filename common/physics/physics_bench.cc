@@ -16,13 +16,11 @@ namespace negrasp::physics {
 namespace {
 
 const testing::CylinderGrasp &Power() {
-  static const auto *g =
-      new testing::CylinderGrasp(testing::PowerGraspOnCylinder(0.02, 0.16));
+  static const auto *g = new testing::CylinderGrasp(testing::PowerGraspOnCylinder(0.02, 0.16));
   return *g;
 }
 const testing::CylinderGrasp &Pinch() {
-  static const auto *g =
-      new testing::CylinderGrasp(testing::TwoFingerPinch(0.02, 0.16));
+  static const auto *g = new testing::CylinderGrasp(testing::TwoFingerPinch(0.02, 0.16));
   return *g;
 }
 
@@ -37,27 +35,26 @@ void Run(benchmark::State &state, Case which, int threads, bool early_exit) {
   const geometry::TriangleMesh *mesh = &Power().object;
   std::vector<GraspPose> poses;
   switch (which) {
-  case kStable:
-    poses = {Power().pose};
-    break;
-  case kFalling: {
-    testing::CylinderGrasp open = Power();
-    open.pose = testing::Opened(open.pose);
-    poses = {testing::MovedAway(open, 0.05)};
-    break;
-  }
-  case kPinch:
-    mesh = &Pinch().object;
-    poses = {Pinch().pose};
-    break;
-  case kMixed16:
-    for (int i = 0; i < 16; ++i) {
+    case kStable:
+      poses = {Power().pose};
+      break;
+    case kFalling: {
       testing::CylinderGrasp open = Power();
       open.pose = testing::Opened(open.pose);
-      poses.push_back(i % 2 == 0 ? Power().pose
-                                 : testing::MovedAway(open, 0.002 * i));
+      poses = {testing::MovedAway(open, 0.05)};
+      break;
     }
-    break;
+    case kPinch:
+      mesh = &Pinch().object;
+      poses = {Pinch().pose};
+      break;
+    case kMixed16:
+      for (int i = 0; i < 16; ++i) {
+        testing::CylinderGrasp open = Power();
+        open.pose = testing::Opened(open.pose);
+        poses.push_back(i % 2 == 0 ? Power().pose : testing::MovedAway(open, 0.002 * i));
+      }
+      break;
   }
   int stable = 0;
   for (auto _ : state) {
@@ -67,27 +64,21 @@ void Run(benchmark::State &state, Case which, int threads, bool early_exit) {
       return;
     }
     stable = 0;
-    for (const PoseResult &r : *results)
-      stable += r.stable;
+    for (const PoseResult &r : *results) stable += r.stable;
     benchmark::DoNotOptimize(results);
   }
-  state.SetItemsProcessed(state.iterations() *
-                          static_cast<int64_t>(poses.size()));
-  state.counters["ms_per_pose"] = benchmark::Counter(
-      1000.0 * static_cast<double>(poses.size()) * state.iterations(),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(poses.size()));
+  state.counters["ms_per_pose"] =
+      benchmark::Counter(1000.0 * static_cast<double>(poses.size()) * state.iterations(),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["stable_poses"] = stable;
   state.counters["threads"] = threads;
 }
 
 void BM_Stable(benchmark::State &s) { Run(s, kStable, s.range(0), s.range(1)); }
-void BM_Falling(benchmark::State &s) {
-  Run(s, kFalling, s.range(0), s.range(1));
-}
+void BM_Falling(benchmark::State &s) { Run(s, kFalling, s.range(0), s.range(1)); }
 void BM_Pinch(benchmark::State &s) { Run(s, kPinch, s.range(0), s.range(1)); }
-void BM_Mixed16(benchmark::State &s) {
-  Run(s, kMixed16, s.range(0), s.range(1));
-}
+void BM_Mixed16(benchmark::State &s) { Run(s, kMixed16, s.range(0), s.range(1)); }
 
 // Args: {threads, early_exit}.
 BENCHMARK(BM_Stable)
@@ -102,18 +93,10 @@ BENCHMARK(BM_Falling)
     ->Args({2, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK(BM_Pinch)
-    ->Args({2, 1})
-    ->Args({2, 0})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK(BM_Mixed16)
-    ->Args({1, 1})
-    ->Args({2, 1})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_Pinch)->Args({2, 1})->Args({2, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Mixed16)->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
-} // namespace
-} // namespace negrasp::physics
+}  // namespace
+}  // namespace negrasp::physics
 
 BENCHMARK_MAIN();

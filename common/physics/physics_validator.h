@@ -58,8 +58,8 @@ struct SimConfig {
   StabilityCriterion criterion = StabilityCriterion::kContact;
   double friction = kFriction;
   double object_density_kg_m3 = kObjectDensity_kg_m3;
-  int steps = kStepsPerDirection; // control steps per direction
-  int substeps = kSubsteps;       // physics substeps per control step
+  int steps = kStepsPerDirection;  // control steps per direction
+  int substeps = kSubsteps;        // physics substeps per control step
   double time_step_s = kTimeStep_s;
   double displacement_threshold_m = kDisplacementThreshold_m;
   double penetration_threshold_m = kPenetrationThreshold_m;
@@ -75,41 +75,33 @@ struct SimConfig {
 
 // One gravity direction.
 struct DirectionResult {
-  Eigen::Vector3d gravity =
-      Eigen::Vector3d::Zero(); // unit vector, object frame
-  double displacement_m = 0.0; // COM displacement at the end of the run
-  double rotation_rad =
-      0.0; // rotation angle of the object at the end of the run
-  int contact_count =
-      0;             // hand shapes touching the object at the end of the run
-  bool held = false; // this direction passes the criterion
-  std::string
-      failure; // why not held ("lost contact", "moved 3.1 cm", ...), or ""
-  int substeps_simulated = 0; // < the full count when an early exit fired
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  // unit vector, object frame
+  double displacement_m = 0.0;                        // COM displacement at the end of the run
+  double rotation_rad = 0.0;   // rotation angle of the object at the end of the run
+  int contact_count = 0;       // hand shapes touching the object at the end of the run
+  bool held = false;           // this direction passes the criterion
+  std::string failure;         // why not held ("lost contact", "moved 3.1 cm", ...), or ""
+  int substeps_simulated = 0;  // < the full count when an early exit fired
 };
 
 struct PoseResult {
   bool stable = false;
-  double max_penetration_m =
-      0.0; // initial hand-object penetration (FCL), metres
-  int deepest_link =
-      -1; // link index of that penetration (common/hand), -1 if none
+  double max_penetration_m = 0.0;  // initial hand-object penetration (FCL), metres
+  int deepest_link = -1;           // link index of that penetration (common/hand), -1 if none
   std::array<DirectionResult, kNumDirections> directions;
   int directions_held = 0;
-  std::string reason; // why unstable, "" when stable
-  double sim_time_s =
-      0.0; // wall-clock seconds spent on this pose (all six runs)
+  std::string reason;       // why unstable, "" when stable
+  double sim_time_s = 0.0;  // wall-clock seconds spent on this pose (all six runs)
 };
 
 class PhysicsValidator {
-public:
+ public:
   virtual ~PhysicsValidator() = default;
   // Simulates every pose under the six directions. The mesh is in the object
   // frame, metres.
-  virtual absl::StatusOr<std::vector<PoseResult>>
-  Validate(const geometry::TriangleMesh &object,
-           absl::Span<const GraspPose> poses,
-           const SimConfig &config) const = 0;
+  virtual absl::StatusOr<std::vector<PoseResult>> Validate(const geometry::TriangleMesh &object,
+                                                           absl::Span<const GraspPose> poses,
+                                                           const SimConfig &config) const = 0;
 };
 
 struct OdeValidatorOptions {
@@ -117,14 +109,13 @@ struct OdeValidatorOptions {
   // cores, at most kNumDirections.
   int num_threads = 0;
 };
-std::unique_ptr<PhysicsValidator>
-NewOdePhysicsValidator(OdeValidatorOptions options = {});
+std::unique_ptr<PhysicsValidator> NewOdePhysicsValidator(OdeValidatorOptions options = {});
 
 // The plain library call: Validate on a process-wide ODE validator (created on
 // first use).
-absl::StatusOr<std::vector<PoseResult>>
-ValidateGrasps(const geometry::TriangleMesh &object,
-               absl::Span<const GraspPose> poses, const SimConfig &config = {});
+absl::StatusOr<std::vector<PoseResult>> ValidateGrasps(const geometry::TriangleMesh &object,
+                                                       absl::Span<const GraspPose> poses,
+                                                       const SimConfig &config = {});
 
 // ---- Input checks (used by Validate; public so the service can check before
 // queueing) ---- INVALID_ARGUMENT naming the field ("object.mesh.vertices[12]",
@@ -133,4 +124,4 @@ absl::Status CheckMesh(const geometry::TriangleMesh &mesh);
 absl::Status CheckPoses(absl::Span<const GraspPose> poses);
 absl::Status CheckConfig(const SimConfig &config);
 
-} // namespace negrasp::physics
+}  // namespace negrasp::physics

@@ -25,13 +25,12 @@ const CylinderGrasp &Power() {
   return *g;
 }
 const CylinderGrasp &Pinch() {
-  static const CylinderGrasp *g =
-      new CylinderGrasp(testing::TwoFingerPinch(0.02, 0.16));
+  static const CylinderGrasp *g = new CylinderGrasp(testing::TwoFingerPinch(0.02, 0.16));
   return *g;
 }
 
 class PhysicsValidatorTest : public ::testing::Test {
-protected:
+ protected:
   static void SetUpTestSuite() {
     OdeValidatorOptions options;
     options.num_threads = 2;
@@ -42,13 +41,11 @@ protected:
     validator_ = nullptr;
   }
 
-  static PoseResult ValidateOne(const geometry::TriangleMesh &mesh,
-                                const GraspPose &pose,
+  static PoseResult ValidateOne(const geometry::TriangleMesh &mesh, const GraspPose &pose,
                                 const SimConfig &config = {}) {
     auto results = validator_->Validate(mesh, {pose}, config);
     EXPECT_TRUE(results.ok()) << results.status();
-    if (!results.ok() || results->size() != 1)
-      return PoseResult{};
+    if (!results.ok() || results->size() != 1) return PoseResult{};
     return (*results)[0];
   }
 
@@ -58,16 +55,13 @@ PhysicsValidator *PhysicsValidatorTest::validator_ = nullptr;
 
 std::string Describe(const PoseResult &r) {
   std::string s = "stable=" + std::to_string(r.stable) +
-                  " pen=" + std::to_string(r.max_penetration_m) + " reason='" +
-                  r.reason + "'";
+                  " pen=" + std::to_string(r.max_penetration_m) + " reason='" + r.reason + "'";
   for (const DirectionResult &d : r.directions) {
-    s += "\n  g=(" + std::to_string(d.gravity.x()) + "," +
-         std::to_string(d.gravity.y()) + "," + std::to_string(d.gravity.z()) +
-         ") disp=" + std::to_string(d.displacement_m) +
-         " rot=" + std::to_string(d.rotation_rad) +
-         " contacts=" + std::to_string(d.contact_count) +
-         " held=" + std::to_string(d.held) +
-         " substeps=" + std::to_string(d.substeps_simulated) + " " + d.failure;
+    s += "\n  g=(" + std::to_string(d.gravity.x()) + "," + std::to_string(d.gravity.y()) + "," +
+         std::to_string(d.gravity.z()) + ") disp=" + std::to_string(d.displacement_m) +
+         " rot=" + std::to_string(d.rotation_rad) + " contacts=" + std::to_string(d.contact_count) +
+         " held=" + std::to_string(d.held) + " substeps=" + std::to_string(d.substeps_simulated) +
+         " " + d.failure;
   }
   return s;
 }
@@ -121,8 +115,7 @@ TEST_F(PhysicsValidatorTest, HandOpenedAndMovedAwayIsNotStable) {
 }
 
 TEST_F(PhysicsValidatorTest, OpenedHandIsNotStable) {
-  const PoseResult r =
-      ValidateOne(Power().object, testing::Opened(Power().pose));
+  const PoseResult r = ValidateOne(Power().object, testing::Opened(Power().pose));
   EXPECT_FALSE(r.stable) << Describe(r);
   EXPECT_LT(r.directions_held, 6) << Describe(r);
   EXPECT_THAT(r.reason, HasSubstr("lost contact"));
@@ -160,8 +153,8 @@ TEST_F(PhysicsValidatorTest, GravityDirectionMattersPinchHoldsFewerDirections) {
 }
 
 TEST_F(PhysicsValidatorTest, ResultsAreDeterministicAcrossRunsAndThreadCounts) {
-  const std::vector<GraspPose> poses = {
-      Power().pose, testing::Opened(Power().pose), OpenedAway(), Power().pose};
+  const std::vector<GraspPose> poses = {Power().pose, testing::Opened(Power().pose), OpenedAway(),
+                                        Power().pose};
   auto a = validator_->Validate(Power().object, poses, {});
   auto b = validator_->Validate(Power().object, poses, {});
   OdeValidatorOptions one_thread;
@@ -174,28 +167,23 @@ TEST_F(PhysicsValidatorTest, ResultsAreDeterministicAcrossRunsAndThreadCounts) {
       EXPECT_EQ((*a)[i].stable, (*other)[i].stable);
       EXPECT_EQ((*a)[i].max_penetration_m, (*other)[i].max_penetration_m);
       for (int d = 0; d < kNumDirections; ++d) {
-        EXPECT_EQ((*a)[i].directions[d].displacement_m,
-                  (*other)[i].directions[d].displacement_m)
+        EXPECT_EQ((*a)[i].directions[d].displacement_m, (*other)[i].directions[d].displacement_m)
             << "pose " << i << " direction " << d;
-        EXPECT_EQ((*a)[i].directions[d].rotation_rad,
-                  (*other)[i].directions[d].rotation_rad);
-        EXPECT_EQ((*a)[i].directions[d].contact_count,
-                  (*other)[i].directions[d].contact_count);
+        EXPECT_EQ((*a)[i].directions[d].rotation_rad, (*other)[i].directions[d].rotation_rad);
+        EXPECT_EQ((*a)[i].directions[d].contact_count, (*other)[i].directions[d].contact_count);
       }
     }
   }
   // Poses 0 and 3 are the same grasp in one batch: same result.
   for (int d = 0; d < kNumDirections; ++d) {
-    EXPECT_EQ((*a)[0].directions[d].displacement_m,
-              (*a)[3].directions[d].displacement_m);
+    EXPECT_EQ((*a)[0].directions[d].displacement_m, (*a)[3].directions[d].displacement_m);
   }
 }
 
 TEST_F(PhysicsValidatorTest, EarlyExitsDoNotChangeTheOutcome) {
   SimConfig full;
   full.early_exit = false;
-  const std::vector<GraspPose> poses = {Power().pose, OpenedAway(),
-                                        Pinch().pose};
+  const std::vector<GraspPose> poses = {Power().pose, OpenedAway(), Pinch().pose};
   auto fast = validator_->Validate(Power().object, {poses[0], poses[1]}, {});
   auto slow = validator_->Validate(Power().object, {poses[0], poses[1]}, full);
   ASSERT_TRUE(fast.ok() && slow.ok());
@@ -209,21 +197,18 @@ TEST_F(PhysicsValidatorTest, EarlyExitsDoNotChangeTheOutcome) {
       EXPECT_LE(f.substeps_simulated, s.substeps_simulated);
       // The at-rest exit stops within creeping distance of the full run; the
       // free-fall extrapolation is exact up to rounding.
-      EXPECT_NEAR(f.displacement_m, s.displacement_m,
-                  1e-3 + 1e-6 * s.displacement_m)
+      EXPECT_NEAR(f.displacement_m, s.displacement_m, 1e-3 + 1e-6 * s.displacement_m)
           << i << " " << d;
     }
   }
   // The early exits make the stable grasp cheaper.
   int fast_steps = 0;
-  for (const DirectionResult &d : (*fast)[0].directions)
-    fast_steps += d.substeps_simulated;
+  for (const DirectionResult &d : (*fast)[0].directions) fast_steps += d.substeps_simulated;
   EXPECT_LT(fast_steps, 6 * kStepsPerDirection * kSubsteps);
 }
 
 TEST_F(PhysicsValidatorTest, BatchKeepsOrder) {
-  const std::vector<GraspPose> poses = {OpenedAway(), Power().pose,
-                                        OpenedAway()};
+  const std::vector<GraspPose> poses = {OpenedAway(), Power().pose, OpenedAway()};
   auto r = validator_->Validate(Power().object, poses, {});
   ASSERT_TRUE(r.ok());
   ASSERT_EQ(r->size(), 3u);
@@ -280,20 +265,16 @@ TEST_F(PhysicsValidatorTest, RejectsDegenerateMeshes) {
                 "object.mesh.vertices is empty");
 
   geometry::TriangleMesh flat = Power().object;
-  for (auto &v : flat.vertices)
-    v = Eigen::Vector3f(0.01f, 0.02f, 0.03f);
-  ExpectInvalid(validator_->Validate(flat, {pose}, {}).status(),
-                "zero surface area");
+  for (auto &v : flat.vertices) v = Eigen::Vector3f(0.01f, 0.02f, 0.03f);
+  ExpectInvalid(validator_->Validate(flat, {pose}, {}).status(), "zero surface area");
 
   geometry::TriangleMesh nan = Power().object;
   nan.vertices[5].y() = std::numeric_limits<float>::quiet_NaN();
-  ExpectInvalid(validator_->Validate(nan, {pose}, {}).status(),
-                "object.mesh.vertices[5]");
+  ExpectInvalid(validator_->Validate(nan, {pose}, {}).status(), "object.mesh.vertices[5]");
 
   geometry::TriangleMesh bad_index = Power().object;
   bad_index.triangles[2][1] = static_cast<int>(bad_index.vertices.size());
-  ExpectInvalid(validator_->Validate(bad_index, {pose}, {}).status(),
-                "object.mesh.triangles[7]");
+  ExpectInvalid(validator_->Validate(bad_index, {pose}, {}).status(), "object.mesh.triangles[7]");
 }
 
 TEST_F(PhysicsValidatorTest, RejectsBadPoses) {
@@ -305,18 +286,15 @@ TEST_F(PhysicsValidatorTest, RejectsBadPoses) {
 
   GraspPose nan_r = Power().pose;
   nan_r[4] = std::nan("");
-  ExpectInvalid(validator_->Validate(mesh, {nan_r}, {}).status(),
-                "poses[0].axis_angle[1]");
+  ExpectInvalid(validator_->Validate(mesh, {nan_r}, {}).status(), "poses[0].axis_angle[1]");
 
   GraspPose beyond = Power().pose;
-  beyond[hand::kJointOffset + 1] = 1.571 + 0.1; // FFJ2
-  ExpectInvalid(validator_->Validate(mesh, {beyond}, {}).status(),
-                "poses[0].joints[1] (FFJ2)");
+  beyond[hand::kJointOffset + 1] = 1.571 + 0.1;  // FFJ2
+  ExpectInvalid(validator_->Validate(mesh, {beyond}, {}).status(), "poses[0].joints[1] (FFJ2)");
 
   GraspPose nan_j = Power().pose;
   nan_j[hand::kJointOffset + 21] = std::nan("");
-  ExpectInvalid(validator_->Validate(mesh, {nan_j}, {}).status(),
-                "poses[0].joints[21]");
+  ExpectInvalid(validator_->Validate(mesh, {nan_j}, {}).status(), "poses[0].joints[21]");
 
   // Within the tolerance: accepted (clamped).
   GraspPose slightly = Power().pose;
@@ -324,26 +302,22 @@ TEST_F(PhysicsValidatorTest, RejectsBadPoses) {
   EXPECT_TRUE(validator_->Validate(mesh, {slightly}, {}).ok());
 
   std::vector<GraspPose> many(kMaxPosesPerCall + 1, Power().pose);
-  ExpectInvalid(validator_->Validate(mesh, many, {}).status(),
-                "poses has 65 entries");
+  ExpectInvalid(validator_->Validate(mesh, many, {}).status(), "poses has 65 entries");
 }
 
 TEST_F(PhysicsValidatorTest, RejectsBadConfig) {
   SimConfig config;
   config.steps = 0;
-  ExpectInvalid(
-      validator_->Validate(Power().object, {Power().pose}, config).status(),
-      "config.steps");
+  ExpectInvalid(validator_->Validate(Power().object, {Power().pose}, config).status(),
+                "config.steps");
   config = SimConfig{};
   config.time_step_s = -1;
-  ExpectInvalid(
-      validator_->Validate(Power().object, {Power().pose}, config).status(),
-      "config.time_step_s");
+  ExpectInvalid(validator_->Validate(Power().object, {Power().pose}, config).status(),
+                "config.time_step_s");
   config = SimConfig{};
   config.friction = std::nan("");
-  ExpectInvalid(
-      validator_->Validate(Power().object, {Power().pose}, config).status(),
-      "config.friction");
+  ExpectInvalid(validator_->Validate(Power().object, {Power().pose}, config).status(),
+                "config.friction");
 }
 
 TEST_F(PhysicsValidatorTest, InsideOutMeshGivesTheSameResult) {
@@ -355,5 +329,5 @@ TEST_F(PhysicsValidatorTest, InsideOutMeshGivesTheSameResult) {
   EXPECT_EQ(a.directions_held, b.directions_held);
 }
 
-} // namespace
-} // namespace negrasp::physics
+}  // namespace
+}  // namespace negrasp::physics

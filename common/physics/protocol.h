@@ -33,8 +33,8 @@ inline constexpr double kGravity_m_s2 = 9.81;
 inline constexpr int kNumDirections = 6;
 // Direction i: axis i / 2 (x, y, z), sign + for even i. Order: +x, -x, +y, -y,
 // +z, -z.
-inline constexpr double kDirections[kNumDirections][3] = {
-    {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+inline constexpr double kDirections[kNumDirections][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                                          {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
 
 // ---- Success criteria (REFERENCE.md section 2) ----
 // Default, DexGraspNet: hand-object contact remains at the end of all six runs,
@@ -110,4 +110,4 @@ inline constexpr int kMaxPosesPerCall = 64;
 // rounding after de-normalisation.
 inline constexpr double kJointLimitTolerance_rad = 0.02;
 
-} // namespace negrasp::physics
+}  // namespace negrasp::physics

@@ -9,20 +9,17 @@ namespace negrasp::physics::internal {
 struct ThreadPool::Batch {
   const std::function<void(int, int)> *fn = nullptr;
   int count = 0;
-  int next = 0; // next index to hand out, guarded by the pool mutex
-  int done = 0; // finished items, guarded by the pool mutex
+  int next = 0;  // next index to hand out, guarded by the pool mutex
+  int done = 0;  // finished items, guarded by the pool mutex
   std::condition_variable finished;
 };
 
 ThreadPool::ThreadPool(int num_threads, std::function<void()> on_thread_start,
                        std::function<void()> on_thread_exit)
-    : on_thread_start_(std::move(on_thread_start)),
-      on_thread_exit_(std::move(on_thread_exit)) {
-  if (num_threads < 1)
-    num_threads = 1;
+    : on_thread_start_(std::move(on_thread_start)), on_thread_exit_(std::move(on_thread_exit)) {
+  if (num_threads < 1) num_threads = 1;
   threads_.reserve(num_threads);
-  for (int w = 0; w < num_threads; ++w)
-    threads_.emplace_back([this, w] { WorkerLoop(w); });
+  for (int w = 0; w < num_threads; ++w) threads_.emplace_back([this, w] { WorkerLoop(w); });
 }
 
 ThreadPool::~ThreadPool() {
@@ -31,14 +28,11 @@ ThreadPool::~ThreadPool() {
     stopping_ = true;
   }
   work_ready_.notify_all();
-  for (std::thread &t : threads_)
-    t.join();
+  for (std::thread &t : threads_) t.join();
 }
 
-void ThreadPool::ParallelFor(int count,
-                             const std::function<void(int, int)> &fn) {
-  if (count <= 0)
-    return;
+void ThreadPool::ParallelFor(int count, const std::function<void(int, int)> &fn) {
+  if (count <= 0) return;
   Batch batch;
   batch.fn = &fn;
   batch.count = count;
@@ -49,28 +43,23 @@ void ThreadPool::ParallelFor(int count,
 }
 
 void ThreadPool::WorkerLoop(int worker) {
-  if (on_thread_start_)
-    on_thread_start_();
+  if (on_thread_start_) on_thread_start_();
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
     work_ready_.wait(lock, [&] { return stopping_ || !batches_.empty(); });
-    if (batches_.empty())
-      break; // stopping and nothing left
+    if (batches_.empty()) break;  // stopping and nothing left
     Batch *batch = batches_.front();
     const int index = batch->next++;
     // The last item handed out retires the batch from the queue; it stays alive
     // until done.
-    if (batch->next == batch->count)
-      batches_.pop_front();
+    if (batch->next == batch->count) batches_.pop_front();
     lock.unlock();
     (*batch->fn)(index, worker);
     lock.lock();
-    if (++batch->done == batch->count)
-      batch->finished.notify_all();
+    if (++batch->done == batch->count) batch->finished.notify_all();
   }
   lock.unlock();
-  if (on_thread_exit_)
-    on_thread_exit_();
+  if (on_thread_exit_) on_thread_exit_();
 }
 
-} // namespace negrasp::physics::internal
+}  // namespace negrasp::physics::internal

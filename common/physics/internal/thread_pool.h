@@ -22,7 +22,7 @@
 namespace negrasp::physics::internal {
 
 class ThreadPool {
-public:
+ public:
   // REQUIRES: num_threads >= 1.
   ThreadPool(int num_threads, std::function<void()> on_thread_start = nullptr,
              std::function<void()> on_thread_exit = nullptr);
@@ -34,10 +34,9 @@ public:
 
   // Runs fn(i, worker) for i in [0, count); blocks until all have returned. fn
   // must not throw.
-  void ParallelFor(int count,
-                   const std::function<void(int index, int worker)> &fn);
+  void ParallelFor(int count, const std::function<void(int index, int worker)> &fn);
 
-private:
+ private:
   struct Batch;
   void WorkerLoop(int worker);
 
@@ -45,9 +44,9 @@ private:
   std::function<void()> on_thread_exit_;
   std::mutex mutex_;
   std::condition_variable work_ready_;
-  std::deque<Batch *> batches_; // guarded by mutex_
-  bool stopping_ = false;       // guarded by mutex_
+  std::deque<Batch *> batches_;  // guarded by mutex_
+  bool stopping_ = false;        // guarded by mutex_
   std::vector<std::thread> threads_;
 };
 
-} // namespace negrasp::physics::internal
+}  // namespace negrasp::physics::internal

@@ -19,25 +19,23 @@
 namespace negrasp::physics::testing {
 
 struct CylinderGrasp {
-  geometry::TriangleMesh object; // cylinder, axis z, centred at the origin
+  geometry::TriangleMesh object;  // cylinder, axis z, centred at the origin
   GraspPose pose;
   double radius_m = 0.0;
   double height_m = 0.0;
   // Palm normal (hand -y) in the object frame: moving the hand along
   // -palm_normal backs away.
   Eigen::Vector3d palm_normal = Eigen::Vector3d::Zero();
-  int links_in_contact = 0; // links within the closing gap of the surface
+  int links_in_contact = 0;  // links within the closing gap of the surface
 };
 
 // Signed distance (m) of a point (object frame) to the solid cylinder, axis z,
 // centred.
-double CylinderSignedDistance(double radius_m, double height_m,
-                              const Eigen::Vector3d &p);
+double CylinderSignedDistance(double radius_m, double height_m, const Eigen::Vector3d &p);
 // Signed distance (m) from a posed hand link's collision shapes to the cylinder
 // (min over the link's shapes; sampled along capsule axes and over box
 // surfaces, accurate to ~0.2 mm).
-double LinkSignedDistance(const GraspPose &pose, int link, double radius_m,
-                          double height_m);
+double LinkSignedDistance(const GraspPose &pose, int link, double radius_m, double height_m);
 
 // Four fingers and the thumb wrapped around a cylinder lying across the palm
 // (its axis along the palm's x), the palm 1 mm from its side.
@@ -55,4 +53,4 @@ GraspPose MovedAway(const CylinderGrasp &grasp, double distance_m);
 // All joints at zero (hand flat), same palm placement.
 GraspPose Opened(const GraspPose &pose);
 
-} // namespace negrasp::physics::testing
+}  // namespace negrasp::physics::testing
