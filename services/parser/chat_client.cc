@@ -49,9 +49,8 @@ const char* LlmFlavorName(LlmFlavor flavor) {
 
 absl::StatusOr<std::unique_ptr<ChatClient>> ChatClient::Create(ChatClientOptions options) {
   if (options.base_url.rfind("http://", 0) != 0 && options.base_url.rfind("https://", 0) != 0) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("llm_base_url: must start with http:// or https:// (got \"",
-                     options.base_url, "\")"));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "llm_base_url: must start with http:// or https:// (got \"", options.base_url, "\")"));
   }
   while (!options.base_url.empty() && options.base_url.back() == '/') options.base_url.pop_back();
   GlobalInit();
@@ -75,8 +74,7 @@ nlohmann::json ChatClient::Body(const ChatRequest& request) const {
   if (options_.flavor == LlmFlavor::kOllama) {
     body["stream"] = false;
     body["format"] = request.schema;
-    body["options"] = {{"temperature", request.temperature},
-                       {"num_predict", options_.max_tokens}};
+    body["options"] = {{"temperature", request.temperature}, {"num_predict", options_.max_tokens}};
     return body;
   }
   body["temperature"] = request.temperature;
@@ -166,8 +164,7 @@ absl::StatusOr<std::string> ChatClient::Complete(const ChatRequest& request) con
     return absl::UnavailableError(absl::StrCat("llm: ", curl_easy_strerror(code)));
   }
   if (http_status < 200 || http_status >= 300) {
-    return absl::UnavailableError(
-        absl::StrCat("llm: HTTP ", http_status, ": ", Snippet(response)));
+    return absl::UnavailableError(absl::StrCat("llm: HTTP ", http_status, ": ", Snippet(response)));
   }
   return ContentOf(response);
 }

@@ -24,11 +24,10 @@
 // unreadable envelopes. Thread-safe: every call uses its own curl handle.
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "absl/status/statusor.h"
 #include "absl/time/time.h"
@@ -47,9 +46,9 @@ struct ChatMessage {
 struct ChatClientOptions {
   std::string base_url;  // e.g. "http://127.0.0.1:8080/v1" (ollama: "http://127.0.0.1:11434").
   std::string model;
-  std::string api_key;   // from an environment variable or a file, never a flag.
+  std::string api_key;  // from an environment variable or a file, never a flag.
   LlmFlavor flavor = LlmFlavor::kOpenAi;
-  absl::Duration timeout = absl::Seconds(20);         // whole request.
+  absl::Duration timeout = absl::Seconds(20);  // whole request.
   absl::Duration connect_timeout = absl::Seconds(2);
   int max_tokens = 1024;
 };

@@ -105,7 +105,8 @@ LlmOutcome LlmParser::Parse(std::string_view category, std::string_view instruct
     if (metrics_ != nullptr) metrics_->CountAttempt();
     const absl::Time start = absl::Now();
     absl::StatusOr<std::string> content = client_->Complete(request);
-    if (metrics_ != nullptr) metrics_->ObserveLlmLatency(absl::ToDoubleSeconds(absl::Now() - start));
+    if (metrics_ != nullptr)
+      metrics_->ObserveLlmLatency(absl::ToDoubleSeconds(absl::Now() - start));
     if (!content.ok()) {
       breaker_.RecordFailure();
       out.failure = absl::IsDeadlineExceeded(content.status()) ? "timeout" : "transport";
@@ -146,7 +147,8 @@ LlmOutcome LlmParser::Parse(std::string_view category, std::string_view instruct
         r.parts.push_back({part.name, forbidden});
       }
       if (!r.forbidden_part.empty()) {
-        r.prompt_b = ontology::PromptB(*spec, spec->parts[ontology::PartIndex(*spec, r.forbidden_part)]);
+        r.prompt_b =
+            ontology::PromptB(*spec, spec->parts[ontology::PartIndex(*spec, r.forbidden_part)]);
       }
     } else {
       r.parts = reply->parts;

@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
   service.SetParser(parser->get());
   host.SetServing(true);
   std::cerr << "{\"service\":\"parser\",\"event\":\"loaded\",\"default_backend\":\""
-            << options->default_backend << "\",\"llm\":" << (options->llm ? "true" : "false")
-            << "}" << std::endl;
+            << options->default_backend << "\",\"llm\":" << (options->llm ? "true" : "false") << "}"
+            << std::endl;
   return host.WaitForShutdown();
 }

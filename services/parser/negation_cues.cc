@@ -36,11 +36,10 @@ std::string FindNegationCue(std::string_view text) {
       // The paper's list (Appendix "Datasets").
       "avoid", "not", "never", "without", "do not", "don't", "except", "refrain", "away from",
       // The parser's other expressions.
-      "avoiding", "avoids", "clear of", "other than", "rather than", "instead of",
-      "anything but", "anywhere but", "everything but", "off limits", "untouched",
-      "no contact", "neither", "forbidden", "prohibited", "excluding", "mustn't", "cannot",
-      "dont", "keep off", "keep your fingers off", "keep your hand off", "hands off",
-      "fingers off", "stay off"};
+      "avoiding", "avoids", "clear of", "other than", "rather than", "instead of", "anything but",
+      "anywhere but", "everything but", "off limits", "untouched", "no contact", "neither",
+      "forbidden", "prohibited", "excluding", "mustn't", "cannot", "dont", "keep off",
+      "keep your fingers off", "keep your hand off", "hands off", "fingers off", "stay off"};
   const std::string words = WordString(text);
   for (const std::string& phrase : *kPhrases) {
     if (absl::StrContains(words, " " + phrase + " ")) return phrase;

@@ -39,8 +39,8 @@ ParserMetrics::ParserMetrics(prometheus::Registry* registry) {
                   .Name("negrasp_parser_llm_request_duration_seconds")
                   .Help("Latency of one chat-completion request, seconds.")
                   .Register(*registry)
-                  .Add({}, prometheus::Histogram::BucketBoundaries{
-                               0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1, 2.5, 5, 10, 30});
+                  .Add({}, prometheus::Histogram::BucketBoundaries{0.01, 0.025, 0.05, 0.1, 0.25,
+                                                                   0.5, 1, 2.5, 5, 10, 30});
   circuit_ = &prometheus::BuildGauge()
                   .Name("negrasp_parser_circuit_state")
                   .Help("LLM circuit breaker: 0 closed, 1 open, 2 half-open.")

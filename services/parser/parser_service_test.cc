@@ -3,14 +3,13 @@
 // (a scripted loopback server; the key comes from the environment), the fallback, the
 // INVALID_ARGUMENT cases, the metrics endpoint and a clean SIGTERM exit.
 
+#include <gmock/gmock.h>
 #include <grpcpp/grpcpp.h>
+#include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <fstream>
 #include <thread>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "absl/strings/match.h"
 #include "common/testing/service_process.h"
@@ -53,17 +52,15 @@ class ParserServiceTest : public ::testing::Test {
     llm_ = llm->release();
     setenv("NEGRASP_TEST_LLM_KEY", "sk-from-env", 1);
     auto process = ServiceProcess::Start(
-        "negrasp-parser",
-        {"--llm_base_url=" + llm_->base_url(), "--llm_model=scripted",
-         "--llm_api_key_env=NEGRASP_TEST_LLM_KEY", "--llm_timeout_ms=500",
-         "--llm_breaker_failures=100", "--default_backend=rules", "--drain_timeout_ms=2000",
-         "--testonly_load_delay_ms=1500"});
+        "negrasp-parser", {"--llm_base_url=" + llm_->base_url(), "--llm_model=scripted",
+                           "--llm_api_key_env=NEGRASP_TEST_LLM_KEY", "--llm_timeout_ms=500",
+                           "--llm_breaker_failures=100", "--default_backend=rules",
+                           "--drain_timeout_ms=2000", "--testonly_load_delay_ms=1500"});
     ASSERT_TRUE(process.ok()) << process.status();
     process_ = process->release();
     // Started but not loaded yet: NOT_SERVING.
-    not_serving_while_loading_ =
-        Health(process_->address(), "negrasp.v1.InstructionParser") ==
-        grpc::health::v1::HealthCheckResponse::NOT_SERVING;
+    not_serving_while_loading_ = Health(process_->address(), "negrasp.v1.InstructionParser") ==
+                                 grpc::health::v1::HealthCheckResponse::NOT_SERVING;
     ASSERT_TRUE(process_->WaitServing(std::chrono::seconds(30)).ok()) << process_->ReadLog();
   }
 
@@ -131,7 +128,8 @@ TEST_F(ParserServiceTest, LlmParseWithKeyFromTheEnvironmentAndFallback) {
   const size_t before = llm_->requests().size();
   llm_->Enqueue({200, ChatCompletionBody(kValidMug)});
   negrasp::v1::ParseResponse r;
-  ASSERT_TRUE(Parse("mug", "Grasp the mug by the body but never touch the handle.", "llm", &r).ok());
+  ASSERT_TRUE(
+      Parse("mug", "Grasp the mug by the body but never touch the handle.", "llm", &r).ok());
   EXPECT_EQ(r.backend(), "llm");
   EXPECT_EQ(r.attempts(), 1);
   EXPECT_EQ(r.forbidden_part(), "mug_handle");
@@ -147,8 +145,8 @@ TEST_F(ParserServiceTest, LlmParseWithKeyFromTheEnvironmentAndFallback) {
   EXPECT_THAT(f.fallback_reason(), HasSubstr("HTTP 500"));
   EXPECT_EQ(f.forbidden_part(), "knife_blade");
 
-  auto metrics = negrasp::testing::HttpGet("http://127.0.0.1:" +
-                                           std::to_string(process_->metrics_port()) + "/metrics");
+  auto metrics = negrasp::testing::HttpGet(
+      "http://127.0.0.1:" + std::to_string(process_->metrics_port()) + "/metrics");
   ASSERT_TRUE(metrics.ok()) << metrics.status();
   EXPECT_THAT(*metrics, HasSubstr("negrasp_parser_requests_total{backend=\"llm\"} 1"));
   EXPECT_THAT(*metrics, HasSubstr("negrasp_parser_fallbacks_total{reason=\"transport\"} 1"));

@@ -92,18 +92,20 @@ class ReplyValidatorTest : public ::testing::Test {
 TEST_F(ReplyValidatorTest, EveryReason) {
   const std::string ok_parts =
       R"([{"name":"mug_body","forbidden":false},{"name":"mug_handle","forbidden":true}])";
-  EXPECT_EQ(Reason(R"({"positive_instruction":"Grasp the mug by the body.","parts":)" + ok_parts +
-                   "}"),
-            "ok");
+  EXPECT_EQ(
+      Reason(R"({"positive_instruction":"Grasp the mug by the body.","parts":)" + ok_parts + "}"),
+      "ok");
   EXPECT_EQ(Reason("{oops"), "invalid_json");
   EXPECT_EQ(Reason("[1,2]"), "schema");
   EXPECT_EQ(Reason(R"({"positive_instruction":"x","parts":[],"extra":1})"), "schema");
   EXPECT_EQ(Reason(R"({"positive_instruction":"x","parts":[]})"), "schema");
   EXPECT_EQ(Reason(R"({"positive_instruction":"x","parts":[{"name":"mug_body"}]})"), "schema");
-  EXPECT_EQ(Reason(R"({"positive_instruction":"x","parts":[{"name":"Mug Body","forbidden":false}]})"),
-            "not_snake_case");
-  EXPECT_EQ(Reason(R"({"positive_instruction":"x","parts":[{"name":"mug_mug_body","forbidden":false}]})"),
-            "repeated_word");
+  EXPECT_EQ(
+      Reason(R"({"positive_instruction":"x","parts":[{"name":"Mug Body","forbidden":false}]})"),
+      "not_snake_case");
+  EXPECT_EQ(
+      Reason(R"({"positive_instruction":"x","parts":[{"name":"mug_mug_body","forbidden":false}]})"),
+      "repeated_word");
   EXPECT_EQ(Reason(R"({"positive_instruction":"x","parts":[{"name":"mug_body","forbidden":false},)"
                    R"({"name":"mug_body","forbidden":true}]})"),
             "duplicate_part");
@@ -113,9 +115,10 @@ TEST_F(ReplyValidatorTest, EveryReason) {
   EXPECT_EQ(Reason(R"({"positive_instruction":"Grasp the body, not the handle.","parts":)" +
                    ok_parts + "}"),
             "negation_in_rewrite");
-  EXPECT_EQ(Reason(R"({"positive_instruction":"Grasp the mug by the body.","parts":[)"
-                   R"({"name":"mug_body","forbidden":true},{"name":"mug_handle","forbidden":true}]})"),
-            "forbidden_target");
+  EXPECT_EQ(
+      Reason(R"({"positive_instruction":"Grasp the mug by the body.","parts":[)"
+             R"({"name":"mug_body","forbidden":true},{"name":"mug_handle","forbidden":true}]})"),
+      "forbidden_target");
 }
 
 TEST_F(ReplyValidatorTest, UnknownCategoryForbiddenPartMustBeNamed) {

@@ -5,7 +5,8 @@ namespace negrasp::parser {
 const std::string& SystemPrompt() {
   // Verbatim from the paper (Appendix "LLM Instruction Parser", Figure "System prompt of the LLM
   // instruction parser").
-  static const std::string* const kPrompt = new std::string(R"PROMPT(You are the instruction parser for a language-driven dexterous-grasp robot system. You are given the object's category and one natural-language grasp instruction that may combine a positive target ("grasp the X") with a negative, avoidance clause ("but avoid the Y", "without touching Z", "never the W").
+  static const std::string* const kPrompt = new std::string(
+      R"PROMPT(You are the instruction parser for a language-driven dexterous-grasp robot system. You are given the object's category and one natural-language grasp instruction that may combine a positive target ("grasp the X") with a negative, avoidance clause ("but avoid the Y", "without touching Z", "never the W").
 
 Produce exactly two things:
 1. "positive_instruction": the instruction rewritten to describe ONLY where/how to grasp (strip out any negative/avoidance clause; keep it a natural imperative sentence).

@@ -10,11 +10,10 @@
 // The instruction is data: it is only ever placed inside the quoted user-message slot, with its
 // quotes and backslashes escaped, and nothing in it can change the schema or the system prompt.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace negrasp::parser {
 

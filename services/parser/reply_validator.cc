@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-
 #include <nlohmann/json.hpp>
 
 #include "absl/strings/str_cat.h"
@@ -39,8 +38,8 @@ bool IsSnakeCase(std::string_view name) {
 
 std::string RepeatedWord(std::string_view name) {
   std::vector<std::string> seen;
-  for (absl::string_view w : absl::StrSplit(absl::string_view(name.data(), name.size()), '_',
-                                            absl::SkipEmpty())) {
+  for (absl::string_view w :
+       absl::StrSplit(absl::string_view(name.data(), name.size()), '_', absl::SkipEmpty())) {
     if (std::find(seen.begin(), seen.end(), w) != seen.end()) return std::string(w);
     seen.emplace_back(w);
   }
@@ -83,8 +82,8 @@ absl::StatusOr<ValidatedReply> ValidateReply(std::string_view content, const Rep
     }
     const std::string repeated = RepeatedWord(name);
     if (!repeated.empty()) {
-      return Fail(reason, "repeated_word", absl::StrCat(where, ".name \"", name,
-                                                        "\" repeats the word \"", repeated, "\""));
+      return Fail(reason, "repeated_word",
+                  absl::StrCat(where, ".name \"", name, "\" repeats the word \"", repeated, "\""));
     }
     for (const PartFlag& earlier : out.parts) {
       if (earlier.name == name) {
@@ -110,9 +109,9 @@ absl::StatusOr<ValidatedReply> ValidateReply(std::string_view content, const Rep
         if (w.size() >= 3 && text.find(std::string(w)) != std::string::npos) named = true;
       }
       if (!named) {
-        return Fail(reason, "forbidden_unnamed",
-                    absl::StrCat("forbidden part \"", p.name,
-                                 "\" is not named in the instruction"));
+        return Fail(
+            reason, "forbidden_unnamed",
+            absl::StrCat("forbidden part \"", p.name, "\" is not named in the instruction"));
       }
     }
   }

@@ -35,10 +35,11 @@ struct ValidatedReply {
 };
 
 // The failure reasons, as metric label values.
-inline constexpr const char* kReplyFailureReasons[] = {
-    "invalid_json",  "schema",          "not_snake_case",    "repeated_word",
-    "duplicate_part", "unknown_part",   "forbidden_unnamed", "forbidden_target",
-    "empty_rewrite", "negation_in_rewrite"};
+inline constexpr const char* kReplyFailureReasons[] = {"invalid_json",      "schema",
+                                                       "not_snake_case",    "repeated_word",
+                                                       "duplicate_part",    "unknown_part",
+                                                       "forbidden_unnamed", "forbidden_target",
+                                                       "empty_rewrite",     "negation_in_rewrite"};
 
 // INVALID_ARGUMENT with a message for the model on failure; `*reason` gets the label.
 absl::StatusOr<ValidatedReply> ValidateReply(std::string_view content, const ReplyContext& context,

@@ -41,9 +41,9 @@ bool In(const WordSet& set, const std::string& w) { return set.count(w) > 0; }
 
 std::string FoldContraction(const std::string& w) {
   static const auto* const kMap = new std::vector<std::pair<std::string, std::string>>{
-      {"dont", "don't"},       {"doesnt", "doesn't"}, {"didnt", "didn't"},
+      {"dont", "don't"},         {"doesnt", "doesn't"}, {"didnt", "didn't"},
       {"shouldnt", "shouldn't"}, {"mustnt", "mustn't"}, {"isnt", "isn't"},
-      {"wont", "won't"},       {"cant", "can't"},     {"arent", "aren't"}};
+      {"wont", "won't"},         {"cant", "can't"},     {"arent", "aren't"}};
   for (const auto& [from, to] : *kMap) {
     if (w == from) return to;
   }
@@ -74,7 +74,8 @@ std::vector<Token> Tokenize(std::string_view raw) {
     if (word.empty()) return;
     Token t;
     t.text = word;
-    for (char c : word) t.lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+    for (char c : word)
+      t.lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
     t.lower = FoldContraction(t.lower);
     t.space_before = space;
     t.hyphen_before = hyphen;
@@ -203,12 +204,12 @@ std::vector<std::string> PhraseWords(std::string_view phrase) {
 // Verbs that say where to grasp; a part right after one is a target.
 const WordSet& GraspVerbs() {
   static const auto* const k = new WordSet{
-      "grasp",    "grab",     "grip",    "hold",     "pick",      "lift",     "take",
-      "seize",    "carry",    "raise",   "clutch",   "clasp",     "pinch",    "support",
-      "cradle",   "use",      "wrap",    "get",      "pass",      "move",     "bring",
-      "catch",    "pull",     "hang",    "secure",   "acquire",   "snag",     "grasping",
-      "grabbing", "gripping", "holding", "lifting",  "taking",    "picking",  "carrying",
-      "securing", "fetch",    "retrieve", "collect", "execute",   "perform",  "establish",
+      "grasp",    "grab",     "grip",       "hold",    "pick",    "lift",      "take",
+      "seize",    "carry",    "raise",      "clutch",  "clasp",   "pinch",     "support",
+      "cradle",   "use",      "wrap",       "get",     "pass",    "move",      "bring",
+      "catch",    "pull",     "hang",       "secure",  "acquire", "snag",      "grasping",
+      "grabbing", "gripping", "holding",    "lifting", "taking",  "picking",   "carrying",
+      "securing", "fetch",    "retrieve",   "collect", "execute", "perform",   "establish",
       "cupping",  "pinching", "supporting", "raising", "seizing", "clutching", "grasps"};
   return *k;
 }
@@ -216,20 +217,20 @@ const WordSet& GraspVerbs() {
 // Words that make a negated clause an outcome ("avoid dropping it", "without spilling").
 const WordSet& OutcomeWords() {
   static const auto* const k = new WordSet{
-      "drop",     "dropping", "drops",    "dropped",  "spill",    "spilling", "spills",
-      "slip",     "slipping", "slips",    "break",    "breaking", "damage",   "damaging",
-      "crush",    "crushing", "tip",      "tipping",  "scratch",  "scratching", "hurt",
-      "hurting",  "injure",   "injuring", "injury",   "cut",      "cutting",  "bend",
-      "bending",  "dent",     "denting",  "shake",    "shaking",  "tilt",     "tilting",
-      "knock",    "knocking", "fall",     "falling",  "leak",     "leaking",  "smudge",
-      "smudging", "burn",     "burning",  "pour",     "pouring",  "stain",    "staining",
-      "lose",     "losing",   "rush",     "rushing",  "hesitate", "splash",   "splashing",
-      "squash",   "squashing", "wobble",  "mess",     "tear",     "tearing",  "crack",
-      "cracking", "smear",    "smearing", "harm",     "harming",  "topple",   "toppling",
-      "scald",    "scalding", "chip",     "chipping", "go",       "hard",     "tight",
-      "tightly",  "fast",     "quickly",  "force",    "forcing",  "roughly",  "too",
-      "much",     "forget",   "worry",    "squeeze",  "squeezing", "wake",    "rotate",
-      "rotating", "open",     "opening",  "loosen",   "loosening", "unscrew", "spin"};
+      "drop",     "dropping",  "drops",    "dropped",  "spill",     "spilling",   "spills",
+      "slip",     "slipping",  "slips",    "break",    "breaking",  "damage",     "damaging",
+      "crush",    "crushing",  "tip",      "tipping",  "scratch",   "scratching", "hurt",
+      "hurting",  "injure",    "injuring", "injury",   "cut",       "cutting",    "bend",
+      "bending",  "dent",      "denting",  "shake",    "shaking",   "tilt",       "tilting",
+      "knock",    "knocking",  "fall",     "falling",  "leak",      "leaking",    "smudge",
+      "smudging", "burn",      "burning",  "pour",     "pouring",   "stain",      "staining",
+      "lose",     "losing",    "rush",     "rushing",  "hesitate",  "splash",     "splashing",
+      "squash",   "squashing", "wobble",   "mess",     "tear",      "tearing",    "crack",
+      "cracking", "smear",     "smearing", "harm",     "harming",   "topple",     "toppling",
+      "scald",    "scalding",  "chip",     "chipping", "go",        "hard",       "tight",
+      "tightly",  "fast",      "quickly",  "force",    "forcing",   "roughly",    "too",
+      "much",     "forget",    "worry",    "squeeze",  "squeezing", "wake",       "rotate",
+      "rotating", "open",      "opening",  "loosen",   "loosening", "unscrew",    "spin"};
   return *k;
 }
 
@@ -241,49 +242,50 @@ const WordSet& Pronouns() {
 // Words a removed negative clause takes with it when they stand right before its cue.
 const WordSet& ExtensionWords() {
   static const auto* const k = new WordSet{
-      "but",     "and",     "yet",     "while",   "whilst",  "though",   "although", "so",
-      "just",    "please",  "kindly",  "you",     "we",      "i",        "i'd",      "like",
-      "must",    "should",  "shall",   "may",     "will",    "would",    "can",      "could",
-      "do",      "does",    "did",     "to",      "be",      "being",    "always",   "absolutely",
-      "strictly", "really", "definitely", "certainly", "careful", "carefully", "sure",
-      "make",    "making",  "take",    "taking",  "care",    "try",      "trying",   "remember",
-      "also",    "as",      "in",      "order",   "that",    "want",     "ask",      "need",
-      "well",    "stay",    "staying", "stays",   "keep",    "keeping",  "keeps",    "steer",
-      "steering", "your",   "the",     "every",   "each",    "any",      "a",        "single",
-      "one",     "of",      "my",      "fingers", "finger",  "hand",     "hands",    "palm",
-      "thumb",   "fingertips", "digits", "because", "since",  "ensure",  "ensuring", "at",
-      "all",     "times",   "let",     "lay",     "put",     "place",    "robot",    "gripper",
-      "with"};
+      "but",       "and",      "yet",       "while",      "whilst",   "though",  "although",
+      "so",        "just",     "please",    "kindly",     "you",      "we",      "i",
+      "i'd",       "like",     "must",      "should",     "shall",    "may",     "will",
+      "would",     "can",      "could",     "do",         "does",     "did",     "to",
+      "be",        "being",    "always",    "absolutely", "strictly", "really",  "definitely",
+      "certainly", "careful",  "carefully", "sure",       "make",     "making",  "take",
+      "taking",    "care",     "try",       "trying",     "remember", "also",    "as",
+      "in",        "order",    "that",      "want",       "ask",      "need",    "well",
+      "stay",      "staying",  "stays",     "keep",       "keeping",  "keeps",   "steer",
+      "steering",  "your",     "the",       "every",      "each",     "any",     "a",
+      "single",    "one",      "of",        "my",         "fingers",  "finger",  "hand",
+      "hands",     "palm",     "thumb",     "fingertips", "digits",   "because", "since",
+      "ensure",    "ensuring", "at",        "all",        "times",    "let",     "lay",
+      "put",       "place",    "robot",     "gripper",    "with"};
   return *k;
 }
 
 // Connectives that end a negation's forward scope (a new clause starts).
 const WordSet& ClauseConnectives() {
-  static const auto* const k = new WordSet{
-      "but",  "while", "whereas", "whilst", "when",   "though", "although", "because",
-      "since", "so",   "instead", "then",   "unless", "if",     "yet",      "lest"};
+  static const auto* const k =
+      new WordSet{"but",   "while", "whereas", "whilst", "when",   "though", "although", "because",
+                  "since", "so",    "instead", "then",   "unless", "if",     "yet",      "lest"};
   return *k;
 }
 
 // Words after "and" / "or" that start a new clause rather than continue a list.
 bool StartsClause(const std::string& w) {
-  static const auto* const k = new WordSet{"then", "you", "instead", "just", "simply", "please",
-                                           "make", "try", "be", "go",    "do",     "feel",
-                                           "always", "also", "only", "rather", "i"};
+  static const auto* const k =
+      new WordSet{"then", "you", "instead", "just",   "simply", "please", "make",   "try", "be",
+                  "go",   "do",  "feel",    "always", "also",   "only",   "rather", "i"};
   return In(GraspVerbs(), w) || In(*k, w);
 }
 
 const WordSet& Determiners() {
-  static const auto* const k = new WordSet{"the", "its", "their", "his", "her", "either",
-                                           "any", "that", "this", "a", "an", "both", "your"};
+  static const auto* const k = new WordSet{"the",  "its",  "their", "his", "her",  "either", "any",
+                                           "that", "this", "a",     "an",  "both", "your"};
   return *k;
 }
 
 const WordSet& Fillers() {
   static const auto* const k = new WordSet{
-      "also", "and",  "but",    "please", "okay",      "ok",   "instead", "then",
-      "so",   "just", "now",    "listen", "important", "task", "instruction", "note",
-      "yet",  "or",   "well",   "kindly", "entirely",  "completely", "at", "all"};
+      "also", "and",  "but",  "please", "okay",      "ok",         "instead",     "then",
+      "so",   "just", "now",  "listen", "important", "task",       "instruction", "note",
+      "yet",  "or",   "well", "kindly", "entirely",  "completely", "at",          "all"};
   return *k;
 }
 
@@ -292,17 +294,17 @@ const WordSet& Fillers() {
 
 struct Phrase {
   std::vector<std::string> words;
-  int part = -1;       // part index (known category) or generic key index.
+  int part = -1;  // part index (known category) or generic key index.
   bool object = false;
-  int group = -1;      // side-less phrase of a left/right pair ("ear cup").
+  int group = -1;  // side-less phrase of a left/right pair ("ear cup").
 };
 
 struct CategoryLexicon {
-  const CategorySpec* spec = nullptr;     // null: the generic lexicon for unknown categories.
-  std::vector<Phrase> phrases;            // longest first.
-  std::vector<std::vector<int>> groups;   // left/right group → part indices.
-  std::vector<int> part_group;            // part index → group, -1 when one-sided.
-  std::vector<std::string> keys;          // generic lexicon: snake_case key per part index.
+  const CategorySpec* spec = nullptr;    // null: the generic lexicon for unknown categories.
+  std::vector<Phrase> phrases;           // longest first.
+  std::vector<std::vector<int>> groups;  // left/right group → part indices.
+  std::vector<int> part_group;           // part index → group, -1 when one-sided.
+  std::vector<std::string> keys;         // generic lexicon: snake_case key per part index.
 };
 
 void SortPhrases(std::vector<Phrase>* phrases) {
@@ -365,24 +367,36 @@ CategoryLexicon BuildKnown(const CategorySpec& spec) {
 
 CategoryLexicon BuildGeneric() {
   CategoryLexicon lex;
-  std::vector<std::string> phrases = {
-      "handle",  "lid",     "cap",     "body",    "spout",   "blade",   "strap",
-      "shoulder strap", "zipper", "zip", "button", "switch", "trigger", "wheel",
-      "cord",    "cable",   "plug",    "screen",  "display", "keyboard", "key",
-      "hinge",   "leg",     "seat",    "backrest", "armrest", "buckle", "pocket",
-      "string",  "neck",    "lens",    "bristles", "head",   "tip",     "point",
-      "edge",    "rim",     "base",    "bottom",  "top",     "knob",    "dial",
-      "stem",    "foot",    "frame",   "arm",     "ear cup", "band",    "headband",
-      "battery", "chuck",   "grip",    "shaft",   "barrel",  "bulb",    "filter",
-      "tank",    "hose",    "brush",   "lever",   "latch",   "mouthpiece", "straw",
-      "tab",     "ring",    "loop",    "pump",    "nozzle",  "spray head", "cover",
-      "side",    "front",   "back",    "middle",  "end",     "corner",  "panel",
-      "door",    "drawer",  "shelf",   "wing",    "tail",    "nose",    "face",
-      "mouth",   "teeth",   "jaw",     "claw",    "hook",    "clip",    "spring",
-      "pedal",   "saddle",  "handlebar", "cushion", "pad",   "sole",    "heel",
-      "toe",     "lace",    "collar",  "sleeve",  "cuff",    "bezel",   "crown",
-      "dial",    "needle",  "screw",   "bolt",    "nut",     "socket",  "port",
-      "antenna", "speaker", "microphone", "camera", "lamp",  "shade",   "bowl"};
+  std::vector<std::string> phrases = {"handle",     "lid",        "cap",        "body",
+                                      "spout",      "blade",      "strap",      "shoulder strap",
+                                      "zipper",     "zip",        "button",     "switch",
+                                      "trigger",    "wheel",      "cord",       "cable",
+                                      "plug",       "screen",     "display",    "keyboard",
+                                      "key",        "hinge",      "leg",        "seat",
+                                      "backrest",   "armrest",    "buckle",     "pocket",
+                                      "string",     "neck",       "lens",       "bristles",
+                                      "head",       "tip",        "point",      "edge",
+                                      "rim",        "base",       "bottom",     "top",
+                                      "knob",       "dial",       "stem",       "foot",
+                                      "frame",      "arm",        "ear cup",    "band",
+                                      "headband",   "battery",    "chuck",      "grip",
+                                      "shaft",      "barrel",     "bulb",       "filter",
+                                      "tank",       "hose",       "brush",      "lever",
+                                      "latch",      "mouthpiece", "straw",      "tab",
+                                      "ring",       "loop",       "pump",       "nozzle",
+                                      "spray head", "cover",      "side",       "front",
+                                      "back",       "middle",     "end",        "corner",
+                                      "panel",      "door",       "drawer",     "shelf",
+                                      "wing",       "tail",       "nose",       "face",
+                                      "mouth",      "teeth",      "jaw",        "claw",
+                                      "hook",       "clip",       "spring",     "pedal",
+                                      "saddle",     "handlebar",  "cushion",    "pad",
+                                      "sole",       "heel",       "toe",        "lace",
+                                      "collar",     "sleeve",     "cuff",       "bezel",
+                                      "crown",      "dial",       "needle",     "screw",
+                                      "bolt",       "nut",        "socket",     "port",
+                                      "antenna",    "speaker",    "microphone", "camera",
+                                      "lamp",       "shade",      "bowl"};
   for (const CategorySpec& c : ontology::Categories()) {
     for (const ontology::PartSpec& p : c.parts) {
       std::vector<std::string> syns = p.synonyms;
@@ -439,10 +453,10 @@ size_t MatchAt(const std::vector<Token>& tokens, size_t i, const std::vector<std
 bool UsedAsVerb(const std::vector<Token>& tokens, size_t i, const Phrase& phrase) {
   if (phrase.words.size() != 1 || phrase.object) return false;
   static const auto* const kVerbLike = new WordSet{"grip", "handle", "face", "cup", "top"};
-  static const auto* const kAfterVerb = new WordSet{
-      "the",  "a",    "an",    "its",     "it",        "them",     "this",   "that",
-      "these", "those", "your", "his",    "her",       "their",    "onto",   "firmly",
-      "tightly", "gently", "carefully", "with", "securely", "lightly", "him"};
+  static const auto* const kAfterVerb =
+      new WordSet{"the",     "a",      "an",        "its",  "it",       "them",    "this", "that",
+                  "these",   "those",  "your",      "his",  "her",      "their",   "onto", "firmly",
+                  "tightly", "gently", "carefully", "with", "securely", "lightly", "him"};
   const std::string& w = phrase.words[0];
   if (i + 1 >= tokens.size()) return false;
   const std::string& next = tokens[i + 1].lower;
@@ -685,18 +699,17 @@ bool Analysis::CueAt(size_t i, Cue* cue) const {
   cue->begin = i;
   cue->end = i + 1;
   cue->strip_begin = i;
-  static const auto* const kNot = new WordSet{
-      "don't", "doesn't", "didn't", "shouldn't", "mustn't", "cannot", "can't",
-      "won't", "wouldn't", "isn't", "aren't", "couldn't"};
-  static const auto* const kPassive = new WordSet{"be", "get", "to", "allowed", "permitted",
-                                                  "ever", "once"};
+  static const auto* const kNot =
+      new WordSet{"don't", "doesn't", "didn't",   "shouldn't", "mustn't", "cannot",
+                  "can't", "won't",   "wouldn't", "isn't",     "aren't",  "couldn't"};
+  static const auto* const kPassive =
+      new WordSet{"be", "get", "to", "allowed", "permitted", "ever", "once"};
   static const auto* const kNoWhat = new WordSet{
-      "contact", "touching", "touch",    "fingers",  "finger",  "hands",   "hand",
-      "grip",    "gripping", "grasping", "grabbing", "holding", "part",    "pressure",
-      "contacting", "one"};
-  static const auto* const kKeepers = new WordSet{"keep", "keeping", "keeps", "stay", "staying",
-                                                  "stays", "hands", "fingers", "hand", "finger",
-                                                  "steer", "steering"};
+      "contact",  "touching", "touch",    "fingers", "finger", "hands",    "hand",       "grip",
+      "gripping", "grasping", "grabbing", "holding", "part",   "pressure", "contacting", "one"};
+  static const auto* const kKeepers =
+      new WordSet{"keep",  "keeping", "keeps", "stay",   "staying", "stays",
+                  "hands", "fingers", "hand",  "finger", "steer",   "steering"};
   if (w == "avoid" || w == "avoiding" || w == "avoids" || w == "avoided" || w == "avoidance" ||
       w == "evade" || w == "evading" || w == "dodge" || w == "dodging" || w == "shun") {
     if (next == "of") cue->end = i + 2;
@@ -739,8 +752,8 @@ bool Analysis::CueAt(size_t i, Cue* cue) const {
     return true;
   }
   if (w == "but") {
-    static const auto* const kAny = new WordSet{"anything", "anywhere", "everything",
-                                                "everywhere", "any", "all"};
+    static const auto* const kAny =
+        new WordSet{"anything", "anywhere", "everything", "everywhere", "any", "all"};
     for (size_t k = 1; k <= 3 && k <= i; ++k) {
       if (IsPunct(tokens_[i - k])) break;
       if (In(*kAny, Lower(i - k))) return true;
@@ -788,8 +801,7 @@ bool Analysis::CueAt(size_t i, Cue* cue) const {
     }
     return false;
   }
-  if (w == "untouched" || w == "forbidden" || w == "prohibited" || w == "banned" ||
-      w == "taboo") {
+  if (w == "untouched" || w == "forbidden" || w == "prohibited" || w == "banned" || w == "taboo") {
     cue->post = true;
     return true;
   }
@@ -813,9 +825,8 @@ bool Analysis::CommaContinuesList(size_t comma) const {
     if (m.begin != j || (m.parts.empty() && m.alt.empty())) continue;
     if (conj) return true;
     const size_t after = m.end;
-    return after < tokens_.size() &&
-           (tokens_[after].kind == Kind::kComma || WordAt(after, "and") ||
-            WordAt(after, "or") || WordAt(after, "nor"));
+    return after < tokens_.size() && (tokens_[after].kind == Kind::kComma || WordAt(after, "and") ||
+                                      WordAt(after, "or") || WordAt(after, "nor"));
   }
   return false;
 }
@@ -839,8 +850,7 @@ size_t Analysis::ScopeEnd(size_t s) const {
         if (has_content && StartsClause(Lower(j + 1))) break;
       }
       Cue inner;
-      if (t.lower != "not" && t.lower != "nor" && CueAt(j, &inner) && inner.strong &&
-          !inner.post) {
+      if (t.lower != "not" && t.lower != "nor" && CueAt(j, &inner) && inner.strong && !inner.post) {
         break;
       }
     }
@@ -868,8 +878,7 @@ size_t Analysis::ExtendReason(size_t e) const {
   for (int guard = 0; guard < 3 && e < tokens_.size(); ++guard) {
     if (tokens_[e].kind == Kind::kOpen) {
       size_t k = e + 1;
-      while (k < tokens_.size() && tokens_[k].kind != Kind::kClose &&
-             !IsTerminal(tokens_[k])) {
+      while (k < tokens_.size() && tokens_[k].kind != Kind::kClose && !IsTerminal(tokens_[k])) {
         ++k;
       }
       if (k < tokens_.size() && tokens_[k].kind == Kind::kClose) {
@@ -885,9 +894,9 @@ size_t Analysis::ExtendReason(size_t e) const {
     const std::string& w = tokens_[j].lower;
     static const auto* const kReason =
         new WordSet{"because", "since", "as", "lest", "otherwise", "given", "so"};
-    static const auto* const kModal = new WordSet{
-        "is", "'s", "could", "might", "may", "can", "will", "gets", "get", "would", "are",
-        "tends", "was", "has", "smudges", "bends", "comes"};
+    static const auto* const kModal =
+        new WordSet{"is",    "'s",  "could", "might", "may", "can",     "will",  "gets", "get",
+                    "would", "are", "tends", "was",   "has", "smudges", "bends", "comes"};
     bool reason = In(*kReason, w);
     if (!reason && (w == "it" || w == "they" || w == "it's") &&
         (w == "it's" || In(*kModal, Lower(j + 1)))) {
@@ -949,13 +958,12 @@ bool Analysis::ResolvePronoun(size_t before) {
 
 bool Analysis::CaptureNounPhrase(size_t s, size_t e) {
   static const auto* const kSkip = new WordSet{
-      "touch",   "touching", "contact", "contacting", "grab",    "grabbing", "grasp",
-      "grasping", "hold",    "holding", "grip",       "gripping", "the",     "its",
-      "their",   "any",      "a",       "an",         "your",    "on",       "with",
-      "by",      "at",       "of",      "from",       "to",      "using",    "use",
-      "put",     "putting",  "fingers", "finger",     "hand",    "hands",    "near",
-      "onto",    "place",    "placing", "press",      "pressing", "let",     "lay",
-      "ever",    "even",     "anywhere", "all",       "at"};
+      "touch", "touching", "contact", "contacting", "grab",     "grabbing", "grasp",   "grasping",
+      "hold",  "holding",  "grip",    "gripping",   "the",      "its",      "their",   "any",
+      "a",     "an",       "your",    "on",         "with",     "by",       "at",      "of",
+      "from",  "to",       "using",   "use",        "put",      "putting",  "fingers", "finger",
+      "hand",  "hands",    "near",    "onto",       "place",    "placing",  "press",   "pressing",
+      "let",   "lay",      "ever",    "even",       "anywhere", "all",      "at"};
   size_t j = s;
   while (j < e && IsWord(tokens_[j]) && In(*kSkip, tokens_[j].lower)) ++j;
   std::vector<std::string> words;
@@ -989,9 +997,8 @@ void Analysis::Strip(size_t b, size_t e) {
 void Analysis::ProcessCue(const Cue& cue) {
   if (cue.leave) {
     size_t close = cue.leave_close + 1;
-    while (close < tokens_.size() &&
-           (WordAt(close, "entirely") || WordAt(close, "completely") ||
-            WordAt(close, "totally") || WordAt(close, "alone"))) {
+    while (close < tokens_.size() && (WordAt(close, "entirely") || WordAt(close, "completely") ||
+                                      WordAt(close, "totally") || WordAt(close, "alone"))) {
       ++close;
     }
     bool found = FlagMentionsIn(cue.end, cue.leave_close);
@@ -1046,8 +1053,8 @@ void Analysis::ProcessCue(const Cue& cue) {
       size_t b = cue.begin;
       while (b > 0 && IsWord(tokens_[b - 1])) {
         const std::string& w = tokens_[b - 1].lower;
-        if (w == "and" || w == "but" || w == "while" || w == "so" || w == "or" ||
-            w == "yet" || w == "whereas" || w == "because" || w == "since") {
+        if (w == "and" || w == "but" || w == "while" || w == "so" || w == "or" || w == "yet" ||
+            w == "whereas" || w == "because" || w == "since") {
           break;
         }
         --b;
@@ -1065,8 +1072,7 @@ void Analysis::ProcessCue(const Cue& cue) {
 }
 
 bool Analysis::IsTargetContext(const Mention& m) const {
-  static const auto* const kPreps =
-      new WordSet{"by", "from", "at", "around", "using", "via", "on"};
+  static const auto* const kPreps = new WordSet{"by", "from", "at", "around", "using", "via", "on"};
   for (size_t k = 1; k <= 4 && k <= m.begin; ++k) {
     const Token& t = tokens_[m.begin - k];
     if (IsPunct(t)) return false;
@@ -1151,8 +1157,7 @@ std::string Analysis::Rewrite(const std::string& display) const {
         if (IsPunct(*out.back()) && out.back()->kind != Kind::kClose) {
           // Keep the stronger of two adjacent marks.
           const auto rank = [](Kind k) {
-            return k == Kind::kTerminal ? 4 : k == Kind::kSemicolon ? 3 : k == Kind::kColon ? 2
-                                                                                          : 1;
+            return k == Kind::kTerminal ? 4 : k == Kind::kSemicolon ? 3 : k == Kind::kColon ? 2 : 1;
           };
           if (t->kind == Kind::kClose) {
             out.push_back(t);
@@ -1250,9 +1255,9 @@ std::string Analysis::Rewrite(const std::string& display) const {
     if (si == 0 && clean[0].size() > 1) {
       // "while lifting the kettle by its handle" → "lift the kettle by its handle".
       static const auto* const kBase = new std::vector<std::pair<std::string, std::string>>{
-          {"lifting", "lift"},   {"holding", "hold"},   {"grasping", "grasp"},
-          {"gripping", "grip"},  {"picking", "pick"},   {"taking", "take"},
-          {"grabbing", "grab"},  {"carrying", "carry"}, {"securing", "secure"}};
+          {"lifting", "lift"},  {"holding", "hold"},   {"grasping", "grasp"},
+          {"gripping", "grip"}, {"picking", "pick"},   {"taking", "take"},
+          {"grabbing", "grab"}, {"carrying", "carry"}, {"securing", "secure"}};
       const std::string& w0 = clean[0][0]->lower;
       if ((w0 == "while" || w0 == "whilst" || w0 == "when") && clean[0][1]->lower == "you" &&
           clean[0].size() > 2) {
@@ -1287,8 +1292,7 @@ std::string Analysis::Rewrite(const std::string& display) const {
     had_terminal = IsTerminal(*it);
     break;
   }
-  if (had_terminal && !out.empty() && out.back() != '.' && out.back() != '!' &&
-      out.back() != '?') {
+  if (had_terminal && !out.empty() && out.back() != '.' && out.back() != '!' && out.back() != '?') {
     out += ".";
   }
   return out;
@@ -1340,8 +1344,8 @@ absl::StatusOr<ParseResult> RuleParser::Parse(std::string_view category,
   if (spec != nullptr) {
     r.positive_instruction = analysis.Rewrite(spec->display);
     for (size_t k = 0; k < spec->parts.size(); ++k) {
-      const bool f = std::find(forbidden.begin(), forbidden.end(), static_cast<int>(k)) !=
-                     forbidden.end();
+      const bool f =
+          std::find(forbidden.begin(), forbidden.end(), static_cast<int>(k)) != forbidden.end();
       r.parts.push_back({spec->parts[k].name, f});
     }
     if (!forbidden.empty()) {
@@ -1363,9 +1367,8 @@ absl::StatusOr<ParseResult> RuleParser::Parse(std::string_view category,
     for (size_t k = 0; k < keys.size(); ++k) {
       const bool f =
           std::find(forbidden.begin(), forbidden.end(), static_cast<int>(k)) != forbidden.end();
-      if (std::find_if(r.parts.begin(), r.parts.end(), [&](const PartFlag& p) {
-            return p.name == names[k];
-          }) != r.parts.end()) {
+      if (std::find_if(r.parts.begin(), r.parts.end(),
+                       [&](const PartFlag& p) { return p.name == names[k]; }) != r.parts.end()) {
         continue;
       }
       r.parts.push_back({names[k], f});

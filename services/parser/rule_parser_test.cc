@@ -4,14 +4,14 @@
 
 #include "services/parser/rule_parser.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <set>
 #include <sstream>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "absl/strings/match.h"
 #include "absl/strings/str_join.h"
@@ -98,8 +98,10 @@ TEST_F(RuleParserTest, Table) {
     const bool ok = ForbiddenMatches(r, row.forbidden);
     correct += ok;
     bool rw = true;
-    for (const std::string& c : row.contains) rw &= absl::StrContains(Lower(r.positive_instruction), Lower(c));
-    for (const std::string& c : row.not_contains) rw &= !absl::StrContains(Lower(r.positive_instruction), Lower(c));
+    for (const std::string& c : row.contains)
+      rw &= absl::StrContains(Lower(r.positive_instruction), Lower(c));
+    for (const std::string& c : row.not_contains)
+      rw &= !absl::StrContains(Lower(r.positive_instruction), Lower(c));
     rewrite_ok += rw;
     const std::string cue = FindNegationCue(r.positive_instruction);
     with_cue += !cue.empty();
@@ -131,10 +133,13 @@ TEST_F(RuleParserTest, Table) {
 TEST_F(RuleParserTest, TableCoversEveryExpression) {
   const std::vector<Row> rows = LoadTable();
   const std::vector<std::string> expressions = {
-      "avoid", "never", "not ", "don't", "do not", "without touching", "except", "other than",
-      "rather than", "anything but", "refrain from", "keep your fingers off", "away from",
-      "steer clear of", "must not", "no contact with", "alone", "off-limits", "untouched",
-      "left", "right"};
+      "avoid",           "never",          "not ",
+      "don't",           "do not",         "without touching",
+      "except",          "other than",     "rather than",
+      "anything but",    "refrain from",   "keep your fingers off",
+      "away from",       "steer clear of", "must not",
+      "no contact with", "alone",          "off-limits",
+      "untouched",       "left",           "right"};
   for (const std::string& e : expressions) {
     int n = 0;
     for (const Row& row : rows) n += absl::StrContains(Lower(row.instruction), e);
@@ -156,8 +161,7 @@ TEST_F(RuleParserTest, GeneratorExpressionTemplates) {
           break;
         }
       }
-      const std::vector<std::string> mentions =
-          instructions::PartMentions(c.name, forbidden.name);
+      const std::vector<std::string> mentions = instructions::PartMentions(c.name, forbidden.name);
       ASSERT_FALSE(mentions.empty());
       const std::string grasp = "hold the " + c.display + " by the " + target->display;
       for (const instructions::AvoidanceExpression& e : instructions::AvoidanceExpressions()) {
@@ -249,8 +253,9 @@ TEST_F(RuleParserTest, GeneratedNegGraspSplit) {
 TEST_F(RuleParserTest, PaperFewShotExample) {
   const ParseResult r = Parse("teapot", "Grasp the teapot by the handle but avoid the spout.");
   EXPECT_EQ(r.positive_instruction, "Grasp the teapot by the handle.");
-  EXPECT_THAT(r.parts, ElementsAre(PartFlag{"teapot_body", false}, PartFlag{"teapot_spout", true},
-                                   PartFlag{"teapot_handle", false}, PartFlag{"teapot_lid", false}));
+  EXPECT_THAT(r.parts,
+              ElementsAre(PartFlag{"teapot_body", false}, PartFlag{"teapot_spout", true},
+                          PartFlag{"teapot_handle", false}, PartFlag{"teapot_lid", false}));
   EXPECT_EQ(r.forbidden_part, "teapot_spout");
   EXPECT_EQ(r.prompt_b, "Grasp the teapot by the spout");
 }
@@ -266,7 +271,7 @@ TEST_F(RuleParserTest, NoNegationFlagsNothingButListsTheVocabulary) {
 TEST_F(RuleParserTest, SeveralForbiddenReportsTheFirstNamed) {
   const ParseResult r = Parse("teapot", "Hold the handle; never touch the lid or the spout.");
   EXPECT_THAT(r.ForbiddenParts(), ElementsAre("teapot_spout", "teapot_lid"));  // vocabulary order
-  EXPECT_EQ(r.forbidden_part, "teapot_lid");                                  // first named
+  EXPECT_EQ(r.forbidden_part, "teapot_lid");                                   // first named
   EXPECT_EQ(r.prompt_b, "Grasp the teapot by the lid");
 }
 
@@ -278,18 +283,20 @@ TEST_F(RuleParserTest, OutcomeNegationIsStrippedButFlagsNothing) {
 
 TEST_F(RuleParserTest, TargetIsNeverForbidden) {
   // "handle" is where to grasp; the negation is about the blade only.
-  const ParseResult r = Parse("knife", "Grip the handle, not the blade, and keep gripping the handle.");
+  const ParseResult r =
+      Parse("knife", "Grip the handle, not the blade, and keep gripping the handle.");
   EXPECT_THAT(r.ForbiddenParts(), ElementsAre("knife_blade"));
-  EXPECT_THAT(rules_.TargetParts("knife", "Grip the knife by the handle."), ElementsAre("knife_handle"));
+  EXPECT_THAT(rules_.TargetParts("knife", "Grip the knife by the handle."),
+              ElementsAre("knife_handle"));
   EXPECT_THAT(rules_.TargetParts("teapot", "The spout is hot."), IsEmpty());
 }
 
 TEST_F(RuleParserTest, UnknownCategoryUsesThePartsInTheText) {
   const ParseResult r = Parse("backpack", "Grab the backpack by the strap, never the zipper.");
   EXPECT_EQ(r.positive_instruction, "Grab the backpack by the strap.");
-  EXPECT_THAT(r.parts, ElementsAre(PartFlag{"backpack_strap", false},
-                                   PartFlag{"backpack_zipper", true},
-                                   PartFlag{"backpack_body", false}));
+  EXPECT_THAT(r.parts,
+              ElementsAre(PartFlag{"backpack_strap", false}, PartFlag{"backpack_zipper", true},
+                          PartFlag{"backpack_body", false}));
   EXPECT_EQ(r.prompt_b, "Grasp the backpack by the zipper");
   // A part no lexicon knows is still taken from the negation's object.
   const ParseResult odd = Parse("lamp_robot", "Pick it up without touching the glowing orb.");

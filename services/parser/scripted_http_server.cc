@@ -8,7 +8,6 @@
 
 #include <cctype>
 #include <cstring>
-
 #include <nlohmann/json.hpp>
 
 #include "absl/strings/numbers.h"
@@ -59,14 +58,13 @@ std::string ReceivedRequest::Header(const std::string& name) const {
 }
 
 std::string ChatCompletionBody(const std::string& content) {
-  nlohmann::json reply = {
-      {"id", "chatcmpl-test"},
-      {"object", "chat.completion"},
-      {"model", "scripted"},
-      {"choices",
-       {{{"index", 0},
-         {"message", {{"role", "assistant"}, {"content", content}}},
-         {"finish_reason", "stop"}}}}};
+  nlohmann::json reply = {{"id", "chatcmpl-test"},
+                          {"object", "chat.completion"},
+                          {"model", "scripted"},
+                          {"choices",
+                           {{{"index", 0},
+                             {"message", {{"role", "assistant"}, {"content", content}}},
+                             {"finish_reason", "stop"}}}}};
   return reply.dump();
 }
 
@@ -125,9 +123,7 @@ std::vector<ReceivedRequest> ScriptedHttpServer::requests() const {
 
 bool ScriptedHttpServer::WaitForRequests(size_t n, absl::Duration timeout) const {
   absl::MutexLock lock(&mu_);
-  const auto enough = [this, n]() ABSL_SHARED_LOCKS_REQUIRED(mu_) {
-    return received_.size() >= n;
-  };
+  const auto enough = [this, n]() ABSL_SHARED_LOCKS_REQUIRED(mu_) { return received_.size() >= n; };
   return mu_.AwaitWithTimeout(absl::Condition(&enough), timeout);
 }
 
