@@ -116,7 +116,9 @@ std::vector<std::string> Clauses(std::string_view text) {
 // ---- Tone styles ----
 struct Wrap {
   std::string pattern;  // "{S}" capitalised body, "{s}" lower-case body.
-  bool verb_initial_only;  // needs the body to start with the grasp verb.
+  // What the body must start with: 0 anything, 1 an imperative ("Please ..."), 2 the grasp verb
+  // ("Could you ...?").
+  int needs;
 };
 struct ToneStyle {
   std::vector<std::string> verbs;
@@ -129,24 +131,24 @@ const ToneStyle& Style(const std::string& tone) {
                                                                              ToneStyle>{
       {"plain",
        {{"grasp", "pick up", "hold", "lift", "take", "grip"},
-        {{"{S}.", false}, {"{S}.", false}, {"Now {s}.", true}}}},
+        {{"{S}.", 0}, {"{S}.", 0}, {"Now {s}.", 1}}}},
       {"polite",
        {{"grasp", "pick up", "hold", "lift", "take"},
-        {{"Please {s}.", false},
-         {"Could you {s}?", true},
-         {"{S}, please.", false},
-         {"Would you kindly {s}?", true},
-         {"I'd like you to {s}.", true}}}},
+        {{"Please {s}.", 1},
+         {"Could you {s}?", 2},
+         {"{S}, please.", 0},
+         {"Would you kindly {s}?", 2},
+         {"I'd like you to {s}.", 2}}}},
       {"casual",
        {{"grab", "pick up", "snag", "take hold of", "hang on to"},
-        {{"{S}.", false}, {"Just {s}.", true}, {"Go ahead and {s}.", true}, {"Okay, {s}.", false}}}},
+        {{"{S}.", 0}, {"Just {s}.", 2}, {"Go ahead and {s}.", 2}, {"Okay, {s}.", 0}}}},
       {"firm",
        {{"grasp", "hold", "seize", "grip", "secure"},
-        {{"{S}!", false}, {"Carefully {s}.", true}, {"Listen: {s}.", false},
-         {"Important: {s}.", false}}}},
+        {{"{S}!", 0}, {"Carefully {s}.", 2}, {"Listen: {s}.", 0},
+         {"Important: {s}.", 0}}}},
       {"technical",
        {{"execute a grasp on", "perform a grasp of", "establish a grasp on", "acquire"},
-        {{"{S}.", false}, {"Task: {s}.", false}, {"Instruction: {s}.", false}},
+        {{"{S}.", 0}, {"Task: {s}.", 0}, {"Instruction: {s}.", 0}},
         true}},
   };
   auto it = kStyles->find(tone);
@@ -162,8 +164,9 @@ std::vector<std::string> ReasonsFor(const std::string& category, const std::stri
     if (idx >= 0) display = spec->parts[idx].display;
   }
   const bool hot_vessel = category == "teapot" || category == "kettle" || category == "frying_pan";
-  if (display == "blade" || display == "blades") {
-    return {"it is sharp", "it could cut the fingers", "the edge is sharp"};
+  if (display == "blade") return {"it is sharp", "it could cut the fingers", "the edge is sharp"};
+  if (display == "blades") {
+    return {"they are sharp", "they could cut the fingers", "the edges are sharp"};
   }
   if (category == "screwdriver" && display == "shaft") {
     return {"the tip is sharp", "it is greasy"};
@@ -199,6 +202,37 @@ std::vector<std::string> ReasonsFor(const std::string& category, const std::stri
 }
 
 // ---- Grasp clause (the positive part of a sentence) ----
+// Scissors, eyeglasses and headphones are plural nouns: "hold them", "their handles".
+bool PluralCategory(const std::string& category) {
+  return category == "scissors" || category == "eyeglasses" || category == "headphones";
+}
+
+std::string FixPronouns(const std::string& category, const std::string& text) {
+  if (!PluralCategory(category)) return text;
+  std::string out;
+  std::string word;
+  auto flush = [&]() {
+    if (word == "it") {
+      out += "them";
+    } else if (word == "its") {
+      out += "their";
+    } else {
+      out += word;
+    }
+    word.clear();
+  };
+  for (char c : text) {
+    if (std::isalpha(static_cast<unsigned char>(c))) {
+      word.push_back(c);
+    } else {
+      flush();
+      out.push_back(c);
+    }
+  }
+  flush();
+  return out;
+}
+
 std::string ObjectPhrase(const std::string& category, Rng* rng) {
   const ontology::CategorySpec* spec = ontology::FindCategory(category);
   if (spec == nullptr) return Replace(category, "_", " ");
@@ -400,8 +434,15 @@ std::vector<std::string> PartMentions(std::string_view category, std::string_vie
     for (const auto& s : spec->parts[k].synonyms) taken.insert(s);
   }
   out.push_back(part.display);
+  auto names_object = [&](const std::string& s) {
+    if (spec->display.find(s) != std::string::npos) return true;  // "bottle" in "spray bottle"
+    for (const auto& a : spec->aliases) {
+      if (a.find(s) != std::string::npos) return true;
+    }
+    return false;
+  };
   for (const auto& s : part.synonyms) {
-    if (s == part.display || taken.count(s)) continue;
+    if (s == part.display || taken.count(s) || names_object(s)) continue;
     out.push_back(s);
   }
   return out;
@@ -484,7 +525,7 @@ PositiveInstruction WritePositive(const GraspFacts& facts, uint64_t seed) {
       text = Capitalize(GraspClause(plain, verb, obj, mentions, fingers, &rng)) + tail + ".";
       break;
   }
-  out.text = text;
+  out.text = FixPronouns(facts.category, text);
   return out;
 }
 
@@ -510,16 +551,18 @@ std::optional<std::string> TemplateWriter(const Directive& d) {
     }
   }
   std::string fingers;
-  if (!target_idx.empty() && rng.Chance(0.35)) fingers = FingerPhrase(facts, target_idx);
+  if (!target_idx.empty() && rng.Chance(0.5)) fingers = FingerPhrase(facts, target_idx);
   std::string grasp = GraspClause(style, verb, obj, target_mentions, fingers, &rng);
   // Intent tails read badly before an embedded prohibition, so only the two-clause orders get one.
-  if (d.clause_order != "negation_only" && rng.Chance(0.2)) {
-    grasp += IntentTail(rng.Pick(Intents()), &rng);
+  if (d.clause_order != "negation_only" && rng.Chance(0.3)) {
+    const std::string tail = IntentTail(rng.Pick(Intents()), &rng);
+    if (tail.find(verb) == std::string::npos) grasp += tail;  // no "lift it to lift it up"
   }
+  grasp = FixPronouns(facts.category, grasp);
 
-  const std::string part_np = (rng.Chance(0.2) ? "its " : "the ") + d.forbidden_mention;
+  const std::string part_np = (rng.Chance(0.2) ? "its " : "the ") + std::string("{part}");
   auto fill = [&](const std::string& tmpl) {
-    std::string s = Replace(tmpl, "the {part}", part_np);
+    std::string s = FixPronouns(facts.category, Replace(tmpl, "the {part}", part_np));
     return Replace(s, "{part}", d.forbidden_mention);
   };
   const std::string reason_tail = [&]() -> std::string {
@@ -529,7 +572,7 @@ std::optional<std::string> TemplateWriter(const Directive& d) {
   }();
 
   std::string body;
-  bool verb_initial = false;
+  int body_kind = 0;  // 0 other, 1 imperative, 2 grasp verb first (see Wrap::needs).
   if (d.clause_order == "negation_first") {
     std::string neg;
     std::string join;
@@ -545,6 +588,9 @@ std::optional<std::string> TemplateWriter(const Directive& d) {
       join = rng.Pick(kJoin);
       if (!target_mentions.empty() && rng.Chance(0.3)) join = ". Instead, ";
     }
+    static const std::set<std::string> kNotImperative = {"the", "your", "its", "without",
+                                                          "except"};
+    body_kind = kNotImperative.count(neg.substr(0, neg.find(' '))) ? 0 : 1;
     if (!reason_tail.empty() && reason_tail[0] == ';') {
       body = neg + " (" + reason_tail.substr(2) + ")" + join + grasp;
     } else {
@@ -556,18 +602,20 @@ std::optional<std::string> TemplateWriter(const Directive& d) {
     const bool gerund = first_word.size() > 3 && first_word.compare(first_word.size() - 3, 3,
                                                                    "ing") == 0;
     body = grasp + (gerund ? ", " : " ") + embedded + reason_tail;
-    verb_initial = true;
+    body_kind = 2;
   } else {  // negation_last
     static const std::vector<std::string> kJoin = {", but ", "; ", ", and ", " but ",
                                                    ". Also, "};
     std::string join = rng.Pick(kJoin);
     body = grasp + join + fill(rng.Pick(expr.clauses)) + reason_tail;
-    verb_initial = true;
+    body_kind = 2;
   }
 
   std::vector<const Wrap*> wraps;
   for (const Wrap& w : style.wraps) {
-    if (!w.verb_initial_only || verb_initial) wraps.push_back(&w);
+    if (w.needs == 0 || (w.needs == 1 && body_kind >= 1) || (w.needs == 2 && body_kind == 2)) {
+      wraps.push_back(&w);
+    }
   }
   const Wrap* wrap = wraps[rng.Uniform(wraps.size())];
   // A question wrap around two sentences ("... Also, ...?") reads wrongly: fall back to a plain one.

@@ -281,3 +281,43 @@ TEST(NegGraspHooks, CapHoldsWhenTheWriterManagesFewExpressions) {
 
 }  // namespace
 }  // namespace negrasp::instructions
+
+namespace negrasp::instructions {
+namespace {
+
+TEST(Grammar, PluralObjectsAndWraps) {
+  std::vector<NegatedRequest> requests;
+  for (int i = 0; i < 120; ++i) {
+    requests.push_back({Facts("scissors", {"scissors_blades", "scissors_handles"},
+                              {{3, 1}, {6, 1}, {16, 1}}),
+                        "scissors_blades", 0.02f});
+  }
+  NegGraspOptions options;
+  options.seed = 5;
+  const NegGraspResult r = GenerateNegGrasp(requests, options);
+  ASSERT_GT(r.stats.accepted, 100);
+  for (const auto& inst : r.instructions) {
+    if (!inst) continue;
+    for (const char* bad : {" hold it", " lift it", " grab it", " use it", " pass it",
+                            " hand it", " raise it", " its "}) {
+      EXPECT_EQ(inst->text.find(bad), std::string::npos) << inst->text;
+    }
+    for (const char* bad : {"Please without", "Please except", "Please the ", "Please your",
+                            "Carefully never", "Could you never", "Just do not"}) {
+      EXPECT_NE(inst->text.rfind(bad, 0), 0u) << inst->text;
+    }
+  }
+  GraspFacts f = Facts("eyeglasses", {"glasses_frame", "glasses_left_temple",
+                                      "glasses_right_temple"},
+                       {{3, 0}, {16, 0}});
+  for (uint64_t seed = 0; seed < 40; ++seed) {
+    const std::string text = WritePositive(f, seed).text;
+    EXPECT_EQ(text.find(" it"), std::string::npos) << text;
+  }
+  // A synonym that is a word of the object's own name does not name a part.
+  const auto spray = PartMentions("spray_bottle", "spray_body");
+  EXPECT_EQ(std::count(spray.begin(), spray.end(), "bottle"), 0);
+}
+
+}  // namespace
+}  // namespace negrasp::instructions

@@ -4,6 +4,8 @@
 //   negrasp-gen-dataset --size tiny|small|full --out DIR [--seed S]
 //                       [--train N] [--test N] [--grasps N]
 //   negrasp-gen-dataset --stats DIR
+//   negrasp-gen-dataset --rebuild-instructions DIR [--out DIR2]   (keeps objects and grasps,
+//                       rewrites positives and NegGrasp with the current instruction writers)
 //
 // Sizes (generate.h): tiny = 6 categories × (1 train + 1 test) objects × 6 grasps (seconds);
 // small = all 21 categories × (8 + 3) × 24 (≤ 15 min on one core); full = 21 × (24 + 7) × 32.
@@ -14,6 +16,7 @@
 #include <string>
 
 #include "common/dataset/dataset.h"
+#include "nlohmann/json.hpp"
 #include "tools/gen_dataset/dataset_stats.h"
 #include "tools/gen_dataset/generate.h"
 
@@ -22,7 +25,8 @@ namespace {
 int Usage() {
   std::cerr << "usage: negrasp-gen-dataset --size tiny|small|full --out DIR [--seed S]\n"
                "                           [--train N] [--test N] [--grasps N]\n"
-               "       negrasp-gen-dataset --stats DIR\n";
+               "       negrasp-gen-dataset --stats DIR\n"
+               "       negrasp-gen-dataset --rebuild-instructions DIR [--out DIR2]\n";
   return 2;
 }
 
@@ -30,7 +34,7 @@ int Usage() {
 
 int main(int argc, char** argv) {
   using namespace negrasp;
-  std::string size_name, out, stats;
+  std::string size_name, out, stats, rebuild;
   uint64_t seed = 0;
   int train = -1, test = -1, grasps = -1;
   for (int i = 1; i < argc; ++i) {
@@ -48,6 +52,8 @@ int main(int argc, char** argv) {
       seed = std::strtoull(v.c_str(), nullptr, 10);
     } else if (a == "--stats") {
       stats = v;
+    } else if (a == "--rebuild-instructions") {
+      rebuild = v;
     } else if (a == "--train") {
       train = std::atoi(v.c_str());
     } else if (a == "--test") {
@@ -63,6 +69,35 @@ int main(int argc, char** argv) {
     absl::StatusOr<dataset::Dataset> ds = dataset::Dataset::Load(stats);
     if (!ds.ok()) {
       std::cerr << "cannot load " << stats << ": " << ds.status() << "\n";
+      return 1;
+    }
+    std::cout << gen_dataset::FormatStats(gen_dataset::ComputeStats(*ds));
+    return 0;
+  }
+  if (!rebuild.empty()) {
+    absl::StatusOr<dataset::Dataset> ds = dataset::Dataset::Load(rebuild);
+    if (!ds.ok()) {
+      std::cerr << "cannot load " << rebuild << ": " << ds.status() << "\n";
+      return 1;
+    }
+    gen_dataset::BuildOptions build;
+    build.seed = ds->manifest.seed;
+    const gen_dataset::BuildReport b = gen_dataset::BuildInstructions(&*ds, build);
+    nlohmann::json gen = nlohmann::json::parse(ds->manifest.generator_json, nullptr, false);
+    if (gen.is_discarded() || !gen.is_object()) gen = nlohmann::json::object();
+    gen["neggrasp"] = {{"contested_parts", b.contested_parts},
+                       {"cases", b.cases},
+                       {"accepted_train", b.train.accepted},
+                       {"accepted_test", b.test.accepted},
+                       {"dropped", b.train.dropped + b.test.dropped},
+                       {"rejected_filter", b.train.rejected_filter + b.test.rejected_filter},
+                       {"rejected_similar", b.train.rejected_similar + b.test.rejected_similar},
+                       {"rejected_cap", b.train.rejected_cap + b.test.rejected_cap}};
+    gen["instructions_rebuilt"] = true;
+    ds->manifest.generator_json = gen.dump();
+    const std::string target = out.empty() ? rebuild : out;
+    if (absl::Status s = ds->Save(target); !s.ok()) {
+      std::cerr << "save " << target << ": " << s << "\n";
       return 1;
     }
     std::cout << gen_dataset::FormatStats(gen_dataset::ComputeStats(*ds));
