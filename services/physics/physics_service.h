@@ -1,0 +1,61 @@
+#pragma once
+// PhysicsService: the negrasp.v1.PhysicsValidator gRPC service. It checks and
+// converts the request (physics.proto field names in every error), runs
+// common/physics's validator and exports negrasp_physics_* metrics:
+//   negrasp_physics_poses_validated_total        poses simulated
+//   negrasp_physics_stable_poses_total           of which stable
+//   negrasp_physics_stable_share                 stable / validated since start
+//   (gauge) negrasp_physics_simulation_seconds           worker seconds per
+//   pose (histogram)
+//
+//   ServiceHost host(ServerOptionsFromFlags("physics"));
+//   PhysicsService service(&host, NewOdePhysicsValidator());
+//   host.AddService(&service, "negrasp.v1.PhysicsValidator");
+//
+// What it is not: a queue; calls beyond the host's max_inflight get
+// RESOURCE_EXHAUSTED.
+
+#include <memory>
+#include <mutex>
+
+#include "absl/status/statusor.h"
+#include "common/physics/physics_validator.h"
+#include "common/rpc/server.h"
+#include "physics.grpc.pb.h"
+
+namespace prometheus {
+class Counter;
+class Gauge;
+class Histogram;
+}  // namespace prometheus
+
+namespace negrasp::physics_service {
+
+// Request -> library inputs. INVALID_ARGUMENT naming the field for wrong
+// lengths; the library checks values (finite, limits, mesh degeneracy) itself.
+struct ValidateInputs {
+  geometry::TriangleMesh mesh;
+  std::vector<physics::GraspPose> poses;
+  physics::SimConfig config;
+};
+absl::StatusOr<ValidateInputs> InputsFromProto(const v1::ValidateRequest &request);
+void ResultToProto(const physics::PoseResult &result, v1::PoseResult *out);
+
+class PhysicsService final : public v1::PhysicsValidator::Service {
+ public:
+  PhysicsService(rpc::ServiceHost *host, std::unique_ptr<physics::PhysicsValidator> validator);
+
+  grpc::Status Validate(grpc::ServerContext *context, const v1::ValidateRequest *request,
+                        v1::ValidateResponse *response) override;
+
+ private:
+  rpc::ServiceHost *host_;
+  std::unique_ptr<physics::PhysicsValidator> validator_;
+  prometheus::Counter *poses_validated_;
+  prometheus::Counter *stable_poses_;
+  prometheus::Gauge *stable_share_;
+  prometheus::Histogram *simulation_seconds_;
+  std::mutex share_mutex_;
+};
+
+}  // namespace negrasp::physics_service
