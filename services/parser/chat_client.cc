@@ -128,7 +128,9 @@ absl::StatusOr<std::string> ChatClient::Complete(const ChatRequest& request) con
   CURL* curl = curl_easy_init();
   if (curl == nullptr) return absl::InternalError("llm: curl_easy_init failed");
   const std::string url = Url();
-  const std::string payload = Body(request).dump();
+  // Replace, never throw, on bytes that are not UTF-8 (a model reply echoed back on a retry).
+  const std::string payload =
+      Body(request).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   std::string response;
   struct curl_slist* headers = nullptr;
   headers = curl_slist_append(headers, "Content-Type: application/json");

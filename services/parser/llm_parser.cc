@@ -71,6 +71,12 @@ LlmOutcome LlmParser::Parse(std::string_view category, std::string_view instruct
     out.result = *std::move(hit);
     return out;
   }
+  // A caller with no time left gets the rules at once; that is not the endpoint's failure.
+  if (deadline != absl::InfiniteFuture() && deadline - absl::Now() <= kFallbackReserve) {
+    out.failure = "timeout";
+    out.result = absl::DeadlineExceededError("llm: no time left before the caller's deadline");
+    return out;
+  }
   if (!breaker_.Allow()) {
     out.failure = "circuit_open";
     out.result = absl::UnavailableError("llm: circuit open");

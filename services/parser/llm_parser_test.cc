@@ -245,6 +245,15 @@ TEST_F(LlmParserTest, CallerDeadlineShortensTheTimeout) {
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r->backend, "rules");
   EXPECT_LT(absl::Now() - start, absl::Seconds(3));
+  // A deadline too close to try: the rules answer, nothing is sent, the breaker is untouched.
+  const size_t sent = server_->requests().size();
+  auto late =
+      parser_->Parse("mug", "Never touch the handle.", "", absl::Now() + absl::Milliseconds(5));
+  ASSERT_TRUE(late.ok());
+  EXPECT_EQ(late->backend, "rules");
+  EXPECT_EQ(late->attempts, 0);
+  EXPECT_EQ(server_->requests().size(), sent);
+  EXPECT_EQ(parser_->llm()->breaker_state(), CircuitBreaker::State::kClosed);
 }
 
 TEST_F(LlmParserTest, ConnectionRefusedFallsBackToRules) {
