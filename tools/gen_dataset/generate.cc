@@ -75,9 +75,10 @@ std::vector<int> PickInstances(const std::string& category, int train, int test)
 std::string FormatFilterShares(const FilterCounts& t) {
   return absl::StrFormat(
       "%d candidates; placed %.1f %%; penetration <= 5 mm %.1f %%; >= 3 links within 4 mm "
-      "%.1f %%; physics %.1f %%; kept %d (%.1f %%)",
+      "%.1f %%; opposition %.1f %%; physics %.1f %%; kept %d (%.1f %%)",
       t.candidates, Share(t.placed, t.candidates), Share(t.pass_penetration, t.candidates),
-      Share(t.pass_contact, t.candidates), Share(t.pass_physics, t.candidates), t.kept,
+      Share(t.pass_contact, t.candidates), Share(t.pass_opposition, t.candidates),
+      Share(t.pass_physics, t.candidates), t.kept,
       Share(t.kept, t.candidates));
 }
 
@@ -140,12 +141,14 @@ absl::StatusOr<dataset::Dataset> GenerateDataset(const GenerateConfig& config,
         {"max_penetration_m", synth.max_penetration_m},
         {"min_contact_links", synth.min_contact_links},
         {"contact_threshold_m", synth.contact_threshold_m},
+        {"min_opposition", synth.min_opposition},
         {"physics", synth.physics ? "on" : "off"}}},
       {"filters",
        {{"candidates", total.candidates},
         {"placed", total.placed},
         {"pass_penetration", total.pass_penetration},
         {"pass_contact", total.pass_contact},
+        {"pass_opposition", total.pass_opposition},
         {"pass_physics", total.pass_physics},
         {"kept", total.kept}}},
       {"neggrasp",

@@ -78,8 +78,25 @@ TEST(SynthesizeGrasps, PhysicsHookRejects) {
   };
   const SynthResult r = SynthesizeGrasps(*knife, cloud, config, 5);
   EXPECT_TRUE(r.grasps.empty());
-  EXPECT_EQ(calls, r.counts.pass_contact);
+  EXPECT_EQ(calls, r.counts.pass_opposition);
+  EXPECT_EQ(r.counts.pass_opposition, r.counts.pass_contact);  // the check is off by default
   EXPECT_EQ(r.counts.pass_physics, 0);
+}
+
+TEST(SynthesizeGrasps, OppositionFilterKeepsSqueezingGrasps) {
+  absl::StatusOr<objects::ObjectInstance> bottle = objects::MakeInstance("bottle", 0, 0);
+  ASSERT_TRUE(bottle.ok());
+  const geometry::PointCloud cloud = objects::SampleObjectPoints(*bottle, 2048, 1);
+  SynthConfig config;
+  config.grasps_per_object = 4;
+  config.min_opposition = 0.5f;
+  const SynthResult r = SynthesizeGrasps(*bottle, cloud, config, 9);
+  ASSERT_FALSE(r.grasps.empty()) << FormatFilterShares(r.counts);
+  EXPECT_LE(r.counts.pass_opposition, r.counts.pass_contact);
+  const ContactRecorder recorder(cloud);
+  for (const auto& g : r.grasps) {
+    EXPECT_GE(ContactOpposition(g, cloud, recorder.tree()), 0.5f);
+  }
 }
 
 TEST(GenerateDataset, DeterministicForASeedAndSavable) {

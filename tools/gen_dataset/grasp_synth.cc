@@ -230,6 +230,7 @@ void FilterCounts::Add(const FilterCounts& o) {
   placed += o.placed;
   pass_penetration += o.pass_penetration;
   pass_contact += o.pass_contact;
+  pass_opposition += o.pass_opposition;
   pass_physics += o.pass_physics;
   kept += o.kept;
 }
@@ -305,6 +306,24 @@ dataset::GraspRecord ContactRecorder::Measure(const double* pose28) const {
   }
   rec.penetration_m = static_cast<float>(hand::MaxObjectPointDepthInHand(*tree_, pose28));
   return rec;
+}
+
+float ContactOpposition(const dataset::GraspRecord& record, const geometry::PointCloud& cloud,
+                        const geometry::PointKdTree& tree) {
+  std::vector<Eigen::Vector3f> normals;
+  for (const dataset::ContactSlot& s : record.contacts) {
+    if (s.occupied < 0.5f) continue;
+    float d = 0.f;
+    const int i = tree.Nearest(Eigen::Vector3f(s.xyz[0], s.xyz[1], s.xyz[2]), &d);
+    if (i >= 0 && i < static_cast<int>(cloud.normals.size())) normals.push_back(cloud.normals[i]);
+  }
+  float best = -1.f;
+  for (size_t a = 0; a < normals.size(); ++a) {
+    for (size_t b = a + 1; b < normals.size(); ++b) {
+      best = std::max(best, -normals[a].dot(normals[b]));
+    }
+  }
+  return best;
 }
 
 int ContactRecorder::NumContactLinks(const dataset::GraspRecord& record) {
@@ -422,6 +441,11 @@ SynthResult SynthesizeGrasps(const objects::ObjectInstance& object,
     ++result.counts.pass_penetration;
     if (ContactRecorder::NumContactLinks(rec) < config.min_contact_links) continue;
     ++result.counts.pass_contact;
+    if (config.min_opposition > 0.f &&
+        ContactOpposition(rec, cloud, recorder.tree()) < config.min_opposition) {
+      continue;
+    }
+    ++result.counts.pass_opposition;
     if (config.physics) {
       rec.stable = config.physics(object, pose);
       if (rec.stable == 0) continue;

@@ -59,6 +59,11 @@ class ContactRecorder {
   std::vector<std::unique_ptr<geometry::PointKdTree>> part_trees_;
 };
 
+// Largest opposition −min_{i,j} n_i · n_j over the grasp's occupied contact slots, with n the
+// normal of the nearest cloud point (−1 when fewer than two contacts).
+float ContactOpposition(const dataset::GraspRecord& record, const geometry::PointCloud& cloud,
+                        const geometry::PointKdTree& tree);
+
 // Optional physics check: returns 1 stable, 0 unstable (grasp rejected), -1 unknown (kept).
 using PhysicsFilter =
     std::function<int(const objects::ObjectInstance& object, const double* pose28)>;
@@ -73,6 +78,10 @@ struct SynthConfig {
   // Greedy finger closing: iterations per finger and initial joint step (rad).
   int close_iterations = 24;
   double close_step_rad = 0.12;
+  // Optional opposition check (a cheap stand-in for DexGraspNet's force-closure term): when
+  // > 0, keep only grasps with two contacts whose object normals satisfy n_i · n_j < −value,
+  // i.e. the hand squeezes from opposite sides. 0 = off (the default filters of the brief).
+  float min_opposition = 0.f;
   PhysicsFilter physics;  // empty = no physics check (stable stays -1).
 };
 
@@ -82,6 +91,7 @@ struct FilterCounts {
   int64_t placed = 0;            // approach found the surface.
   int64_t pass_penetration = 0;  // ≤ max_penetration_m.
   int64_t pass_contact = 0;      // ≥ min_contact_links.
+  int64_t pass_opposition = 0;   // opposing contact normals (all pass when the check is off).
   int64_t pass_physics = 0;      // physics filter not 0.
   int64_t kept = 0;
   void Add(const FilterCounts& o);

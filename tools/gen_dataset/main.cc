@@ -2,7 +2,8 @@
 // NegGrasp instructions) or prints the paper's statistics for one.
 //
 //   negrasp-gen-dataset --size tiny|small|full --out DIR [--seed S]
-//                       [--train N] [--test N] [--grasps N]
+//                       [--train N] [--test N] [--grasps N] [--opposition X]
+//   (--opposition X keeps only grasps with two contact normals n_i · n_j < −X; default off)
 //   negrasp-gen-dataset --stats DIR
 //   negrasp-gen-dataset --rebuild-instructions DIR [--out DIR2]   (keeps objects and grasps,
 //                       rewrites positives and NegGrasp with the current instruction writers)
@@ -25,6 +26,7 @@ namespace {
 int Usage() {
   std::cerr << "usage: negrasp-gen-dataset --size tiny|small|full --out DIR [--seed S]\n"
                "                           [--train N] [--test N] [--grasps N]\n"
+               "                           [--opposition X]\n"
                "       negrasp-gen-dataset --stats DIR\n"
                "       negrasp-gen-dataset --rebuild-instructions DIR [--out DIR2]\n";
   return 2;
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
   std::string size_name, out, stats, rebuild;
   uint64_t seed = 0;
   int train = -1, test = -1, grasps = -1;
+  float opposition = 0.f;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (i + 1 >= argc) {
@@ -58,6 +61,8 @@ int main(int argc, char** argv) {
       train = std::atoi(v.c_str());
     } else if (a == "--test") {
       test = std::atoi(v.c_str());
+    } else if (a == "--opposition") {
+      opposition = std::strtof(v.c_str(), nullptr);
     } else if (a == "--grasps") {
       grasps = std::atoi(v.c_str());
     } else {
@@ -113,6 +118,7 @@ int main(int argc, char** argv) {
   if (train >= 0) config->train_objects = train;
   if (test >= 0) config->test_objects = test;
   if (grasps > 0) config->synth.grasps_per_object = grasps;
+  config->synth.min_opposition = opposition;
   config->progress = [](const std::string& line) {
     std::printf("%s\n", line.c_str());
     std::fflush(stdout);
