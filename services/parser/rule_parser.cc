@@ -649,6 +649,21 @@ void Analysis::FindMentions() {
       best_object = std::max(best_object, MatchAt(tokens_, i, words));
     }
     if (best_object == 0 && best_part == 0) {
+      // "not the right one": the side of the category's only left/right pair.
+      if (lex_.spec != nullptr && (tokens_[i].lower == "left" || tokens_[i].lower == "right") &&
+          (WordAt(i + 1, "one") || WordAt(i + 1, "side"))) {
+        Mention m;
+        m.begin = i;
+        m.end = i + 2;
+        for (size_t k = 0; k < lex_.spec->parts.size(); ++k) {
+          if (lex_.spec->parts[k].side == tokens_[i].lower) m.parts.push_back(static_cast<int>(k));
+        }
+        if (m.parts.size() == 1) {
+          i = m.end;
+          mentions_.push_back(std::move(m));
+          continue;
+        }
+      }
       ++i;
       continue;
     }
@@ -1051,8 +1066,19 @@ void Analysis::ProcessCue(const Cue& cue) {
     if (!found && (cue.post || cue.post_ok)) {
       // "the spout is off-limits", "the lid must not be touched": back to the clause start.
       size_t b = cue.begin;
+      const auto ends_mention = [&](size_t k) {
+        for (const Mention& m : mentions_) {
+          if (m.end == k && (!m.parts.empty() || !m.alt.empty())) return true;
+        }
+        return false;
+      };
       while (b > 0 && IsWord(tokens_[b - 1])) {
         const std::string& w = tokens_[b - 1].lower;
+        // "the spout and the lid are off-limits": a list of parts goes on past "and".
+        if ((w == "and" || w == "or") && b >= 2 && ends_mention(b - 1)) {
+          --b;
+          continue;
+        }
         if (w == "and" || w == "but" || w == "while" || w == "so" || w == "or" || w == "yet" ||
             w == "whereas" || w == "because" || w == "since") {
           break;
@@ -1067,7 +1093,12 @@ void Analysis::ProcessCue(const Cue& cue) {
     }
   }
   // A spatial phrase that forbids nothing ("hold it away from your face") is not a negation.
-  if (!cue.strong && !found) return;
+  if (!cue.strong && !found) {
+    // ... unless it names a thing ("stay off the trigger" on a drill without one): strip it.
+    const bool names_thing =
+        s < e && (WordAt(s, "the") || WordAt(s, "its") || WordAt(s, "any") || WordAt(s, "that"));
+    if (!names_thing) return;
+  }
   Strip(strip_begin, ExtendReason(e));
 }
 
