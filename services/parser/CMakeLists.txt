@@ -27,3 +27,5 @@ negrasp_test(NAME parser_service_test SOURCES parser_service_test.cc TIMEOUT 120
   DEPS negrasp_parser_service negrasp_parser_test_http negrasp_testing negrasp_proto)
 add_dependencies(parser_service_test negrasp-parser)
 negrasp_test(NAME parser_unit_test SOURCES parser_unit_test.cc DEPS negrasp_parser)
+negrasp_benchmark(NAME parser_bench SOURCES parser_bench.cc
+  DEPS negrasp_parser negrasp_parser_test_http)
