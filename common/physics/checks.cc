@@ -13,11 +13,11 @@
 namespace negrasp::physics {
 namespace {
 
-bool Finite(const Eigen::Vector3f &v) { return v.allFinite(); }
+bool Finite(const Eigen::Vector3f& v) { return v.allFinite(); }
 
 }  // namespace
 
-absl::Status CheckMesh(const geometry::TriangleMesh &mesh) {
+absl::Status CheckMesh(const geometry::TriangleMesh& mesh) {
   if (mesh.vertices.empty()) {
     return absl::InvalidArgumentError("object.mesh.vertices is empty");
   }
@@ -33,7 +33,7 @@ absl::Status CheckMesh(const geometry::TriangleMesh &mesh) {
   const int64_t n = static_cast<int64_t>(mesh.vertices.size());
   double area_m2 = 0.0;
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const Eigen::Vector3i &tri = mesh.triangles[t];
+    const Eigen::Vector3i& tri = mesh.triangles[t];
     for (int k = 0; k < 3; ++k) {
       if (tri[k] < 0 || tri[k] >= n) {
         return absl::InvalidArgumentError(absl::StrCat("object.mesh.triangles[", 3 * t + k,
@@ -62,7 +62,7 @@ absl::Status CheckPoses(absl::Span<const GraspPose> poses) {
                                                    kMaxPosesPerCall, " per call"));
   }
   for (size_t p = 0; p < poses.size(); ++p) {
-    const GraspPose &pose = poses[p];
+    const GraspPose& pose = poses[p];
     for (int k = 0; k < 3; ++k) {
       if (!std::isfinite(pose[hand::kTranslationOffset + k])) {
         return absl::InvalidArgumentError(
@@ -93,15 +93,15 @@ absl::Status CheckPoses(absl::Span<const GraspPose> poses) {
   return absl::OkStatus();
 }
 
-absl::Status CheckConfig(const SimConfig &c) {
-  auto positive = [](double v, const char *name) -> absl::Status {
+absl::Status CheckConfig(const SimConfig& c) {
+  auto positive = [](double v, const char* name) -> absl::Status {
     if (!(std::isfinite(v) && v > 0)) {
       return absl::InvalidArgumentError(
           absl::StrCat("config.", name, " must be finite and > 0, got ", v));
     }
     return absl::OkStatus();
   };
-  auto non_negative = [](double v, const char *name) -> absl::Status {
+  auto non_negative = [](double v, const char* name) -> absl::Status {
     if (!(std::isfinite(v) && v >= 0)) {
       return absl::InvalidArgumentError(
           absl::StrCat("config.", name, " must be finite and >= 0, got ", v));

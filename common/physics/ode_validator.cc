@@ -49,10 +49,10 @@ struct OdeProcess {
   bool mt_collisions = false;
 };
 
-OdeProcess &Ode() {
-  static OdeProcess *const ode = [] {
+OdeProcess& Ode() {
+  static OdeProcess* const ode = [] {
     dInitODE2(0);
-    auto *p = new OdeProcess;
+    auto* p = new OdeProcess;
     p->mt_collisions = dCheckConfiguration("ODE_EXT_mt_collisions") != 0;
     return p;
   }();
@@ -65,15 +65,15 @@ void OdeThreadStart() {
 }
 void OdeThreadExit() { dCleanupODEAllDataForThread(); }
 
-const char *DirectionName(int d) {
-  static const char *const kNames[kNumDirections] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+const char* DirectionName(int d) {
+  static const char* const kNames[kNumDirections] = {"+x", "-x", "+y", "-y", "+z", "-z"};
   return kNames[d];
 }
 
 // ---- The object: trimesh data with the body origin at the centre of mass ----
 class OdeObject {
  public:
-  static absl::StatusOr<std::unique_ptr<OdeObject>> Create(const geometry::TriangleMesh &mesh,
+  static absl::StatusOr<std::unique_ptr<OdeObject>> Create(const geometry::TriangleMesh& mesh,
                                                            double density_kg_m3) {
     auto object = std::unique_ptr<OdeObject>(new OdeObject);
     // Volume and centre of mass by the divergence theorem (signed tetrahedra to
@@ -82,7 +82,7 @@ class OdeObject {
     Eigen::Vector3d moment = Eigen::Vector3d::Zero();
     double area = 0.0;
     Eigen::Vector3d area_centroid = Eigen::Vector3d::Zero();
-    for (const Eigen::Vector3i &t : mesh.triangles) {
+    for (const Eigen::Vector3i& t : mesh.triangles) {
       const Eigen::Vector3d a = mesh.vertices[t[0]].cast<double>();
       const Eigen::Vector3d b = mesh.vertices[t[1]].cast<double>();
       const Eigen::Vector3d c = mesh.vertices[t[2]].cast<double>();
@@ -105,14 +105,14 @@ class OdeObject {
 
     object->vertices_.reserve(3 * mesh.vertices.size());
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = -lo;
-    for (const Eigen::Vector3f &v : mesh.vertices) {
+    for (const Eigen::Vector3f& v : mesh.vertices) {
       const Eigen::Vector3d p = v.cast<double>() - com;
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
       for (int k = 0; k < 3; ++k) object->vertices_.push_back(p[k]);
     }
     object->indices_.reserve(3 * mesh.triangles.size());
-    for (const Eigen::Vector3i &t : mesh.triangles) {
+    for (const Eigen::Vector3i& t : mesh.triangles) {
       object->indices_.push_back(static_cast<dTriIndex>(t[0]));
       object->indices_.push_back(static_cast<dTriIndex>(flip ? t[2] : t[1]));
       object->indices_.push_back(static_cast<dTriIndex>(flip ? t[1] : t[2]));
@@ -157,8 +157,8 @@ class OdeObject {
   }
 
   dTriMeshDataID data() const { return data_; }
-  const dMass &mass() const { return mass_; }
-  const Eigen::Vector3d &com() const { return com_; }  // object frame, metres
+  const dMass& mass() const { return mass_; }
+  const Eigen::Vector3d& com() const { return com_; }  // object frame, metres
   double radius() const { return std::max(local_min_.norm(), local_max_.norm()); }
   bool mass_fallback() const { return mass_fallback_; }
 
@@ -191,7 +191,7 @@ struct ContactPoint {
   int shape = 0;
 };
 
-void ToOdeRotation(const Eigen::Matrix3d &r, dMatrix3 out) {
+void ToOdeRotation(const Eigen::Matrix3d& r, dMatrix3 out) {
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) out[4 * i + j] = r(i, j);
     out[4 * i + 3] = 0;
@@ -201,7 +201,7 @@ void ToOdeRotation(const Eigen::Matrix3d &r, dMatrix3 out) {
 // One ODE world owned by one pool worker for one request.
 class WorkerSim {
  public:
-  WorkerSim(const OdeObject &object, const std::vector<hand::CollisionShape> &shapes)
+  WorkerSim(const OdeObject& object, const std::vector<hand::CollisionShape>& shapes)
       : object_(object), shapes_(shapes), per_shape_(shapes.size(), 0) {
     world_ = dWorldCreate();
     hand_space_ = dSimpleSpaceCreate(nullptr);
@@ -213,7 +213,7 @@ class WorkerSim {
     dWorldSetAutoDisableFlag(world_, 0);
     dWorldSetQuickStepNumIterations(world_, kSolverIterations);
     for (size_t i = 0; i < shapes_.size(); ++i) {
-      const hand::CollisionShape &s = shapes_[i];
+      const hand::CollisionShape& s = shapes_[i];
       dGeomID g, probe;
       if (s.type == hand::CollisionShape::Type::kCapsule) {
         // ODE's capsule: axis z, centred, `length` = the segment between the
@@ -225,7 +225,7 @@ class WorkerSim {
         g = dCreateBox(hand_space_, full.x(), full.y(), full.z());
         probe = dCreateBox(nullptr, full.x(), full.y(), full.z());
       }
-      dGeomSetData(g, reinterpret_cast<void *>(static_cast<intptr_t>(i + 1)));
+      dGeomSetData(g, reinterpret_cast<void*>(static_cast<intptr_t>(i + 1)));
       hand_geoms_.push_back(g);
       probes_.push_back(probe);
     }
@@ -241,14 +241,14 @@ class WorkerSim {
     dWorldDestroy(world_);
   }
 
-  WorkerSim(const WorkerSim &) = delete;
-  WorkerSim &operator=(const WorkerSim &) = delete;
+  WorkerSim(const WorkerSim&) = delete;
+  WorkerSim& operator=(const WorkerSim&) = delete;
 
   // Phase 1: frames of every shape from FK, then the squeeze (protocol.h): each
   // shape within reach is moved along its contact normal until it overlaps the
   // object by squeeze_depth_m.
-  void PrepareHand(const GraspPose &pose, const geometry::MeshCollider &collider,
-                   const SimConfig &config, PosedHand *out) {
+  void PrepareHand(const GraspPose& pose, const geometry::MeshCollider& collider,
+                   const SimConfig& config, PosedHand* out) {
     GraspPose clamped = pose;
     hand::ShadowHandModel::ClampJointsInPlace(clamped.data());
     const auto frames = hand::ShadowHandModel::Default().LinkTransformsEigen(clamped.data());
@@ -256,8 +256,8 @@ class WorkerSim {
     out->position.resize(n);
     out->rotation.resize(n);
     for (size_t i = 0; i < n; ++i) {
-      const hand::CollisionShape &s = shapes_[i];
-      const Eigen::Isometry3d &t = frames[s.link];
+      const hand::CollisionShape& s = shapes_[i];
+      const Eigen::Isometry3d& t = frames[s.link];
       const Eigen::Vector3d local = s.type == hand::CollisionShape::Type::kCapsule
                                         ? Eigen::Vector3d(0, 0, 0.5 * s.length_m)
                                         : s.center_m;
@@ -289,7 +289,7 @@ class WorkerSim {
     if (squeeze <= 0) return;
     std::lock_guard<std::mutex> lock(Ode().mutex);
     for (size_t i = 0; i < n; ++i) {
-      const hand::CollisionShape &s = shapes_[i];
+      const hand::CollisionShape& s = shapes_[i];
       dGeomID probe = probes_[i];
       if (s.type == hand::CollisionShape::Type::kCapsule) {
         dGeomCapsuleSetParams(probe, s.radius_m + reach, s.length_m);
@@ -324,7 +324,7 @@ class WorkerSim {
   }
 
   // Phase 2: one run under gravity direction `direction`.
-  DirectionResult Run(const PosedHand &posed, int direction, const SimConfig &config) {
+  DirectionResult Run(const PosedHand& posed, int direction, const SimConfig& config) {
     DirectionResult result;
     const Eigen::Vector3d dir(kDirections[direction][0], kDirections[direction][1],
                               kDirections[direction][2]);
@@ -381,8 +381,8 @@ class WorkerSim {
         // shape's point count (same ERP, CFM times the count), so the force
         // does not jump as triangles come and go.
         std::fill(per_shape_.begin(), per_shape_.end(), 0);
-        for (const ContactPoint &cp : contacts_) ++per_shape_[cp.shape];
-        for (const ContactPoint &cp : contacts_) {
+        for (const ContactPoint& cp : contacts_) ++per_shape_[cp.shape];
+        for (const ContactPoint& cp : contacts_) {
           dContact contact{};
           contact.surface = surface;
           contact.surface.soft_cfm = surface.soft_cfm * per_shape_[cp.shape];
@@ -462,7 +462,7 @@ class WorkerSim {
       contacts_.clear();  // fell clear
     }
     bool touching[hand::kNumLinks] = {};
-    for (const ContactPoint &cp : contacts_) touching[shapes_[cp.shape].link] = true;
+    for (const ContactPoint& cp : contacts_) touching[shapes_[cp.shape].link] = true;
     result.contact_count = static_cast<int>(std::count(touching, touching + hand::kNumLinks, true));
 
     if (config.criterion == StabilityCriterion::kContact) {
@@ -479,7 +479,7 @@ class WorkerSim {
 
  private:
   void ResetObject() {
-    const Eigen::Vector3d &c = object_.com();
+    const Eigen::Vector3d& c = object_.com();
     dBodySetPosition(body_, c.x(), c.y(), c.z());
     const dQuaternion identity = {1, 0, 0, 0};
     dBodySetQuaternion(body_, identity);
@@ -490,12 +490,12 @@ class WorkerSim {
     dBodyEnable(body_);
   }
 
-  void ReadState(Eigen::Vector3d *p, Eigen::Quaterniond *q, Eigen::Vector3d *v,
-                 Eigen::Vector3d *w) const {
-    const dReal *pp = dBodyGetPosition(body_);
-    const dReal *qq = dBodyGetQuaternion(body_);
-    const dReal *vv = dBodyGetLinearVel(body_);
-    const dReal *ww = dBodyGetAngularVel(body_);
+  void ReadState(Eigen::Vector3d* p, Eigen::Quaterniond* q, Eigen::Vector3d* v,
+                 Eigen::Vector3d* w) const {
+    const dReal* pp = dBodyGetPosition(body_);
+    const dReal* qq = dBodyGetQuaternion(body_);
+    const dReal* vv = dBodyGetLinearVel(body_);
+    const dReal* ww = dBodyGetAngularVel(body_);
     *p = Eigen::Vector3d(pp[0], pp[1], pp[2]);
     *q = Eigen::Quaterniond(qq[0], qq[1], qq[2], qq[3]);
     *v = Eigen::Vector3d(vv[0], vv[1], vv[2]);
@@ -503,13 +503,13 @@ class WorkerSim {
   }
 
   // REQUIRES: Ode().mutex held. Object-vs-hand contacts of the current state.
-  void Collide(std::vector<ContactPoint> *out) {
+  void Collide(std::vector<ContactPoint>* out) {
     out->clear();
     dSpaceCollide2(object_geom_, reinterpret_cast<dGeomID>(hand_space_), this, &NearCallback);
   }
 
-  static void NearCallback(void *data, dGeomID o1, dGeomID o2) {
-    auto *self = static_cast<WorkerSim *>(data);
+  static void NearCallback(void* data, dGeomID o1, dGeomID o2) {
+    auto* self = static_cast<WorkerSim*>(data);
     dGeomID shape_geom = o1 == self->object_geom_ ? o2 : o1;
     const int shape = static_cast<int>(reinterpret_cast<intptr_t>(dGeomGetData(shape_geom))) - 1;
     if (shape < 0) return;
@@ -524,8 +524,8 @@ class WorkerSim {
     }
   }
 
-  const OdeObject &object_;
-  const std::vector<hand::CollisionShape> &shapes_;
+  const OdeObject& object_;
+  const std::vector<hand::CollisionShape>& shapes_;
   dWorldID world_ = nullptr;
   dSpaceID hand_space_ = nullptr;
   dJointGroupID contact_group_ = nullptr;
@@ -537,7 +537,7 @@ class WorkerSim {
   std::vector<int> per_shape_;  // contact points per shape in the current substep
 };
 
-std::string Reason(const PoseResult &r, const SimConfig &config) {
+std::string Reason(const PoseResult& r, const SimConfig& config) {
   std::vector<std::string> parts;
   if (r.max_penetration_m >= config.penetration_threshold_m) {
     parts.push_back(absl::StrFormat(
@@ -549,13 +549,13 @@ std::string Reason(const PoseResult &r, const SimConfig &config) {
   // -z".
   std::vector<std::pair<std::string, std::vector<std::string>>> groups;
   for (int d = 0; d < kNumDirections; ++d) {
-    const DirectionResult &dr = r.directions[d];
+    const DirectionResult& dr = r.directions[d];
     if (dr.held) continue;
     // "moved 3.1 cm" differs per direction; group on the first word pair only.
     std::string key = dr.failure;
     if (key.rfind("moved", 0) == 0) key = "moved";
     auto it =
-        std::find_if(groups.begin(), groups.end(), [&](const auto &gr) { return gr.first == key; });
+        std::find_if(groups.begin(), groups.end(), [&](const auto& gr) { return gr.first == key; });
     if (it == groups.end()) {
       groups.push_back({key, {}});
       it = groups.end() - 1;
@@ -564,7 +564,7 @@ std::string Reason(const PoseResult &r, const SimConfig &config) {
                              ? absl::StrCat(DirectionName(d), " (", dr.failure.substr(6), ")")
                              : DirectionName(d));
   }
-  for (const auto &[key, dirs] : groups) {
+  for (const auto& [key, dirs] : groups) {
     if (key == "moved") {
       parts.push_back(absl::StrCat(
           "moved more than ", absl::StrFormat("%.1f cm", 100 * config.displacement_threshold_m),
@@ -586,9 +586,9 @@ class OdePhysicsValidator final : public PhysicsValidator {
     pool_ = std::make_unique<internal::ThreadPool>(threads, &OdeThreadStart, &OdeThreadExit);
   }
 
-  absl::StatusOr<std::vector<PoseResult>> Validate(const geometry::TriangleMesh &object,
+  absl::StatusOr<std::vector<PoseResult>> Validate(const geometry::TriangleMesh& object,
                                                    absl::Span<const GraspPose> poses,
-                                                   const SimConfig &config) const override {
+                                                   const SimConfig& config) const override {
     RETURN_IF_ERROR(CheckConfig(config));
     RETURN_IF_ERROR(CheckMesh(object));
     RETURN_IF_ERROR(CheckPoses(poses));
@@ -602,11 +602,11 @@ class OdePhysicsValidator final : public PhysicsValidator {
       std::lock_guard<std::mutex> lock(Ode().mutex);
       ASSIGN_OR_RETURN(ode_object, OdeObject::Create(object, config.object_density_kg_m3));
     }
-    const std::vector<hand::CollisionShape> &shapes =
+    const std::vector<hand::CollisionShape>& shapes =
         hand::ShadowHandModel::Default().CollisionShapes();
 
     std::vector<std::unique_ptr<WorkerSim>> sims(pool_->size());
-    auto sim_for = [&](int worker) -> WorkerSim & {
+    auto sim_for = [&](int worker) -> WorkerSim& {
       if (!sims[worker]) {
         std::lock_guard<std::mutex> lock(Ode().mutex);
         sims[worker] = std::make_unique<WorkerSim>(*ode_object, shapes);
@@ -632,7 +632,7 @@ class OdePhysicsValidator final : public PhysicsValidator {
     sims.clear();
 
     for (size_t i = 0; i < poses.size(); ++i) {
-      PoseResult &r = results[i];
+      PoseResult& r = results[i];
       r.max_penetration_m = posed[i].max_penetration_m;
       r.deepest_link = posed[i].deepest_link;
       r.sim_time_s = posed[i].prepare_s;
@@ -658,10 +658,10 @@ std::unique_ptr<PhysicsValidator> NewOdePhysicsValidator(OdeValidatorOptions opt
   return std::make_unique<OdePhysicsValidator>(options);
 }
 
-absl::StatusOr<std::vector<PoseResult>> ValidateGrasps(const geometry::TriangleMesh &object,
+absl::StatusOr<std::vector<PoseResult>> ValidateGrasps(const geometry::TriangleMesh& object,
                                                        absl::Span<const GraspPose> poses,
-                                                       const SimConfig &config) {
-  static PhysicsValidator *const validator = NewOdePhysicsValidator().release();
+                                                       const SimConfig& config) {
+  static PhysicsValidator* const validator = NewOdePhysicsValidator().release();
   return validator->Validate(object, poses, config);
 }
 

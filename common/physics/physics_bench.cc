@@ -6,7 +6,9 @@
 // exits of protocol.h.
 
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
+#include <chrono>
 #include <vector>
 
 #include "common/physics/physics_validator.h"
@@ -15,24 +17,32 @@
 namespace negrasp::physics {
 namespace {
 
-const testing::CylinderGrasp &Power() {
-  static const auto *g = new testing::CylinderGrasp(testing::PowerGraspOnCylinder(0.02, 0.16));
+const testing::CylinderGrasp& Power() {
+  static const auto* g = new testing::CylinderGrasp(testing::PowerGraspOnCylinder(0.02, 0.16));
   return *g;
 }
-const testing::CylinderGrasp &Pinch() {
-  static const auto *g = new testing::CylinderGrasp(testing::TwoFingerPinch(0.02, 0.16));
+const testing::CylinderGrasp& Pinch() {
+  static const auto* g = new testing::CylinderGrasp(testing::TwoFingerPinch(0.02, 0.16));
   return *g;
+}
+
+// Process CPU seconds (all threads): the machine is shared, so wall time alone misleads.
+double ProcessCpuSeconds() {
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + 1e-6 * u.ru_utime.tv_usec + u.ru_stime.tv_sec +
+         1e-6 * u.ru_stime.tv_usec;
 }
 
 enum Case { kStable = 0, kFalling = 1, kPinch = 2, kMixed16 = 3 };
 
-void Run(benchmark::State &state, Case which, int threads, bool early_exit) {
+void Run(benchmark::State& state, Case which, int threads, bool early_exit) {
   OdeValidatorOptions options;
   options.num_threads = threads;
   auto validator = NewOdePhysicsValidator(options);
   SimConfig config;
   config.early_exit = early_exit;
-  const geometry::TriangleMesh *mesh = &Power().object;
+  const geometry::TriangleMesh* mesh = &Power().object;
   std::vector<GraspPose> poses;
   switch (which) {
     case kStable:
@@ -57,6 +67,9 @@ void Run(benchmark::State &state, Case which, int threads, bool early_exit) {
       break;
   }
   int stable = 0;
+  int substeps = 0;
+  const double cpu0 = ProcessCpuSeconds();
+  const auto wall0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
     auto results = validator->Validate(*mesh, poses, config);
     if (!results.ok()) {
@@ -64,21 +77,29 @@ void Run(benchmark::State &state, Case which, int threads, bool early_exit) {
       return;
     }
     stable = 0;
-    for (const PoseResult &r : *results) stable += r.stable;
+    substeps = 0;
+    for (const PoseResult& r : *results) {
+      stable += r.stable;
+      for (const DirectionResult& d : r.directions) substeps += d.substeps_simulated;
+    }
     benchmark::DoNotOptimize(results);
   }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double cpu = ProcessCpuSeconds() - cpu0;
+  const double n = static_cast<double>(poses.size()) * state.iterations();
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(poses.size()));
-  state.counters["ms_per_pose"] =
-      benchmark::Counter(1000.0 * static_cast<double>(poses.size()) * state.iterations(),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["wall_ms_per_pose"] = 1000.0 * wall / n;
+  state.counters["cpu_ms_per_pose"] = 1000.0 * cpu / n;
+  state.counters["substeps_per_pose"] = static_cast<double>(substeps) / poses.size();
   state.counters["stable_poses"] = stable;
   state.counters["threads"] = threads;
 }
 
-void BM_Stable(benchmark::State &s) { Run(s, kStable, s.range(0), s.range(1)); }
-void BM_Falling(benchmark::State &s) { Run(s, kFalling, s.range(0), s.range(1)); }
-void BM_Pinch(benchmark::State &s) { Run(s, kPinch, s.range(0), s.range(1)); }
-void BM_Mixed16(benchmark::State &s) { Run(s, kMixed16, s.range(0), s.range(1)); }
+void BM_Stable(benchmark::State& s) { Run(s, kStable, s.range(0), s.range(1)); }
+void BM_Falling(benchmark::State& s) { Run(s, kFalling, s.range(0), s.range(1)); }
+void BM_Pinch(benchmark::State& s) { Run(s, kPinch, s.range(0), s.range(1)); }
+void BM_Mixed16(benchmark::State& s) { Run(s, kMixed16, s.range(0), s.range(1)); }
 
 // Args: {threads, early_exit}.
 BENCHMARK(BM_Stable)

@@ -99,9 +99,9 @@ class PhysicsValidator {
   virtual ~PhysicsValidator() = default;
   // Simulates every pose under the six directions. The mesh is in the object
   // frame, metres.
-  virtual absl::StatusOr<std::vector<PoseResult>> Validate(const geometry::TriangleMesh &object,
+  virtual absl::StatusOr<std::vector<PoseResult>> Validate(const geometry::TriangleMesh& object,
                                                            absl::Span<const GraspPose> poses,
-                                                           const SimConfig &config) const = 0;
+                                                           const SimConfig& config) const = 0;
 };
 
 struct OdeValidatorOptions {
@@ -113,15 +113,15 @@ std::unique_ptr<PhysicsValidator> NewOdePhysicsValidator(OdeValidatorOptions opt
 
 // The plain library call: Validate on a process-wide ODE validator (created on
 // first use).
-absl::StatusOr<std::vector<PoseResult>> ValidateGrasps(const geometry::TriangleMesh &object,
+absl::StatusOr<std::vector<PoseResult>> ValidateGrasps(const geometry::TriangleMesh& object,
                                                        absl::Span<const GraspPose> poses,
-                                                       const SimConfig &config = {});
+                                                       const SimConfig& config = {});
 
 // ---- Input checks (used by Validate; public so the service can check before
 // queueing) ---- INVALID_ARGUMENT naming the field ("object.mesh.vertices[12]",
 // "poses[3].joints[5]", ...).
-absl::Status CheckMesh(const geometry::TriangleMesh &mesh);
+absl::Status CheckMesh(const geometry::TriangleMesh& mesh);
 absl::Status CheckPoses(absl::Span<const GraspPose> poses);
-absl::Status CheckConfig(const SimConfig &config);
+absl::Status CheckConfig(const SimConfig& config);
 
 }  // namespace negrasp::physics

@@ -19,13 +19,13 @@ using ::testing::HasSubstr;
 constexpr double kRadius = 0.02, kHeight = 0.16;
 
 // The fixtures search joint angles with FK; build them once per test binary.
-const CylinderGrasp &Power() {
-  static const CylinderGrasp *g =
+const CylinderGrasp& Power() {
+  static const CylinderGrasp* g =
       new CylinderGrasp(testing::PowerGraspOnCylinder(kRadius, kHeight));
   return *g;
 }
-const CylinderGrasp &Pinch() {
-  static const CylinderGrasp *g = new CylinderGrasp(testing::TwoFingerPinch(0.02, 0.16));
+const CylinderGrasp& Pinch() {
+  static const CylinderGrasp* g = new CylinderGrasp(testing::TwoFingerPinch(0.02, 0.16));
   return *g;
 }
 
@@ -41,22 +41,22 @@ class PhysicsValidatorTest : public ::testing::Test {
     validator_ = nullptr;
   }
 
-  static PoseResult ValidateOne(const geometry::TriangleMesh &mesh, const GraspPose &pose,
-                                const SimConfig &config = {}) {
+  static PoseResult ValidateOne(const geometry::TriangleMesh& mesh, const GraspPose& pose,
+                                const SimConfig& config = {}) {
     auto results = validator_->Validate(mesh, {pose}, config);
     EXPECT_TRUE(results.ok()) << results.status();
     if (!results.ok() || results->size() != 1) return PoseResult{};
     return (*results)[0];
   }
 
-  static PhysicsValidator *validator_;
+  static PhysicsValidator* validator_;
 };
-PhysicsValidator *PhysicsValidatorTest::validator_ = nullptr;
+PhysicsValidator* PhysicsValidatorTest::validator_ = nullptr;
 
-std::string Describe(const PoseResult &r) {
+std::string Describe(const PoseResult& r) {
   std::string s = "stable=" + std::to_string(r.stable) +
                   " pen=" + std::to_string(r.max_penetration_m) + " reason='" + r.reason + "'";
-  for (const DirectionResult &d : r.directions) {
+  for (const DirectionResult& d : r.directions) {
     s += "\n  g=(" + std::to_string(d.gravity.x()) + "," + std::to_string(d.gravity.y()) + "," +
          std::to_string(d.gravity.z()) + ") disp=" + std::to_string(d.displacement_m) +
          " rot=" + std::to_string(d.rotation_rad) + " contacts=" + std::to_string(d.contact_count) +
@@ -79,7 +79,7 @@ TEST_F(PhysicsValidatorTest, PowerGraspAroundCylinderIsStable) {
   EXPECT_EQ(r.directions_held, 6) << Describe(r);
   EXPECT_LT(r.max_penetration_m, kPenetrationThreshold_m);
   EXPECT_EQ(r.reason, "");
-  for (const DirectionResult &d : r.directions) {
+  for (const DirectionResult& d : r.directions) {
     EXPECT_GT(d.contact_count, 0);
     EXPECT_LT(d.displacement_m, 0.02) << Describe(r);
   }
@@ -100,12 +100,21 @@ GraspPose OpenedAway() {
   return testing::MovedAway(g, 0.05);
 }
 
+TEST_F(PhysicsValidatorTest, TheSqueezeIsWhatHoldsTheObject) {
+  // The fixture stops 0.5 mm short of the surface; without the squeeze nothing presses.
+  SimConfig no_squeeze;
+  no_squeeze.squeeze_depth_m = 0;
+  const PoseResult r = ValidateOne(Power().object, Power().pose, no_squeeze);
+  EXPECT_FALSE(r.stable) << Describe(r);
+  EXPECT_LT(r.directions_held, 6);
+}
+
 TEST_F(PhysicsValidatorTest, HandOpenedAndMovedAwayIsNotStable) {
   const PoseResult r = ValidateOne(Power().object, OpenedAway());
   EXPECT_FALSE(r.stable);
   EXPECT_EQ(r.directions_held, 0) << Describe(r);
   EXPECT_THAT(r.reason, HasSubstr("lost contact under +x, -x, +y, -y, +z, -z"));
-  for (const DirectionResult &d : r.directions) {
+  for (const DirectionResult& d : r.directions) {
     EXPECT_EQ(d.contact_count, 0);
     // Free fall for 1.67 s is 13.6 m; towards the palm it first bounces off the
     // open hand.
@@ -145,7 +154,7 @@ TEST_F(PhysicsValidatorTest, GravityDirectionMattersPinchHoldsFewerDirections) {
   // displacements are not all equal (the outcome depends on where gravity
   // points).
   double lo = 1e30, hi = 0;
-  for (const DirectionResult &d : pinch.directions) {
+  for (const DirectionResult& d : pinch.directions) {
     lo = std::min(lo, d.displacement_m);
     hi = std::max(hi, d.displacement_m);
   }
@@ -163,7 +172,7 @@ TEST_F(PhysicsValidatorTest, ResultsAreDeterministicAcrossRunsAndThreadCounts) {
   auto c = single->Validate(Power().object, poses, {});
   ASSERT_TRUE(a.ok() && b.ok() && c.ok());
   for (size_t i = 0; i < poses.size(); ++i) {
-    for (const auto *other : {&*b, &*c}) {
+    for (const auto* other : {&*b, &*c}) {
       EXPECT_EQ((*a)[i].stable, (*other)[i].stable);
       EXPECT_EQ((*a)[i].max_penetration_m, (*other)[i].max_penetration_m);
       for (int d = 0; d < kNumDirections; ++d) {
@@ -190,8 +199,8 @@ TEST_F(PhysicsValidatorTest, EarlyExitsDoNotChangeTheOutcome) {
   for (int i = 0; i < 2; ++i) {
     EXPECT_EQ((*fast)[i].stable, (*slow)[i].stable);
     for (int d = 0; d < kNumDirections; ++d) {
-      const DirectionResult &f = (*fast)[i].directions[d];
-      const DirectionResult &s = (*slow)[i].directions[d];
+      const DirectionResult& f = (*fast)[i].directions[d];
+      const DirectionResult& s = (*slow)[i].directions[d];
       EXPECT_EQ(f.held, s.held) << i << " " << d;
       EXPECT_EQ(s.substeps_simulated, kStepsPerDirection * kSubsteps);
       EXPECT_LE(f.substeps_simulated, s.substeps_simulated);
@@ -203,7 +212,7 @@ TEST_F(PhysicsValidatorTest, EarlyExitsDoNotChangeTheOutcome) {
   }
   // The early exits make the stable grasp cheaper.
   int fast_steps = 0;
-  for (const DirectionResult &d : (*fast)[0].directions) fast_steps += d.substeps_simulated;
+  for (const DirectionResult& d : (*fast)[0].directions) fast_steps += d.substeps_simulated;
   EXPECT_LT(fast_steps, 6 * kStepsPerDirection * kSubsteps);
 }
 
@@ -233,7 +242,7 @@ TEST_F(PhysicsValidatorTest, BlowUpIsReportedNotCrashed) {
   const PoseResult r = ValidateOne(Power().object, inside, config);
   EXPECT_FALSE(r.stable);
   EXPECT_FALSE(r.reason.empty());
-  for (const DirectionResult &d : r.directions) {
+  for (const DirectionResult& d : r.directions) {
     if (!d.held) {
       EXPECT_FALSE(d.failure.empty());
     }
@@ -248,7 +257,7 @@ TEST_F(PhysicsValidatorTest, ValidateGraspsLibraryCall) {
 
 // ---- Bad input: INVALID_ARGUMENT naming the field ----
 
-void ExpectInvalid(const absl::Status &s, const std::string &field) {
+void ExpectInvalid(const absl::Status& s, const std::string& field) {
   EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << s;
   EXPECT_THAT(std::string(s.message()), HasSubstr(field));
 }
@@ -265,7 +274,7 @@ TEST_F(PhysicsValidatorTest, RejectsDegenerateMeshes) {
                 "object.mesh.vertices is empty");
 
   geometry::TriangleMesh flat = Power().object;
-  for (auto &v : flat.vertices) v = Eigen::Vector3f(0.01f, 0.02f, 0.03f);
+  for (auto& v : flat.vertices) v = Eigen::Vector3f(0.01f, 0.02f, 0.03f);
   ExpectInvalid(validator_->Validate(flat, {pose}, {}).status(), "zero surface area");
 
   geometry::TriangleMesh nan = Power().object;
@@ -278,7 +287,7 @@ TEST_F(PhysicsValidatorTest, RejectsDegenerateMeshes) {
 }
 
 TEST_F(PhysicsValidatorTest, RejectsBadPoses) {
-  const auto &mesh = Power().object;
+  const auto& mesh = Power().object;
   GraspPose nan_t = Power().pose;
   nan_t[1] = std::numeric_limits<double>::infinity();
   ExpectInvalid(validator_->Validate(mesh, {Power().pose, nan_t}, {}).status(),

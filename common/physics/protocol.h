@@ -81,13 +81,12 @@ inline constexpr int kMaxContactsPerShape = 2;
 inline constexpr int kSolverIterations = 40;
 
 // ---- Early exits (ours; they change the cost, not the outcome) ----
-// At rest: the run stops once the object, still touching the hand, has moved
-// less than kRestDisplacement_m and turned less than kRestRotation_rad over the
-// last kRestWindowSubsteps substeps (0.25 s; checked from 0.5 s on). Gravity
-// and the hand are constant, so a grasp at rest stays at rest; a creep slower
-// than 0.8 mm/s is ignored (at most ~1 mm over a run, far from the 2 cm
-// threshold). The solver leaves a little jitter, hence a window, not a speed.
-inline constexpr int kRestWindowSubsteps = 30;
+// At rest: the run stops once the object, still touching the hand, has moved less than
+// kRestDisplacement_m and turned less than kRestRotation_rad over the last kRestWindowSubsteps
+// substeps (1/6 s; checked from 1/3 s on). Gravity and the hand are constant, so a grasp at rest
+// stays at rest; a creep slower than 1.2 mm/s is ignored (at most 2 mm over a run, a tenth of
+// the 2 cm threshold). The solver leaves a little jitter, hence a window, not a speed.
+inline constexpr int kRestWindowSubsteps = 20;
 inline constexpr double kRestDisplacement_m = 2e-4;
 inline constexpr double kRestRotation_rad = 0.01;
 // Falling away: no contact, the object's extent lies wholly beyond the hand

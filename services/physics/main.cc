@@ -16,13 +16,13 @@ ABSL_FLAG(int, threads, 0,
           "Simulation worker threads (0 = the machine's cores, at most 6: one "
           "per direction)");
 
-int main(int argc, char **argv) {
+int main(int argc, char** argv) {
   absl::ParseCommandLine(argc, argv);
   negrasp::rpc::ServiceHost host(negrasp::rpc::ServerOptionsFromFlags("physics"));
   negrasp::physics::OdeValidatorOptions options;
   options.num_threads = absl::GetFlag(FLAGS_threads);
   auto validator = negrasp::physics::NewOdePhysicsValidator(options);
-  negrasp::physics::PhysicsValidator *raw = validator.get();
+  negrasp::physics::PhysicsValidator* raw = validator.get();
   negrasp::physics_service::PhysicsService service(&host, std::move(validator));
   host.AddService(&service, "negrasp.v1.PhysicsValidator");
   if (absl::Status s = host.Start(); !s.ok()) {

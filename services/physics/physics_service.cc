@@ -14,7 +14,7 @@
 namespace negrasp::physics_service {
 namespace {
 
-absl::Status CheckLength(int size, int want, size_t pose, const char *field) {
+absl::Status CheckLength(int size, int want, size_t pose, const char* field) {
   if (size != want) {
     return absl::InvalidArgumentError(
         absl::StrCat("poses[", pose, "].", field, " must have ", want, " values, got ", size));
@@ -24,9 +24,9 @@ absl::Status CheckLength(int size, int want, size_t pose, const char *field) {
 
 }  // namespace
 
-absl::StatusOr<ValidateInputs> InputsFromProto(const v1::ValidateRequest &request) {
+absl::StatusOr<ValidateInputs> InputsFromProto(const v1::ValidateRequest& request) {
   ValidateInputs in;
-  const v1::Mesh &mesh = request.object().mesh();
+  const v1::Mesh& mesh = request.object().mesh();
   if (mesh.vertices_size() % 3 != 0) {
     return absl::InvalidArgumentError(absl::StrCat(
         "object.mesh.vertices must hold x, y, z triples, got ", mesh.vertices_size(), " values"));
@@ -57,7 +57,7 @@ absl::StatusOr<ValidateInputs> InputsFromProto(const v1::ValidateRequest &reques
     in.mesh.triangles.push_back(t);
   }
   for (int p = 0; p < request.poses_size(); ++p) {
-    const v1::HandPose &pose = request.poses(p);
+    const v1::HandPose& pose = request.poses(p);
     RETURN_IF_ERROR(CheckLength(pose.translation_size(), 3, p, "translation"));
     RETURN_IF_ERROR(CheckLength(pose.axis_angle_size(), 3, p, "axis_angle"));
     RETURN_IF_ERROR(CheckLength(pose.joints_size(), 22, p, "joints"));
@@ -68,7 +68,7 @@ absl::StatusOr<ValidateInputs> InputsFromProto(const v1::ValidateRequest &reques
     in.poses.push_back(g);
   }
   // SimConfig: zero keeps the default (physics.proto).
-  const v1::SimConfig &c = request.config();
+  const v1::SimConfig& c = request.config();
   switch (c.criterion()) {
     case v1::STABILITY_CRITERION_UNSPECIFIED:
     case v1::STABILITY_CRITERION_CONTACT:
@@ -94,13 +94,13 @@ absl::StatusOr<ValidateInputs> InputsFromProto(const v1::ValidateRequest &reques
   return in;
 }
 
-void ResultToProto(const physics::PoseResult &r, v1::PoseResult *out) {
+void ResultToProto(const physics::PoseResult& r, v1::PoseResult* out) {
   out->set_stable(r.stable);
   out->set_max_penetration_m(static_cast<float>(r.max_penetration_m));
   out->set_reason(r.reason);
   out->set_sim_time_s(r.sim_time_s);
-  for (const physics::DirectionResult &d : r.directions) {
-    v1::DirectionResult *dr = out->add_directions();
+  for (const physics::DirectionResult& d : r.directions) {
+    v1::DirectionResult* dr = out->add_directions();
     for (int k = 0; k < 3; ++k) dr->add_gravity(static_cast<float>(d.gravity[k]));
     dr->set_displacement_m(static_cast<float>(d.displacement_m));
     dr->set_rotation_rad(static_cast<float>(d.rotation_rad));
@@ -109,10 +109,10 @@ void ResultToProto(const physics::PoseResult &r, v1::PoseResult *out) {
   }
 }
 
-PhysicsService::PhysicsService(rpc::ServiceHost *host,
+PhysicsService::PhysicsService(rpc::ServiceHost* host,
                                std::unique_ptr<physics::PhysicsValidator> validator)
     : host_(host), validator_(std::move(validator)) {
-  prometheus::Registry &registry = host->metrics();
+  prometheus::Registry& registry = host->metrics();
   poses_validated_ = &prometheus::BuildCounter()
                           .Name("negrasp_physics_poses_validated_total")
                           .Help("Poses simulated under the six gravity directions")
@@ -137,9 +137,9 @@ PhysicsService::PhysicsService(rpc::ServiceHost *host,
                                                             0.1, 0.2, 0.5, 1.0, 2.0});
 }
 
-grpc::Status PhysicsService::Validate(grpc::ServerContext *context,
-                                      const v1::ValidateRequest *request,
-                                      v1::ValidateResponse *response) {
+grpc::Status PhysicsService::Validate(grpc::ServerContext* context,
+                                      const v1::ValidateRequest* request,
+                                      v1::ValidateResponse* response) {
   rpc::ServiceHost::Ticket ticket;
   if (absl::Status s = host_->Admit(context, &ticket); !s.ok()) return rpc::ToGrpcStatus(s);
   absl::StatusOr<ValidateInputs> in = InputsFromProto(*request);
@@ -149,7 +149,7 @@ grpc::Status PhysicsService::Validate(grpc::ServerContext *context,
       validator_->Validate(in->mesh, in->poses, in->config);
   if (!results.ok()) return rpc::ToGrpcStatus(results.status());
   int stable = 0;
-  for (const physics::PoseResult &r : *results) {
+  for (const physics::PoseResult& r : *results) {
     ResultToProto(r, response->add_results());
     simulation_seconds_->Observe(r.sim_time_s);
     stable += r.stable;

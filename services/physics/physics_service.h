@@ -38,23 +38,23 @@ struct ValidateInputs {
   std::vector<physics::GraspPose> poses;
   physics::SimConfig config;
 };
-absl::StatusOr<ValidateInputs> InputsFromProto(const v1::ValidateRequest &request);
-void ResultToProto(const physics::PoseResult &result, v1::PoseResult *out);
+absl::StatusOr<ValidateInputs> InputsFromProto(const v1::ValidateRequest& request);
+void ResultToProto(const physics::PoseResult& result, v1::PoseResult* out);
 
 class PhysicsService final : public v1::PhysicsValidator::Service {
  public:
-  PhysicsService(rpc::ServiceHost *host, std::unique_ptr<physics::PhysicsValidator> validator);
+  PhysicsService(rpc::ServiceHost* host, std::unique_ptr<physics::PhysicsValidator> validator);
 
-  grpc::Status Validate(grpc::ServerContext *context, const v1::ValidateRequest *request,
-                        v1::ValidateResponse *response) override;
+  grpc::Status Validate(grpc::ServerContext* context, const v1::ValidateRequest* request,
+                        v1::ValidateResponse* response) override;
 
  private:
-  rpc::ServiceHost *host_;
+  rpc::ServiceHost* host_;
   std::unique_ptr<physics::PhysicsValidator> validator_;
-  prometheus::Counter *poses_validated_;
-  prometheus::Counter *stable_poses_;
-  prometheus::Gauge *stable_share_;
-  prometheus::Histogram *simulation_seconds_;
+  prometheus::Counter* poses_validated_;
+  prometheus::Counter* stable_poses_;
+  prometheus::Gauge* stable_share_;
+  prometheus::Histogram* simulation_seconds_;
   std::mutex share_mutex_;
 };
 

@@ -18,17 +18,17 @@ namespace {
 using ::negrasp::testing::ServiceProcess;
 using ::testing::HasSubstr;
 
-void AddMesh(const geometry::TriangleMesh &mesh, v1::Mesh *out) {
-  for (const auto &v : mesh.vertices) {
+void AddMesh(const geometry::TriangleMesh& mesh, v1::Mesh* out) {
+  for (const auto& v : mesh.vertices) {
     for (int k = 0; k < 3; ++k) out->add_vertices(v[k]);
   }
-  for (const auto &t : mesh.triangles) {
+  for (const auto& t : mesh.triangles) {
     for (int k = 0; k < 3; ++k) out->add_triangles(static_cast<uint32_t>(t[k]));
   }
 }
 
-void AddPose(const physics::GraspPose &pose, v1::ValidateRequest *request) {
-  v1::HandPose *p = request->add_poses();
+void AddPose(const physics::GraspPose& pose, v1::ValidateRequest* request) {
+  v1::HandPose* p = request->add_poses();
   for (int k = 0; k < 3; ++k) p->add_translation(static_cast<float>(pose[k]));
   for (int k = 0; k < 3; ++k) p->add_axis_angle(static_cast<float>(pose[3 + k]));
   for (int k = 0; k < 22; ++k) p->add_joints(static_cast<float>(pose[6 + k]));
@@ -45,7 +45,7 @@ class PhysicsServiceTest : public ::testing::Test {
     stub_ = v1::PhysicsValidator::NewStub(channel_);
   }
 
-  grpc::Status Call(const v1::ValidateRequest &request, v1::ValidateResponse *response) {
+  grpc::Status Call(const v1::ValidateRequest& request, v1::ValidateResponse* response) {
     grpc::ClientContext ctx;
     ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));
     return stub_->Validate(&ctx, request, response);
@@ -69,18 +69,18 @@ TEST_F(PhysicsServiceTest, ValidatesAPowerGraspAndAMissedOne) {
   grpc::Status s = Call(request, &response);
   ASSERT_TRUE(s.ok()) << s.error_message() << process_->ReadLog();
   ASSERT_EQ(response.results_size(), 2);
-  const v1::PoseResult &held = response.results(0);
+  const v1::PoseResult& held = response.results(0);
   EXPECT_TRUE(held.stable()) << held.reason();
   EXPECT_LT(held.max_penetration_m(), 0.001f);
   ASSERT_EQ(held.directions_size(), 6);
   EXPECT_EQ(held.directions(5).gravity_size(), 3);
   EXPECT_EQ(held.directions(5).gravity(2), -1.0f);
-  for (const auto &d : held.directions()) {
+  for (const auto& d : held.directions()) {
     EXPECT_TRUE(d.held());
     EXPECT_GT(d.contact_count(), 0);
   }
   EXPECT_GT(held.sim_time_s(), 0.0);
-  const v1::PoseResult &missed = response.results(1);
+  const v1::PoseResult& missed = response.results(1);
   EXPECT_FALSE(missed.stable());
   EXPECT_THAT(missed.reason(), HasSubstr("lost contact"));
 
@@ -105,40 +105,40 @@ TEST_F(PhysicsServiceTest, ValidatesAPowerGraspAndAMissedOne) {
 TEST_F(PhysicsServiceTest, BadInputIsInvalidArgumentNamingTheField) {
   const auto grasp = physics::testing::PowerGraspOnCylinder(0.02, 0.16);
   struct Case {
-    const char *name;
-    std::function<void(v1::ValidateRequest *)> edit;
-    const char *field;
+    const char* name;
+    std::function<void(v1::ValidateRequest*)> edit;
+    const char* field;
   };
   const std::vector<Case> cases = {
       {"short joints",
-       [](v1::ValidateRequest *r) { r->mutable_poses(0)->mutable_joints()->RemoveLast(); },
+       [](v1::ValidateRequest* r) { r->mutable_poses(0)->mutable_joints()->RemoveLast(); },
        "poses[0].joints must have 22 values, got 21"},
-      {"long translation", [](v1::ValidateRequest *r) { r->mutable_poses(0)->add_translation(0); },
+      {"long translation", [](v1::ValidateRequest* r) { r->mutable_poses(0)->add_translation(0); },
        "poses[0].translation"},
       {"nan axis angle",
-       [](v1::ValidateRequest *r) { r->mutable_poses(0)->set_axis_angle(2, std::nanf("")); },
+       [](v1::ValidateRequest* r) { r->mutable_poses(0)->set_axis_angle(2, std::nanf("")); },
        "poses[0].axis_angle[2]"},
-      {"joint limit", [](v1::ValidateRequest *r) { r->mutable_poses(0)->set_joints(18, 2.0f); },
+      {"joint limit", [](v1::ValidateRequest* r) { r->mutable_poses(0)->set_joints(18, 2.0f); },
        "poses[0].joints[18] (THJ3)"},
       {"too many poses",
-       [](v1::ValidateRequest *r) {
+       [](v1::ValidateRequest* r) {
          for (int i = 0; i < 64; ++i) *r->add_poses() = r->poses(0);
        },
        "poses has 65 entries"},
       {"partial vertex",
-       [](v1::ValidateRequest *r) { r->mutable_object()->mutable_mesh()->add_vertices(0); },
+       [](v1::ValidateRequest* r) { r->mutable_object()->mutable_mesh()->add_vertices(0); },
        "object.mesh.vertices"},
       {"index range",
-       [](v1::ValidateRequest *r) {
+       [](v1::ValidateRequest* r) {
          r->mutable_object()->mutable_mesh()->set_triangles(4, 1u << 30);
        },
        "object.mesh.triangles[4]"},
-      {"no mesh", [](v1::ValidateRequest *r) { r->mutable_object()->clear_mesh(); },
+      {"no mesh", [](v1::ValidateRequest* r) { r->mutable_object()->clear_mesh(); },
        "object.mesh.vertices is empty"},
-      {"negative friction", [](v1::ValidateRequest *r) { r->mutable_config()->set_friction(-1); },
+      {"negative friction", [](v1::ValidateRequest* r) { r->mutable_config()->set_friction(-1); },
        "config.friction"},
   };
-  for (const Case &c : cases) {
+  for (const Case& c : cases) {
     v1::ValidateRequest request;
     AddMesh(grasp.object, request.mutable_object()->mutable_mesh());
     AddPose(grasp.pose, &request);

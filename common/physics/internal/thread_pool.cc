@@ -7,7 +7,7 @@ namespace negrasp::physics::internal {
 // One ParallelFor call: items are handed out in order; the caller waits for
 // `done == count`.
 struct ThreadPool::Batch {
-  const std::function<void(int, int)> *fn = nullptr;
+  const std::function<void(int, int)>* fn = nullptr;
   int count = 0;
   int next = 0;  // next index to hand out, guarded by the pool mutex
   int done = 0;  // finished items, guarded by the pool mutex
@@ -28,10 +28,10 @@ ThreadPool::~ThreadPool() {
     stopping_ = true;
   }
   work_ready_.notify_all();
-  for (std::thread &t : threads_) t.join();
+  for (std::thread& t : threads_) t.join();
 }
 
-void ThreadPool::ParallelFor(int count, const std::function<void(int, int)> &fn) {
+void ThreadPool::ParallelFor(int count, const std::function<void(int, int)>& fn) {
   if (count <= 0) return;
   Batch batch;
   batch.fn = &fn;
@@ -48,7 +48,7 @@ void ThreadPool::WorkerLoop(int worker) {
   while (true) {
     work_ready_.wait(lock, [&] { return stopping_ || !batches_.empty(); });
     if (batches_.empty()) break;  // stopping and nothing left
-    Batch *batch = batches_.front();
+    Batch* batch = batches_.front();
     const int index = batch->next++;
     // The last item handed out retires the batch from the queue; it stays alive
     // until done.

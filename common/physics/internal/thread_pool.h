@@ -27,14 +27,14 @@ class ThreadPool {
   ThreadPool(int num_threads, std::function<void()> on_thread_start = nullptr,
              std::function<void()> on_thread_exit = nullptr);
   ~ThreadPool();
-  ThreadPool(const ThreadPool &) = delete;
-  ThreadPool &operator=(const ThreadPool &) = delete;
+  ThreadPool(const ThreadPool&) = delete;
+  ThreadPool& operator=(const ThreadPool&) = delete;
 
   int size() const { return static_cast<int>(threads_.size()); }
 
   // Runs fn(i, worker) for i in [0, count); blocks until all have returned. fn
   // must not throw.
-  void ParallelFor(int count, const std::function<void(int index, int worker)> &fn);
+  void ParallelFor(int count, const std::function<void(int index, int worker)>& fn);
 
  private:
   struct Batch;
@@ -44,8 +44,8 @@ class ThreadPool {
   std::function<void()> on_thread_exit_;
   std::mutex mutex_;
   std::condition_variable work_ready_;
-  std::deque<Batch *> batches_;  // guarded by mutex_
-  bool stopping_ = false;        // guarded by mutex_
+  std::deque<Batch*> batches_;  // guarded by mutex_
+  bool stopping_ = false;       // guarded by mutex_
   std::vector<std::thread> threads_;
 };
 

@@ -33,7 +33,7 @@ constexpr Finger kFingers[4] = {
 constexpr int kThj4 = 17, kThj3 = 18, kThj1 = 20, kThj0 = 21;
 constexpr int kThumbLinks[3] = {hand::kThProximal, hand::kThMiddle, hand::kThDistal};
 
-double ShapeSignedDistance(const CollisionShape &s, const Eigen::Isometry3d &frame, double radius_m,
+double ShapeSignedDistance(const CollisionShape& s, const Eigen::Isometry3d& frame, double radius_m,
                            double height_m) {
   double best = kInf;
   if (s.type == CollisionShape::Type::kCapsule) {
@@ -62,16 +62,16 @@ double ShapeSignedDistance(const CollisionShape &s, const Eigen::Isometry3d &fra
   return best;
 }
 
-double FramesLinkDistance(const std::array<Eigen::Isometry3d, hand::kNumLinks> &frames, int link,
+double FramesLinkDistance(const std::array<Eigen::Isometry3d, hand::kNumLinks>& frames, int link,
                           double r, double h) {
   double best = kInf;
-  for (const CollisionShape &s : hand::ShadowHandModel::Default().CollisionShapes()) {
+  for (const CollisionShape& s : hand::ShadowHandModel::Default().CollisionShapes()) {
     if (s.link == link) best = std::min(best, ShapeSignedDistance(s, frames[link], r, h));
   }
   return best;
 }
 
-double MinLinkDistance(const GraspPose &pose, const int *links, int count, double r, double h) {
+double MinLinkDistance(const GraspPose& pose, const int* links, int count, double r, double h) {
   const auto frames = hand::ShadowHandModel::Default().LinkTransformsEigen(pose.data());
   double best = kInf;
   for (int i = 0; i < count; ++i) best = std::min(best, FramesLinkDistance(frames, links[i], r, h));
@@ -81,9 +81,9 @@ double MinLinkDistance(const GraspPose &pose, const int *links, int count, doubl
 // Raises joint `joint` from its current value in steps of `step` (sign gives
 // the direction) until one of `links` comes within the closing gap; stops
 // before penetrating. Returns whether contact was reached before the limit.
-bool CloseJoint(GraspPose *pose, int joint, double step, const int *links, int count, double r,
+bool CloseJoint(GraspPose* pose, int joint, double step, const int* links, int count, double r,
                 double h) {
-  double &q = (*pose)[hand::kJointOffset + joint];
+  double& q = (*pose)[hand::kJointOffset + joint];
   const double lo = hand::JointLower(joint), hi = hand::JointUpper(joint);
   while (true) {
     const double d = MinLinkDistance(*pose, links, count, r, h);
@@ -97,13 +97,13 @@ bool CloseJoint(GraspPose *pose, int joint, double step, const int *links, int c
   }
 }
 
-void CloseFinger(GraspPose *pose, const Finger &f, double r, double h) {
+void CloseFinger(GraspPose* pose, const Finger& f, double r, double h) {
   for (int k = 0; k < 3; ++k) {
     CloseJoint(pose, f.j2 + k, kClosingStep_rad, f.links + k, 3 - k, r, h);
   }
 }
 
-int CountLinksInContact(const GraspPose &pose, double r, double h, double gap_m) {
+int CountLinksInContact(const GraspPose& pose, double r, double h, double gap_m) {
   int n = 0;
   for (int l = 0; l < hand::kNumLinks; ++l) {
     if (LinkSignedDistance(pose, l, r, h) < gap_m) ++n;
@@ -111,7 +111,7 @@ int CountLinksInContact(const GraspPose &pose, double r, double h, double gap_m)
   return n;
 }
 
-double MinHandDistance(const GraspPose &pose, double r, double h) {
+double MinHandDistance(const GraspPose& pose, double r, double h) {
   const auto frames = hand::ShadowHandModel::Default().LinkTransformsEigen(pose.data());
   double best = kInf;
   for (int l = 0; l < hand::kNumLinks; ++l)
@@ -121,7 +121,7 @@ double MinHandDistance(const GraspPose &pose, double r, double h) {
 
 // Pose whose palm frame maps to the object frame by rotation `rot` with the
 // point `center_hand` (hand frame) at the object origin.
-GraspPose PlacePalm(const Eigen::Matrix3d &rot, const Eigen::Vector3d &center_hand) {
+GraspPose PlacePalm(const Eigen::Matrix3d& rot, const Eigen::Vector3d& center_hand) {
   GraspPose pose{};
   const Eigen::Vector3d t = -rot * center_hand;
   const Eigen::AngleAxisd aa(rot);
@@ -139,14 +139,14 @@ geometry::TriangleMesh CylinderMesh(double radius_m, double height_m) {
 
 }  // namespace
 
-double CylinderSignedDistance(double radius_m, double height_m, const Eigen::Vector3d &p) {
+double CylinderSignedDistance(double radius_m, double height_m, const Eigen::Vector3d& p) {
   const double radial = std::hypot(p.x(), p.y()) - radius_m;
   const double axial = std::abs(p.z()) - 0.5 * height_m;
   if (radial <= 0 && axial <= 0) return std::max(radial, axial);
   return std::hypot(std::max(radial, 0.0), std::max(axial, 0.0));
 }
 
-double LinkSignedDistance(const GraspPose &pose, int link, double radius_m, double height_m) {
+double LinkSignedDistance(const GraspPose& pose, int link, double radius_m, double height_m) {
   const auto frames = hand::ShadowHandModel::Default().LinkTransformsEigen(pose.data());
   return FramesLinkDistance(frames, link, radius_m, height_m);
 }
@@ -250,7 +250,7 @@ CylinderGrasp TwoFingerPinch(double radius_m, double height_m) {
   return WrapCylinder(radius_m, height_m, 0.02, 0b0001, true);
 }
 
-GraspPose MovedAway(const CylinderGrasp &grasp, double distance_m) {
+GraspPose MovedAway(const CylinderGrasp& grasp, double distance_m) {
   GraspPose pose = grasp.pose;
   for (int k = 0; k < 3; ++k) {
     pose[hand::kTranslationOffset + k] -= distance_m * grasp.palm_normal[k];
@@ -258,7 +258,7 @@ GraspPose MovedAway(const CylinderGrasp &grasp, double distance_m) {
   return pose;
 }
 
-GraspPose Opened(const GraspPose &pose) {
+GraspPose Opened(const GraspPose& pose) {
   GraspPose out = pose;
   for (int j = 0; j < hand::kNumJoints; ++j) out[hand::kJointOffset + j] = 0.0;
   return out;

@@ -31,11 +31,11 @@ struct CylinderGrasp {
 
 // Signed distance (m) of a point (object frame) to the solid cylinder, axis z,
 // centred.
-double CylinderSignedDistance(double radius_m, double height_m, const Eigen::Vector3d &p);
+double CylinderSignedDistance(double radius_m, double height_m, const Eigen::Vector3d& p);
 // Signed distance (m) from a posed hand link's collision shapes to the cylinder
 // (min over the link's shapes; sampled along capsule axes and over box
 // surfaces, accurate to ~0.2 mm).
-double LinkSignedDistance(const GraspPose &pose, int link, double radius_m, double height_m);
+double LinkSignedDistance(const GraspPose& pose, int link, double radius_m, double height_m);
 
 // Four fingers and the thumb wrapped around a cylinder lying across the palm
 // (its axis along the palm's x), the palm 1 mm from its side.
@@ -49,8 +49,8 @@ CylinderGrasp TwoFingerPinch(double radius_m, double height_m);
 
 // The pose moved `distance_m` along -palm_normal (away from the object), joints
 // unchanged.
-GraspPose MovedAway(const CylinderGrasp &grasp, double distance_m);
+GraspPose MovedAway(const CylinderGrasp& grasp, double distance_m);
 // All joints at zero (hand flat), same palm placement.
-GraspPose Opened(const GraspPose &pose);
+GraspPose Opened(const GraspPose& pose);
 
 }  // namespace negrasp::physics::testing
