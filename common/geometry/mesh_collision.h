@@ -18,6 +18,7 @@
 // contact depths are not used (libccd's MPR reports depths along the centre direction, several
 // times too large for face contacts).
 //
+// Library: negrasp_mesh_collision (links FCL; plain geometry users need not).
 // Thread safety: const queries may run concurrently (each builds its own FCL request objects).
 // What it is not: a broadphase over many meshes.
 

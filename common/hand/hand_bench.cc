@@ -72,12 +72,13 @@ BENCHMARK(BM_TorchSurfacePointsBackward)->Arg(16)->Arg(256);
 void BM_HandPenetrationIntoMesh(benchmark::State& state) {
   auto collider = geometry::MeshCollider::Create(Mug());
   const auto pose = NearMugPose();
-  double depth = 0;
+  HandMeshPenetration pen;
   for (auto _ : state) {
-    depth = HandPenetrationIntoMesh(**collider, pose.data()).max_depth_m;
-    benchmark::DoNotOptimize(depth);
+    pen = HandPenetrationIntoMesh(**collider, pose.data());
+    benchmark::DoNotOptimize(pen);
   }
-  state.counters["depth_mm"] = depth * 1e3;
+  state.counters["depth_mm"] = pen.max_depth_m * 1e3;
+  state.counters["min_signed_mm"] = pen.min_signed_distance_m * 1e3;
   state.counters["faces"] = static_cast<double>((*collider)->mesh().triangles.size());
 }
 BENCHMARK(BM_HandPenetrationIntoMesh)->Unit(benchmark::kMicrosecond);

@@ -150,3 +150,36 @@ TEST(HandObjectTest, ScenePlyHoldsObjectAndHand) {
 
 }  // namespace
 }  // namespace negrasp::hand
+
+namespace negrasp::hand {
+namespace {
+
+geometry::TriangleMesh MugBody() { return geometry::MakeCylinder(0.04f, 0.10f, 128); }
+
+TEST(HandObjectCrossCheck, MeshAndPointDepthsAgreeForAPalmPressedIntoAMug) {
+  // Palm normal is -y; its -y face sits at pose_y - 0.0111. With pose_y = 0.0481 that face is
+  // 3 mm below the top (y = 0.04) of the cylinder; straight fingers also dip 1.9 mm.
+  std::array<double, kPoseDim> pose{};
+  pose[1] = 0.0481;
+  pose[2] = -0.07;
+  auto collider = geometry::MeshCollider::Create(MugBody());
+  ASSERT_TRUE(collider.ok());
+  const HandMeshPenetration pen = HandPenetrationIntoMesh(**collider, pose.data());
+  const geometry::PointCloud cloud = geometry::SampleSurface(MugBody(), 60000, 5);
+  geometry::PointKdTree tree(cloud.points);
+  int link = -1;
+  const double point_depth = MaxObjectPointDepthInHand(tree, pose.data(), &link);
+  EXPECT_NEAR(pen.link_signed_distance_m[kPalm], -0.003, 1e-4);
+  EXPECT_GE(pen.max_depth_m, 0.003 - 1e-4);
+  EXPECT_NEAR(point_depth, pen.max_depth_m, 3e-4);
+  EXPECT_EQ(link, pen.deepest_link);
+  // 3 mm proud of the surface: nothing penetrates, and the palm is 3 mm away.
+  pose[1] = 0.04 + 0.0111 + 0.003;
+  const HandMeshPenetration apart = HandPenetrationIntoMesh(**collider, pose.data());
+  EXPECT_EQ(apart.max_depth_m, 0.0);
+  EXPECT_NEAR(apart.link_signed_distance_m[kPalm], 0.003, 1e-4);
+  EXPECT_EQ(MaxObjectPointDepthInHand(tree, pose.data()), 0.0);
+}
+
+}  // namespace
+}  // namespace negrasp::hand

@@ -146,6 +146,9 @@ torch::Tensor ShadowHandModel::LinkTransforms(const torch::Tensor& pose) const {
 torch::Tensor ShadowHandModel::SurfacePoints(const torch::Tensor& pose) const {
   const TorchData& d = torch_data();
   auto [rot, pos] = LinkFrames(pose, d.fixed_rot, d.fixed_pos, d.axis_k, d.axis_k2, d.parents);
+  // Gathering each point's link frame, then one batched matmul, measured fastest forward +
+  // backward here: the point mapping alone takes 6.6 ms CPU at B = 256, padded per-link layouts
+  // 13.5-36 ms (one-off comparison on the 2-core machine under load).
   const torch::Tensor links = d.point_links.to(pose.device());
   const torch::Tensor local =
       (pose.scalar_type() == torch::kFloat32 ? d.points_local_f32 : d.points_local)
