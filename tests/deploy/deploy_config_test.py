@@ -135,6 +135,35 @@ def read_local_conf(root):
 
 
 _LIBRARY_PACKAGES = {}
+_INSTALLED_DEPENDS = None
+
+
+def dependency_closure(packages):
+    """`packages` plus everything they depend on (Depends, Pre-Depends; every alternative),
+    from the local dpkg database: apt installs these with them in the image."""
+    global _INSTALLED_DEPENDS
+    if _INSTALLED_DEPENDS is None:
+        out = subprocess.run(["dpkg-query", "-W", "-f=${Package}\t${Depends}, ${Pre-Depends}\n"],
+                             stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                             timeout=60).stdout.decode()
+        _INSTALLED_DEPENDS = {}
+        for line in out.splitlines():
+            name, _, deps = line.partition("\t")
+            names = set()
+            for alt in re.split(r"[,|]", deps):
+                alt = re.sub(r"\(.*?\)|:\w+", "", alt).strip()
+                if alt:
+                    names.add(alt)
+            _INSTALLED_DEPENDS.setdefault(name, set()).update(names)
+    seen, todo = set(), list(packages)
+    while todo:
+        p = todo.pop()
+        if p in seen:
+            continue
+        seen.add(p)
+        todo.extend(_INSTALLED_DEPENDS.get(p, ()))
+    return seen
+
 
 
 def library_packages(binary):
@@ -765,14 +794,14 @@ class Checker:
         if not (shutil.which("readelf") and shutil.which("dpkg-query") and shutil.which("ldd")):
             self.bins.notes.append("readelf/dpkg/ldd missing: runtime packages not checked")
             return
-        pkgs = self.runtime_packages()
+        pkgs = dependency_closure(self.runtime_packages() | BASE_PACKAGES)
         for b in sorted({inv.binary for inv in self.invocations}):
             for lib, owners in library_packages(os.path.join(self.bins.bin_dir, b)).items():
                 if lib.startswith("ld-linux"):
                     continue  # the dynamic loader, part of libc6
                 if not owners:
                     self.bins.notes.append(f"{b}: {lib}: no Debian package owns it; not checked")
-                elif not (owners & (pkgs | BASE_PACKAGES)):
+                elif not (owners & pkgs):
                     self.error(f"Dockerfile: runtime stage lacks {sorted(owners)} for {lib} "
                                f"(needed by {b})")
 
