@@ -5,6 +5,8 @@
 //                       [--train N] [--test N] [--grasps N] [--opposition X]
 //   (--opposition X keeps only grasps with two contact normals n_i · n_j < −X; default off)
 //   negrasp-gen-dataset --stats DIR
+//   negrasp-gen-dataset --convert-oakbase OAKBASE_DIR [--dexgys JSON]... [--test-ids FILE]
+//                       --out DIR   (real OakInk objects + DexGYSNet grasps, NegGrasp on top)
 //   negrasp-gen-dataset --rebuild-instructions DIR [--out DIR2]   (keeps objects and grasps,
 //                       rewrites positives and NegGrasp with the current instruction writers)
 //
@@ -13,13 +15,16 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "common/dataset/dataset.h"
 #include "nlohmann/json.hpp"
 #include "tools/gen_dataset/dataset_stats.h"
 #include "tools/gen_dataset/generate.h"
+#include "tools/gen_dataset/real_data.h"
 
 namespace {
 
@@ -28,7 +33,9 @@ int Usage() {
                "                           [--train N] [--test N] [--grasps N]\n"
                "                           [--opposition X]\n"
                "       negrasp-gen-dataset --stats DIR\n"
-               "       negrasp-gen-dataset --rebuild-instructions DIR [--out DIR2]\n";
+               "       negrasp-gen-dataset --rebuild-instructions DIR [--out DIR2]\n"
+               "       negrasp-gen-dataset --convert-oakbase DIR [--dexgys JSON]... "
+               "[--test-ids FILE] --out DIR\n";
   return 2;
 }
 
@@ -36,7 +43,8 @@ int Usage() {
 
 int main(int argc, char** argv) {
   using namespace negrasp;
-  std::string size_name, out, stats, rebuild;
+  std::string size_name, out, stats, rebuild, oakbase, test_ids_file;
+  std::vector<std::string> dexgys;
   uint64_t seed = 0;
   int train = -1, test = -1, grasps = -1;
   float opposition = 0.f;
@@ -57,6 +65,12 @@ int main(int argc, char** argv) {
       stats = v;
     } else if (a == "--rebuild-instructions") {
       rebuild = v;
+    } else if (a == "--convert-oakbase") {
+      oakbase = v;
+    } else if (a == "--dexgys") {
+      dexgys.push_back(v);
+    } else if (a == "--test-ids") {
+      test_ids_file = v;
     } else if (a == "--train") {
       train = std::atoi(v.c_str());
     } else if (a == "--test") {
@@ -76,6 +90,33 @@ int main(int argc, char** argv) {
       std::cerr << "cannot load " << stats << ": " << ds.status() << "\n";
       return 1;
     }
+    std::cout << gen_dataset::FormatStats(gen_dataset::ComputeStats(*ds));
+    return 0;
+  }
+  if (!oakbase.empty()) {
+    if (out.empty()) return Usage();
+    std::vector<std::string> test_ids;
+    if (!test_ids_file.empty()) {
+      std::ifstream in(test_ids_file);
+      for (std::string line; std::getline(in, line);) {
+        if (!line.empty()) test_ids.push_back(line);
+      }
+    }
+    gen_dataset::RealDataReport report;
+    absl::StatusOr<dataset::Dataset> ds =
+        gen_dataset::ConvertRealData(oakbase, dexgys, test_ids, seed, &report);
+    if (!ds.ok()) {
+      std::cerr << "conversion failed: " << ds.status() << "\n";
+      return 1;
+    }
+    if (absl::Status s = ds->Save(out); !s.ok()) {
+      std::cerr << "save " << out << ": " << s << "\n";
+      return 1;
+    }
+    std::printf("%d objects (%d categories skipped), %d DexGYSNet grasps (%d with unknown "
+                "objects skipped)\n\n",
+                report.objects, report.skipped_categories, report.dexgys.grasps,
+                report.dexgys.skipped_unknown_object);
     std::cout << gen_dataset::FormatStats(gen_dataset::ComputeStats(*ds));
     return 0;
   }

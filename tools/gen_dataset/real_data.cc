@@ -16,6 +16,7 @@
 #include "common/status/status_macros.h"
 #include "nlohmann/json.hpp"
 #include "tools/gen_dataset/grasp_synth.h"
+#include "tools/gen_dataset/neggrasp_builder.h"
 
 namespace negrasp::gen_dataset {
 namespace {
@@ -314,6 +315,77 @@ absl::Status AddDexGysRecords(const std::vector<DexGysRecord>& records, dataset:
   }
   if (report != nullptr) *report = local;
   return absl::OkStatus();
+}
+
+absl::StatusOr<dataset::Dataset> ConvertRealData(const std::string& oakbase_dir,
+                                                 const std::vector<std::string>& dexgys_json_paths,
+                                                 const std::vector<std::string>& test_ids,
+                                                 uint64_t seed, RealDataReport* report) {
+  RealDataReport local;
+  dataset::Dataset ds;
+  std::error_code ec;
+  if (!fs::is_directory(oakbase_dir, ec)) {
+    return absl::NotFoundError(absl::StrCat("not a directory: ", oakbase_dir));
+  }
+  std::vector<fs::path> categories;
+  for (const auto& e : fs::directory_iterator(oakbase_dir)) {
+    if (e.is_directory()) categories.push_back(e.path());
+  }
+  std::sort(categories.begin(), categories.end());
+  for (const fs::path& cat : categories) {
+    if (OntologyCategoryForOakInk(cat.filename().string()).empty()) {
+      ++local.skipped_categories;
+      continue;
+    }
+    std::vector<fs::path> objects;
+    for (const auto& e : fs::directory_iterator(cat)) {
+      if (e.is_directory()) objects.push_back(e.path());
+    }
+    std::sort(objects.begin(), objects.end());
+    for (const fs::path& obj : objects) {
+      OakInkObjectOptions options;
+      options.id = obj.filename().string();
+      options.seed = seed;
+      options.split = std::find(test_ids.begin(), test_ids.end(), options.id) != test_ids.end()
+                          ? dataset::Split::kTest
+                          : dataset::Split::kTrain;
+      absl::StatusOr<dataset::ObjectRecord> rec =
+          LoadOakInkPartObject(obj.string(), cat.filename().string(), options);
+      if (rec.status().code() == absl::StatusCode::kNotFound) continue;  // no part files
+      if (!rec.ok()) return rec.status();
+      ds.objects.push_back(std::move(*rec));
+      ++local.objects;
+    }
+  }
+  for (const std::string& path : dexgys_json_paths) {
+    const std::string text = ReadText(path);
+    if (text.empty()) return absl::NotFoundError(absl::StrCat("cannot read ", path));
+    ASSIGN_OR_RETURN(std::vector<DexGysRecord> records, ParseDexGysJson(text, path));
+    DexGysConversion part;
+    RETURN_IF_ERROR(AddDexGysRecords(records, &ds, &part));
+    local.dexgys.grasps += part.grasps;
+    local.dexgys.skipped_unknown_object += part.skipped_unknown_object;
+  }
+  // NegGrasp on the real grasps; the DexGYSNet guidance stays the positive instructions.
+  std::vector<dataset::InstructionRecord> guidance = ds.positives;
+  BuildOptions build;
+  build.seed = seed;
+  BuildInstructions(&ds, build);
+  ds.positives = std::move(guidance);
+  ds.manifest.seed = seed;
+  ds.manifest.split = "object-level (test ids given to the converter)";
+  ds.manifest.generator_json =
+      json{{"tool", "negrasp-gen-dataset --convert-oakbase"},
+           {"oakbase", oakbase_dir},
+           {"dexgys", dexgys_json_paths},
+           {"objects", local.objects},
+           {"skipped_categories", local.skipped_categories},
+           {"dexgys_grasps", local.dexgys.grasps},
+           {"dexgys_skipped_unknown_object", local.dexgys.skipped_unknown_object}}
+          .dump();
+  RETURN_IF_ERROR(ds.Validate());
+  if (report != nullptr) *report = local;
+  return ds;
 }
 
 }  // namespace negrasp::gen_dataset

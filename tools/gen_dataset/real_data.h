@@ -78,4 +78,19 @@ struct DexGysConversion {
 absl::Status AddDexGysRecords(const std::vector<DexGysRecord>& records, dataset::Dataset* ds,
                               DexGysConversion* report = nullptr);
 
+// Loads every OakBase/<category>/<obj_name>/ directory that holds part files (categories the
+// ontology lacks are skipped and counted), adds the DexGYSNet records of `dexgys_json_paths`
+// (objects matched by obj_id == obj_name), marks the objects named in `test_ids` as test, and
+// builds positives (DexGYSNet guidance) and NegGrasp on top (BuildInstructions; the DexGYS
+// guidance replaces the template positives).
+struct RealDataReport {
+  int objects = 0;
+  int skipped_categories = 0;
+  DexGysConversion dexgys;
+};
+absl::StatusOr<dataset::Dataset> ConvertRealData(const std::string& oakbase_dir,
+                                                 const std::vector<std::string>& dexgys_json_paths,
+                                                 const std::vector<std::string>& test_ids,
+                                                 uint64_t seed, RealDataReport* report = nullptr);
+
 }  // namespace negrasp::gen_dataset

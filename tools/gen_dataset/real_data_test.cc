@@ -97,6 +97,34 @@ TEST_F(OakInkDirTest, LoadsPartsCentredWithNormals) {
   EXPECT_TRUE(ds.Validate().ok()) << ds.Validate();
 }
 
+TEST_F(OakInkDirTest, ConvertRealDataWholeTree) {
+  // dir_ is <tmp>/mug_s001; lay out OakBase/<category>/<obj>/ around a copy of it.
+  const fs::path root = dir_.parent_path() / "OakBase";
+  fs::create_directories(root / "mug");
+  fs::create_directories(root / "apple" / "apple_1");
+  fs::copy(dir_, root / "mug" / "mug_s001", fs::copy_options::recursive);
+  std::string pose = "0.8, 0, 0, 0, 0, 0";
+  for (int k = 0; k < 22; ++k) pose += ", 0.1";
+  const fs::path json = dir_.parent_path() / "grasps.json";
+  std::ofstream(json) << R"([{"cate_id": 1, "obj_id": "mug_s001", "action_id": 1, "dex_grasp": [)"
+                      << pose << R"(], "guidance": "Use the mug."}])";
+  RealDataReport report;
+  absl::StatusOr<dataset::Dataset> ds =
+      ConvertRealData(root.string(), {json.string()}, {"mug_s001"}, 3, &report);
+  ASSERT_TRUE(ds.ok()) << ds.status();
+  EXPECT_EQ(report.objects, 1);
+  EXPECT_EQ(report.skipped_categories, 1);
+  EXPECT_EQ(report.dexgys.grasps, 1);
+  ASSERT_EQ(ds->objects.size(), 1u);
+  EXPECT_EQ(ds->objects[0].split, dataset::Split::kTest);
+  ASSERT_EQ(ds->positives.size(), 1u);
+  EXPECT_EQ(ds->positives[0].text, "Use the mug.");
+  EXPECT_EQ(ds->positives[0].intent, "use");
+  EXPECT_TRUE(ds->neggrasp.empty());  // one grasp: nothing is contested.
+  EXPECT_EQ(ConvertRealData((root / "nope").string(), {}, {}, 0).status().code(),
+            absl::StatusCode::kNotFound);
+}
+
 TEST_F(OakInkDirTest, ErrorsNameTheFile) {
   fs::remove(dir_ / "part_01.json");
   absl::StatusOr<dataset::ObjectRecord> rec = LoadOakInkPartObject(dir_.string(), "mug", {});
