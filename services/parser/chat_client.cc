@@ -3,8 +3,12 @@
 #include <curl/curl.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <fstream>
 #include <mutex>
+#include <sstream>
 
+#include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 
 namespace negrasp::parser {
@@ -23,6 +27,21 @@ void GlobalInit() {
 std::string Snippet(const std::string& s) { return s.size() <= 200 ? s : s.substr(0, 200) + "..."; }
 
 }  // namespace
+
+absl::StatusOr<std::string> LoadApiKey(std::string_view env_var, std::string_view file) {
+  if (!file.empty()) {
+    std::ifstream in{std::string(file)};
+    if (!in) {
+      return absl::NotFoundError(absl::StrCat("llm_api_key_file: cannot read ", std::string(file)));
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return std::string(absl::StripAsciiWhitespace(ss.str()));
+  }
+  if (env_var.empty()) return std::string();
+  const char* value = std::getenv(std::string(env_var).c_str());
+  return value == nullptr ? std::string() : std::string(absl::StripAsciiWhitespace(value));
+}
 
 absl::StatusOr<LlmFlavor> ParseLlmFlavor(std::string_view name) {
   if (name == "openai") return LlmFlavor::kOpenAi;

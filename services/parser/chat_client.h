@@ -35,6 +35,11 @@
 namespace negrasp::parser {
 
 enum class LlmFlavor { kOpenAi, kVllm, kLlamaCpp, kOllama };
+
+// The API key: the contents of `file` when it is non-empty (NOT_FOUND if unreadable), else the
+// environment variable named `env_var` ("" when unset). Surrounding whitespace is trimmed. Keys
+// never come from flag values, so they stay out of process listings and logs.
+absl::StatusOr<std::string> LoadApiKey(std::string_view env_var, std::string_view file);
 absl::StatusOr<LlmFlavor> ParseLlmFlavor(std::string_view name);
 const char* LlmFlavorName(LlmFlavor flavor);
 

@@ -11,16 +11,12 @@
 
 #include <grpcpp/grpcpp.h>
 
-#include <cstdlib>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <thread>
 
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
 #include "absl/strings/str_cat.h"
-#include "absl/strings/strip.h"
 #include "common/rpc/server.h"
 #include "services/parser/instruction_parser.h"
 #include "services/parser/parser_service.h"
@@ -50,21 +46,6 @@ ABSL_FLAG(int, testonly_load_delay_ms, 0, "Test hook: wait this long before load
 
 namespace {
 
-absl::StatusOr<std::string> ReadApiKey() {
-  const std::string file = absl::GetFlag(FLAGS_llm_api_key_file);
-  if (!file.empty()) {
-    std::ifstream in(file);
-    if (!in) return absl::NotFoundError(absl::StrCat("llm_api_key_file: cannot read ", file));
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return std::string(absl::StripAsciiWhitespace(ss.str()));
-  }
-  const std::string env = absl::GetFlag(FLAGS_llm_api_key_env);
-  if (env.empty()) return std::string();
-  const char* value = std::getenv(env.c_str());
-  return value == nullptr ? std::string() : std::string(absl::StripAsciiWhitespace(value));
-}
-
 absl::StatusOr<negrasp::parser::ParserOptions> OptionsFromFlags() {
   negrasp::parser::ParserOptions options;
   const std::string base_url = absl::GetFlag(FLAGS_llm_base_url);
@@ -75,7 +56,8 @@ absl::StatusOr<negrasp::parser::ParserOptions> OptionsFromFlags() {
     auto flavor = negrasp::parser::ParseLlmFlavor(absl::GetFlag(FLAGS_llm_flavor));
     if (!flavor.ok()) return flavor.status();
     llm.client.flavor = *flavor;
-    auto key = ReadApiKey();
+    auto key = negrasp::parser::LoadApiKey(absl::GetFlag(FLAGS_llm_api_key_env),
+                                           absl::GetFlag(FLAGS_llm_api_key_file));
     if (!key.ok()) return key.status();
     llm.client.api_key = *key;
     llm.client.timeout = absl::Milliseconds(absl::GetFlag(FLAGS_llm_timeout_ms));

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "absl/strings/match.h"
 #include "services/parser/circuit_breaker.h"
 #include "services/parser/input_validation.h"
@@ -209,6 +211,20 @@ TEST(ChatClientTest, RejectsABadUrlAndFlavor) {
             absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(ParseLlmFlavor("gpt").status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(*ParseLlmFlavor("ollama"), LlmFlavor::kOllama);
+}
+
+TEST(ApiKeyTest, FileWinsOverTheEnvironment) {
+  setenv("NEGRASP_UNIT_TEST_KEY", "  sk-env \n", 1);
+  EXPECT_EQ(*LoadApiKey("NEGRASP_UNIT_TEST_KEY", ""), "sk-env");
+  EXPECT_EQ(*LoadApiKey("NEGRASP_UNIT_TEST_KEY_UNSET", ""), "");
+  const std::string path = ::testing::TempDir() + "/parser_api_key";
+  {
+    std::ofstream out(path);
+    out << "sk-file\n";
+  }
+  EXPECT_EQ(*LoadApiKey("NEGRASP_UNIT_TEST_KEY", path), "sk-file");
+  EXPECT_EQ(LoadApiKey("NEGRASP_UNIT_TEST_KEY", path + ".missing").status().code(),
+            absl::StatusCode::kNotFound);
 }
 
 }  // namespace
