@@ -250,6 +250,40 @@ TEST_F(RuleParserTest, GeneratedNegGraspSplit) {
   EXPECT_EQ(with_cue, 0);
 }
 
+// DexGYS-style positive instructions from the generator: nothing may be flagged and the rewrite
+// is the instruction itself.
+TEST_F(RuleParserTest, GeneratedPositiveInstructionsFlagNothing) {
+  int total = 0, flagged = 0, changed = 0;
+  for (const ontology::CategorySpec& c : ontology::Categories()) {
+    std::vector<std::string> names;
+    for (const auto& p : c.parts) names.push_back(p.name);
+    for (size_t t = 0; t < c.parts.size(); ++t) {
+      for (uint64_t seed = 0; seed < 8; ++seed) {
+        instructions::GraspFacts facts;
+        facts.category = c.name;
+        facts.part_names = names;
+        facts.link_contact_part.fill(-1);
+        for (int link : {0, 1, 2, 3, 4, 5}) facts.link_contact_part[link] = static_cast<int>(t);
+        facts.touched_parts = {static_cast<int>(t)};
+        const instructions::PositiveInstruction p = instructions::WritePositive(facts, seed);
+        const ParseResult r = Parse(c.name, p.text);
+        ++total;
+        flagged += !r.ForbiddenParts().empty();
+        changed += r.positive_instruction != p.text;
+        if (!r.ForbiddenParts().empty() || r.positive_instruction != p.text) {
+          std::cout << "  positive " << c.name << " | " << p.text << "\n    -> \""
+                    << r.positive_instruction << "\" [" << absl::StrJoin(r.ForbiddenParts(), ",")
+                    << "]\n";
+        }
+      }
+    }
+  }
+  std::cout << "generated positive instructions: " << total << ", with a forbidden flag "
+            << 100.0 * flagged / total << " %, rewritten " << 100.0 * changed / total << " %\n";
+  EXPECT_EQ(flagged, 0);
+  EXPECT_LE(changed, total / 50);
+}
+
 TEST_F(RuleParserTest, PaperFewShotExample) {
   const ParseResult r = Parse("teapot", "Grasp the teapot by the handle but avoid the spout.");
   EXPECT_EQ(r.positive_instruction, "Grasp the teapot by the handle.");
