@@ -1,20 +1,18 @@
-// The ODE implementation of PhysicsValidator (physics_validator.h, protocol in
-// protocol.h).
+// The ODE implementation of PhysicsValidator (physics_validator.h, protocol in protocol.h).
 //
-// One request: the object's trimesh data and mass are built once and shared by
-// every world; each pool worker builds one ODE world (object body, hand geoms,
-// contact group) per request and reuses it for every (pose, direction) run it
-// executes. Phase 1 (per pose, in parallel): forward kinematics, FCL
-// penetration, squeeze. Phase 2 (per pose x direction, in parallel): the 1.67 s
-// run under one gravity direction.
+// One request: the object's trimesh data and mass are built once and shared by every world;
+// each pool worker builds one ODE world (object body, hand geoms, contact group) per request
+// and reuses it for every (pose, direction) run it executes. Phase 1 (per pose, in parallel):
+// forward kinematics, FCL penetration, squeeze. Phase 2 (per pose x direction, in parallel):
+// the 1.67 s run under one gravity direction.
 //
-// ODE keeps two things in process globals that matter here: the random
-// generator QuickStep uses to reorder constraints (dRand), and, in builds
-// without ODE_EXT_mt_collisions (Debian's 0.16.2), the OPCODE collider cache of
-// every trimesh collision. Both are therefore used under one process-wide
-// mutex, and the generator is reseeded from (substep, direction) before every
-// step, which makes each run's result independent of how threads interleave
-// (deterministic output). Everything else (FK, FCL, bookkeeping) runs unlocked.
+// ODE keeps two things in process globals that matter here: the random generator QuickStep
+// uses to reorder constraints (dRand), and, in builds without ODE_EXT_mt_collisions (Debian's
+// 0.16.2), the OPCODE collider cache of every trimesh collision. Both are therefore used under
+// one process-wide mutex, and the generator is reseeded from (substep, direction) before every
+// step, which makes each run's result independent of how threads interleave (deterministic
+// output). Everything else (FK, FCL penetration, bookkeeping) runs unlocked. The consequence:
+// within one process the ODE work is serial, so throughput scales with service replicas.
 
 #include <ode/ode.h>
 

@@ -25,7 +25,9 @@
 // coupling) or a penetration metric for evaluation (see
 // common/hand/hand_object.h for DexGYS's).
 //
-// Thread safety: Validate may be called concurrently from many threads.
+// Thread safety: Validate may be called concurrently from many threads. ODE's process globals
+// serialise the simulation itself (ode_validator.cc), so one process runs about one core's worth
+// of ODE work; scale throughput with replicas of the service.
 
 #include <Eigen/Core>
 #include <array>
@@ -78,7 +80,7 @@ struct DirectionResult {
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  // unit vector, object frame
   double displacement_m = 0.0;                        // COM displacement at the end of the run
   double rotation_rad = 0.0;   // rotation angle of the object at the end of the run
-  int contact_count = 0;       // hand shapes touching the object at the end of the run
+  int contact_count = 0;       // hand links touching the object at the end of the run
   bool held = false;           // this direction passes the criterion
   std::string failure;         // why not held ("lost contact", "moved 3.1 cm", ...), or ""
   int substeps_simulated = 0;  // < the full count when an early exit fired
@@ -91,7 +93,7 @@ struct PoseResult {
   std::array<DirectionResult, kNumDirections> directions;
   int directions_held = 0;
   std::string reason;       // why unstable, "" when stable
-  double sim_time_s = 0.0;  // wall-clock seconds spent on this pose (all six runs)
+  double sim_time_s = 0.0;  // worker wall-clock seconds spent on this pose (FK, squeeze, 6 runs)
 };
 
 class PhysicsValidator {
@@ -117,9 +119,8 @@ absl::StatusOr<std::vector<PoseResult>> ValidateGrasps(const geometry::TriangleM
                                                        absl::Span<const GraspPose> poses,
                                                        const SimConfig& config = {});
 
-// ---- Input checks (used by Validate; public so the service can check before
-// queueing) ---- INVALID_ARGUMENT naming the field ("object.mesh.vertices[12]",
-// "poses[3].joints[5]", ...).
+// ---- Input checks (used by Validate; public so callers can check before queueing) ----
+// INVALID_ARGUMENT naming the field ("object.mesh.vertices[12]", "poses[3].joints[5]", ...).
 absl::Status CheckMesh(const geometry::TriangleMesh& mesh);
 absl::Status CheckPoses(absl::Span<const GraspPose> poses);
 absl::Status CheckConfig(const SimConfig& config);
