@@ -124,6 +124,34 @@ TEST(HandKinematicsTest, RootTransformMapsPointsAsRpPlusT) {
   }
 }
 
+TEST(HandKinematicsTest, PointJacobianMatchesFiniteDifferences) {
+  const auto& hand = ShadowHandModel::Default();
+  std::array<double, kPoseDim> pose{};
+  pose[0] = 0.05;
+  pose[3] = 0.4;
+  pose[4] = -0.9;
+  for (int j = 0; j < kNumJoints; ++j) pose[kJointOffset + j] = CanonicalJoints()[j] + 0.05;
+  const Eigen::Vector3d local(0.004, -0.006, 0.01);
+  for (int link : {kPalm, kFfDistal, kLfMiddle, kLfMetacarpal, kThDistal}) {
+    const Eigen::Vector3d p = hand.LinkTransformsEigen(pose.data())[link] * local;
+    const auto jac = hand.PointJacobianEigen(pose.data(), link, p);
+    for (int j = 0; j < kNumJoints; ++j) {
+      auto plus = pose, minus = pose;
+      const double h = 1e-6;
+      plus[kJointOffset + j] += h;
+      minus[kJointOffset + j] -= h;
+      const Eigen::Vector3d fd = (hand.LinkTransformsEigen(plus.data())[link] * local -
+                                  hand.LinkTransformsEigen(minus.data())[link] * local) /
+                                 (2 * h);
+      EXPECT_LE((jac.col(j) - fd).norm(), 1e-8) << LinkName(link) << " joint " << j;
+    }
+  }
+  // The thumb tip depends on the five thumb joints only.
+  const auto jac = hand.PointJacobianEigen(pose.data(), kThDistal, Eigen::Vector3d(0.1, 0, 0.1));
+  EXPECT_EQ(jac.leftCols(17).norm(), 0.0);
+  EXPECT_GT(jac.rightCols(5).colwise().norm().minCoeff(), 0.0);
+}
+
 TEST(HandShapesTest, CollisionShapesFollowTheReference) {
   const auto& shapes = ShadowHandModel::Default().CollisionShapes();
   ASSERT_EQ(shapes.size(), 18u);  // palm has two boxes

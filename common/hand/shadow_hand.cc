@@ -320,6 +320,21 @@ std::array<Eigen::Isometry3d, kNumLinks> ShadowHandModel::LinkTransformsEigen(
   return links;
 }
 
+Eigen::Matrix<double, 3, kNumJoints> ShadowHandModel::PointJacobianEigen(
+    const double* pose28, int link, const Eigen::Vector3d& point) const {
+  Eigen::Matrix<double, 3, kNumJoints> jacobian = Eigen::Matrix<double, 3, kNumJoints>::Zero();
+  if (link < 0 || link >= kNumLinks) return jacobian;
+  const auto frames = BodyTransforms(pose28);
+  const auto& bodies = internal::Bodies();
+  // Each joint sits at its body's origin; its axis is fixed in the body frame (Rot(axis, q)
+  // leaves it invariant), so the world axis is the body rotation times the local axis.
+  for (int b = internal::LinkBodies()[link]; b > 0; b = bodies[b].parent) {
+    const Eigen::Vector3d axis = frames[b].linear() * bodies[b].axis;
+    jacobian.col(b - 1) = axis.cross(point - frames[b].translation());
+  }
+  return jacobian;
+}
+
 std::vector<Eigen::Vector3d> ShadowHandModel::SurfacePointsEigen(const double* pose28) const {
   const auto links = LinkTransformsEigen(pose28);
   std::vector<Eigen::Vector3d> out(points_local_.size());

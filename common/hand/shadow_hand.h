@@ -152,6 +152,12 @@ class ShadowHandModel {
   std::array<Eigen::Isometry3d, kNumLinks> LinkTransformsEigen(const double* pose28) const;
   // Surface points (object frame) for one pose, same order as SurfacePointLinks().
   std::vector<Eigen::Vector3d> SurfacePointsEigen(const double* pose28) const;
+  // Jacobian d point / d joints (3 x 22, metres per radian) of a point rigidly attached to
+  // `link`, given in the object frame at this pose: column j is axis_j x (point - origin_j) for
+  // the joints on the link's chain, zero otherwise. For squeezing fingers toward contacts
+  // (REFERENCE.md section 2) without libtorch.
+  Eigen::Matrix<double, 3, kNumJoints> PointJacobianEigen(const double* pose28, int link,
+                                                          const Eigen::Vector3d& point) const;
   // Surface points in link frames and their links (the fixed set the torch path uses).
   const std::vector<Eigen::Vector3d>& surface_points_local() const { return points_local_; }
   const std::vector<int>& surface_point_links() const { return point_links_; }
