@@ -11,6 +11,7 @@
 #include <chrono>
 #include <vector>
 
+#include "common/geometry/primitives.h"
 #include "common/physics/physics_validator.h"
 #include "common/physics/testing/grasp_fixtures.h"
 
@@ -34,7 +35,7 @@ double ProcessCpuSeconds() {
          1e-6 * u.ru_stime.tv_usec;
 }
 
-enum Case { kStable = 0, kFalling = 1, kPinch = 2, kMixed16 = 3 };
+enum Case { kStable = 0, kFalling = 1, kPinch = 2, kMixed16 = 3, kStableFineMesh = 4 };
 
 void Run(benchmark::State& state, Case which, int threads, bool early_exit) {
   OdeValidatorOptions options;
@@ -58,6 +59,13 @@ void Run(benchmark::State& state, Case which, int threads, bool early_exit) {
       mesh = &Pinch().object;
       poses = {Pinch().pose};
       break;
+    case kStableFineMesh: {
+      // The same grasp on a 256-segment cylinder (1.5k triangles instead of 190).
+      static const geometry::TriangleMesh fine = geometry::MakeCylinder(0.02f, 0.16f, 256);
+      mesh = &fine;
+      poses = {Power().pose};
+      break;
+    }
     case kMixed16:
       for (int i = 0; i < 16; ++i) {
         testing::CylinderGrasp open = Power();
@@ -100,6 +108,7 @@ void BM_Stable(benchmark::State& s) { Run(s, kStable, s.range(0), s.range(1)); }
 void BM_Falling(benchmark::State& s) { Run(s, kFalling, s.range(0), s.range(1)); }
 void BM_Pinch(benchmark::State& s) { Run(s, kPinch, s.range(0), s.range(1)); }
 void BM_Mixed16(benchmark::State& s) { Run(s, kMixed16, s.range(0), s.range(1)); }
+void BM_StableFineMesh(benchmark::State& s) { Run(s, kStableFineMesh, s.range(0), s.range(1)); }
 
 // Args: {threads, early_exit}.
 BENCHMARK(BM_Stable)
@@ -115,6 +124,7 @@ BENCHMARK(BM_Falling)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_Pinch)->Args({2, 1})->Args({2, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StableFineMesh)->Args({1, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Mixed16)->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

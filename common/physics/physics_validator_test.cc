@@ -329,6 +329,23 @@ TEST_F(PhysicsValidatorTest, RejectsBadConfig) {
                 "config.friction");
 }
 
+TEST_F(PhysicsValidatorTest, OpenAndFlatMeshesAreSimulatedNotRejected) {
+  // Half the triangles dropped: not closed, so the mass falls back to the bounding box.
+  geometry::TriangleMesh open = Power().object;
+  open.triangles.resize(open.triangles.size() / 2);
+  auto r = validator_->Validate(open, {Power().pose, OpenedAway()}, {});
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_FALSE((*r)[1].stable);
+  // A single flat square (area but no volume).
+  geometry::TriangleMesh square;
+  square.vertices = {
+      {-0.05f, -0.05f, 0}, {0.05f, -0.05f, 0}, {0.05f, 0.05f, 0}, {-0.05f, 0.05f, 0}};
+  square.triangles = {{0, 1, 2}, {0, 2, 3}};
+  auto f = validator_->Validate(square, {OpenedAway()}, {});
+  ASSERT_TRUE(f.ok()) << f.status();
+  EXPECT_FALSE((*f)[0].stable);
+}
+
 TEST_F(PhysicsValidatorTest, InsideOutMeshGivesTheSameResult) {
   geometry::TriangleMesh flipped = Power().object;
   geometry::FlipWinding(&flipped);
