@@ -9,10 +9,11 @@
 // ODE keeps two things in process globals that matter here: the random generator QuickStep
 // uses to reorder constraints (dRand), and, in builds without ODE_EXT_mt_collisions (Debian's
 // 0.16.2), the OPCODE collider cache of every trimesh collision. Both are therefore used under
-// one process-wide mutex, and the generator is reseeded from (substep, direction) before every
-// step, which makes each run's result independent of how threads interleave (deterministic
-// output). Everything else (FK, FCL penetration, bookkeeping) runs unlocked. The consequence:
-// within one process the ODE work is serial, so throughput scales with service replicas.
+// process-wide mutexes, one for steps and one for collisions (so one worker's collision overlaps
+// another's step), and the generator is reseeded from (substep, direction) before every step,
+// which makes each run's result independent of how threads interleave (deterministic output).
+// Everything else (FK, FCL penetration, contact joints, bookkeeping) runs unlocked. Within one
+// process at most two workers make progress at once; throughput scales with service replicas.
 
 #include <ode/ode.h>
 
@@ -41,9 +42,11 @@ namespace {
 
 // ---- Process-wide ODE state ----
 struct OdeProcess {
-  // Serialises dRand (QuickStep) and, without ODE_EXT_mt_collisions, trimesh
-  // collisions.
-  std::mutex mutex;
+  // Serialises QuickStep (its dRand reseeding and the world's default threading object).
+  std::mutex step;
+  // Serialises trimesh collisions (one global OPCODE cache) unless ODE_EXT_mt_collisions.
+  // Separate from `step`, so one worker's collision overlaps another's step.
+  std::mutex collision;
   bool mt_collisions = false;
 };
 
@@ -55,6 +58,12 @@ OdeProcess& Ode() {
     return p;
   }();
   return *ode;
+}
+
+std::unique_lock<std::mutex> CollisionLock() {
+  OdeProcess& ode = Ode();
+  if (ode.mt_collisions) return std::unique_lock<std::mutex>();
+  return std::unique_lock<std::mutex>(ode.collision);
 }
 
 void OdeThreadStart() {
@@ -230,7 +239,7 @@ class WorkerSim {
   }
 
   ~WorkerSim() {
-    std::lock_guard<std::mutex> lock(Ode().mutex);
+    std::scoped_lock lock(Ode().collision, Ode().step);
     for (dGeomID p : probes_) dGeomDestroy(p);
     dGeomDestroy(object_geom_);
     dSpaceDestroy(hand_space_);  // destroys the hand geoms it holds (cleanup mode on)
@@ -285,7 +294,7 @@ class WorkerSim {
     const double squeeze = config.squeeze_depth_m;
     out->squeezed_shapes = 0;
     if (squeeze <= 0) return;
-    std::lock_guard<std::mutex> lock(Ode().mutex);
+    std::unique_lock<std::mutex> lock = CollisionLock();
     for (size_t i = 0; i < n; ++i) {
       const hand::CollisionShape& s = shapes_[i];
       dGeomID probe = probes_[i];
@@ -369,33 +378,33 @@ class WorkerSim {
     Eigen::Quaterniond window_q = q;
 
     for (int s = 0; s < total; ++s) {
-      int contact_count = 0;
       {
-        std::lock_guard<std::mutex> lock(Ode().mutex);
+        std::unique_lock<std::mutex> lock = CollisionLock();
         Collide(&contacts_);
-        contact_count = static_cast<int>(contacts_.size());
-        // Each hand shape acts as one spring however many points ODE reports
-        // for it: the per-point stiffness and damping are divided by the
-        // shape's point count (same ERP, CFM times the count), so the force
-        // does not jump as triangles come and go.
-        std::fill(per_shape_.begin(), per_shape_.end(), 0);
-        for (const ContactPoint& cp : contacts_) ++per_shape_[cp.shape];
-        for (const ContactPoint& cp : contacts_) {
-          dContact contact{};
-          contact.surface = surface;
-          contact.surface.soft_cfm = surface.soft_cfm * per_shape_[cp.shape];
-          contact.geom = cp.geom;
-          dJointID j = dJointCreateContact(world_, contact_group_, &contact);
-          dJointAttach(j, body_, nullptr);
-        }
-        // Seeded per (substep, direction) so QuickStep's constraint order, and
-        // so the result, does not depend on other threads' use of ODE's global
-        // generator.
+      }
+      const int contact_count = static_cast<int>(contacts_.size());
+      // Each hand shape acts as one spring however many points ODE reports for it: the
+      // per-point stiffness and damping are divided by the shape's point count (same ERP, CFM
+      // times the count), so the force does not jump as triangles come and go.
+      std::fill(per_shape_.begin(), per_shape_.end(), 0);
+      for (const ContactPoint& cp : contacts_) ++per_shape_[cp.shape];
+      for (const ContactPoint& cp : contacts_) {
+        dContact contact{};
+        contact.surface = surface;
+        contact.surface.soft_cfm = surface.soft_cfm * per_shape_[cp.shape];
+        contact.geom = cp.geom;
+        dJointID j = dJointCreateContact(world_, contact_group_, &contact);
+        dJointAttach(j, body_, nullptr);
+      }
+      {
+        // Seeded per (substep, direction) so QuickStep's constraint order, and so the result,
+        // does not depend on other threads' use of ODE's global generator.
+        std::lock_guard<std::mutex> lock(Ode().step);
         dRandSetSeed(static_cast<unsigned long>(s) * 7919UL +
                      static_cast<unsigned long>(direction));
         dWorldQuickStep(world_, h);
-        dJointGroupEmpty(contact_group_);
       }
+      dJointGroupEmpty(contact_group_);
       ++simulated;
       ReadState(&p, &q, &v, &w);
       const double t = (s + 1) * h;
@@ -454,7 +463,7 @@ class WorkerSim {
     }
     // Links touching the object in the final state.
     if (simulated == total || at_rest) {
-      std::lock_guard<std::mutex> lock(Ode().mutex);
+      std::unique_lock<std::mutex> lock = CollisionLock();
       Collide(&contacts_);
     } else {
       contacts_.clear();  // fell clear
@@ -500,7 +509,7 @@ class WorkerSim {
     *w = Eigen::Vector3d(ww[0], ww[1], ww[2]);
   }
 
-  // REQUIRES: Ode().mutex held. Object-vs-hand contacts of the current state.
+  // REQUIRES: CollisionLock() held. Object-vs-hand contacts of the current state.
   void Collide(std::vector<ContactPoint>* out) {
     out->clear();
     dSpaceCollide2(object_geom_, reinterpret_cast<dGeomID>(hand_space_), this, &NearCallback);
@@ -597,7 +606,7 @@ class OdePhysicsValidator final : public PhysicsValidator {
                      geometry::MeshCollider::Create(object));
     std::unique_ptr<OdeObject> ode_object;
     {
-      std::lock_guard<std::mutex> lock(Ode().mutex);
+      std::scoped_lock lock(Ode().collision, Ode().step);
       ASSIGN_OR_RETURN(ode_object, OdeObject::Create(object, config.object_density_kg_m3));
     }
     const std::vector<hand::CollisionShape>& shapes =
@@ -606,7 +615,7 @@ class OdePhysicsValidator final : public PhysicsValidator {
     std::vector<std::unique_ptr<WorkerSim>> sims(pool_->size());
     auto sim_for = [&](int worker) -> WorkerSim& {
       if (!sims[worker]) {
-        std::lock_guard<std::mutex> lock(Ode().mutex);
+        std::scoped_lock lock(Ode().collision, Ode().step);
         sims[worker] = std::make_unique<WorkerSim>(*ode_object, shapes);
       }
       return *sims[worker];
