@@ -1,0 +1,121 @@
+#pragma once
+// The learned grounding backend (paper Sec. 3.2, Find3D's role) and the TorchScript plug-in.
+//
+// Scoring, as Find3D does it: every point's feature from the frozen part-aware point encoder of
+// the shipped generator checkpoint (common/model, PartField's role, pretrained on part
+// segmentation and never retrained here) is projected to a unit embedding; every candidate
+// name of the call gets a unit embedding from a small name encoder (a sum of hashed word,
+// word-pair, character-trigram and category-crossed word embeddings, names.h); the score is
+// the cosine similarity times a learned temperature, the label is the arg-max over the call's
+// candidates and the confidence its softmax probability.
+//
+//   ASSIGN_OR_RETURN(auto g, LoadLearnedGrounder("models/small"));   // + models/small/grounding
+//   ASSIGN_OR_RETURN(GroundingResult r, g->Ground(input));
+//
+// Point features: the encoder sees the cloud resampled to its configured num_points (the same
+// ResampleIndices as its pretraining); every other point takes the feature of its nearest
+// resampled point, so clouds of any density get the features the encoder was trained on.
+//
+// Weights: DIR/grounding/config.json (format "negrasp-grounding-v1", head sizes, the encoder's
+// fingerprint, training metadata) and DIR/grounding/head.pt. A head trained on another encoder
+// (fingerprint mismatch) is refused with FAILED_PRECONDITION: retrain it with
+// negrasp-train-grounding after replacing the checkpoint.
+//
+// Thread safety: const methods may run concurrently after loading (inference only).
+
+// torch/torch.h (not torch/types.h): the head is a torch::nn::Module. Only the torch TUs of
+// grounding (backends, training, their tests and tools) include this header.
+#include <torch/torch.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "common/grounding/grounder.h"
+#include "nlohmann/json.hpp"
+
+namespace negrasp::model {
+class PointEncoder;
+}
+
+namespace negrasp::grounding {
+
+inline constexpr char kHeadFormat[] = "negrasp-grounding-v1";
+
+struct HeadConfig {
+  int feature_dim = 64;     // the encoder's point_feature_dim
+  int hidden = 128;         // point projection MLP width
+  int embed_dim = 64;       // E: the joint point/name embedding width
+  int num_buckets = 8192;   // hashed name-feature buckets
+  nlohmann::json ToJson() const;
+  static absl::StatusOr<HeadConfig> FromJson(const nlohmann::json& j);
+};
+
+// The trainable part: point projection, name embedding bag and temperature.
+class GroundingHeadImpl : public torch::nn::Module {
+ public:
+  explicit GroundingHeadImpl(const HeadConfig& config);
+  // features [P, F] -> unit embeddings [P, E].
+  torch::Tensor EmbedPoints(const torch::Tensor& features);
+  // One unit embedding per name, [K, E] (names of the call, `category` an ontology name or "").
+  torch::Tensor EmbedNames(const std::vector<std::string>& names, const std::string& category);
+  // exp(log_scale) * cos: [P, E] x [K, E] -> [P, K] logits.
+  torch::Tensor Scores(const torch::Tensor& point_embeddings, const torch::Tensor& name_embeddings);
+  const HeadConfig& config() const { return config_; }
+  float scale() const;
+
+ private:
+  HeadConfig config_;
+  torch::nn::Sequential point_mlp_{nullptr};
+  torch::nn::EmbeddingBag name_bag_{nullptr};
+  torch::Tensor log_scale_;
+};
+TORCH_MODULE(GroundingHead);
+
+// Per-point features of the frozen point encoder of a generator checkpoint directory (reads
+// config.json's "model" and point_encoder.pt; the DiT is not loaded).
+class PointFeatureExtractor {
+ public:
+  static absl::StatusOr<std::unique_ptr<PointFeatureExtractor>> Load(const std::string& model_dir);
+  ~PointFeatureExtractor();
+  // points (m) -> [P, feature_dim] float32.
+  absl::StatusOr<torch::Tensor> Features(const std::vector<Eigen::Vector3f>& points) const;
+  int feature_dim() const { return feature_dim_; }
+  // FNV-1a 64 of point_encoder.pt, hex: ties a trained head to its encoder.
+  const std::string& fingerprint() const { return fingerprint_; }
+
+ private:
+  PointFeatureExtractor() = default;
+  std::unique_ptr<model::PointEncoder> encoder_;
+  int num_points_ = 0;
+  int feature_dim_ = 0;
+  std::string fingerprint_;
+};
+
+// FNV-1a 64 of a file's bytes, as 16 hex digits; NOT_FOUND when unreadable.
+absl::StatusOr<std::string> FileFingerprint(const std::string& path);
+
+// Saves/loads a head: DIR/config.json + DIR/head.pt. `metadata` goes under "training".
+absl::Status SaveHead(GroundingHead& head, const std::string& encoder_fingerprint,
+                      const nlohmann::json& metadata, const std::string& dir);
+absl::StatusOr<GroundingHead> LoadHead(const std::string& dir, std::string* encoder_fingerprint,
+                                       nlohmann::json* metadata = nullptr);
+
+// The learned backend over a loaded extractor and head.
+std::unique_ptr<Grounder> MakeLearnedGrounder(std::shared_ptr<const PointFeatureExtractor> extractor,
+                                              GroundingHead head);
+// Loads model_dir's encoder and head_dir's head (default model_dir/grounding) and checks that
+// the head was trained on this encoder.
+absl::StatusOr<std::unique_ptr<Grounder>> LoadLearnedGrounder(const std::string& model_dir,
+                                                              std::string head_dir = "");
+
+// The TorchScript backend: `module_path` holds a scripted module whose
+// forward(points [P, 3] float32 m, names [K, E] float32) returns scores [P, K]; the names are
+// embedded by `head`'s name encoder (E = head's embed_dim). Labels are the arg-max, confidence
+// the softmax of the scores. INVALID_ARGUMENT / NOT_FOUND when the module cannot be loaded;
+// Ground() answers INTERNAL when the module fails or returns another shape.
+absl::StatusOr<std::unique_ptr<Grounder>> LoadTorchScriptGrounder(const std::string& module_path,
+                                                                  GroundingHead head);
+
+}  // namespace negrasp::grounding

@@ -1,0 +1,158 @@
+#include "common/grounding/training.h"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <random>
+
+#include "absl/strings/str_cat.h"
+#include "common/grounding/names.h"
+#include "common/ontology/ontology.h"
+#include "common/status/status_macros.h"
+
+namespace negrasp::grounding {
+namespace {
+
+struct PreparedCloud {
+  const LabelledCloud* cloud = nullptr;
+  const ontology::CategorySpec* spec = nullptr;
+  std::vector<int> part_of_label;  // label -> ontology part index (-1 unknown)
+  torch::Tensor features;          // [P, F]
+};
+
+}  // namespace
+
+absl::StatusOr<TrainReport> TrainHead(const PointFeatureExtractor& extractor,
+                                      const std::vector<LabelledCloud>& train,
+                                      const TrainOptions& options, GroundingHead* head) {
+  if (train.empty()) return absl::InvalidArgumentError("no training objects");
+  if (options.steps <= 0 || options.objects_per_step <= 0 || options.points_per_object <= 0) {
+    return absl::InvalidArgumentError("steps, objects_per_step and points_per_object must be > 0");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  // The encoder is frozen: its features are computed once per object.
+  std::vector<PreparedCloud> clouds;
+  for (const LabelledCloud& c : train) {
+    PreparedCloud p;
+    p.cloud = &c;
+    p.spec = ontology::FindCategory(c.category);
+    if (p.spec == nullptr || c.points.empty()) continue;
+    for (const std::string& name : c.part_names) {
+      p.part_of_label.push_back(ontology::PartIndex(*p.spec, name));
+    }
+    ASSIGN_OR_RETURN(p.features, extractor.Features(c.points));
+    clouds.push_back(std::move(p));
+  }
+  if (clouds.empty()) return absl::InvalidArgumentError("no training object of a known category");
+  // Every part of every category, for distractor names.
+  std::vector<std::pair<int, int>> all_parts;
+  const auto& categories = ontology::Categories();
+  for (size_t c = 0; c < categories.size(); ++c) {
+    for (size_t p = 0; p < categories[c].parts.size(); ++p) all_parts.emplace_back(c, p);
+  }
+
+  try {
+    (*head)->train();
+    torch::optim::AdamW optimizer(
+        (*head)->parameters(),
+        torch::optim::AdamWOptions(options.lr).weight_decay(options.weight_decay));
+    TrainReport report;
+    std::vector<double> recent;
+    for (int step = 0; step < options.steps; ++step) {
+      std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(step) + 1);
+      std::uniform_real_distribution<double> u01(0.0, 1.0);
+      std::vector<torch::Tensor> feats, targets, weights;
+      std::vector<std::vector<std::string>> vocabularies;
+      std::vector<std::string> call_categories;
+      for (int o = 0; o < options.objects_per_step; ++o) {
+        const PreparedCloud& pc = clouds[rng() % clouds.size()];
+        const LabelledCloud& cloud = *pc.cloud;
+        const int num_labels = static_cast<int>(cloud.part_names.size());
+        // Candidates: every part of the object under a random name, plus distractors.
+        std::vector<std::string> vocab;
+        std::vector<int> position_of_label(num_labels);
+        std::vector<int> order(num_labels);
+        std::iota(order.begin(), order.end(), 0);
+        std::shuffle(order.begin(), order.end(), rng);
+        for (int label : order) {
+          const int part = pc.part_of_label[label];
+          std::string name = cloud.part_names[label];
+          if (part >= 0 && u01(rng) >= options.parser_name_prob) {
+            const std::vector<std::string> names = TrainingNames(pc.spec->name, part);
+            if (!names.empty()) name = names[rng() % names.size()];
+          }
+          position_of_label[label] = static_cast<int>(vocab.size());
+          vocab.push_back(name);
+        }
+        if (u01(rng) < options.distractor_prob) {
+          const int extra = 1 + static_cast<int>(rng() % 2);
+          for (int e = 0; e < extra; ++e) {
+            const auto [c, p] = all_parts[rng() % all_parts.size()];
+            if (&categories[c] == pc.spec) continue;
+            vocab.push_back(categories[c].parts[p].name);
+          }
+        }
+        // Points, with class-balancing weights 1/sqrt(count) (small parts such as handles
+        // weigh as much as the mIoU counts them).
+        const int64_t n = static_cast<int64_t>(cloud.points.size());
+        const int k = std::min<int64_t>(options.points_per_object, n);
+        std::vector<int64_t> idx(k);
+        for (int i = 0; i < k; ++i) idx[i] = static_cast<int64_t>(rng() % n);
+        std::vector<int64_t> target(k);
+        std::vector<int> count(num_labels, 0);
+        for (int i = 0; i < k; ++i) count[cloud.labels[idx[i]]]++;
+        std::vector<float> w(k);
+        for (int i = 0; i < k; ++i) {
+          const int label = cloud.labels[idx[i]];
+          target[i] = position_of_label[label];
+          w[i] = 1.f / std::sqrt(static_cast<float>(count[label]));
+        }
+        feats.push_back(pc.features.index_select(0, torch::tensor(idx, torch::kLong)));
+        targets.push_back(torch::tensor(target, torch::kLong));
+        weights.push_back(torch::tensor(w, torch::kFloat));
+        vocabularies.push_back(std::move(vocab));
+        call_categories.push_back(u01(rng) < options.drop_category_prob ? "" : pc.spec->name);
+      }
+      // One projection for every point of the step, then each object's own candidate set.
+      auto point_emb = (*head)->EmbedPoints(torch::cat(feats, 0));
+      torch::Tensor loss = torch::zeros({}, torch::kFloat);
+      int64_t offset = 0;
+      for (size_t o = 0; o < feats.size(); ++o) {
+        const int64_t k = feats[o].size(0);
+        auto names = (*head)->EmbedNames(vocabularies[o], call_categories[o]);
+        auto scores = (*head)->Scores(point_emb.narrow(0, offset, k), names);
+        offset += k;
+        auto ce = torch::nn::functional::cross_entropy(
+            scores, targets[o],
+            torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kNone));
+        loss = loss + (ce * weights[o]).sum() / weights[o].sum();
+      }
+      loss = loss / static_cast<double>(feats.size());
+      optimizer.zero_grad();
+      loss.backward();
+      optimizer.step();
+      const double value = loss.item<double>();
+      if (step == 0) report.first_loss = value;
+      recent.push_back(value);
+      if (recent.size() > 50) recent.erase(recent.begin());
+      if (options.log_every > 0 && ((step + 1) % options.log_every == 0 || step == 0)) {
+        std::fprintf(stderr, "[grounding %d/%d] loss %.4f scale %.2f\n", step + 1, options.steps,
+                     value, (*head)->scale());
+      }
+    }
+    (*head)->eval();
+    report.steps = options.steps;
+    report.final_loss = std::accumulate(recent.begin(), recent.end(), 0.0) / recent.size();
+    report.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
+  } catch (const c10::Error& e) {
+    return absl::InternalError(absl::StrCat("grounding training: ", e.what_without_backtrace()));
+  }
+}
+
+}  // namespace negrasp::grounding

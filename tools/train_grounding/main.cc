@@ -1,0 +1,139 @@
+// negrasp-train-grounding: trains the learned grounding head (common/grounding) on the per-point
+// part labels of a dataset's training objects, with the checkpoint's point encoder frozen, saves
+// it next to the checkpoint (<model_dir>/grounding) and prints the evaluation on the test
+// objects (unseen instances): per-category mIoU with the parser's names, with held-out name
+// variants, the forbidden-region IoU of the NegGrasp test cases and how many come back empty,
+// and the labels backend on the same clouds.
+//
+//   negrasp-train-grounding --data=data/small --model_dir=models/small
+//   negrasp-train-grounding --data=data/small --model_dir=models/small --eval_only
+#include <torch/torch.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "absl/flags/flag.h"
+#include "absl/flags/parse.h"
+#include "absl/flags/usage.h"
+#include "common/dataset/dataset.h"
+#include "common/grounding/evaluation.h"
+#include "common/grounding/grounder.h"
+#include "common/grounding/learned_grounder.h"
+#include "common/grounding/training.h"
+
+ABSL_FLAG(std::string, data, "data/small", "Dataset directory");
+ABSL_FLAG(std::string, model_dir, "models/small", "Generator checkpoint (its point encoder)");
+ABSL_FLAG(std::string, out, "", "Head output directory (default <model_dir>/grounding)");
+ABSL_FLAG(int, steps, 1500, "Training steps");
+ABSL_FLAG(int, objects_per_step, 16, "Objects per step");
+ABSL_FLAG(int, points_per_object, 256, "Points per object and step");
+ABSL_FLAG(double, lr, 3e-3, "AdamW learning rate");
+ABSL_FLAG(uint64_t, seed, 0, "Seed");
+ABSL_FLAG(int, threads, 2, "libtorch intra-op threads");
+ABSL_FLAG(bool, eval_only, false, "Only evaluate the head in --out");
+ABSL_FLAG(std::string, report, "", "Also write the evaluation tables (Markdown) here");
+
+namespace {
+
+int Fail(const absl::Status& s) {
+  std::cerr << "negrasp-train-grounding: " << s << std::endl;
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  absl::SetProgramUsageMessage(
+      "negrasp-train-grounding --data=DIR --model_dir=DIR [--out=DIR] [--steps=N] [--eval_only]");
+  absl::ParseCommandLine(argc, argv);
+  using namespace negrasp;
+  torch::set_num_threads(std::max(1, absl::GetFlag(FLAGS_threads)));
+  const std::string model_dir = absl::GetFlag(FLAGS_model_dir);
+  std::string out = absl::GetFlag(FLAGS_out);
+  if (out.empty()) out = model_dir + "/grounding";
+
+  absl::StatusOr<dataset::Dataset> data = dataset::Dataset::Load(absl::GetFlag(FLAGS_data));
+  if (!data.ok()) return Fail(data.status());
+  auto extractor = grounding::PointFeatureExtractor::Load(model_dir);
+  if (!extractor.ok()) return Fail(extractor.status());
+  const std::vector<grounding::LabelledCloud> train =
+      grounding::CloudsOfSplit(*data, dataset::Split::kTrain);
+  const std::vector<grounding::LabelledCloud> test =
+      grounding::CloudsOfSplit(*data, dataset::Split::kTest);
+  std::fprintf(stderr, "%zu training and %zu test objects; encoder %s, %d features per point\n",
+               train.size(), test.size(), (*extractor)->fingerprint().c_str(),
+               (*extractor)->feature_dim());
+
+  nlohmann::json metadata;
+  if (!absl::GetFlag(FLAGS_eval_only)) {
+    grounding::HeadConfig config;
+    config.feature_dim = (*extractor)->feature_dim();
+    torch::manual_seed(absl::GetFlag(FLAGS_seed));
+    grounding::GroundingHead head(config);
+    grounding::TrainOptions options;
+    options.steps = absl::GetFlag(FLAGS_steps);
+    options.objects_per_step = absl::GetFlag(FLAGS_objects_per_step);
+    options.points_per_object = absl::GetFlag(FLAGS_points_per_object);
+    options.lr = absl::GetFlag(FLAGS_lr);
+    options.seed = absl::GetFlag(FLAGS_seed);
+    options.log_every = 100;
+    auto report = grounding::TrainHead(**extractor, train, options, &head);
+    if (!report.ok()) return Fail(report.status());
+    std::fprintf(stderr, "trained %d steps in %.1f s: loss %.4f -> %.4f, scale %.2f\n",
+                 report->steps, report->seconds, report->first_loss, report->final_loss,
+                 head->scale());
+    metadata = {{"data", absl::GetFlag(FLAGS_data)},
+                {"train_objects", train.size()},
+                {"steps", report->steps},
+                {"objects_per_step", options.objects_per_step},
+                {"points_per_object", options.points_per_object},
+                {"lr", options.lr},
+                {"seed", options.seed},
+                {"seconds", report->seconds},
+                {"threads", absl::GetFlag(FLAGS_threads)},
+                {"first_loss", report->first_loss},
+                {"final_loss", report->final_loss}};
+    if (absl::Status s = grounding::SaveHead(head, (*extractor)->fingerprint(), metadata, out);
+        !s.ok()) {
+      return Fail(s);
+    }
+  }
+
+  auto learned = grounding::LoadLearnedGrounder(model_dir, out);
+  if (!learned.ok()) return Fail(learned.status());
+  std::string tables;
+  auto evaluate = [&](const grounding::Grounder& g, grounding::NameStyle style,
+                      const std::string& title, const std::string& key) -> absl::Status {
+    auto rows = grounding::EvaluateCategories(g, test, data->neggrasp, style);
+    if (!rows.ok()) return rows.status();
+    tables += "### " + title + "\n\n" + grounding::FormatTable(*rows) + "\n";
+    metadata["eval"][key] = {{"miou", rows->back().miou},
+                             {"forbidden_iou", rows->back().forbidden_iou},
+                             {"neggrasp_cases", rows->back().neggrasp_cases},
+                             {"empty_regions", rows->back().empty_regions}};
+    return absl::OkStatus();
+  };
+  if (auto s = evaluate(**learned, grounding::NameStyle::kParser,
+                        "learned, parser names ({noun}_{part}), test objects", "parser_names");
+      !s.ok()) {
+    return Fail(s);
+  }
+  if (auto s = evaluate(**learned, grounding::NameStyle::kHeldOut,
+                        "learned, held-out name variants (never seen in training)", "held_out");
+      !s.ok()) {
+    return Fail(s);
+  }
+  std::cout << tables;
+  if (!absl::GetFlag(FLAGS_report).empty()) {
+    std::ofstream(absl::GetFlag(FLAGS_report)) << tables;
+  }
+  if (!absl::GetFlag(FLAGS_eval_only)) {
+    // Re-save with the evaluation in the metadata (same weights).
+    std::string fingerprint;
+    auto head = grounding::LoadHead(out, &fingerprint);
+    if (!head.ok()) return Fail(head.status());
+    if (auto s = grounding::SaveHead(*head, fingerprint, metadata, out); !s.ok()) return Fail(s);
+  }
+  return 0;
+}
