@@ -21,6 +21,9 @@ ABSL_FLAG(int, intra_op_threads, 2, "libtorch intra-op threads");
 ABSL_FLAG(bool, batching, true, "Batch the particles of concurrent requests into one forward");
 ABSL_FLAG(int, max_batch_rows, 512, "Rows of one batched forward pass");
 ABSL_FLAG(int, max_queue_delay_us, 2000, "How long a forward waits for concurrent requests");
+ABSL_FLAG(std::string, prompt_b_pass, "gated",
+          "When prompt B runs: 'gated' (a second pass over only the rows whose gate fired, "
+          "DESIGN.md section 5) or 'with_a' (every row under A and B in one pass)");
 ABSL_FLAG(int, max_queued_jobs, 256, "Batcher queue bound; beyond it RESOURCE_EXHAUSTED");
 
 namespace {
@@ -32,7 +35,7 @@ std::string DefaultModelDir() {
   std::string exe(self, n > 0 ? n : 0);
   // build/bin/negrasp-sampler -> <source>/models/small
   const std::string bin_dir = exe.substr(0, exe.rfind('/'));
-  for (const std::string candidate :
+  for (const std::string& candidate :
        {bin_dir + "/../../models/small", bin_dir + "/../models/small",
         std::string("/opt/negrasp/models/small")}) {
     if (access((candidate + "/config.json").c_str(), R_OK) == 0) return candidate;
@@ -72,7 +75,13 @@ int main(int argc, char** argv) {
   batcher.max_queued_jobs = absl::GetFlag(FLAGS_max_queued_jobs);
   const std::string name = model_dir.substr(model_dir.find_last_of('/') + 1) + " (" +
                            std::to_string((*generator)->NumParameters()) + " parameters)";
-  service.SetModel(std::move(*generator), name, batcher);
+  const std::string b_pass = absl::GetFlag(FLAGS_prompt_b_pass);
+  if (b_pass != "gated" && b_pass != "with_a") {
+    std::cerr << "negrasp-sampler: --prompt_b_pass must be 'gated' or 'with_a', got '" << b_pass
+              << "'" << std::endl;
+    return 2;
+  }
+  service.SetModel(std::move(*generator), name, batcher, /*prompt_b_with_a=*/b_pass == "with_a");
   std::cerr << "{\"service\":\"sampler\",\"event\":\"model_loaded\",\"model_dir\":\"" << model_dir
             << "\"}" << std::endl;
   host.SetServing(true);

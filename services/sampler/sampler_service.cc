@@ -117,7 +117,9 @@ SamplerService::SamplerService(rpc::ServiceHost* host, prometheus::Registry* reg
 SamplerService::~SamplerService() = default;
 
 void SamplerService::SetModel(std::unique_ptr<model::GraspGenerator> generator,
-                              std::string model_name, const BatcherOptions& batcher) {
+                              std::string model_name, const BatcherOptions& batcher,
+                              bool prompt_b_with_a) {
+  prompt_b_with_a_ = prompt_b_with_a;
   generator_ = std::move(generator);
   model_name_ = std::move(model_name);
   batcher_ = std::make_unique<VelocityBatcher>(*generator_, batcher, registry_);
@@ -211,7 +213,8 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
 
   BatchedField field(batcher_.get(), memory, cancelled);
   steering::SamplerOptions options;
-  options.b_pass = steering::SamplerOptions::BPass::kWithA;
+  options.b_pass = prompt_b_with_a_ ? steering::SamplerOptions::BPass::kWithA
+                                    : steering::SamplerOptions::BPass::kGatedRowsOnly;
   options.before_step = [&](int step) -> absl::Status {
     if (cancelled && cancelled()) {
       return absl::DeadlineExceededError(absl::StrCat("cancelled or past deadline at step ", step));

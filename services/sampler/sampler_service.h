@@ -45,8 +45,10 @@ class SamplerService final : public v1::GraspSampler::Service {
   ~SamplerService() override;
 
   // Takes the loaded model and starts the batcher.
+  // `prompt_b_with_a`: evaluate prompt B for every row in the A pass instead of a second pass
+  // over the gated rows only (steering::SamplerOptions::BPass).
   void SetModel(std::unique_ptr<model::GraspGenerator> generator, std::string model_name,
-                const BatcherOptions& batcher);
+                const BatcherOptions& batcher, bool prompt_b_with_a = false);
 
   grpc::Status Sample(grpc::ServerContext* context, const v1::SampleRequest* request,
                       v1::SampleResponse* response) override;
@@ -61,6 +63,7 @@ class SamplerService final : public v1::GraspSampler::Service {
   std::unique_ptr<model::GraspGenerator> generator_;
   std::unique_ptr<VelocityBatcher> batcher_;
   std::string model_name_;
+  bool prompt_b_with_a_ = false;
 };
 
 }  // namespace negrasp::sampler

@@ -10,6 +10,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
+#include "common/model/modules.h"
 
 namespace negrasp::sampler {
 
@@ -128,6 +129,34 @@ void VelocityBatcher::WorkerLoop() {
   }
 }
 
+absl::StatusOr<at::Tensor> VelocityBatcher::Forward(const at::Tensor& x,
+                                                    const std::vector<float>& t_of_row,
+                                                    const model::CachedMemory& memory,
+                                                    const std::vector<int>& prompt_of_row) {
+  // Rows sharing a flow time run in one forward (the adaLN modulation is per t); rows of every
+  // request at that t share it.
+  std::map<float, std::vector<int64_t>> rows_by_t;
+  for (int64_t r = 0; r < static_cast<int64_t>(t_of_row.size()); ++r) {
+    rows_by_t[t_of_row[r]].push_back(r);
+  }
+  if (rows_by_t.size() == 1) {
+    auto v = generator_.Velocity(x, t_of_row.front(), memory, prompt_of_row);
+    if (!v.ok()) return v.status();
+    return v->velocity;
+  }
+  at::Tensor out = torch::empty({x.size(0), x.size(1)}, x.options());
+  for (const auto& [t, rows] : rows_by_t) {
+    at::Tensor index = torch::tensor(rows, torch::kLong);
+    std::vector<int> prompts;
+    prompts.reserve(rows.size());
+    for (int64_t r : rows) prompts.push_back(prompt_of_row[r]);
+    auto v = generator_.Velocity(x.index_select(0, index), t, memory, prompts);
+    if (!v.ok()) return v.status();
+    out.index_copy_(0, index, v->velocity);
+  }
+  return out;
+}
+
 void VelocityBatcher::RunBatch(std::vector<std::shared_ptr<Job>>& jobs) {
   // Drop jobs whose call is already over: they must not use the model.
   std::vector<std::shared_ptr<Job>> live;
@@ -158,12 +187,7 @@ void VelocityBatcher::RunBatch(std::vector<std::shared_ptr<Job>>& jobs) {
     for (int p : job->prompt_of_row) prompts.push_back(p + offset);
     times.insert(times.end(), job->prompt_of_row.size(), job->t);
   }
-  absl::StatusOr<model::VelocityOutput> out;
-  try {
-    out = generator_.VelocityPerRowTime(torch::cat(xs, 0), times, merged, prompts);
-  } catch (const c10::Error& e) {
-    out = absl::InternalError(absl::StrCat("sampler: batch forward failed: ", e.what_without_backtrace()));
-  }
+  absl::StatusOr<at::Tensor> out = Forward(torch::cat(xs, 0), times, merged, prompts);
   if (batch_rows_) batch_rows_->Observe(static_cast<double>(prompts.size()));
   if (batch_jobs_) batch_jobs_->Observe(static_cast<double>(live.size()));
   int64_t offset = 0;
@@ -171,7 +195,7 @@ void VelocityBatcher::RunBatch(std::vector<std::shared_ptr<Job>>& jobs) {
     const int64_t n = job->x.size(0);
     std::lock_guard<std::mutex> lock(job->mu);
     if (out.ok()) {
-      job->result = out->velocity.narrow(0, offset, n).contiguous();
+      job->result = out->narrow(0, offset, n).contiguous();
     } else {
       job->result = out.status();
     }

@@ -66,6 +66,9 @@ class VelocityBatcher {
   struct Job;
   void WorkerLoop();
   void RunBatch(std::vector<std::shared_ptr<Job>>& jobs);
+  absl::StatusOr<at::Tensor> Forward(const at::Tensor& x, const std::vector<float>& t_of_row,
+                                     const model::CachedMemory& memory,
+                                     const std::vector<int>& prompt_of_row);
 
   const model::GraspGenerator& generator_;
   BatcherOptions options_;

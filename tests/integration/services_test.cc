@@ -9,6 +9,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "common/testing/service_process.h"
+#include "tests/integration/cluster.h"
 #include "gateway.grpc.pb.h"
 #include "gmock/gmock.h"
 #include "grpc/reflection/v1alpha/reflection.grpc.pb.h"
@@ -20,78 +21,41 @@ namespace negrasp {
 namespace {
 
 using ::testing::HasSubstr;
+using testing::ChannelTo;
 using testing::ServiceProcess;
-
-std::unique_ptr<ServiceProcess> MustStart(const std::string& binary,
-                                          std::vector<std::string> args = {}) {
-  auto process = ServiceProcess::Start(binary, args);
-  EXPECT_TRUE(process.ok()) << process.status();
-  if (!process.ok()) return nullptr;
-  absl::Status serving = (*process)->WaitServing(std::chrono::seconds(120));
-  EXPECT_TRUE(serving.ok()) << binary << ": " << serving;
-  return std::move(*process);
-}
-
-std::shared_ptr<grpc::Channel> ChannelTo(const ServiceProcess& p) {
-  grpc::ChannelArguments args;
-  args.SetMaxSendMessageSize(64 << 20);
-  args.SetMaxReceiveMessageSize(64 << 20);
-  return grpc::CreateCustomChannel(p.address(), grpc::InsecureChannelCredentials(), args);
-}
 
 void SetDeadline(grpc::ClientContext* ctx, std::chrono::milliseconds ms) {
   ctx->set_deadline(std::chrono::system_clock::now() + ms);
 }
 
-// The sampler runs the tiny model shipped with the tests' data when present, else its default.
-std::vector<std::string> SamplerArgs() { return {"--intra_op_threads=1"}; }
-
 class ServicesTest : public ::testing::Test {
  protected:
   void StartAll(int sampler_replicas = 1, std::vector<std::string> gateway_args = {}) {
-    parser_ = MustStart("negrasp-parser");
-    grounding_ = MustStart("negrasp-grounding");
-    for (int i = 0; i < sampler_replicas; ++i) samplers_.push_back(MustStart("negrasp-sampler", SamplerArgs()));
-    physics_ = MustStart("negrasp-physics");
-    ASSERT_TRUE(parser_ && grounding_ && physics_);
-    std::vector<std::string> sampler_addresses;
-    for (auto& s : samplers_) {
-      ASSERT_TRUE(s);
-      sampler_addresses.push_back(s->address());
-    }
-    std::vector<std::string> args = {"--parser=" + parser_->address(),
-                                     "--grounding=" + grounding_->address(),
-                                     "--sampler=" + absl::StrJoin(sampler_addresses, ","),
-                                     "--physics=" + physics_->address()};
-    args.insert(args.end(), gateway_args.begin(), gateway_args.end());
-    gateway_ = MustStart("negrasp-gateway", args);
-    ASSERT_TRUE(gateway_);
-    stub_ = v1::GraspGateway::NewStub(ChannelTo(*gateway_));
+    testing::ClusterOptions options;
+    options.sampler_replicas = sampler_replicas;
+    options.gateway_args = std::move(gateway_args);
+    absl::Status started = cluster_.Start(options);
+    ASSERT_TRUE(started.ok()) << started;
+    stub_ = cluster_.GatewayStub();
   }
-
   static v1::GraspRequest MugRequest() {
-    v1::GraspRequest r;
+    v1::GraspRequest r = testing::LocalCluster::MugRequest(/*particles=*/8, /*steps=*/10);
     r.set_request_id("it-1");
-    r.set_instruction("Grasp the mug by the body but never touch the handle");
-    r.mutable_object()->set_category("mug");
-    r.set_example_seed(3);
-    r.mutable_steering()->set_seed(7);
     return r;
   }
 
-  std::unique_ptr<ServiceProcess> parser_, grounding_, physics_, gateway_;
-  std::vector<std::unique_ptr<ServiceProcess>> samplers_;
+  testing::LocalCluster cluster_;
   std::unique_ptr<v1::GraspGateway::Stub> stub_;
 };
 
 TEST_F(ServicesTest, EveryServiceServesHealthReflectionAndMetrics) {
   StartAll();
   const std::vector<std::pair<ServiceProcess*, std::string>> services = {
-      {gateway_.get(), "negrasp.v1.GraspGateway"},
-      {parser_.get(), "negrasp.v1.InstructionParser"},
-      {grounding_.get(), "negrasp.v1.PartGrounding"},
-      {samplers_[0].get(), "negrasp.v1.GraspSampler"},
-      {physics_.get(), "negrasp.v1.PhysicsValidator"}};
+      {&cluster_.gateway(), "negrasp.v1.GraspGateway"},
+      {&cluster_.parser(), "negrasp.v1.InstructionParser"},
+      {&cluster_.grounding(), "negrasp.v1.PartGrounding"},
+      {&cluster_.sampler(), "negrasp.v1.GraspSampler"},
+      {&cluster_.physics(), "negrasp.v1.PhysicsValidator"}};
   for (const auto& [process, name] : services) {
     // Per-service health status.
     EXPECT_TRUE(process->WaitServing(std::chrono::seconds(5), name).ok()) << name;
@@ -111,8 +75,8 @@ TEST_F(ServicesTest, EveryServiceServesHealthReflectionAndMetrics) {
     EXPECT_THAT(listed, ::testing::Contains(name));
     EXPECT_TRUE(stream->Finish().ok());
     // /metrics shows the request counter, with the health and reflection calls just made.
-    auto metrics = testing::HttpGet(absl::StrCat("http://127.0.0.1:", process->metrics_port(),
-                                                 "/metrics"));
+    auto metrics =
+        testing::HttpGet(absl::StrCat("http://127.0.0.1:", process->metrics_port(), "/metrics"));
     ASSERT_TRUE(metrics.ok()) << metrics.status();
     EXPECT_THAT(*metrics, HasSubstr("negrasp_rpc_requests_total{"));
     EXPECT_THAT(*metrics, HasSubstr("method=\"/grpc.health.v1.Health/Check\""));
@@ -152,7 +116,7 @@ TEST_F(ServicesTest, BadInputGetsInvalidArgumentNamingTheField) {
   }
   // An empty cloud straight at the sampler, and a wrong-length pose at physics.
   {
-    auto sampler = v1::GraspSampler::NewStub(ChannelTo(*samplers_[0]));
+    auto sampler = v1::GraspSampler::NewStub(ChannelTo(cluster_.sampler()));
     grpc::ClientContext ctx;
     SetDeadline(&ctx, std::chrono::seconds(10));
     v1::SampleRequest request;
@@ -163,7 +127,7 @@ TEST_F(ServicesTest, BadInputGetsInvalidArgumentNamingTheField) {
     EXPECT_THAT(s.error_message(), HasSubstr("points"));
   }
   {
-    auto physics = v1::PhysicsValidator::NewStub(ChannelTo(*physics_));
+    auto physics = v1::PhysicsValidator::NewStub(ChannelTo(cluster_.physics()));
     grpc::ClientContext ctx;
     SetDeadline(&ctx, std::chrono::seconds(10));
     v1::ValidateRequest request;
@@ -231,7 +195,7 @@ TEST_F(ServicesTest, ShortDeadlinePropagatesAsDeadlineExceeded) {
   // The sampler saw the propagated deadline and stopped: its log records DEADLINE_EXCEEDED or
   // CANCELLED for Sample rather than finishing the whole 256 x 200 run.
   std::this_thread::sleep_for(std::chrono::seconds(2));
-  const std::string log = samplers_[0]->ReadLog();
+  const std::string log = cluster_.sampler().ReadLog();
   EXPECT_TRUE(log.find("\"code\":\"DEADLINE_EXCEEDED\"") != std::string::npos ||
               log.find("\"code\":\"CANCELLED\"") != std::string::npos)
       << log;
@@ -250,21 +214,18 @@ TEST_F(ServicesTest, SigtermDrainsInFlightCallAndExitsZero) {
     status = stub_->Grasp(&ctx, request, &response);
   });
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const int gateway_exit = gateway_->Terminate(std::chrono::seconds(60));
+  const int gateway_exit = cluster_.gateway().Terminate(std::chrono::seconds(60));
   call.join();
   EXPECT_TRUE(status.ok()) << status.error_message();
   EXPECT_EQ(gateway_exit, 0);
-  EXPECT_THAT(gateway_->ReadLog(), HasSubstr("\"event\":\"draining\""));
+  EXPECT_THAT(cluster_.gateway().ReadLog(), HasSubstr("\"event\":\"draining\""));
 }
 
 TEST_F(ServicesTest, RoundRobinUsesBothReplicasAndSurvivesOneDying) {
   StartAll(/*sampler_replicas=*/2);
   auto sample_count = [](const ServiceProcess& p) {
-    auto metrics = testing::HttpGet(absl::StrCat("http://127.0.0.1:", p.metrics_port(), "/metrics"));
-    if (!metrics.ok()) return -1.0;
-    const std::string key = "method=\"/negrasp.v1.GraspSampler/Sample\",service=\"sampler\"} ";
-    const size_t at = metrics->find(key);
-    return at == std::string::npos ? 0.0 : std::stod(metrics->substr(at + key.size()));
+    return testing::ScrapeSample(
+        p, "negrasp_rpc_requests_total{code=\"OK\",method=\"/negrasp.v1.GraspSampler/Sample\"");
   };
   auto grasp = [&] {
     grpc::ClientContext ctx;
@@ -279,9 +240,9 @@ TEST_F(ServicesTest, RoundRobinUsesBothReplicasAndSurvivesOneDying) {
     grpc::Status s = grasp();
     EXPECT_TRUE(s.ok()) << s.error_message();
   }
-  EXPECT_GT(sample_count(*samplers_[0]), 0);
-  EXPECT_GT(sample_count(*samplers_[1]), 0);
-  samplers_[0]->Kill();
+  EXPECT_GT(sample_count(cluster_.sampler(0)), 0);
+  EXPECT_GT(sample_count(cluster_.sampler(1)), 0);
+  cluster_.sampler(0).Kill();
   for (int i = 0; i < 4; ++i) {
     grpc::Status s = grasp();
     EXPECT_TRUE(s.ok()) << "after one replica died: " << s.error_message();
