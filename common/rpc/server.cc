@@ -8,7 +8,6 @@
 #include <grpcpp/security/server_credentials.h>
 #include <grpcpp/support/server_interceptor.h>
 #include <prometheus/counter.h>
-#include <prometheus/exposer.h>
 #include <prometheus/gauge.h>
 #include <prometheus/histogram.h>
 #include <prometheus/registry.h>
@@ -25,6 +24,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
+#include "common/rpc/metrics_http.h"
 #include "nlohmann/json.hpp"
 
 ABSL_FLAG(std::string, listen, "127.0.0.1:0", "gRPC listen address (port 0 = pick a free port)");
@@ -193,7 +193,7 @@ struct ServiceHost::Impl {
   std::vector<std::pair<grpc::Service*, std::string>> services;
   std::unique_ptr<grpc::Server> server;
   std::shared_ptr<prometheus::Registry> registry = std::make_shared<prometheus::Registry>();
-  std::unique_ptr<prometheus::Exposer> exposer;
+  std::unique_ptr<MetricsHttpServer> exposer;
   RpcMetrics rpc_metrics{};
   std::atomic<int> inflight{0};
   prometheus::Counter* rejected_overload = nullptr;
@@ -299,16 +299,12 @@ absl::Status ServiceHost::Start() {
   SetServing(false);
 
   if (!options_.metrics_listen.empty()) {
-    try {
-      impl_->exposer = std::make_unique<prometheus::Exposer>(options_.metrics_listen);
-      impl_->exposer->RegisterCollectable(impl_->registry);
-      const auto ports = impl_->exposer->GetListeningPorts();
-      metrics_port_ = ports.empty() ? 0 : ports.front();
-    } catch (const std::exception& e) {
-      return absl::UnavailableError(absl::StrCat(options_.service_name,
-                                                 ": cannot serve metrics on ",
-                                                 options_.metrics_listen, ": ", e.what()));
+    impl_->exposer = std::make_unique<MetricsHttpServer>(impl_->registry);
+    if (absl::Status s = impl_->exposer->Start(options_.metrics_listen); !s.ok()) {
+      return absl::UnavailableError(
+          absl::StrCat(options_.service_name, ": cannot serve metrics: ", s.message()));
     }
+    metrics_port_ = impl_->exposer->port();
   }
 
   if (!options_.port_file.empty()) {
