@@ -11,9 +11,10 @@ GatewayTest (integration, loopback only): starts the real negrasp-gateway on eph
   intact), the client-side deadline, GraspStream (one response per request, matched by
   request_id), the bearer token (none / wrong -> UNAUTHENTICATED, right -> admitted) and TLS
   (verified against a test CA; plaintext refused); the gateway drains and exits 0 on SIGTERM.
-EndToEndTest (integration): when all five service binaries are built, starts them all and
-  requires a real grasp of the example mug with physics validation: pose sizes 3 + 3 + 22,
-  contacts, stages, a physics verdict. Skipped (and says why) while a binary is missing.
+EndToEndTest (integration): when all five service binaries are built and models/small holds a
+  checkpoint, starts them all and requires a real grasp of the example mug with physics
+  validation: pose sizes 3 + 3 + 22, contacts, the handle as forbidden part, stages, a physics
+  verdict. Skipped (and says why) while a binary or the model is missing.
 
   client_test.py --bin build/bin --python_dir build/python [unittest args, e.g. RequestTest]
 """
@@ -291,6 +292,11 @@ class EndToEndTest(unittest.TestCase):
                    if not os.access(os.path.join(ARGS.bin, f"negrasp-{s}"), os.X_OK)]
         if missing:
             self.skipTest(f"not built: {', '.join(missing)}")
+        # The services' default --model_dir from build/bin is <source>/models/small.
+        model = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "models",
+                             "small", "config.json")
+        if not os.path.exists(model):
+            self.skipTest(f"no trained model at {os.path.normpath(model)}")
         from negrasp_client import GraspClient, summarize
         with tempfile.TemporaryDirectory() as tmp:
             procs, targets = [], {}
