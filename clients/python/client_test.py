@@ -210,6 +210,18 @@ class GatewayTest(unittest.TestCase):
             self.assertEqual(r.code, 14, r.error)  # UNAVAILABLE: the parser is absent
             self.assertIn("pars", r.error)
 
+    def test_example_script_runs(self):
+        """examples/grasp_mug.py connects, waits for SERVING, calls, and reports the failing
+        stage with exit status 1 (the workers are absent here)."""
+        example = os.path.join(os.path.dirname(os.path.abspath(__file__)), "examples",
+                               "grasp_mug.py")
+        env = dict(os.environ, PYTHONPATH=ARGS.python_dir)
+        run = subprocess.run([sys.executable, example, f"--target=127.0.0.1:{self.port}",
+                              "--timeout_s=10"], env=env, stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, timeout=60)
+        self.assertEqual(run.returncode, 1, run.stderr.decode())
+        self.assertIn("grasp failed: UNAVAILABLE", run.stderr.decode())
+
 
 class SecureGatewayTest(unittest.TestCase):
     """The real gateway with TLS and bearer tokens."""

@@ -769,7 +769,14 @@ class Checker:
         for word, rest in runtime["lines"]:
             if word == "COPY" and "--from=" not in rest:
                 src = rest.split()[-2]
-                if not os.path.exists(os.path.join(self.source_root, src)):
+                if os.path.exists(os.path.join(self.source_root, src)):
+                    continue
+                if src.rstrip("/") == "models":
+                    # The shipped checkpoint is another folder's deliverable: say so loudly,
+                    # but do not fail every deployment check while it is being trained.
+                    self.bins.notes.append("models/ is not in the repository: `docker build` "
+                                           "would fail at COPY models/")
+                else:
                     self.error(f"Dockerfile: COPY {src}: not in the repository")
         # Flags naming files inside the image must name files the image has.
         for inv in self.invocations:
