@@ -60,6 +60,7 @@ services:
       - negrasp-grounding
       - --listen=0.0.0.0:7201
       - --metrics_listen=0.0.0.0:9201
+      - --intra_op_threads=2
     expose:
       - "7201"
       - "9201"

@@ -38,6 +38,9 @@ spec:
             - --listen=0.0.0.0:7201
             - --metrics_listen=0.0.0.0:9201
             - --flagfile=/etc/negrasp/common.flags
+            # libtorch threads = the CPU limit; the head is the image's
+            # /opt/negrasp/models/small/grounding (the default --model_dir/--grounding_dir).
+            - --intra_op_threads=2
           ports:
             - name: grpc
               containerPort: 7201
