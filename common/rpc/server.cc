@@ -284,9 +284,9 @@ absl::Status ServiceHost::Start() {
   builder.AddChannelArgument(GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10000);
   // Clients re-resolve DNS (headless Services) only when a connection closes: cap connection
   // age so replicas added by an autoscaler start receiving calls within about a minute, and let
-  // in-flight calls finish during the grace period.
+  // in-flight calls (long batch streams included) finish during a generous grace period.
   builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_MS, 60000);
-  builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_GRACE_MS, 30000);
+  builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_GRACE_MS, 600000);
   grpc::ResourceQuota quota(options_.service_name);
   quota.SetMaxThreads(options_.max_threads);
   builder.SetResourceQuota(quota);
