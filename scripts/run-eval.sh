@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The whole synthetic NegGrasp test split end to end, with physics: generates data/small when it
+# is missing, starts the services (shipped model), runs the paper's rows through the gateway and
+# writes out/eval/report.md, results.json, predictions/ and the plots.
+#
+#   scripts/run-eval.sh [--limit N] [--methods single,bon,cfg,smc,full] [--sweeps] [extra negrasp-eval flags]
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+cd "$here"
+[ -x build/bin/negrasp-eval ] || bash scripts/build.sh
+if [ ! -f data/small/manifest.json ]; then
+  build/bin/negrasp-gen-dataset --size small --out data/small --seed 0
+fi
+trap 'bash scripts/negrasp-local.sh down >/dev/null 2>&1 || true' EXIT
+bash scripts/negrasp-local.sh up
+start=$(date +%s)
+build/bin/negrasp-eval all --dataset=data/small --target=127.0.0.1:7000 --out=out/eval "$@"
+echo "run-eval: wall time $(( $(date +%s) - start )) s; report in out/eval/report.md"
