@@ -132,7 +132,8 @@ class ShadowHandModel {
   ShadowHandModel(const ShadowHandModel&) = delete;
   ShadowHandModel& operator=(const ShadowHandModel&) = delete;
 
-  // --- torch path (float32 or float64; CPU or CUDA; follows the pose's dtype/device) ---
+  // --- torch path (float32 or float64; results follow the pose's dtype and device; tested on
+  // the CPU only: the installed libtorch has no CUDA libraries) ---
   // pose [B, 28] -> [B, 17, 4, 4] link frames in the object frame. Differentiable in the pose.
   at::Tensor LinkTransforms(const at::Tensor& pose) const;
   // pose [B, 28] -> [B, P, 3] hand surface points in the object frame. Differentiable.
