@@ -3,20 +3,11 @@
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/security/credentials.h>
 
-#include <fstream>
-#include <sstream>
 
 #include "absl/strings/str_cat.h"
+#include "common/rpc/files.h"
 
 namespace negrasp::rpc {
-namespace {
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-}  // namespace
 
 std::string NormalizeTarget(const std::string& target) {
   if (target.find("://") != std::string::npos || target.rfind("dns:", 0) == 0 ||
@@ -54,10 +45,10 @@ std::shared_ptr<grpc::Channel> MakeChannel(const std::string& target,
   std::shared_ptr<grpc::ChannelCredentials> creds;
   if (!options.ca_file.empty()) {
     grpc::SslCredentialsOptions ssl;
-    ssl.pem_root_certs = ReadFile(options.ca_file);
+    ssl.pem_root_certs = ReadTextFile(options.ca_file);
     if (!options.cert_file.empty()) {
-      ssl.pem_cert_chain = ReadFile(options.cert_file);
-      ssl.pem_private_key = ReadFile(options.key_file);
+      ssl.pem_cert_chain = ReadTextFile(options.cert_file);
+      ssl.pem_private_key = ReadTextFile(options.key_file);
     }
     creds = grpc::SslCredentials(ssl);
   } else {

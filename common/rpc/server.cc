@@ -21,9 +21,11 @@
 #include <sstream>
 
 #include "absl/flags/flag.h"
+#include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
+#include "common/rpc/files.h"
 #include "common/rpc/metrics_http.h"
 #include "nlohmann/json.hpp"
 
@@ -55,22 +57,9 @@ void OnSignal(int) {
 }
 
 std::string CodeName(grpc::StatusCode code) {
-  static const char* const kNames[] = {
-      "OK",        "CANCELLED",        "UNKNOWN",           "INVALID_ARGUMENT",
-      "DEADLINE_EXCEEDED", "NOT_FOUND", "ALREADY_EXISTS",   "PERMISSION_DENIED",
-      "RESOURCE_EXHAUSTED", "FAILED_PRECONDITION", "ABORTED", "OUT_OF_RANGE",
-      "UNIMPLEMENTED", "INTERNAL",     "UNAVAILABLE",       "DATA_LOSS",
-      "UNAUTHENTICATED"};
-  const int c = static_cast<int>(code);
-  return (c >= 0 && c <= 16) ? kNames[c] : absl::StrCat("CODE_", c);
+  return absl::StatusCodeToString(static_cast<absl::StatusCode>(code));
 }
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // Shared metric families of the scaffold.
 struct RpcMetrics {
@@ -254,8 +243,8 @@ absl::Status ServiceHost::Start() {
         options_.tls.client_ca_file.empty()
             ? GRPC_SSL_DONT_REQUEST_CLIENT_CERTIFICATE
             : GRPC_SSL_REQUEST_AND_REQUIRE_CLIENT_CERTIFICATE_AND_VERIFY);
-    const std::string cert = ReadFile(options_.tls.cert_file);
-    const std::string key = ReadFile(options_.tls.key_file);
+    const std::string cert = ReadTextFile(options_.tls.cert_file);
+    const std::string key = ReadTextFile(options_.tls.key_file);
     if (cert.empty() || key.empty()) {
       return absl::InvalidArgumentError(
           absl::StrCat("tls: cannot read --tls_cert '", options_.tls.cert_file,
@@ -263,7 +252,7 @@ absl::Status ServiceHost::Start() {
     }
     ssl.pem_key_cert_pairs.push_back({key, cert});
     if (!options_.tls.client_ca_file.empty()) {
-      ssl.pem_root_certs = ReadFile(options_.tls.client_ca_file);
+      ssl.pem_root_certs = ReadTextFile(options_.tls.client_ca_file);
       if (ssl.pem_root_certs.empty()) {
         return absl::InvalidArgumentError(absl::StrCat("tls: cannot read --tls_client_ca '",
                                                        options_.tls.client_ca_file, "'"));

@@ -4,3 +4,8 @@ negrasp_library(NAME negrasp_sampler_lib
        negrasp_geometry negrasp_status prometheus-cpp::core ${TORCH_LIBRARIES})
 negrasp_executable(NAME negrasp-sampler SOURCES main.cc
   DEPS negrasp_sampler_lib absl::flags absl::flags_parse absl::flags_usage)
+negrasp_benchmark(NAME sampler_bench SOURCES sampler_bench.cc
+  DEPS negrasp_sampler_lib negrasp_objects negrasp_convert absl::flags absl::flags_parse
+       absl::str_format)
+negrasp_test(NAME sampler_service_test SOURCES sampler_service_test.cc TIMEOUT 300
+  DEPS negrasp_sampler_lib negrasp_objects negrasp_convert negrasp_testing)

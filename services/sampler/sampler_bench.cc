@@ -1,0 +1,207 @@
+// sampler_bench: figures for the steered sampler (issue: steered particle sampler, "Benchmarks").
+//
+// Prints, on the configured number of intra-op threads (default 2):
+//  1. the machine's fp32 matmul rate (1024^3 torch::mm), measured in the same run;
+//  2. per-request latency p50/p90 for the tiny, small and paper models, N 16, S 25, in every
+//     mode, with the request's FLOPs (analytic, from the model's shape and the rows the sampler
+//     actually evaluated), the achieved GFLOP/s and p50 / (FLOPs / matmul rate), the DESIGN.md
+//     section 9 target ratio (<= 1.5 for small, full);
+//  3. throughput at concurrency 1, 2, 4, 8 with and without cross-request batching (small, full).
+// The small model is the shipped checkpoint (models/small) when present, otherwise an untrained
+// one of the same shape (the arithmetic is the same; the untrained velocity is zero).
+//
+//   sampler_bench [--threads=2] [--requests=6] [--paper_requests=1] [--model_dir=models/small]
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <thread>
+
+#include "absl/flags/flag.h"
+#include "absl/flags/parse.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_split.h"
+#include "common/convert/convert.h"
+#include "common/model/grasp_generator.h"
+#include "common/objects/objects.h"
+#include "services/sampler/sampler_service.h"
+#include "services/sampler/velocity_batcher.h"
+
+ABSL_FLAG(int, threads, 2, "intra-op threads");
+ABSL_FLAG(int, requests, 6, "requests per (model, mode) for tiny and small");
+ABSL_FLAG(int, paper_requests, 1, "requests per mode for the paper model (slow on a CPU)");
+ABSL_FLAG(std::string, model_dir, "models/small", "shipped small checkpoint");
+ABSL_FLAG(std::string, models, "tiny,small,paper", "which models to run");
+
+namespace {
+
+using namespace negrasp;
+using Clock = std::chrono::steady_clock;
+
+double MatmulGflops() {
+  torch::manual_seed(0);
+  auto a = torch::randn({1024, 1024}), b = torch::randn({1024, 1024});
+  (void)torch::mm(a, b);  // warm-up
+  const int reps = 10;
+  const auto t0 = Clock::now();
+  for (int i = 0; i < reps; ++i) (void)torch::mm(a, b);
+  const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return 2.0 * 1024 * 1024 * 1024 * reps / s / 1e9;
+}
+
+// Multiply-adds x 2 of one particle row through the DiT (9 tokens; memory of L tokens).
+double RowFlops(const model::ModelConfig& c, int memory_tokens) {
+  const double W = c.width, r = c.mlp_ratio, L = memory_tokens;
+  const double per_block = (108 + 36 * r) * W * W + (324 + 36 * L) * W;
+  return per_block * c.depth;
+}
+
+// Once per request and prompt: every block's memory keys and values.
+double MemoryFlops(const model::ModelConfig& c, int memory_tokens) {
+  return 4.0 * memory_tokens * c.width * c.width * c.depth;
+}
+
+struct Stats {
+  double p50 = 0, p90 = 0, rows = 0, flops = 0;
+};
+
+v1::SampleRequest MugRequest(v1::SteeringMode mode, uint64_t seed) {
+  auto mug = objects::MakeObject("mug", 3);
+  geometry::PointCloud cloud = objects::SampleObjectPoints(*mug, 2048, 4);
+  v1::SampleRequest r;
+  convert::CloudToProto(cloud, r.mutable_points());
+  r.set_prompt_a("Grasp the mug by the body.");
+  r.set_prompt_b("Grasp the mug by the handle");
+  for (int i = 0; i < static_cast<int>(cloud.labels.size()); ++i) {
+    if (cloud.part_names[cloud.labels[i]] == "mug_handle") r.add_forbidden_indices(i);
+  }
+  r.mutable_steering()->set_mode(mode);
+  r.mutable_steering()->set_seed(seed);
+  return r;
+}
+
+Stats Measure(sampler::SamplerService& service, const model::ModelConfig& config,
+              v1::SteeringMode mode, int requests) {
+  std::vector<double> latency;
+  double rows = 0;
+  const int memory_tokens = config.point.num_patches + config.text.max_tokens;
+  for (int i = 0; i < requests + 1; ++i) {
+    v1::SampleRequest request = MugRequest(mode, 100 + i);
+    v1::SampleResponse response;
+    const auto t0 = Clock::now();
+    absl::Status s = service.Run(request, nullptr, &response);
+    const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (!s.ok()) {
+      std::cerr << "request failed: " << s << "\n";
+      std::exit(1);
+    }
+    if (i == 0) continue;  // warm-up
+    latency.push_back(dt);
+    const auto& d = response.diagnostics();
+    // Prompt A runs every particle at every step (unique_particles has one entry per step);
+    // prompt B runs the gated rows (prompt_b_rows); one more pass reads the final link logits.
+    const int rows_a = response.particles_size() * d.unique_particles_size();
+    rows += rows_a + d.prompt_b_rows() + response.particles_size();
+  }
+  std::sort(latency.begin(), latency.end());
+  Stats st;
+  st.p50 = latency[latency.size() / 2];
+  st.p90 = latency[std::min(latency.size() - 1, static_cast<size_t>(0.9 * latency.size()))];
+  st.rows = rows / requests;
+  const int prompts = mode == v1::STEERING_MODE_BON || mode == v1::STEERING_MODE_SINGLE ? 1 : 2;
+  st.flops = st.rows * RowFlops(config, memory_tokens) + prompts * MemoryFlops(config, memory_tokens);
+  return st;
+}
+
+std::unique_ptr<model::GraspGenerator> MakeGenerator(const std::string& preset) {
+  if (preset == "small") {
+    auto loaded = model::GraspGenerator::Load(absl::GetFlag(FLAGS_model_dir));
+    if (loaded.ok()) {
+      std::cout << "small: shipped checkpoint " << absl::GetFlag(FLAGS_model_dir) << "\n";
+      return std::move(*loaded);
+    }
+    std::cout << "small: no checkpoint (" << loaded.status() << "), untrained model of the same shape\n";
+  }
+  auto config = model::ModelConfig::Preset(preset);
+  if (!config.ok()) {
+    std::cerr << config.status() << "\n";
+    std::exit(1);
+  }
+  model::Tokenizer tokenizer = model::Tokenizer::Build(
+      {"grasp the mug by the body", "grasp the mug by the handle", "hold lift use hand over"});
+  auto gen = model::GraspGenerator::Create(*config, tokenizer, model::StateStats::Identity());
+  if (!gen.ok()) {
+    std::cerr << gen.status() << "\n";
+    std::exit(1);
+  }
+  return std::move(*gen);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  absl::ParseCommandLine(argc, argv);
+  torch::set_num_threads(absl::GetFlag(FLAGS_threads));
+  const double matmul = MatmulGflops();
+  std::cout << absl::StrFormat("fp32 matmul 1024^3 on %d threads: %.1f GFLOP/s\n\n",
+                               absl::GetFlag(FLAGS_threads), matmul);
+  const std::vector<std::pair<std::string, v1::SteeringMode>> modes = {
+      {"single", v1::STEERING_MODE_SINGLE}, {"bon", v1::STEERING_MODE_BON},
+      {"cfg", v1::STEERING_MODE_CFG},       {"smc", v1::STEERING_MODE_SMC},
+      {"full", v1::STEERING_MODE_FULL}};
+  std::cout << "model  params     mode    p50_ms   p90_ms   rows   GFLOP/req  GFLOP/s  p50/(FLOPs/matmul)\n";
+  for (absl::string_view preset_view : absl::StrSplit(absl::GetFlag(FLAGS_models), ',')) {
+    const std::string preset(preset_view);
+    auto generator = MakeGenerator(preset);
+    const model::ModelConfig config = generator->config();
+    const int64_t params = generator->NumParameters();
+    sampler::SamplerService service(nullptr, nullptr);
+    service.SetModel(std::move(generator), preset, sampler::BatcherOptions{});
+    const int n = preset == "paper" ? absl::GetFlag(FLAGS_paper_requests) : absl::GetFlag(FLAGS_requests);
+    for (const auto& [name, mode] : modes) {
+      if (preset == "paper" && name != "bon" && name != "full") continue;
+      Stats st = Measure(service, config, mode, n);
+      const double bound_s = st.flops / (matmul * 1e9);
+      std::cout << absl::StrFormat("%-6s %9.2fM %-7s %8.1f %8.1f %6.0f %10.2f %8.1f %8.2f\n",
+                                   preset, params / 1e6, name, 1e3 * st.p50, 1e3 * st.p90,
+                                   st.rows, st.flops / 1e9, st.flops / 1e9 / st.p50,
+                                   st.p50 / bound_s);
+    }
+  }
+  // Throughput with and without cross-request batching.
+  std::cout << "\nthroughput, small, full, N 16, S 25\nbatching  concurrency  requests/s  mean_latency_ms\n";
+  for (bool batching : {false, true}) {
+    auto generator = MakeGenerator("small");
+    sampler::SamplerService service(nullptr, nullptr);
+    sampler::BatcherOptions options;
+    options.enabled = batching;
+    service.SetModel(std::move(generator), "small", options);
+    for (int concurrency : {1, 2, 4, 8}) {
+      const int total = std::max(4, 2 * concurrency);
+      std::atomic<int> next{0};
+      std::atomic<double> latency_sum{0};
+      const auto t0 = Clock::now();
+      std::vector<std::thread> threads;
+      for (int w = 0; w < concurrency; ++w) {
+        threads.emplace_back([&] {
+          for (int i = next++; i < total; i = next++) {
+            v1::SampleRequest request = MugRequest(v1::STEERING_MODE_FULL, 500 + i);
+            v1::SampleResponse response;
+            const auto s0 = Clock::now();
+            (void)service.Run(request, nullptr, &response);
+            const double dt = std::chrono::duration<double>(Clock::now() - s0).count();
+            double cur = latency_sum.load();
+            while (!latency_sum.compare_exchange_weak(cur, cur + dt)) {
+            }
+          }
+        });
+      }
+      for (auto& t : threads) t.join();
+      const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+      std::cout << absl::StrFormat("%-9s %11d %11.2f %16.1f\n", batching ? "on" : "off",
+                                   concurrency, total / wall, 1e3 * latency_sum.load() / total);
+    }
+  }
+  return 0;
+}
