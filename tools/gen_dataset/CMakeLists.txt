@@ -12,7 +12,13 @@ if(TARGET negrasp_hand_object AND TARGET negrasp_objects)
     DEPS negrasp_neggrasp_builder negrasp_hand_object negrasp_hand_kinematics negrasp_objects
          negrasp_geometry negrasp_ontology nlohmann_json::nlohmann_json absl::strings
          absl::str_format)
-  negrasp_executable(NAME negrasp-gen-dataset SOURCES main.cc DEPS negrasp_gen_dataset)
+  # The ODE stability test as the synthesiser's filter and as an audit of existing datasets.
+  negrasp_library(NAME negrasp_gen_physics
+    SOURCES physics_check.cc
+    DEPS negrasp_gen_dataset negrasp_physics negrasp_objects negrasp_dataset
+         nlohmann_json::nlohmann_json absl::strings absl::str_format)
+  negrasp_executable(NAME negrasp-gen-dataset SOURCES main.cc
+    DEPS negrasp_gen_dataset negrasp_gen_physics)
   find_package(ZLIB)
   if(ZLIB_FOUND)
     negrasp_executable(NAME negrasp-render-grasps SOURCES render_grasps.cc
@@ -20,4 +26,6 @@ if(TARGET negrasp_hand_object AND TARGET negrasp_objects)
   endif()
   negrasp_test(NAME real_data_test SOURCES real_data_test.cc DEPS negrasp_gen_dataset)
   negrasp_test(NAME generate_test SOURCES generate_test.cc DEPS negrasp_gen_dataset TIMEOUT 120)
+  negrasp_test(NAME physics_check_test SOURCES physics_check_test.cc
+    DEPS negrasp_gen_physics negrasp_physics_testing TIMEOUT 120)
 endif()

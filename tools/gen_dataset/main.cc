@@ -3,7 +3,15 @@
 //
 //   negrasp-gen-dataset --size tiny|small|full --out DIR [--seed S]
 //                       [--train N] [--test N] [--grasps N] [--opposition X]
-//   (--opposition X keeps only grasps with two contact normals n_i · n_j < −X; default off)
+//                       [--physics on|off]
+//   (--opposition X keeps only grasps with two contact normals n_i · n_j < −X; default off;
+//    --physics on, the default, keeps only grasps that pass the ODE stability test of
+//    common/physics, DexGraspNet's protocol; off reproduces data/tiny and data/small)
+//   negrasp-gen-dataset --validate-existing DIR [--out REPORT.json] [--every N] [--batch N]
+//                       [--criterion contact|displacement]
+//   --physics-penetration-mm X (both modes): the protocol's initial-penetration gate, default 1
+//                       (regenerates each object's mesh and runs the physics test on its
+//                       grasps: stable share per category, per-pose time, reasons)
 //   negrasp-gen-dataset --stats DIR
 //   negrasp-gen-dataset --convert-oakbase OAKBASE_DIR [--dexgys JSON]... [--test-ids FILE]
 //                       --out DIR   (real OakInk objects + DexGYSNet grasps, NegGrasp on top)
@@ -24,6 +32,7 @@
 #include "nlohmann/json.hpp"
 #include "tools/gen_dataset/dataset_stats.h"
 #include "tools/gen_dataset/generate.h"
+#include "tools/gen_dataset/physics_check.h"
 #include "tools/gen_dataset/real_data.h"
 
 namespace {
@@ -31,7 +40,10 @@ namespace {
 int Usage() {
   std::cerr << "usage: negrasp-gen-dataset --size tiny|small|full --out DIR [--seed S]\n"
                "                           [--train N] [--test N] [--grasps N]\n"
-               "                           [--opposition X]\n"
+               "                           [--opposition X] [--physics on|off]\n"
+               "       negrasp-gen-dataset --validate-existing DIR [--out REPORT.json] "
+               "[--every N] [--batch N] [--criterion contact|displacement]\n"
+               "       (both: [--physics-penetration-mm X], default 1 = the protocol)\n"
                "       negrasp-gen-dataset --stats DIR\n"
                "       negrasp-gen-dataset --rebuild-instructions DIR [--out DIR2]\n"
                "       negrasp-gen-dataset --convert-oakbase DIR [--dexgys JSON]... "
@@ -48,6 +60,10 @@ int main(int argc, char** argv) {
   uint64_t seed = 0;
   int train = -1, test = -1, grasps = -1;
   float opposition = 0.f;
+  std::string validate, criterion = "contact";
+  bool physics_on = true;
+  int every = 1, batch = 1;
+  double penetration_mm = 1000 * physics::kPenetrationThreshold_m;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (i + 1 >= argc) {
@@ -77,12 +93,64 @@ int main(int argc, char** argv) {
       test = std::atoi(v.c_str());
     } else if (a == "--opposition") {
       opposition = std::strtof(v.c_str(), nullptr);
+    } else if (a == "--physics") {
+      if (v != "on" && v != "off") return Usage();
+      physics_on = v == "on";
+    } else if (a == "--validate-existing") {
+      validate = v;
+    } else if (a == "--every") {
+      every = std::atoi(v.c_str());
+    } else if (a == "--batch") {
+      batch = std::atoi(v.c_str());
+    } else if (a == "--physics-penetration-mm") {
+      penetration_mm = std::strtod(v.c_str(), nullptr);
+    } else if (a == "--criterion") {
+      if (v != "contact" && v != "displacement") return Usage();
+      criterion = v;
     } else if (a == "--grasps") {
       grasps = std::atoi(v.c_str());
     } else {
       std::cerr << "unknown flag " << a << "\n";
       return Usage();
     }
+  }
+  physics::SimConfig sim;
+  sim.criterion = criterion == "contact" ? physics::StabilityCriterion::kContact
+                                         : physics::StabilityCriterion::kDisplacement;
+  sim.penetration_threshold_m = 1e-3 * penetration_mm;
+  if (!validate.empty()) {
+    absl::StatusOr<dataset::Dataset> ds = dataset::Dataset::Load(validate);
+    if (!ds.ok()) {
+      std::cerr << "cannot load " << validate << ": " << ds.status() << "\n";
+      return 1;
+    }
+    gen_dataset::ValidateOptions opts;
+    opts.sim = sim;
+    opts.every = every;
+    opts.batch = batch;
+    opts.progress = [](const std::string& line) {
+      std::fprintf(stderr, "%s\n", line.c_str());
+    };
+    absl::StatusOr<gen_dataset::ValidationReport> r = gen_dataset::ValidateExisting(*ds, opts);
+    if (!r.ok()) {
+      std::cerr << "validation failed: " << r.status() << "\n";
+      return 1;
+    }
+    std::printf("%s: %zu grasps, criterion %s\n", validate.c_str(), ds->grasps.size(),
+                criterion.c_str());
+    std::cout << gen_dataset::FormatValidationReport(*r);
+    if (!out.empty()) {
+      nlohmann::json j = gen_dataset::ValidationReportJson(*r);
+      j["dataset"] = validate;
+      j["criterion"] = criterion;
+      std::ofstream f(out);
+      f << j.dump(2) << "\n";
+      if (!f) {
+        std::cerr << "cannot write " << out << "\n";
+        return 1;
+      }
+    }
+    return 0;
   }
   if (!stats.empty()) {
     absl::StatusOr<dataset::Dataset> ds = dataset::Dataset::Load(stats);
@@ -160,6 +228,8 @@ int main(int argc, char** argv) {
   if (test >= 0) config->test_objects = test;
   if (grasps > 0) config->synth.grasps_per_object = grasps;
   config->synth.min_opposition = opposition;
+  gen_dataset::PhysicsStats physics_stats;
+  if (physics_on) config->synth.physics = gen_dataset::MakeOdePhysicsFilter(sim, &physics_stats);
   config->progress = [](const std::string& line) {
     std::printf("%s\n", line.c_str());
     std::fflush(stdout);
@@ -169,6 +239,17 @@ int main(int argc, char** argv) {
   if (!ds.ok()) {
     std::cerr << "generation failed: " << ds.status() << "\n";
     return 1;
+  }
+  if (physics_on) {
+    nlohmann::json gen = nlohmann::json::parse(ds->manifest.generator_json, nullptr, false);
+    if (gen.is_object()) {
+      nlohmann::json p = gen_dataset::PhysicsStatsJson(physics_stats);
+      p["validator"] = "common/physics ODE, DexGraspNet protocol";
+      p["criterion"] = criterion;
+      p["penetration_threshold_m"] = sim.penetration_threshold_m;
+      gen["physics"] = p;
+      ds->manifest.generator_json = gen.dump();
+    }
   }
   if (absl::Status s = ds->Save(out); !s.ok()) {
     std::cerr << "save " << out << ": " << s << "\n";
@@ -181,6 +262,21 @@ int main(int argc, char** argv) {
               b.contested_parts, b.cases, b.train.accepted, b.test.accepted,
               b.train.dropped + b.test.dropped, b.train.rejected_filter + b.test.rejected_filter,
               b.train.rejected_similar + b.test.rejected_similar);
+  if (physics_on) {
+    const gen_dataset::PhysicsStats& p = physics_stats;
+    std::printf("physics: %lld poses validated, %lld stable (%.1f %%), %lld errors; per pose wall "
+                "mean %.1f ms median %.1f ms, CPU mean %.1f ms median %.1f ms; %.1f s wall in "
+                "ODE\n",
+                static_cast<long long>(p.calls), static_cast<long long>(p.stable),
+                p.calls > 0 ? 100.0 * p.stable / p.calls : 0.0,
+                static_cast<long long>(p.errors),
+                p.calls > 0 ? 1e3 * p.wall_s / p.calls : 0.0, 1e3 * gen_dataset::Median(p.wall_per_pose_s),
+                p.calls > 0 ? 1e3 * p.cpu_s / p.calls : 0.0, 1e3 * gen_dataset::Median(p.cpu_per_pose_s),
+                p.wall_s);
+    for (const auto& [k, v] : p.reasons) {
+      std::printf("  unstable: %-22s %lld\n", k.c_str(), static_cast<long long>(v));
+    }
+  }
   std::printf("wrote %s in %.1f s\n\n", out.c_str(), report.seconds);
   std::cout << gen_dataset::FormatStats(gen_dataset::ComputeStats(*ds));
   return 0;

@@ -1,0 +1,136 @@
+#include "tools/gen_dataset/physics_check.h"
+
+#include <gtest/gtest.h>
+
+#include "common/objects/objects.h"
+#include "common/physics/testing/grasp_fixtures.h"
+#include "tools/gen_dataset/generate.h"
+
+namespace negrasp::gen_dataset {
+namespace {
+
+using physics::testing::CylinderGrasp;
+
+TEST(OdePhysicsFilter, KeepsTheHeldGraspAndRejectsTheOneMovedAway) {
+  const CylinderGrasp g = physics::testing::PowerGraspOnCylinder(0.03, 0.16);
+  objects::ObjectInstance cylinder;
+  cylinder.id = "cylinder";
+  cylinder.mesh = g.object;
+  PhysicsStats stats;
+  const PhysicsFilter filter = MakeOdePhysicsFilter(physics::SimConfig{}, &stats);
+  EXPECT_EQ(filter(cylinder, g.pose.data()), 1);
+  const physics::GraspPose away = physics::testing::MovedAway(g, 0.05);
+  EXPECT_EQ(filter(cylinder, away.data()), 0);
+  EXPECT_EQ(stats.calls, 2);
+  EXPECT_EQ(stats.stable, 1);
+  EXPECT_EQ(stats.unstable, 1);
+  // 5 cm clear of the cylinder nothing touches it: it falls away (it can only land on the hand
+  // under the gravity direction that points at the palm).
+  EXPECT_EQ(stats.reasons["lost contact"], 1);
+  EXPECT_EQ(stats.unstable_by_directions_held[physics::kNumDirections], 0);
+  ASSERT_EQ(stats.wall_per_pose_s.size(), 2u);
+  EXPECT_GT(stats.wall_s, 0.0);
+  EXPECT_GT(stats.cpu_s, 0.0);
+  // Invalid input (a joint far outside its limits) is "unknown", not a rejection.
+  physics::GraspPose bad = g.pose;
+  bad[6] = 3.0;
+  EXPECT_EQ(filter(cylinder, bad.data()), -1);
+  EXPECT_EQ(stats.errors, 1);
+}
+
+TEST(OdePhysicsFilter, InThePipelineOnlyPhysicallyStableGraspsAreKept) {
+  absl::StatusOr<objects::ObjectInstance> mug = objects::MakeInstance("mug", 0, 0);
+  ASSERT_TRUE(mug.ok()) << mug.status();
+  const geometry::PointCloud cloud = objects::SampleObjectPoints(*mug, 2048, 1);
+  SynthConfig config;
+  config.grasps_per_object = 3;
+  config.candidates_per_grasp = 3;
+  PhysicsStats stats;
+  config.physics = MakeOdePhysicsFilter(physics::SimConfig{}, &stats);
+  const SynthResult r = SynthesizeGrasps(*mug, cloud, config, 5);
+  // Every candidate that passed the geometric filters went through ODE, and exactly the ones
+  // it did not reject were kept, stamped with its verdict.
+  EXPECT_EQ(stats.calls + stats.errors, r.counts.pass_opposition);
+  EXPECT_EQ(r.counts.pass_physics, stats.stable + stats.errors);
+  EXPECT_EQ(r.counts.kept, r.counts.pass_physics);
+  EXPECT_EQ(static_cast<int64_t>(r.grasps.size()), r.counts.kept);
+  for (const dataset::GraspRecord& rec : r.grasps) EXPECT_NE(rec.stable, 0);
+  EXPECT_GT(stats.calls, 0);
+}
+
+// A micro dataset (one mug, a few grasps, no physics filter) plus planted grasps.
+dataset::Dataset MicroDataset() {
+  GenerateConfig c;
+  c.categories = {"mug"};
+  c.train_objects = 1;
+  c.test_objects = 0;
+  c.synth.grasps_per_object = 3;
+  c.synth.candidates_per_grasp = 4;
+  absl::StatusOr<dataset::Dataset> ds = GenerateDataset(c);
+  EXPECT_TRUE(ds.ok()) << ds.status();
+  return *std::move(ds);
+}
+
+TEST(ValidateExisting, RegeneratesTheMeshAndFindsThePlantedUnstableGrasp) {
+  dataset::Dataset ds = MicroDataset();
+  ASSERT_FALSE(ds.grasps.empty());
+  ASSERT_EQ(ds.objects.size(), 1u);
+  // Planted: the first grasp lifted 30 cm off the object (no contact, must fall).
+  dataset::GraspRecord lifted = ds.grasps[0];
+  lifted.pose[2] += 0.30f;
+  ds.grasps.push_back(lifted);
+  // Planted: an object whose id does not match its geometry (another instance index).
+  dataset::ObjectRecord impostor = ds.objects[0];
+  impostor.id = "mug_0005";
+  ds.objects.push_back(impostor);
+  dataset::GraspRecord on_impostor = ds.grasps[0];
+  on_impostor.object_id = impostor.id;
+  ds.grasps.push_back(on_impostor);
+
+  ValidateOptions opts;
+  absl::StatusOr<ValidationReport> r = ValidateExisting(ds, opts);
+  ASSERT_TRUE(r.ok()) << r.status();
+  const CategoryValidation& mug = r->categories.at("mug");
+  EXPECT_EQ(mug.objects, 2);
+  EXPECT_EQ(mug.objects_mismatched, 1);
+  // Every grasp of the real object validated; the impostor's grasp skipped.
+  EXPECT_EQ(mug.stats.calls, static_cast<int64_t>(ds.grasps.size()) - 1);
+  EXPECT_GE(mug.stats.unstable, 1);
+  EXPECT_GE(mug.stats.reasons.count("lost contact"), 1u);
+  EXPECT_EQ(r->total.stats.calls, mug.stats.calls);
+  EXPECT_EQ(mug.stats.wall_per_pose_s.size(), static_cast<size_t>(mug.stats.calls));
+  const std::string table = FormatValidationReport(*r);
+  EXPECT_NE(table.find("ALL"), std::string::npos) << table;
+  const nlohmann::json j = ValidationReportJson(*r);
+  EXPECT_EQ(j["total"]["poses"].get<int64_t>(), mug.stats.calls);
+
+  // The same verdicts in one batched call, and a deterministic subset with every = 2.
+  opts.batch = 8;
+  absl::StatusOr<ValidationReport> batched = ValidateExisting(ds, opts);
+  ASSERT_TRUE(batched.ok());
+  EXPECT_EQ(batched->total.stats.stable, r->total.stats.stable);
+  opts.batch = 1;
+  opts.every = 2;
+  absl::StatusOr<ValidationReport> half = ValidateExisting(ds, opts);
+  ASSERT_TRUE(half.ok());
+  EXPECT_LT(half->total.stats.calls, r->total.stats.calls);
+  opts.every = 0;
+  EXPECT_FALSE(ValidateExisting(ds, opts).ok());
+}
+
+TEST(ValidateExisting, RejectsMalformedIds) {
+  dataset::Dataset ds = MicroDataset();
+  ASSERT_FALSE(ds.grasps.empty());
+  ds.objects[0].id = "mug7";
+  for (auto& g : ds.grasps) g.object_id = "mug7";
+  EXPECT_FALSE(ValidateExisting(ds, ValidateOptions{}).ok());
+}
+
+TEST(Median, OddAndEven) {
+  EXPECT_EQ(Median({}), 0.0);
+  EXPECT_EQ(Median({3, 1, 2}), 2.0);
+  EXPECT_EQ(Median({4, 1, 3, 2}), 2.5);
+}
+
+}  // namespace
+}  // namespace negrasp::gen_dataset
