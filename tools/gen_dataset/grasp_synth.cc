@@ -129,7 +129,8 @@ bool IsSideJoint(int j) {
 
 class Evaluator {
  public:
-  explicit Evaluator(const CloudSdf& sdf) : sdf_(sdf) {}
+  // clearance_m: the closing aims the links this far off the surface (SynthConfig).
+  Evaluator(const CloudSdf& sdf, double clearance_m) : clearance_m_(clearance_m), sdf_(sdf) {}
 
   // Per-link signed distance (m) for the links in `mask` (others +inf).
   std::array<double, kNumLinks> LinkDistances(const double* pose,
@@ -156,7 +157,8 @@ class Evaluator {
   double FingerCost(const double* pose, const Finger& f) const {
     std::array<bool, kNumLinks> mask{};
     for (int l : f.links) mask[l] = true;
-    const auto d = LinkDistances(pose, mask);
+    auto d = LinkDistances(pose, mask);
+    for (double& v : d) v -= clearance_m_;
     constexpr double kTarget_m = 0.0005;
     constexpr double kPenTolerance_m = 0.001;
     double cost = 0.0;
@@ -167,7 +169,10 @@ class Evaluator {
     return cost;
   }
 
+  double clearance_m() const { return clearance_m_; }
+
  private:
+  double clearance_m_ = 0.0;
   const CloudSdf& sdf_;
 };
 
@@ -339,7 +344,7 @@ SynthResult SynthesizeGrasps(const objects::ObjectInstance& object,
   Rng rng(seed);
   const geometry::PointCloud dense = objects::SampleObjectPoints(object, 6000, Mix(seed + 17));
   const CloudSdf sdf(dense);
-  const Evaluator eval(sdf);
+  const Evaluator eval(sdf, config.clearance_m);
   const ContactRecorder recorder(cloud, config.contact_threshold_m);
   const std::vector<objects::PartRegion> regions = objects::PartRegions(dense);
 
@@ -411,7 +416,7 @@ SynthResult SynthesizeGrasps(const objects::ObjectInstance& object,
     // Approach along −n in 2 mm steps until some link touches.
     bool placed = false;
     for (int step = 0; step < 70; ++step) {
-      if (eval.MinDistance(pose) <= 0.001) {
+      if (eval.MinDistance(pose) <= 0.001 + eval.clearance_m()) {
         placed = true;
         break;
       }

@@ -82,6 +82,12 @@ struct SynthConfig {
   // > 0, keep only grasps with two contacts whose object normals satisfy n_i · n_j < −value,
   // i.e. the hand squeezes from opposite sides. 0 = off (the default filters of the brief).
   float min_opposition = 0.f;
+  // Clearance (m) the approach and the finger closing aim for between the links and the object
+  // (0 = touch, the original behaviour). The cloud SDF under-estimates FCL's penetration of the
+  // hand shapes, so touching grasps sit 1-3 mm deep and all fail the physics protocol's 1 mm
+  // gate (physics_check.h, README); the validator's squeeze (4 mm reach, protocol.h) closes a
+  // small clearance, so with the physics filter on a clearance of ~1-2 mm is the useful setting.
+  float clearance_m = 0.f;
   PhysicsFilter physics;  // empty = no physics check (stable stays -1).
 };
 

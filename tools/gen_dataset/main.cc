@@ -4,11 +4,13 @@
 //   negrasp-gen-dataset --size tiny|small|full --out DIR [--seed S]
 //                       [--train N] [--test N] [--grasps N] [--opposition X]
 //                       [--physics on|off]
-//   (--opposition X keeps only grasps with two contact normals n_i · n_j < −X; default off;
+//   (--opposition X keeps only grasps with two contact normals n_i · n_j < −X;
 //    --physics on, the default, keeps only grasps that pass the ODE stability test of
-//    common/physics, DexGraspNet's protocol; off reproduces data/tiny and data/small)
+//    common/physics, DexGraspNet's protocol, and then defaults to --clearance-mm 2
+//    --opposition 0.5; --physics off defaults to 0 and 0 and reproduces data/tiny, data/small)
 //   negrasp-gen-dataset --validate-existing DIR [--out REPORT.json] [--every N] [--batch N]
 //                       [--criterion contact|displacement]
+//   --clearance-mm X (generation): links aim X mm off the surface (SynthConfig::clearance_m)
 //   --physics-penetration-mm X (both modes): the protocol's initial-penetration gate, default 1
 //                       (regenerates each object's mesh and runs the physics test on its
 //                       grasps: stable share per category, per-pose time, reasons)
@@ -40,7 +42,8 @@ namespace {
 int Usage() {
   std::cerr << "usage: negrasp-gen-dataset --size tiny|small|full --out DIR [--seed S]\n"
                "                           [--train N] [--test N] [--grasps N]\n"
-               "                           [--opposition X] [--physics on|off]\n"
+               "                           [--opposition X] [--physics on|off] "
+               "[--clearance-mm X]\n"
                "       negrasp-gen-dataset --validate-existing DIR [--out REPORT.json] "
                "[--every N] [--batch N] [--criterion contact|displacement]\n"
                "       (both: [--physics-penetration-mm X], default 1 = the protocol)\n"
@@ -59,10 +62,12 @@ int main(int argc, char** argv) {
   std::vector<std::string> dexgys;
   uint64_t seed = 0;
   int train = -1, test = -1, grasps = -1;
-  float opposition = 0.f;
+  float opposition = -1.f;
   std::string validate, criterion = "contact";
   bool physics_on = true;
   int every = 1, batch = 1;
+  // < 0: the default, which depends on --physics (below).
+  float clearance_mm = -1.f;
   double penetration_mm = 1000 * physics::kPenetrationThreshold_m;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -102,6 +107,8 @@ int main(int argc, char** argv) {
       every = std::atoi(v.c_str());
     } else if (a == "--batch") {
       batch = std::atoi(v.c_str());
+    } else if (a == "--clearance-mm") {
+      clearance_mm = std::strtof(v.c_str(), nullptr);
     } else if (a == "--physics-penetration-mm") {
       penetration_mm = std::strtod(v.c_str(), nullptr);
     } else if (a == "--criterion") {
@@ -227,7 +234,14 @@ int main(int argc, char** argv) {
   if (train >= 0) config->train_objects = train;
   if (test >= 0) config->test_objects = test;
   if (grasps > 0) config->synth.grasps_per_object = grasps;
+  // With the physics filter on, aim 2 mm off the surface (touching grasps sit >= 1 mm deep in
+  // FCL terms and all fail the 1 mm gate) and pre-filter on opposition 0.5 (on data/tiny-sized
+  // runs 44 % of opposed grasps were stable against 3 % of the rest, README): both save ODE
+  // calls. With it off, the defaults reproduce data/tiny and data/small.
+  if (clearance_mm < 0.f) clearance_mm = physics_on ? 2.f : 0.f;
+  if (opposition < 0.f) opposition = physics_on ? 0.5f : 0.f;
   config->synth.min_opposition = opposition;
+  config->synth.clearance_m = 1e-3f * clearance_mm;
   gen_dataset::PhysicsStats physics_stats;
   if (physics_on) config->synth.physics = gen_dataset::MakeOdePhysicsFilter(sim, &physics_stats);
   config->progress = [](const std::string& line) {

@@ -56,6 +56,40 @@ TEST(OdePhysicsFilter, InThePipelineOnlyPhysicallyStableGraspsAreKept) {
   EXPECT_EQ(static_cast<int64_t>(r.grasps.size()), r.counts.kept);
   for (const dataset::GraspRecord& rec : r.grasps) EXPECT_NE(rec.stable, 0);
   EXPECT_GT(stats.calls, 0);
+  // Touching grasps (no clearance) sit >= 1 mm deep in FCL terms: the protocol's gate rejects
+  // them, so the hook did reject candidates here.
+  EXPECT_GT(stats.unstable, 0);
+  EXPECT_GT(stats.reasons["penetration >= 1 mm"], 0);
+}
+
+TEST(SynthesizeGrasps, ClearanceBringsThePenetrationUnderTheProtocolGate) {
+  absl::StatusOr<objects::ObjectInstance> mug = objects::MakeInstance("mug", 0, 0);
+  ASSERT_TRUE(mug.ok()) << mug.status();
+  const geometry::PointCloud cloud = objects::SampleObjectPoints(*mug, 2048, 1);
+  auto median_penetration = [&](float clearance_m) {
+    SynthConfig config;
+    config.grasps_per_object = 4;
+    config.clearance_m = clearance_m;
+    const SynthResult r = SynthesizeGrasps(*mug, cloud, config, 9);
+    EXPECT_GE(r.grasps.size(), 2u);
+    std::vector<physics::GraspPose> poses;
+    for (const dataset::GraspRecord& g : r.grasps) {
+      physics::GraspPose p;
+      for (int k = 0; k < 28; ++k) p[k] = g.pose[k];
+      poses.push_back(p);
+    }
+    absl::StatusOr<std::vector<physics::PoseResult>> res = physics::ValidateGrasps(mug->mesh, poses);
+    EXPECT_TRUE(res.ok()) << res.status();
+    std::vector<double> pen;
+    if (res.ok()) {
+      for (const auto& pr : *res) pen.push_back(pr.max_penetration_m);
+    }
+    return Median(pen);
+  };
+  const double touching = median_penetration(0.f);
+  const double clear = median_penetration(0.002f);
+  EXPECT_GT(touching, physics::kPenetrationThreshold_m);
+  EXPECT_LT(clear, physics::kPenetrationThreshold_m);
 }
 
 // A micro dataset (one mug, a few grasps, no physics filter) plus planted grasps.
