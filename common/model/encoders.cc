@@ -20,7 +20,7 @@ class BuiltinPointEncoder : public PointEncoder {
     try {
       torch::NoGradGuard no_grad;
       auto out = module_->forward(points.to(torch::kFloat));
-      return PointEncoding{out.tokens, out.point_features};
+      return PointEncoding{out.tokens, out.point_features, out.centers};
     } catch (const c10::Error& e) {
       return TorchError("point encoder", e);
     }
@@ -64,6 +64,7 @@ class ScriptedPointEncoder : public PointEncoder {
         if (elems.empty()) return absl::InvalidArgumentError("TorchScript point encoder: empty tuple");
         enc.tokens = elems[0].toTensor();
         if (elems.size() > 1) enc.point_features = elems[1].toTensor();
+        if (elems.size() > 2) enc.centers = elems[2].toTensor().to(torch::kFloat);
       } else {
         enc.tokens = out.toTensor();
       }
@@ -72,6 +73,10 @@ class ScriptedPointEncoder : public PointEncoder {
             "TorchScript point encoder returned tokens of shape ",
             c10::str(enc.tokens.sizes()), ", expected [B, M, ", width_, "]"));
       }
+      if (!enc.centers.defined()) {
+        enc.centers = torch::zeros({enc.tokens.size(0), enc.tokens.size(1), 3});
+      }
+      enc.tokens = enc.tokens.to(torch::kFloat);
       return enc;
     } catch (const c10::Error& e) {
       return TorchError("TorchScript point encoder", e);

@@ -126,7 +126,7 @@ absl::StatusOr<torch::Tensor> GraspGenerator::GeometryTokens(const torch::Tensor
     auto idx = ResampleIndices(points.size(0), config_.point.num_points);
     auto sampled = points.to(torch::kFloat).index_select(0, torch::tensor(idx, torch::kLong));
     ASSIGN_OR_RETURN(PointEncoding enc, point_encoder_->Encode(sampled.unsqueeze(0)));
-    return enc.tokens[0].contiguous();
+    return torch::cat({enc.tokens[0], enc.centers[0]}, 1).contiguous();
   } catch (const c10::Error& e) {
     return TorchError("geometry tokens", e);
   }
@@ -177,8 +177,8 @@ absl::StatusOr<std::shared_ptr<const CachedMemory>> GraspGenerator::PrepareMemor
 absl::StatusOr<std::shared_ptr<const CachedMemory>> GraspGenerator::PrepareMemoryFromTokens(
     const torch::Tensor& geometry_tokens, const std::vector<std::string>& prompts) const {
   if (prompts.empty()) return absl::InvalidArgumentError("PrepareMemory needs >= 1 prompt");
-  if (geometry_tokens.dim() != 2 || geometry_tokens.size(1) != point_encoder_->token_dim()) {
-    return absl::InvalidArgumentError("geometry tokens must be [M, token_dim]");
+  if (geometry_tokens.dim() != 2 || geometry_tokens.size(1) != point_encoder_->token_dim() + 3) {
+    return absl::InvalidArgumentError("geometry rows must be [M, token_dim + 3]");
   }
   try {
     torch::NoGradGuard no_grad;

@@ -61,7 +61,8 @@ class GraspGenerator {
   GraspGenerator(const GraspGenerator&) = delete;
   GraspGenerator& operator=(const GraspGenerator&) = delete;
 
-  // points [P, 3] float32 m -> resampled [num_points, 3] (ResampleIndices) -> tokens [M, D].
+  // points [P, 3] float32 m -> resampled [num_points, 3] (ResampleIndices) -> geometry rows
+  // [M, D + 3]: each patch token followed by its patch centre (m), the DiT's geometry input.
   absl::StatusOr<torch::Tensor> GeometryTokens(const torch::Tensor& points) const;
   // Per-point part-aware features of every given point, [P, F] (the grounding service's input).
   absl::StatusOr<torch::Tensor> PointFeatures(const torch::Tensor& points) const;

@@ -38,7 +38,7 @@ Fixture& Get(const std::string& preset) {
     torch::NoGradGuard no_grad;
     for (auto& p : gen->dit().parameters()) p.add_(torch::randn_like(p) * 0.02);
   }
-  Fixture f{std::move(gen), torch::randn({config.point.num_patches, config.point.width})};
+  Fixture f{std::move(gen), torch::randn({config.point.num_patches, config.point.width + 3})};
   return cache.emplace(preset, std::move(f)).first->second;
 }
 

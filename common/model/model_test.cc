@@ -210,7 +210,7 @@ def forward(self, points):
   ASSERT_TRUE(gen.ok()) << gen.status();
   auto tokens = (*gen)->GeometryTokens(Cloud(100, 6));
   ASSERT_TRUE(tokens.ok()) << tokens.status();
-  EXPECT_EQ(tokens->sizes(), (std::vector<int64_t>{10, 24}));
+  EXPECT_EQ(tokens->sizes(), (std::vector<int64_t>{10, 24 + 3}));  // tokens ; centres
   auto memory = (*gen)->PrepareMemoryFromTokens(*tokens, {kPromptA});
   ASSERT_TRUE(memory.ok());
   EXPECT_EQ((*memory)->prompts[0].length, 10 + 7);
@@ -267,7 +267,7 @@ TEST(ModelTest, PaperConfigurationRunsOneForward) {
   ASSERT_TRUE(gen.ok());
   // Appendix "Model": 12 blocks of width 768; the count is reported by the benchmark.
   EXPECT_GT((*gen)->NumParameters(), 100'000'000);
-  auto geo = torch::randn({config.point.num_patches, config.point.width});
+  auto geo = torch::randn({config.point.num_patches, config.point.width + 3});
   auto memory = (*gen)->PrepareMemoryFromTokens(geo, {kPromptA, ""});
   ASSERT_TRUE(memory.ok());
   auto out = (*gen)->Velocity(torch::randn({2, kStateDim}), 0.5f, **memory, {0, 1});

@@ -271,6 +271,10 @@ FlowDiTImpl::FlowDiTImpl(const ModelConfig& config, int text_dim, int geometry_d
                             torch::nn::LayerNorm(torch::nn::LayerNormOptions({geometry_dim})));
   text_proj_ = register_module("text_proj", torch::nn::Linear(text_dim, w));
   geo_proj_ = register_module("geo_proj", torch::nn::Linear(geometry_dim, w));
+  geo_pos_ = register_module(
+      "geo_pos", torch::nn::Sequential(torch::nn::Linear(3, w), torch::nn::GELU(),
+                                       torch::nn::Linear(w, w)));
+  geometry_dim_ = geometry_dim;
   modality_ = register_parameter("modality", torch::zeros({2, w}));
   null_text_ = register_parameter("null_text", torch::zeros({1, w}));
   for (int i = 0; i < config.depth; ++i) {
@@ -309,6 +313,15 @@ torch::Tensor FlowDiTImpl::TimeEmbedding(const torch::Tensor& t) {
   return time_mlp_->forward(torch::cat({torch::cos(args), torch::sin(args)}, 1));
 }
 
+torch::Tensor FlowDiTImpl::GeometryMemory(const torch::Tensor& geometry) {
+  TORCH_CHECK(geometry.size(-1) == geometry_dim_ + 3, "geometry rows must be token (",
+              geometry_dim_, ") + centre (3), got ", geometry.size(-1));
+  auto tokens = geometry.narrow(-1, 0, geometry_dim_);
+  auto centers = geometry.narrow(-1, geometry_dim_, 3);
+  return geo_proj_(geo_ln_(tokens)) + geo_pos_->forward(centers * kCoordinateScale) +
+         modality_[1];
+}
+
 torch::Tensor FlowDiTImpl::EmbedState(const torch::Tensor& x) {
   const int64_t b = x.size(0);
   auto grasp = in_grasp_(x.index({Slice(), Slice(0, kGraspDim)})).unsqueeze(1);
@@ -344,7 +357,7 @@ DiTOutput FlowDiTImpl::forward(const torch::Tensor& x, const torch::Tensor& t,
   auto null_row = (null_text_ + modality_[0]).view({1, 1, -1});
   txt = torch::where((drop & first).unsqueeze(-1), null_row, txt);
   auto valid_text = torch::where(drop, first.expand({b, tt}), text_valid);
-  auto geo = geo_proj_(geo_ln_(geometry)) + modality_[1];  // [U, M, W]
+  auto geo = GeometryMemory(geometry);  // [U, M, W]
   auto valid = torch::cat(
       {valid_text, torch::ones({b, geometry.size(1)}, valid_text.options())}, 1);
   for (auto& block : blocks_) {
@@ -359,7 +372,7 @@ DiTOutput FlowDiTImpl::forward(const torch::Tensor& x, const torch::Tensor& t,
 
 CachedMemory FlowDiTImpl::PrepareMemory(const torch::Tensor& geometry,
                                         const std::vector<torch::Tensor>& texts) {
-  auto geo = (geo_proj_(geo_ln_(geometry)) + modality_[1]).unsqueeze(0);  // [1, M, W]
+  auto geo = GeometryMemory(geometry).unsqueeze(0);  // [1, M, W]
   std::vector<torch::Tensor> txts;
   for (const auto& text : texts) {
     txts.push_back(text.defined() ? (text_proj_(text_ln_(text)) + modality_[0]).unsqueeze(0)

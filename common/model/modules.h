@@ -150,12 +150,13 @@ class FlowDiTImpl : public torch::nn::Module {
 
   // Training path. x [B, 60] normalised state, t [B]; text [B, T, text_dim] with valid [B, T];
   // drop_text [B] bool (replace the text by the learned null token, CFG); geometry
-  // [U, M, geometry_dim] for the U distinct objects of the batch; object_of_row [B] int64.
+  // [U, M, geometry_dim + 3] for the U distinct objects of the batch, each row a patch token
+  // followed by its centre (m); object_of_row [B] int64.
   DiTOutput forward(const torch::Tensor& x, const torch::Tensor& t, const torch::Tensor& text,
                     const torch::Tensor& text_valid, const torch::Tensor& drop_text,
                     const torch::Tensor& geometry, const torch::Tensor& object_of_row);
 
-  // Inference: geometry [M, geometry_dim]; texts[p] = [T_p, text_dim], or an undefined tensor
+  // Inference: geometry [M, geometry_dim + 3] (tokens ; centres); texts[p] = [T_p, text_dim], or an undefined tensor
   // for the null token. Computes every block's K/V once.
   CachedMemory PrepareMemory(const torch::Tensor& geometry,
                              const std::vector<torch::Tensor>& texts);
@@ -167,6 +168,8 @@ class FlowDiTImpl : public torch::nn::Module {
 
  private:
   torch::Tensor TimeEmbedding(const torch::Tensor& t);  // t [B] -> [B, W]
+  // [.., M, geometry_dim + 3] -> [.., M, W]: projected tokens + centre embedding + modality.
+  torch::Tensor GeometryMemory(const torch::Tensor& geometry);
   torch::Tensor EmbedState(const torch::Tensor& x);     // [B, 60] -> [B, 9, W]
   DiTOutput Heads(const torch::Tensor& h, const torch::Tensor& c);
 
@@ -176,6 +179,10 @@ class FlowDiTImpl : public torch::nn::Module {
   torch::nn::Sequential time_mlp_{nullptr};
   torch::nn::LayerNorm text_ln_{nullptr}, geo_ln_{nullptr};
   torch::nn::Linear text_proj_{nullptr}, geo_proj_{nullptr};
+  // Embeds each geometry token's patch centre so cross-attention can read absolute positions
+  // (contact coordinates are positions on the object).
+  torch::nn::Sequential geo_pos_{nullptr};
+  int geometry_dim_ = 0;
   torch::Tensor modality_;   // [2, W]: 0 text, 1 geometry
   torch::Tensor null_text_;  // [1, W] learned null-text token (CFG)
   std::vector<DiTBlock> blocks_;

@@ -16,13 +16,21 @@ dataset::Dataset MakeSyntheticDataset(int num_objects, int grasps_per_object,
     obj.category = "mug";
     obj.part_names = {"mug_body", "mug_handle"};
     obj.split = o + 1 < num_objects ? dataset::Split::kTrain : dataset::Split::kTest;
-    const float radius = 0.04f + 0.01f * (o % 5);
+    // Ellipsoids of distinct proportions, so objects differ in shape, not only in size.
+    const float axes[3] = {0.04f * (1.f + 0.6f * (o % 3)), 0.04f * (1.f + 0.6f * ((o + 1) % 3)),
+                           0.05f + 0.005f * (o % 4)};
     for (int i = 0; i < points_per_object; ++i) {
-      std::array<float, 3> p{normal(rng), normal(rng), normal(rng)};
-      const float n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-      for (auto& c : p) c *= radius / n;
+      std::array<float, 3> u{normal(rng), normal(rng), normal(rng)};
+      const float n = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+      std::array<float, 3> p, nrm;
+      for (int a = 0; a < 3; ++a) {
+        p[a] = axes[a] * u[a] / n;
+        nrm[a] = p[a] / (axes[a] * axes[a]);
+      }
+      const float nn = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+      for (auto& c : nrm) c /= nn;
       obj.points.push_back(p);
-      obj.normals.push_back({p[0] / radius, p[1] / radius, p[2] / radius});
+      obj.normals.push_back(nrm);
       obj.labels.push_back(p[2] > 0 ? 1 : 0);
     }
     ds.objects.push_back(obj);

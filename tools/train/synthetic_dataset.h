@@ -1,6 +1,6 @@
 #pragma once
 // A small in-memory dataset for tests and benchmarks of the trainer, built without the dataset
-// generator: spheres labelled as mugs (body = lower half, handle = upper half), `grasps` grasps
+// generator: ellipsoids labelled as mugs (body = lower half, handle = upper half), `grasps` grasps
 // per object with three contacts each, one positive instruction per grasp and one negated one
 // (which the trainer must ignore). The last object is the test split, the rest train.
 //

@@ -27,6 +27,8 @@ ABSL_FLAG(double, lr, 0, "override the preset's peak learning rate (0: preset)")
 ABSL_FLAG(int, warmup, -1, "override warmup steps (-1: preset)");
 ABSL_FLAG(int, threads, 2, "intra-op threads");
 ABSL_FLAG(uint64_t, seed, 0, "seed of every random draw");
+ABSL_FLAG(double, time_budget_min, 0,
+          "wall-clock budget of the flow training in minutes; lowers --steps to fit (0: none)");
 ABSL_FLAG(bool, resume, false, "continue from --out's checkpoint when present");
 ABSL_FLAG(std::string, point_encoder_torchscript, "",
           "use this TorchScript point encoder instead of the builtin one");
@@ -73,6 +75,7 @@ int main(int argc, char** argv) {
   auto trainer = negrasp::train::Trainer::Create(*data, *model, *train, absl::GetFlag(FLAGS_out),
                                                  absl::GetFlag(FLAGS_resume));
   if (!trainer.ok()) return Fail(trainer.status());
+  (*trainer)->set_time_budget_s(60.0 * absl::GetFlag(FLAGS_time_budget_min));
   if (auto s = (*trainer)->Run(); !s.ok()) return Fail(s);
   auto v = (*trainer)->Validate(train->val_batches);
   const double secs =

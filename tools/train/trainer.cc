@@ -304,7 +304,7 @@ absl::Status Trainer::CacheGeometry() {
     const int64_t n = std::min<int64_t>(16, points_.size(0) - o);
     ASSIGN_OR_RETURN(model::PointEncoding enc,
                      generator_->point_encoder().Encode(points_.narrow(0, o, n)));
-    tokens.push_back(enc.tokens);
+    tokens.push_back(torch::cat({enc.tokens, enc.centers}, -1));  // DiT geometry rows
   }
   try {
     geometry_ = torch::cat(tokens, 0).contiguous();
@@ -507,6 +507,14 @@ absl::Status Trainer::Run() {
     const double el =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     train_seconds_ = seconds_before + el;
+    if (time_budget_s_ > 0 && step_ - first == 40) {
+      const int affordable = first + static_cast<int>(40.0 / el * (time_budget_s_ - el)) + 40;
+      if (affordable < config_.steps) {
+        std::fprintf(stderr, "time budget %.0f s at %.2f steps/s: training %d steps, not %d\n",
+                     time_budget_s_, 40.0 / el, affordable, config_.steps);
+        config_.steps = std::max(step_ + 1, affordable);
+      }
+    }
     const bool log = config_.log_every > 0 &&
                      (step_ % config_.log_every == 0 || step_ == config_.steps);
     if (log) {

@@ -94,6 +94,10 @@ class Trainer {
   // Mean losses over `batches` fixed test-split batches.
   absl::StatusOr<Losses> Validate(int batches) const;
   absl::Status SaveCheckpoint() const;
+  // Wall-clock budget for Run()'s flow training (0: none). After 40 steps Run() measures its
+  // rate and lowers train.steps so the run ends within the budget; the cosine schedule follows
+  // the lowered count. The checkpoint records the steps actually run.
+  void set_time_budget_s(double seconds) { time_budget_s_ = seconds; }
 
   model::GraspGenerator& generator() { return *generator_; }
   const std::vector<Example>& train_examples() const { return train_; }
@@ -118,12 +122,13 @@ class Trainer {
   std::unique_ptr<model::GraspGenerator> generator_;
   torch::Tensor points_;       // [O, num_points, 3]
   torch::Tensor part_labels_;  // [O, num_points] int64 global part id
-  torch::Tensor geometry_;     // [O, M, D] frozen tokens
+  torch::Tensor geometry_;     // [O, M, D + 3] frozen tokens ; patch centres
   struct Optim;
   std::unique_ptr<Optim> optim_;
   int step_ = 0;
   double seg_accuracy_ = -1;
   double train_seconds_ = 0;
+  double time_budget_s_ = 0;
 };
 
 }  // namespace negrasp::train

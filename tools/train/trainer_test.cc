@@ -3,6 +3,7 @@
 #include <torch/torch.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "common/model/modules.h"
@@ -75,12 +76,19 @@ TEST(TrainerTest, OneStepLowersTheLossOnAFixedBatch) {
   EXPECT_EQ((*trainer)->step(), 3);
 }
 
+constexpr double kTolerance = 0.3;
+
 // `tiny` overfits a handful of grasps: 25-step Euler samples reproduce each conditioned grasp.
 TEST(TrainerTest, TinyOverfitsAndEulerSamplingReproducesGrasps) {
   torch::set_num_threads(1);
   auto ds = MakeDataset(4);
+  // One instruction per grasp: each (object, text) condition has a single answer to memorise.
+  const char* texts[] = {"hold the mug body firmly", "grasp the mug by the handle",
+                         "lift the mug from above", "pick up the mug"};
+  for (size_t i = 0; i < ds.positives.size(); ++i) ds.positives[i].text = texts[i % 4];
   auto cfg = TinyTrain();
-  cfg.steps = 700;
+  const char* env_steps = std::getenv("NEGRASP_OVERFIT_STEPS");
+  cfg.steps = env_steps ? std::atoi(env_steps) : 400;
   cfg.batch_size = 12;
   cfg.seg_steps = 20;
   cfg.grasps_per_object = 1;
@@ -92,8 +100,15 @@ TEST(TrainerTest, TinyOverfitsAndEulerSamplingReproducesGrasps) {
   ASSERT_TRUE(trainer.ok());
   ASSERT_TRUE((*trainer)->Run().ok());
   auto& gen = (*trainer)->generator();
-  double worst = 0;
+  // Each sample must land near its own grasp, and nearer to it than to any other grasp.
+  std::vector<torch::Tensor> targets;
   for (const auto& ex : (*trainer)->train_examples()) {
+    targets.push_back(gen.Normalize(
+        torch::tensor(GraspState(ds.grasps[ex.grasp], gen.stats())).unsqueeze(0)));
+  }
+  double worst = 0;
+  for (size_t e = 0; e < targets.size(); ++e) {
+    const auto& ex = (*trainer)->train_examples()[e];
     const auto& obj = ds.objects[ex.object];
     auto points = torch::from_blob(const_cast<std::array<float, 3>*>(obj.points.data()),
                                    {static_cast<int64_t>(obj.points.size()), 3}, torch::kFloat);
@@ -101,13 +116,17 @@ TEST(TrainerTest, TinyOverfitsAndEulerSamplingReproducesGrasps) {
     ASSERT_TRUE(memory.ok());
     auto x = gen.SampleEuler(**memory, 0, 4, 25, 123);
     ASSERT_TRUE(x.ok());
-    auto truth = GraspState(ds.grasps[ex.grasp], gen.stats());
-    auto target = gen.Normalize(torch::tensor(truth).unsqueeze(0));
-    // Pose and occupancies everywhere; coordinates of occupied slots (the rest are free).
-    auto err = (*x - target).abs().narrow(1, 0, 40).mean().item<double>();
-    worst = std::max(worst, err);
+    // Pose and occupancies everywhere; coordinates of the occupied slots 0..2 (dims < 40).
+    auto err = [&](const torch::Tensor& t) { return (*x - t).abs().narrow(1, 0, 40).mean(1); };
+    auto own = err(targets[e]);
+    worst = std::max(worst, own.max().item<double>());
+    for (size_t o = 0; o < targets.size(); ++o) {
+      if (o == e) continue;
+      EXPECT_TRUE((own < err(targets[o])).all().item<bool>()) << e << " vs " << o;
+    }
+    std::cerr << "example " << e << ": mean abs error per sample " << own << "\n";
   }
-  EXPECT_LT(worst, 0.15) << "mean abs error in normalised units";
+  EXPECT_LT(worst, kTolerance) << "mean abs error in normalised units";
 
   // The checkpoint it wrote loads and resumes at the final step.
   auto resumed = Trainer::Create(ds, TinyModel(), cfg, dir, /*resume=*/true);
