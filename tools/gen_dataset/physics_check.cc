@@ -100,8 +100,7 @@ void PhysicsStats::Add(const PhysicsStats& o) {
   errors += o.errors;
   wall_s += o.wall_s;
   cpu_s += o.cpu_s;
-  wall_per_pose_s.insert(wall_per_pose_s.end(), o.wall_per_pose_s.begin(),
-                         o.wall_per_pose_s.end());
+  wall_per_pose_s.insert(wall_per_pose_s.end(), o.wall_per_pose_s.begin(), o.wall_per_pose_s.end());
   cpu_per_pose_s.insert(cpu_per_pose_s.end(), o.cpu_per_pose_s.begin(), o.cpu_per_pose_s.end());
   penetration_m.insert(penetration_m.end(), o.penetration_m.begin(), o.penetration_m.end());
   for (const auto& [k, v] : o.reasons) reasons[k] += v;
@@ -249,8 +248,7 @@ absl::StatusOr<ValidationReport> ValidateExisting(const dataset::Dataset& ds,
     report.total.opposed_stable += cat.opposed_stable;
     report.total.opposed_held6 += cat.opposed_held6;
   }
-  report.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }
 
@@ -305,8 +303,7 @@ std::string FormatValidationReport(const ValidationReport& r) {
   }
   out += "reasons (unstable poses; one pose may count in several):\n";
   for (const auto& [k, v] : s.reasons) {
-    absl::StrAppendFormat(&out, "  %-22s %6d (%.1f %% of unstable)\n", k, v,
-                          Share(v, s.unstable));
+    absl::StrAppendFormat(&out, "  %-22s %6d (%.1f %% of unstable)\n", k, v, Share(v, s.unstable));
   }
   out += "unstable poses by gravity directions held:";
   for (size_t i = 0; i < s.unstable_by_directions_held.size(); ++i) {

@@ -39,7 +39,7 @@ struct PhysicsStats {
   int64_t calls = 0;   // poses validated.
   int64_t stable = 0;  // verdict 1.
   int64_t unstable = 0;
-  int64_t errors = 0;  // validator refused the input (verdict -1, grasp kept as unknown).
+  int64_t errors = 0;   // validator refused the input (verdict -1, grasp kept as unknown).
   double wall_s = 0.0;  // wall-clock seconds inside the validator, summed over calls.
   double cpu_s = 0.0;   // process CPU seconds (all threads) inside the validator.
   std::vector<double> wall_per_pose_s;  // one entry per pose (call wall / poses in the call).
@@ -67,8 +67,8 @@ PhysicsFilter MakeOdePhysicsFilter(const physics::SimConfig& config, PhysicsStat
 
 struct ValidateOptions {
   physics::SimConfig sim;
-  int every = 1;   // validate grasps whose index in ds.grasps is a multiple of `every`.
-  int batch = 1;   // poses per validator call (1 = like the generation hook), at most 64.
+  int every = 1;  // validate grasps whose index in ds.grasps is a multiple of `every`.
+  int batch = 1;  // poses per validator call (1 = like the generation hook), at most 64.
   // Opposition split (grasp_synth.h ContactOpposition): stable share of the grasps above and
   // below this value, to judge the --opposition filter without regenerating.
   float opposition_threshold = 0.5f;

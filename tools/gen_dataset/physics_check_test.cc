@@ -78,7 +78,8 @@ TEST(SynthesizeGrasps, ClearanceBringsThePenetrationUnderTheProtocolGate) {
       for (int k = 0; k < 28; ++k) p[k] = g.pose[k];
       poses.push_back(p);
     }
-    absl::StatusOr<std::vector<physics::PoseResult>> res = physics::ValidateGrasps(mug->mesh, poses);
+    absl::StatusOr<std::vector<physics::PoseResult>> res =
+        physics::ValidateGrasps(mug->mesh, poses);
     EXPECT_TRUE(res.ok()) << res.status();
     std::vector<double> pen;
     if (res.ok()) {
