@@ -10,6 +10,8 @@
 //    --opposition 0.5; --physics off defaults to 0 and 0 and reproduces data/tiny, data/small)
 //   negrasp-gen-dataset --validate-existing DIR [--out REPORT.json] [--every N] [--batch N]
 //                       [--criterion contact|displacement]
+//   --candidates N (generation): candidates tried per wanted grasp (default 8; the physics
+//                       filter keeps few on some categories, so raise it to fill them)
 //   --clearance-mm X (generation): links aim X mm off the surface (SynthConfig::clearance_m)
 //   --physics-penetration-mm X (both modes): the protocol's initial-penetration gate, default 1
 //                       (regenerates each object's mesh and runs the physics test on its
@@ -43,7 +45,7 @@ int Usage() {
   std::cerr << "usage: negrasp-gen-dataset --size tiny|small|full --out DIR [--seed S]\n"
                "                           [--train N] [--test N] [--grasps N]\n"
                "                           [--opposition X] [--physics on|off] "
-               "[--clearance-mm X]\n"
+               "[--clearance-mm X] [--candidates N]\n"
                "       negrasp-gen-dataset --validate-existing DIR [--out REPORT.json] "
                "[--every N] [--batch N] [--criterion contact|displacement]\n"
                "       (both: [--physics-penetration-mm X], default 1 = the protocol)\n"
@@ -68,6 +70,7 @@ int main(int argc, char** argv) {
   int every = 1, batch = 1;
   // < 0: the default, which depends on --physics (below).
   float clearance_mm = -1.f;
+  int candidates = -1;  // candidates tried per wanted grasp (SynthConfig, default 8)
   double penetration_mm = 1000 * physics::kPenetrationThreshold_m;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -107,6 +110,8 @@ int main(int argc, char** argv) {
       every = std::atoi(v.c_str());
     } else if (a == "--batch") {
       batch = std::atoi(v.c_str());
+    } else if (a == "--candidates") {
+      candidates = std::atoi(v.c_str());
     } else if (a == "--clearance-mm") {
       clearance_mm = std::strtof(v.c_str(), nullptr);
     } else if (a == "--physics-penetration-mm") {
@@ -242,6 +247,7 @@ int main(int argc, char** argv) {
   if (opposition < 0.f) opposition = physics_on ? 0.5f : 0.f;
   config->synth.min_opposition = opposition;
   config->synth.clearance_m = 1e-3f * clearance_mm;
+  if (candidates > 0) config->synth.candidates_per_grasp = candidates;
   gen_dataset::PhysicsStats physics_stats;
   if (physics_on) config->synth.physics = gen_dataset::MakeOdePhysicsFilter(sim, &physics_stats);
   config->progress = [](const std::string& line) {
