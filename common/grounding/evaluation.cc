@@ -130,8 +130,10 @@ std::string FormatTable(const std::vector<CategoryScore>& rows) {
       "|---|---|---|---|---|---|\n";
   char line[256];
   for (const CategoryScore& r : rows) {
-    std::snprintf(line, sizeof(line), "| %s | %d | %.3f | %d | %.3f | %d |\n", r.category.c_str(),
-                  r.objects, r.miou, r.neggrasp_cases, r.forbidden_iou, r.empty_regions);
+    char fiou[32] = "-";  // no NegGrasp case (single-part categories)
+    if (r.neggrasp_cases > 0) std::snprintf(fiou, sizeof(fiou), "%.3f", r.forbidden_iou);
+    std::snprintf(line, sizeof(line), "| %s | %d | %.3f | %d | %s | %d |\n", r.category.c_str(),
+                  r.objects, r.miou, r.neggrasp_cases, fiou, r.empty_regions);
     out += line;
   }
   return out;

@@ -13,6 +13,7 @@
 #include "common/geometry/point_kdtree.h"
 #include "common/grounding/names.h"
 #include "common/model/encoders.h"
+#include "common/model/modules.h"
 #include "common/model/model_config.h"
 #include "common/status/status_macros.h"
 
@@ -182,12 +183,14 @@ torch::Tensor GroundingHeadImpl::EmbedPoints(const torch::Tensor& features) {
 }
 
 torch::Tensor GroundingHeadImpl::EmbedNames(const std::vector<std::string>& names,
-                                            const std::string& category) {
+                                            const std::string& category,
+                                            const std::function<bool(int, FeatureKind)>& keep) {
   std::vector<int64_t> flat, offsets;
-  for (const std::string& name : names) {
+  for (size_t n = 0; n < names.size(); ++n) {
     offsets.push_back(static_cast<int64_t>(flat.size()));
-    const std::vector<int64_t> buckets = NameFeatureBuckets(name, category, config_.num_buckets);
-    flat.insert(flat.end(), buckets.begin(), buckets.end());
+    for (const NameFeature& f : NameFeatures(names[n], category, config_.num_buckets)) {
+      if (!keep || keep(static_cast<int>(n), f.kind)) flat.push_back(f.bucket);
+    }
   }
   if (flat.empty()) {
     return torch::zeros({static_cast<int64_t>(names.size()), config_.embed_dim});
@@ -237,8 +240,29 @@ absl::StatusOr<std::unique_ptr<PointFeatureExtractor>> PointFeatureExtractor::Lo
   ASSIGN_OR_RETURN(auto encoder, model::MakePointEncoder(config.point));
   const std::string weights = model_dir + "/point_encoder.pt";
   std::unique_ptr<PointFeatureExtractor> out(new PointFeatureExtractor());
-  ASSIGN_OR_RETURN(out->fingerprint_, FileFingerprint(weights));
   RETURN_IF_ERROR(encoder->Load(weights));
+  if (model::PatchPointEncoderImpl* builtin = encoder->builtin()) {
+    // Of the weights, not the file: every checkpoint of a training run rewrites the frozen
+    // encoder, and the head must keep matching it.
+    uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](const void* data, size_t bytes) {
+      const unsigned char* p = static_cast<const unsigned char*>(data);
+      for (size_t i = 0; i < bytes; ++i) {
+        h ^= p[i];
+        h *= 1099511628211ull;
+      }
+    };
+    for (const auto& item : builtin->named_parameters(/*recurse=*/true)) {
+      mix(item.key().data(), item.key().size());
+      torch::Tensor t = item.value().detach().to(torch::kFloat).contiguous();
+      mix(t.data_ptr<float>(), t.numel() * sizeof(float));
+    }
+    char hex[17];
+    std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
+    out->fingerprint_ = hex;
+  } else {
+    ASSIGN_OR_RETURN(out->fingerprint_, FileFingerprint(weights));
+  }
   out->encoder_ = std::move(encoder);
   out->num_points_ = config.point.num_points;
   out->feature_dim_ = config.point.point_feature_dim;

@@ -27,12 +27,14 @@
 // grounding (backends, training, their tests and tools) include this header.
 #include <torch/torch.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
 #include "common/grounding/grounder.h"
+#include "common/grounding/names.h"
 #include "nlohmann/json.hpp"
 
 namespace negrasp::model {
@@ -59,7 +61,9 @@ class GroundingHeadImpl : public torch::nn::Module {
   // features [P, F] -> unit embeddings [P, E].
   torch::Tensor EmbedPoints(const torch::Tensor& features);
   // One unit embedding per name, [K, E] (names of the call, `category` an ontology name or "").
-  torch::Tensor EmbedNames(const std::vector<std::string>& names, const std::string& category);
+  // `keep` (training only) filters each name's features (feature dropout); nullptr keeps all.
+  torch::Tensor EmbedNames(const std::vector<std::string>& names, const std::string& category,
+                           const std::function<bool(int name, FeatureKind kind)>& keep = nullptr);
   // exp(log_scale) * cos: [P, E] x [K, E] -> [P, K] logits.
   torch::Tensor Scores(const torch::Tensor& point_embeddings, const torch::Tensor& name_embeddings);
   const HeadConfig& config() const { return config_; }
@@ -82,7 +86,8 @@ class PointFeatureExtractor {
   // points (m) -> [P, feature_dim] float32.
   absl::StatusOr<torch::Tensor> Features(const std::vector<Eigen::Vector3f>& points) const;
   int feature_dim() const { return feature_dim_; }
-  // FNV-1a 64 of point_encoder.pt, hex: ties a trained head to its encoder.
+  // FNV-1a 64 of the encoder's parameters (of point_encoder.pt for a TorchScript encoder), hex:
+  // ties a trained head to its encoder.
   const std::string& fingerprint() const { return fingerprint_; }
 
  private:

@@ -34,9 +34,10 @@ std::string SourceDir() {
 }
 
 // Floors for the shipped head on data/small's test split (measured values in the README).
-constexpr double kShippedMinMiou = 0.0;
-constexpr double kShippedMinForbiddenIou = 0.0;
-constexpr double kShippedMinHeldOutMiou = 0.0;
+// Measured 0.887 / 0.788 / 0.733 with the head shipped on 2026-12-12 (seed 0, 1500 steps).
+constexpr double kShippedMinMiou = 0.80;
+constexpr double kShippedMinForbiddenIou = 0.70;
+constexpr double kShippedMinHeldOutMiou = 0.60;
 
 // Writes an encoder-only checkpoint (config.json "model" + point_encoder.pt) of the tiny preset.
 std::string WriteTinyEncoder(const std::string& dir, uint64_t seed) {
@@ -268,7 +269,7 @@ TEST(ShippedGroundingTest, GroundsUnseenTestObjects) {
   if (!std::filesystem::exists(model + "/config.json")) {
     GTEST_SKIP() << "no shipped checkpoint at " << model;
   }
-  torch::set_num_threads(2);
+  torch::set_num_threads(1);
   auto grounder = LoadLearnedGrounder(model);
   ASSERT_TRUE(grounder.ok()) << grounder.status()
                              << " (the shipped checkpoint needs its grounding head)";

@@ -128,22 +128,29 @@ std::vector<std::string> PartWords(std::string_view name, std::string_view categ
   return std::vector<std::string>(words.begin() + begin, words.begin() + end);
 }
 
+std::vector<NameFeature> NameFeatures(std::string_view name, std::string_view category,
+                                      int num_buckets) {
+  const std::vector<std::string> words = PartWords(name, category);
+  std::vector<NameFeature> out;
+  auto add = [&out, num_buckets](const std::string& text, FeatureKind kind) {
+    out.push_back({static_cast<int64_t>(Fnv1a(text) % static_cast<uint64_t>(num_buckets)), kind});
+  };
+  for (size_t i = 0; i < words.size(); ++i) {
+    add("w:" + words[i], FeatureKind::kWord);
+    add("c:" + std::string(category) + "|" + words[i], FeatureKind::kCategoryWord);
+    if (i + 1 < words.size()) add("b:" + words[i] + "_" + words[i + 1], FeatureKind::kWordPair);
+    const std::string padded = "#" + words[i] + "#";
+    for (size_t k = 0; k + 3 <= padded.size(); ++k) {
+      add("t:" + padded.substr(k, 3), FeatureKind::kTrigram);
+    }
+  }
+  return out;
+}
+
 std::vector<int64_t> NameFeatureBuckets(std::string_view name, std::string_view category,
                                         int num_buckets) {
-  const std::vector<std::string> words = PartWords(name, category);
-  std::vector<std::string> features;
-  for (size_t i = 0; i < words.size(); ++i) {
-    features.push_back("w:" + words[i]);
-    features.push_back("c:" + std::string(category) + "|" + words[i]);
-    if (i + 1 < words.size()) features.push_back("b:" + words[i] + "_" + words[i + 1]);
-    const std::string padded = "#" + words[i] + "#";
-    for (size_t k = 0; k + 3 <= padded.size(); ++k) features.push_back("t:" + padded.substr(k, 3));
-  }
   std::vector<int64_t> out;
-  out.reserve(features.size());
-  for (const std::string& f : features) {
-    out.push_back(static_cast<int64_t>(Fnv1a(f) % static_cast<uint64_t>(num_buckets)));
-  }
+  for (const NameFeature& f : NameFeatures(name, category, num_buckets)) out.push_back(f.bucket);
   return out;
 }
 

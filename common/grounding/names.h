@@ -41,6 +41,16 @@ std::vector<std::string> PartWords(std::string_view name, std::string_view categ
 std::vector<int64_t> NameFeatureBuckets(std::string_view name, std::string_view category,
                                         int num_buckets);
 
+// The same features with their kind (training drops whole-word kinds at random so that the
+// character trigrams alone still name the part, which is what carries an unseen word).
+enum class FeatureKind { kWord, kCategoryWord, kWordPair, kTrigram };
+struct NameFeature {
+  int64_t bucket = 0;
+  FeatureKind kind = FeatureKind::kWord;
+};
+std::vector<NameFeature> NameFeatures(std::string_view name, std::string_view category,
+                                      int num_buckets);
+
 // Index of the ontology part of `category` that `name` denotes: its snake_case name, its display
 // or one of its synonyms, with or without the object noun (compared on PartWords); -1 when
 // none or `category` is unknown. Ambiguous synonyms resolve to the first part listing them.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -48,6 +49,15 @@ absl::StatusOr<TrainReport> TrainHead(const PointFeatureExtractor& extractor,
     clouds.push_back(std::move(p));
   }
   if (clouds.empty()) return absl::InvalidArgumentError("no training object of a known category");
+  // Name variants per (category, part), computed once.
+  std::map<std::pair<const ontology::CategorySpec*, int>, std::vector<std::string>> variants;
+  for (const PreparedCloud& p : clouds) {
+    for (int part : p.part_of_label) {
+      if (part >= 0 && !variants.count({p.spec, part})) {
+        variants[{p.spec, part}] = TrainingNames(p.spec->name, part);
+      }
+    }
+  }
   // Every part of every category, for distractor names.
   std::vector<std::pair<int, int>> all_parts;
   const auto& categories = ontology::Categories();
@@ -82,7 +92,7 @@ absl::StatusOr<TrainReport> TrainHead(const PointFeatureExtractor& extractor,
           const int part = pc.part_of_label[label];
           std::string name = cloud.part_names[label];
           if (part >= 0 && u01(rng) >= options.parser_name_prob) {
-            const std::vector<std::string> names = TrainingNames(pc.spec->name, part);
+            const std::vector<std::string>& names = variants[{pc.spec, part}];
             if (!names.empty()) name = names[rng() % names.size()];
           }
           position_of_label[label] = static_cast<int>(vocab.size());
@@ -123,7 +133,16 @@ absl::StatusOr<TrainReport> TrainHead(const PointFeatureExtractor& extractor,
       int64_t offset = 0;
       for (size_t o = 0; o < feats.size(); ++o) {
         const int64_t k = feats[o].size(0);
-        auto names = (*head)->EmbedNames(vocabularies[o], call_categories[o]);
+        // Whole-word features dropped for some names: the trigrams alone must name the part,
+        // which is what an unseen word ("handles", "earcup") shares with the trained ones.
+        std::vector<bool> trigrams_only(vocabularies[o].size());
+        for (size_t n = 0; n < trigrams_only.size(); ++n) {
+          trigrams_only[n] = u01(rng) < options.word_dropout_prob;
+        }
+        auto names = (*head)->EmbedNames(
+            vocabularies[o], call_categories[o], [&](int n, FeatureKind kind) {
+              return kind == FeatureKind::kTrigram || !trigrams_only[n];
+            });
         auto scores = (*head)->Scores(point_emb.narrow(0, offset, k), names);
         offset += k;
         auto ce = torch::nn::functional::cross_entropy(

@@ -7,7 +7,8 @@
 // or without the object noun or an alias, sides included), sometimes with distractor names of
 // other categories' parts that own no point, sometimes without the category; the loss is the
 // class-balanced cross-entropy of the scores over that object's candidates (the closed set of
-// one call, paper Sec. 3.2). AdamW; every draw of step s comes from (seed, s), so a run is
+// one call, paper Sec. 3.2). Half the names keep only their character trigrams (feature
+// dropout), so a word never seen in training still lands by its spelling. AdamW; every draw of step s comes from (seed, s), so a run is
 // reproducible.
 //
 //   ASSIGN_OR_RETURN(auto ex, PointFeatureExtractor::Load("models/small"));
@@ -35,6 +36,7 @@ struct TrainOptions {
   double parser_name_prob = 0.5;  // name a part "{noun}_{part}" (else a random variant)
   double distractor_prob = 0.3;   // add 1-2 names of other categories' parts
   double drop_category_prob = 0.1;
+  double word_dropout_prob = 0.5;  // per name: keep only its character trigrams
   uint64_t seed = 0;
   int log_every = 0;  // 0: silent; else a line on stderr every log_every steps
 };
