@@ -63,9 +63,12 @@ std::vector<std::string> ReasonClasses(const physics::PoseResult& r,
   return out;
 }
 
+// The pose as it will be stored (GraspRecord::pose is float): validating the double pose left
+// 7.8 % of data/small-physics's kept grasps unstable when re-validated from the file (marginal
+// grasps holding in five of six directions), so the verdict is taken on the stored value.
 physics::GraspPose ToPose(const double* pose28) {
   physics::GraspPose p;
-  for (int k = 0; k < 28; ++k) p[k] = pose28[k];
+  for (int k = 0; k < 28; ++k) p[k] = static_cast<double>(static_cast<float>(pose28[k]));
   return p;
 }
 

@@ -38,28 +38,52 @@ TEST(OdePhysicsFilter, KeepsTheHeldGraspAndRejectsTheOneMovedAway) {
   EXPECT_EQ(stats.errors, 1);
 }
 
-TEST(OdePhysicsFilter, InThePipelineOnlyPhysicallyStableGraspsAreKept) {
-  absl::StatusOr<objects::ObjectInstance> mug = objects::MakeInstance("mug", 0, 0);
+// SynthesizeGrasps on instance 0 of `category` with the ODE hook; `clearance_m` as in SynthConfig.
+void CheckPipeline(const std::string& category, float clearance_m, float min_opposition,
+                   PhysicsStats* stats, SynthResult* out) {
+  absl::StatusOr<objects::ObjectInstance> mug = objects::MakeInstance(category, 0, 0);
   ASSERT_TRUE(mug.ok()) << mug.status();
   const geometry::PointCloud cloud = objects::SampleObjectPoints(*mug, 2048, 1);
   SynthConfig config;
   config.grasps_per_object = 3;
   config.candidates_per_grasp = 3;
-  PhysicsStats stats;
-  config.physics = MakeOdePhysicsFilter(physics::SimConfig{}, &stats);
+  config.clearance_m = clearance_m;
+  config.min_opposition = min_opposition;
+  config.physics = MakeOdePhysicsFilter(physics::SimConfig{}, stats);
   const SynthResult r = SynthesizeGrasps(*mug, cloud, config, 5);
   // Every candidate that passed the geometric filters went through ODE, and exactly the ones
   // it did not reject were kept, stamped with its verdict.
-  EXPECT_EQ(stats.calls + stats.errors, r.counts.pass_opposition);
-  EXPECT_EQ(r.counts.pass_physics, stats.stable + stats.errors);
+  EXPECT_EQ(stats->calls + stats->errors, r.counts.pass_opposition);
+  EXPECT_EQ(r.counts.pass_physics, stats->stable + stats->errors);
   EXPECT_EQ(r.counts.kept, r.counts.pass_physics);
   EXPECT_EQ(static_cast<int64_t>(r.grasps.size()), r.counts.kept);
-  for (const dataset::GraspRecord& rec : r.grasps) EXPECT_NE(rec.stable, 0);
-  EXPECT_GT(stats.calls, 0);
+  EXPECT_GT(stats->calls, 0);
+  // The verdict holds for the stored (float) pose: re-validating the record agrees.
+  for (const dataset::GraspRecord& rec : r.grasps) {
+    EXPECT_EQ(rec.stable, 1);
+    physics::GraspPose p;
+    for (int k = 0; k < 28; ++k) p[k] = rec.pose[k];
+    absl::StatusOr<std::vector<physics::PoseResult>> again =
+        physics::ValidateGrasps(mug->mesh, {p});
+    ASSERT_TRUE(again.ok());
+    EXPECT_TRUE((*again)[0].stable);
+  }
+  *out = r;
+}
+
+TEST(OdePhysicsFilter, InThePipelineOnlyPhysicallyStableGraspsAreKept) {
   // Touching grasps (no clearance) sit >= 1 mm deep in FCL terms: the protocol's gate rejects
-  // them, so the hook did reject candidates here.
-  EXPECT_GT(stats.unstable, 0);
-  EXPECT_GT(stats.reasons["penetration >= 1 mm"], 0);
+  // them, so the hook rejects candidates here.
+  PhysicsStats touching;
+  SynthResult r;
+  CheckPipeline("mug", 0.f, 0.f, &touching, &r);
+  EXPECT_GT(touching.unstable, 0);
+  EXPECT_GT(touching.reasons["penetration >= 1 mm"], 0);
+  // With the physics defaults of the tool (2 mm clearance, opposition 0.5) some are kept (on a
+  // flashlight: 35 % of its candidates were kept in data/small-physics).
+  PhysicsStats clear;
+  CheckPipeline("flashlight", 0.002f, 0.5f, &clear, &r);
+  EXPECT_GT(r.counts.kept, 0) << FormatFilterShares(r.counts);
 }
 
 TEST(SynthesizeGrasps, ClearanceBringsThePenetrationUnderTheProtocolGate) {
