@@ -68,7 +68,8 @@ absl::StatusOr<std::vector<CategoryScore>> EvaluateCategories(
                                      : cloud.part_names[v]);
     }
     absl::Status valid = ValidateInput(input);
-    if (!valid.ok()) return absl::InvalidArgumentError(absl::StrCat(cloud.id, ": ", valid.message()));
+    if (!valid.ok())
+      return absl::InvalidArgumentError(absl::StrCat(cloud.id, ": ", valid.message()));
     absl::StatusOr<GroundingResult> result = grounder.Ground(input);
     if (!result.ok()) return result.status();
     double sum = 0;

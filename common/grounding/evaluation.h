@@ -5,8 +5,8 @@
 // receive a flagged name", Sec. 3.2).
 //
 //   std::vector<LabelledCloud> test = TestClouds(dataset);
-//   ASSIGN_OR_RETURN(auto table, EvaluateCategories(grounder, test, dataset.neggrasp, NameStyle::kParser));
-//   std::cout << FormatTable(table);
+//   ASSIGN_OR_RETURN(auto table, EvaluateCategories(grounder, test, dataset.neggrasp,
+//   NameStyle::kParser)); std::cout << FormatTable(table);
 //
 // Not a trainer (training.h). Thread-compatible.
 
@@ -46,10 +46,10 @@ enum class NameStyle {
 struct CategoryScore {
   std::string category;
   int objects = 0;
-  double miou = 0;             // mean over objects of the mean part IoU
-  int neggrasp_cases = 0;      // NegGrasp cases on these objects
-  double forbidden_iou = 0;    // mean IoU of F against the forbidden part, over cases
-  int empty_regions = 0;       // cases whose F came back empty
+  double miou = 0;           // mean over objects of the mean part IoU
+  int neggrasp_cases = 0;    // NegGrasp cases on these objects
+  double forbidden_iou = 0;  // mean IoU of F against the forbidden part, over cases
+  int empty_regions = 0;     // cases whose F came back empty
 };
 
 // Grounds every cloud once with its category's full vocabulary in `style` and scores it; for

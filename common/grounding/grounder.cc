@@ -58,8 +58,8 @@ class LabelsGrounder final : public Grounder {
 absl::Status ValidateInput(const GroundingInput& input) {
   if (input.points.empty()) return Invalid("points", "the cloud is empty");
   if (input.points.size() > static_cast<size_t>(kMaxPoints)) {
-    return Invalid("points", absl::StrCat(input.points.size(), " points exceed the limit of ",
-                                          kMaxPoints));
+    return Invalid("points",
+                   absl::StrCat(input.points.size(), " points exceed the limit of ", kMaxPoints));
   }
   for (size_t i = 0; i < input.points.size(); ++i) {
     if (!input.points[i].allFinite()) {
@@ -97,9 +97,9 @@ absl::Status ValidateInput(const GroundingInput& input) {
       return Invalid("object_part_names", "labels given without part names");
     }
     if (input.object_part_names.size() > static_cast<size_t>(kMaxVocabulary)) {
-      return Invalid("object_part_names", absl::StrCat(input.object_part_names.size(),
-                                                       " names exceed the limit of ",
-                                                       kMaxVocabulary));
+      return Invalid("object_part_names",
+                     absl::StrCat(input.object_part_names.size(), " names exceed the limit of ",
+                                  kMaxVocabulary));
     }
     for (size_t i = 0; i < input.object_point_labels.size(); ++i) {
       const int32_t l = input.object_point_labels[i];
@@ -176,9 +176,9 @@ absl::StatusOr<const Grounder*> GrounderSet::Select(const GroundingInput& input,
     }
   }
   if (name == "learned" || name == "labels" || name == "torchscript") {
-    return absl::FailedPreconditionError(
-        absl::StrCat("backend '", name, "' is not configured on this server (available: ",
-                     absl::StrJoin(Available(), ", "), ")"));
+    return absl::FailedPreconditionError(absl::StrCat(
+        "backend '", name,
+        "' is not configured on this server (available: ", absl::StrJoin(Available(), ", "), ")"));
   }
   return Invalid("backend", absl::StrCat("unknown backend '", name.substr(0, kMaxNameChars),
                                          "' (learned, labels, torchscript)"));

@@ -58,10 +58,10 @@ struct GroundingResult {
   // Per point: index into vocabulary. The labels backend answers -1 for a point whose own part
   // matches no vocabulary name (it never guesses).
   std::vector<int32_t> labels;
-  std::vector<float> confidence;          // per point, in [0, 1].
-  std::vector<int32_t> forbidden_indices; // ascending: the region F.
-  std::string backend;                    // which backend answered.
-  std::string empty_reason;               // kEmptyRegionReason when F is empty.
+  std::vector<float> confidence;           // per point, in [0, 1].
+  std::vector<int32_t> forbidden_indices;  // ascending: the region F.
+  std::string backend;                     // which backend answered.
+  std::string empty_reason;                // kEmptyRegionReason when F is empty.
 };
 
 // INVALID_ARGUMENT naming the offending field ("points", "vocabulary", "vocabulary[3]",

@@ -138,7 +138,8 @@ TEST(ValidateTest, RejectsEachMalformedField) {
   // Exactly at the limits is fine.
   in = SmallInput();
   in.vocabulary.resize(kMaxVocabulary);
-  for (int i = 2; i < kMaxVocabulary; ++i) in.vocabulary[i] = std::string(kMaxNameChars, 'a' + i % 26);
+  for (int i = 2; i < kMaxVocabulary; ++i)
+    in.vocabulary[i] = std::string(kMaxNameChars, 'a' + i % 26);
   EXPECT_TRUE(ValidateInput(in).ok());
 }
 

@@ -13,8 +13,8 @@
 #include "common/geometry/point_kdtree.h"
 #include "common/grounding/names.h"
 #include "common/model/encoders.h"
-#include "common/model/modules.h"
 #include "common/model/model_config.h"
+#include "common/model/modules.h"
 #include "common/status/status_macros.h"
 
 namespace negrasp::grounding {
@@ -72,8 +72,8 @@ class LearnedGrounder final : public Grounder {
       torch::NoGradGuard no_grad;
       const std::string category = ResolveCategory(input.category, input.vocabulary);
       auto head = head_.ptr();
-      auto scores = head->Scores(head->EmbedPoints(features),
-                                 head->EmbedNames(input.vocabulary, category));
+      auto scores =
+          head->Scores(head->EmbedPoints(features), head->EmbedNames(input.vocabulary, category));
       GroundingResult result;
       result.backend = name();
       LabelsFromScores(scores, &result);
@@ -112,8 +112,8 @@ class TorchScriptGrounder final : public Grounder {
       const int64_t p = points.size(0), k = names.size(0);
       if (scores.dim() != 2 || scores.size(0) != p || scores.size(1) != k) {
         return absl::InternalError(absl::StrCat("torchscript grounding: module returned shape ",
-                                                c10::str(scores.sizes()), ", expected [", p,
-                                                ", ", k, "]"));
+                                                c10::str(scores.sizes()), ", expected [", p, ", ",
+                                                k, "]"));
       }
       if (!torch::isfinite(scores).all().item<bool>()) {
         return absl::InternalError("torchscript grounding: module returned non-finite scores");
@@ -163,12 +163,12 @@ GroundingHeadImpl::GroundingHeadImpl(const HeadConfig& config) : config_(config)
   point_mlp_ = register_module(
       "point_mlp",
       torch::nn::Sequential(torch::nn::LayerNorm(torch::nn::LayerNormOptions({config.feature_dim})),
-                            torch::nn::Linear(config.feature_dim, config.hidden),
-                            torch::nn::GELU(), torch::nn::Linear(config.hidden, config.embed_dim)));
+                            torch::nn::Linear(config.feature_dim, config.hidden), torch::nn::GELU(),
+                            torch::nn::Linear(config.hidden, config.embed_dim)));
   name_bag_ = register_module(
-      "name_bag", torch::nn::EmbeddingBag(
-                      torch::nn::EmbeddingBagOptions(config.num_buckets, config.embed_dim)
-                          .mode(torch::kSum)));
+      "name_bag",
+      torch::nn::EmbeddingBag(
+          torch::nn::EmbeddingBagOptions(config.num_buckets, config.embed_dim).mode(torch::kSum)));
   // Initial temperature 10 (CLIP-style logit scale on cosines); learned in log space.
   log_scale_ = register_parameter("log_scale", torch::full({1}, std::log(10.f)));
   torch::NoGradGuard no_grad;
@@ -346,8 +346,8 @@ absl::StatusOr<GroundingHead> LoadHead(const std::string& dir, std::string* enco
   return head;
 }
 
-std::unique_ptr<Grounder> MakeLearnedGrounder(std::shared_ptr<const PointFeatureExtractor> extractor,
-                                              GroundingHead head) {
+std::unique_ptr<Grounder> MakeLearnedGrounder(
+    std::shared_ptr<const PointFeatureExtractor> extractor, GroundingHead head) {
   return std::make_unique<LearnedGrounder>(std::move(extractor), std::move(head));
 }
 
@@ -358,10 +358,10 @@ absl::StatusOr<std::unique_ptr<Grounder>> LoadLearnedGrounder(const std::string&
   std::string fingerprint;
   ASSIGN_OR_RETURN(GroundingHead head, LoadHead(head_dir, &fingerprint));
   if (fingerprint != extractor->fingerprint()) {
-    return absl::FailedPreconditionError(absl::StrCat(
-        head_dir, " was trained on point encoder ", fingerprint, " but ", model_dir,
-        "/point_encoder.pt is ", extractor->fingerprint(),
-        "; retrain with negrasp-train-grounding"));
+    return absl::FailedPreconditionError(
+        absl::StrCat(head_dir, " was trained on point encoder ", fingerprint, " but ", model_dir,
+                     "/point_encoder.pt is ", extractor->fingerprint(),
+                     "; retrain with negrasp-train-grounding"));
   }
   if (head->config().feature_dim != extractor->feature_dim()) {
     return absl::FailedPreconditionError(
@@ -381,9 +381,8 @@ absl::StatusOr<std::unique_ptr<Grounder>> LoadTorchScriptGrounder(const std::str
     torch::jit::Module module = torch::jit::load(module_path);
     return std::unique_ptr<Grounder>(new TorchScriptGrounder(std::move(module), std::move(head)));
   } catch (const c10::Error& e) {
-    return absl::InvalidArgumentError(absl::StrCat("torchscript module ", module_path,
-                                                   " cannot be loaded: ",
-                                                   e.what_without_backtrace()));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "torchscript module ", module_path, " cannot be loaded: ", e.what_without_backtrace()));
   }
 }
 

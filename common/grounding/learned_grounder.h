@@ -46,10 +46,10 @@ namespace negrasp::grounding {
 inline constexpr char kHeadFormat[] = "negrasp-grounding-v1";
 
 struct HeadConfig {
-  int feature_dim = 64;     // the encoder's point_feature_dim
-  int hidden = 128;         // point projection MLP width
-  int embed_dim = 64;       // E: the joint point/name embedding width
-  int num_buckets = 8192;   // hashed name-feature buckets
+  int feature_dim = 64;    // the encoder's point_feature_dim
+  int hidden = 128;        // point projection MLP width
+  int embed_dim = 64;      // E: the joint point/name embedding width
+  int num_buckets = 8192;  // hashed name-feature buckets
   nlohmann::json ToJson() const;
   static absl::StatusOr<HeadConfig> FromJson(const nlohmann::json& j);
 };
@@ -108,8 +108,8 @@ absl::StatusOr<GroundingHead> LoadHead(const std::string& dir, std::string* enco
                                        nlohmann::json* metadata = nullptr);
 
 // The learned backend over a loaded extractor and head.
-std::unique_ptr<Grounder> MakeLearnedGrounder(std::shared_ptr<const PointFeatureExtractor> extractor,
-                                              GroundingHead head);
+std::unique_ptr<Grounder> MakeLearnedGrounder(
+    std::shared_ptr<const PointFeatureExtractor> extractor, GroundingHead head);
 // Loads model_dir's encoder and head_dir's head (default model_dir/grounding) and checks that
 // the head was trained on this encoder.
 absl::StatusOr<std::unique_ptr<Grounder>> LoadLearnedGrounder(const std::string& model_dir,

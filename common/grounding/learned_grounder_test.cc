@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 #include <torch/script.h>
 #include <torch/torch.h>
-
 #include <unistd.h>
 
 #include <algorithm>
@@ -76,17 +75,15 @@ class LearnedGrounderTest : public ::testing::Test {
     options.objects_per_step = 8;
     options.points_per_object = 128;
     options.seed = 3;
-    auto report = TrainHead(*extractor_, CloudsOfSplit(*data_, dataset::Split::kTrain), options,
-                            head_);
+    auto report =
+        TrainHead(*extractor_, CloudsOfSplit(*data_, dataset::Split::kTrain), options, head_);
     ASSERT_TRUE(report.ok()) << report.status();
     report_ = new TrainReport(*report);
-    ASSERT_TRUE(SaveHead(*head_, extractor_->fingerprint(), {{"note", "test"}},
-                         *root_ + "/model/grounding")
-                    .ok());
+    ASSERT_TRUE(
+        SaveHead(*head_, extractor_->fingerprint(), {{"note", "test"}}, *root_ + "/model/grounding")
+            .ok());
   }
-  static void TearDownTestSuite() {
-    std::filesystem::remove_all(*root_);
-  }
+  static void TearDownTestSuite() { std::filesystem::remove_all(*root_); }
 
   static GroundingInput MugInput(const dataset::ObjectRecord& o) {
     LabelledCloud c = CloudFromRecord(o);

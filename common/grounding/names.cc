@@ -63,8 +63,7 @@ std::vector<std::string> Words(std::string_view text) {
   return out;
 }
 
-std::string ResolveCategory(std::string_view category,
-                            const std::vector<std::string>& vocabulary) {
+std::string ResolveCategory(std::string_view category, const std::vector<std::string>& vocabulary) {
   if (const ontology::CategorySpec* spec = ontology::FindCategory(category)) return spec->name;
   // Vote by name prefix: "{noun}_{part}" (the parser appendix's naming rule).
   std::map<std::string, int> votes;

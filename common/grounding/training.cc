@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numeric>
 #include <random>
 
@@ -139,8 +139,8 @@ absl::StatusOr<TrainReport> TrainHead(const PointFeatureExtractor& extractor,
         for (size_t n = 0; n < trigrams_only.size(); ++n) {
           trigrams_only[n] = u01(rng) < options.word_dropout_prob;
         }
-        auto names = (*head)->EmbedNames(
-            vocabularies[o], call_categories[o], [&](int n, FeatureKind kind) {
+        auto names =
+            (*head)->EmbedNames(vocabularies[o], call_categories[o], [&](int n, FeatureKind kind) {
               return kind == FeatureKind::kTrigram || !trigrams_only[n];
             });
         auto scores = (*head)->Scores(point_emb.narrow(0, offset, k), names);

@@ -8,13 +8,14 @@
 // other categories' parts that own no point, sometimes without the category; the loss is the
 // class-balanced cross-entropy of the scores over that object's candidates (the closed set of
 // one call, paper Sec. 3.2). Half the names keep only their character trigrams (feature
-// dropout), so a word never seen in training still lands by its spelling. AdamW; every draw of step s comes from (seed, s), so a run is
-// reproducible.
+// dropout), so a word never seen in training still lands by its spelling. AdamW; every draw of step
+// s comes from (seed, s), so a run is reproducible.
 //
 //   ASSIGN_OR_RETURN(auto ex, PointFeatureExtractor::Load("models/small"));
 //   HeadConfig config;  config.feature_dim = ex->feature_dim();
 //   GroundingHead head(config);
-//   ASSIGN_OR_RETURN(TrainReport rep, TrainHead(*ex, CloudsOfSplit(data, Split::kTrain), {}, &head));
+//   ASSIGN_OR_RETURN(TrainReport rep, TrainHead(*ex, CloudsOfSplit(data, Split::kTrain), {},
+//   &head));
 //
 // Not thread-safe (trains `head` in place).
 

@@ -18,8 +18,8 @@ absl::StatusOr<GroundingInput> InputFromProto(const v1::GroundRequest& request) 
         absl::StrCat("points.xyz: ", coords, " values is not a multiple of 3"));
   }
   if (coords / 3 > kMaxPoints) {
-    return absl::InvalidArgumentError(absl::StrCat("points: ", coords / 3,
-                                                   " points exceed the limit of ", kMaxPoints));
+    return absl::InvalidArgumentError(
+        absl::StrCat("points: ", coords / 3, " points exceed the limit of ", kMaxPoints));
   }
   GroundingInput in;
   in.points.reserve(coords / 3);
@@ -61,8 +61,9 @@ absl::Status GroundingService::Run(const v1::GroundRequest& request,
   response->set_backend(result->backend);
   response->set_empty_reason(result->empty_reason);
   if (calls_ != nullptr) {
-    calls_->Add({{"backend", result->backend},
-                 {"empty_region", result->forbidden_indices.empty() ? "true" : "false"}})
+    calls_
+        ->Add({{"backend", result->backend},
+               {"empty_region", result->forbidden_indices.empty() ? "true" : "false"}})
         .Increment();
   }
   return absl::OkStatus();

@@ -7,10 +7,10 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <fstream>
-#include <functional>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <limits>
 
 #include "common/objects/objects.h"
@@ -60,9 +60,6 @@ std::vector<int> Labels(const v1::GroundRequest& r) {
 class GroundingServiceTest : public ::testing::Test {
  protected:
   void Start(std::vector<std::string> args) {
-    // Metrics off: a libtorch-linked binary cannot start civetweb's fixed-size-stack threads
-    // (the static TLS of libtorch's ~350 libraries exceeds it; reported to the lead).
-    args.push_back("--metrics_listen=");
     auto p = ServiceProcess::Start("negrasp-grounding", args);
     ASSERT_TRUE(p.ok()) << p.status();
     process_ = std::move(*p);

@@ -31,9 +31,11 @@
 ABSL_FLAG(std::string, model_dir, "",
           "Generator checkpoint whose point encoder gives the point features (default: "
           "$NEGRASP_MODEL_DIR, else models/small of the source tree or /opt/negrasp/models/small)");
-ABSL_FLAG(std::string, grounding_dir, "", "Grounding head directory (default <model_dir>/grounding)");
-ABSL_FLAG(std::string, torchscript_module, "",
-          "TorchScript scorer forward(points [P,3], names [K,E]) -> [P,K]; empty = no such backend");
+ABSL_FLAG(std::string, grounding_dir, "",
+          "Grounding head directory (default <model_dir>/grounding)");
+ABSL_FLAG(
+    std::string, torchscript_module, "",
+    "TorchScript scorer forward(points [P,3], names [K,E]) -> [P,K]; empty = no such backend");
 ABSL_FLAG(std::string, default_backend, "learned",
           "Backend for requests naming none and carrying no labels: learned or torchscript");
 ABSL_FLAG(bool, require_learned, false,
@@ -78,9 +80,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   grounding::GrounderSet grounders(default_backend);
-  rpc::ServiceHost host(rpc::ServerOptionsFromFlags("grounding"));
-  grounding::GroundingService service(&grounders, &host, &host.metrics());
-  host.AddService(&service, "negrasp.v1.PartGrounding");
 
   std::string model_dir = absl::GetFlag(FLAGS_model_dir);
   if (model_dir.empty()) model_dir = DefaultModelDir();
@@ -94,7 +93,8 @@ int main(int argc, char** argv) {
   if (!head_present) {
     grounders.MarkUnavailable("learned", "no grounding head at " + head_dir);
     LogEvent(absl::GetFlag(FLAGS_require_learned) ? "model_load_failed" : "learned_unavailable",
-             {{"model_dir", model_dir}, {"grounding_dir", head_dir},
+             {{"model_dir", model_dir},
+              {"grounding_dir", head_dir},
               {"error", "no grounding head (config.json) at " + head_dir +
                             "; train one with negrasp-train-grounding"}});
     fatal = absl::GetFlag(FLAGS_require_learned);
@@ -119,8 +119,8 @@ int main(int argc, char** argv) {
                   : absl::StatusOr<std::unique_ptr<grounding::Grounder>>(head.status());
     if (!scripted.ok()) {
       grounders.MarkUnavailable("torchscript", std::string(scripted.status().message()));
-      LogEvent("model_load_failed",
-               {{"torchscript_module", module}, {"error", std::string(scripted.status().message())}});
+      LogEvent("model_load_failed", {{"torchscript_module", module},
+                                     {"error", std::string(scripted.status().message())}});
       fatal = true;
     } else {
       grounders.Add(std::move(*scripted));
@@ -129,17 +129,39 @@ int main(int argc, char** argv) {
     grounders.MarkUnavailable("torchscript", "no --torchscript_module configured");
   }
 
-  if (absl::Status s = host.Start(); !s.ok()) {
-    std::cerr << "negrasp-grounding: " << s << std::endl;
+  rpc::ServerOptions options = rpc::ServerOptionsFromFlags("grounding");
+  auto host = std::make_unique<rpc::ServiceHost>(options);
+  auto service =
+      std::make_unique<grounding::GroundingService>(&grounders, host.get(), &host->metrics());
+  host->AddService(service.get(), "negrasp.v1.PartGrounding");
+  absl::Status started = host->Start();
+  if (!started.ok() && !options.metrics_listen.empty() &&
+      std::string(started.message()).find("metrics") != std::string::npos) {
+    // Seen here once: Debian's civetweb starts its threads with a fixed ~100 KiB stack, which
+    // can be smaller than the static TLS of the ~350 libraries libtorch loads (pthread_create:
+    // EINVAL). Serve without the Prometheus endpoint rather than not at all, and say so.
+    LogEvent("metrics_disabled", {{"metrics_listen", options.metrics_listen},
+                                  {"error", std::string(started.message())}});
+    service.reset();
+    host.reset();
+    options.metrics_listen.clear();
+    host = std::make_unique<rpc::ServiceHost>(options);
+    service =
+        std::make_unique<grounding::GroundingService>(&grounders, host.get(), &host->metrics());
+    host->AddService(service.get(), "negrasp.v1.PartGrounding");
+    started = host->Start();
+  }
+  if (!started.ok()) {
+    std::cerr << "negrasp-grounding: " << started << std::endl;
     return 1;
   }
   if (fatal) {
     // Stay up and NOT_SERVING so orchestrators see why, rather than crash-looping.
-    return host.WaitForShutdown();
+    return host->WaitForShutdown();
   }
   LogEvent("ready", {{"model_dir", model_dir},
                      {"backends", absl::StrJoin(grounders.Available(), ",")},
                      {"unavailable", absl::StrJoin(grounders.Unavailable(), "; ")}});
-  host.SetServing(true);
-  return host.WaitForShutdown();
+  host->SetServing(true);
+  return host->WaitForShutdown();
 }
