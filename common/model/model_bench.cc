@@ -11,6 +11,8 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
+#include <cstdlib>
+
 #include "common/model/grasp_generator.h"
 #include "common/model/modules.h"
 
@@ -19,6 +21,12 @@ namespace {
 
 constexpr int kBatch = 32;
 constexpr int kThreads = 2;
+// NEGRASP_BENCH_THREADS overrides the 2 threads (on a shared, overloaded machine one thread
+// avoids OpenMP barrier stalls on descheduled threads).
+int Threads() {
+  const char* env = std::getenv("NEGRASP_BENCH_THREADS");
+  return env ? std::atoi(env) : kThreads;
+}
 const char kPromptA[] = "grasp the mug by its body with the whole hand";
 const char kPromptB[] = "grasp the mug by the handle";
 
@@ -49,7 +57,7 @@ std::vector<int> Prompts() {
 }
 
 void BM_Forward(benchmark::State& state, std::string preset, std::string mode) {
-  torch::set_num_threads(kThreads);
+  torch::set_num_threads(Threads());
   Fixture& f = Get(preset);
   torch::NoGradGuard no_grad;
   auto x = torch::randn({kBatch, kStateDim});
@@ -83,7 +91,7 @@ void BM_Forward(benchmark::State& state, std::string preset, std::string mode) {
 }
 
 void BM_GeometryEncoder(benchmark::State& state, std::string preset) {
-  torch::set_num_threads(kThreads);
+  torch::set_num_threads(Threads());
   Fixture& f = Get(preset);
   auto points = torch::randn({f.gen->config().point.num_points, 3}) * 0.05;
   for (auto _ : state) {
