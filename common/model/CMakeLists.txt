@@ -12,3 +12,4 @@ negrasp_library(NAME negrasp_model_steering
   DEPS negrasp_model negrasp_steering)
 negrasp_test(NAME model_test SOURCES model_test.cc DEPS negrasp_model_steering TIMEOUT 120)
 negrasp_benchmark(NAME model_bench SOURCES model_bench.cc DEPS negrasp_model)
+negrasp_test(NAME per_row_time_test SOURCES per_row_time_test.cc DEPS negrasp_model)

@@ -221,6 +221,33 @@ absl::StatusOr<VelocityOutput> GraspGenerator::Velocity(
   }
 }
 
+absl::StatusOr<VelocityOutput> GraspGenerator::VelocityPerRowTime(
+    const torch::Tensor& x, const std::vector<float>& t_of_row, const CachedMemory& memory,
+    const std::vector<int>& prompt_of_row) const {
+  if (!x.defined() || x.dim() != 2 || x.size(1) != kStateDim) {
+    return absl::InvalidArgumentError("state must be [N, 60]");
+  }
+  if (static_cast<int64_t>(t_of_row.size()) != x.size(0) ||
+      static_cast<int64_t>(prompt_of_row.size()) != x.size(0)) {
+    return absl::InvalidArgumentError(absl::StrCat("t_of_row / prompt_of_row have ",
+                                                   t_of_row.size(), " / ", prompt_of_row.size(),
+                                                   " entries for ", x.size(0), " rows"));
+  }
+  for (int p : prompt_of_row) {
+    if (p < 0 || p >= static_cast<int>(memory.prompts.size())) {
+      return absl::InvalidArgumentError(absl::StrCat("prompt id ", p, " out of range"));
+    }
+  }
+  try {
+    torch::NoGradGuard no_grad;
+    DiTOutput out = dit_->VelocityPerRowTime(x.to(torch::kFloat).contiguous(), t_of_row, memory,
+                                             prompt_of_row);
+    return VelocityOutput{out.velocity, out.link_logits};
+  } catch (const c10::Error& e) {
+    return TorchError("velocity", e);
+  }
+}
+
 absl::StatusOr<torch::Tensor> GraspGenerator::SampleEuler(const CachedMemory& memory, int prompt,
                                                           int n, int steps, uint64_t seed,
                                                           torch::Tensor* link_logits) const {

@@ -78,6 +78,12 @@ class GraspGenerator {
                                           const CachedMemory& memory,
                                           const std::vector<int>& prompt_of_row) const;
 
+  // Velocity with each row at its own flow time (cross-request batching in the sampler service).
+  absl::StatusOr<VelocityOutput> VelocityPerRowTime(const torch::Tensor& x,
+                                                    const std::vector<float>& t_of_row,
+                                                    const CachedMemory& memory,
+                                                    const std::vector<int>& prompt_of_row) const;
+
   // Plain Euler integration of the flow ODE from x0 ~ N(0, I) (seeded) over `steps` steps under
   // one prompt. Returns the final normalised states [n, 60]; link_logits (optional) gets the
   // last step's logits.

@@ -393,9 +393,8 @@ CachedMemory FlowDiTImpl::PrepareMemory(const torch::Tensor& geometry,
   return memory;
 }
 
-DiTOutput FlowDiTImpl::Velocity(const torch::Tensor& x, float t, const CachedMemory& memory,
-                                const std::vector<int>& prompt_of_row) {
-  const int64_t n = x.size(0);
+std::vector<std::pair<int, torch::Tensor>> FlowDiTImpl::PromptGroups(
+    int64_t n, const CachedMemory& memory, const std::vector<int>& prompt_of_row) {
   TORCH_CHECK(static_cast<int64_t>(prompt_of_row.size()) == n, "prompt_of_row has ",
               prompt_of_row.size(), " entries for ", n, " rows");
   std::vector<std::vector<int64_t>> rows(memory.prompts.size());
@@ -414,12 +413,45 @@ DiTOutput FlowDiTImpl::Velocity(const torch::Tensor& x, float t, const CachedMem
       groups.emplace_back(static_cast<int>(p), torch::tensor(rows[p], torch::kLong));
     }
   }
+  return groups;
+}
+
+DiTOutput FlowDiTImpl::Velocity(const torch::Tensor& x, float t, const CachedMemory& memory,
+                                const std::vector<int>& prompt_of_row) {
+  const auto groups = PromptGroups(x.size(0), memory, prompt_of_row);
   // adaLN depends only on t: one time embedding and one modulation per block for all rows.
   auto c = TimeEmbedding(torch::full({1}, t, x.options()));
   auto h = EmbedState(x);
   for (size_t i = 0; i < blocks_.size(); ++i) {
     h = blocks_[i]->ForwardCached(h, blocks_[i]->Modulation(c), memory, static_cast<int>(i),
                                   groups);
+  }
+  return Heads(h, c);
+}
+
+DiTOutput FlowDiTImpl::VelocityPerRowTime(const torch::Tensor& x,
+                                          const std::vector<float>& t_of_row,
+                                          const CachedMemory& memory,
+                                          const std::vector<int>& prompt_of_row) {
+  const int64_t n = x.size(0);
+  TORCH_CHECK(static_cast<int64_t>(t_of_row.size()) == n, "t_of_row has ", t_of_row.size(),
+              " entries for ", n, " rows");
+  const auto groups = PromptGroups(n, memory, prompt_of_row);
+  // One time embedding per distinct t, gathered to the rows.
+  std::vector<float> times;
+  std::vector<int64_t> time_of_row(n);
+  for (int64_t i = 0; i < n; ++i) {
+    auto it = std::find(times.begin(), times.end(), t_of_row[i]);
+    time_of_row[i] = it - times.begin();
+    if (it == times.end()) times.push_back(t_of_row[i]);
+  }
+  auto c_unique = TimeEmbedding(torch::tensor(times, x.options()));
+  auto gather = torch::tensor(time_of_row, torch::kLong);
+  auto c = c_unique.index_select(0, gather);
+  auto h = EmbedState(x);
+  for (size_t i = 0; i < blocks_.size(); ++i) {
+    auto mod = blocks_[i]->Modulation(c_unique).index_select(0, gather);
+    h = blocks_[i]->ForwardCached(h, mod, memory, static_cast<int>(i), groups);
   }
   return Heads(h, c);
 }

@@ -163,11 +163,18 @@ class FlowDiTImpl : public torch::nn::Module {
   // x [N, 60]; one flow time t for all rows; prompt_of_row[i] indexes memory.prompts.
   DiTOutput Velocity(const torch::Tensor& x, float t, const CachedMemory& memory,
                      const std::vector<int>& prompt_of_row);
+  // The same with each row at its own flow time t_of_row[i] (rows of concurrent requests batched
+  // together). The modulation is computed once per distinct time and gathered per row.
+  DiTOutput VelocityPerRowTime(const torch::Tensor& x, const std::vector<float>& t_of_row,
+                               const CachedMemory& memory, const std::vector<int>& prompt_of_row);
 
   const ModelConfig& config() const { return config_; }
 
  private:
   torch::Tensor TimeEmbedding(const torch::Tensor& t);  // t [B] -> [B, W]
+  // Rows grouped by prompt for ForwardCached.
+  static std::vector<std::pair<int, torch::Tensor>> PromptGroups(
+      int64_t n, const CachedMemory& memory, const std::vector<int>& prompt_of_row);
   // [.., M, geometry_dim + 3] -> [.., M, W]: projected tokens + centre embedding + modality.
   torch::Tensor GeometryMemory(const torch::Tensor& geometry);
   torch::Tensor EmbedState(const torch::Tensor& x);     // [B, 60] -> [B, 9, W]

@@ -6,7 +6,6 @@
 #include <prometheus/registry.h>
 #include <torch/torch.h>
 
-#include <map>
 
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
@@ -133,28 +132,10 @@ absl::StatusOr<at::Tensor> VelocityBatcher::Forward(const at::Tensor& x,
                                                     const std::vector<float>& t_of_row,
                                                     const model::CachedMemory& memory,
                                                     const std::vector<int>& prompt_of_row) {
-  // Rows sharing a flow time run in one forward (the adaLN modulation is per t); rows of every
-  // request at that t share it.
-  std::map<float, std::vector<int64_t>> rows_by_t;
-  for (int64_t r = 0; r < static_cast<int64_t>(t_of_row.size()); ++r) {
-    rows_by_t[t_of_row[r]].push_back(r);
-  }
-  if (rows_by_t.size() == 1) {
-    auto v = generator_.Velocity(x, t_of_row.front(), memory, prompt_of_row);
-    if (!v.ok()) return v.status();
-    return v->velocity;
-  }
-  at::Tensor out = torch::empty({x.size(0), x.size(1)}, x.options());
-  for (const auto& [t, rows] : rows_by_t) {
-    at::Tensor index = torch::tensor(rows, torch::kLong);
-    std::vector<int> prompts;
-    prompts.reserve(rows.size());
-    for (int64_t r : rows) prompts.push_back(prompt_of_row[r]);
-    auto v = generator_.Velocity(x.index_select(0, index), t, memory, prompts);
-    if (!v.ok()) return v.status();
-    out.index_copy_(0, index, v->velocity);
-  }
-  return out;
+  // One forward for every row of every job, each row at its own request's flow time.
+  auto v = generator_.VelocityPerRowTime(x, t_of_row, memory, prompt_of_row);
+  if (!v.ok()) return v.status();
+  return v->velocity;
 }
 
 void VelocityBatcher::RunBatch(std::vector<std::shared_ptr<Job>>& jobs) {
