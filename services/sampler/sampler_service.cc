@@ -184,11 +184,14 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
   const at::Tensor& point_links = hand_model.SurfacePointLinks();
   std::vector<int64_t> link_of_point(point_links.data_ptr<int64_t>(),
                                      point_links.data_ptr<int64_t>() + point_links.numel());
+  // The generator's joints may overshoot their limits slightly; the returned grasp (and the FK
+  // check that selects it) uses the clamped joints a robot can execute.
   auto final_geometry = [&](const at::Tensor& states) -> absl::StatusOr<std::vector<steering::ParticleGeometry>> {
     at::Tensor s = states.to(torch::kDouble).contiguous();
     std::vector<steering::ParticleGeometry> out(s.size(0));
     for (int64_t k = 0; k < s.size(0); ++k) {
-      const double* pose = s.data_ptr<double>() + k * s.size(1);
+      double* pose = s.data_ptr<double>() + k * s.size(1);
+      hand::ShadowHandModel::ClampJointsInPlace(pose);
       if (!forbidden_tree.empty()) {
         hand::SurfacePointDistances df = hand::SurfacePointDistancesToCloud(forbidden_tree, pose);
         float clearance = std::numeric_limits<float>::infinity();
@@ -232,7 +235,11 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
                    generator_->Velocity(result.states, t_last, *memory, prompt_a_rows));
   at::Tensor links = last.link_logits.argmax(-1).to(torch::kLong).contiguous();  // [N, 8]
 
-  at::Tensor states = result.states_denormalised.to(torch::kFloat).contiguous();
+  at::Tensor clamped = result.states_denormalised.to(torch::kDouble).contiguous();
+  for (int64_t k = 0; k < clamped.size(0); ++k) {
+    hand::ShadowHandModel::ClampJointsInPlace(clamped.data_ptr<double>() + k * clamped.size(1));
+  }
+  at::Tensor states = clamped.to(torch::kFloat).contiguous();
   const int N = static_cast<int>(states.size(0));
   const auto& diag = result.diagnostics;
   for (int k = 0; k < N; ++k) {

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "common/convert/convert.h"
+#include "common/hand/shadow_hand.h"
 #include "common/model/grasp_generator.h"
 #include "common/objects/objects.h"
 #include "common/testing/service_process.h"
@@ -109,8 +110,13 @@ TEST_F(SamplerServiceTest, ResponseCarriesParticlesAndDiagnostics) {
   EXPECT_EQ(d.seed(), 5u);
   EXPECT_GT(d.timings().total_s(), 0);
   for (const auto& p : response.particles()) {
-    EXPECT_EQ(p.pose().joints_size(), 22);
+    ASSERT_EQ(p.pose().joints_size(), 22);
     EXPECT_EQ(p.contacts_size(), 8);
+    // Returned joints are executable: within the ShadowHand limits.
+    for (int j = 0; j < 22; ++j) {
+      EXPECT_GE(p.pose().joints(j), hand::JointLower(j) - 1e-6) << hand::JointName(j);
+      EXPECT_LE(p.pose().joints(j), hand::JointUpper(j) + 1e-6) << hand::JointName(j);
+    }
   }
 }
 

@@ -12,7 +12,7 @@ absl::StatusOr<std::unique_ptr<ServiceProcess>> StartServing(const std::string& 
                                                              const std::vector<std::string>& args) {
   auto process = ServiceProcess::Start(binary, args);
   if (!process.ok()) return process.status();
-  absl::Status serving = (*process)->WaitServing(std::chrono::seconds(120));
+  absl::Status serving = (*process)->WaitServing(std::chrono::seconds(60));
   if (!serving.ok()) return absl::Status(serving.code(), absl::StrCat(binary, ": ", serving.message()));
   return process;
 }

@@ -49,7 +49,7 @@ class ServicesTest : public ::testing::Test {
 };
 
 TEST_F(ServicesTest, EveryServiceServesHealthReflectionAndMetrics) {
-  StartAll();
+  ASSERT_NO_FATAL_FAILURE(StartAll());
   const std::vector<std::pair<ServiceProcess*, std::string>> services = {
       {&cluster_.gateway(), "negrasp.v1.GraspGateway"},
       {&cluster_.parser(), "negrasp.v1.InstructionParser"},
@@ -86,7 +86,7 @@ TEST_F(ServicesTest, EveryServiceServesHealthReflectionAndMetrics) {
 }
 
 TEST_F(ServicesTest, BadInputGetsInvalidArgumentNamingTheField) {
-  StartAll();
+  ASSERT_NO_FATAL_FAILURE(StartAll());
   struct Case {
     std::string name;
     std::function<void(v1::GraspRequest*)> mutate;
@@ -148,7 +148,7 @@ TEST_F(ServicesTest, BadInputGetsInvalidArgumentNamingTheField) {
 }
 
 TEST_F(ServicesTest, OversizedMessageIsResourceExhausted) {
-  StartAll(1, {"--max_message_bytes=1000000"});
+  ASSERT_NO_FATAL_FAILURE(StartAll(1, {"--max_message_bytes=1000000"}));
   v1::GraspRequest request = MugRequest();
   for (int i = 0; i < 3 * 100000; ++i) request.mutable_object()->mutable_points()->add_xyz(0.f);
   ASSERT_GT(request.ByteSizeLong(), 1000000u);
@@ -160,7 +160,7 @@ TEST_F(ServicesTest, OversizedMessageIsResourceExhausted) {
 }
 
 TEST_F(ServicesTest, GraspRunsEveryStageAndReportsIt) {
-  StartAll();
+  ASSERT_NO_FATAL_FAILURE(StartAll());
   grpc::ClientContext ctx;
   SetDeadline(&ctx, std::chrono::seconds(120));
   v1::GraspRequest request = MugRequest();
@@ -179,7 +179,7 @@ TEST_F(ServicesTest, GraspRunsEveryStageAndReportsIt) {
 }
 
 TEST_F(ServicesTest, ShortDeadlinePropagatesAsDeadlineExceeded) {
-  StartAll();
+  ASSERT_NO_FATAL_FAILURE(StartAll());
   v1::GraspRequest request = MugRequest();
   request.mutable_steering()->set_num_particles(256);
   request.mutable_steering()->set_num_steps(200);
@@ -202,7 +202,7 @@ TEST_F(ServicesTest, ShortDeadlinePropagatesAsDeadlineExceeded) {
 }
 
 TEST_F(ServicesTest, SigtermDrainsInFlightCallAndExitsZero) {
-  StartAll();
+  ASSERT_NO_FATAL_FAILURE(StartAll());
   v1::GraspRequest request = MugRequest();
   request.mutable_steering()->set_num_particles(64);
   request.mutable_steering()->set_num_steps(50);
@@ -222,7 +222,7 @@ TEST_F(ServicesTest, SigtermDrainsInFlightCallAndExitsZero) {
 }
 
 TEST_F(ServicesTest, RoundRobinUsesBothReplicasAndSurvivesOneDying) {
-  StartAll(/*sampler_replicas=*/2);
+  ASSERT_NO_FATAL_FAILURE(StartAll(/*sampler_replicas=*/2));
   auto sample_count = [](const ServiceProcess& p) {
     return testing::ScrapeSample(
         p, "negrasp_rpc_requests_total{code=\"OK\",method=\"/negrasp.v1.GraspSampler/Sample\"");
