@@ -212,13 +212,13 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
       sample->selected() >= sample->particles_size()) {
     return absl::InternalError("sample: sampler returned no selected particle");
   }
-  const v1::Particle& chosen = sample->particles(sample->selected());
+  // A copy: trimming the particle list below would invalidate a reference into it.
+  const v1::Particle chosen = sample->particles(sample->selected());
   *response->mutable_pose() = chosen.pose();
   *response->mutable_contacts() = chosen.contacts();
   if (!request.return_all_particles()) {
-    v1::Particle keep = chosen;
     sample->clear_particles();
-    *sample->add_particles() = std::move(keep);
+    *sample->add_particles() = chosen;
     sample->set_selected(0);
   }
 
