@@ -1,6 +1,6 @@
 # The grasp generator (paper Sec. 3.1): torch-free config/tokenizer, then the torch modules.
 negrasp_library(NAME negrasp_model_config
-  SOURCES model_config.cc tokenizer.cc
+  SOURCES model_config.cc tokenizer.cc model_dir.cc
   DEPS negrasp_status negrasp_ontology nlohmann_json::nlohmann_json absl::status absl::statusor
        absl::strings)
 negrasp_library(NAME negrasp_model

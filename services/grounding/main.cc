@@ -24,6 +24,7 @@
 #include "absl/strings/str_join.h"
 #include "common/grounding/grounder.h"
 #include "common/grounding/learned_grounder.h"
+#include "common/model/model_dir.h"
 #include "common/rpc/server.h"
 #include "nlohmann/json.hpp"
 #include "services/grounding/grounding_service.h"
@@ -44,20 +45,6 @@ ABSL_FLAG(int, intra_op_threads, 1, "libtorch intra-op threads");
 
 namespace {
 
-std::string DefaultModelDir() {
-  if (const char* env = std::getenv("NEGRASP_MODEL_DIR")) return env;
-  char self[4096] = {0};
-  const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
-  std::string exe(self, n > 0 ? n : 0);
-  // build/bin/negrasp-grounding -> <source>/models/small
-  const std::string bin_dir = exe.substr(0, exe.rfind('/'));
-  for (const std::string& candidate :
-       {bin_dir + "/../../models/small", bin_dir + "/../models/small",
-        std::string("/opt/negrasp/models/small")}) {
-    if (access((candidate + "/config.json").c_str(), R_OK) == 0) return candidate;
-  }
-  return bin_dir + "/../../models/small";
-}
 
 void LogEvent(const std::string& event, const nlohmann::json& fields) {
   nlohmann::json j = {{"service", "grounding"}, {"event", event}};
@@ -82,7 +69,7 @@ int main(int argc, char** argv) {
   grounding::GrounderSet grounders(default_backend);
 
   std::string model_dir = absl::GetFlag(FLAGS_model_dir);
-  if (model_dir.empty()) model_dir = DefaultModelDir();
+  if (model_dir.empty()) model_dir = negrasp::model::DefaultModelDir();
   std::string head_dir = absl::GetFlag(FLAGS_grounding_dir);
   if (head_dir.empty()) head_dir = model_dir + "/grounding";
 

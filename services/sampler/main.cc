@@ -10,6 +10,7 @@
 #include "absl/flags/parse.h"
 #include "absl/flags/usage.h"
 #include "common/model/grasp_generator.h"
+#include "common/model/model_dir.h"
 #include "common/rpc/server.h"
 #include "services/sampler/sampler_service.h"
 #include "services/sampler/velocity_batcher.h"
@@ -26,24 +27,6 @@ ABSL_FLAG(std::string, prompt_b_pass, "gated",
           "DESIGN.md section 5) or 'with_a' (every row under A and B in one pass)");
 ABSL_FLAG(int, max_queued_jobs, 256, "Batcher queue bound; beyond it RESOURCE_EXHAUSTED");
 
-namespace {
-
-std::string DefaultModelDir() {
-  if (const char* env = std::getenv("NEGRASP_MODEL_DIR")) return env;
-  char self[4096] = {0};
-  const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
-  std::string exe(self, n > 0 ? n : 0);
-  // build/bin/negrasp-sampler -> <source>/models/small
-  const std::string bin_dir = exe.substr(0, exe.rfind('/'));
-  for (const std::string& candidate :
-       {bin_dir + "/../../models/small", bin_dir + "/../models/small",
-        std::string("/opt/negrasp/models/small")}) {
-    if (access((candidate + "/config.json").c_str(), R_OK) == 0) return candidate;
-  }
-  return bin_dir + "/../../models/small";
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   absl::SetProgramUsageMessage("negrasp-sampler --listen=HOST:PORT [--model_dir=DIR]");
@@ -59,7 +42,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::string model_dir = absl::GetFlag(FLAGS_model_dir);
-  if (model_dir.empty()) model_dir = DefaultModelDir();
+  if (model_dir.empty()) model_dir = negrasp::model::DefaultModelDir();
   auto generator = model::GraspGenerator::Load(model_dir);
   if (!generator.ok()) {
     // Stay up and NOT_SERVING so orchestrators see why, rather than crash-looping.
