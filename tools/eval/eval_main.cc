@@ -388,7 +388,9 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
   // Per-cell table for the main methods.
   md += "\n## Per cell (Viol. / CSR, %)\n\n| cell | n |";
   for (const auto& m : methods) md += " " + m + " |";
-  md += "\n|---|---|" + std::string(methods.size() * 4, '-') + "\n";
+  md += "\n|---|---|";
+  for (size_t i = 0; i < methods.size(); ++i) md += "---|";
+  md += "\n";
   std::map<std::string, std::vector<int>> cell_rows;
   const auto& first = scores[methods[0]].cases;
   for (int i = 0; i < static_cast<int>(first.size()); ++i) cell_rows[first[i].cell].push_back(i);
