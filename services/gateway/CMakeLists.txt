@@ -1,7 +1,7 @@
 negrasp_library(NAME negrasp_gateway_lib
   SOURCES gateway_service.cc request_validation.cc example_object.cc
   DEPS negrasp_rpc negrasp_proto negrasp_convert negrasp_geometry negrasp_objects negrasp_status
-       prometheus-cpp::core)
+       negrasp_steering_config prometheus-cpp::core)
 negrasp_executable(NAME negrasp-gateway SOURCES main.cc
   DEPS negrasp_gateway_lib absl::flags absl::flags_parse absl::flags_usage)
 negrasp_test(NAME request_validation_test SOURCES request_validation_test.cc

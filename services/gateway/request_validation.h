@@ -5,6 +5,7 @@
 
 #include "absl/status/status.h"
 #include "common.pb.h"
+#include "common/steering/steering_config.h"
 #include "gateway.pb.h"
 
 namespace negrasp::gateway {
@@ -15,8 +16,9 @@ inline constexpr int kMaxMeshTriangles = 400000;
 inline constexpr int kMaxInstructionChars = 1000;
 inline constexpr int kMaxCategoryChars = 64;
 inline constexpr int kMaxRequestIdChars = 128;
-inline constexpr int kMaxParticles = 256;
-inline constexpr int kMaxSteps = 200;
+// The sampler's own bounds (common/steering), checked here too so bad knobs fail at the edge.
+inline constexpr int kMaxParticles = steering::kMaxParticles;
+inline constexpr int kMaxSteps = steering::kMaxSteps;
 
 absl::Status ValidatePointCloud(const v1::PointCloud& cloud, const char* field, bool required);
 absl::Status ValidateMesh(const v1::Mesh& mesh, const char* field);
