@@ -25,6 +25,8 @@ if(CCACHE_PROGRAM)
 endif()
 
 if(NEGRASP_SANITIZE)
+  # -O1 keeps the suite fast enough for CI and stack traces readable; asserts stay on.
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()

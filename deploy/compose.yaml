@@ -77,8 +77,10 @@ services:
       - negrasp-sampler
       - --listen=0.0.0.0:7301
       - --metrics_listen=0.0.0.0:9301
-      # Match the CPU limit below; the checkpoint is the image's /opt/negrasp/models/small.
-      - --intra_op_threads=2
+      # One intra-op thread per request: concurrent requests use the CPUs of the limit below
+      # (sampler_bench: 3.2 req/s at concurrency 1, 6.1 at 2 on 2 cores). The checkpoint is the
+      # image's /opt/negrasp/models/small.
+      - --intra_op_threads=1
     expose:
       - "7301"
       - "9301"

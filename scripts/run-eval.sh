@@ -12,7 +12,11 @@ if [ ! -f data/small/manifest.json ]; then
   build/bin/negrasp-gen-dataset --size small --out data/small --seed 0
 fi
 trap 'bash scripts/negrasp-local.sh down >/dev/null 2>&1 || true' EXIT
-bash scripts/negrasp-local.sh up
+# Two physics replicas: Debian's ODE keeps global state, so one process validates one grasp at a
+# time; the gateway round-robins over both and the sampler's requests run side by side.
+bash scripts/negrasp-local.sh up --physics-replicas 2
+out=out/eval
+for arg in "$@"; do case "$arg" in --out=*) out="${arg#--out=}" ;; esac; done
 start=$(date +%s)
-build/bin/negrasp-eval all --dataset=data/small --target=127.0.0.1:7000 --out=out/eval "$@"
-echo "run-eval: wall time $(( $(date +%s) - start )) s; report in out/eval/report.md"
+build/bin/negrasp-eval all --dataset=data/small --target=127.0.0.1:7000 --out="$out" "$@"
+echo "run-eval: wall time $(( $(date +%s) - start )) s; report in $out/report.md"

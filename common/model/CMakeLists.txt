@@ -4,7 +4,7 @@ negrasp_library(NAME negrasp_model_config
   DEPS negrasp_status negrasp_ontology nlohmann_json::nlohmann_json absl::status absl::statusor
        absl::strings)
 negrasp_library(NAME negrasp_model
-  SOURCES modules.cc encoders.cc grasp_generator.cc
+  SOURCES modules.cc encoders.cc grasp_generator.cc cpu_runtime.cc
   DEPS negrasp_model_config ${TORCH_LIBRARIES})
 # The steering's VelocityField over the DiT (common/steering/steering.h).
 negrasp_library(NAME negrasp_model_steering

@@ -13,6 +13,7 @@
 
 #include <cstdlib>
 
+#include "common/model/cpu_runtime.h"
 #include "common/model/grasp_generator.h"
 #include "common/model/modules.h"
 
@@ -46,7 +47,9 @@ Fixture& Get(const std::string& preset) {
     torch::NoGradGuard no_grad;
     for (auto& p : gen->dit().parameters()) p.add_(torch::randn_like(p) * 0.02);
   }
-  Fixture f{std::move(gen), torch::randn({config.point.num_patches, config.point.width + 3})};
+  // Real geometry tokens (whatever the encoder's token layout is) of a random cloud.
+  torch::Tensor geometry = *gen->GeometryTokens(torch::randn({config.point.num_points, 3}) * 0.05);
+  Fixture f{std::move(gen), geometry};
   return cache.emplace(preset, std::move(f)).first->second;
 }
 
@@ -57,7 +60,7 @@ std::vector<int> Prompts() {
 }
 
 void BM_Forward(benchmark::State& state, std::string preset, std::string mode) {
-  torch::set_num_threads(Threads());
+  ConfigureCpuRuntime(Threads());
   Fixture& f = Get(preset);
   torch::NoGradGuard no_grad;
   auto x = torch::randn({kBatch, kStateDim});
@@ -91,7 +94,7 @@ void BM_Forward(benchmark::State& state, std::string preset, std::string mode) {
 }
 
 void BM_GeometryEncoder(benchmark::State& state, std::string preset) {
-  torch::set_num_threads(Threads());
+  ConfigureCpuRuntime(Threads());
   Fixture& f = Get(preset);
   auto points = torch::randn({f.gen->config().point.num_points, 3}) * 0.05;
   for (auto _ : state) {

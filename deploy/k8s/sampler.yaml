@@ -41,7 +41,7 @@ spec:
             - --flagfile=/etc/negrasp/common.flags
             # libtorch threads = the CPU limit; the checkpoint is the image's /opt/negrasp/models/small
             # (the sampler's default --model_dir).
-            - --intra_op_threads=2
+            - --intra_op_threads=1
           ports:
             - name: grpc
               containerPort: 7301

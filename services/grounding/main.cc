@@ -24,6 +24,7 @@
 #include "absl/strings/str_join.h"
 #include "common/grounding/grounder.h"
 #include "common/grounding/learned_grounder.h"
+#include "common/model/cpu_runtime.h"
 #include "common/model/model_dir.h"
 #include "common/rpc/server.h"
 #include "nlohmann/json.hpp"
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
       "negrasp-grounding --listen=HOST:PORT [--model_dir=DIR] [--torchscript_module=FILE]");
   absl::ParseCommandLine(argc, argv);
   using namespace negrasp;
-  torch::set_num_threads(std::max(1, absl::GetFlag(FLAGS_intra_op_threads)));
+  negrasp::model::ConfigureCpuRuntime(absl::GetFlag(FLAGS_intra_op_threads));
 
   const std::string default_backend = absl::GetFlag(FLAGS_default_backend);
   if (default_backend != "learned" && default_backend != "torchscript") {

@@ -9,6 +9,7 @@
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
 #include "absl/flags/usage.h"
+#include "common/model/cpu_runtime.h"
 #include "common/model/grasp_generator.h"
 #include "common/model/model_dir.h"
 #include "common/rpc/server.h"
@@ -18,8 +19,12 @@
 ABSL_FLAG(std::string, model_dir, "",
           "Checkpoint directory (default: $NEGRASP_MODEL_DIR, else models/small of the source "
           "tree or /opt/negrasp/models/small)");
-ABSL_FLAG(int, intra_op_threads, 2, "libtorch intra-op threads");
-ABSL_FLAG(bool, batching, true, "Batch the particles of concurrent requests into one forward");
+// Defaults measured with sampler_bench on 2 cores (small, full): one intra-op thread per request
+// and no cross-request batching gives 3.2 req/s at concurrency 1 and 6.1 at 2; batching (one
+// worker thread for every forward) 2.3 and 2.9. Batching pays off where one forward can use the
+// whole device (a GPU), not on a small CPU.
+ABSL_FLAG(int, intra_op_threads, 1, "libtorch intra-op threads per request");
+ABSL_FLAG(bool, batching, false, "Batch the particles of concurrent requests into one forward");
 ABSL_FLAG(int, max_batch_rows, 512, "Rows of one batched forward pass");
 ABSL_FLAG(int, max_queue_delay_us, 2000, "How long a forward waits for concurrent requests");
 ABSL_FLAG(std::string, prompt_b_pass, "gated",
@@ -32,7 +37,7 @@ int main(int argc, char** argv) {
   absl::SetProgramUsageMessage("negrasp-sampler --listen=HOST:PORT [--model_dir=DIR]");
   absl::ParseCommandLine(argc, argv);
   using namespace negrasp;
-  torch::set_num_threads(std::max(1, absl::GetFlag(FLAGS_intra_op_threads)));
+  model::ConfigureCpuRuntime(absl::GetFlag(FLAGS_intra_op_threads));
 
   rpc::ServiceHost host(rpc::ServerOptionsFromFlags("sampler"));
   sampler::SamplerService service(&host, &host.metrics());

@@ -20,9 +20,11 @@
 
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
+#include "absl/strings/match.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
 #include "common/convert/convert.h"
+#include "common/model/cpu_runtime.h"
 #include "common/model/grasp_generator.h"
 #include "common/objects/objects.h"
 #include "services/sampler/sampler_service.h"
@@ -33,6 +35,9 @@ ABSL_FLAG(int, requests, 6, "requests per (model, mode) for tiny and small");
 ABSL_FLAG(int, paper_requests, 1, "requests per mode for the paper model (slow on a CPU)");
 ABSL_FLAG(std::string, model_dir, "models/small", "shipped small checkpoint");
 ABSL_FLAG(std::string, models, "tiny,small,paper", "which models to run");
+ABSL_FLAG(std::string, modes, "single,bon,cfg,smc,full", "which steering modes to time");
+ABSL_FLAG(bool, throughput, true, "also run the throughput table");
+ABSL_FLAG(std::string, prompt_b_pass, "gated", "gated | with_a (see negrasp-sampler --help)");
 
 namespace {
 
@@ -142,7 +147,7 @@ std::unique_ptr<model::GraspGenerator> MakeGenerator(const std::string& preset) 
 
 int main(int argc, char** argv) {
   absl::ParseCommandLine(argc, argv);
-  torch::set_num_threads(absl::GetFlag(FLAGS_threads));
+  model::ConfigureCpuRuntime(absl::GetFlag(FLAGS_threads));
   const double matmul = MatmulGflops();
   std::cout << absl::StrFormat("fp32 matmul 1024^3 on %d threads: %.1f GFLOP/s\n\n",
                                absl::GetFlag(FLAGS_threads), matmul);
@@ -157,10 +162,14 @@ int main(int argc, char** argv) {
     const model::ModelConfig config = generator->config();
     const int64_t params = generator->NumParameters();
     sampler::SamplerService service(nullptr, nullptr);
-    service.SetModel(std::move(generator), preset, sampler::BatcherOptions{});
+    sampler::BatcherOptions no_batching;
+    no_batching.enabled = false;
+    service.SetModel(std::move(generator), preset, no_batching,
+                     absl::GetFlag(FLAGS_prompt_b_pass) == "with_a");
     const int n = preset == "paper" ? absl::GetFlag(FLAGS_paper_requests) : absl::GetFlag(FLAGS_requests);
     for (const auto& [name, mode] : modes) {
       if (preset == "paper" && name != "bon" && name != "full") continue;
+      if (!absl::StrContains(absl::GetFlag(FLAGS_modes), name)) continue;
       Stats st = Measure(service, config, mode, n);
       const double bound_s = st.flops / (matmul * 1e9);
       std::cout << absl::StrFormat("%-6s %9.2fM %-7s %8.1f %8.1f %6.0f %10.2f %8.1f %8.2f\n",
@@ -169,6 +178,7 @@ int main(int argc, char** argv) {
                                    st.p50 / bound_s);
     }
   }
+  if (!absl::GetFlag(FLAGS_throughput)) return 0;
   // Throughput with and without cross-request batching.
   std::cout << "\nthroughput, small, full, N 16, S 25\nbatching  concurrency  requests/s  mean_latency_ms\n";
   for (bool batching : {false, true}) {

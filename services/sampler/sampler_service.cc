@@ -14,6 +14,7 @@
 #include "common/geometry/point_kdtree.h"
 #include "common/hand/hand_object.h"
 #include "common/hand/shadow_hand.h"
+#include "common/model/cpu_runtime.h"
 #include "common/model/grasp_generator.h"
 #include "common/model/velocity_field.h"
 #include "common/rpc/server.h"
@@ -149,6 +150,7 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
                                  const std::function<bool()>& cancelled,
                                  v1::SampleResponse* response) {
   const absl::Time start = absl::Now();
+  model::UseConfiguredThreads();  // gRPC's threads start with OpenMP's default team.
   if (!generator_) return absl::UnavailableError("sampler: no model loaded");
   RETURN_IF_ERROR(ValidateRequest(request));
   ASSIGN_OR_RETURN(steering::SteeringConfig config, SteeringConfigFromProto(request.steering()));

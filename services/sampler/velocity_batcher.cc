@@ -53,7 +53,9 @@ VelocityBatcher::VelocityBatcher(const model::GraspGenerator& generator, Batcher
                     .Register(*registry)
                     .Add({});
   }
-  worker_ = std::thread([this] { WorkerLoop(); });
+  // Without batching every request runs its own forwards in its own thread (no worker): the
+  // requests in flight then use every core instead of queueing behind one thread.
+  if (options_.enabled) worker_ = std::thread([this] { WorkerLoop(); });
 }
 
 VelocityBatcher::~VelocityBatcher() {
@@ -62,7 +64,7 @@ VelocityBatcher::~VelocityBatcher() {
     stop_ = true;
   }
   cv_.notify_all();
-  worker_.join();
+  if (worker_.joinable()) worker_.join();
 }
 
 int VelocityBatcher::queue_depth() const {
@@ -73,6 +75,17 @@ int VelocityBatcher::queue_depth() const {
 absl::StatusOr<at::Tensor> VelocityBatcher::Submit(
     std::shared_ptr<const model::CachedMemory> memory, at::Tensor x, float t,
     std::vector<int> prompt_of_row, std::function<bool()> cancelled) {
+  if (!options_.enabled) {
+    if (cancelled && cancelled()) {
+      if (dropped_) dropped_->Increment();
+      return absl::CancelledError("sampler: call ended before the forward");
+    }
+    if (batch_rows_) batch_rows_->Observe(static_cast<double>(prompt_of_row.size()));
+    if (batch_jobs_) batch_jobs_->Observe(1);
+    auto v = generator_.Velocity(x, t, *memory, prompt_of_row);
+    if (!v.ok()) return v.status();
+    return v->velocity;
+  }
   auto job = std::make_shared<Job>();
   job->memory = std::move(memory);
   job->x = std::move(x);

@@ -40,7 +40,9 @@ class Counter;
 namespace negrasp::sampler {
 
 struct BatcherOptions {
-  bool enabled = true;          // false: every job runs alone (the no-batching baseline).
+  // false: every job runs alone, in the caller's thread (no queue, no worker thread). On a CPU
+  // with few cores this is the faster setting: requests run side by side on the cores.
+  bool enabled = true;
   int max_batch_rows = 512;     // rows of one forward pass.
   int max_queue_delay_us = 2000;  // how long the first job waits for company.
   int max_queued_jobs = 256;    // beyond: RESOURCE_EXHAUSTED at once.

@@ -168,7 +168,7 @@ TEST(FaultLoadTest, ExpiredQueuedRequestsAreDroppedBeforeTheModel) {
   LocalCluster cluster;
   // A long batching delay keeps jobs queued, so short deadlines expire while they wait.
   testing::ClusterOptions options;
-  options.sampler_args = {"--intra_op_threads=1", "--max_queue_delay_us=400000",
+  options.sampler_args = {"--intra_op_threads=1", "--batching=true", "--max_queue_delay_us=400000",
                           "--max_batch_rows=100000"};
   ASSERT_TRUE(cluster.Start(options).ok());
   auto stub = cluster.GatewayStub();

@@ -24,6 +24,7 @@
 #include "common/dataset/dataset.h"
 #include "common/geometry/point_kdtree.h"
 #include "common/hand/hand_object.h"
+#include "common/model/cpu_runtime.h"
 #include "common/model/grasp_generator.h"
 #include "tools/train/trainer.h"
 
@@ -89,7 +90,7 @@ int Fail(const absl::Status& s) {
 
 int main(int argc, char** argv) {
   absl::ParseCommandLine(argc, argv);
-  torch::set_num_threads(absl::GetFlag(FLAGS_threads));
+  negrasp::model::ConfigureCpuRuntime(absl::GetFlag(FLAGS_threads));
   auto data = Dataset::Load(absl::GetFlag(FLAGS_data));
   if (!data.ok()) return Fail(data.status());
   auto gen = negrasp::model::GraspGenerator::Load(absl::GetFlag(FLAGS_model));

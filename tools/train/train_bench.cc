@@ -9,6 +9,7 @@
 
 #include <cstdlib>
 
+#include "common/model/cpu_runtime.h"
 #include "common/model/model_config.h"
 #include "tools/train/synthetic_dataset.h"
 #include "tools/train/trainer.h"
@@ -19,7 +20,7 @@ namespace {
 void BM_TrainStep(benchmark::State& state, std::string preset) {
   // NEGRASP_BENCH_THREADS overrides the 2 threads (see model_bench.cc).
   const char* env = std::getenv("NEGRASP_BENCH_THREADS");
-  torch::set_num_threads(env ? std::atoi(env) : 2);
+  negrasp::model::ConfigureCpuRuntime(env ? std::atoi(env) : 2);
   auto model = *model::ModelConfig::Preset(preset);
   auto train = *model::TrainConfig::Preset(preset);
   static const dataset::Dataset data = MakeSyntheticDataset(48, 4, 1024);

@@ -14,6 +14,7 @@
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
 #include "common/dataset/dataset.h"
+#include "common/model/cpu_runtime.h"
 #include "common/model/model_config.h"
 #include "tools/train/trainer.h"
 
@@ -46,7 +47,7 @@ int Fail(const absl::Status& s) {
 
 int main(int argc, char** argv) {
   absl::ParseCommandLine(argc, argv);
-  torch::set_num_threads(absl::GetFlag(FLAGS_threads));
+  negrasp::model::ConfigureCpuRuntime(absl::GetFlag(FLAGS_threads));
   const std::string preset = absl::GetFlag(FLAGS_preset);
   auto model = negrasp::model::ModelConfig::Preset(preset);
   if (!model.ok()) return Fail(model.status());

@@ -21,6 +21,7 @@
 #include "common/grounding/grounder.h"
 #include "common/grounding/learned_grounder.h"
 #include "common/grounding/training.h"
+#include "common/model/cpu_runtime.h"
 
 ABSL_FLAG(std::string, data, "data/small", "Dataset directory");
 ABSL_FLAG(std::string, model_dir, "models/small", "Generator checkpoint (its point encoder)");
@@ -48,7 +49,7 @@ int main(int argc, char** argv) {
       "negrasp-train-grounding --data=DIR --model_dir=DIR [--out=DIR] [--steps=N] [--eval_only]");
   absl::ParseCommandLine(argc, argv);
   using namespace negrasp;
-  torch::set_num_threads(std::max(1, absl::GetFlag(FLAGS_threads)));
+  negrasp::model::ConfigureCpuRuntime(absl::GetFlag(FLAGS_threads));
   const std::string model_dir = absl::GetFlag(FLAGS_model_dir);
   std::string out = absl::GetFlag(FLAGS_out);
   if (out.empty()) out = model_dir + "/grounding";
