@@ -395,6 +395,9 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
   const auto& first = scores[methods[0]].cases;
   for (int i = 0; i < static_cast<int>(first.size()); ++i) cell_rows[first[i].cell].push_back(i);
   std::vector<eval::BarGroup> bars;
+  // The last main method (full steering when run) per cell, for the per-cell plot.
+  const std::string cell_method = methods.size() >= 5 ? methods[4] : methods.back();
+  std::vector<eval::BarGroup> cell_bars;
   for (const auto& [cell, idx] : cell_rows) {
     md += absl::StrCat("| ", cell, " | ", idx.size(), " |");
     for (const auto& m : methods) {
@@ -403,6 +406,7 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
         v += scores[m].cases[i].score.viol;
         s += scores[m].cases[i].score.csr;
       }
+      if (m == cell_method) cell_bars.push_back({cell, {v / idx.size(), s / idx.size()}});
       md += absl::StrFormat(" %.0f / %.0f |", 100 * v / idx.size(), 100 * s / idx.size());
     }
     md += "\n";
@@ -412,7 +416,16 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
     bars.push_back({m, {scores[m].aggregate.macro[0], scores[m].aggregate.macro[3]}});
   }
   absl::Status plot = eval::WriteBarChart((out / "methods.png").string(), bars);
-  if (plot.ok()) md += "\n![Viol. (red) and CSR (green) per method, macro](methods.png)\n";
+  if (plot.ok()) {
+    md += absl::StrCat("\n![Viol. (red) and CSR (green) per method, macro](methods.png)\n\n",
+                       "Bars left to right: ", absl::StrJoin(methods, ", "),
+                       "; grid lines every 10 %.\n");
+  }
+  if (eval::WriteBarChart((out / "cells.png").string(), cell_bars).ok()) {
+    md += absl::StrCat("\n![Viol. (red) and CSR (green) per cell, ", cell_method,
+                       "](cells.png)\n\nOne pair of bars per cell of the per-cell table, in "
+                       "its order; grid lines every 10 %.\n");
+  }
   std::vector<std::pair<double, std::array<double, 2>>> by_n;
   for (const auto& m : methods) {
     int n = -1;
