@@ -255,22 +255,28 @@ at::Tensor ChurnStep(const at::Tensor& x, const at::Tensor& v, float t, float dt
   return x + (v - eta * eps_hat) * dt + sigma * noise;
 }
 
-int CountUniqueParticles(const at::Tensor& x) {
-  const at::Tensor c = x.contiguous();
+int CountUniqueParticles(const at::Tensor& x, float tolerance) {
+  const at::Tensor c = x.to(torch::kFloat).contiguous();
   const int64_t n = c.size(0);
   if (n == 0) return 0;
-  const size_t row_bytes = static_cast<size_t>(c.numel() / n) * c.element_size();
-  const char* base = static_cast<const char*>(c.data_ptr());
-  std::vector<int64_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  auto row = [&](int64_t k) { return base + k * row_bytes; };
-  std::sort(order.begin(), order.end(),
-            [&](int64_t a, int64_t b) { return std::memcmp(row(a), row(b), row_bytes) < 0; });
-  int unique = 1;
-  for (int64_t k = 1; k < n; ++k) {
-    if (std::memcmp(row(order[k - 1]), row(order[k]), row_bytes) != 0) ++unique;
+  const int64_t d = c.numel() / n;
+  const float* base = c.data_ptr<float>();
+  // Greedy: each row joins the first representative within `tolerance`, else becomes one.
+  std::vector<const float*> representatives;
+  for (int64_t k = 0; k < n; ++k) {
+    const float* row = base + k * d;
+    bool matched = false;
+    for (const float* r : representatives) {
+      int64_t j = 0;
+      while (j < d && (std::fabs(row[j] - r[j]) <= tolerance || (row[j] == r[j]))) ++j;
+      if (j == d) {
+        matched = true;
+        break;
+      }
+    }
+    if (!matched) representatives.push_back(row);
   }
-  return unique;
+  return static_cast<int>(representatives.size());
 }
 
 FinalGeometryFn MakeContactProxyGeometryFn(const geometry::PointKdTree& forbidden,

@@ -177,8 +177,12 @@ at::Tensor EulerStep(const at::Tensor& x, const at::Tensor& v, float dt);
 at::Tensor ChurnStep(const at::Tensor& x, const at::Tensor& v, float t, float dt, float eta,
                      at::Generator& generator);
 
-// Number of distinct rows of x (exact, bitwise equality). [N, D] → in [1, N].
-int CountUniqueParticles(const at::Tensor& x);
+// Number of distinct particles among the rows of x: rows within `tolerance` of each other in
+// every coordinate (normalised units) count once. Not bitwise equality: copies made by
+// resampling come out of a batched forward a few ulps apart (BLAS treats rows at different
+// positions of the batch differently), which is no diversity. [N, D] → in [1, N].
+inline constexpr float kSameParticleTolerance = 1e-4f;
+int CountUniqueParticles(const at::Tensor& x, float tolerance = kSameParticleTolerance);
 
 // ---------------------------------------------------------------------------------------------
 // The sampler.

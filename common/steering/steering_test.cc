@@ -569,6 +569,14 @@ TEST_F(SteeringTest, DuplicatesStayIdenticalWithoutChurnAndSplitWithIt) {
   const at::Tensor v = torch::ones({2, kStateDim});
   EXPECT_EQ(CountUniqueParticles(ChurnStep(twins, v, 0.5f, 0.04f, 0.f, gen)), 1);
   EXPECT_EQ(CountUniqueParticles(ChurnStep(twins, v, 0.5f, 0.04f, 0.1f, gen)), 2);
+
+  // Copies a few ulps apart are one particle; 1e-3 apart (normalised) are two.
+  at::Tensor near = twins.clone();
+  near[1][7] = std::nextafter(1.f, 2.f);
+  EXPECT_EQ(CountUniqueParticles(near), 1);
+  near[1][7] = 1.001f;
+  EXPECT_EQ(CountUniqueParticles(near), 2);
+  EXPECT_EQ(CountUniqueParticles(near, /*tolerance=*/0.01f), 1);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -7,14 +7,15 @@
 #include "common.pb.h"
 #include "common/steering/steering_config.h"
 #include "gateway.pb.h"
+#include "proto/request_limits.h"
 
 namespace negrasp::gateway {
 
-inline constexpr int kMaxPoints = 20000;
+inline constexpr int kMaxPoints = v1::kMaxObjectPoints;
 inline constexpr int kMaxMeshVertices = 200000;
 inline constexpr int kMaxMeshTriangles = 400000;
-inline constexpr int kMaxInstructionChars = 1000;
-inline constexpr int kMaxCategoryChars = 64;
+inline constexpr int kMaxInstructionChars = v1::kMaxInstructionChars;
+inline constexpr int kMaxCategoryChars = v1::kMaxCategoryChars;
 inline constexpr int kMaxRequestIdChars = 128;
 // The sampler's own bounds (common/steering), checked here too so bad knobs fail at the edge.
 inline constexpr int kMaxParticles = steering::kMaxParticles;

@@ -10,11 +10,12 @@
 #include <string_view>
 
 #include "absl/status/status.h"
+#include "proto/request_limits.h"
 
 namespace negrasp::parser {
 
-inline constexpr int kMaxInstructionChars = 1000;  // proto/parser.proto: max 1000 characters.
-inline constexpr int kMaxCategoryChars = 64;       // proto/parser.proto: max 64 characters.
+inline constexpr int kMaxInstructionChars = v1::kMaxInstructionChars;
+inline constexpr int kMaxCategoryChars = v1::kMaxCategoryChars;
 
 // Checks one text field: valid UTF-8, no C0/C1 control characters or DEL, not blank, at most
 // `max_chars` code points. `field` names it in the message ("instruction: ...").

@@ -15,6 +15,7 @@
 
 #include "absl/status/statusor.h"
 #include "common/steering/steering_config.h"
+#include "proto/request_limits.h"
 #include "sampler.grpc.pb.h"
 
 namespace prometheus {
@@ -32,8 +33,8 @@ namespace negrasp::sampler {
 class VelocityBatcher;
 struct BatcherOptions;
 
-inline constexpr int kMaxPoints = 20000;
-inline constexpr int kMaxPromptChars = 1000;
+inline constexpr int kMaxPoints = v1::kMaxObjectPoints;
+inline constexpr int kMaxPromptChars = v1::kMaxPromptChars;
 
 // The request's knobs over the paper defaults (fields at zero keep the default; see
 // proto/common.proto). InvalidArgument naming the field when out of range.
