@@ -28,6 +28,8 @@ if(NEGRASP_SANITIZE)
   # -O1 keeps the suite fast enough for CI and stack traces readable; asserts stay on.
   set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # GCC's -Wmaybe-uninitialized misfires on libtorch's optional<Tensor> headers under ASan.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
