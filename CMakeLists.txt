@@ -33,6 +33,14 @@ if(NEGRASP_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer builds (scripts/fuzz.sh, clang): every library gets coverage instrumentation so the
+# fuzzer sees the code under test, not only the harness; tests/fuzz links the fuzzer's main.
+option(NEGRASP_FUZZ "Build fuzz targets with libFuzzer (clang)" OFF)
+if(NEGRASP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(NegraspDeps)
 include(NegraspTargets)

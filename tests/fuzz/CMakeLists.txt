@@ -4,7 +4,7 @@
 #    corpus plus deterministic mutations (seconds).
 #  - scripts/fuzz.sh: clang with -DNEGRASP_FUZZ=ON links libFuzzer (-fsanitize=fuzzer,address)
 #    and fuzzes for a bounded time.
-option(NEGRASP_FUZZ "Build fuzz targets with libFuzzer (clang)" OFF)
+# NEGRASP_FUZZ is declared in the top-level CMakeLists.txt (it instruments every library).
 
 function(negrasp_fuzz_target name corpus)
   cmake_parse_arguments(A "" "" "DEPS" ${ARGN})
