@@ -1,8 +1,8 @@
 #pragma once
 // SamplerService: negrasp.v1.GraspSampler.Sample — Algorithm 1 (common/steering) over the
 // shipped DiT (common/model), with forward kinematics of the ShadowHand (common/hand) for the
-// final selection, and the particles of concurrent requests batched into shared forward passes
-// (velocity_batcher.h).
+// final selection. Each request runs its forwards in its own thread; with BatcherOptions::enabled
+// the particles of concurrent requests share forward passes instead (velocity_batcher.h).
 //
 // Limits (explicit, tested): points <= kMaxPoints, prompts <= kMaxPromptChars, N <= 256,
 // S <= 200 (common/steering). The service stays NOT_SERVING until a model is set.
