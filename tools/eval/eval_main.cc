@@ -12,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -395,8 +396,9 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
   const auto& first = scores[methods[0]].cases;
   for (int i = 0; i < static_cast<int>(first.size()); ++i) cell_rows[first[i].cell].push_back(i);
   std::vector<eval::BarGroup> bars;
-  // The last main method (full steering when run) per cell, for the per-cell plot.
-  const std::string cell_method = methods.size() >= 5 ? methods[4] : methods.back();
+  // Full steering per cell for the per-cell plot (the last method when full was not run).
+  const bool has_full = std::find(methods.begin(), methods.end(), "full") != methods.end();
+  const std::string cell_method = has_full ? "full" : methods.back();
   std::vector<eval::BarGroup> cell_bars;
   for (const auto& [cell, idx] : cell_rows) {
     md += absl::StrCat("| ", cell, " | ", idx.size(), " |");
