@@ -9,10 +9,10 @@
 // optional knobs: "full", "full@N=32", "full@w=8", "full@eta=0.3", "full@R=5+15".
 #include <grpcpp/grpcpp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
