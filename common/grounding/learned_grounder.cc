@@ -12,6 +12,7 @@
 #include "absl/strings/str_cat.h"
 #include "common/geometry/point_kdtree.h"
 #include "common/grounding/names.h"
+#include "common/model/cpu_runtime.h"
 #include "common/model/encoders.h"
 #include "common/model/model_config.h"
 #include "common/model/modules.h"
@@ -67,6 +68,7 @@ class LearnedGrounder final : public Grounder {
   std::string name() const override { return "learned"; }
 
   absl::StatusOr<GroundingResult> Ground(const GroundingInput& input) const override {
+    model::UseConfiguredThreads();  // called from gRPC's threads (common/model/cpu_runtime.h)
     ASSIGN_OR_RETURN(torch::Tensor features, extractor_->Features(input.points));
     try {
       torch::NoGradGuard no_grad;
@@ -99,6 +101,7 @@ class TorchScriptGrounder final : public Grounder {
   std::string name() const override { return "torchscript"; }
 
   absl::StatusOr<GroundingResult> Ground(const GroundingInput& input) const override {
+    model::UseConfiguredThreads();
     try {
       torch::NoGradGuard no_grad;
       const std::string category = ResolveCategory(input.category, input.vocabulary);
