@@ -21,8 +21,8 @@ ABSL_FLAG(std::string, model_dir, "",
           "tree or /opt/negrasp/models/small)");
 // Defaults measured with sampler_bench on 2 cores (small, full): one intra-op thread per request
 // and no cross-request batching gives 3.2 req/s at concurrency 1 and 6.1 at 2; batching (one
-// worker thread for every forward) 2.3 and 2.9. Batching pays off where one forward can use the
-// whole device (a GPU), not on a small CPU.
+// worker thread for every forward) 2.3 and 2.9. Batching is meant for a device where one large
+// forward costs little more than a small one (a GPU; not measured here).
 ABSL_FLAG(int, intra_op_threads, 1, "libtorch intra-op threads per request");
 ABSL_FLAG(bool, batching, false, "Batch the particles of concurrent requests into one forward");
 ABSL_FLAG(int, max_batch_rows, 512, "Rows of one batched forward pass");
