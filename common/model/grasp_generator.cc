@@ -27,6 +27,32 @@ absl::Status CheckPoints(const torch::Tensor& points) {
   return absl::OkStatus();
 }
 
+// The inputs of both velocity entry points: an [N, 60] state, one prompt id per row (and, for
+// VelocityPerRowTime, one flow time per row), every id naming a prompt of `memory`.
+absl::Status CheckVelocityInputs(const torch::Tensor& x, const CachedMemory& memory,
+                                 const std::vector<int>& prompt_of_row,
+                                 const std::vector<float>* t_of_row) {
+  if (!x.defined() || x.dim() != 2 || x.size(1) != kStateDim) {
+    return absl::InvalidArgumentError("state must be [N, 60]");
+  }
+  if (t_of_row == nullptr && static_cast<int64_t>(prompt_of_row.size()) != x.size(0)) {
+    return absl::InvalidArgumentError(absl::StrCat("prompt_of_row has ", prompt_of_row.size(),
+                                                   " entries for ", x.size(0), " rows"));
+  }
+  if (t_of_row != nullptr && (static_cast<int64_t>(t_of_row->size()) != x.size(0) ||
+                              static_cast<int64_t>(prompt_of_row.size()) != x.size(0))) {
+    return absl::InvalidArgumentError(absl::StrCat("t_of_row / prompt_of_row have ",
+                                                   t_of_row->size(), " / ", prompt_of_row.size(),
+                                                   " entries for ", x.size(0), " rows"));
+  }
+  for (int p : prompt_of_row) {
+    if (p < 0 || p >= static_cast<int>(memory.prompts.size())) {
+      return absl::InvalidArgumentError(absl::StrCat("prompt id ", p, " out of range"));
+    }
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 GraspGenerator::~GraspGenerator() = default;
@@ -200,18 +226,7 @@ absl::StatusOr<std::shared_ptr<const CachedMemory>> GraspGenerator::PrepareMemor
 absl::StatusOr<VelocityOutput> GraspGenerator::Velocity(
     const torch::Tensor& x, float t, const CachedMemory& memory,
     const std::vector<int>& prompt_of_row) const {
-  if (!x.defined() || x.dim() != 2 || x.size(1) != kStateDim) {
-    return absl::InvalidArgumentError("state must be [N, 60]");
-  }
-  if (static_cast<int64_t>(prompt_of_row.size()) != x.size(0)) {
-    return absl::InvalidArgumentError(absl::StrCat("prompt_of_row has ", prompt_of_row.size(),
-                                                   " entries for ", x.size(0), " rows"));
-  }
-  for (int p : prompt_of_row) {
-    if (p < 0 || p >= static_cast<int>(memory.prompts.size())) {
-      return absl::InvalidArgumentError(absl::StrCat("prompt id ", p, " out of range"));
-    }
-  }
+  RETURN_IF_ERROR(CheckVelocityInputs(x, memory, prompt_of_row, /*t_of_row=*/nullptr));
   try {
     torch::NoGradGuard no_grad;
     DiTOutput out = dit_->Velocity(x.to(torch::kFloat).contiguous(), t, memory, prompt_of_row);
@@ -224,20 +239,7 @@ absl::StatusOr<VelocityOutput> GraspGenerator::Velocity(
 absl::StatusOr<VelocityOutput> GraspGenerator::VelocityPerRowTime(
     const torch::Tensor& x, const std::vector<float>& t_of_row, const CachedMemory& memory,
     const std::vector<int>& prompt_of_row) const {
-  if (!x.defined() || x.dim() != 2 || x.size(1) != kStateDim) {
-    return absl::InvalidArgumentError("state must be [N, 60]");
-  }
-  if (static_cast<int64_t>(t_of_row.size()) != x.size(0) ||
-      static_cast<int64_t>(prompt_of_row.size()) != x.size(0)) {
-    return absl::InvalidArgumentError(absl::StrCat("t_of_row / prompt_of_row have ",
-                                                   t_of_row.size(), " / ", prompt_of_row.size(),
-                                                   " entries for ", x.size(0), " rows"));
-  }
-  for (int p : prompt_of_row) {
-    if (p < 0 || p >= static_cast<int>(memory.prompts.size())) {
-      return absl::InvalidArgumentError(absl::StrCat("prompt id ", p, " out of range"));
-    }
-  }
+  RETURN_IF_ERROR(CheckVelocityInputs(x, memory, prompt_of_row, &t_of_row));
   try {
     torch::NoGradGuard no_grad;
     DiTOutput out = dit_->VelocityPerRowTime(x.to(torch::kFloat).contiguous(), t_of_row, memory,
