@@ -1,5 +1,14 @@
-negrasp_library(NAME negrasp_eval_lib SOURCES eval_cases.cc eval_plots.cc
-  DEPS negrasp_dataset negrasp_objects negrasp_convert negrasp_proto negrasp_object_raster
+# The report's figures come from plot_results.py (python3-matplotlib); the library only runs it.
+negrasp_library(NAME negrasp_eval_plots SOURCES eval_plots.cc
+  DEPS absl::status absl::statusor absl::strings)
+if(TARGET negrasp_eval_plots)
+  target_compile_definitions(negrasp_eval_plots PRIVATE NEGRASP_PYTHON="${NEGRASP_PY3}"
+    NEGRASP_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_results.py")
+endif()
+negrasp_test(NAME eval_plots_test SOURCES eval_plots_test.cc DEPS negrasp_eval_plots)
+
+negrasp_library(NAME negrasp_eval_lib SOURCES eval_cases.cc
+  DEPS negrasp_dataset negrasp_objects negrasp_convert negrasp_proto negrasp_eval_plots
        nlohmann_json::nlohmann_json absl::strings)
 negrasp_executable(NAME negrasp-eval SOURCES eval_main.cc
   DEPS negrasp_eval_lib negrasp_metrics negrasp_hand_kinematics negrasp_hand_object negrasp_rpc negrasp_geometry

@@ -395,11 +395,9 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
   std::map<std::string, std::vector<int>> cell_rows;
   const auto& first = scores[methods[0]].cases;
   for (int i = 0; i < static_cast<int>(first.size()); ++i) cell_rows[first[i].cell].push_back(i);
-  std::vector<eval::BarGroup> bars;
   // Full steering per cell for the per-cell plot (the last method when full was not run).
   const bool has_full = std::find(methods.begin(), methods.end(), "full") != methods.end();
   const std::string cell_method = has_full ? "full" : methods.back();
-  std::vector<eval::BarGroup> cell_bars;
   for (const auto& [cell, idx] : cell_rows) {
     md += absl::StrCat("| ", cell, " | ", idx.size(), " |");
     for (const auto& m : methods) {
@@ -408,37 +406,18 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
         v += scores[m].cases[i].score.viol;
         s += scores[m].cases[i].score.csr;
       }
-      if (m == cell_method) cell_bars.push_back({cell, {v / idx.size(), s / idx.size()}});
       md += absl::StrFormat(" %.0f / %.0f |", 100 * v / idx.size(), 100 * s / idx.size());
     }
     md += "\n";
   }
-  // Plots.
-  for (const auto& m : methods) {
-    bars.push_back({m, {scores[m].aggregate.macro[0], scores[m].aggregate.macro[3]}});
-  }
-  absl::Status plot = eval::WriteBarChart((out / "methods.png").string(), bars);
-  if (plot.ok()) {
-    md += absl::StrCat("\n![Viol. (red) and CSR (green) per method, macro](methods.png)\n\n",
-                       "Bars left to right: ", absl::StrJoin(methods, ", "),
-                       "; grid lines every 10 %.\n");
-  }
-  if (eval::WriteBarChart((out / "cells.png").string(), cell_bars).ok()) {
-    md += absl::StrCat("\n![Viol. (red) and CSR (green) per cell, ", cell_method,
-                       "](cells.png)\n\nOne pair of bars per cell of the per-cell table, in "
-                       "its order; grid lines every 10 %.\n");
-  }
-  std::vector<std::pair<double, std::array<double, 2>>> by_n;
-  for (const auto& m : methods) {
-    int n = -1;
-    if (m == "full") n = 16;
-    if (m.rfind("full@N=", 0) == 0) n = std::stoi(m.substr(7));
-    if (n > 0) by_n.push_back({double(n), {scores[m].aggregate.macro[0], scores[m].aggregate.macro[3]}});
-  }
-  if (by_n.size() >= 2 && eval::WriteLinePlot((out / "versus_n.png").string(), by_n).ok()) {
-    md += "\n![Viol. (red) and CSR (green) against N (log scale), full steering](versus_n.png)\n";
-  }
+  // The figures are drawn from results.json and this report's per-cell table.
   std::ofstream(out / "report.md") << md;
+  if (auto figures = eval::WritePlots(out.string(), cell_method); figures.ok()) {
+    md += *figures;
+    std::ofstream(out / "report.md") << md;
+  } else {
+    std::cerr << "negrasp-eval: no figures: " << figures.status() << "\n";
+  }
   std::cout << md;
   return 0;
 }

@@ -1,24 +1,25 @@
 #pragma once
-// Small PNG plots for the evaluation report (no text: the report's captions name the series).
+// The evaluation report's figures: negrasp-eval runs tools/eval/plot_results.py (matplotlib,
+// Debian's python3-matplotlib) on the files it has just written, so the same script redraws the
+// committed figures under docs/results/ from their tables without rerunning anything.
+//
+//   std::ofstream(out / "report.md") << md;   // the per-cell figure reads its table
+//   ASSIGN_OR_RETURN(std::string figures, eval::WritePlots(out.string(), "full"));
+//   md += figures;                            // image links with their captions
+//
+// Not a plotting library: the figures' contents and captions live in the script.
 
-#include <array>
 #include <string>
-#include <utility>
-#include <vector>
 
-#include "absl/status/status.h"
+#include "absl/status/statusor.h"
 
 namespace negrasp::eval {
 
-struct BarGroup {
-  std::string label;
-  std::array<double, 2> values;  // [Viol, CSR] in [0, 1]
-};
-// One group per method, left to right in order: a red bar (Viol) and a green bar (CSR), with
-// grid lines every 10 %.
-absl::Status WriteBarChart(const std::string& path, const std::vector<BarGroup>& groups);
-// Lines of Viol (red) and CSR (green) against x on a log2 axis.
-absl::Status WriteLinePlot(const std::string& path,
-                           std::vector<std::pair<double, std::array<double, 2>>> points);
+// Draws methods.png, cells.png (for `cell_method`) and, when results.json holds full steering at
+// two or more particle counts, versus_n.png into `out_dir` from out_dir/results.json and
+// out_dir/report.md. Returns the report's figure section (markdown). Errors: INTERNAL with the
+// script's exit status when it fails (a missing python3-matplotlib, unreadable inputs); the
+// script says why on stderr.
+absl::StatusOr<std::string> WritePlots(const std::string& out_dir, const std::string& cell_method);
 
 }  // namespace negrasp::eval

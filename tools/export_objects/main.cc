@@ -8,7 +8,7 @@
 // header comments) for seeds 0..seeds-1 of every category (or --categories=mug,knife), and
 // <id>_points.ply when --points > 0. The contact sheet shows one instance (--png_seed) per
 // category in ontology order (--png_count instances each, from --png_instance), each cell
-// scaled to fit, with a 5 cm scale bar.
+// scaled to fit and named, with a 5 cm scale bar.
 
 #include <algorithm>
 #include <cstdio>
@@ -21,6 +21,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "common/geometry/mesh_io.h"
+#include "common/image/png.h"
 #include "common/objects/objects.h"
 #include "common/ontology/ontology.h"
 #include "tools/export_objects/raster.h"
@@ -106,12 +107,16 @@ int Run() {
         const geometry::PointCloud cloud = objects::SampleObjectPoints(*object, n, /*seed=*/1);
         for (int label : cloud.labels) colours.push_back(PartColour(label));
         DrawPoints(cloud, colours, View{}, c, std::max(1, cell / 160), &sheet);
-        continue;
+      } else {
+        for (int label : object->mesh.face_labels) colours.push_back(PartColour(label));
+        DrawMesh(object->mesh, colours, View{}, c, &sheet);
       }
-      for (int label : object->mesh.face_labels) colours.push_back(PartColour(label));
-      DrawMesh(object->mesh, colours, View{}, c, &sheet);
+      DrawText(count > 1 ? object->id : object->category_name, c.x0 + 8, c.y0 + 8,
+               std::max(1, cell / 110), {40, 40, 40}, &sheet);
     }
-    if (auto s = WritePng(png, sheet); !s.ok()) return Fail(s);
+    if (auto s = image::WriteRgbPng(png, sheet.width, sheet.height, sheet.rgb); !s.ok()) {
+      return Fail(s);
+    }
     std::printf("%s  %d x %d px\n", png.c_str(), sheet.width, sheet.height);
   }
   return 0;

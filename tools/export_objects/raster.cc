@@ -1,15 +1,11 @@
 #include "tools/export_objects/raster.h"
 
-#include <zlib.h>
+#include <stb/stb_easy_font.h>
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
-#include <memory>
-
-#include "absl/strings/str_cat.h"
 
 namespace negrasp::tools {
 
@@ -128,6 +124,7 @@ double DrawMesh(const geometry::TriangleMesh& mesh, const std::vector<Rgb>& face
     image->Set(cell.x0 + 8, cell.y0 + cell.height - 10 + y, {60, 60, 60});
     image->Set(cell.x0 + 8 + bar - 1, cell.y0 + cell.height - 10 + y, {60, 60, 60});
   }
+  DrawText("5 cm", cell.x0 + 12 + bar, cell.y0 + cell.height - 14, 1, {60, 60, 60}, image);
   return px_per_m;
 }
 
@@ -180,52 +177,22 @@ double DrawPoints(const geometry::PointCloud& cloud, const std::vector<Rgb>& poi
   return scale;
 }
 
-namespace {
-
-void PutU32(std::string* out, uint32_t v) {
-  for (int s = 24; s >= 0; s -= 8) out->push_back(static_cast<char>((v >> s) & 0xFF));
-}
-
-void Chunk(std::string* png, const char type[4], const std::string& data) {
-  PutU32(png, static_cast<uint32_t>(data.size()));
-  std::string body(type, 4);
-  body += data;
-  png->append(body);
-  PutU32(png, static_cast<uint32_t>(
-                  crc32(0L, reinterpret_cast<const Bytef*>(body.data()), body.size())));
-}
-
-}  // namespace
-
-absl::Status WritePng(const std::string& path, const Image& image) {
-  // Raw scanlines, each prefixed with filter type 0 (none).
-  std::string raw;
-  raw.reserve((3 * image.width + 1) * image.height);
-  for (int y = 0; y < image.height; ++y) {
-    raw.push_back('\0');
-    raw.append(reinterpret_cast<const char*>(&image.rgb[3 * y * image.width]), 3 * image.width);
+int DrawText(const std::string& text, int x, int y, int scale, Rgb colour, Image* image) {
+  // stb_easy_font emits axis-aligned quads of 4 vertices, 16 bytes each (x, y, z, rgba).
+  std::vector<char> text_copy(text.begin(), text.end());
+  text_copy.push_back('\0');
+  std::vector<float> quads(4 * 4 * (text.size() * 80 + 1));  // ~80 quads per glyph at most
+  const int count = stb_easy_font_print(0, 0, text_copy.data(), nullptr, quads.data(),
+                                        static_cast<int>(quads.size() * sizeof(float)));
+  for (int q = 0; q < count; ++q) {
+    const float* v = &quads[16 * q];  // vertex k at v[4 * k], v[4 * k + 1]
+    const int x0 = static_cast<int>(v[0]), y0 = static_cast<int>(v[1]);
+    const int x1 = static_cast<int>(v[8]), y1 = static_cast<int>(v[9]);
+    for (int py = y0 * scale; py < y1 * scale; ++py) {
+      for (int px = x0 * scale; px < x1 * scale; ++px) image->Set(x + px, y + py, colour);
+    }
   }
-  uLongf packed_size = compressBound(raw.size());
-  std::string packed(packed_size, '\0');
-  if (compress2(reinterpret_cast<Bytef*>(&packed[0]), &packed_size,
-                reinterpret_cast<const Bytef*>(raw.data()), raw.size(), 9) != Z_OK) {
-    return absl::InternalError("zlib compression failed");
-  }
-  packed.resize(packed_size);
-  std::string png("\x89PNG\r\n\x1a\n", 8);
-  std::string ihdr;
-  PutU32(&ihdr, static_cast<uint32_t>(image.width));
-  PutU32(&ihdr, static_cast<uint32_t>(image.height));
-  ihdr += std::string("\x08\x02\x00\x00\x00", 5);  // 8-bit, RGB, deflate, no filter, no interlace
-  Chunk(&png, "IHDR", ihdr);
-  Chunk(&png, "IDAT", packed);
-  Chunk(&png, "IEND", "");
-  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!file) return absl::NotFoundError(absl::StrCat("cannot open '", path, "' for writing"));
-  if (std::fwrite(png.data(), 1, png.size(), file.get()) != png.size()) {
-    return absl::DataLossError(absl::StrCat("short write to '", path, "'"));
-  }
-  return absl::OkStatus();
+  return scale * stb_easy_font_width(text_copy.data());
 }
 
 }  // namespace negrasp::tools

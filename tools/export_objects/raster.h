@@ -1,18 +1,19 @@
 #pragma once
 // A tiny software rasteriser for looking at procedural objects: orthographic projection,
-// z-buffer, flat shading per face colour, 2x supersampling, PNG output. It draws the contact
-// sheet in docs/images/objects.png; it is a debugging aid, not a renderer for training data.
+// z-buffer, flat shading per face colour, 2x supersampling, and labels in stb's bitmap font. It
+// draws the contact sheet in docs/images/objects.png; it is a debugging aid, not a renderer for
+// training data. PNG files are written by common/image (stb_image_write).
 //
 //   Image sheet(1540, 660, {255, 255, 255});
 //   DrawMesh(mesh, colours, View{}, Cell{0, 0, 220, 220}, &sheet);
-//   RETURN_IF_ERROR(WritePng("objects.png", sheet));
+//   DrawText("mug", 8, 8, /*scale=*/2, {40, 40, 40}, &sheet);
+//   RETURN_IF_ERROR(image::WriteRgbPng("objects.png", sheet.width, sheet.height, sheet.rgb));
 
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "absl/status/status.h"
 #include "common/geometry/triangle_mesh.h"
 
 namespace negrasp::tools {
@@ -39,8 +40,8 @@ struct Cell {
   int x0 = 0, y0 = 0, width = 0, height = 0;
 };
 
-// Draws `mesh` (one colour per face) fitted into `cell` with a margin, and a 5 cm scale bar in
-// the cell's lower-left corner. Returns the scale used (pixels per metre).
+// Draws `mesh` (one colour per face) fitted into `cell` with a margin, and a 5 cm scale bar
+// labelled "5 cm" in the cell's lower-left corner. Returns the scale used (pixels per metre).
 double DrawMesh(const geometry::TriangleMesh& mesh, const std::vector<Rgb>& face_colours,
                 const View& view, const Cell& cell, Image* image);
 
@@ -49,8 +50,9 @@ double DrawMesh(const geometry::TriangleMesh& mesh, const std::vector<Rgb>& face
 double DrawPoints(const geometry::PointCloud& cloud, const std::vector<Rgb>& point_colours,
                   const View& view, const Cell& cell, int radius_px, Image* image);
 
-// 8-bit RGB PNG (zlib-compressed).
-absl::Status WritePng(const std::string& path, const Image& image);
+// ASCII `text` in stb_easy_font's bitmap font, its top-left corner at (x, y) pixels, each font
+// pixel drawn as a scale x scale square. Returns the text's width in pixels.
+int DrawText(const std::string& text, int x, int y, int scale, Rgb colour, Image* image);
 
 // Distinct colours for part labels 0, 1, 2, ... (wraps around).
 Rgb PartColour(int label);

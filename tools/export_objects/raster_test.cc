@@ -2,10 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <fstream>
-#include <iterator>
-
 #include "common/geometry/primitives.h"
 
 namespace negrasp::tools {
@@ -35,17 +31,21 @@ TEST(RasterTest, NearerShellHidesFartherOne) {
   EXPECT_EQ(image.Get(2, 2), (Rgb{255, 255, 255}));  // background untouched
 }
 
-TEST(RasterTest, WritesAPng) {
-  Image image(8, 4, {10, 20, 30});
-  const std::string path = ::testing::TempDir() + "/raster_test.png";
-  ASSERT_TRUE(WritePng(path, image).ok());
-  std::ifstream in(path, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_GT(bytes.size(), 40u);
-  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-  EXPECT_EQ(bytes.substr(12, 4), "IHDR");
-  EXPECT_EQ(bytes.substr(bytes.size() - 8, 4), "IEND");
-  EXPECT_EQ(WritePng("/nonexistent-dir/x.png", image).code(), absl::StatusCode::kNotFound);
+TEST(RasterTest, TextIsDrawnScaledFromItsTopLeftCorner) {
+  Image image(120, 40, {255, 255, 255});
+  const int width = DrawText("mug", 10, 5, /*scale=*/2, {0, 0, 0}, &image);
+  EXPECT_GT(width, 20);
+  EXPECT_LT(width, 60);
+  int inked = 0, outside = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (image.Get(x, y) != Rgb{0, 0, 0}) continue;
+      ++inked;
+      if (x < 10 || x >= 10 + width || y < 5 || y >= 5 + 2 * 12) ++outside;
+    }
+  }
+  EXPECT_GT(inked, 40);  // three glyphs at 2x
+  EXPECT_EQ(outside, 0);
 }
 
 }  // namespace

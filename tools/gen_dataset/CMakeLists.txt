@@ -19,11 +19,8 @@ if(TARGET negrasp_hand_object AND TARGET negrasp_objects)
          nlohmann_json::nlohmann_json absl::strings absl::str_format)
   negrasp_executable(NAME negrasp-gen-dataset SOURCES main.cc
     DEPS negrasp_gen_dataset negrasp_gen_physics)
-  find_package(ZLIB)
-  if(ZLIB_FOUND)
-    negrasp_executable(NAME negrasp-render-grasps SOURCES render_grasps.cc
-      DEPS negrasp_dataset negrasp_hand_kinematics ZLIB::ZLIB)
-  endif()
+  negrasp_executable(NAME negrasp-render-grasps SOURCES render_grasps.cc
+    DEPS negrasp_dataset negrasp_hand_kinematics negrasp_png)
   negrasp_test(NAME real_data_test SOURCES real_data_test.cc DEPS negrasp_gen_dataset)
   negrasp_test(NAME generate_test SOURCES generate_test.cc DEPS negrasp_gen_dataset TIMEOUT 120)
   negrasp_test(NAME physics_check_test SOURCES physics_check_test.cc

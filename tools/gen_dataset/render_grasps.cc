@@ -4,8 +4,6 @@
 //
 //   negrasp-render-grasps DIR OUT.png [first_grasp] [count]
 
-#include <zlib.h>
-
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
@@ -19,6 +17,7 @@
 
 #include "common/dataset/dataset.h"
 #include "common/hand/shadow_hand.h"
+#include "common/image/png.h"
 
 namespace {
 
@@ -41,43 +40,6 @@ struct Image {
     }
   }
 };
-
-void PutU32(std::string* s, uint32_t v) {
-  for (int k = 3; k >= 0; --k) s->push_back(static_cast<char>((v >> (8 * k)) & 0xFF));
-}
-
-void Chunk(std::string* png, const char* type, const std::string& data) {
-  PutU32(png, static_cast<uint32_t>(data.size()));
-  std::string body(type, 4);
-  body += data;
-  *png += body;
-  PutU32(png, static_cast<uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()),
-                                          static_cast<uInt>(body.size()))));
-}
-
-bool WritePng(const std::string& path, const Image& img) {
-  std::string raw;
-  for (int y = 0; y < img.h; ++y) {
-    raw.push_back(0);
-    raw.append(reinterpret_cast<const char*>(&img.rgb[3 * y * img.w]), 3 * img.w);
-  }
-  uLongf size = compressBound(raw.size());
-  std::string z(size, '\0');
-  compress2(reinterpret_cast<Bytef*>(z.data()), &size, reinterpret_cast<const Bytef*>(raw.data()),
-            raw.size(), 6);
-  z.resize(size);
-  std::string png = "\x89PNG\r\n\x1a\n";
-  std::string ihdr;
-  PutU32(&ihdr, img.w);
-  PutU32(&ihdr, img.h);
-  ihdr += std::string("\x08\x02\x00\x00\x00", 5);
-  Chunk(&png, "IHDR", ihdr);
-  Chunk(&png, "IDAT", z);
-  Chunk(&png, "IEND", "");
-  std::ofstream out(path, std::ios::binary);
-  out << png;
-  return static_cast<bool>(out);
-}
 
 }  // namespace
 
@@ -158,8 +120,8 @@ int main(int argc, char** argv) {
     for (int p : g.touched_parts) std::printf(" %s", o.part_names[p].c_str());
     std::printf(" pen %.1f mm\n", g.penetration_m * 1000);
   }
-  if (!WritePng(argv[2], img)) {
-    std::cerr << "cannot write " << argv[2] << "\n";
+  if (absl::Status s = image::WriteRgbPng(argv[2], img.w, img.h, img.rgb); !s.ok()) {
+    std::cerr << "negrasp-render-grasps: " << s << "\n";
     return 1;
   }
   return 0;
