@@ -1,2 +1,7 @@
-negrasp_library(NAME negrasp_instructions SOURCES instructions.cc DEPS negrasp_ontology)
+# The one negation vocabulary (issue 17): read by the writer below and by services/parser.
+negrasp_library(NAME negrasp_negation_vocabulary SOURCES negation_vocabulary.cc DEPS absl::strings)
+negrasp_test(NAME negation_vocabulary_test SOURCES negation_vocabulary_test.cc
+  DEPS negrasp_negation_vocabulary)
+negrasp_library(NAME negrasp_instructions SOURCES instructions.cc
+  DEPS negrasp_ontology negrasp_negation_vocabulary)
 negrasp_test(NAME instructions_test SOURCES instructions_test.cc DEPS negrasp_instructions)

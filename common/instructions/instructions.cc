@@ -7,6 +7,7 @@
 #include <set>
 #include <unordered_set>
 
+#include "common/instructions/negation_vocabulary.h"
 #include "common/ontology/ontology.h"
 
 namespace negrasp::instructions {
@@ -399,12 +400,14 @@ int ExpressionIndex(std::string_view id) {
 }
 
 const std::vector<std::string>& NegationCues() {
-  // The paper's scan list (Appendix "Datasets": avoid, not, never, without, do not, don't,
-  // except, refrain, away from) plus the other expressions' negative words.
-  static const std::vector<std::string>* const kCues = new std::vector<std::string>{
-      "not",   "never",  "avoid", "avoiding", "without", "do not", "don't", "except",
-      "refrain", "away from", "clear of", "off", "alone", "no", "nowhere", "mustn't",
-      "must not"};
+  // The shared table's negative phrases (common/instructions/negation_vocabulary.h).
+  static const std::vector<std::string>* const kCues = [] {
+    auto* out = new std::vector<std::string>;
+    for (const NegationCue& c : NegationCueTable()) {
+      if (IsNegative(c.role) && c.role != CueRole::kLabelValue) out->push_back(c.phrase);
+    }
+    return out;
+  }();
   return *kCues;
 }
 
@@ -771,8 +774,6 @@ NegGraspResult GenerateNegGrasp(const std::vector<NegatedRequest>& requests,
 
 bool HasExplicitNegativeNaming(std::string_view text,
                                const std::vector<std::string>& part_mentions) {
-  std::vector<std::vector<std::string>> cues;
-  for (const auto& c : NegationCues()) cues.push_back(Words(c));
   std::vector<std::vector<std::string>> parts;
   for (const auto& p : part_mentions) {
     std::vector<std::string> w = Words(p);
@@ -780,9 +781,7 @@ bool HasExplicitNegativeNaming(std::string_view text,
   }
   for (const std::string& clause : Clauses(text)) {
     const std::vector<std::string> words = Words(clause);
-    bool cue = false;
-    for (const auto& c : cues) cue = cue || ContainsSequence(words, c);
-    if (!cue) continue;
+    if (FirstNegationCue(words).empty()) continue;
     for (const auto& p : parts) {
       if (ContainsSequence(words, p)) return true;
     }

@@ -52,8 +52,9 @@ const std::vector<AvoidanceExpression>& AvoidanceExpressions();
 // Index of an expression id in AvoidanceExpressions(), or -1.
 int ExpressionIndex(std::string_view id);
 
-// Negative cues the filter accepts (lower case; matched on word boundaries): "not", "never",
-// "avoid", "without", "don't", "except", "refrain", "away from", "clear of", "off", "alone", ...
+// Negative cues the filter accepts: the negative phrases of the shared table
+// (negation_vocabulary.h, the one list the parser reads too): "not", "never", "avoid",
+// "without", "don't", "except", "refrain", "away from", "clear of", "leave ... alone", ...
 const std::vector<std::string>& NegationCues();
 // The four DexGYS action intents (action_id 1..4): "use", "hold", "lift", "hand over".
 const std::vector<std::string>& Intents();

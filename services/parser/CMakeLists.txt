@@ -3,12 +3,16 @@ negrasp_library(NAME negrasp_parser
   SOURCES input_validation.cc negation_cues.cc rule_parser.cc prompts.cc reply_validator.cc
           circuit_breaker.cc chat_client.cc parser_metrics.cc llm_parser.cc
           instruction_parser.cc
-  DEPS negrasp_status negrasp_ontology absl::strings absl::status absl::statusor
+  DEPS negrasp_status negrasp_ontology negrasp_negation_vocabulary absl::strings absl::status
+       absl::statusor
        absl::synchronization absl::time CURL::libcurl nlohmann_json::nlohmann_json
        prometheus-cpp::core)
 
 negrasp_test(NAME parser_rule_test SOURCES rule_parser_test.cc
   DEPS negrasp_parser negrasp_instructions absl::strings)
+# The held-out negation table (testdata/heldout_negations.tsv): scored here, read by no rule code.
+negrasp_test(NAME parser_heldout_test SOURCES rule_parser_heldout_test.cc
+  DEPS negrasp_parser negrasp_ontology absl::strings)
 
 # Test-only: a real HTTP/1.1 server on loopback with scripted replies.
 negrasp_library(NAME negrasp_parser_test_http SOURCES scripted_http_server.cc

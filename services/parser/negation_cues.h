@@ -5,8 +5,8 @@
 //   FindNegationCue("Grasp the mug by the body.")           == ""
 //   FindNegationCue("Grasp the mug but avoid the handle.")  == "avoid"
 //
-// The list starts from the paper's scan list (Appendix "Datasets": avoid, not, never, without,
-// do not, don't, except, refrain, away from) and adds the parser's other avoidance expressions.
+// The cues are the negative phrases of the one shared table (common/instructions/
+// negation_vocabulary.h), which the rule parser's recognisers and the NegGrasp writer read too.
 // It is a detector, not a parser: it does not say which part is forbidden.
 
 #include <string>
@@ -14,7 +14,8 @@
 
 namespace negrasp::parser {
 
-// The first cue found (lower case, as listed), or "" when the text has none.
+// The first cue in text order (its table phrase, e.g. "do not", "leave ... alone"), or "" when
+// the text has none.
 std::string FindNegationCue(std::string_view text);
 
 }  // namespace negrasp::parser

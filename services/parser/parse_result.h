@@ -18,6 +18,24 @@ struct PartFlag {
   bool operator==(const PartFlag& o) const { return name == o.name && forbidden == o.forbidden; }
 };
 
+// A negation the parser saw but could not tie to a part of the vocabulary. It is reported, never
+// dropped: the gateway refuses to grasp while one is left unless the caller accepts the risk.
+struct UnresolvedNegation {
+  std::string phrase;  // the negated clause as written, e.g. "do not press the trigger".
+  std::string reason;  // one of kUnresolvedReasons.
+  std::string part;    // for "unknown_part": the words that name the missing part ("trigger").
+  bool operator==(const UnresolvedNegation& o) const {
+    return phrase == o.phrase && reason == o.reason && part == o.part;
+  }
+};
+
+// Why a negation is unresolved:
+//   unknown_part     it names a part the category's vocabulary lacks ("the trigger" on a mug);
+//   no_part          it names no part at all, or an "it" with no antecedent part;
+//   ambiguous_scope  a negation cue the grammar could not scope to any words.
+inline constexpr const char* kUnresolvedReasons[] = {"unknown_part", "no_part",
+                                                     "ambiguous_scope"};
+
 struct ParseResult {
   std::string positive_instruction;  // the rewrite, every avoidance clause stripped.
   std::vector<PartFlag> parts;       // complete vocabulary (a set: no name twice).
@@ -29,6 +47,8 @@ struct ParseResult {
   bool fell_back = false;            // the LLM was wanted but the rules answered.
   std::string fallback_reason;       // e.g. "llm: circuit open".
   bool cache_hit = false;            // served from the LLM reply cache.
+  // Negations not tied to a vocabulary part, in the order written (empty when all resolved).
+  std::vector<UnresolvedNegation> unresolved;
 
   // Names of the forbidden parts, in vocabulary order.
   std::vector<std::string> ForbiddenParts() const {

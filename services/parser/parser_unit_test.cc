@@ -54,7 +54,7 @@ TEST(NegationCueTest, FindsCuesOnWordBoundaries) {
   EXPECT_EQ(FindNegationCue("Grasp the mug by the body."), "");
   EXPECT_EQ(FindNegationCue("Hold the knot, note the notch."), "");
   EXPECT_EQ(FindNegationCue("Grasp it but avoid the handle."), "avoid");
-  EXPECT_EQ(FindNegationCue("Do NOT touch it"), "not");
+  EXPECT_EQ(FindNegationCue("Do NOT touch it"), "do not");
   EXPECT_EQ(FindNegationCue("Don’t touch it"), "don't");
   EXPECT_EQ(FindNegationCue("You shouldn't grab it"), "shouldn't");
   EXPECT_EQ(FindNegationCue("Leave the lid alone"), "leave ... alone");

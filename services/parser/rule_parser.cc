@@ -5,8 +5,10 @@
 #include <set>
 #include <unordered_set>
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "common/instructions/negation_vocabulary.h"
 #include "common/ontology/ontology.h"
 
 namespace negrasp::parser {
@@ -39,17 +41,6 @@ bool IsInnerPunct(const Token& t) {
 using WordSet = std::unordered_set<std::string>;
 bool In(const WordSet& set, const std::string& w) { return set.count(w) > 0; }
 
-std::string FoldContraction(const std::string& w) {
-  static const auto* const kMap = new std::vector<std::pair<std::string, std::string>>{
-      {"dont", "don't"},         {"doesnt", "doesn't"}, {"didnt", "didn't"},
-      {"shouldnt", "shouldn't"}, {"mustnt", "mustn't"}, {"isnt", "isn't"},
-      {"wont", "won't"},         {"cant", "can't"},     {"arent", "aren't"}};
-  for (const auto& [from, to] : *kMap) {
-    if (w == from) return to;
-  }
-  return w;
-}
-
 std::vector<Token> Tokenize(std::string_view raw) {
   // Fold the typographic apostrophes ’ ‘ into ASCII first.
   std::string folded;
@@ -76,7 +67,7 @@ std::vector<Token> Tokenize(std::string_view raw) {
     t.text = word;
     for (char c : word)
       t.lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-    t.lower = FoldContraction(t.lower);
+    t.lower = instructions::FoldContraction(t.lower);
     t.space_before = space;
     t.hyphen_before = hyphen;
     out.push_back(std::move(t));
@@ -476,13 +467,41 @@ struct Mention {
 // ---------------------------------------------------------------------------------------------
 // One parse.
 
+using instructions::CueRole;
+
+// The shared negation table (common/instructions/negation_vocabulary.h), split into words once.
+struct TableCue {
+  std::vector<std::string> words;  // "..." marks the gap of a split cue.
+  const instructions::NegationCue* cue = nullptr;
+};
+const std::vector<TableCue>& TableCues() {
+  static const auto* const k = [] {
+    auto* out = new std::vector<TableCue>;
+    for (const instructions::NegationCue& c : instructions::NegationCueTable()) {
+      out->push_back({absl::StrSplit(c.phrase, ' ', absl::SkipEmpty()), &c});
+    }
+    return out;
+  }();
+  return *k;
+}
+// The words before "off" that make it a cue ("keep your fingers off"); they also start the
+// removed clause of "stay away from" and "steer clear of".
+const std::vector<std::string>& Keepers() {
+  for (const TableCue& c : TableCues()) {
+    if (c.cue->role == CueRole::kKeepOff) return c.cue->after_one_of;
+  }
+  static const std::vector<std::string> kNone;
+  return kNone;
+}
+
 struct Cue {
   size_t begin = 0;        // first cue word.
   size_t end = 0;          // one past the last cue word; the forward scope starts here.
   size_t strip_begin = 0;  // where the removed clause starts (before "keep your fingers").
+  CueRole role = CueRole::kNegator;
   bool strong = true;      // a negation proper; false for spatial cues ("away from", "off").
   bool post = false;       // post-positioned: "off-limits", "untouched", "forbidden".
-  bool post_ok = false;    // may look back: "must not be touched".
+  bool post_ok = false;    // may look back: "must not be touched", "should see no contact".
   bool leave = false;      // "leave ... alone": scope is [end, alone_index).
   size_t leave_close = 0;  // index of "alone" / "untouched".
 };
@@ -524,11 +543,15 @@ class Analysis {
     return out;
   }
   const std::vector<int>& Targets() const { return targets_; }
+  const std::vector<UnresolvedNegation>& UnresolvedNegations() const { return unresolved_; }
+  // The part prompt A names when every clause was removed (an exclusive form's allowed part).
+  int FallbackTarget() const { return fallback_target_; }
   // Unknown category: part keys in order of first mention.
   const std::vector<std::string>& DynamicKeys() const { return dyn_keys_; }
   const std::string& noun() const { return noun_; }
 
-  std::string Rewrite(const std::string& display) const;
+  // `fallback_part`: words for the part prompt A names when no clause is left ("" for none).
+  std::string Rewrite(const std::string& display, const std::string& fallback_part) const;
 
  private:
   const std::vector<Phrase>& Phrases() const { return lex_.phrases; }
@@ -549,6 +572,8 @@ class Analysis {
 
   void FindMentions();
   void ResolveSides(Mention* m, int group);
+  bool IsLabelSeparator(size_t k) const;
+  const instructions::NegationCue* LongestCueAt(size_t i, size_t* length, size_t* close) const;
   bool CueAt(size_t i, Cue* cue) const;
   size_t ScopeEnd(size_t s) const;
   bool CommaContinuesList(size_t comma) const;
@@ -558,8 +583,25 @@ class Analysis {
   void ProcessCue(const Cue& cue);
   bool FlagMentionsIn(size_t b, size_t e);
   bool ResolvePronoun(size_t before);
+  int MainPart() const;
+  bool FlagObjectPart(const Mention& object);
+  std::vector<std::string> NounPhraseIn(size_t s, size_t e) const;
   bool CaptureNounPhrase(size_t s, size_t e);
   void Strip(size_t b, size_t e);
+  std::string TextOf(size_t b, size_t e) const;
+  void Unresolved(size_t b, size_t e, const char* reason, std::string part);
+  // Reports the negation [b, e) whose scope [s, e) named no vocabulary part.
+  void ReportUnresolved(size_t b, size_t s, size_t e);
+  size_t SentenceStart(size_t at) const;
+  size_t LabelStart(size_t separator) const;
+  size_t SkipLabel(size_t s) const;
+  std::vector<int> PartsIn(size_t b, size_t e) const;
+  std::vector<int> KeptPartsBefore(size_t at) const;
+  bool ForbidAllBut(const std::vector<int>& allowed);
+  void ProcessExclusive(const Cue& cue);
+  void ProcessRestrictive(const Cue& cue);
+  bool FlagLabelBefore(size_t at, size_t* label_begin);
+  bool LookBack(const Cue& cue, size_t* strip_begin);
   bool IsTargetContext(const Mention& m) const;
   void ComputeTargets();
   void Flag(int part) {
@@ -579,6 +621,8 @@ class Analysis {
   std::vector<std::vector<std::string>> object_phrases_;
   std::string noun_;
   size_t consumed_until_ = 0;
+  std::vector<UnresolvedNegation> unresolved_;
+  int fallback_target_ = -1;
 };
 
 void Analysis::ResolveSides(Mention* m, int group) {
@@ -706,124 +750,138 @@ void Analysis::FindMentions() {
   }
 }
 
+bool Analysis::IsLabelSeparator(size_t k) const {
+  if (k >= tokens_.size()) return false;
+  const Token& t = tokens_[k];
+  return t.kind == Kind::kColon || t.kind == Kind::kDash || t.lower == "=";
+}
+
+const instructions::NegationCue* Analysis::LongestCueAt(size_t i, size_t* length,
+                                                        size_t* close) const {
+  const instructions::NegationCue* best = nullptr;
+  size_t best_words = 0;
+  for (const TableCue& c : TableCues()) {
+    if (c.words.size() <= best_words) continue;
+    size_t at = i;
+    size_t gap_close = 0;
+    bool ok = true;
+    for (size_t k = 0; k < c.words.size() && ok; ++k) {
+      if (c.words[k] == "...") {
+        // "leave ... alone": the closing word within eight words, no punctuation between.
+        ok = false;
+        for (size_t j = at + 1; j < tokens_.size() && j <= at + 8 && IsWord(tokens_[j]); ++j) {
+          if (tokens_[j].lower == c.words[k + 1]) {
+            gap_close = j;
+            at = j;
+            ok = true;
+            break;
+          }
+        }
+        ++k;  // the closing word is matched.
+        if (ok) ++at;
+        continue;
+      }
+      ok = at < tokens_.size() && IsWord(tokens_[at]) && tokens_[at].lower == c.words[k];
+      ++at;
+    }
+    if (!ok) continue;
+    if (!c.cue->after_one_of.empty()) {
+      // "keep your fingers off", "anything but": the context word within four words before.
+      bool context = false;
+      for (size_t k = 1; k <= 4 && k <= i && !context; ++k) {
+        if (IsPunct(tokens_[i - k])) break;
+        const auto& ctx = c.cue->after_one_of;
+        context = std::find(ctx.begin(), ctx.end(), tokens_[i - k].lower) != ctx.end();
+      }
+      if (!context) continue;
+    }
+    best = c.cue;
+    best_words = c.words.size();
+    *length = gap_close != 0 ? 1 : at - i;
+    *close = gap_close;
+  }
+  return best;
+}
+
 bool Analysis::CueAt(size_t i, Cue* cue) const {
   if (!IsWord(tokens_[i])) return false;
-  const std::string& w = tokens_[i].lower;
-  const std::string& next = Lower(i + 1);
+  {
+    // "never mind the label", "not only ... but also": the shared list of non-negations.
+    std::vector<std::string> words;
+    for (size_t k = i; k < tokens_.size() && k < i + 4 && IsWord(tokens_[k]); ++k) {
+      words.push_back(tokens_[k].lower);
+    }
+    if (instructions::NonNegatingPhraseAt(words, 0) > 0) return false;
+  }
+  size_t length = 0;
+  size_t close = 0;
+  const instructions::NegationCue* match = LongestCueAt(i, &length, &close);
   *cue = Cue{};
   cue->begin = i;
-  cue->end = i + 1;
+  cue->end = i + length;
   cue->strip_begin = i;
-  static const auto* const kNot =
-      new WordSet{"don't", "doesn't", "didn't",   "shouldn't", "mustn't", "cannot",
-                  "can't", "won't",   "wouldn't", "isn't",     "aren't",  "couldn't"};
+  if (match == nullptr) {
+    // A contraction of not the table lacks ("hadn't") still negates, as the cue finder says.
+    if (!absl::EndsWith(tokens_[i].lower, "n't")) return false;
+    cue->end = i + 1;
+    cue->post_ok = WordAt(i + 1, "be");
+    return true;
+  }
+  cue->role = match->role;
+  const std::string& next = Lower(cue->end);
   static const auto* const kPassive =
       new WordSet{"be", "get", "to", "allowed", "permitted", "ever", "once"};
-  static const auto* const kNoWhat = new WordSet{
-      "contact",  "touching", "touch",    "fingers", "finger", "hands",    "hand",       "grip",
-      "gripping", "grasping", "grabbing", "holding", "part",   "pressure", "contacting", "one"};
-  static const auto* const kKeepers =
-      new WordSet{"keep",  "keeping", "keeps", "stay",   "staying", "stays",
-                  "hands", "fingers", "hand",  "finger", "steer",   "steering"};
-  if (w == "avoid" || w == "avoiding" || w == "avoids" || w == "avoided" || w == "avoidance" ||
-      w == "evade" || w == "evading" || w == "dodge" || w == "dodging" || w == "shun") {
-    if (next == "of") cue->end = i + 2;
-    return true;
-  }
-  if (w == "never" || w == "not" || In(*kNot, w)) {
-    if (w == "not" && (next == "only" || next == "just")) return false;
-    cue->post_ok = In(*kPassive, next);
-    if (w == "not" && i > 0 && (Lower(i - 1) == "do" || Lower(i - 1) == "does")) {
-      cue->strip_begin = i - 1;
-    }
-    return true;
-  }
-  if (w == "no") {
-    if (next == "go") {  // "a no-go (zone)".
-      cue->post = true;
-      cue->end = i + 2;
-      if (WordAt(i + 2, "zone") || WordAt(i + 2, "area")) cue->end = i + 3;
-      return true;
-    }
-    if (!In(*kNoWhat, next)) return false;
-    cue->end = i + 2;
-    if (WordAt(i + 2, "with") || WordAt(i + 2, "on") || WordAt(i + 2, "of") ||
-        WordAt(i + 2, "at")) {
-      cue->end = i + 3;
-    }
-    return true;
-  }
-  if (w == "neither" || w == "without") return true;
-  if (w == "except" || w == "excepting" || w == "excluding") {
-    if (next == "for") cue->end = i + 2;
-    return true;
-  }
-  if ((w == "other" || w == "rather") && next == "than") {
-    cue->end = i + 2;
-    return true;
-  }
-  if (w == "instead" && next == "of") {
-    cue->end = i + 2;
-    return true;
-  }
-  if (w == "but") {
-    static const auto* const kAny =
-        new WordSet{"anything", "anywhere", "everything", "everywhere", "any", "all"};
-    for (size_t k = 1; k <= 3 && k <= i; ++k) {
-      if (IsPunct(tokens_[i - k])) break;
-      if (In(*kAny, Lower(i - k))) return true;
-    }
-    return false;
-  }
-  if (w == "refrain" || w == "refraining") {
-    if (next == "from") cue->end = i + 2;
-    return true;
-  }
-  if (w == "off") {
-    if (next == "limits" || next == "limit") {
-      cue->post = true;
-      cue->end = i + 2;
-      return true;
-    }
-    for (size_t k = 1; k <= 4 && k <= i; ++k) {
-      if (IsPunct(tokens_[i - k])) break;
-      if (In(*kKeepers, Lower(i - k))) {
-        cue->strong = false;
-        cue->strip_begin = i - k;
-        return true;
+  const auto keeper_before = [&](size_t at) {
+    for (size_t k = 1; k <= 4 && k <= at; ++k) {
+      if (IsPunct(tokens_[at - k])) break;
+      const auto& keepers = Keepers();
+      if (std::find(keepers.begin(), keepers.end(), Lower(at - k)) != keepers.end()) {
+        return at - k;
       }
     }
-    return false;
-  }
-  if ((w == "away" && next == "from") || (w == "clear" && next == "of")) {
-    cue->end = i + 2;
-    cue->strong = false;
-    for (size_t k = 1; k <= 4 && k <= i; ++k) {
-      if (IsPunct(tokens_[i - k])) break;
-      if (In(*kKeepers, Lower(i - k))) cue->strip_begin = i - k;
-    }
-    return true;
-  }
-  if (w == "leave" || w == "leaving" || w == "leaves") {
-    for (size_t j = i + 1; j < tokens_.size() && j <= i + 8; ++j) {
-      if (IsPunct(tokens_[j])) break;
-      const std::string& x = tokens_[j].lower;
-      if (x == "alone" || x == "untouched" || (x == "be" && j > i + 1)) {
-        cue->leave = true;
-        cue->leave_close = j;
-        return true;
-      }
-    }
-    return false;
-  }
-  if (w == "untouched" || w == "forbidden" || w == "prohibited" || w == "banned" || w == "taboo") {
-    cue->post = true;
-    return true;
-  }
-  if (w == "out" && next == "of" && (WordAt(i + 2, "bounds") || WordAt(i + 2, "limits"))) {
-    cue->post = true;
-    cue->end = i + 3;
-    return true;
+    return at;
+  };
+  switch (match->role) {
+    case CueRole::kNegator:
+      cue->post_ok = In(*kPassive, next);
+      return true;
+    case CueRole::kAvoid:
+      if (next == "of") ++cue->end;
+      return true;
+    case CueRole::kNoContact:
+      if (next == "with" || next == "on" || next == "of" || next == "at") ++cue->end;
+      cue->post_ok = true;  // "the spout should see no contact (at all)".
+      return true;
+    case CueRole::kWithout:
+    case CueRole::kNeither:
+    case CueRole::kExcept:
+    case CueRole::kExceptAfterAny:
+    case CueRole::kRefrain:
+    case CueRole::kExclusive:
+      return true;
+    case CueRole::kKeepOff:
+      cue->strong = false;
+      cue->strip_begin = keeper_before(i);
+      return true;
+    case CueRole::kAwayFrom:
+      cue->strong = false;
+      cue->strip_begin = keeper_before(i);
+      return true;
+    case CueRole::kLeaveAlone:
+      cue->leave = true;
+      cue->leave_close = close;
+      return true;
+    case CueRole::kPredicate:
+      cue->post = true;
+      // "a no-go zone".
+      if (match->phrase == "no go" && (next == "zone" || next == "area")) ++cue->end;
+      return true;
+    case CueRole::kRestrictive:
+      return !(i > 0 && Lower(i - 1) == "not");  // "not only" restricts nothing.
+    case CueRole::kLabelValue:
+      // "Head: no." - only as the whole value of a label.
+      return i > 0 && IsLabelSeparator(i - 1) &&
+             (cue->end >= tokens_.size() || IsPunct(tokens_[cue->end]));
   }
   return false;
 }
@@ -840,8 +898,10 @@ bool Analysis::CommaContinuesList(size_t comma) const {
     if (m.begin != j || (m.parts.empty() && m.alt.empty())) continue;
     if (conj) return true;
     const size_t after = m.end;
-    return after < tokens_.size() && (tokens_[after].kind == Kind::kComma || WordAt(after, "and") ||
-                                      WordAt(after, "or") || WordAt(after, "nor"));
+    // "Not allowed: spout, lid." - the last item of a list ends the sentence.
+    return after >= tokens_.size() || IsTerminal(tokens_[after]) ||
+           tokens_[after].kind == Kind::kComma || WordAt(after, "and") || WordAt(after, "or") ||
+           WordAt(after, "nor");
   }
   return false;
 }
@@ -865,11 +925,15 @@ size_t Analysis::ScopeEnd(size_t s) const {
         if (has_content && StartsClause(Lower(j + 1))) break;
       }
       Cue inner;
-      if (t.lower != "not" && t.lower != "nor" && CueAt(j, &inner) && inner.strong && !inner.post) {
+      // "do not touch anything else" keeps its exclusive object in scope.
+      if (t.lower != "not" && t.lower != "nor" && CueAt(j, &inner) && inner.strong && !inner.post &&
+          inner.role != CueRole::kExclusive) {
         break;
       }
     }
-    if (In(Pronouns(), t.lower)) has_content = true;
+    // A pronoun, a part, or any noun phrase ("the wedge") is content: "and hold ..." after it
+    // starts a new clause.
+    if (In(Pronouns(), t.lower) || In(Determiners(), t.lower)) has_content = true;
     for (const Mention& m : mentions_) {
       if (m.begin == j) has_content = true;
     }
@@ -890,6 +954,13 @@ size_t Analysis::ClauseEnd(size_t j) const {
 }
 
 size_t Analysis::ExtendReason(size_t e) const {
+  // "No contact with the spout, please;": the courtesy goes with the clause.
+  if (e + 1 < tokens_.size() && tokens_[e].kind == Kind::kComma && WordAt(e + 1, "please") &&
+      (e + 2 >= tokens_.size() || IsPunct(tokens_[e + 2]))) {
+    e += 2;
+  } else if (WordAt(e, "please")) {
+    ++e;
+  }
   for (int guard = 0; guard < 3 && e < tokens_.size(); ++guard) {
     if (tokens_[e].kind == Kind::kOpen) {
       size_t k = e + 1;
@@ -921,6 +992,8 @@ size_t Analysis::ExtendReason(size_t e) const {
     const size_t end = ClauseEnd(j + 1);
     for (size_t k = j; k < end; ++k) {
       if (In(GraspVerbs(), tokens_[k].lower)) return e;  // a grasp clause, not a reason.
+      Cue inner;
+      if (CueAt(k, &inner)) return e;  // "..., so don't touch it": a negation of its own.
     }
     e = end;
   }
@@ -934,9 +1007,20 @@ size_t Analysis::ExtendBack(size_t b) const {
       --b;
       continue;
     }
-    // "it is forbidden to ...", "it's not ...".
-    if (b >= 2 && Lower(b - 2) == "it" && (Lower(b - 1) == "is" || Lower(b - 1) == "'s")) {
+    // "it is forbidden to ...", "it's not ...", "there is zero contact", "there must be no ...".
+    if (b >= 2 && (Lower(b - 2) == "it" || Lower(b - 2) == "there") &&
+        (Lower(b - 1) == "is" || Lower(b - 1) == "'s" || Lower(b - 1) == "are")) {
       b -= 2;
+      continue;
+    }
+    if (Lower(b - 1) == "there" && (WordAt(b, "must") || WordAt(b, "should"))) {
+      --b;
+      continue;
+    }
+    // "but whatever you do, don't touch the handle": the aside belongs to the negation.
+    if (b >= 4 && tokens_[b - 1].kind == Kind::kComma && Lower(b - 4) == "whatever" &&
+        Lower(b - 3) == "you" && Lower(b - 2) == "do") {
+      b -= 4;
       continue;
     }
     break;
@@ -960,18 +1044,43 @@ bool Analysis::FlagMentionsIn(size_t b, size_t e) {
   return any;
 }
 
+int Analysis::MainPart() const {
+  if (lex_.spec == nullptr) return -1;
+  for (size_t k = 0; k < lex_.spec->parts.size(); ++k) {
+    if (absl::EndsWith(lex_.spec->parts[k].name, "_body")) return static_cast<int>(k);
+  }
+  return -1;
+}
+
 bool Analysis::ResolvePronoun(size_t before) {
-  // The most recent part named before the cue that is not where to grasp.
+  // The most recent part named before the cue that is not where to grasp; "the X itself" means
+  // the object's main part, its body. A plain "the mug" is no antecedent part: "never point it
+  // at anyone" is about the whole object, and is reported rather than guessed.
   for (auto it = mentions_.rbegin(); it != mentions_.rend(); ++it) {
-    if (it->end > before || it->parts.empty()) continue;
-    if (IsTargetContext(*it)) continue;
+    if (it->end > before) continue;
+    if (it->object) {
+      if (WordAt(it->end, "itself")) return FlagObjectPart(*it);
+      continue;
+    }
+    if (it->parts.empty() || IsTargetContext(*it)) continue;
     for (int p : it->parts) Flag(p);
     return true;
   }
   return false;
 }
 
-bool Analysis::CaptureNounPhrase(size_t s, size_t e) {
+bool Analysis::FlagObjectPart(const Mention& object) {
+  if (!object.alt.empty()) {  // "the pan itself": "pan" is also the body's name.
+    for (int p : object.alt) Flag(p);
+    return true;
+  }
+  const int main = MainPart();
+  if (main < 0) return false;
+  Flag(main);
+  return true;
+}
+
+std::vector<std::string> Analysis::NounPhraseIn(size_t s, size_t e) const {
   static const auto* const kSkip = new WordSet{
       "touch", "touching", "contact", "contacting", "grab",     "grabbing", "grasp",   "grasping",
       "hold",  "holding",  "grip",    "gripping",   "the",      "its",      "their",   "any",
@@ -979,8 +1088,18 @@ bool Analysis::CaptureNounPhrase(size_t s, size_t e) {
       "from",  "to",       "using",   "use",        "put",      "putting",  "fingers", "finger",
       "hand",  "hands",    "near",    "onto",       "place",    "placing",  "press",   "pressing",
       "let",   "lay",      "ever",    "even",       "anywhere", "all",      "at"};
+  // After the first determiner when there is one ("block the air intake" names the intake).
   size_t j = s;
+  for (size_t k = s; k < e; ++k) {
+    if (WordAt(k, "the") || WordAt(k, "its") || WordAt(k, "their") || WordAt(k, "any")) {
+      j = k;
+      break;
+    }
+  }
   while (j < e && IsWord(tokens_[j]) && In(*kSkip, tokens_[j].lower)) ++j;
+  for (const Mention& m : mentions_) {
+    if (m.begin == j && m.object) return {};  // the object itself, not a part.
+  }
   std::vector<std::string> words;
   while (j < e && IsWord(tokens_[j]) && words.size() < 3) {
     const std::string& w = tokens_[j].lower;
@@ -991,10 +1110,15 @@ bool Analysis::CaptureNounPhrase(size_t s, size_t e) {
     words.push_back(w);
     ++j;
   }
-  if (words.empty()) return false;
   for (const auto& o : object_phrases_) {
-    if (words == o) return false;
+    if (words == o) return {};
   }
+  return words;
+}
+
+bool Analysis::CaptureNounPhrase(size_t s, size_t e) {
+  const std::vector<std::string> words = NounPhraseIn(s, e);
+  if (words.empty()) return false;
   // Singular key: "zippers" → "zipper".
   std::string key = ontology::NormalizeName(absl::StrJoin(words, " "));
   if (key.size() > 3 && key.back() == 's' && key[key.size() - 2] != 's') key.pop_back();
@@ -1004,12 +1128,264 @@ bool Analysis::CaptureNounPhrase(size_t s, size_t e) {
 
 void Analysis::Strip(size_t b, size_t e) {
   b = ExtendBack(b);
+  // A short header left alone before the clause ("Rule: no contact ...", "Parts to avoid: ...")
+  // goes with it: up to three words naming no part and holding no grasp verb.
+  const size_t start = SentenceStart(b);
+  if (start < b && b - start <= 4) {
+    bool header = true;
+    int words = 0;
+    for (size_t k = start; k < b && header; ++k) {
+      if (IsLabelSeparator(k) && k + 1 == b) continue;
+      header = IsWord(tokens_[k]) && !In(GraspVerbs(), tokens_[k].lower);
+      ++words;
+      for (const Mention& m : mentions_) {
+        header = header && !(k >= m.begin && k < m.end && !m.parts.empty());
+      }
+    }
+    if (header && words <= 3) b = start;
+  }
   for (size_t k = b; k < e && k < tokens_.size(); ++k) removed_[k] = true;
   spans_.push_back({b, e});
   consumed_until_ = std::max(consumed_until_, e);
 }
 
+std::string Analysis::TextOf(size_t b, size_t e) const {
+  std::string out;
+  for (size_t k = b; k < e && k < tokens_.size(); ++k) {
+    if (IsPunct(tokens_[k]) && (out.empty() || k + 1 == e)) continue;
+    if (!out.empty() && (IsWord(tokens_[k]) || tokens_[k].kind == Kind::kOpen)) out += " ";
+    out += tokens_[k].text;
+  }
+  return out;
+}
+
+void Analysis::Unresolved(size_t b, size_t e, const char* reason, std::string part) {
+  unresolved_.push_back({TextOf(b, e), reason, std::move(part)});
+}
+
+void Analysis::ReportUnresolved(size_t b, size_t s, size_t e) {
+  if (lex_.spec == nullptr) {
+    Unresolved(b, e, "no_part", "");
+    return;
+  }
+  // A missing part is a noun phrase: "the trigger", "its nib"; "not upside down" names none.
+  bool determiner = false;
+  for (size_t k = s; k < e; ++k) {
+    determiner = determiner || WordAt(k, "the") || WordAt(k, "its") || WordAt(k, "their") ||
+                 WordAt(k, "any") || WordAt(k, "a") || WordAt(k, "an");
+  }
+  const std::vector<std::string> words = determiner ? NounPhraseIn(s, e) : std::vector<std::string>{};
+  if (!words.empty()) {
+    Unresolved(b, e, "unknown_part", absl::StrJoin(words, " "));
+  } else {
+    Unresolved(b, e, "no_part", "");
+  }
+}
+
+size_t Analysis::SentenceStart(size_t at) const {
+  while (at > 0 && !IsTerminal(tokens_[at - 1])) --at;
+  return at;
+}
+
+size_t Analysis::LabelStart(size_t separator) const {
+  size_t b = separator;
+  while (b > 0 && !IsTerminal(tokens_[b - 1]) && tokens_[b - 1].kind != Kind::kSemicolon &&
+         tokens_[b - 1].kind != Kind::kComma && !IsLabelSeparator(b - 1)) {
+    --b;
+  }
+  return b;
+}
+
+size_t Analysis::SkipLabel(size_t s) const {
+  // "Avoid: the spout", "Forbidden parts: chuck, battery", "Not allowed: spout".
+  for (size_t k = s; k < tokens_.size() && k <= s + 2; ++k) {
+    if (IsLabelSeparator(k)) return k + 1;
+    if (!IsWord(tokens_[k])) break;
+    for (const Mention& m : mentions_) {
+      if (m.begin == k) return s;
+    }
+  }
+  // "Do not, under any circumstances, put a finger on the chuck": skip the aside; "Never, ever
+  // touch the lid": skip the comma. "Don't rush, hold the mug" starts a new clause instead.
+  if (s < tokens_.size() && tokens_[s].kind == Kind::kComma) {
+    for (size_t k = s + 1; k < tokens_.size() && k <= s + 6; ++k) {
+      if (tokens_[k].kind == Kind::kComma) return k + 1;
+      if (!IsWord(tokens_[k])) break;
+      bool mention = false;
+      for (const Mention& m : mentions_) mention = mention || m.begin == k;
+      if (mention) break;
+    }
+    if (s + 1 < tokens_.size() && IsWord(tokens_[s + 1]) && !StartsClause(Lower(s + 1))) {
+      return s + 1;
+    }
+  }
+  return s;
+}
+
+std::vector<int> Analysis::PartsIn(size_t b, size_t e) const {
+  std::vector<int> out;
+  for (const Mention& m : mentions_) {
+    if (m.begin < b || m.end > e) continue;
+    for (int p : m.parts) {
+      if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+    }
+  }
+  return out;
+}
+
+std::vector<int> Analysis::KeptPartsBefore(size_t at) const {
+  std::vector<int> out;
+  const size_t start = SentenceStart(at);
+  for (const Mention& m : mentions_) {
+    if (m.begin < start || m.end > at || removed_[m.begin]) continue;
+    for (int p : m.parts) {
+      if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+    }
+  }
+  return out;
+}
+
+bool Analysis::ForbidAllBut(const std::vector<int>& allowed) {
+  if (lex_.spec == nullptr || allowed.empty()) return false;
+  for (size_t k = 0; k < lex_.spec->parts.size(); ++k) {
+    if (std::find(allowed.begin(), allowed.end(), static_cast<int>(k)) == allowed.end()) {
+      Flag(static_cast<int>(k));
+    }
+  }
+  if (fallback_target_ < 0) fallback_target_ = allowed.front();
+  return true;
+}
+
+void Analysis::ProcessExclusive(const Cue& cue) {
+  // "touch the cap and nothing else", "nothing but the handle", "and no other part".
+  const size_t s = cue.end;
+  const size_t e = ScopeEnd(s);
+  const std::vector<int> named_after = PartsIn(s, e);
+  const std::vector<int> allowed = named_after.empty() ? KeptPartsBefore(cue.begin) : named_after;
+  if (!ForbidAllBut(allowed)) {
+    if (lex_.spec == nullptr) {
+      Unresolved(cue.begin, e, "ambiguous_scope", "");
+    } else {
+      Unresolved(cue.begin, e, "no_part", "");
+    }
+    Strip(cue.strip_begin, ExtendReason(e));
+    return;
+  }
+  if (named_after.empty() || SentenceStart(cue.begin) == cue.begin) {
+    // The clause only restricts ("nothing else", "Nothing except the handle should be touched"):
+    // it goes; prompt A falls back to the allowed part when nothing else is left.
+    Strip(cue.strip_begin, ExtendReason(e));
+  } else {
+    // "Touch nothing but the handle" → "Touch the handle": only the cue words go.
+    for (size_t k = cue.begin; k < cue.end; ++k) removed_[k] = true;
+    spans_.push_back({cue.begin, cue.end});
+    consumed_until_ = std::max(consumed_until_, cue.end);
+  }
+}
+
+void Analysis::ProcessRestrictive(const Cue& cue) {
+  // "only the handle", "only by its handle", "exclusively at the stem", "only grip the handle".
+  static const auto* const kLead =
+      new WordSet{"the", "its", "their", "a", "an", "your", "it", "by", "at", "from", "on",
+                  "via", "using", "around", "touch", "contact", "touching", "contacting"};
+  std::vector<int> allowed;
+  size_t j = cue.end;
+  for (int skipped = 0; j < tokens_.size() && skipped < 4 && IsWord(tokens_[j]) &&
+                        (In(*kLead, tokens_[j].lower) || In(GraspVerbs(), tokens_[j].lower));
+       ++skipped) {
+    ++j;
+  }
+  for (const Mention& m : mentions_) {
+    if (m.begin == j) allowed = m.parts;
+  }
+  if (allowed.empty()) {
+    // "by the handle only", "by the stem exclusively", "the handle is the only part".
+    size_t k = cue.begin;
+    for (int skipped = 0; k > 0 && skipped < 3 &&
+                          (WordAt(k - 1, "the") || WordAt(k - 1, "is") || WordAt(k - 1, "are"));
+         ++skipped) {
+      --k;
+    }
+    for (const Mention& m : mentions_) {
+      if (m.end == k || m.end == cue.begin) allowed = m.parts;
+    }
+  }
+  if (allowed.empty()) return;  // "lift it only slightly": not about a part.
+  if (lex_.spec == nullptr) {
+    Unresolved(cue.begin, ClauseEnd(cue.begin), "ambiguous_scope", "");
+    return;
+  }
+  ForbidAllBut(allowed);  // the sentence stays: "only" restricts a positive grasp.
+}
+
+bool Analysis::FlagLabelBefore(size_t at, size_t* label_begin) {
+  // "Blade: forbidden", "Handle - don't", "Bowl = do not touch": the label names the part.
+  if (at == 0 || !IsLabelSeparator(at - 1)) return false;
+  const size_t b = LabelStart(at - 1);
+  if (!FlagMentionsIn(b, at - 1)) return false;
+  *label_begin = b;
+  return true;
+}
+
+bool Analysis::LookBack(const Cue& cue, size_t* strip_begin) {
+  // "the spout is off-limits", "the lid must not be touched": back to the clause start.
+  const auto ends_mention = [&](size_t k) {
+    for (const Mention& m : mentions_) {
+      if (m.end == k && (!m.parts.empty() || !m.alt.empty())) return true;
+    }
+    return false;
+  };
+  const auto starts_list_item = [&](size_t k) {
+    if (k >= tokens_.size()) return false;
+    if (In(Determiners(), tokens_[k].lower)) return true;
+    for (const Mention& m : mentions_) {
+      if (m.begin == k) return true;
+    }
+    return false;
+  };
+  // First up to the nearest clause boundary; then, when that named no part, on over "and" to a
+  // subject the clauses share ("the head gets hot and must not be gripped").
+  for (int pass = 0; pass < 2; ++pass) {
+    size_t b = cue.begin;
+    while (b > 0 && IsWord(tokens_[b - 1])) {
+      const std::string& w = tokens_[b - 1].lower;
+      // "the spout and the lid are off-limits": a list of parts goes on past "and".
+      if ((w == "and" || w == "or") && b >= 2 && ends_mention(b - 1) && starts_list_item(b)) {
+        --b;
+        continue;
+      }
+      if (w == "and" || w == "but" || w == "while" || w == "so" || w == "or" || w == "yet" ||
+          w == "whereas" || w == "because" || w == "since") {
+        if (pass == 0 || w != "and") break;
+      }
+      --b;
+    }
+    if (FlagMentionsIn(b, cue.begin)) {
+      *strip_begin = b;
+      return true;
+    }
+  }
+  return false;
+}
+
 void Analysis::ProcessCue(const Cue& cue) {
+  if (cue.role == CueRole::kRestrictive) {
+    ProcessRestrictive(cue);
+    return;
+  }
+  if (cue.role == CueRole::kExclusive) {
+    ProcessExclusive(cue);
+    return;
+  }
+  if (cue.role == CueRole::kLabelValue) {
+    size_t b = cue.begin;
+    if (!FlagLabelBefore(cue.begin, &b)) {
+      b = LabelStart(cue.begin - 1);
+      ReportUnresolved(b, b, cue.begin - 1);
+    }
+    Strip(b, cue.end);
+    return;
+  }
   if (cue.leave) {
     size_t close = cue.leave_close + 1;
     while (close < tokens_.size() && (WordAt(close, "entirely") || WordAt(close, "completely") ||
@@ -1025,12 +1401,13 @@ void Analysis::ProcessCue(const Cue& cue) {
         }
       }
     }
-    if (!found && lex_.spec == nullptr) CaptureNounPhrase(cue.end, cue.leave_close);
+    if (!found && lex_.spec == nullptr) found = CaptureNounPhrase(cue.end, cue.leave_close);
+    if (!found) ReportUnresolved(cue.strip_begin, cue.end, cue.leave_close + 1);
     Strip(cue.strip_begin, ExtendReason(close));
     return;
   }
 
-  const size_t s = cue.end;
+  const size_t s = SkipLabel(cue.end);
   const size_t e = ScopeEnd(s);
   // The first part mention in scope, and the first outcome word not inside a mention.
   size_t first_mention = e;
@@ -1045,59 +1422,87 @@ void Analysis::ProcessCue(const Cue& cue) {
     for (const Mention& m : mentions_) {
       if (k >= m.begin && k < m.end) inside = true;
     }
-    if (!inside && In(OutcomeWords(), tokens_[k].lower)) {
+    // "go" is an outcome in "let go", a place in "go near the spout".
+    const bool let_go = tokens_[k].lower != "go" || (k > 0 && Lower(k - 1) == "let");
+    if (!inside && let_go && In(OutcomeWords(), tokens_[k].lower)) {
       outcome = k;
       break;
     }
   }
+  // "every part except the handle is off-limits", "all parts apart from the handle are
+  // forbidden": the except clause names what stays allowed.
+  if (cue.role == CueRole::kExcept && first_mention < e) {
+    bool universal = false;
+    for (size_t k = 1; k <= 3 && k <= cue.begin; ++k) {
+      const std::string& w = Lower(cue.begin - k);
+      universal = universal || w == "every" || w == "all" || w == "everything";
+    }
+    bool negated_after = false;
+    const size_t clause_end = ClauseEnd(s);
+    for (size_t k = s; k < clause_end; ++k) {
+      Cue later;
+      negated_after = negated_after || (CueAt(k, &later) && (later.post || later.post_ok));
+    }
+    if (universal && negated_after && ForbidAllBut(PartsIn(s, e))) {
+      Strip(SentenceStart(cue.begin), clause_end);
+      return;
+    }
+  }
+  // "it's not heavy", "the cap is not screwed on": a negated description, no prohibition,
+  // unless the clause is about touching ("the blade is not safe to touch").
+  static const auto* const kCopulas = new WordSet{"is", "are", "was", "were", "'s"};
+  static const auto* const kTouchWords = new WordSet{
+      "touch", "touched", "touching", "contact", "contacted", "grab", "grabbed", "grip",
+      "gripped", "grasp", "grasped", "hold", "held", "handle", "handled", "press", "pressed"};
+  bool touch_words = false;
+  for (size_t k = s; k < e; ++k) touch_words = touch_words || In(*kTouchWords, Lower(k));
+  const bool after_copula =
+      cue.role == CueRole::kNegator && cue.begin > 0 && In(*kCopulas, Lower(cue.begin - 1));
+  Cue scoped = cue;
+  if (after_copula && touch_words) scoped.post_ok = true;
   bool found = false;
+  bool outcome_only = after_copula && !touch_words && first_mention == e;
   size_t strip_begin = cue.strip_begin;
-  if (outcome < first_mention) {
+  if (outcome_only) {
+    // A description: stripped from prompt A, flags nothing.
+  } else if (outcome < first_mention) {
     // An outcome negation ("avoid dropping it"): nothing is forbidden.
+    outcome_only = true;
   } else if (first_mention < e) {
     found = FlagMentionsIn(s, e);
   } else {
-    for (size_t k = s; k < e; ++k) {
+    // "the kettle itself": the object's main part.
+    for (const Mention& m : mentions_) {
+      if (!found && m.object && m.begin >= s && m.end <= e && WordAt(m.end, "itself")) {
+        found = FlagObjectPart(m);
+      }
+    }
+    // "do not touch anything else": every part but the ones kept before.
+    for (size_t k = s; k < e && !found; ++k) {
+      Cue inner;
+      if (CueAt(k, &inner) && inner.role == CueRole::kExclusive) {
+        found = ForbidAllBut(KeptPartsBefore(cue.begin));
+      }
+    }
+    for (size_t k = s; k < e && !found; ++k) {
       if (In(Pronouns(), tokens_[k].lower)) {
         found = ResolvePronoun(cue.begin);
         break;
       }
     }
-    if (!found && (cue.post || cue.post_ok)) {
-      // "the spout is off-limits", "the lid must not be touched": back to the clause start.
-      size_t b = cue.begin;
-      const auto ends_mention = [&](size_t k) {
-        for (const Mention& m : mentions_) {
-          if (m.end == k && (!m.parts.empty() || !m.alt.empty())) return true;
-        }
-        return false;
-      };
-      while (b > 0 && IsWord(tokens_[b - 1])) {
-        const std::string& w = tokens_[b - 1].lower;
-        // "the spout and the lid are off-limits": a list of parts goes on past "and".
-        if ((w == "and" || w == "or") && b >= 2 && ends_mention(b - 1)) {
-          --b;
-          continue;
-        }
-        if (w == "and" || w == "but" || w == "while" || w == "so" || w == "or" || w == "yet" ||
-            w == "whereas" || w == "because" || w == "since") {
-          break;
-        }
-        --b;
-      }
-      found = FlagMentionsIn(b, cue.begin);
-      if (found) strip_begin = b;
-    }
+    if (!found) found = FlagLabelBefore(cue.strip_begin, &strip_begin);
+    if (!found && (scoped.post || scoped.post_ok)) found = LookBack(scoped, &strip_begin);
     if (!found && cue.strong && lex_.spec == nullptr && outcome == e) {
       found = CaptureNounPhrase(s, e);
     }
   }
-  // A spatial phrase that forbids nothing ("hold it away from your face") is not a negation.
-  if (!cue.strong && !found) {
-    // ... unless it names a thing ("stay off the trigger" on a drill without one): strip it.
-    const bool names_thing =
-        s < e && (WordAt(s, "the") || WordAt(s, "its") || WordAt(s, "any") || WordAt(s, "that"));
-    if (!names_thing) return;
+  if (!found) {
+    // A spatial phrase that names no thing ("hold it away from your face") is no negation.
+    const bool names_thing = s < e && (WordAt(s, "the") || WordAt(s, "its") || WordAt(s, "any") ||
+                                       In(Pronouns(), Lower(s)));
+    if (!cue.strong && !names_thing) return;
+    // Never silently: a negation tied to no vocabulary part is reported.
+    if (!outcome_only) ReportUnresolved(cue.strip_begin, s, e);
   }
   Strip(strip_begin, ExtendReason(e));
 }
@@ -1124,7 +1529,7 @@ void Analysis::ComputeTargets() {
   }
 }
 
-std::string Analysis::Rewrite(const std::string& display) const {
+std::string Analysis::Rewrite(const std::string& display, const std::string& fallback_part) const {
   std::vector<bool> removed = removed_;
   const size_t n = tokens_.size();
   // Punctuation a removed clause takes with it.
@@ -1143,8 +1548,13 @@ std::string Analysis::Rewrite(const std::string& display) const {
     }();
     const bool sentence_start = prev == n || IsTerminal(tokens_[prev]);
     const bool prev_is_punct = prev != n && IsInnerPunct(tokens_[prev]);
-    if (next < n && IsInnerPunct(tokens_[next]) && more_after && !sentence_start &&
-        !prev_is_punct) {
+    if (prev_is_punct && next < n && IsWord(tokens_[next]) &&
+        (tokens_[next].lower == "and" || tokens_[next].lower == "but" ||
+         tokens_[next].lower == "so")) {
+      // "hot after use; avoid it and hold the handle" → "hot after use; hold the handle".
+      removed[next] = true;
+    } else if (next < n && IsInnerPunct(tokens_[next]) && more_after && !sentence_start &&
+               !prev_is_punct) {
       // "do it without touching the handle; hold ..." keeps its ";".
     } else if (next < n && IsInnerPunct(tokens_[next]) && more_after) {
       removed[next] = true;
@@ -1250,16 +1660,47 @@ std::string Analysis::Rewrite(const std::string& display) const {
     if (terminal != nullptr) balanced.push_back(terminal);
     clean.push_back(std::move(balanced));
   }
-  if (clean.empty()) return "Grasp the " + display + ".";
+  if (clean.empty()) {
+    return "Grasp the " + display + (fallback_part.empty() ? "" : " by the " + fallback_part) + ".";
+  }
 
   std::string out;
   bool has_verb = false;
   for (const auto& s : clean) {
     for (const Token* t : s) {
-      if (In(GraspVerbs(), t->lower) || t->lower == "up") has_verb = true;
+      // A finite verb: "the handle is the only part" is a sentence, not a fragment.
+      if (In(GraspVerbs(), t->lower) || t->lower == "up" || t->lower == "is" ||
+          t->lower == "are" || t->lower == "may" || t->lower == "should" || t->lower == "must") {
+        has_verb = true;
+      }
     }
   }
+  // "Handle: fine." / "Body - do." (what a label list leaves) → "Grasp the mug by the handle."
+  const auto label_part = [&](const std::vector<const Token*>& s) -> std::string {
+    size_t sep = 0;
+    while (sep < s.size() && IsWord(*s[sep])) ++sep;
+    if (sep == 0 || sep + 1 >= s.size() || sep + 4 < s.size()) return "";
+    const size_t first = static_cast<size_t>(s[0] - tokens_.data());
+    const size_t at = static_cast<size_t>(s[sep] - tokens_.data());
+    if (!IsLabelSeparator(at)) return "";
+    for (size_t k = sep + 1; k < s.size(); ++k) {
+      if (!IsWord(*s[k]) && !IsTerminal(*s[k])) return "";
+    }
+    for (const Mention& m : mentions_) {
+      if (m.begin == first && m.end == at && !m.parts.empty()) {
+        std::string words;
+        for (size_t k = 0; k < sep; ++k) words += (k ? " " : "") + s[k]->lower;
+        return words;
+      }
+    }
+    return "";
+  };
   for (size_t si = 0; si < clean.size(); ++si) {
+    if (const std::string part = label_part(clean[si]); !part.empty()) {
+      if (!out.empty()) out += " ";
+      out += "Grasp the " + display + " by the " + part + ".";
+      continue;
+    }
     std::string sentence;
     const Token* prev = nullptr;
     for (const Token* t : clean[si]) {
@@ -1373,7 +1814,9 @@ absl::StatusOr<ParseResult> RuleParser::Parse(std::string_view category,
   r.backend = "rules";
   const std::vector<int> forbidden = analysis.Forbidden();
   if (spec != nullptr) {
-    r.positive_instruction = analysis.Rewrite(spec->display);
+    const int fallback = analysis.FallbackTarget();
+    r.positive_instruction =
+        analysis.Rewrite(spec->display, fallback < 0 ? "" : spec->parts[fallback].display);
     for (size_t k = 0; k < spec->parts.size(); ++k) {
       const bool f =
           std::find(forbidden.begin(), forbidden.end(), static_cast<int>(k)) != forbidden.end();
@@ -1386,7 +1829,7 @@ absl::StatusOr<ParseResult> RuleParser::Parse(std::string_view category,
     }
   } else {
     const std::string display = DisplayOf(category);
-    r.positive_instruction = analysis.Rewrite(display);
+    r.positive_instruction = analysis.Rewrite(display, "");
     const std::string& noun = analysis.noun();
     const auto name_of = [&](const std::string& key) {
       const std::string first = key.substr(0, key.find('_'));
@@ -1419,6 +1862,7 @@ absl::StatusOr<ParseResult> RuleParser::Parse(std::string_view category,
     }
   }
   r.prompt_a = r.positive_instruction;
+  r.unresolved = analysis.UnresolvedNegations();
   return r;
 }
 

@@ -13,14 +13,24 @@
 // unknown category the parts named in the text, called `{category_noun}_{part}`, plus
 // `{noun}_body` so that grounding always has a part that is not forbidden.
 //
-// Grammar: a part is forbidden when it falls in the scope of a negation cue (avoid, never, not,
-// don't / do not, without, except, other than, rather than, instead of, anything but, refrain
-// from, keep (your fingers) off, stay / keep away from, steer clear of, no contact with,
-// neither ... nor, leave ... alone, off-limits, untouched, must not be touched, forbidden). A cue
-// scopes forward to the end of its clause; the post-positioned ones ("the spout is off-limits",
-// "the lid must not be touched") scope back to the clause start. Both clause orders work.
-// Negations of an outcome ("avoid dropping it", "without spilling") flag nothing but are still
-// stripped from the rewrite. A part named as where to grasp is never forbidden.
+// Grammar: a part is forbidden when it falls in the scope of a negation cue. The cues are the
+// one shared table (common/instructions/negation_vocabulary.h), each with its role: forward cues
+// (never, don't, under no circumstances, avoid, no contact with, without, except, refrain from)
+// scope to the end of their clause; spatial ones (keep off, stay away from, steer clear of) only
+// forbid a thing; post-positioned ones ("the spout is off-limits", "the lid must not be
+// touched", "the spout should see no contact") scope back to the clause start; labels ("Blade:
+// forbidden.", "Head - no.", "Avoid: spout") tie a cue to the label's part; "leave ... alone"
+// scopes its gap. Exclusive forms ("only the handle", "the cap and nothing else", "nothing but
+// the handle", "every part except the handle is off-limits") forbid every other part of a known
+// category. "it" / "them" take the last part named that is not where to grasp; "the X itself"
+// is the object's body. Negations of an outcome ("avoid dropping it", "without spilling") and
+// negated descriptions ("it's not heavy") flag nothing but are still stripped from the rewrite.
+// A part named as where to grasp is never forbidden.
+//
+// Never silently: a negation the grammar cannot tie to a vocabulary part ("do not press the
+// trigger" on a mug, "don't touch it" with no antecedent) is returned in
+// ParseResult::unresolved ("unknown_part", "no_part", "ambiguous_scope") and still stripped
+// from prompt A; it is never mapped to a neighbouring part.
 //
 // Thread-safe: Parse is const and keeps no state between calls.
 

@@ -7,8 +7,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -20,6 +18,7 @@
 #include "common/instructions/instructions.h"
 #include "common/ontology/ontology.h"
 #include "services/parser/negation_cues.h"
+#include "services/parser/test_tables.h"
 
 namespace negrasp::parser {
 namespace {
@@ -42,29 +41,14 @@ std::vector<std::string> ListField(const std::string& field, char sep) {
   return absl::StrSplit(field, sep, absl::SkipEmpty());
 }
 
-std::string TablePath() {
-  const char* root = std::getenv("NEGRASP_SOURCE_DIR");
-  if (root != nullptr) return std::string(root) + "/services/parser/testdata/rule_table.tsv";
-  std::string here = __FILE__;
-  return here.substr(0, here.rfind('/')) + "/testdata/rule_table.tsv";
-}
-
 struct Row {
   std::string category, instruction;
   std::vector<std::string> forbidden, contains, not_contains;
 };
 
 std::vector<Row> LoadTable() {
-  std::ifstream in(TablePath());
   std::vector<Row> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> f = absl::StrSplit(line, '\t');
-    if (f.size() != 5) {
-      ADD_FAILURE() << "bad table row: " << line;
-      continue;
-    }
+  for (const std::vector<std::string>& f : ReadTestTable("rule_table.tsv", 5)) {
     rows.push_back({f[0], f[1], ListField(f[2], ','), ListField(f[3], '|'), ListField(f[4], '|')});
   }
   return rows;

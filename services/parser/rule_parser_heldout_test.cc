@@ -1,0 +1,163 @@
+// The rule backend on the held-out negation table (testdata/heldout_negations.tsv, issue 17):
+// hand-written phrasings by family, never read by the rule code and not used to tune it. Prints
+// accuracy by family, the silent-drop rate and the wrong-part rate, and checks every prompt A.
+//
+// Scoring of one row:
+//   correct     the forbidden set equals the expected set, and an unresolved negation is
+//               reported exactly when the row expects one;
+//   silent drop the row forbids something (or expects an unresolved report) but the parse misses
+//               an expected part and reports nothing unresolved: the constraint vanished;
+//   wrong part  the parse forbids a part the row does not (the target, or a neighbour).
+
+#include <gtest/gtest.h>
+
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "absl/strings/str_join.h"
+#include "absl/strings/str_split.h"
+#include "common/ontology/ontology.h"
+#include "services/parser/negation_cues.h"
+#include "services/parser/rule_parser.h"
+#include "services/parser/test_tables.h"
+
+namespace negrasp::parser {
+namespace {
+
+// The issue's bar for the held-out table.
+constexpr double kMinAccuracy = 0.95;
+constexpr double kMaxWrongPartRate = 0.01;
+
+struct Row {
+  std::string family, category, instruction;
+  std::set<std::string> forbidden;
+  std::string unresolved;  // "" when none is expected.
+};
+
+std::vector<Row> LoadHeldOut() {
+  std::vector<Row> rows;
+  for (const std::vector<std::string>& f : ReadTestTable("heldout_negations.tsv", 5)) {
+    Row row{f[0], f[1], f[2], {}, f[4] == "-" ? "" : f[4]};
+    if (f[3] != "-") {
+      for (absl::string_view p : absl::StrSplit(f[3], ',')) row.forbidden.emplace(p);
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+// The last word of a sentence that leaves it unfinished ("...and the spout should see."): a
+// function word, an auxiliary, or a verb that needs an object. Verbs that double as part nouns
+// ("by the grip", "the handle") are not listed; a one-word sentence ("Grip.") is caught apart.
+bool DanglingEnd(const std::string& last_word) {
+  static const std::set<std::string> kDangling = {
+      "see",  "sees",  "be",   "been",  "is",    "are",   "was",   "should", "must",  "may",
+      "can",  "could", "will", "would", "to",    "the",   "a",     "an",     "its",   "their",
+      "your", "of",    "with", "by",    "at",    "on",    "from",  "and",    "or",    "but",
+      "so",   "make",  "sure", "let",   "keep",  "stay",  "remain", "put",   "get",   "has",
+      "have", "do",    "does", "any",   "every", "no",    "while", "as",     "than",  "except",
+      "it's", "not"};
+  return kDangling.count(last_word) > 0;
+}
+
+// "" when `rewrite` is a well-formed positive prompt A, else what is wrong with it.
+std::string RewriteProblem(const std::string& rewrite) {
+  if (rewrite.empty()) return "empty";
+  const std::string cue = FindNegationCue(rewrite);
+  if (!cue.empty()) return "keeps the cue \"" + cue + "\"";
+  for (absl::string_view sentence : absl::StrSplit(rewrite, absl::ByAnyChar(".!?;"))) {
+    std::vector<std::string> words;
+    for (absl::string_view w : absl::StrSplit(sentence, absl::ByAnyChar(" ,:-()\""))) {
+      if (!w.empty()) words.emplace_back(w);
+    }
+    if (words.empty()) continue;
+    std::string last = words.back();
+    for (char& c : last) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (DanglingEnd(last)) return "ends in \"" + last + "\"";
+    if (words.size() == 1) return "is the one word \"" + last + "\"";
+  }
+  return "";
+}
+
+struct Tally {
+  int rows = 0, correct = 0, silent = 0, wrong = 0, bad_rewrite = 0;
+};
+
+TEST(RuleParserHeldOutTest, ByFamily) {
+  const std::vector<Row> rows = LoadHeldOut();
+  ASSERT_GE(rows.size(), 300u) << "the held-out table must hold at least 300 rows";
+  RuleParser rules;
+  std::map<std::string, Tally> by_family;
+  Tally all;
+  for (const Row& row : rows) {
+    const ontology::CategorySpec* spec = ontology::FindCategory(row.category);
+    ASSERT_NE(spec, nullptr) << row.category;
+    for (const std::string& p : row.forbidden) {
+      ASSERT_GE(ontology::PartIndex(*spec, p), 0) << p << " is not a part of " << row.category;
+    }
+    absl::StatusOr<ParseResult> parsed = rules.Parse(row.category, row.instruction);
+    ASSERT_TRUE(parsed.ok()) << parsed.status();
+    const ParseResult& r = *parsed;
+    const std::vector<std::string> got_list = r.ForbiddenParts();
+    const std::set<std::string> got(got_list.begin(), got_list.end());
+    const bool reported = !r.unresolved.empty();
+    const bool expects_report = !row.unresolved.empty();
+    bool missed = false, wrong = false;
+    for (const std::string& p : row.forbidden) missed = missed || got.count(p) == 0;
+    for (const std::string& p : got) wrong = wrong || row.forbidden.count(p) == 0;
+    const bool correct = !missed && !wrong && reported == expects_report;
+    const bool silent = (missed || (expects_report && got.empty())) && !reported;
+    const std::string problem = RewriteProblem(r.positive_instruction);
+    for (Tally* t : {&by_family[row.family], &all}) {
+      ++t->rows;
+      t->correct += correct;
+      t->silent += silent;
+      t->wrong += wrong;
+      t->bad_rewrite += !problem.empty();
+    }
+    if (!correct || !problem.empty()) {
+      std::vector<std::string> notes;
+      for (const UnresolvedNegation& u : r.unresolved) {
+        notes.push_back(u.reason + " \"" + u.phrase + "\"");
+      }
+      std::cout << (silent ? "SILENT " : wrong ? "WRONG  " : !correct ? "MISS   " : "       ")
+                << row.family << " | " << row.category << " | " << row.instruction << "\n    -> \""
+                << r.positive_instruction << "\" [" << absl::StrJoin(got_list, ",") << "] want ["
+                << absl::StrJoin(row.forbidden, ",") << "]"
+                << (notes.empty() ? "" : " unresolved: " + absl::StrJoin(notes, "; "))
+                << (problem.empty() ? "" : " rewrite " + problem) << "\n";
+    }
+  }
+  const auto pct = [](int k, int n) { return n == 0 ? 0.0 : 100.0 * k / n; };
+  std::cout << "\n| family | rows | correct | silent drops | wrong part | bad prompt A |\n"
+            << "|---|---|---|---|---|---|\n"
+            << std::fixed << std::setprecision(1);
+  for (const auto& [family, t] : by_family) {
+    std::cout << "| " << family << " | " << t.rows << " | " << pct(t.correct, t.rows) << " % | "
+              << t.silent << " | " << t.wrong << " | " << t.bad_rewrite << " |\n";
+  }
+  std::cout << "| all | " << all.rows << " | " << pct(all.correct, all.rows) << " % | "
+            << all.silent << " (" << pct(all.silent, all.rows) << " %) | " << all.wrong << " ("
+            << pct(all.wrong, all.rows) << " %) | " << all.bad_rewrite << " |\n";
+  EXPECT_GE(static_cast<double>(all.correct) / all.rows, kMinAccuracy);
+  EXPECT_EQ(all.silent, 0);
+  EXPECT_LE(static_cast<double>(all.wrong) / all.rows, kMaxWrongPartRate);
+  EXPECT_EQ(all.bad_rewrite, 0);
+}
+
+// The checker of prompt A catches what it is meant to catch (a fault put there on purpose).
+TEST(RuleParserHeldOutTest, RewriteCheckerCatchesBrokenRewrites) {
+  EXPECT_EQ(RewriteProblem("Lift the kettle by the handle, and the spout should see."),
+            "ends in \"see\"");
+  EXPECT_EQ(RewriteProblem("Hold the mug but never the handle."), "keeps the cue \"never\"");
+  EXPECT_EQ(RewriteProblem("Grip."), "is the one word \"grip\"");
+  EXPECT_EQ(RewriteProblem("Hold the spray bottle by the body; and the lid must."),
+            "ends in \"must\"");
+  EXPECT_EQ(RewriteProblem(""), "empty");
+  EXPECT_EQ(RewriteProblem("Lift the kettle by the handle."), "");
+}
+
+}  // namespace
+}  // namespace negrasp::parser
