@@ -13,7 +13,7 @@ PACKAGES=(
   libcurl4-openssl-dev nlohmann-json3-dev libnanoflann-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-grpcio python3-protobuf python3-grpc-tools python3-yaml
-  python3-matplotlib libstb-dev
+  python3-matplotlib libstb-dev libtinygltf-dev
   zlib1g-dev openssl curl ccache
 )
 

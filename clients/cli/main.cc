@@ -5,17 +5,24 @@
 //   negrasp-cli grasp   --target=127.0.0.1:7000 --category=mug
 //                       --instruction="Grasp the mug by the body but never touch the handle"
 //                       [--object=mug.ply] [--mode=full] [--particles=16] [--seed=1]
-//                       [--validate] [--all_particles] [--token_file=FILE]
+//                       [--validate] [--all_particles] [--token_file=FILE] [--json]
+//                       [--scene=grasp.glb|grasp.ply [--scene_particles]]
+//   negrasp-cli scene   --response_file=r.json [--request_file=req.pb | the grasp flags]
+//                       --scene=grasp.glb [--scene_particles]
 //   negrasp-cli metrics --url=http://127.0.0.1:9000/metrics
 //
-// grasp prints the GraspResponse as JSON on stdout; errors go to stderr with the gRPC code, and
-// the exit status is 0 only when the call succeeded.
+// grasp prints a short summary (clients/cli/summary.h) on stdout, or with --json the whole
+// GraspResponse as JSON; errors go to stderr with the gRPC code. The exit status is 0 only when
+// the call succeeded, 2 for a bad flag (an unknown --mode names the accepted values). --scene
+// writes the grasp for a viewer (clients/cli/grasp_scene.h); `scene` does the same for a saved
+// response (what the Python client's save_scene runs).
 #include <curl/curl.h>
 #include <google/protobuf/util/json_util.h>
 #include <grpcpp/grpcpp.h>
 
 #include <chrono>
 #include <fstream>
+#include <iterator>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -24,9 +31,15 @@
 #include "absl/flags/parse.h"
 #include "absl/flags/usage.h"
 #include "absl/strings/match.h"
+#include "absl/strings/str_cat.h"
+#include "clients/cli/enum_flag.h"
+#include "clients/cli/grasp_scene.h"
+#include "clients/cli/summary.h"
 #include "common/convert/convert.h"
 #include "common/geometry/mesh_io.h"
 #include "common/rpc/client.h"
+#include "common/scene/scene.h"
+#include "common/status/status_macros.h"
 #include "gateway.grpc.pb.h"
 #include "grpc/health/v1/health.grpc.pb.h"
 
@@ -38,13 +51,21 @@ ABSL_FLAG(std::string, instruction, "Grasp the mug by the body but never touch t
           "The instruction");
 ABSL_FLAG(std::string, object, "", "OBJ or PLY mesh or point cloud; empty = built-in example");
 ABSL_FLAG(uint64_t, example_seed, 1, "Seed of the built-in example object");
-ABSL_FLAG(std::string, mode, "full", "full | bon | cfg | smc | single");
+ABSL_FLAG(std::string, mode, "full", "Steering mode: full | bon | cfg | smc | single");
 ABSL_FLAG(int, particles, 0, "Particles N (0 = default 16)");
 ABSL_FLAG(int, steps, 0, "Steps S (0 = default 25)");
 ABSL_FLAG(uint64_t, seed, 1, "Sampler seed (0 = random)");
 ABSL_FLAG(bool, validate, false, "Run physics validation on the chosen grasp");
 ABSL_FLAG(bool, all_particles, false, "Return every particle");
-ABSL_FLAG(std::string, parser_backend, "", "'' | rules | llm");
+ABSL_FLAG(std::string, parser_backend, "", "'' (server default) | rules | llm");
+ABSL_FLAG(bool, json, false, "grasp: print the full response as JSON instead of the summary");
+ABSL_FLAG(std::string, scene, "",
+          "grasp, scene: write the object (parts coloured, F red) and the hand to this .glb or .ply");
+ABSL_FLAG(bool, scene_particles, false,
+          "grasp, scene: add every particle's hand to --scene, translucent");
+ABSL_FLAG(std::string, request_file, "", "scene: the GraspRequest (protobuf binary or .json)");
+ABSL_FLAG(std::string, response_file, "",
+          "scene: the GraspResponse (protobuf binary, or .json as grasp --json prints it)");
 ABSL_FLAG(std::string, url, "http://127.0.0.1:9000/metrics", "Metrics URL");
 ABSL_FLAG(std::string, ca, "", "PEM CA to verify the server (TLS)");
 ABSL_FLAG(std::string, cert, "", "PEM client certificate (mTLS)");
@@ -96,15 +117,19 @@ int Health(bool wait) {
   }
 }
 
-v1::SteeringMode ParseMode(const std::string& mode) {
-  if (mode == "bon") return v1::STEERING_MODE_BON;
-  if (mode == "cfg") return v1::STEERING_MODE_CFG;
-  if (mode == "smc") return v1::STEERING_MODE_SMC;
-  if (mode == "single") return v1::STEERING_MODE_SINGLE;
-  return v1::STEERING_MODE_FULL;
-}
-
-int Grasp() {
+// The GraspRequest the grasp flags describe. INVALID_ARGUMENT names a bad flag.
+absl::StatusOr<v1::GraspRequest> RequestFromFlags() {
+  absl::StatusOr<int> mode = cli::ParseEnumFlag("mode", absl::GetFlag(FLAGS_mode),
+                                                v1::SteeringMode_descriptor(), "STEERING_MODE_");
+  if (!mode.ok()) return mode.status();
+  RETURN_IF_ERROR(cli::CheckChoiceFlag("parser_backend", absl::GetFlag(FLAGS_parser_backend),
+                                       {"", "rules", "llm"}));
+  const std::string scene = absl::GetFlag(FLAGS_scene);
+  if (!scene.empty() && !absl::EndsWithIgnoreCase(scene, ".glb") &&
+      !absl::EndsWithIgnoreCase(scene, ".ply")) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--scene: '", scene, "' must end in .glb or .ply"));
+  }
   v1::GraspRequest request;
   request.set_request_id(absl::GetFlag(FLAGS_request_id));
   request.set_instruction(absl::GetFlag(FLAGS_instruction));
@@ -119,25 +144,51 @@ int Grasp() {
     } else {
       auto cloud = geometry::ReadPointCloud(path);
       if (!cloud.ok()) {
-        std::cerr << "grasp: cannot read " << path << ": " << cloud.status() << "\n";
-        return 2;
+        return absl::InvalidArgumentError(
+            absl::StrCat("--object: cannot read ", path, ": ", cloud.status().message()));
       }
       convert::CloudToProto(*cloud, request.mutable_object()->mutable_points());
     }
   }
   auto* steering = request.mutable_steering();
-  steering->set_mode(ParseMode(absl::GetFlag(FLAGS_mode)));
+  steering->set_mode(static_cast<v1::SteeringMode>(*mode));
   steering->set_num_particles(absl::GetFlag(FLAGS_particles));
   steering->set_num_steps(absl::GetFlag(FLAGS_steps));
   steering->set_seed(absl::GetFlag(FLAGS_seed));
   request.set_validate(absl::GetFlag(FLAGS_validate));
-  request.set_return_all_particles(absl::GetFlag(FLAGS_all_particles));
+  // The particles' hands need every particle back.
+  request.set_return_all_particles(absl::GetFlag(FLAGS_all_particles) ||
+                                   absl::GetFlag(FLAGS_scene_particles));
   request.set_parser_backend(absl::GetFlag(FLAGS_parser_backend));
+  return request;
+}
 
+// Writes --scene when set; the note on what F is goes to stderr with the file name.
+int WriteScene(const v1::GraspRequest& request, const v1::GraspResponse& response) {
+  const std::string path = absl::GetFlag(FLAGS_scene);
+  if (path.empty()) return 0;
+  absl::StatusOr<cli::GraspScene> scene =
+      cli::GraspSceneOf(request, response, absl::GetFlag(FLAGS_scene_particles));
+  absl::Status written = scene.ok() ? scene::WriteSceneFile(scene->scene, path) : scene.status();
+  if (!written.ok()) {
+    std::cerr << "scene: " << written.message() << "\n";
+    return 1;
+  }
+  std::cerr << "scene: wrote " << path << " (" << scene->scene.meshes.size() << " meshes; "
+            << scene->note << ")\n";
+  return 0;
+}
+
+int Grasp() {
+  absl::StatusOr<v1::GraspRequest> request = RequestFromFlags();
+  if (!request.ok()) {
+    std::cerr << "grasp: " << request.status().message() << "\n";
+    return 2;
+  }
   auto stub = v1::GraspGateway::NewStub(Channel());
   grpc::ClientContext ctx;
   SetDeadline(&ctx, absl::GetFlag(FLAGS_timeout_s));
-  if (!request.request_id().empty()) ctx.AddMetadata("x-request-id", request.request_id());
+  if (!request->request_id().empty()) ctx.AddMetadata("x-request-id", request->request_id());
   const std::string token_file = absl::GetFlag(FLAGS_token_file);
   if (!token_file.empty()) {
     std::ifstream in(token_file);
@@ -146,19 +197,63 @@ int Grasp() {
     ctx.AddMetadata("authorization", "Bearer " + token);
   }
   v1::GraspResponse response;
-  grpc::Status status = stub->Grasp(&ctx, request, &response);
+  grpc::Status status = stub->Grasp(&ctx, *request, &response);
   if (!status.ok()) {
     std::cerr << "grasp failed: code " << status.error_code() << ": " << status.error_message()
               << "\n";
     return 1;
   }
-  std::string json;
-  google::protobuf::util::JsonPrintOptions options;
-  options.add_whitespace = true;
-  options.preserve_proto_field_names = true;
-  (void)google::protobuf::util::MessageToJsonString(response, &json, options);
-  std::cout << json << "\n";
-  return 0;
+  if (!absl::GetFlag(FLAGS_json)) {
+    std::cout << cli::GraspSummary(response);
+  } else {
+    std::string json;
+    google::protobuf::util::JsonPrintOptions options;
+    options.add_whitespace = true;
+    options.preserve_proto_field_names = true;
+    (void)google::protobuf::util::MessageToJsonString(response, &json, options);
+    std::cout << json << "\n";
+  }
+  return WriteScene(*request, response);
+}
+
+// Reads a message saved by `grasp --json` (a .json name) or serialized as protobuf binary.
+template <typename Message>
+absl::Status ReadMessage(const std::string& flag, const std::string& path, Message* out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return absl::NotFoundError(absl::StrCat("--", flag, ": cannot open '", path, "'"));
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const bool ok = absl::EndsWithIgnoreCase(path, ".json")
+                      ? google::protobuf::util::JsonStringToMessage(bytes, out).ok()
+                      : out->ParseFromString(bytes);
+  if (!ok) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--", flag, ": '", path, "' is not a ", Message::descriptor()->name()));
+  }
+  return absl::OkStatus();
+}
+
+// negrasp-cli scene: the scene of a saved response, for the request in --request_file or the
+// one the grasp flags describe.
+int Scene() {
+  v1::GraspRequest request;
+  v1::GraspResponse response;
+  absl::Status s;
+  if (const std::string file = absl::GetFlag(FLAGS_request_file); !file.empty()) {
+    s = ReadMessage("request_file", file, &request);
+  } else if (absl::StatusOr<v1::GraspRequest> r = RequestFromFlags(); r.ok()) {
+    request = *std::move(r);
+  } else {
+    s = r.status();
+  }
+  if (s.ok()) s = ReadMessage("response_file", absl::GetFlag(FLAGS_response_file), &response);
+  if (s.ok() && absl::GetFlag(FLAGS_scene).empty()) {
+    s = absl::InvalidArgumentError("--scene: give the file to write (.glb or .ply)");
+  }
+  if (!s.ok()) {
+    std::cerr << "scene: " << s.message() << "\n";
+    return 2;
+  }
+  return WriteScene(request, response);
 }
 
 size_t Append(char* data, size_t size, size_t count, void* out) {
@@ -189,16 +284,17 @@ int Metrics() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  absl::SetProgramUsageMessage("negrasp-cli health|wait|grasp|metrics [--flags]");
+  absl::SetProgramUsageMessage("negrasp-cli health|wait|grasp|scene|metrics [--flags]");
   std::vector<char*> args = absl::ParseCommandLine(argc, argv);
   if (args.size() < 2) {
-    std::cerr << "usage: negrasp-cli health|wait|grasp|metrics [--flags] (see --help)\n";
+    std::cerr << "usage: negrasp-cli health|wait|grasp|scene|metrics [--flags] (see --help)\n";
     return 2;
   }
   const std::string command = args[1];
   if (command == "health") return Health(false);
   if (command == "wait") return Health(true);
   if (command == "grasp") return Grasp();
+  if (command == "scene") return Scene();
   if (command == "metrics") return Metrics();
   std::cerr << "unknown command '" << command << "'\n";
   return 2;

@@ -4,6 +4,8 @@
 RequestTest (unit, no server): the generated stubs import, build_request() fills every field
   it is given and the request survives serialization, bad input raises ValueError, the
   hand-encoded grpc.health.v1 messages match the wire format, summarize() reads a response.
+SceneTest (unit, no server; needs the built negrasp-cli): save_scene() writes a .glb whose
+  header, chunks, node names, materials and hand bounds are checked here with struct and json.
 GatewayTest (integration, loopback only): starts the real negrasp-gateway on ephemeral ports
   with its workers pointed at a closed port, and checks through GraspClient: health of the
   server and of negrasp.v1.GraspGateway, INVALID_ARGUMENT for an empty instruction,
@@ -142,6 +144,73 @@ class RequestTest(unittest.TestCase):
         self.assertEqual(s["contacts"][0]["link"], "ffdistal")
         self.assertTrue(s["physics"]["stable"])
         self.assertEqual(len(s["physics"]["displacement_m"]), 1)
+
+
+class SceneTest(unittest.TestCase):
+    """save_scene() through the built negrasp-cli; the .glb is read back here with struct and
+    json, independently of the C++ reader."""
+
+    @staticmethod
+    def read_glb(path):
+        import json
+        import struct
+        with open(path, "rb") as f:
+            data = f.read()
+        magic, version, length = struct.unpack_from("<III", data, 0)
+        assert (magic, version, length) == (0x46546C67, 2, len(data)), (magic, version, length)
+        json_length, json_type = struct.unpack_from("<II", data, 12)
+        assert json_type == 0x4E4F534A
+        gltf = json.loads(data[20:20 + json_length])
+        bin_length, bin_type = struct.unpack_from("<II", data, 20 + json_length)
+        assert bin_type == 0x004E4942 and 28 + json_length + bin_length == len(data)
+        return gltf
+
+    def mug(self):
+        from negrasp_client import build_request
+        from negrasp_client.v1 import gateway_pb2
+        request = build_request("Grasp the mug by the body but never touch the handle",
+                                category="mug", example_seed=3)
+        response = gateway_pb2.GraspResponse(forbidden_points=412)
+        response.pose.translation.extend([0.0, -0.1, 0.0])
+        response.pose.axis_angle.extend([0.0, 0.0, 0.0])
+        response.pose.joints.extend([0.0] * 22)
+        response.sample.particles.add().pose.CopyFrom(response.pose)
+        response.parse.parts.add(name="mug_body")
+        response.parse.parts.add(name="mug_handle", forbidden=True)
+        return request, response
+
+    def test_glb_holds_the_coloured_parts_and_the_hand(self):
+        from negrasp_client import save_scene
+        request, response = self.mug()
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "mug.glb")
+            note = save_scene(response, path, request, particles=True,
+                              cli=os.path.join(ARGS.bin, "negrasp-cli"))
+            gltf = self.read_glb(path)
+        self.assertIn("F drawn as object part mug_handle", note)
+        root = gltf["nodes"][gltf["scenes"][0]["nodes"][0]]
+        names = [gltf["nodes"][i]["name"] for i in root["children"]]
+        self.assertEqual(names, ["object/mug_body", "object/mug_handle (F)", "hand", "particle 0"])
+        self.assertEqual(len(root["rotation"]), 4)  # z up -> y up
+        materials = {m["name"]: m for m in gltf["materials"]}
+        self.assertEqual(materials["particle 0"]["alphaMode"], "BLEND")
+        red = materials["object/mug_handle (F)"]["pbrMetallicRoughness"]["baseColorFactor"]
+        self.assertGreater(red[0], 0.8)
+        self.assertLess(red[1], 0.2)
+        # The hand's palm is at y = -0.1 m: its bounds straddle it, object frame.
+        hand = gltf["meshes"][gltf["nodes"][root["children"][2]]["mesh"]]
+        position = gltf["accessors"][hand["primitives"][0]["attributes"]["POSITION"]]
+        self.assertLess(position["min"][1], -0.1)
+        self.assertGreater(position["count"], 100)
+
+    def test_bad_names_and_failures_raise(self):
+        from negrasp_client import save_scene
+        request, response = self.mug()
+        with self.assertRaisesRegex(ValueError, "must end in .glb or .ply"):
+            save_scene(response, "/tmp/mug.obj", request)
+        del response.pose.joints[:]
+        with self.assertRaisesRegex(RuntimeError, "pose needs 3 \\+ 3 \\+ 22 values"):
+            save_scene(response, "/tmp/mug.glb", request, cli=os.path.join(ARGS.bin, "negrasp-cli"))
 
 
 class GatewayTest(unittest.TestCase):

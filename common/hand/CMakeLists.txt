@@ -12,7 +12,7 @@ negrasp_library(NAME negrasp_hand
 # Hand-object measures (FCL penetration, per-link contacts) and scene export.
 negrasp_library(NAME negrasp_hand_object
   SOURCES hand_object.cc scene_export.cc
-  DEPS negrasp_hand_kinematics negrasp_mesh_collision absl::flat_hash_set)
+  DEPS negrasp_hand_kinematics negrasp_mesh_collision negrasp_scene absl::flat_hash_set)
 
 negrasp_test(NAME hand_kinematics_test
   SOURCES hand_kinematics_test.cc

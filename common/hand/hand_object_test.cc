@@ -117,35 +117,76 @@ TEST(HandObjectTest, ObjectPointDepthAndContactsAgreeWithBruteForce) {
   EXPECT_EQ(none.nearest_point[kPalm], -1);
 }
 
-TEST(HandObjectTest, ScenePlyHoldsObjectAndHand) {
-  geometry::TriangleMesh body = geometry::MakeCylinder(0.04f, 0.1f, 24);
-  geometry::SetAllFaceLabels(&body, 0, "mug_body");
-  geometry::TriangleMesh handle = geometry::MakeTorusSegment(0.03f, 0.006f, -1.5f, 1.5f, 12, 8);
-  geometry::SetAllFaceLabels(&handle, 1, "mug_handle");
-  const geometry::TriangleMesh mug = geometry::MergeMeshes({body, handle});
-  std::array<double, kPoseDim> pose{};
-  pose[1] = -0.1;
-  const std::string path = "/tmp/negrasp_scene_" + std::to_string(::getpid()) + ".ply";
-  ASSERT_TRUE(WriteScenePly(path, mug, {1}, pose.data()).ok());
-  auto back = geometry::ReadMesh(path);
-  ASSERT_TRUE(back.ok()) << back.status();
-  const size_t hand_faces = ShadowHandModel::Default().PosedMesh(pose.data()).triangles.size();
-  EXPECT_EQ(back->triangles.size(), mug.triangles.size() + hand_faces);
-  // The file carries colours: red for the forbidden handle.
-  std::ifstream in(path, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(bytes.find("property uchar red"), std::string::npos);
-  EXPECT_NE(bytes.find(std::string("\xdc\x1e\x1e", 3)), std::string::npos);  // (220, 30, 30)
+class GraspSceneTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    geometry::TriangleMesh body = geometry::MakeCylinder(0.04f, 0.1f, 24);
+    geometry::SetAllFaceLabels(&body, 0, "mug_body");
+    geometry::TriangleMesh handle =
+        geometry::MakeTorusSegment(0.03f, 0.006f, -1.5f, 1.5f, 12, 8);
+    geometry::SetAllFaceLabels(&handle, 1, "mug_handle");
+    body_faces_ = body.triangles.size();
+    handle_faces_ = handle.triangles.size();
+    mug_ = geometry::MergeMeshes({body, handle});
+    chosen_[1] = -0.1;
+    particles_.resize(3, chosen_);
+    for (size_t i = 0; i < particles_.size(); ++i) particles_[i][0] = 0.01 * i;
+  }
+  std::string Path(const std::string& name) const { return ::testing::TempDir() + "/" + name; }
+  geometry::TriangleMesh mug_;
+  size_t body_faces_ = 0, handle_faces_ = 0;
+  Pose chosen_{};
+  std::vector<Pose> particles_;
+};
 
-  const geometry::PointCloud cloud = geometry::SampleSurface(mug, 300, 1);
-  ASSERT_TRUE(WriteScenePly(path, cloud, {}, nullptr).ok());
-  back = geometry::ReadMesh(path);
-  ASSERT_TRUE(back.ok());
+TEST_F(GraspSceneTest, GlbReadsBackWithPartsHandAndParticles) {
+  auto scene = MakeGraspScene(mug_, {1}, chosen_.data(), particles_);
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  ASSERT_TRUE(scene::WriteSceneFile(*scene, Path("grasp.glb")).ok());
+  auto read = scene::ReadGlb(Path("grasp.glb"));
+  ASSERT_TRUE(read.ok()) << read.status();
+  const auto& meshes = read->scene.meshes;
+  ASSERT_EQ(meshes.size(), 2u + 1u + particles_.size());
+  EXPECT_EQ(meshes[0].name, "object/mug_body");
+  EXPECT_EQ(meshes[0].mesh.triangles.size(), body_faces_);
+  EXPECT_EQ(meshes[1].name, "object/mug_handle (F)");
+  EXPECT_EQ(meshes[1].mesh.triangles.size(), handle_faces_);
+  EXPECT_EQ(meshes[1].colour, kForbiddenColour);
+  EXPECT_NE(meshes[0].colour, kForbiddenColour);
+  const geometry::TriangleMesh hand = ShadowHandModel::Default().PosedMesh(chosen_.data());
+  EXPECT_EQ(meshes[2].name, "hand");
+  EXPECT_EQ(meshes[2].colour, kHandColour);
+  EXPECT_EQ(meshes[2].mesh.triangles.size(), hand.triangles.size());
+  // The chosen hand sits where forward kinematics puts it: same bounds, object frame.
+  const geometry::Aabb box = geometry::BoundingBox(hand);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_FLOAT_EQ(read->position_min[2][k], box.min[k]);
+    EXPECT_FLOAT_EQ(read->position_max[2][k], box.max[k]);
+  }
+  // Particle 2 is the chosen hand moved 2 cm along x, and translucent.
+  EXPECT_EQ(meshes[5].name, "particle 2");
+  EXPECT_LT(meshes[5].colour[3], 1.f);
+  EXPECT_NEAR(read->position_min[5][0], box.min[0] + 0.02f, 1e-5);
+  EXPECT_NEAR(read->position_max[5][1], box.max[1], 1e-5);
+}
+
+TEST_F(GraspSceneTest, PointCloudsBecomeMarkersAndBadPosesAreRefused) {
+  const geometry::PointCloud cloud = geometry::SampleSurface(mug_, 300, 1);
+  auto scene = MakeGraspScene(cloud, {1}, nullptr);
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  size_t faces = 0;
+  for (const auto& m : scene->meshes) faces += m.mesh.triangles.size();
+  EXPECT_EQ(faces, 4u * 300);
+  ASSERT_TRUE(scene::WriteSceneFile(*scene, Path("cloud.ply")).ok());
+  auto back = geometry::ReadMesh(Path("cloud.ply"));
+  ASSERT_TRUE(back.ok()) << back.status();
   EXPECT_EQ(back->triangles.size(), 4u * 300);
-  std::array<double, kPoseDim> bad{};
+  Pose bad{};
   bad[5] = std::nan("");
-  EXPECT_EQ(WriteScenePly(path, cloud, {}, bad.data()).code(), absl::StatusCode::kInvalidArgument);
-  std::remove(path.c_str());
+  EXPECT_EQ(MakeGraspScene(cloud, {}, bad.data()).status().message(),
+            "hand pose[5] is not finite");
+  EXPECT_EQ(MakeGraspScene(mug_, {}, nullptr, {chosen_, bad}).status().message(),
+            "particle 1 pose[5] is not finite");
 }
 
 }  // namespace

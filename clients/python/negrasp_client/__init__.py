@@ -9,6 +9,7 @@ import pkgutil
 
 __path__ = pkgutil.extend_path(__path__, __name__)
 
-from .client import GraspClient, GraspError, MODES, build_request, summarize  # noqa: E402
+from .client import (GraspClient, GraspError, MODES, build_request, save_scene,  # noqa: E402
+                     summarize)
 
-__all__ = ["GraspClient", "GraspError", "MODES", "build_request", "summarize"]
+__all__ = ["GraspClient", "GraspError", "MODES", "build_request", "save_scene", "summarize"]

@@ -16,6 +16,10 @@ exception type that carries the gRPC code.
 It is not an asynchronous client (use grpc.aio with the stubs in negrasp_client.v1 for that),
 and it does not retry: the gateway already retries each stage on another replica.
 """
+import os
+import shutil
+import subprocess
+import tempfile
 import time
 import uuid
 
@@ -327,4 +331,50 @@ def summarize(response):
     return out
 
 
-__all__ = ["GraspClient", "GraspError", "MODES", "build_request", "summarize"]
+def _find_cli(cli):
+    """negrasp-cli: `cli`, $NEGRASP_CLI, PATH, or the build/bin of the checkout this file is in
+    (build/python/negrasp_client or clients/python/negrasp_client)."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    candidates = [cli, os.environ.get("NEGRASP_CLI"), shutil.which("negrasp-cli"),
+                  os.path.join(here, "..", "..", "bin", "negrasp-cli"),
+                  os.path.join(here, "..", "..", "..", "build", "bin", "negrasp-cli")]
+    for c in candidates:
+        if c and os.access(c, os.X_OK):
+            return c
+    raise FileNotFoundError("negrasp-cli not found: pass cli=, set NEGRASP_CLI or build it "
+                            "(scripts/build.sh)")
+
+
+def save_scene(response, path, request, *, particles=False, cli=None, timeout_s=120.0):
+    """Writes the grasp for a viewer: `path` ending in .glb (glTF binary, opens in any glTF
+    viewer) or .ply. The object has a colour per part and the forbidden part in red; the chosen
+    hand is the posed ShadowHand mesh; particles=True adds every returned particle's hand,
+    translucent (ask grasp() for return_all_particles=True).
+
+    `request` is the GraspRequest the response answers (build_request() or your own): the
+    response does not carry the object. The scene is built by `negrasp-cli scene`, so the hand
+    model is the C++ one the services use; see _find_cli for where it is looked up. Returns the
+    CLI's note on what F in the picture is. Raises ValueError for a bad file name and
+    RuntimeError with the CLI's message when it fails.
+    """
+    if not str(path).lower().endswith((".glb", ".ply")):
+        raise ValueError(f"save_scene: '{path}' must end in .glb or .ply")
+    binary = _find_cli(cli)
+    with tempfile.TemporaryDirectory() as tmp:
+        request_file = os.path.join(tmp, "request.pb")
+        response_file = os.path.join(tmp, "response.pb")
+        with open(request_file, "wb") as f:
+            f.write(request.SerializeToString())
+        with open(response_file, "wb") as f:
+            f.write(response.SerializeToString())
+        args = [binary, "scene", f"--request_file={request_file}",
+                f"--response_file={response_file}", f"--scene={path}"]
+        if particles:
+            args.append("--scene_particles")
+        done = subprocess.run(args, capture_output=True, text=True, timeout=timeout_s)
+    if done.returncode != 0:
+        raise RuntimeError(f"save_scene: {done.stderr.strip()}")
+    return done.stderr.strip()
+
+
+__all__ = ["GraspClient", "GraspError", "MODES", "build_request", "save_scene", "summarize"]

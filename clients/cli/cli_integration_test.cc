@@ -1,0 +1,132 @@
+// negrasp-cli as a user runs it: the real binary against the five real services.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <memory>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "common/hand/shadow_hand.h"
+#include "common/scene/scene.h"
+#include "common/testing/service_process.h"
+#include "google/protobuf/util/json_util.h"
+#include "tests/integration/cluster.h"
+
+namespace negrasp {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;  // stdout, or stdout and stderr with capture_stderr
+};
+
+CliRun RunCli(const std::vector<std::string>& args, bool capture_stderr = false) {
+  std::string command = testing::BinaryPath("negrasp-cli");
+  for (const std::string& a : args) absl::StrAppend(&command, " '", a, "'");
+  if (capture_stderr) command += " 2>&1";
+  CliRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer;
+  for (size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
+    run.output.append(buffer.data(), n);
+  }
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+TEST(CliTest, UnknownEnumValuesAreRefusedBeforeAnyCall) {
+  // Nothing listens on port 1: the flag check must come first.
+  const CliRun mode = RunCli({"grasp", "--target=127.0.0.1:1", "--mode=fulll"}, true);
+  EXPECT_EQ(mode.exit_code, 2);
+  EXPECT_EQ(mode.output,
+            "grasp: --mode: unknown value 'fulll' (expected one of: full, bon, cfg, smc, "
+            "single)\n");
+  const CliRun backend = RunCli({"grasp", "--target=127.0.0.1:1", "--parser_backend=gpt"}, true);
+  EXPECT_EQ(backend.exit_code, 2);
+  EXPECT_THAT(backend.output, HasSubstr("--parser_backend: unknown value 'gpt'"));
+}
+
+class CliClusterTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    cluster_ = new testing::LocalCluster;
+    const absl::Status started = cluster_->Start();
+    ASSERT_TRUE(started.ok()) << started;
+  }
+  static void TearDownTestSuite() {
+    delete cluster_;
+    cluster_ = nullptr;
+  }
+  // The README's mug, small enough for a test, with more flags.
+  static CliRun GraspMug(const std::vector<std::string>& flags, bool capture_stderr = false) {
+    if (cluster_ == nullptr) return {};
+    std::vector<std::string> args = {
+        "grasp", "--target=" + cluster_->gateway().address(), "--category=mug",
+        "--instruction=Grasp the mug by the body but never touch the handle", "--example_seed=3",
+        "--seed=7", "--particles=4", "--steps=5"};
+    args.insert(args.end(), flags.begin(), flags.end());
+    return RunCli(args, capture_stderr);
+  }
+  static testing::LocalCluster* cluster_;
+};
+testing::LocalCluster* CliClusterTest::cluster_ = nullptr;
+
+TEST_F(CliClusterTest, GraspPrintsTheSummaryByDefault) {
+  const CliRun run = GraspMug({"--validate"});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("  prompt A        Grasp the mug by the body\n"));
+  EXPECT_THAT(run.output, HasSubstr("  forbidden part  mug_handle\n"));
+  EXPECT_THAT(run.output, HasSubstr("  prompt B        Grasp the mug by the handle\n"));
+  EXPECT_THAT(run.output, MatchesRegex("(.|\n)*forbidden region F: [1-9][0-9]* points\n(.|\n)*"));
+  EXPECT_THAT(run.output, MatchesRegex("(.|\n)*  distance to F +[0-9.]+ mm\n(.|\n)*"));
+  EXPECT_THAT(run.output, MatchesRegex("(.|\n)*physics: (stable|UNSTABLE)(.|\n)*"));
+  EXPECT_THAT(run.output, HasSubstr("  gravity -z "));
+  EXPECT_THAT(run.output, MatchesRegex("(.|\n)*time [0-9.]+ s: parse [0-9.]+ s, ground [0-9.]+ "
+                                       "s, sample [0-9.]+ s, validate [0-9.]+ s\n(.|\n)*"));
+  EXPECT_EQ(run.output.find('{'), std::string::npos) << "summary, not JSON";
+}
+
+TEST_F(CliClusterTest, JsonPrintsTheWholeResponse) {
+  const CliRun run = GraspMug({"--json"});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  v1::GraspResponse response;
+  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(run.output, &response).ok())
+      << run.output;
+  EXPECT_EQ(response.parse().forbidden_part(), "mug_handle");
+  EXPECT_EQ(response.pose().joints_size(), hand::kNumJoints);
+  EXPECT_GT(response.forbidden_points(), 0);
+}
+
+TEST_F(CliClusterTest, SceneWritesTheGraspForAViewer) {
+  const std::string path = ::testing::TempDir() + "/cli_mug.glb";
+  const CliRun run = GraspMug({"--scene=" + path, "--scene_particles"}, /*capture_stderr=*/true);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("scene: wrote " + path + " (7 meshes; F drawn as object part "
+                                    "mug_handle; the grounding's F: "));
+  absl::StatusOr<scene::GlbContents> glb = scene::ReadGlb(path);
+  ASSERT_TRUE(glb.ok()) << glb.status();
+  std::vector<std::string> names;
+  for (const auto& m : glb->scene.meshes) names.push_back(m.name);
+  EXPECT_EQ(absl::StrJoin(names, ", "),
+            "object/mug_body, object/mug_handle (F), hand, particle 0, particle 1, particle 2, "
+            "particle 3");
+  // The hand is within reach of the mug (the mug fits in a 0.3 m box around the origin).
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_GT(glb->position_max[2][k], -0.3f) << k;
+    EXPECT_LT(glb->position_min[2][k], 0.3f) << k;
+  }
+  const CliRun bad = GraspMug({"--scene=" + path + ".obj"}, true);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("--scene: '" + path + ".obj' must end in .glb or .ply"));
+}
+
+}  // namespace
+}  // namespace negrasp

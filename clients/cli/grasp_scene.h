@@ -1,0 +1,34 @@
+#pragma once
+// The scene of one grasp call, from its request and response: what `negrasp-cli grasp --scene`
+// and `negrasp-cli scene` write, and what the Python client's save_scene() asks the CLI for.
+//
+//   ASSIGN_OR_RETURN(GraspScene s, GraspSceneOf(request, response, /*particles=*/true));
+//   RETURN_IF_ERROR(scene::WriteSceneFile(s.scene, "grasp.glb"));
+//
+// The object is the request's mesh or points, or the gateway's built-in example of its category
+// (objects::MakeObject(category, example_seed), as services/gateway/example_object.cc builds
+// it). The response carries F's size only, not its points, so F is drawn as the object's
+// labelled parts that the parser forbade; an object without part labels is drawn in one colour.
+
+#include <string>
+
+#include "absl/status/statusor.h"
+#include "common/scene/scene.h"
+#include "gateway.pb.h"
+
+namespace negrasp::cli {
+
+struct GraspScene {
+  scene::Scene scene;
+  // One line for the user on what F in the picture is, e.g. "F drawn as object part mug_handle
+  // (the grounding's F: 412 points)".
+  std::string note;
+};
+
+// `particles`: add every particle of response.sample as a translucent hand (the request needs
+// return_all_particles for more than the chosen one). INVALID_ARGUMENT for a response without a
+// pose or an unknown built-in category.
+absl::StatusOr<GraspScene> GraspSceneOf(const v1::GraspRequest& request,
+                                        const v1::GraspResponse& response, bool particles);
+
+}  // namespace negrasp::cli

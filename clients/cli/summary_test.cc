@@ -1,0 +1,117 @@
+#include "clients/cli/summary.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "google/protobuf/text_format.h"
+
+namespace negrasp::cli {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+v1::GraspResponse Parse(const std::string& text) {
+  v1::GraspResponse r;
+  EXPECT_TRUE(google::protobuf::TextFormat::ParseFromString(text, &r)) << text;
+  return r;
+}
+
+// A validated mug grasp as the gateway returns it (one particle kept).
+constexpr char kValidated[] = R"pb(
+  request_id: "mug"
+  parse {
+    backend: "rules"
+    prompt_a: "Grasp the mug by the body"
+    forbidden_part: "mug_handle"
+    prompt_b: "Grasp the mug by the handle"
+  }
+  forbidden_points: 412
+  sample {
+    particles { clearance_m: 0.0234 object_distance_m: 0.0012 }
+    selected: 0
+    model: "small"
+    diagnostics {
+      seed: 7
+      unique_particles: [ 16, 12, 9 ]
+      resampling { step: 10 }
+      resampling { step: 20 }
+      timings { queue_s: 0.001 encode_s: 0.01 model_s: 0.2 total_s: 0.3 }
+    }
+  }
+  contacts { occupancy: 1 link: 3 link_name: "ffdistal" }
+  contacts { occupancy: 0.2 link: 6 link_name: "mfdistal" }
+  contacts { occupancy: 0.9 link: 16 link_name: "thdistal" }
+  contacts { occupancy: 0.8 link: 3 link_name: "ffdistal" }
+  contacts { occupancy: 0.9 link: 17 link_name: "none" }
+  physics {
+    state: "validated"
+    result {
+      stable: false
+      reason: "lost contact under +x"
+      max_penetration_m: 0.0031
+      directions { gravity: [ 0, 0, -1 ] held: true displacement_m: 0.0004 contact_count: 3 }
+      directions { gravity: [ 1, 0, 0 ] held: false displacement_m: 9.4666 rotation_rad: 0.5 }
+    }
+  }
+  stages { stage: "parse" code: "OK" duration_s: 0.002 attempts: 1 }
+  stages { stage: "ground" code: "OK" duration_s: 0.05 attempts: 1 }
+  stages { stage: "sample" code: "OK" duration_s: 0.31 attempts: 2 }
+  stages { stage: "validate" code: "OK" duration_s: 0.04 attempts: 1 }
+  total_s: 0.41
+)pb";
+
+TEST(GraspSummaryTest, SaysWhatAPersonChecksFirst) {
+  const std::string s = GraspSummary(Parse(kValidated));
+  EXPECT_THAT(s, HasSubstr("request mug\n"));
+  EXPECT_THAT(s, HasSubstr("parse (rules)\n"));
+  EXPECT_THAT(s, HasSubstr("  prompt A        Grasp the mug by the body\n"));
+  EXPECT_THAT(s, HasSubstr("  forbidden part  mug_handle\n"));
+  EXPECT_THAT(s, HasSubstr("  prompt B        Grasp the mug by the handle\n"));
+  EXPECT_THAT(s, HasSubstr("forbidden region F: 412 points\n"));
+  EXPECT_THAT(s, HasSubstr("grasp, model small, seed 7\n"));
+  EXPECT_THAT(s, HasSubstr("  distance to F       23.4 mm\n"));
+  EXPECT_THAT(s, HasSubstr("  distance to object  1.2 mm\n"));
+  // Only occupied slots with a link count; mfdistal's slot is empty.
+  EXPECT_THAT(s, HasSubstr("  contact links       ffdistal, thdistal (2 links, 3 slots)\n"));
+  EXPECT_THAT(s, HasSubstr("  steering            resampled at step 10, 20, 9 unique particles "
+                           "at the end\n"));
+  EXPECT_THAT(s, HasSubstr("physics: UNSTABLE (lost contact under +x), max penetration 3.1 mm\n"));
+  EXPECT_THAT(s, HasSubstr("  gravity -z   held    moved    0.4 mm, turned   0.0 deg, 3 contacts\n"));
+  EXPECT_THAT(s, HasSubstr("  gravity +x   DROPPED moved    9.47 m, turned  28.6 deg, 0 contacts\n"));
+  EXPECT_THAT(s, HasSubstr("time 0.410 s: parse 0.002 s, ground 0.050 s, sample 0.310 s "
+                           "(2 attempts), validate 0.040 s\n"));
+  EXPECT_THAT(s, HasSubstr("  sampler: queue 0.001 s, encode 0.010 s, model 0.200 s"));
+}
+
+TEST(GraspSummaryTest, SaysWhatDidNotRun) {
+  const std::string s = GraspSummary(Parse(R"pb(
+    parse { backend: "rules" prompt_a: "Grasp the mug" }
+    no_region: true
+    sample {
+      particles { clearance_m: 1e9 }
+      particles { clearance_m: 1e9 }
+      selected: 1
+    }
+    physics { state: "skipped" }
+    stages { stage: "ground" code: "SKIPPED" }
+  )pb"));
+  EXPECT_THAT(s, HasSubstr("request (no id)\n"));
+  EXPECT_THAT(s, HasSubstr("  forbidden part  none\n"));
+  EXPECT_THAT(s, HasSubstr("  prompt B        none\n"));
+  EXPECT_THAT(s, HasSubstr("forbidden region F: none grounded (sampled unsteered)\n"));
+  EXPECT_THAT(s, HasSubstr("grasp (particle 1 of 2), seed 0\n"));
+  EXPECT_THAT(s, HasSubstr("  distance to F       no F\n"));
+  EXPECT_THAT(s, HasSubstr("  contact links       none\n"));
+  EXPECT_THAT(s, HasSubstr("physics: skipped (run with --validate)\n"));
+  EXPECT_THAT(s, HasSubstr("ground 0.000 s [SKIPPED]"));
+  EXPECT_THAT(s, Not(HasSubstr("sampler:")));
+  EXPECT_THAT(s, Not(HasSubstr("steering")));
+}
+
+TEST(GraspSummaryTest, NoSelectedParticleIsSaid) {
+  EXPECT_THAT(GraspSummary(Parse("sample { selected: 3 }")), HasSubstr("grasp: none selected\n"));
+}
+
+}  // namespace
+}  // namespace negrasp::cli
