@@ -27,6 +27,7 @@ import sys
 import matplotlib
 
 matplotlib.use("Agg")  # files only; no display on build machines
+import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 # Metric keys of results.json drawn here, with their axis labels.
@@ -93,7 +94,8 @@ def bars_with_intervals(ax, labels, values, intervals, colour):
                 ha="left", fontsize=8)
     ax.set_yticks(list(ys))
     ax.set_yticklabels(labels)
-    ax.invert_yaxis()
+    if not ax.yaxis_inverted():  # the axes share y: invert once
+        ax.invert_yaxis()
     ax.grid(axis="x", color="#dddddd")
     ax.set_axisbelow(True)
 
@@ -164,15 +166,18 @@ def plot_cells(table, method, path, title):
         ax.barh(ys, [100 * r[column] for r in rows], color=COLOURS[metric], height=0.7)
         ax.set_yticks(list(ys))
         ax.set_yticklabels(labels, fontsize=7)
-        ax.invert_yaxis()
+        if not ax.yaxis_inverted():  # the axes share y: invert once
+            ax.invert_yaxis()
         ax.set_xlim(0, 100)
         ax.set_xlabel(label)
         ax.grid(axis="x", color="#dddddd")
         ax.set_axisbelow(True)
     axes[0].set_ylabel("cell: category/forbidden part (test cases)")
+    handles = [matplotlib.patches.Patch(color=COLOURS[m], label=label) for m, label in METRICS]
+    fig.legend(handles=handles, loc="lower center", ncol=2, frameon=False)
     fig.suptitle("%s\nper cell, method %s (no interval: most cells hold few cases)" %
                  (title, method))
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.03, 1, 1))
     fig.savefig(path, dpi=DPI)
     plt.close(fig)
 
