@@ -11,14 +11,14 @@ namespace {
 // Where "off" and "but" are cues: after a keeper ("keep your fingers off") or a universal
 // ("anything but the blade").
 const std::vector<std::string>& Keepers() {
-  static const auto* const k = new std::vector<std::string>{
-      "keep",   "keeping", "keeps", "stay", "staying", "stays",
-      "hands",  "fingers", "hand",  "finger", "steer",  "steering"};
+  static const auto* const k =
+      new std::vector<std::string>{"keep",  "keeping", "keeps", "stay",   "staying", "stays",
+                                   "hands", "fingers", "hand",  "finger", "steer",   "steering"};
   return *k;
 }
 const std::vector<std::string>& Universals() {
-  static const auto* const k = new std::vector<std::string>{"anything", "anywhere", "everything",
-                                                           "everywhere", "any", "all"};
+  static const auto* const k = new std::vector<std::string>{"anything",   "anywhere", "everything",
+                                                            "everywhere", "any",      "all"};
   return *k;
 }
 
@@ -29,16 +29,34 @@ std::vector<NegationCue> BuildTable() {
     for (std::string& p : phrases) t.push_back({std::move(p), role, {}, paper});
   };
   add(R::kNegator, {"not", "never", "do not", "don't"}, /*paper=*/true);
-  add(R::kNegator, {"does not", "did not", "must not", "doesn't", "didn't", "shouldn't",
-                    "mustn't", "cannot", "can't", "won't", "wouldn't", "isn't", "aren't",
-                    "couldn't", "under no circumstances", "in no circumstances", "at no point",
-                    "at no time", "on no account", "in no case", "by no means", "nowhere"});
+  add(R::kNegator, {"does not",
+                    "did not",
+                    "must not",
+                    "doesn't",
+                    "didn't",
+                    "shouldn't",
+                    "mustn't",
+                    "cannot",
+                    "can't",
+                    "won't",
+                    "wouldn't",
+                    "isn't",
+                    "aren't",
+                    "couldn't",
+                    "under no circumstances",
+                    "in no circumstances",
+                    "at no point",
+                    "at no time",
+                    "on no account",
+                    "in no case",
+                    "by no means",
+                    "nowhere"});
   add(R::kAvoid, {"avoid"}, /*paper=*/true);
-  add(R::kAvoid, {"avoiding", "avoids", "avoided", "avoidance of", "avoidance", "evade",
-                  "evading", "dodge", "dodging", "shun"});
+  add(R::kAvoid, {"avoiding", "avoids", "avoided", "avoidance of", "avoidance", "evade", "evading",
+                  "dodge", "dodging", "shun"});
   add(R::kNoContact, {"no contact", "no contacting", "no touching", "no touch", "no fingers",
-                      "no finger", "no hands", "no hand", "no grip", "no gripping",
-                      "no grasping", "no grabbing", "no holding", "no pressure", "zero contact"});
+                      "no finger", "no hands", "no hand", "no grip", "no gripping", "no grasping",
+                      "no grabbing", "no holding", "no pressure", "zero contact"});
   add(R::kWithout, {"without"}, /*paper=*/true);
   add(R::kNeither, {"neither"});
   add(R::kExcept, {"except"}, /*paper=*/true);
@@ -52,9 +70,9 @@ std::vector<NegationCue> BuildTable() {
   add(R::kAwayFrom, {"clear of", "keep clear", "stay clear"});
   add(R::kLeaveAlone, {"leave ... alone", "leaving ... alone", "leaves ... alone",
                        "leave ... untouched", "leaving ... untouched", "leave ... be"});
-  add(R::kPredicate, {"untouched", "forbidden", "prohibited", "banned", "taboo", "off limits",
-                      "off limit", "out of bounds", "out of limits", "no go", "left alone",
-                      "left untouched"});
+  add(R::kPredicate,
+      {"untouched", "forbidden", "prohibited", "banned", "taboo", "off limits", "off limit",
+       "out of bounds", "out of limits", "no go", "left alone", "left untouched"});
   add(R::kExclusive, {"nothing else", "nothing more", "no other part", "no other parts",
                       "nothing but", "nothing except", "nothing other than", "anything else",
                       "any other part", "everything else"});
@@ -117,10 +135,10 @@ const std::vector<NegationCue>& NegationCueTable() {
 
 std::string FoldContraction(std::string_view lower_word) {
   static const auto* const kMap = new std::vector<std::pair<std::string, std::string>>{
-      {"dont", "don't"},     {"doesnt", "doesn't"},     {"didnt", "didn't"},
-      {"shouldnt", "shouldn't"}, {"mustnt", "mustn't"}, {"isnt", "isn't"},
-      {"wont", "won't"},     {"cant", "can't"},         {"arent", "aren't"},
-      {"wouldnt", "wouldn't"}, {"couldnt", "couldn't"}};
+      {"dont", "don't"},         {"doesnt", "doesn't"},  {"didnt", "didn't"},
+      {"shouldnt", "shouldn't"}, {"mustnt", "mustn't"},  {"isnt", "isn't"},
+      {"wont", "won't"},         {"cant", "can't"},      {"arent", "aren't"},
+      {"wouldnt", "wouldn't"},   {"couldnt", "couldn't"}};
   for (const auto& [from, to] : *kMap) {
     if (lower_word == from) return to;
   }
@@ -129,7 +147,7 @@ std::string FoldContraction(std::string_view lower_word) {
 
 const std::vector<std::string>& NonNegatingPhrases() {
   static const auto* const k = new std::vector<std::string>{
-      "not only",    "not just",    "never mind", "does not matter", "doesn't matter",
+      "not only",      "not just",     "never mind", "does not matter", "doesn't matter",
       "do not matter", "don't matter", "not matter", "no matter"};
   return *k;
 }

@@ -22,21 +22,21 @@ namespace negrasp::instructions {
 
 // How a cue scopes (the rule parser's view).
 enum class CueRole {
-  kNegator,     // not, never, don't, under no circumstances: forward; "must not be ..." looks back.
-  kAvoid,       // avoid, evade, dodge: forward.
-  kNoContact,   // no contact (with), no fingers (on), zero contact: forward.
-  kWithout,     // without: forward.
-  kNeither,     // neither ... nor: forward.
-  kExcept,      // except, other than, rather than, instead of: forward.
+  kNegator,    // not, never, don't, under no circumstances: forward; "must not be ..." looks back.
+  kAvoid,      // avoid, evade, dodge: forward.
+  kNoContact,  // no contact (with), no fingers (on), zero contact: forward.
+  kWithout,    // without: forward.
+  kNeither,    // neither ... nor: forward.
+  kExcept,     // except, other than, rather than, instead of: forward.
   kExceptAfterAny,  // "but" after anything / anywhere / any part: forward.
-  kRefrain,     // refrain from: forward.
-  kKeepOff,     // "off" after keep / stay / hands / fingers: forward, a place.
-  kAwayFrom,    // away from, clear of: forward, a place.
-  kLeaveAlone,  // leave ... alone: the words in the gap.
-  kPredicate,   // untouched, forbidden, off-limits, a no-go: the part comes before.
-  kExclusive,   // nothing else, no other part: every part but the ones named is off-limits.
-  kRestrictive, // only, solely, exclusively: the same, but a positive sentence may keep it.
-  kLabelValue,  // "no", "none" as the value of a label ("Head: no."): the label is the part.
+  kRefrain,         // refrain from: forward.
+  kKeepOff,         // "off" after keep / stay / hands / fingers: forward, a place.
+  kAwayFrom,        // away from, clear of: forward, a place.
+  kLeaveAlone,      // leave ... alone: the words in the gap.
+  kPredicate,       // untouched, forbidden, off-limits, a no-go: the part comes before.
+  kExclusive,       // nothing else, no other part: every part but the ones named is off-limits.
+  kRestrictive,     // only, solely, exclusively: the same, but a positive sentence may keep it.
+  kLabelValue,      // "no", "none" as the value of a label ("Head: no."): the label is the part.
 };
 
 struct NegationCue {

@@ -9,7 +9,9 @@
 namespace negrasp::instructions {
 namespace {
 
-std::vector<std::string> W(const char* text) { return absl::StrSplit(text, ' ', absl::SkipEmpty()); }
+std::vector<std::string> W(const char* text) {
+  return absl::StrSplit(text, ' ', absl::SkipEmpty());
+}
 
 TEST(NegationVocabularyTest, HoldsThePaperScanList) {
   std::set<std::string> paper;

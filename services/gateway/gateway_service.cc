@@ -5,15 +5,19 @@
 #include <prometheus/histogram.h>
 #include <prometheus/registry.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <functional>
 #include <mutex>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
 #include "absl/time/clock.h"
 #include "common/rpc/server.h"
 #include "common/rpc/status_convert.h"
@@ -27,6 +31,58 @@ namespace {
 std::string CodeName(absl::StatusCode code) { return absl::StatusCodeToString(code); }
 
 double Seconds(absl::Time since) { return absl::ToDoubleSeconds(absl::Now() - since); }
+
+// One sentence for a negation the parser could not tie to a part.
+std::string DescribeUnresolved(const v1::UnresolvedNegation& u, const v1::ParseResponse& parse,
+                               const std::string& category) {
+  if (u.reason() == "unknown_part") {
+    std::vector<std::string> names;
+    for (const auto& p : parse.parts()) names.push_back(p.name());
+    return absl::StrCat("parse: the negation \"", u.phrase(), "\" names \"", u.part(),
+                        "\", which is not a part of ", category,
+                        " (parts: ", absl::StrJoin(names, ", "), ")");
+  }
+  if (u.reason() == "no_part") {
+    return absl::StrCat("parse: the negation \"", u.phrase(), "\" names no part of ", category);
+  }
+  return absl::StrCat("parse: the negation \"", u.phrase(), "\" could not be tied to a part (",
+                      u.reason(), ")");
+}
+
+// The forbidden names of `request` that no point of `ground` carries (all of them when F is
+// empty; by label count when the backend labelled every point).
+std::vector<std::string> UngroundedForbidden(const v1::GroundRequest& request,
+                                             const v1::GroundResponse& ground) {
+  std::vector<std::string> missing;
+  const bool labelled =
+      ground.labels_size() > 0 && ground.labels_size() * 3 == request.points().xyz_size();
+  std::vector<int> points_per_name(request.vocabulary_size(), 0);
+  if (labelled) {
+    for (int label : ground.labels()) {
+      if (label >= 0 && label < request.vocabulary_size()) ++points_per_name[label];
+    }
+  }
+  for (const std::string& name : request.forbidden()) {
+    const auto it = std::find(request.vocabulary().begin(), request.vocabulary().end(), name);
+    const int v = static_cast<int>(it - request.vocabulary().begin());
+    const bool none = ground.forbidden_indices_size() == 0 ||
+                      (labelled && v < request.vocabulary_size() && points_per_name[v] == 0);
+    if (none) missing.push_back(name);
+  }
+  return missing;
+}
+
+// The caller's choice for a constraint that cannot be enforced: fail naming it, or go on
+// without it and say so in the response (GraspRequest.accept_unresolved_negation).
+absl::Status Unenforced(const v1::GraspRequest& request, const std::string& what,
+                        v1::GraspResponse* response) {
+  if (!request.accept_unresolved_negation()) {
+    return absl::FailedPreconditionError(
+        absl::StrCat(what, "; set accept_unresolved_negation to grasp without this constraint"));
+  }
+  response->add_warnings(what);
+  return absl::OkStatus();
+}
 
 }  // namespace
 
@@ -145,6 +201,12 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
     RETURN_IF_ERROR(s);
   }
 
+  // A negation with no part to forbid never reaches the sampler unless the caller opted in.
+  for (const v1::UnresolvedNegation& u : parse->unresolved()) {
+    RETURN_IF_ERROR(
+        Unenforced(request, DescribeUnresolved(u, *parse, object.category()), response));
+  }
+
   // 2. Ground: every flagged part forms F (paper Sec. 3.2).
   std::vector<int> forbidden_indices;
   std::string prompt_b = parse->prompt_b();
@@ -172,10 +234,19 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
     RETURN_IF_ERROR(s);
     forbidden_indices.assign(ground.forbidden_indices().begin(), ground.forbidden_indices().end());
     if (forbidden_indices.empty()) {
-      // Counted like the paper's ungrounded cases (Appendix "Metrics"): sample unsteered.
+      // Counted like the paper's ungrounded cases (Appendix "Metrics").
       response->set_no_region(true);
       metrics_->no_region->Add({}).Increment();
       prompt_b.clear();
+    }
+    // Every forbidden part needs points: one that grounds to none would be dropped silently.
+    const std::vector<std::string> missing = UngroundedForbidden(ground_request, ground);
+    if (!missing.empty()) {
+      RETURN_IF_ERROR(Unenforced(
+          request,
+          absl::StrCat("ground: no point of the object was labelled ", absl::StrJoin(missing, ", "),
+                       ground.empty_reason().empty() ? "" : " (" + ground.empty_reason() + ")"),
+          response));
     }
   } else {
     v1::StageReport* report = response->add_stages();

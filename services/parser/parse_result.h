@@ -33,8 +33,7 @@ struct UnresolvedNegation {
 //   unknown_part     it names a part the category's vocabulary lacks ("the trigger" on a mug);
 //   no_part          it names no part at all, or an "it" with no antecedent part;
 //   ambiguous_scope  a negation cue the grammar could not scope to any words.
-inline constexpr const char* kUnresolvedReasons[] = {"unknown_part", "no_part",
-                                                     "ambiguous_scope"};
+inline constexpr const char* kUnresolvedReasons[] = {"unknown_part", "no_part", "ambiguous_scope"};
 
 struct ParseResult {
   std::string positive_instruction;  // the rewrite, every avoidance clause stripped.

@@ -23,6 +23,12 @@ void ToProto(const ParseResult& r, negrasp::v1::ParseResponse* response) {
   response->set_attempts(r.attempts);
   response->set_fell_back(r.fell_back);
   response->set_fallback_reason(r.fallback_reason);
+  for (const UnresolvedNegation& u : r.unresolved) {
+    negrasp::v1::UnresolvedNegation* e = response->add_unresolved();
+    e->set_phrase(u.phrase);
+    e->set_reason(u.reason);
+    e->set_part(u.part);
+  }
 }
 
 grpc::Status ParserService::Parse(grpc::ServerContext* context,

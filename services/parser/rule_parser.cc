@@ -1174,7 +1174,8 @@ void Analysis::ReportUnresolved(size_t b, size_t s, size_t e) {
     determiner = determiner || WordAt(k, "the") || WordAt(k, "its") || WordAt(k, "their") ||
                  WordAt(k, "any") || WordAt(k, "a") || WordAt(k, "an");
   }
-  const std::vector<std::string> words = determiner ? NounPhraseIn(s, e) : std::vector<std::string>{};
+  const std::vector<std::string> words =
+      determiner ? NounPhraseIn(s, e) : std::vector<std::string>{};
   if (!words.empty()) {
     Unresolved(b, e, "unknown_part", absl::StrJoin(words, " "));
   } else {
@@ -1285,9 +1286,9 @@ void Analysis::ProcessExclusive(const Cue& cue) {
 
 void Analysis::ProcessRestrictive(const Cue& cue) {
   // "only the handle", "only by its handle", "exclusively at the stem", "only grip the handle".
-  static const auto* const kLead =
-      new WordSet{"the", "its", "their", "a", "an", "your", "it", "by", "at", "from", "on",
-                  "via", "using", "around", "touch", "contact", "touching", "contacting"};
+  static const auto* const kLead = new WordSet{
+      "the",  "its", "their", "a",     "an",     "your",  "it",      "by",       "at",
+      "from", "on",  "via",   "using", "around", "touch", "contact", "touching", "contacting"};
   std::vector<int> allowed;
   size_t j = cue.end;
   for (int skipped = 0; j < tokens_.size() && skipped < 4 && IsWord(tokens_[j]) &&
@@ -1451,9 +1452,10 @@ void Analysis::ProcessCue(const Cue& cue) {
   // "it's not heavy", "the cap is not screwed on": a negated description, no prohibition,
   // unless the clause is about touching ("the blade is not safe to touch").
   static const auto* const kCopulas = new WordSet{"is", "are", "was", "were", "'s"};
-  static const auto* const kTouchWords = new WordSet{
-      "touch", "touched", "touching", "contact", "contacted", "grab", "grabbed", "grip",
-      "gripped", "grasp", "grasped", "hold", "held", "handle", "handled", "press", "pressed"};
+  static const auto* const kTouchWords =
+      new WordSet{"touch",   "touched", "touching", "contact", "contacted", "grab",
+                  "grabbed", "grip",    "gripped",  "grasp",   "grasped",   "hold",
+                  "held",    "handle",  "handled",  "press",   "pressed"};
   bool touch_words = false;
   for (size_t k = s; k < e; ++k) touch_words = touch_words || In(*kTouchWords, Lower(k));
   const bool after_copula =
@@ -1669,8 +1671,8 @@ std::string Analysis::Rewrite(const std::string& display, const std::string& fal
   for (const auto& s : clean) {
     for (const Token* t : s) {
       // A finite verb: "the handle is the only part" is a sentence, not a fragment.
-      if (In(GraspVerbs(), t->lower) || t->lower == "up" || t->lower == "is" ||
-          t->lower == "are" || t->lower == "may" || t->lower == "should" || t->lower == "must") {
+      if (In(GraspVerbs(), t->lower) || t->lower == "up" || t->lower == "is" || t->lower == "are" ||
+          t->lower == "may" || t->lower == "should" || t->lower == "must") {
         has_verb = true;
       }
     }

@@ -53,12 +53,12 @@ std::vector<Row> LoadHeldOut() {
 // ("by the grip", "the handle") are not listed; a one-word sentence ("Grip.") is caught apart.
 bool DanglingEnd(const std::string& last_word) {
   static const std::set<std::string> kDangling = {
-      "see",  "sees",  "be",   "been",  "is",    "are",   "was",   "should", "must",  "may",
-      "can",  "could", "will", "would", "to",    "the",   "a",     "an",     "its",   "their",
-      "your", "of",    "with", "by",    "at",    "on",    "from",  "and",    "or",    "but",
-      "so",   "make",  "sure", "let",   "keep",  "stay",  "remain", "put",   "get",   "has",
-      "have", "do",    "does", "any",   "every", "no",    "while", "as",     "than",  "except",
-      "it's", "not"};
+      "see",    "sees",  "be",    "been", "is",     "are",  "was",  "should", "must",
+      "may",    "can",   "could", "will", "would",  "to",   "the",  "a",      "an",
+      "its",    "their", "your",  "of",   "with",   "by",   "at",   "on",     "from",
+      "and",    "or",    "but",   "so",   "make",   "sure", "let",  "keep",   "stay",
+      "remain", "put",   "get",   "has",  "have",   "do",   "does", "any",    "every",
+      "no",     "while", "as",    "than", "except", "it's", "not"};
   return kDangling.count(last_word) > 0;
 }
 
@@ -122,7 +122,10 @@ TEST(RuleParserHeldOutTest, ByFamily) {
       for (const UnresolvedNegation& u : r.unresolved) {
         notes.push_back(u.reason + " \"" + u.phrase + "\"");
       }
-      std::cout << (silent ? "SILENT " : wrong ? "WRONG  " : !correct ? "MISS   " : "       ")
+      std::cout << (silent     ? "SILENT "
+                    : wrong    ? "WRONG  "
+                    : !correct ? "MISS   "
+                               : "       ")
                 << row.family << " | " << row.category << " | " << row.instruction << "\n    -> \""
                 << r.positive_instruction << "\" [" << absl::StrJoin(got_list, ",") << "] want ["
                 << absl::StrJoin(row.forbidden, ",") << "]"

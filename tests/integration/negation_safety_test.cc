@@ -1,0 +1,163 @@
+// Integration tests of issue 17 over the real binaries: a negation the parser cannot tie to a
+// part, or a forbidden part grounding finds no point for, never reaches the sampler unless the
+// caller opted in (GraspRequest.accept_unresolved_negation); with the opt-in the grasp comes back
+// with a warning naming what was not enforced.
+#include <grpcpp/grpcpp.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "gateway.grpc.pb.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "tests/integration/cluster.h"
+
+namespace negrasp {
+namespace {
+
+using ::testing::HasSubstr;
+
+constexpr char kSampleMethod[] = "GraspSampler/Sample";
+
+class NegationSafetyTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    cluster_ = new testing::LocalCluster;
+    testing::ClusterOptions options;
+    options.start_physics = false;
+    const absl::Status started = cluster_->Start(options);
+    ASSERT_TRUE(started.ok()) << started;
+  }
+  static void TearDownTestSuite() {
+    delete cluster_;
+    cluster_ = nullptr;
+  }
+
+  grpc::Status Grasp(const v1::GraspRequest& request, v1::GraspResponse* response) {
+    auto stub = cluster_->GatewayStub();
+    grpc::ClientContext ctx;
+    ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(120));
+    return stub->Grasp(&ctx, request, response);
+  }
+  static int SamplerCalls() {
+    const std::string log = cluster_->sampler().ReadLog();
+    int n = 0;
+    for (size_t at = log.find(kSampleMethod); at != std::string::npos;
+         at = log.find(kSampleMethod, at + 1)) {
+      ++n;
+    }
+    return n;
+  }
+
+  // FAILED_PRECONDITION with exactly `message`, and the sampler was never called.
+  void ExpectRefusedBeforeTheSampler(const v1::GraspRequest& request, const std::string& message) {
+    const int before = SamplerCalls();
+    v1::GraspResponse response;
+    const grpc::Status s = Grasp(request, &response);
+    EXPECT_EQ(s.error_code(), grpc::StatusCode::FAILED_PRECONDITION) << s.error_message();
+    EXPECT_EQ(s.error_message(), message);
+    EXPECT_EQ(SamplerCalls(), before);
+  }
+
+  // The example mug with `instruction`, small and seeded.
+  static v1::GraspRequest MugRequest(const std::string& instruction) {
+    v1::GraspRequest r = testing::LocalCluster::MugRequest(/*particles=*/4, /*steps=*/5);
+    r.set_instruction(instruction);
+    return r;
+  }
+
+  // A mug given as 200 points on a 4 cm sphere, every point labelled mug_body: grounding's
+  // `labels` backend then finds no point for the handle.
+  static v1::GraspRequest BodyOnlyMugRequest(const std::string& instruction) {
+    v1::GraspRequest r = MugRequest(instruction);
+    r.set_example_seed(0);
+    v1::ObjectModel* object = r.mutable_object();
+    constexpr int kPoints = 200;
+    constexpr double kRadiusM = 0.04;
+    const double golden = M_PI * (3.0 - std::sqrt(5.0));
+    for (int i = 0; i < kPoints; ++i) {
+      const double z = 1.0 - 2.0 * (i + 0.5) / kPoints;
+      const double ring = std::sqrt(1.0 - z * z);
+      const double n[3] = {ring * std::cos(golden * i), ring * std::sin(golden * i), z};
+      for (double c : n) {
+        object->mutable_points()->add_xyz(static_cast<float>(kRadiusM * c));
+        object->mutable_points()->add_normals(static_cast<float>(c));
+      }
+      object->add_point_labels(0);
+    }
+    object->add_part_names("mug_body");
+    object->add_part_names("mug_handle");
+    return r;
+  }
+
+  static testing::LocalCluster* cluster_;
+};
+
+testing::LocalCluster* NegationSafetyTest::cluster_ = nullptr;
+
+TEST_F(NegationSafetyTest, UnknownPartFailsBeforeTheSampler) {
+  ExpectRefusedBeforeTheSampler(
+      MugRequest("Hold the mug by its body and do not press the trigger."),
+      "parse: the negation \"do not press the trigger\" names \"trigger\", which is not a part "
+      "of mug (parts: mug_body, mug_handle); set accept_unresolved_negation to grasp without "
+      "this constraint");
+}
+
+TEST_F(NegationSafetyTest, NegationWithNoPartFailsBeforeTheSampler) {
+  ExpectRefusedBeforeTheSampler(
+      MugRequest("Pick up the mug by its handle and never point it at anyone."),
+      "parse: the negation \"never point it at anyone\" names no part of mug; set "
+      "accept_unresolved_negation to grasp without this constraint");
+}
+
+TEST_F(NegationSafetyTest, AcceptedUnknownPartGraspsWithAWarning) {
+  v1::GraspRequest request = MugRequest("Hold the mug by its body and do not press the trigger.");
+  request.set_accept_unresolved_negation(true);
+  const int before = SamplerCalls();
+  v1::GraspResponse response;
+  const grpc::Status s = Grasp(request, &response);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  ASSERT_EQ(response.parse().unresolved_size(), 1);
+  EXPECT_EQ(response.parse().unresolved(0).reason(), "unknown_part");
+  EXPECT_EQ(response.parse().unresolved(0).part(), "trigger");
+  ASSERT_EQ(response.warnings_size(), 1);
+  EXPECT_THAT(response.warnings(0), HasSubstr("names \"trigger\", which is not a part of mug"));
+  EXPECT_EQ(response.parse().positive_instruction(), "Hold the mug by its body.");
+  EXPECT_EQ(response.pose().joints_size(), 22);
+  EXPECT_EQ(SamplerCalls(), before + 1);
+}
+
+TEST_F(NegationSafetyTest, ForbiddenPartWithNoPointFailsBeforeTheSampler) {
+  ExpectRefusedBeforeTheSampler(
+      BodyOnlyMugRequest("Grasp the mug by the body but never touch the handle"),
+      "ground: no point of the object was labelled mug_handle (no point received a forbidden "
+      "name); set accept_unresolved_negation to grasp without this constraint");
+}
+
+TEST_F(NegationSafetyTest, AcceptedNoRegionGraspsWithAWarning) {
+  v1::GraspRequest request =
+      BodyOnlyMugRequest("Grasp the mug by the body but never touch the handle");
+  request.set_accept_unresolved_negation(true);
+  v1::GraspResponse response;
+  const grpc::Status s = Grasp(request, &response);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  EXPECT_TRUE(response.no_region());
+  EXPECT_EQ(response.forbidden_points(), 0);
+  ASSERT_EQ(response.warnings_size(), 1);
+  EXPECT_THAT(response.warnings(0), HasSubstr("no point of the object was labelled mug_handle"));
+  EXPECT_EQ(response.pose().joints_size(), 22);
+}
+
+TEST_F(NegationSafetyTest, ResolvedNegationHasNoWarning) {
+  v1::GraspResponse response;
+  const grpc::Status s =
+      Grasp(MugRequest("Grasp the mug by the body but never touch the handle"), &response);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  EXPECT_EQ(response.parse().forbidden_part(), "mug_handle");
+  EXPECT_EQ(response.parse().unresolved_size(), 0);
+  EXPECT_EQ(response.warnings_size(), 0);
+  EXPECT_GT(response.forbidden_points(), 0);
+}
+
+}  // namespace
+}  // namespace negrasp
