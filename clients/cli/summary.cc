@@ -141,10 +141,8 @@ void AppendTimings(const v1::GraspResponse& r, std::string* out) {
 }  // namespace
 
 std::string GraspSummary(const v1::GraspResponse& response) {
-  std::string out = absl::StrCat("request ", response.request_id().empty()
-                                                 ? "(no id)"
-                                                 : response.request_id(),
-                                 "\n");
+  std::string out =
+      response.request_id().empty() ? "" : absl::StrCat("request ", response.request_id(), "\n");
   AppendParse(response, &out);
   AppendGrasp(response, &out);
   AppendPhysics(response, &out);

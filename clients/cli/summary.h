@@ -15,7 +15,7 @@
 namespace negrasp::cli {
 
 // Several lines, each ending in '\n'. Fields the response leaves empty (no physics run, a
-// skipped stage) are said so, not omitted.
+// skipped stage) are said so, not omitted; only the request line needs a request id.
 std::string GraspSummary(const v1::GraspResponse& response);
 
 }  // namespace negrasp::cli

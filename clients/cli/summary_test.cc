@@ -96,7 +96,7 @@ TEST(GraspSummaryTest, SaysWhatDidNotRun) {
     physics { state: "skipped" }
     stages { stage: "ground" code: "SKIPPED" }
   )pb"));
-  EXPECT_THAT(s, HasSubstr("request (no id)\n"));
+  EXPECT_EQ(s.rfind("parse (rules)\n", 0), 0u) << "no request line without an id";
   EXPECT_THAT(s, HasSubstr("  forbidden part  none\n"));
   EXPECT_THAT(s, HasSubstr("  prompt B        none\n"));
   EXPECT_THAT(s, HasSubstr("forbidden region F: none grounded (sampled unsteered)\n"));

@@ -100,8 +100,10 @@ int Run() {
       auto object = objects::MakeInstance(
           categories[k / count], absl::GetFlag(FLAGS_png_instance) + k % count, dataset_seed);
       if (!object.ok()) return Fail(object.status());
-      const Cell c{static_cast<int>(k % cols) * cell, static_cast<int>(k / cols) * cell, cell,
-                   cell};
+      // A band at the top of each cell holds the name, so tall objects never run under it.
+      const int text_scale = std::max(1, cell / 110), band = 12 * text_scale;
+      const int x0 = static_cast<int>(k % cols) * cell, y0 = static_cast<int>(k / cols) * cell;
+      const Cell c{x0, y0 + band, cell, cell - band};
       std::vector<Rgb> colours;
       if (const int n = absl::GetFlag(FLAGS_png_points); n > 0) {
         const geometry::PointCloud cloud = objects::SampleObjectPoints(*object, n, /*seed=*/1);
@@ -111,8 +113,8 @@ int Run() {
         for (int label : object->mesh.face_labels) colours.push_back(PartColour(label));
         DrawMesh(object->mesh, colours, View{}, c, &sheet);
       }
-      DrawText(count > 1 ? object->id : object->category_name, c.x0 + 8, c.y0 + 8,
-               std::max(1, cell / 110), {40, 40, 40}, &sheet);
+      DrawText(count > 1 ? object->id : object->category_name, x0 + 8, y0 + 4, text_scale,
+               {40, 40, 40}, &sheet);
     }
     if (auto s = image::WriteRgbPng(png, sheet.width, sheet.height, sheet.rgb); !s.ok()) {
       return Fail(s);
