@@ -95,6 +95,7 @@ LlmOutcome LlmParser::Parse(std::string_view category, std::string_view instruct
   request.schema = ReplySchema(ctx.vocabulary);
   request.schema_name = kSchemaName;
   request.messages.push_back({"system", SystemPrompt()});
+  request.messages.push_back({"system", UnresolvedPrompt()});
   if (options_.few_shot) {
     request.messages.push_back({"user", FewShotUser()});
     request.messages.push_back({"assistant", FewShotAssistant()});
@@ -136,6 +137,7 @@ LlmOutcome LlmParser::Parse(std::string_view category, std::string_view instruct
     r.backend = "llm";
     r.attempts = out.attempts;
     r.positive_instruction = reply->positive_instruction;
+    r.unresolved = reply->unresolved;
     // The first flagged part in the model's order is the one used (the paper).
     for (const PartFlag& p : reply->parts) {
       if (p.forbidden) {

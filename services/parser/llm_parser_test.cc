@@ -113,7 +113,9 @@ TEST_F(LlmParserTest, ValidReply) {
   EXPECT_EQ(body["response_format"]["json_schema"]["strict"], true);
   EXPECT_EQ(body["response_format"]["json_schema"]["name"], kSchemaName);
   const json& schema = body["response_format"]["json_schema"]["schema"];
-  EXPECT_EQ(schema["required"], json({"positive_instruction", "parts"}));
+  EXPECT_EQ(schema["required"], json({"positive_instruction", "parts", "unresolved"}));
+  EXPECT_EQ(schema["properties"]["unresolved"]["items"]["properties"]["reason"]["enum"],
+            json({"unknown_part", "no_part", "ambiguous_scope"}));
   EXPECT_EQ(schema["additionalProperties"], false);
   EXPECT_EQ(schema["properties"]["parts"]["items"]["properties"]["name"]["enum"],
             json({"mug_body", "mug_handle"}));
@@ -121,6 +123,8 @@ TEST_F(LlmParserTest, ValidReply) {
   ASSERT_GE(messages.size(), 2u);
   EXPECT_EQ(messages[0]["role"], "system");
   EXPECT_EQ(messages[0]["content"], SystemPrompt());
+  EXPECT_EQ(messages[1]["role"], "system");
+  EXPECT_EQ(messages[1]["content"], UnresolvedPrompt());
   EXPECT_TRUE(absl::StartsWith(messages[0]["content"].get<std::string>(),
                                "You are the instruction parser for a language-driven"));
   EXPECT_EQ(messages.back()["role"], "user");
@@ -130,6 +134,41 @@ TEST_F(LlmParserTest, ValidReply) {
   EXPECT_EQ(parser_->metrics().requests("llm"), 1);
   EXPECT_EQ(parser_->metrics().attempts(), 1);
   EXPECT_EQ(parser_->metrics().llm_latency_count(), 1);
+}
+
+TEST_F(LlmParserTest, DroppedNegationIsRejectedThenValid) {
+  MakeParser(Options());
+  // The model forbids nothing although the instruction says "never touch the handle".
+  server_->Enqueue({200, ChatCompletionBody(
+                             R"({"positive_instruction": "Grasp the mug by the body.", "parts": [)"
+                             R"({"name": "mug_body", "forbidden": false},)"
+                             R"({"name": "mug_handle", "forbidden": false}], "unresolved": []})")});
+  server_->Enqueue({200, ChatCompletionBody(kValidMug)});
+  const ParseResult r = Parse("mug", kMugInstruction);
+  EXPECT_EQ(r.backend, "llm");
+  EXPECT_EQ(r.attempts, 2);
+  EXPECT_EQ(r.forbidden_part, "mug_handle");
+  EXPECT_EQ(parser_->metrics().validation_failures("negation_dropped"), 1);
+  const json body = Body(1);
+  EXPECT_THAT(body["messages"].back()["content"].get<std::string>(),
+              HasSubstr("holds the negation \"never\" but no part is forbidden"));
+}
+
+TEST_F(LlmParserTest, UnresolvedNegationFromTheModelIsReturned) {
+  MakeParser(Options());
+  const std::string instruction = "Hold the mug by its body and do not press the trigger.";
+  server_->Enqueue(
+      {200, ChatCompletionBody(R"({"positive_instruction": "Hold the mug by its body.", "parts": [)"
+                               R"({"name": "mug_body", "forbidden": false},)"
+                               R"({"name": "mug_handle", "forbidden": false}], "unresolved": [)"
+                               R"({"phrase": "do not press the trigger", "reason": "unknown_part",)"
+                               R"( "part": "trigger"}]})")});
+  const ParseResult r = Parse("mug", instruction);
+  EXPECT_EQ(r.backend, "llm");
+  EXPECT_EQ(r.attempts, 1);
+  EXPECT_EQ(r.forbidden_part, "");
+  EXPECT_THAT(r.unresolved, ElementsAre(UnresolvedNegation{"do not press the trigger",
+                                                           "unknown_part", "trigger"}));
 }
 
 TEST_F(LlmParserTest, InvalidJsonThenValid) {

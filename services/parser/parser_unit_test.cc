@@ -123,6 +123,30 @@ TEST_F(ReplyValidatorTest, EveryReason) {
       "forbidden_target");
 }
 
+TEST_F(ReplyValidatorTest, ANegationIsNeverDroppedSilently) {
+  const std::string none =
+      R"([{"name":"mug_body","forbidden":false},{"name":"mug_handle","forbidden":false}])";
+  // The cue finder sees "never": nothing forbidden and nothing unresolved is a drop.
+  EXPECT_EQ(Reason(R"({"positive_instruction":"Grasp the mug by the body.","parts":)" + none + "}",
+                   "Grasp the mug by the body but never touch the handle."),
+            "negation_dropped");
+  // Listed as unresolved, it is reported, not dropped.
+  EXPECT_EQ(Reason(R"({"positive_instruction":"Hold the mug by its body.","parts":)" + none +
+                       R"(,"unresolved":[{"phrase":"do not press the trigger",)"
+                       R"("reason":"unknown_part","part":"trigger"}]})",
+                   "Hold the mug by its body and do not press the trigger."),
+            "ok");
+  // A negated outcome forbids nothing, for the rules too.
+  EXPECT_EQ(Reason(R"({"positive_instruction":"Grab the mug by the handle.","parts":)" + none + "}",
+                   "Grab the mug by the handle and avoid dropping it."),
+            "ok");
+  // An unresolved entry with a reason outside the three.
+  EXPECT_EQ(Reason(R"({"positive_instruction":"Hold the mug by its body.","parts":)" + none +
+                       R"(,"unresolved":[{"phrase":"x","reason":"unsure","part":""}]})",
+                   "Hold the mug by its body and do not press the trigger."),
+            "schema");
+}
+
 TEST_F(ReplyValidatorTest, UnknownCategoryForbiddenPartMustBeNamed) {
   ReplyContext ctx{"backpack", "Hold the strap, never the zipper.", {}, &rules_};
   std::string reason;

@@ -1,5 +1,7 @@
 #include "services/parser/prompts.h"
 
+#include "services/parser/parse_result.h"
+
 namespace negrasp::parser {
 
 const std::string& SystemPrompt() {
@@ -32,6 +34,12 @@ Output ONLY the JSON object matching the required schema. No prose, no markdown 
   return *kPrompt;
 }
 
+const std::string& UnresolvedPrompt() {
+  static const std::string* const kPrompt = new std::string(
+      R"PROMPT(Also fill "unresolved": every negative/avoidance phrase of the instruction that you cannot tie to an entry of "parts" goes there, never silently dropped. Each item is {"phrase": the negative clause as written, "reason": "unknown_part" when it names a part this object does not have (e.g. "do not press the trigger" on a mug; then "part" is the words naming it, e.g. "trigger") or "no_part" when it names no part at all (e.g. "don't touch it" with nothing for "it" to refer to) or "ambiguous_scope" when you cannot tell what it forbids, "part": the missing part's words or ""}. Do not map a missing part to a neighbouring one. A negated outcome ("avoid dropping it", "without spilling") is not a prohibition and goes in neither list. When every negation is tied to a part, "unresolved" is [].)PROMPT");
+  return *kPrompt;
+}
+
 std::string UserMessage(std::string_view category, std::string_view instruction) {
   std::string quoted;
   quoted.reserve(instruction.size() + 8);
@@ -50,7 +58,8 @@ std::string FewShotAssistant() {
   // The appendix's representative few-shot example.
   return R"({"positive_instruction":"Grasp the teapot by the handle.","parts":[)"
          R"({"name":"teapot_handle","forbidden":false},{"name":"teapot_spout","forbidden":true},)"
-         R"({"name":"teapot_body","forbidden":false},{"name":"teapot_lid","forbidden":false}]})";
+         R"({"name":"teapot_body","forbidden":false},{"name":"teapot_lid","forbidden":false}],)"
+         R"("unresolved":[]})";
 }
 
 nlohmann::json ReplySchema(const std::vector<std::string>& vocabulary) {
@@ -65,11 +74,21 @@ nlohmann::json ReplySchema(const std::vector<std::string>& vocabulary) {
                {"properties", {{"name", name}, {"forbidden", {{"type", "boolean"}}}}},
                {"required", {"name", "forbidden"}},
                {"additionalProperties", false}};
+  const json reasons =
+      std::vector<std::string>(std::begin(kUnresolvedReasons), std::end(kUnresolvedReasons));
+  json unresolved = {{"type", "object"},
+                     {"properties",
+                      {{"phrase", {{"type", "string"}}},
+                       {"reason", {{"type", "string"}, {"enum", reasons}}},
+                       {"part", {{"type", "string"}}}}},
+                     {"required", {"phrase", "reason", "part"}},
+                     {"additionalProperties", false}};
   return {{"type", "object"},
           {"properties",
            {{"positive_instruction", {{"type", "string"}}},
-            {"parts", {{"type", "array"}, {"items", part}}}}},
-          {"required", {"positive_instruction", "parts"}},
+            {"parts", {{"type", "array"}, {"items", part}}},
+            {"unresolved", {{"type", "array"}, {"items", unresolved}}}}},
+          {"required", {"positive_instruction", "parts", "unresolved"}},
           {"additionalProperties", false}};
 }
 

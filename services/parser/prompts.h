@@ -20,6 +20,10 @@ namespace negrasp::parser {
 // The paper's system prompt.
 const std::string& SystemPrompt();
 
+// Ours, sent as a second system message after the paper's: how to fill "unresolved" (issue 17:
+// a negation is never dropped silently), with its three reasons.
+const std::string& UnresolvedPrompt();
+
 // `Object category: {category}\nInstruction: "{instruction}"` with `"` and `\` in the
 // instruction escaped.
 std::string UserMessage(std::string_view category, std::string_view instruction);
@@ -29,7 +33,9 @@ std::string FewShotUser();
 std::string FewShotAssistant();
 
 // The JSON schema of a reply. `vocabulary` non-empty: part names restricted to it (enum);
-// empty: names constrained to lowercase snake_case by pattern.
+// empty: names constrained to lowercase snake_case by pattern. "unresolved" lists the negations
+// the model could not tie to a part ({phrase, reason, part}; reason an enum of
+// kUnresolvedReasons).
 nlohmann::json ReplySchema(const std::vector<std::string>& vocabulary);
 
 // The schema's name in `response_format.json_schema.name`.

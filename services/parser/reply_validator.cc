@@ -55,7 +55,7 @@ absl::StatusOr<ValidatedReply> ValidateReply(std::string_view content, const Rep
   }
   if (!doc.is_object()) return Fail(reason, "schema", "the reply must be a JSON object");
   for (auto it = doc.begin(); it != doc.end(); ++it) {
-    if (it.key() != "positive_instruction" && it.key() != "parts") {
+    if (it.key() != "positive_instruction" && it.key() != "parts" && it.key() != "unresolved") {
       return Fail(reason, "schema", absl::StrCat("unexpected field \"", it.key(), "\""));
     }
   }
@@ -99,6 +99,33 @@ absl::StatusOr<ValidatedReply> ValidateReply(std::string_view content, const Rep
     }
     out.parts.push_back({name, p["forbidden"].get<bool>()});
   }
+  // "unresolved" may be absent (a server that ignores the schema); present, it is well-formed.
+  if (doc.contains("unresolved")) {
+    const json& list = doc["unresolved"];
+    if (!list.is_array()) return Fail(reason, "schema", "\"unresolved\" must be an array");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const json& u = list[i];
+      const std::string where = absl::StrCat("unresolved[", i, "]");
+      const bool shape = u.is_object() && u.contains("phrase") && u["phrase"].is_string() &&
+                         u.contains("reason") && u["reason"].is_string() &&
+                         (!u.contains("part") || u["part"].is_string());
+      if (!shape) {
+        return Fail(reason, "schema",
+                    absl::StrCat(where,
+                                 " must be {\"phrase\": string, \"reason\": string, "
+                                 "\"part\": string}"));
+      }
+      const std::string why = u["reason"].get<std::string>();
+      if (std::find(std::begin(kUnresolvedReasons), std::end(kUnresolvedReasons), why) ==
+          std::end(kUnresolvedReasons)) {
+        return Fail(reason, "schema",
+                    absl::StrCat(where, ".reason \"", why, "\" must be one of ",
+                                 absl::StrJoin(kUnresolvedReasons, ", ")));
+      }
+      out.unresolved.push_back(
+          {u["phrase"].get<std::string>(), why, u.value("part", std::string())});
+    }
+  }
   // Unknown category: a forbidden part must be one the instruction names.
   if (ctx.vocabulary.empty()) {
     const std::string text = Lower(ctx.instruction);
@@ -125,6 +152,24 @@ absl::StatusOr<ValidatedReply> ValidateReply(std::string_view content, const Rep
     return Fail(reason, "negation_in_rewrite",
                 absl::StrCat("\"positive_instruction\" still contains the avoidance cue \"", cue,
                              "\"; strip every avoidance clause"));
+  }
+  // Never silently: a negation the cue finder sees must end up forbidden or unresolved, unless
+  // the rule parser too finds no prohibition in it (an outcome: "avoid dropping it").
+  const bool forbids = std::any_of(out.parts.begin(), out.parts.end(),
+                                   [](const PartFlag& p) { return p.forbidden; });
+  const std::string instruction_cue = FindNegationCue(ctx.instruction);
+  if (!forbids && out.unresolved.empty() && !instruction_cue.empty()) {
+    bool prohibition = true;
+    if (ctx.rules != nullptr) {
+      absl::StatusOr<ParseResult> rules = ctx.rules->Parse(ctx.category, ctx.instruction);
+      prohibition = rules.ok() && (!rules->ForbiddenParts().empty() || !rules->unresolved.empty());
+    }
+    if (prohibition) {
+      return Fail(reason, "negation_dropped",
+                  absl::StrCat("the instruction holds the negation \"", instruction_cue,
+                               "\" but no part is forbidden and \"unresolved\" is empty; forbid "
+                               "the part it names, or list the phrase in \"unresolved\""));
+    }
   }
   if (ctx.rules != nullptr) {
     std::vector<std::string> targets = ctx.rules->TargetParts(ctx.category, ctx.instruction);
