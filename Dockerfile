@@ -43,6 +43,7 @@ RUN apt-get update \
         libprometheus-cpp-pull1.0 \
         libcivetweb1 \
         libcurl4 \
+        libstemmer0d \
         libtorch1.13 \
         libopenblas0-openmp \
         libgomp1 \

@@ -10,7 +10,7 @@ PACKAGES=(
   libtorch-dev libopenblas0-openmp
   libfcl-dev libccd-dev libode-dev
   prometheus-cpp-dev civetweb libcivetweb-dev
-  libcurl4-openssl-dev nlohmann-json3-dev libnanoflann-dev
+  libcurl4-openssl-dev nlohmann-json3-dev libnanoflann-dev libstemmer-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-grpcio python3-protobuf python3-grpc-tools python3-yaml
   python3-matplotlib libstb-dev libtinygltf-dev

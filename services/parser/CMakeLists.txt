@@ -1,12 +1,16 @@
 # Instruction parser (paper Sec. 3.2, Appendix "LLM Instruction Parser").
+# Snowball stemmer (Debian libstemmer-dev) for part names in either number.
+find_path(STEMMER_INCLUDE_DIR libstemmer.h REQUIRED)
+find_library(STEMMER_LIBRARY stemmer REQUIRED)
 negrasp_library(NAME negrasp_parser
-  SOURCES input_validation.cc negation_cues.cc rule_parser.cc prompts.cc reply_validator.cc
+  SOURCES input_validation.cc negation_cues.cc stemmer.cc rule_parser.cc prompts.cc
+          reply_validator.cc
           circuit_breaker.cc chat_client.cc parser_metrics.cc llm_parser.cc
           instruction_parser.cc
   DEPS negrasp_status negrasp_ontology negrasp_negation_vocabulary absl::strings absl::status
        absl::statusor
        absl::synchronization absl::time CURL::libcurl nlohmann_json::nlohmann_json
-       prometheus-cpp::core)
+       prometheus-cpp::core ${STEMMER_LIBRARY})
 
 negrasp_test(NAME parser_rule_test SOURCES rule_parser_test.cc
   DEPS negrasp_parser negrasp_instructions absl::strings)
@@ -33,3 +37,4 @@ add_dependencies(parser_service_test negrasp-parser)
 negrasp_test(NAME parser_unit_test SOURCES parser_unit_test.cc DEPS negrasp_parser)
 negrasp_benchmark(NAME parser_bench SOURCES parser_bench.cc
   DEPS negrasp_parser negrasp_parser_test_http)
+negrasp_test(NAME parser_stemmer_test SOURCES stemmer_test.cc DEPS negrasp_parser)

@@ -10,6 +10,7 @@
 #include "absl/strings/str_split.h"
 #include "common/instructions/negation_vocabulary.h"
 #include "common/ontology/ontology.h"
+#include "services/parser/stemmer.h"
 
 namespace negrasp::parser {
 namespace {
@@ -400,12 +401,18 @@ CategoryLexicon BuildGeneric() {
   std::set<std::string> all(phrases.begin(), phrases.end());
   std::set<std::string> kept;
   for (const std::string& p : all) {
-    // Drop plural spellings whose singular is listed ("blades" when "blade" is).
-    if (p.size() > 1 && p.back() == 's' && all.count(p.substr(0, p.size() - 1))) continue;
-    if (p.size() > 2 && p.substr(p.size() - 2) == "es" && all.count(p.substr(0, p.size() - 2))) {
-      continue;
+    // Drop plural spellings whose singular is listed ("blades" when "blade" is): the matcher
+    // takes either number.
+    const std::vector<std::string> words = PhraseWords(p);
+    bool plural_of_listed = false;
+    for (const std::string& q : all) {
+      const std::vector<std::string> other = PhraseWords(q);
+      plural_of_listed = plural_of_listed ||
+                         (q.size() < p.size() && !other.empty() && other.size() == words.size() &&
+                          std::equal(words.begin(), words.end() - 1, other.begin()) &&
+                          SameNoun(words.back(), other.back()));
     }
-    kept.insert(p);
+    if (!plural_of_listed) kept.insert(p);
   }
   for (const std::string& p : kept) {
     std::vector<std::string> words = PhraseWords(p);
@@ -417,18 +424,9 @@ CategoryLexicon BuildGeneric() {
   return lex;
 }
 
-// Plural-tolerant comparison of a token with the last word of a phrase.
+// A token against one word of a phrase: the last word matches in either number (stemmed).
 bool WordMatches(const std::string& token, const std::string& word, bool last) {
-  if (token == word) return true;
-  if (!last) return false;
-  if (token == word + "s" || token == word + "es") return true;
-  if (word.size() > 1 && word.back() == 's' && token == word.substr(0, word.size() - 1)) {
-    return true;
-  }
-  if (word.size() > 1 && word.back() == 'y' && token == word.substr(0, word.size() - 1) + "ies") {
-    return true;
-  }
-  return false;
+  return token == word || (last && SameNoun(token, word));
 }
 
 size_t MatchAt(const std::vector<Token>& tokens, size_t i, const std::vector<std::string>& words) {
