@@ -335,6 +335,47 @@ Eigen::Matrix<double, 3, kNumJoints> ShadowHandModel::PointJacobianEigen(
   return jacobian;
 }
 
+std::array<double, kPoseDim> ShadowHandModel::PoseGradientFromLinkWrenchesEigen(
+    const double* pose28, const std::array<Eigen::Vector3d, kNumLinks>& force,
+    const std::array<Eigen::Vector3d, kNumLinks>& moment) const {
+  std::array<double, kPoseDim> grad{};
+  const auto frames = BodyTransforms(pose28);
+  const auto& bodies = internal::Bodies();
+  // Force and moment per body, then summed up the tree (children are listed after parents).
+  std::array<Eigen::Vector3d, internal::kNumBodies> f, m;
+  f.fill(Eigen::Vector3d::Zero());
+  m.fill(Eigen::Vector3d::Zero());
+  for (int l = 0; l < kNumLinks; ++l) {
+    f[internal::LinkBodies()[l]] += force[l];
+    m[internal::LinkBodies()[l]] += moment[l];
+  }
+  for (int b = internal::kNumBodies - 1; b > 0; --b) {
+    const Eigen::Vector3d axis = frames[b].linear() * bodies[b].axis;
+    grad[kJointOffset + b - 1] = axis.dot(m[b] - frames[b].translation().cross(f[b]));
+    f[bodies[b].parent] += f[b];
+    m[bodies[b].parent] += m[b];
+  }
+  const Eigen::Vector3d t = frames[0].translation();
+  const Eigen::Vector3d torque = m[0] - t.cross(f[0]);
+  // d(world rotation) = J_l(aa) d(aa), J_l = I + (1 − cos θ)/θ² K + (θ − sin θ)/θ³ K², K = [aa]×.
+  const Eigen::Vector3d aa(pose28[kRotationOffset], pose28[kRotationOffset + 1],
+                           pose28[kRotationOffset + 2]);
+  const double theta = aa.norm();
+  Eigen::Matrix3d k;
+  k << 0, -aa.z(), aa.y(), aa.z(), 0, -aa.x(), -aa.y(), aa.x(), 0;
+  const double a =
+      theta < 1e-6 ? 0.5 - theta * theta / 24 : (1 - std::cos(theta)) / (theta * theta);
+  const double c = theta < 1e-6 ? 1.0 / 6 - theta * theta / 120
+                                : (theta - std::sin(theta)) / (theta * theta * theta);
+  const Eigen::Matrix3d left_jacobian = Eigen::Matrix3d::Identity() + a * k + c * k * k;
+  const Eigen::Vector3d grad_aa = left_jacobian.transpose() * torque;
+  for (int i = 0; i < 3; ++i) {
+    grad[kTranslationOffset + i] = f[0][i];
+    grad[kRotationOffset + i] = grad_aa[i];
+  }
+  return grad;
+}
+
 std::vector<Eigen::Vector3d> ShadowHandModel::SurfacePointsEigen(const double* pose28) const {
   const auto links = LinkTransformsEigen(pose28);
   std::vector<Eigen::Vector3d> out(points_local_.size());

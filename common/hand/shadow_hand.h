@@ -159,6 +159,15 @@ class ShadowHandModel {
   // (REFERENCE.md section 2) without libtorch.
   Eigen::Matrix<double, 3, kNumJoints> PointJacobianEigen(const double* pose28, int link,
                                                           const Eigen::Vector3d& point) const;
+  // Gradient of a scalar energy E with respect to the 28 pose values, from what E's gradient does
+  // to points rigidly attached to the links: per link, the force F_l = Σ dE/dx and the moment
+  // M_l = Σ x × dE/dx over its points x (object frame). Translation: Σ F_l. Joint j (world axis
+  // a_j at origin o_j): a_j · Σ_{links below j} (M_l − o_j × F_l). Axis-angle: the left Jacobian
+  // of SO(3) at aa, transposed, times the world torque Σ (M_l − t × F_l). The same numbers as
+  // libtorch autograd through LinkTransforms (tested), without its per-op cost.
+  std::array<double, kPoseDim> PoseGradientFromLinkWrenchesEigen(
+      const double* pose28, const std::array<Eigen::Vector3d, kNumLinks>& force,
+      const std::array<Eigen::Vector3d, kNumLinks>& moment) const;
   // Surface points in link frames and their links (the fixed set the torch path uses).
   const std::vector<Eigen::Vector3d>& surface_points_local() const { return points_local_; }
   const std::vector<int>& surface_point_links() const { return point_links_; }

@@ -55,6 +55,36 @@ TEST(ShadowHandTorchTest, LinkTransformsMatchEigenPath) {
   }
 }
 
+TEST(ShadowHandTorchTest, PoseGradientFromLinkWrenchesMatchesAutograd) {
+  // E = Σ_i g_i · x_i(pose) over the surface points with fixed random g_i: autograd through the
+  // torch path against the wrench sums of the plain path.
+  const auto& hand = ShadowHandModel::Default();
+  torch::Tensor poses = RandomPoses(6, 3);
+  poses[0].zero_();  // zero axis-angle (the series branch of the left Jacobian)
+  torch::manual_seed(4);
+  const torch::Tensor g = torch::randn({hand.num_surface_points(), 3}, torch::kFloat64);
+  torch::Tensor p = poses.clone().requires_grad_(true);
+  (hand.SurfacePoints(p) * g.unsqueeze(0)).sum().backward();
+  const torch::Tensor autograd = p.grad();
+  auto ga = g.accessor<double, 2>();
+  for (int b = 0; b < 6; ++b) {
+    const auto pose = Row(poses, b);
+    const auto points = hand.SurfacePointsEigen(pose.data());
+    std::array<Eigen::Vector3d, kNumLinks> force, moment;
+    force.fill(Eigen::Vector3d::Zero());
+    moment.fill(Eigen::Vector3d::Zero());
+    for (int i = 0; i < hand.num_surface_points(); ++i) {
+      const Eigen::Vector3d gi(ga[i][0], ga[i][1], ga[i][2]);
+      force[hand.surface_point_links()[i]] += gi;
+      moment[hand.surface_point_links()[i]] += points[i].cross(gi);
+    }
+    const auto grad = hand.PoseGradientFromLinkWrenchesEigen(pose.data(), force, moment);
+    for (int k = 0; k < kPoseDim; ++k) {
+      EXPECT_NEAR(grad[k], autograd[b][k].item<double>(), 1e-9) << b << " " << k;
+    }
+  }
+}
+
 TEST(ShadowHandTorchTest, SurfacePointsMatchEigenPathInFloat32) {
   const auto& hand = ShadowHandModel::Default();
   torch::Tensor poses = RandomPoses(8, 2, torch::kFloat32);

@@ -44,6 +44,14 @@ torch::Tensor AxisAngleToMatrix(const torch::Tensor& aa) {
   return eye + a * k + b * torch::matmul(k, k);
 }
 
+// One depth of the body tree, so that forward kinematics runs one batched step per level (five
+// for the ShadowHand) instead of one per body: fewer, larger ops, which is what libtorch's per-op
+// and autograd overhead rewards at these sizes.
+struct TreeLevel {
+  torch::Tensor bodies;        // [n] int64 body indices (>= 1)
+  torch::Tensor parent_slots;  // [n] int64 index of each parent within the previous level
+};
+
 }  // namespace
 
 struct ShadowHandModel::TorchData {
@@ -56,7 +64,8 @@ struct ShadowHandModel::TorchData {
   torch::Tensor points_local_f32;  // [P, 3] float32
   torch::Tensor points_local;      // [P, 3] float64
   torch::Tensor point_links;       // [P] int64
-  std::array<int, internal::kNumBodies> parents;
+  std::vector<TreeLevel> levels;   // levels 1.. of the body tree (level 0 is the palm alone)
+  torch::Tensor link_slots;  // [17] int64: position of each link's body in the levels' concat
 };
 
 const ShadowHandModel::TorchData& ShadowHandModel::torch_data() const {
@@ -76,7 +85,35 @@ std::shared_ptr<const ShadowHandModel::TorchData> ShadowHandModel::BuildTorchDat
     k.push_back(Matrix3(s));
     k2.push_back(Matrix3(s * s));
   }
-  for (int b = 0; b < internal::kNumBodies; ++b) data->parents[b] = bodies[b].parent;
+  std::array<int, internal::kNumBodies> depth{}, slot{};
+  std::vector<std::vector<int64_t>> level_bodies = {{0}}, level_parents = {{}};
+  for (int b = 1; b < internal::kNumBodies; ++b) {
+    // Bodies are listed parents first (checked): a body's depth is its parent's plus one.
+    TORCH_CHECK(bodies[b].parent >= 0 && bodies[b].parent < b, "ShadowHand body order");
+    depth[b] = depth[bodies[b].parent] + 1;
+    if (depth[b] >= static_cast<int>(level_bodies.size())) {
+      level_bodies.emplace_back();
+      level_parents.emplace_back();
+    }
+    slot[b] = static_cast<int>(level_bodies[depth[b]].size());
+    level_bodies[depth[b]].push_back(b);
+    level_parents[depth[b]].push_back(slot[bodies[b].parent]);
+  }
+  std::array<int, internal::kNumBodies> offset_of_level{};
+  int offset = 0;
+  for (size_t l = 0; l < level_bodies.size(); ++l) {
+    offset_of_level[l] = offset;
+    offset += static_cast<int>(level_bodies[l].size());
+    if (l > 0) {
+      data->levels.push_back({torch::tensor(level_bodies[l], torch::kInt64),
+                              torch::tensor(level_parents[l], torch::kInt64)});
+    }
+  }
+  std::vector<int64_t> link_slots;
+  for (int body : internal::LinkBodies()) {
+    link_slots.push_back(offset_of_level[depth[body]] + slot[body]);
+  }
+  data->link_slots = torch::tensor(link_slots, torch::kInt64);
   data->fixed_rot = torch::stack(rot);
   data->fixed_pos = torch::stack(pos);
   data->axis_k = torch::stack(k);
@@ -100,11 +137,12 @@ std::shared_ptr<const ShadowHandModel::TorchData> ShadowHandModel::BuildTorchDat
 
 namespace {
 
-// Link rotations [B, 17, 3, 3] and origins [B, 17, 3] in the object frame.
+// Link rotations [B, 17, 3, 3] and origins [B, 17, 3] in the object frame, one level of the body
+// tree at a time (TreeLevel).
 std::pair<torch::Tensor, torch::Tensor> LinkFrames(
     const torch::Tensor& pose, const torch::Tensor& fixed_rot, const torch::Tensor& fixed_pos,
     const torch::Tensor& axis_k, const torch::Tensor& axis_k2,
-    const std::array<int, internal::kNumBodies>& parents) {
+    const std::vector<TreeLevel>& levels, const torch::Tensor& link_slots) {
   TORCH_CHECK(pose.dim() == 2 && pose.size(1) == kPoseDim, "ShadowHandModel: pose must be [B, ",
               kPoseDim, "], got ", pose.sizes());
   TORCH_CHECK(pose.is_floating_point(), "ShadowHandModel: pose must be floating point");
@@ -114,28 +152,30 @@ std::pair<torch::Tensor, torch::Tensor> LinkFrames(
   const torch::Tensor q = pose.slice(1, kJointOffset, kPoseDim).unsqueeze(-1).unsqueeze(-1);
   // Rot(axis, q) = I + sin q K + (1 - cos q) K^2 for all 22 joints at once: [B, 22, 3, 3].
   const torch::Tensor joint_rot = torch::eye(3, opts) + q.sin() * k + (1.0 - q.cos()) * k2;
-  const torch::Tensor local_rot = torch::matmul(rot, joint_rot);
-  std::vector<torch::Tensor> world_rot(internal::kNumBodies), world_pos(internal::kNumBodies);
-  world_rot[0] = AxisAngleToMatrix(pose.slice(1, kRotationOffset, kRotationOffset + 3));
-  world_pos[0] = pose.slice(1, kTranslationOffset, kTranslationOffset + 3);
-  for (int b = 1; b < internal::kNumBodies; ++b) {
-    const int parent = parents[b];
-    world_pos[b] = world_pos[parent] + torch::matmul(world_rot[parent], pos[b - 1]);
-    world_rot[b] = torch::matmul(world_rot[parent], local_rot.select(1, b - 1));
+  const torch::Tensor local_rot = torch::matmul(rot, joint_rot);  // body b at b - 1
+  std::vector<torch::Tensor> level_rot = {
+      AxisAngleToMatrix(pose.slice(1, kRotationOffset, kRotationOffset + 3)).unsqueeze(1)};
+  std::vector<torch::Tensor> level_pos = {
+      pose.slice(1, kTranslationOffset, kTranslationOffset + 3).unsqueeze(1)};
+  for (const TreeLevel& level : levels) {
+    const torch::Tensor joint = level.bodies - 1;
+    const torch::Tensor parent_rot = level_rot.back().index_select(1, level.parent_slots);
+    const torch::Tensor parent_pos = level_pos.back().index_select(1, level.parent_slots);
+    level_pos.push_back(
+        parent_pos +
+        torch::matmul(parent_rot, pos.index_select(0, joint).unsqueeze(-1)).squeeze(-1));
+    level_rot.push_back(torch::matmul(parent_rot, local_rot.index_select(1, joint)));
   }
-  std::vector<torch::Tensor> link_rot, link_pos;
-  for (int body : internal::LinkBodies()) {
-    link_rot.push_back(world_rot[body]);
-    link_pos.push_back(world_pos[body]);
-  }
-  return {torch::stack(link_rot, 1), torch::stack(link_pos, 1)};
+  return {torch::cat(level_rot, 1).index_select(1, link_slots),
+          torch::cat(level_pos, 1).index_select(1, link_slots)};
 }
 
 }  // namespace
 
 torch::Tensor ShadowHandModel::LinkTransforms(const torch::Tensor& pose) const {
   const TorchData& d = torch_data();
-  auto [rot, pos] = LinkFrames(pose, d.fixed_rot, d.fixed_pos, d.axis_k, d.axis_k2, d.parents);
+  auto [rot, pos] =
+      LinkFrames(pose, d.fixed_rot, d.fixed_pos, d.axis_k, d.axis_k2, d.levels, d.link_slots);
   const int64_t batch = pose.size(0);
   const torch::Tensor top = torch::cat({rot, pos.unsqueeze(-1)}, -1);  // [B, 17, 3, 4]
   torch::Tensor bottom = torch::zeros({1, 1, 1, 4}, pose.options());
@@ -145,7 +185,8 @@ torch::Tensor ShadowHandModel::LinkTransforms(const torch::Tensor& pose) const {
 
 torch::Tensor ShadowHandModel::SurfacePoints(const torch::Tensor& pose) const {
   const TorchData& d = torch_data();
-  auto [rot, pos] = LinkFrames(pose, d.fixed_rot, d.fixed_pos, d.axis_k, d.axis_k2, d.parents);
+  auto [rot, pos] =
+      LinkFrames(pose, d.fixed_rot, d.fixed_pos, d.axis_k, d.axis_k2, d.levels, d.link_slots);
   // Gathering each point's link frame, then one batched matmul, measured fastest forward +
   // backward here: the point mapping alone takes 6.6 ms CPU at B = 256, padded per-link layouts
   // 13.5-36 ms (one-off comparison on the 2-core machine under load).

@@ -1,5 +1,6 @@
 #pragma once
-// MetricsHttpServer: serves a Prometheus registry as text exposition format on GET /metrics.
+// MetricsHttpServer: serves a Prometheus registry as text exposition format on GET /metrics,
+// and the routes a service adds with Handle() (the gateway's POST /v1/grasp).
 //
 // A small dedicated HTTP/1.1 listener (one thread, one short-lived connection at a time) rather
 // than prometheus-cpp's civetweb Exposer: in processes that also load libtorch, Debian's
@@ -7,15 +8,26 @@
 // socket binds. Scrapes are tiny and infrequent, so one thread is plenty.
 //
 //   MetricsHttpServer server(registry);
+//   server.Handle("POST", "/v1/echo", [](const HttpRequest& r) { return HttpResponse{200, "text/plain", r.body}; });
 //   RETURN_IF_ERROR(server.Start("127.0.0.1:0"));
 //   int port = server.port();
+//
+// /metrics is answered on the listener thread; a handler runs on a thread of its own, so a slow
+// one (a grasp takes about a second) never holds up a scrape. Thread safety: handlers may run
+// concurrently, at most kMaxHandlerThreads at once (503 beyond). One request per connection.
 
 #include <atomic>
+#include <functional>
+#include <list>
+#include <map>
 #include <memory>
 #include <string>
 #include <thread>
+#include <utility>
 
+#include "absl/container/flat_hash_map.h"
 #include "absl/status/status.h"
+#include "absl/synchronization/mutex.h"
 
 namespace prometheus {
 class Registry;
@@ -23,12 +35,34 @@ class Registry;
 
 namespace negrasp::rpc {
 
+struct HttpRequest {
+  std::string method;  // "GET", "POST", ...
+  std::string path;    // without the query string
+  absl::flat_hash_map<std::string, std::string> headers;  // names in lower case
+  std::string body;
+};
+
+struct HttpResponse {
+  int status = 200;
+  std::string content_type = "text/plain";
+  std::string body;
+};
+
+using HttpHandler = std::function<HttpResponse(const HttpRequest&)>;
+
 class MetricsHttpServer {
  public:
+  static constexpr int kMaxHandlerThreads = 16;
+
   explicit MetricsHttpServer(std::shared_ptr<prometheus::Registry> registry);
   ~MetricsHttpServer();  // stops the listener
   MetricsHttpServer(const MetricsHttpServer&) = delete;
   MetricsHttpServer& operator=(const MetricsHttpServer&) = delete;
+
+  // REQUIRES: before Start(). Requests for (method, path) go to `handler`; bodies over
+  // max_body_bytes get 413 without reaching it.
+  void Handle(std::string method, std::string path, HttpHandler handler);
+  void set_max_body_bytes(size_t bytes) { max_body_bytes_ = bytes; }
 
   // "host:port" (IPv4 literal or "localhost"; port 0 picks a free one).
   absl::Status Start(const std::string& address);
@@ -38,7 +72,15 @@ class MetricsHttpServer {
 
  private:
   void Serve();
+  // Answers one connection whose head is read; closes fd.
+  void Answer(int fd, std::string head);
   std::shared_ptr<prometheus::Registry> registry_;
+  std::map<std::pair<std::string, std::string>, HttpHandler> handlers_;
+  size_t max_body_bytes_ = 64 << 20;
+  absl::Mutex workers_mutex_;
+  // Handler threads; finished ones are joined on the next accept and in the destructor.
+  std::list<std::pair<std::thread, std::shared_ptr<std::atomic<bool>>>> workers_
+      ABSL_GUARDED_BY(workers_mutex_);
   int listen_fd_ = -1;
   int port_ = 0;
   std::atomic<bool> stop_{false};

@@ -30,6 +30,28 @@ TEST(MetricsHttpServerTest, ServesTheRegistryOnMetricsAnd404Elsewhere) {
   EXPECT_THAT(std::string(missing.status().message()), HasSubstr("404"));
 }
 
+TEST(MetricsHttpServerTest, HandlersGetMethodPathHeadersAndBody) {
+  MetricsHttpServer server(std::make_shared<prometheus::Registry>());
+  server.set_max_body_bytes(1000);
+  server.Handle("POST", "/v1/echo", [](const HttpRequest& r) {
+    const auto token = r.headers.find("authorization");
+    return HttpResponse{201, "application/json",
+                        absl::StrCat(r.method, " ", r.path, " [", r.body, "] ",
+                                     token == r.headers.end() ? "-" : token->second)};
+  });
+  ASSERT_TRUE(server.Start("127.0.0.1:0").ok());
+  const std::string url = absl::StrCat("http://127.0.0.1:", server.port());
+  const std::string body(900, 'x');  // several recv() calls on the server
+  auto reply = testing::HttpPost(url + "/v1/echo?q=1", body, {"Authorization: Bearer t"});
+  ASSERT_TRUE(reply.ok()) << reply.status();
+  EXPECT_EQ(reply->status, 201);
+  EXPECT_EQ(reply->body, absl::StrCat("POST /v1/echo [", body, "] Bearer t"));
+  EXPECT_EQ(testing::HttpPost(url + "/v1/echo", std::string(1001, 'x'))->status, 413);
+  EXPECT_EQ(testing::HttpPost(url + "/v1/other", "{}")->status, 404);
+  // /metrics still answers beside the handlers.
+  EXPECT_TRUE(testing::HttpGet(absl::StrCat("http://127.0.0.1:", server.port(), "/metrics")).ok());
+}
+
 TEST(MetricsHttpServerTest, RejectsBadAddresses) {
   MetricsHttpServer server(std::make_shared<prometheus::Registry>());
   EXPECT_EQ(server.Start("no-port").code(), absl::StatusCode::kInvalidArgument);

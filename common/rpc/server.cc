@@ -183,6 +183,7 @@ struct ServiceHost::Impl {
   std::unique_ptr<grpc::Server> server;
   std::shared_ptr<prometheus::Registry> registry = std::make_shared<prometheus::Registry>();
   std::unique_ptr<MetricsHttpServer> exposer;
+  std::vector<std::tuple<std::string, std::string, HttpHandler>> http_handlers;
   RpcMetrics rpc_metrics{};
   std::atomic<int> inflight{0};
   prometheus::Counter* rejected_overload = nullptr;
@@ -228,6 +229,10 @@ ServiceHost::~ServiceHost() {
 
 void ServiceHost::AddService(grpc::Service* service, std::string full_name) {
   impl_->services.emplace_back(service, std::move(full_name));
+}
+
+void ServiceHost::AddHttpHandler(std::string method, std::string path, HttpHandler handler) {
+  impl_->http_handlers.emplace_back(std::move(method), std::move(path), std::move(handler));
 }
 
 prometheus::Registry& ServiceHost::metrics() { return *impl_->registry; }
@@ -294,6 +299,10 @@ absl::Status ServiceHost::Start() {
 
   if (!options_.metrics_listen.empty()) {
     impl_->exposer = std::make_unique<MetricsHttpServer>(impl_->registry);
+    impl_->exposer->set_max_body_bytes(static_cast<size_t>(options_.max_message_bytes));
+    for (auto& [method, path, handler] : impl_->http_handlers) {
+      impl_->exposer->Handle(method, path, std::move(handler));
+    }
     if (absl::Status s = impl_->exposer->Start(options_.metrics_listen); !s.ok()) {
       return absl::UnavailableError(
           absl::StrCat(options_.service_name, ": cannot serve metrics: ", s.message()));

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "absl/status/status.h"
+#include "common/rpc/metrics_http.h"
 
 namespace grpc {
 class Server;
@@ -71,6 +72,9 @@ class ServiceHost {
 
   // REQUIRES: before Start(). `full_name` is the proto service name used for health.
   void AddService(grpc::Service* service, std::string full_name);
+  // REQUIRES: before Start(). Serves (method, path) on the metrics HTTP port (metrics_http.h),
+  // bodies bounded by max_message_bytes; nothing when metrics_listen is empty.
+  void AddHttpHandler(std::string method, std::string path, HttpHandler handler);
 
   // Binds and starts serving (health NOT_SERVING for every service until SetServing(true)).
   absl::Status Start();

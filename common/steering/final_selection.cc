@@ -9,9 +9,10 @@ namespace negrasp::steering {
 
 namespace {
 
-// True when candidate a beats b among already-qualified candidates: closer to the object, then
-// larger clearance, then (implicitly, by scan order) lower index.
+// True when candidate a beats b among already-qualified candidates: executable first, then
+// closer to the object, then larger clearance, then (implicitly, by scan order) lower index.
 bool CloserToObject(const ParticleGeometry& a, const ParticleGeometry& b) {
+  if (a.executable != b.executable) return a.executable;
   const float da = std::isnan(a.object_distance_m) ? std::numeric_limits<float>::infinity()
                                                    : a.object_distance_m;
   const float db = std::isnan(b.object_distance_m) ? std::numeric_limits<float>::infinity()
@@ -88,6 +89,25 @@ absl::StatusOr<Selection> SelectBest(const std::vector<ParticleGeometry>& geomet
   s.margin_used_m = std::numeric_limits<float>::quiet_NaN();
   s.num_qualified = 0;
   return s;
+}
+
+absl::StatusOr<std::vector<int>> RankCandidates(const std::vector<ParticleGeometry>& geometry,
+                                                float margin_m, int relaxations, int k) {
+  if (k < 1) {
+    return absl::InvalidArgumentError(absl::StrCat("RankCandidates: k must be >= 1, got ", k));
+  }
+  std::vector<ParticleGeometry> rest = geometry;
+  std::vector<int> index(geometry.size());
+  for (size_t i = 0; i < index.size(); ++i) index[i] = static_cast<int>(i);
+  std::vector<int> order;
+  while (static_cast<int>(order.size()) < k && !rest.empty()) {
+    absl::StatusOr<Selection> pick = SelectBest(rest, margin_m, relaxations);
+    if (!pick.ok()) return pick.status();
+    order.push_back(index[pick->index]);
+    rest.erase(rest.begin() + pick->index);
+    index.erase(index.begin() + pick->index);
+  }
+  return order;
 }
 
 }  // namespace negrasp::steering

@@ -29,6 +29,10 @@ struct ParticleGeometry {
   // Distance (m) from the hand to the object surface; smaller is a firmer grasp. The caller
   // decides the exact measure (e.g. mean fingertip-to-surface distance). NaN ranks last.
   float object_distance_m = 0.f;
+  // False when the caller knows the grasp cannot be executed as it stands (after test-time
+  // refinement: its estimated penetration exceeds the tolerance). Among candidates admitted at
+  // the same margin, executable ones win before distance to the object is compared.
+  bool executable = true;
 };
 
 enum class SelectionRule {
@@ -49,5 +53,11 @@ struct Selection {
 // Ties on object distance go to the larger clearance, then to the lower index.
 absl::StatusOr<Selection> SelectBest(const std::vector<ParticleGeometry>& geometry, float margin_m,
                                      int relaxations);
+
+// The first min(k, size) candidates in the order SelectBest picks them: the best, then the best
+// of the rest, and so on (test-time refinement takes the top k of this order). Same REQUIRES as
+// SelectBest, and k >= 1.
+absl::StatusOr<std::vector<int>> RankCandidates(const std::vector<ParticleGeometry>& geometry,
+                                                float margin_m, int relaxations, int k);
 
 }  // namespace negrasp::steering

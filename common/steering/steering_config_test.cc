@@ -248,6 +248,35 @@ TEST(SelectBestTest, TiesAndNaNDistances) {
   EXPECT_EQ(inf->index, 1);
 }
 
+TEST(SelectBestTest, ExecutableWinsAtTheSameMarginButNeverOverCompliance) {
+  // 0 is closest but not executable; 1 is executable; 2 is executable and closest of all but
+  // inside the margin, so it may not win while 0 and 1 are clear of F.
+  std::vector<ParticleGeometry> g = {{0.02f, 0.001f}, {0.02f, 0.005f}, {0.001f, 0.0f}};
+  g[0].executable = false;
+  auto s = SelectBest(g, 0.01f, 3);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s->index, 1);
+  EXPECT_EQ(s->num_qualified, 2);
+  // No executable candidate clear of F: the closest of the compliant ones.
+  g[1].executable = false;
+  s = SelectBest(g, 0.01f, 3);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s->index, 0);
+}
+
+TEST(RankCandidatesTest, OrdersAsRepeatedSelection) {
+  const std::vector<ParticleGeometry> g = {
+      {0.000f, 0.001f}, {0.020f, 0.010f}, {0.015f, 0.004f}, {0.009f, 0.002f}};
+  auto order = RankCandidates(g, 0.01f, 3, 3);
+  ASSERT_TRUE(order.ok());
+  // 2 then 1 clear the margin; then 3 at the relaxed 5 mm.
+  EXPECT_EQ(*order, (std::vector<int>{2, 1, 3}));
+  auto all = RankCandidates(g, 0.01f, 3, 10);
+  ASSERT_TRUE(all.ok());
+  EXPECT_EQ(*all, (std::vector<int>{2, 1, 3, 0}));
+  EXPECT_EQ(RankCandidates(g, 0.01f, 3, 0).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
 TEST(SelectBestTest, RejectsBadArguments) {
   EXPECT_EQ(SelectBest({}, 0.01f, 3).status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(SelectBest({{0.f, 0.f}}, -1.f, 3).status().code(), absl::StatusCode::kInvalidArgument);

@@ -150,22 +150,45 @@ size_t AppendBody(char* data, size_t size, size_t count, void* out) {
   static_cast<std::string*>(out)->append(data, size * count);
   return size * count;
 }
-}  // namespace
 
-absl::StatusOr<std::string> HttpGet(const std::string& url) {
+// GET, or POST of *post_body; any HTTP status is a reply.
+absl::StatusOr<HttpReply> Curl(const std::string& url, const std::string* post_body,
+                               const std::vector<std::string>& headers) {
   CURL* curl = curl_easy_init();
-  std::string body;
+  HttpReply reply;
+  curl_slist* list = nullptr;
+  for (const std::string& h : headers) list = curl_slist_append(list, h.c_str());
   curl_easy_setopt(curl, CURLOPT_URL, url.c_str());
+  curl_easy_setopt(curl, CURLOPT_HTTPHEADER, list);
+  if (post_body != nullptr) {
+    curl_easy_setopt(curl, CURLOPT_POSTFIELDS, post_body->data());
+    curl_easy_setopt(curl, CURLOPT_POSTFIELDSIZE, static_cast<long>(post_body->size()));
+  }
   curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, AppendBody);
-  curl_easy_setopt(curl, CURLOPT_WRITEDATA, &body);
-  curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, 5000L);
+  curl_easy_setopt(curl, CURLOPT_WRITEDATA, &reply.body);
+  curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, post_body != nullptr ? 300000L : 5000L);
   const CURLcode rc = curl_easy_perform(curl);
   long http = 0;
   curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &http);
   curl_easy_cleanup(curl);
+  curl_slist_free_all(list);
   if (rc != CURLE_OK) return absl::UnavailableError(curl_easy_strerror(rc));
-  if (http != 200) return absl::UnavailableError(absl::StrCat("HTTP ", http));
-  return body;
+  reply.status = static_cast<int>(http);
+  return reply;
+}
+
+}  // namespace
+
+absl::StatusOr<std::string> HttpGet(const std::string& url) {
+  absl::StatusOr<HttpReply> reply = Curl(url, nullptr, {});
+  if (!reply.ok()) return reply.status();
+  if (reply->status != 200) return absl::UnavailableError(absl::StrCat("HTTP ", reply->status));
+  return reply->body;
+}
+
+absl::StatusOr<HttpReply> HttpPost(const std::string& url, const std::string& body,
+                                   const std::vector<std::string>& headers) {
+  return Curl(url, &body, headers);
 }
 
 }  // namespace negrasp::testing

@@ -57,5 +57,13 @@ class ServiceProcess {
 std::string BinaryPath(const std::string& name);
 // HTTP GET on loopback (for /metrics); returns the body.
 absl::StatusOr<std::string> HttpGet(const std::string& url);
+struct HttpReply {
+  int status = 0;
+  std::string body;
+};
+// HTTP POST of `body` with extra header lines ("Authorization: Bearer t"); any HTTP status is a
+// reply, only a failed connection is an error.
+absl::StatusOr<HttpReply> HttpPost(const std::string& url, const std::string& body,
+                                   const std::vector<std::string>& headers = {});
 
 }  // namespace negrasp::testing

@@ -200,7 +200,6 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
     record(*report);
     RETURN_IF_ERROR(s);
   }
-
   // A negation with no part to forbid never reaches the sampler unless the caller opted in.
   for (const v1::UnresolvedNegation& u : parse->unresolved()) {
     RETURN_IF_ERROR(
@@ -283,17 +282,10 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
       sample->selected() >= sample->particles_size()) {
     return absl::InternalError("sample: sampler returned no selected particle");
   }
-  // A copy: trimming the particle list below would invalidate a reference into it.
-  const v1::Particle chosen = sample->particles(sample->selected());
-  *response->mutable_pose() = chosen.pose();
-  *response->mutable_contacts() = chosen.contacts();
-  if (!request.return_all_particles()) {
-    sample->clear_particles();
-    *sample->add_particles() = chosen;
-    sample->set_selected(0);
-  }
-
-  // 4. Validate (optional).
+  // 4. Validate (optional). With physics_checked_selection the sampler's refined candidates are
+  // validated in its selection order and the first stable one is returned; otherwise (or when
+  // none is stable) the sampler's choice.
+  int chosen_index = sample->selected();
   v1::PhysicsStatus* physics = response->mutable_physics();
   if (!request.validate()) {
     physics->set_state("skipped");
@@ -303,27 +295,55 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
     }
     physics->set_state("unavailable");
   } else {
-    v1::ValidateRequest validate_request;
-    *validate_request.mutable_object() = object;
-    *validate_request.add_poses() = chosen.pose();
-    *validate_request.mutable_config() = request.sim();
-    v1::ValidateResponse validated;
-    v1::StageReport* report = response->add_stages();
-    absl::Status s = CallStage(context, "validate", options_.max_stage_attempts,
-                               options_.retry_backoff_s, report, [&](grpc::ClientContext* ctx) {
-                                 return physics_->Validate(ctx, validate_request, &validated);
-                               });
-    record(*report);
-    if (s.ok() && validated.results_size() == 1) {
-      physics->set_state("validated");
-      *physics->mutable_result() = validated.results(0);
-    } else if (request.physics_required() || s.code() == absl::StatusCode::kInvalidArgument ||
-               s.code() == absl::StatusCode::kDeadlineExceeded ||
-               s.code() == absl::StatusCode::kCancelled) {
-      return s.ok() ? absl::InternalError("validate: wrong result count") : s;
-    } else {
-      physics->set_state("unavailable");
+    std::vector<int> candidates = {chosen_index};
+    if (request.physics_checked_selection()) {
+      for (int k : sample->diagnostics().candidate_order()) {
+        if (k >= 0 && k < sample->particles_size() && k != chosen_index) candidates.push_back(k);
+      }
     }
+    int tried = 0;
+    for (int k : candidates) {
+      v1::ValidateRequest validate_request;
+      *validate_request.mutable_object() = object;
+      *validate_request.add_poses() = sample->particles(k).pose();
+      *validate_request.mutable_config() = request.sim();
+      v1::ValidateResponse validated;
+      v1::StageReport* report = response->add_stages();
+      absl::Status s = CallStage(context, "validate", options_.max_stage_attempts,
+                                 options_.retry_backoff_s, report, [&](grpc::ClientContext* ctx) {
+                                   return physics_->Validate(ctx, validate_request, &validated);
+                                 });
+      record(*report);
+      if (s.ok() && validated.results_size() == 1) {
+        ++tried;
+        // The first candidate's verdict stands unless a later one is stable.
+        if (tried == 1 || validated.results(0).stable()) {
+          physics->set_state("validated");
+          *physics->mutable_result() = validated.results(0);
+          chosen_index = k;
+        }
+        if (validated.results(0).stable()) break;
+      } else if (request.physics_required() || s.code() == absl::StatusCode::kInvalidArgument ||
+                 s.code() == absl::StatusCode::kDeadlineExceeded ||
+                 s.code() == absl::StatusCode::kCancelled) {
+        return s.ok() ? absl::InternalError("validate: wrong result count") : s;
+      } else {
+        if (tried == 0) physics->set_state("unavailable");
+        break;
+      }
+    }
+    response->set_physics_candidates_tried(tried);
+  }
+
+  // A copy: trimming the particle list below would invalidate a reference into it.
+  const v1::Particle chosen = sample->particles(chosen_index);
+  sample->set_selected(chosen_index);
+  *response->mutable_pose() = chosen.pose();
+  *response->mutable_contacts() = chosen.contacts();
+  if (!request.return_all_particles()) {
+    sample->clear_particles();
+    *sample->add_particles() = chosen;
+    sample->set_selected(0);
   }
   response->set_total_s(Seconds(start));
   return absl::OkStatus();

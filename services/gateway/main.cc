@@ -9,6 +9,7 @@
 #include "common/rpc/client.h"
 #include "common/rpc/server.h"
 #include "services/gateway/gateway_service.h"
+#include "services/gateway/grasp_json.h"
 
 ABSL_FLAG(std::string, parser, "127.0.0.1:7101",
           "Parser replicas: host:port[,host:port...] or a dns: target");
@@ -24,6 +25,7 @@ ABSL_FLAG(std::string, auth_tokens_file, "",
           "File of accepted bearer tokens / API keys, one per line (empty = no authentication)");
 ABSL_FLAG(std::string, upstream_server_name, "",
           "Expected name in the workers' certificates (default: from the target)");
+ABSL_FLAG(double, http_timeout_s, 300, "Deadline of a POST /v1/grasp call on the HTTP port");
 
 int main(int argc, char** argv) {
   absl::SetProgramUsageMessage(
@@ -56,7 +58,11 @@ int main(int argc, char** argv) {
     options.auth = std::move(*auth);
   }
 
-  rpc::ServiceHost host(rpc::ServerOptionsFromFlags("gateway"));
+  const rpc::ServerOptions server_options = rpc::ServerOptionsFromFlags("gateway");
+  rpc::ServiceHost host(server_options);
+  host.AddHttpHandler("POST", "/v1/grasp",
+                      gateway::MakeGraspJsonHandler(gateway::SelfChannel(server_options, &host),
+                                                    absl::GetFlag(FLAGS_http_timeout_s)));
   gateway::GatewayService service(
       options, &host,
       v1::InstructionParser::NewStub(rpc::MakeChannel(options.parser_target, channel_options)),

@@ -4,6 +4,7 @@
 #include <google/protobuf/unknown_field_set.h>
 
 #include "absl/strings/str_cat.h"
+#include "common/refine/refine_config.h"
 #include "common/status/status_macros.h"
 
 namespace negrasp::gateway {
@@ -64,7 +65,15 @@ absl::Status ValidatePointCloud(const v1::PointCloud& cloud, const char* field, 
                    absl::StrCat("length ", cloud.normals_size(), " differs from xyz length ",
                                 cloud.xyz_size()));
   }
-  return CheckFinite(cloud.normals(), absl::StrCat(field, ".normals"));
+  RETURN_IF_ERROR(CheckFinite(cloud.normals(), absl::StrCat(field, ".normals")));
+  // Normals orient the surface for refinement's inside test: a zero vector has no direction.
+  for (int i = 0; i + 2 < cloud.normals_size(); i += 3) {
+    const float x = cloud.normals(i), y = cloud.normals(i + 1), z = cloud.normals(i + 2);
+    if (x * x + y * y + z * z < 1e-12f) {
+      return Invalid(absl::StrCat(field, ".normals[", i / 3, "]"), "zero vector");
+    }
+  }
+  return absl::OkStatus();
 }
 
 absl::Status ValidateMesh(const v1::Mesh& mesh, const char* field) {
@@ -141,6 +150,23 @@ absl::Status ValidateSteering(const v1::SteeringConfig& s) {
                      absl::StrCat(values[i], " must be finite and >= 0"));
     }
   }
+  const v1::RefineConfig& r = s.refine();
+  RETURN_IF_ERROR(CheckNoUnknownFields(r, "steering.refine"));
+  if (!v1::RefineMode_IsValid(r.mode())) {
+    return Invalid("steering.refine.mode", absl::StrCat("unknown value ", r.mode()));
+  }
+  if (r.steps() < 0 || r.steps() > refine::kMaxSteps) {
+    return Invalid("steering.refine.steps",
+                   absl::StrCat(r.steps(), " outside [0, ", refine::kMaxSteps, "]"));
+  }
+  if (r.top_k() < 0 || r.top_k() > refine::kMaxTopK) {
+    return Invalid("steering.refine.top_k",
+                   absl::StrCat(r.top_k(), " outside [0, ", refine::kMaxTopK, "]"));
+  }
+  if (!std::isfinite(r.penetration_tolerance_m()) || r.penetration_tolerance_m() < 0) {
+    return Invalid("steering.refine.penetration_tolerance_m",
+                   absl::StrCat(r.penetration_tolerance_m(), " must be finite and >= 0"));
+  }
   return absl::OkStatus();
 }
 
@@ -173,6 +199,9 @@ absl::Status ValidateGraspRequest(const v1::GraspRequest& request) {
   RETURN_IF_ERROR(ValidateObject(request.object()));
   if (request.object().category().empty()) return Invalid("object.category", "empty");
   RETURN_IF_ERROR(ValidateSteering(request.steering()));
+  if (request.physics_checked_selection() && !request.validate()) {
+    return Invalid("physics_checked_selection", "needs validate = true");
+  }
   const std::string& backend = request.parser_backend();
   if (!backend.empty() && backend != "rules" && backend != "llm") {
     return Invalid("parser_backend", absl::StrCat("'", backend, "' is not one of '', rules, llm"));

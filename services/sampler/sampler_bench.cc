@@ -6,7 +6,9 @@
 //     mode, with the request's FLOPs (analytic, from the model's shape and the rows the sampler
 //     actually evaluated), the achieved GFLOP/s and p50 / (FLOPs / matmul rate), the DESIGN.md
 //     section 9 target ratio (<= 1.5 for small, full);
-//  3. throughput at concurrency 1, 2, 4, 8 with and without cross-request batching (small, full).
+//  3. throughput at concurrency 1, 2, 4, 8 with and without cross-request batching (small, full);
+//  4. the cost of test-time refinement (small, full): p50 with refinement off and on, requests
+//     interleaved in one run, against the target of at most +30 % (exit status 3 when missed).
 // The small model is the shipped checkpoint (models/small) when present, otherwise an untrained
 // one of the same shape (the arithmetic is the same; the untrained velocity is zero).
 //
@@ -38,6 +40,8 @@ ABSL_FLAG(std::string, models, "tiny,small,paper", "which models to run");
 ABSL_FLAG(std::string, modes, "single,bon,cfg,smc,full", "which steering modes to time");
 ABSL_FLAG(bool, throughput, true, "also run the throughput table");
 ABSL_FLAG(std::string, prompt_b_pass, "gated", "gated | with_a (see negrasp-sampler --help)");
+ABSL_FLAG(bool, refine_cost, true, "also run the refinement cost table");
+ABSL_FLAG(int, refine_requests, 12, "requests per arm of the refinement cost table");
 
 namespace {
 
@@ -143,6 +147,49 @@ std::unique_ptr<model::GraspGenerator> MakeGenerator(const std::string& preset) 
   return std::move(*gen);
 }
 
+// Table 4: p50 of `full` with refinement off and on, alternating requests so both arms see the
+// same machine state. Returns 3 when the +30 % budget is missed.
+int RefineCost() {
+  constexpr double kBudgetRatio = 1.30;  // refinement adds at most 30 % to the p50 of full
+  sampler::SamplerService service(nullptr, nullptr);
+  sampler::BatcherOptions no_batching;
+  no_batching.enabled = false;
+  service.SetModel(MakeGenerator("small"), "small", no_batching);
+  std::vector<double> latency[2], refine_s;
+  const int n = absl::GetFlag(FLAGS_refine_requests);
+  for (int i = 0; i < n + 1; ++i) {
+    for (int arm = 0; arm < 2; ++arm) {
+      v1::SampleRequest request = MugRequest(v1::STEERING_MODE_FULL, 900 + i);
+      request.mutable_steering()->mutable_refine()->set_mode(arm == 1 ? v1::REFINE_MODE_ON
+                                                                       : v1::REFINE_MODE_OFF);
+      v1::SampleResponse response;
+      const auto t0 = Clock::now();
+      absl::Status s = service.Run(request, nullptr, &response);
+      const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (!s.ok()) {
+        std::cerr << "request failed: " << s << "\n";
+        std::exit(1);
+      }
+      if (i == 0) continue;  // warm-up
+      latency[arm].push_back(dt);
+      if (arm == 1) refine_s.push_back(response.diagnostics().timings().refine_s());
+    }
+  }
+  auto p50 = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  const double off = p50(latency[0]), on = p50(latency[1]), refine = p50(refine_s);
+  const double ratio = on / off;
+  std::cout << absl::StrFormat(
+      "\nrefinement cost, small, full, N 16, S 25, %d requests per arm (interleaved)\n"
+      "refine  p50_ms\noff     %6.1f\non      %6.1f   (refinement stage p50 %.1f ms)\n"
+      "ratio on/off %.2f, target <= %.2f: %s\n",
+      n, 1e3 * off, 1e3 * on, 1e3 * refine, ratio, kBudgetRatio,
+      ratio <= kBudgetRatio ? "met" : "MISSED");
+  return ratio <= kBudgetRatio ? 0 : 3;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -178,7 +225,9 @@ int main(int argc, char** argv) {
                                    st.p50 / bound_s);
     }
   }
-  if (!absl::GetFlag(FLAGS_throughput)) return 0;
+  int status = 0;
+  if (absl::GetFlag(FLAGS_refine_cost)) status = RefineCost();
+  if (!absl::GetFlag(FLAGS_throughput)) return status;
   // Throughput with and without cross-request batching.
   std::cout << "\nthroughput, small, full, N 16, S 25\nbatching  concurrency  requests/s  mean_latency_ms\n";
   for (bool batching : {false, true}) {
@@ -213,5 +262,5 @@ int main(int argc, char** argv) {
                                    concurrency, total / wall, 1e3 * latency_sum.load() / total);
     }
   }
-  return 0;
+  return status;
 }

@@ -3,9 +3,12 @@
 #include <grpcpp/grpcpp.h>
 #include <torch/torch.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 
 #include "absl/strings/str_cat.h"
@@ -17,6 +20,7 @@
 #include "common/model/cpu_runtime.h"
 #include "common/model/grasp_generator.h"
 #include "common/model/velocity_field.h"
+#include "common/refine/refine.h"
 #include "common/rpc/server.h"
 #include "common/rpc/status_convert.h"
 #include "common/status/status_macros.h"
@@ -43,6 +47,17 @@ absl::Status ValidateRequest(const v1::SampleRequest& r) {
   for (int i = 0; i < xyz.size(); ++i) {
     if (!std::isfinite(xyz[i])) return Invalid(absl::StrCat("points.xyz[", i, "]"), "not finite");
   }
+  const auto& normals = r.points().normals();
+  if (!normals.empty() && normals.size() != xyz.size()) {
+    return Invalid("points.normals", absl::StrCat("length ", normals.size(),
+                                                  " differs from points.xyz (", xyz.size(), ")"));
+  }
+  for (int i = 0; i < normals.size(); i += 3) {
+    const Eigen::Vector3f v(normals[i], normals[i + 1], normals[i + 2]);
+    if (!v.allFinite() || v.norm() < 1e-6f) {
+      return Invalid(absl::StrCat("points.normals[", i / 3, "]"), "not a finite, non-zero vector");
+    }
+  }
   for (const auto* prompt : {&r.prompt_a(), &r.prompt_b()}) {
     if (static_cast<int>(prompt->size()) > kMaxPromptChars) {
       return Invalid(prompt == &r.prompt_a() ? "prompt_a" : "prompt_b",
@@ -64,7 +79,58 @@ absl::Status ValidateRequest(const v1::SampleRequest& r) {
 constexpr int kHoldingLinks[] = {hand::kPalm,     hand::kFfDistal, hand::kMfDistal,
                                  hand::kRfDistal, hand::kLfDistal, hand::kThDistal};
 
+// What the final selection sees of one pose (joints already clamped): the hand surface's
+// clearance from F and the mean distance of the holding links to the object.
+steering::ParticleGeometry SelectionGeometry(const geometry::PointKdTree& forbidden,
+                                             const geometry::PointKdTree& object,
+                                             const double* pose) {
+  steering::ParticleGeometry g;
+  g.clearance_m = refine::ForbiddenClearance(forbidden, pose);
+  const hand::SurfacePointDistances d_o = hand::SurfacePointDistancesToCloud(object, pose);
+  const std::vector<int>& link_of_point = hand::ShadowHandModel::Default().surface_point_links();
+  std::array<float, hand::kNumLinks> link_min;
+  link_min.fill(std::numeric_limits<float>::infinity());
+  for (size_t p = 0; p < d_o.distance_m.size(); ++p) {
+    float& m = link_min[link_of_point[p]];
+    m = std::min(m, d_o.distance_m[p]);
+  }
+  float sum = 0;
+  for (int link : kHoldingLinks) sum += link_min[link];
+  g.object_distance_m = sum / static_cast<float>(std::size(kHoldingLinks));
+  return g;
+}
+
+// Millimetres for the response; +inf (an empty F) as 1e9 like Particle.clearance_m.
+float FiniteMm(float metres) { return std::isfinite(metres) ? 1000.f * metres : 1e9f; }
+
+void MeasuresToProto(const refine::GraspMeasures& m, v1::GraspMeasures* out) {
+  out->set_max_penetration_mm(FiniteMm(m.max_penetration_m));
+  out->set_forbidden_distance_mm(FiniteMm(m.forbidden_clearance_m));
+  out->set_contact_links(m.contact_links);
+}
+
 }  // namespace
+
+absl::StatusOr<refine::RefineConfig> RefineConfigFromProto(const v1::SteeringConfig& steering) {
+  const v1::RefineConfig& p = steering.refine();
+  refine::RefineConfig c;
+  if (p.steps() < 0) return Invalid("steering.refine.steps", "negative");
+  if (p.top_k() < 0) return Invalid("steering.refine.top_k", "negative");
+  if (p.penetration_tolerance_m() < 0 || std::isnan(p.penetration_tolerance_m())) {
+    return Invalid("steering.refine.penetration_tolerance_m", "negative or NaN");
+  }
+  switch (p.mode()) {
+    case v1::REFINE_MODE_ON: c.enabled = true; break;
+    case v1::REFINE_MODE_OFF: c.enabled = false; break;
+    default: c.enabled = steering.mode() != v1::STEERING_MODE_SINGLE; break;
+  }
+  if (p.steps() > 0) c.steps = p.steps();
+  if (p.top_k() > 0) c.top_k = p.top_k();
+  if (p.penetration_tolerance_m() > 0) c.penetration_tolerance_m = p.penetration_tolerance_m();
+  absl::Status valid = refine::ValidateRefineConfig(c);
+  if (!valid.ok()) return absl::InvalidArgumentError(absl::StrCat("steering.", valid.message()));
+  return c;
+}
 
 absl::StatusOr<steering::SteeringConfig> SteeringConfigFromProto(const v1::SteeringConfig& p) {
   steering::SteeringConfig c;
@@ -154,15 +220,23 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
   if (!generator_) return absl::UnavailableError("sampler: no model loaded");
   RETURN_IF_ERROR(ValidateRequest(request));
   ASSIGN_OR_RETURN(steering::SteeringConfig config, SteeringConfigFromProto(request.steering()));
+  ASSIGN_OR_RETURN(refine::RefineConfig refine_config, RefineConfigFromProto(request.steering()));
   if (config.seed == 0) config.seed = std::random_device{}() | 1ull;
   const bool has_b = !request.prompt_b().empty() && request.forbidden_indices_size() > 0;
   if (!has_b) config.enable_guidance = false;
 
   const int n = request.points().xyz_size() / 3;
-  std::vector<Eigen::Vector3f> object_points(n), forbidden_points;
+  std::vector<Eigen::Vector3f> object_points(n), forbidden_points, object_normals;
   for (int i = 0; i < n; ++i) {
     object_points[i] = Eigen::Vector3f(request.points().xyz(3 * i), request.points().xyz(3 * i + 1),
                                        request.points().xyz(3 * i + 2));
+  }
+  if (request.points().normals_size() > 0) {
+    object_normals.resize(n);
+    const auto& nv = request.points().normals();
+    for (int i = 0; i < n; ++i) {
+      object_normals[i] = Eigen::Vector3f(nv[3 * i], nv[3 * i + 1], nv[3 * i + 2]).normalized();
+    }
   }
   forbidden_points.reserve(request.forbidden_indices_size());
   for (int idx : request.forbidden_indices()) forbidden_points.push_back(object_points[idx]);
@@ -182,36 +256,16 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
   ASSIGN_OR_RETURN(steering::StateCodec codec, model::MakeStateCodec(*generator_));
 
   // Final selection by forward kinematics of the hand surface (paper Sec. 3.4 "Final selection").
-  const hand::ShadowHandModel& hand_model = hand::ShadowHandModel::Default();
-  const at::Tensor& point_links = hand_model.SurfacePointLinks();
-  std::vector<int64_t> link_of_point(point_links.data_ptr<int64_t>(),
-                                     point_links.data_ptr<int64_t>() + point_links.numel());
   // The generator's joints may overshoot their limits slightly; the returned grasp (and the FK
   // check that selects it) uses the clamped joints a robot can execute.
-  auto final_geometry = [&](const at::Tensor& states) -> absl::StatusOr<std::vector<steering::ParticleGeometry>> {
+  auto final_geometry =
+      [&](const at::Tensor& states) -> absl::StatusOr<std::vector<steering::ParticleGeometry>> {
     at::Tensor s = states.to(torch::kDouble).contiguous();
     std::vector<steering::ParticleGeometry> out(s.size(0));
     for (int64_t k = 0; k < s.size(0); ++k) {
       double* pose = s.data_ptr<double>() + k * s.size(1);
       hand::ShadowHandModel::ClampJointsInPlace(pose);
-      if (!forbidden_tree.empty()) {
-        hand::SurfacePointDistances df = hand::SurfacePointDistancesToCloud(forbidden_tree, pose);
-        float clearance = std::numeric_limits<float>::infinity();
-        for (float d : df.distance_m) clearance = std::min(clearance, d);
-        out[k].clearance_m = clearance;
-      } else {
-        out[k].clearance_m = std::numeric_limits<float>::infinity();
-      }
-      hand::SurfacePointDistances d_o = hand::SurfacePointDistancesToCloud(object_tree, pose);
-      std::array<float, hand::kNumLinks> link_min;
-      link_min.fill(std::numeric_limits<float>::infinity());
-      for (size_t p = 0; p < d_o.distance_m.size(); ++p) {
-        float& m = link_min[link_of_point[p]];
-        m = std::min(m, d_o.distance_m[p]);
-      }
-      float sum = 0;
-      for (int link : kHoldingLinks) sum += link_min[link];
-      out[k].object_distance_m = sum / static_cast<float>(std::size(kHoldingLinks));
+      out[k] = SelectionGeometry(forbidden_tree, object_tree, pose);
     }
     return out;
   };
@@ -241,9 +295,63 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
   for (int64_t k = 0; k < clamped.size(0); ++k) {
     hand::ShadowHandModel::ClampJointsInPlace(clamped.data_ptr<double>() + k * clamped.size(1));
   }
-  at::Tensor states = clamped.to(torch::kFloat).contiguous();
-  const int N = static_cast<int>(states.size(0));
+  const int N = static_cast<int>(clamped.size(0));
   const auto& diag = result.diagnostics;
+
+  // Test-time refinement (common/refine): the first top_k candidates of the final selection's
+  // order, refined, then the same selection among the refined ones.
+  std::vector<steering::ParticleGeometry> geometry = diag.final_geometry;
+  std::vector<int> candidate_order;
+  std::vector<std::optional<refine::RefinedGrasp>> report_of(N);  // per particle, if refined
+  int selected = result.selected;
+  float selection_margin_m = result.selection.margin_used_m;
+  const absl::Time refine_start = absl::Now();
+  if (refine_config.enabled) {
+    ASSIGN_OR_RETURN(std::vector<int> top,
+                     steering::RankCandidates(geometry, config.margin_m, config.margin_relaxations,
+                                              std::min(refine_config.top_k, N)));
+    std::vector<refine::Pose> poses(top.size());
+    std::vector<std::vector<int>> named(top.size());
+    for (size_t j = 0; j < top.size(); ++j) {
+      const double* s = clamped.data_ptr<double>() + top[j] * clamped.size(1);
+      std::copy(s, s + hand::kPoseDim, poses[j].begin());
+      for (int slot = 0; slot < 8; ++slot) {
+        const int link = static_cast<int>(links[top[j]][slot].item<int64_t>());
+        // Occupied slots only (de-normalised occupancy > 0.5, steering.h), each link once.
+        if (s[hand::kPoseDim + 4 * slot + 3] > 0.5 && link < hand::kNumLinks &&
+            std::find(named[j].begin(), named[j].end(), link) == named[j].end()) {
+          named[j].push_back(link);
+        }
+      }
+    }
+    const refine::RefineScene scene{&object_tree, &object_normals, &forbidden_tree,
+                                    config.margin_m};
+    ASSIGN_OR_RETURN(std::vector<refine::RefinedGrasp> refined,
+                     refine::RefineGrasps(scene, poses, named, refine_config));
+    std::vector<steering::ParticleGeometry> refined_geometry(top.size());
+    for (size_t j = 0; j < top.size(); ++j) {
+      refined_geometry[j] = SelectionGeometry(forbidden_tree, object_tree, refined[j].pose.data());
+      refined_geometry[j].executable =
+          refined[j].after.max_penetration_m <= refine_config.penetration_tolerance_m;
+      double* s = clamped.data_ptr<double>() + top[j] * clamped.size(1);
+      std::copy(refined[j].pose.begin(), refined[j].pose.end(), s);
+      geometry[top[j]] = refined_geometry[j];
+    }
+    ASSIGN_OR_RETURN(steering::Selection pick,
+                     steering::SelectBest(refined_geometry, config.margin_m,
+                                          config.margin_relaxations));
+    ASSIGN_OR_RETURN(std::vector<int> order,
+                     steering::RankCandidates(refined_geometry, config.margin_m,
+                                              config.margin_relaxations,
+                                              static_cast<int>(top.size())));
+    for (int j : order) candidate_order.push_back(top[j]);
+    selected = top[pick.index];
+    selection_margin_m = pick.margin_used_m;
+    for (size_t j = 0; j < top.size(); ++j) report_of[top[j]] = std::move(refined[j]);
+  }
+  const double refine_s = absl::ToDoubleSeconds(absl::Now() - refine_start);
+  at::Tensor states = clamped.to(torch::kFloat).contiguous();
+  at::Tensor unrefined = result.states_denormalised.to(torch::kDouble).contiguous();
   for (int k = 0; k < N; ++k) {
     const float* s = states.data_ptr<float>() + k * states.size(1);
     v1::Particle* particle = response->add_particles();
@@ -258,11 +366,25 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
       contact->set_link_name(std::string(hand::LinkName(link)));
     }
     particle->set_max_potential(result.phi_max[k]);
-    const auto& g = diag.final_geometry[k];
+    const auto& g = geometry[k];
     particle->set_clearance_m(std::isfinite(g.clearance_m) ? g.clearance_m : 1e9f);
     particle->set_object_distance_m(std::isfinite(g.object_distance_m) ? g.object_distance_m : 1e9f);
+    if (report_of[k].has_value()) {
+      const refine::RefinedGrasp& r = *report_of[k];
+      v1::RefinementReport* report = particle->mutable_refinement();
+      report->set_accepted(r.accepted);
+      report->set_rejected_reason(r.rejected_reason);
+      MeasuresToProto(r.before, report->mutable_before());
+      MeasuresToProto(r.after, report->mutable_after());
+      report->set_steps(r.steps_run);
+      double* u = unrefined.data_ptr<double>() + k * unrefined.size(1);
+      hand::ShadowHandModel::ClampJointsInPlace(u);
+      std::array<float, hand::kPoseDim> pose_f;
+      std::copy(u, u + hand::kPoseDim, pose_f.begin());
+      convert::PoseToProto(pose_f.data(), report->mutable_unrefined_pose());
+    }
   }
-  response->set_selected(result.selected);
+  response->set_selected(selected);
   response->set_model(model_name_);
 
   v1::SamplerDiagnostics* d = response->mutable_diagnostics();
@@ -277,9 +399,9 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
   if (!diag.phi.empty()) {
     for (float p : diag.phi.back()) d->add_potential(p);
   }
-  d->set_selection_margin_m(std::isfinite(result.selection.margin_used_m)
-                                ? result.selection.margin_used_m
-                                : 0.f);
+  d->set_selection_margin_m(std::isfinite(selection_margin_m) ? selection_margin_m : 0.f);
+  d->set_refined(refine_config.enabled);
+  for (int k : candidate_order) d->add_candidate_order(k);
   d->set_seed(config.seed);
   d->set_forward_passes(diag.model_calls);
   d->set_prompt_b_rows(static_cast<int>(diag.model_rows_b));
@@ -290,6 +412,7 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
   t->set_distance_s(diag.timings.distances_s);
   t->set_resample_s(diag.timings.resampling_s);
   t->set_selection_s(diag.timings.selection_s);
+  t->set_refine_s(refine_s);
   t->set_total_s(absl::ToDoubleSeconds(absl::Now() - start));
   return absl::OkStatus();
 }

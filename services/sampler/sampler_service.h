@@ -1,8 +1,10 @@
 #pragma once
 // SamplerService: negrasp.v1.GraspSampler.Sample — Algorithm 1 (common/steering) over the
 // shipped DiT (common/model), with forward kinematics of the ShadowHand (common/hand) for the
-// final selection. Each request runs its forwards in its own thread; with BatcherOptions::enabled
-// the particles of concurrent requests share forward passes instead (velocity_batcher.h).
+// final selection, then test-time refinement of the top candidates (common/refine) and the same
+// selection among them. Each request runs its forwards in its own thread; with
+// BatcherOptions::enabled the particles of concurrent requests share forward passes instead
+// (velocity_batcher.h).
 //
 // Limits (explicit, tested): points <= kMaxPoints, prompts <= kMaxPromptChars, N <= 256,
 // S <= 200 (common/steering). The service stays NOT_SERVING until a model is set.
@@ -14,6 +16,7 @@
 #include <string>
 
 #include "absl/status/statusor.h"
+#include "common/refine/refine_config.h"
 #include "common/steering/steering_config.h"
 #include "proto/request_limits.h"
 #include "sampler.grpc.pb.h"
@@ -39,6 +42,10 @@ inline constexpr int kMaxPromptChars = v1::kMaxPromptChars;
 // The request's knobs over the paper defaults (fields at zero keep the default; see
 // proto/common.proto). InvalidArgument naming the field when out of range.
 absl::StatusOr<steering::SteeringConfig> SteeringConfigFromProto(const v1::SteeringConfig& proto);
+// The refinement knobs of a request (steering.refine; zero fields keep refine_config.h's
+// defaults; mode UNSPECIFIED refines every steering mode except SINGLE). InvalidArgument naming
+// the field.
+absl::StatusOr<refine::RefineConfig> RefineConfigFromProto(const v1::SteeringConfig& proto);
 
 class SamplerService final : public v1::GraspSampler::Service {
  public:

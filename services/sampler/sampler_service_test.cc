@@ -76,6 +76,18 @@ TEST_F(SamplerServiceTest, LimitsAreExplicitInvalidArguments) {
       {[](v1::SampleRequest* r) { r->add_forbidden_indices(1 << 20); }, "forbidden_indices"},
       {[](v1::SampleRequest* r) { r->mutable_points()->set_xyz(7, std::nanf("")); },
        "points.xyz[7]: not finite"},
+      {[](v1::SampleRequest* r) { r->mutable_steering()->mutable_refine()->set_top_k(65); },
+       "steering.refine.top_k"},
+      {[](v1::SampleRequest* r) { r->mutable_steering()->mutable_refine()->set_steps(-1); },
+       "steering.refine.steps"},
+      {[](v1::SampleRequest* r) {
+         r->mutable_steering()->mutable_refine()->set_penetration_tolerance_m(2.f);
+       }, "steering.refine.penetration_tolerance_m"},
+      {[](v1::SampleRequest* r) { r->mutable_points()->mutable_normals()->Resize(6, 0.f); },
+       "points.normals: length 6"},
+      {[](v1::SampleRequest* r) {
+         for (int k = 0; k < 3; ++k) r->mutable_points()->set_normals(3 + k, 0.f);
+       }, "points.normals[1]"},
       {[](v1::SampleRequest* r) {
          r->mutable_steering()->set_window_set(true);
          r->mutable_steering()->set_window_lo(0);
@@ -120,6 +132,57 @@ TEST_F(SamplerServiceTest, ResponseCarriesParticlesAndDiagnostics) {
   }
 }
 
+TEST_F(SamplerServiceTest, RefinesTheTopCandidatesAndReportsBeforeAndAfter) {
+  v1::SampleRequest request = Request("mug", 3, 5);
+  request.mutable_steering()->mutable_refine()->set_top_k(3);
+  v1::SampleResponse refined;
+  ASSERT_TRUE(service_->Run(request, nullptr, &refined).ok());
+  const auto& d = refined.diagnostics();
+  EXPECT_TRUE(d.refined());
+  ASSERT_EQ(d.candidate_order_size(), 3);
+  EXPECT_EQ(d.candidate_order(0), refined.selected());
+  EXPECT_GT(d.timings().refine_s(), 0);
+  int reports = 0;
+  for (const auto& p : refined.particles()) {
+    if (!p.has_refinement()) continue;
+    ++reports;
+    const v1::RefinementReport& r = p.refinement();
+    EXPECT_GE(r.before().max_penetration_mm(), 0);
+    EXPECT_EQ(r.unrefined_pose().joints_size(), 22);
+    if (r.accepted()) {
+      EXPECT_LE(r.after().max_penetration_mm(), r.before().max_penetration_mm() + 0.01f);
+      // Never closer to F than before, distances beyond the 10 mm margin counted as the margin.
+      EXPECT_GE(std::min(r.after().forbidden_distance_mm(), 10.f),
+                std::min(r.before().forbidden_distance_mm(), 10.f) - 1e-3f);
+    } else {
+      EXPECT_FALSE(r.rejected_reason().empty());
+    }
+  }
+  EXPECT_EQ(reports, 3);
+  // Off: no reports, no order, and the unrefined particles.
+  request.mutable_steering()->mutable_refine()->set_mode(v1::REFINE_MODE_OFF);
+  v1::SampleResponse plain;
+  ASSERT_TRUE(service_->Run(request, nullptr, &plain).ok());
+  EXPECT_FALSE(plain.diagnostics().refined());
+  EXPECT_EQ(plain.diagnostics().candidate_order_size(), 0);
+  for (const auto& p : plain.particles()) EXPECT_FALSE(p.has_refinement());
+  // The same seed samples the same particles: a refined particle's unrefined pose is the plain
+  // run's pose.
+  for (int k = 0; k < refined.particles_size(); ++k) {
+    if (!refined.particles(k).has_refinement()) continue;
+    const auto& before = refined.particles(k).refinement().unrefined_pose();
+    for (int j = 0; j < 22; ++j) {
+      EXPECT_NEAR(before.joints(j), plain.particles(k).pose().joints(j), 1e-5);
+    }
+  }
+  // Single: off unless asked for.
+  request.mutable_steering()->set_mode(v1::STEERING_MODE_SINGLE);
+  request.mutable_steering()->mutable_refine()->set_mode(v1::REFINE_MODE_UNSPECIFIED);
+  v1::SampleResponse single;
+  ASSERT_TRUE(service_->Run(request, nullptr, &single).ok());
+  EXPECT_FALSE(single.diagnostics().refined());
+}
+
 TEST_F(SamplerServiceTest, SeededRequestIsReproducibleAloneAndUnderConcurrency) {
   const v1::SampleRequest request = Request("mug", 3, 11);
   v1::SampleResponse alone, again;
@@ -141,11 +204,17 @@ TEST_F(SamplerServiceTest, SeededRequestIsReproducibleAloneAndUnderConcurrency) 
   }
   ASSERT_TRUE(service_->Run(request, nullptr, &concurrent).ok());
   for (auto& t : others) t.join();
-  EXPECT_EQ(concurrent.selected(), alone.selected());
   ASSERT_EQ(concurrent.particles_size(), alone.particles_size());
+  // Batched forwards differ from solo ones by a few ulps; the sampled particles agree to float
+  // precision. Refinement is not continuous in its input (a nearest object point or an active
+  // hinge can switch), so the refined particles are compared before refinement.
   for (int k = 0; k < alone.particles_size(); ++k) {
-    const auto& a = alone.particles(k).pose();
-    const auto& b = concurrent.particles(k).pose();
+    const bool refined = alone.particles(k).has_refinement();
+    ASSERT_EQ(concurrent.particles(k).has_refinement(), refined);
+    const auto& a = refined ? alone.particles(k).refinement().unrefined_pose()
+                            : alone.particles(k).pose();
+    const auto& b = refined ? concurrent.particles(k).refinement().unrefined_pose()
+                            : concurrent.particles(k).pose();
     for (int j = 0; j < 22; ++j) EXPECT_NEAR(a.joints(j), b.joints(j), 1e-5) << k << "/" << j;
     for (int j = 0; j < 3; ++j) EXPECT_NEAR(a.translation(j), b.translation(j), 1e-6);
   }

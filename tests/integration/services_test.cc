@@ -103,6 +103,12 @@ TEST_F(ServicesTest, BadInputGetsInvalidArgumentNamingTheField) {
        }, "object.points.xyz"},
       {"no category", [](v1::GraspRequest* r) { r->mutable_object()->set_category(""); },
        "object.category"},
+      {"physics-checked without physics",
+       [](v1::GraspRequest* r) { r->set_physics_checked_selection(true); },
+       "physics_checked_selection: needs validate"},
+      {"refine top_k", [](v1::GraspRequest* r) {
+         r->mutable_steering()->mutable_refine()->set_top_k(1000);
+       }, "steering.refine.top_k"},
   };
   for (const Case& c : cases) {
     v1::GraspRequest request = MugRequest();
@@ -176,6 +182,41 @@ TEST_F(ServicesTest, GraspRunsEveryStageAndReportsIt) {
   EXPECT_THAT(stages, ::testing::ElementsAre("parse:OK", "ground:OK", "sample:OK", "validate:OK"));
   EXPECT_EQ(response.physics().state(), "validated");
   EXPECT_GT(response.sample().diagnostics().unique_particles_size(), 0);
+}
+
+TEST_F(ServicesTest, PhysicsCheckedSelectionValidatesRefinedCandidatesInOrder) {
+  ASSERT_NO_FATAL_FAILURE(StartAll());
+  grpc::ClientContext ctx;
+  SetDeadline(&ctx, std::chrono::seconds(180));
+  v1::GraspRequest request = MugRequest();
+  request.set_validate(true);
+  request.set_physics_checked_selection(true);
+  request.set_return_all_particles(true);
+  request.mutable_steering()->mutable_refine()->set_top_k(3);
+  v1::GraspResponse response;
+  grpc::Status s = stub_->Grasp(&ctx, request, &response);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  const auto& order = response.sample().diagnostics().candidate_order();
+  ASSERT_EQ(order.size(), 3);
+  const int tried = response.physics_candidates_tried();
+  EXPECT_GE(tried, 1);
+  EXPECT_LE(tried, 3);
+  int validations = 0;
+  for (const auto& st : response.stages()) validations += st.stage() == "validate";
+  EXPECT_EQ(validations, tried);
+  EXPECT_EQ(response.physics().state(), "validated");
+  // The returned grasp is the tried-th candidate when it is stable; otherwise every candidate
+  // was tried and the sampler's choice stands.
+  const int chosen = response.sample().selected();
+  if (response.physics().result().stable()) {
+    EXPECT_EQ(chosen, order[tried - 1]);
+  } else {
+    EXPECT_EQ(tried, 3);
+    EXPECT_EQ(chosen, order[0]);
+  }
+  for (int j = 0; j < 22; ++j) {
+    EXPECT_EQ(response.pose().joints(j), response.sample().particles(chosen).pose().joints(j));
+  }
 }
 
 TEST_F(ServicesTest, ShortDeadlinePropagatesAsDeadlineExceeded) {

@@ -48,6 +48,12 @@ absl::StatusOr<v1::ObjectModel> ObjectForCase(const dataset::Dataset& data, cons
   for (const auto& p : object.points) {
     for (float x : p) out.mutable_points()->add_xyz(x);
   }
+  // The outward normals let the sampler's refinement tell inside from outside.
+  if (object.normals.size() == object.points.size()) {
+    for (const auto& n : object.normals) {
+      for (float x : n) out.mutable_points()->add_normals(x);
+    }
+  }
   // "mug_0007" -> instance 7 of the dataset's seed; keep the mesh only if it is the same object.
   const size_t underscore = object.id.rfind('_');
   int index = -1;
@@ -83,13 +89,18 @@ Prediction FromResponse(int case_id, const v1::GraspResponse& response, int code
   p.no_region = response.no_region();
   p.parsed_forbidden = response.parse().forbidden_part();
   p.forbidden_points = response.forbidden_points();
-  if (response.physics().state() == "validated") p.stable = response.physics().result().stable();
+  if (response.physics().state() == "validated") {
+    p.stable = response.physics().result().stable();
+    p.physics_penetration_m = response.physics().result().max_penetration_m();
+  }
+  p.physics_tries = response.physics_candidates_tried();
   for (const auto& st : response.stages()) {
     if (st.stage() == "sample") p.sample_s = st.duration_s();
   }
   const auto& d = response.sample().diagnostics();
   p.unique_particles.assign(d.unique_particles().begin(), d.unique_particles().end());
   p.firing_rate.assign(d.guidance_firing_rate().begin(), d.guidance_firing_rate().end());
+  p.refine_s = d.timings().refine_s();
   return p;
 }
 
@@ -103,7 +114,10 @@ absl::Status WritePredictions(const std::string& path, const std::vector<Predict
                         {"forbidden_points", p.forbidden_points}, {"stable", p.stable},
                         {"latency_s", p.latency_s},    {"sample_s", p.sample_s},
                         {"unique_particles", p.unique_particles},
-                        {"firing_rate", p.firing_rate}};
+                        {"firing_rate", p.firing_rate},
+                        {"physics_penetration_m", p.physics_penetration_m},
+                        {"physics_tries", p.physics_tries},
+                        {"refine_s", p.refine_s}};
     out << j.dump() << "\n";
   }
   return absl::OkStatus();
@@ -135,6 +149,9 @@ absl::StatusOr<std::vector<Prediction>> ReadPredictions(const std::string& path)
     p.sample_s = j.value("sample_s", 0.0);
     p.unique_particles = j.value("unique_particles", std::vector<int>{});
     p.firing_rate = j.value("firing_rate", std::vector<float>{});
+    p.physics_penetration_m = j.value("physics_penetration_m", -1.0f);
+    p.physics_tries = j.value("physics_tries", 0);
+    p.refine_s = j.value("refine_s", 0.0);
     if (p.code == 0 && p.pose.size() != 28) {
       return absl::DataLossError(absl::StrCat(path, ":", line_no, ": pose has ", p.pose.size(),
                                               " values, expected 28"));

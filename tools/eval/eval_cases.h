@@ -45,6 +45,11 @@ struct Prediction {
   double sample_s = 0;
   std::vector<int> unique_particles;
   std::vector<float> firing_rate;
+  // Physics: FCL penetration of the returned grasp into the mesh (m; -1 when not validated) and
+  // the validations run (physics-checked selection may try several candidates).
+  float physics_penetration_m = -1.f;
+  int physics_tries = 0;
+  double refine_s = 0;  // sampler's test-time refinement
 };
 
 absl::Status WritePredictions(const std::string& path, const std::vector<Prediction>& rows);

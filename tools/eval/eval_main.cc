@@ -31,6 +31,7 @@
 #include "common/hand/hand_object.h"
 #include "common/hand/shadow_hand.h"
 #include "common/metrics/metrics.h"
+#include "common/physics/protocol.h"
 #include "common/rpc/client.h"
 #include "gateway.grpc.pb.h"
 #include "nlohmann/json.hpp"
@@ -40,7 +41,12 @@
 ABSL_FLAG(std::string, dataset, "data/small", "Dataset directory (negrasp-gen-dataset output)");
 ABSL_FLAG(std::string, target, "127.0.0.1:7000", "Gateway address");
 ABSL_FLAG(std::string, out, "out/eval", "Output directory");
-ABSL_FLAG(std::string, methods, "single,bon,cfg,smc,full", "Methods to run or score");
+ABSL_FLAG(std::string, methods, "single,bon,cfg,smc,full,full@refine=off",
+          "Methods to run or score: a mode, optionally @knob=value;... with knobs N, S, w, eta, "
+          "lambda, R (steps joined by +), refine (on|off), refine_steps, refine_k");
+ABSL_FLAG(bool, physics_checked_selection, false,
+          "Ask the gateway to validate the refined candidates in order and return the first "
+          "stable one (needs --validate)");
 ABSL_FLAG(bool, sweeps, false, "Add the sweeps of N, w, eta and R to --methods");
 ABSL_FLAG(int, limit, 0, "Evaluate at most this many cases, evenly spread (0 = all)");
 ABSL_FLAG(int, concurrency, 4, "Requests in flight");
@@ -88,12 +94,21 @@ absl::StatusOr<v1::SteeringConfig> MethodConfig(const std::string& method) {
         }
         continue;
       }
+      if (p[0] == "refine") {
+        if (p[1] != "on" && p[1] != "off") {
+          return absl::InvalidArgumentError(absl::StrCat("refine must be on or off in ", method));
+        }
+        c.mutable_refine()->set_mode(p[1] == "on" ? v1::REFINE_MODE_ON : v1::REFINE_MODE_OFF);
+        continue;
+      }
       if (!absl::SimpleAtod(p[1], &v)) return absl::InvalidArgumentError(method);
       if (p[0] == "N") c.set_num_particles(static_cast<int>(v));
       else if (p[0] == "S") c.set_num_steps(static_cast<int>(v));
       else if (p[0] == "w") { c.set_guidance_weight(v); c.set_guidance_weight_set(true); }
       else if (p[0] == "eta") { c.set_churn_eta(v); c.set_churn_eta_set(true); }
       else if (p[0] == "lambda") c.set_lambda(v);
+      else if (p[0] == "refine_steps") c.mutable_refine()->set_steps(static_cast<int>(v));
+      else if (p[0] == "refine_k") c.mutable_refine()->set_top_k(static_cast<int>(v));
       else return absl::InvalidArgumentError(absl::StrCat("unknown knob '", p[0], "'"));
     }
   }
@@ -146,6 +161,7 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases) 
         *request.mutable_steering() = *config;
         request.mutable_steering()->set_seed(1 + c.id);
         request.set_validate(absl::GetFlag(FLAGS_validate));
+        request.set_physics_checked_selection(absl::GetFlag(FLAGS_physics_checked_selection));
         grpc::ClientContext ctx;
         ctx.set_deadline(std::chrono::system_clock::now() +
                          std::chrono::milliseconds(
@@ -184,7 +200,18 @@ struct MethodScores {
   metrics::Aggregate aggregate;
   double diversity_translation_cm = 0, diversity_rotation_deg = 0, diversity_joints_deg = 0;
   double mean_sample_s = 0;
+  // Physics (FCL against the mesh) of the returned grasps that were validated, metres.
+  std::vector<float> physics_penetration_m;
+  double mean_refine_s = 0, mean_physics_tries = 0;
 };
+
+// The q-quantile (0..1) of values by the nearest rank; NaN when empty.
+double Quantile(std::vector<float> values, double q) {
+  if (values.empty()) return std::nan("");
+  std::sort(values.begin(), values.end());
+  const size_t rank = static_cast<size_t>(std::ceil(q * values.size()));
+  return values[std::clamp<size_t>(rank, 1, values.size()) - 1];
+}
 
 int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases) {
   const fs::path out = absl::GetFlag(FLAGS_out);
@@ -247,6 +274,13 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
       score.penetration_m = static_cast<float>(hand::MaxObjectPointDepthInHand(tree->second, pose.data()));
       ms.cases.push_back({c.cell(), score});
       sample_sum += p.sample_s;
+      if (p.physics_penetration_m >= 0) ms.physics_penetration_m.push_back(p.physics_penetration_m);
+      ms.mean_refine_s += p.refine_s;
+      ms.mean_physics_tries += p.physics_tries;
+    }
+    if (!shared.empty()) {
+      ms.mean_refine_s /= shared.size();
+      ms.mean_physics_tries /= shared.size();
     }
     ms.aggregate = metrics::AggregateScores(ms.cases);
     ms.mean_sample_s = shared.empty() ? 0 : sample_sum / shared.size();
@@ -298,6 +332,14 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
                        {"rotation_deg", ms.diversity_rotation_deg},
                        {"joints_deg", ms.diversity_joints_deg}};
     jm["mean_sample_s"] = ms.mean_sample_s;
+    jm["mean_refine_s"] = ms.mean_refine_s;
+    jm["mean_physics_tries"] = ms.mean_physics_tries;
+    jm["physics_validated"] = ms.physics_penetration_m.size();
+    if (!ms.physics_penetration_m.empty()) {
+      jm["physics_penetration_mm"] = {
+          {"median", 1000 * Quantile(ms.physics_penetration_m, 0.5)},
+          {"p90", 1000 * Quantile(ms.physics_penetration_m, 0.9)}};
+    }
     results["methods"][m] = jm;
   }
   const std::string baseline = absl::GetFlag(FLAGS_baseline);
@@ -379,6 +421,24 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
                           pct(a[static_cast<int>(Metric::kContact)]),
                           pct(a[static_cast<int>(Metric::kStable)]), ms.diversity_translation_cm,
                           ms.diversity_rotation_deg, ms.diversity_joints_deg, ms.mean_sample_s);
+  }
+  md += absl::StrFormat(
+      "\n## Executability (physics: FCL against the mesh, limit %.0f mm; micro)\n\n"
+      "| Method | validated | penetration median / p90 (mm) | under the limit (%%) | Stable (%%) | "
+      "validations per request | refinement time (s, mean) |\n|---|---|---|---|---|---|---|\n",
+      1000 * physics::kPenetrationThreshold_m);
+  for (const auto& m : methods) {
+    const auto& ms = scores[m];
+    const auto& pen = ms.physics_penetration_m;
+    const double under =
+        pen.empty() ? std::nan("")
+                    : static_cast<double>(std::count_if(pen.begin(), pen.end(), [](float v) {
+                        return v < physics::kPenetrationThreshold_m;
+                      })) / pen.size();
+    md += absl::StrFormat("| %s | %d | %.1f / %.1f | %s | %s | %.2f | %.3f |\n", m, pen.size(),
+                          1000 * Quantile(pen, 0.5), 1000 * Quantile(pen, 0.9), pct(under),
+                          pct(ms.aggregate.micro[static_cast<int>(Metric::kStable)]),
+                          ms.mean_physics_tries, ms.mean_refine_s);
   }
   md += "\n## Micro averages\n\n" + header;
   for (const auto& m : methods) {

@@ -1,0 +1,429 @@
+#include "common/refine/refine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "absl/strings/str_cat.h"
+#include "common/hand/hand_object.h"
+#include "common/metrics/metrics.h"
+
+namespace negrasp::refine {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+// Clearances equal up to float rounding of the two distance paths (double here,
+// float k-d tree).
+constexpr double kClearanceSlack_m = 1e-6;
+// Measured penetration may rise by this much (m) without counting as worse
+// (float noise).
+constexpr float kPenetrationSlack_m = 1e-5f;
+// Below this length (m) a direction is undefined; the gradient term is skipped.
+constexpr double kTinyLength_m = 1e-12;
+// Adam (Kingma and Ba): the paper's defaults.
+constexpr double kAdamBeta1 = 0.9, kAdamBeta2 = 0.999, kAdamEpsilon = 1e-8;
+
+using Vec3 = Eigen::Vector3d;
+
+// Finger of a link for E_spen: 0 palm, 1 first, 2 middle, 3 ring, 4 little, 5
+// thumb.
+int FingerOfLink(int link) {
+  if (link == hand::kPalm) return 0;
+  if (link <= hand::kFfDistal) return 1;
+  if (link <= hand::kMfDistal) return 2;
+  if (link <= hand::kRfDistal) return 3;
+  if (link <= hand::kLfDistal) return 4;
+  return 5;
+}
+
+// E_spen keypoints: the ends and middle of every finger capsule, with its
+// radius, and the pairs on different fingers.
+struct Keypoints {
+  std::vector<int> link;
+  std::vector<Vec3> local;
+  std::vector<double> radius;
+  std::vector<std::pair<int, int>> pairs;
+};
+
+const Keypoints& FingerKeypoints() {
+  static const Keypoints* k = [] {
+    auto* out = new Keypoints;
+    std::vector<int> finger;
+    for (const hand::CollisionShape& s : hand::ShadowHandModel::Default().CollisionShapes()) {
+      if (s.type != hand::CollisionShape::Type::kCapsule) continue;
+      for (double z : {0.0, 0.5 * s.length_m, s.length_m}) {
+        out->link.push_back(s.link);
+        out->local.emplace_back(0, 0, z);
+        out->radius.push_back(s.radius_m);
+        finger.push_back(FingerOfLink(s.link));
+      }
+    }
+    for (size_t i = 0; i < finger.size(); ++i) {
+      for (size_t j = i + 1; j < finger.size(); ++j) {
+        if (finger[i] != finger[j])
+          out->pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
+      }
+    }
+    return out;
+  }();
+  return *k;
+}
+
+// Signed distance (m) of a point in a shape's link frame to the shape, and its
+// gradient.
+double ShapeDistance(const hand::CollisionShape& s, const Vec3& p, Vec3* gradient) {
+  if (s.type == hand::CollisionShape::Type::kCapsule) {
+    const Vec3 v = p - Vec3(0, 0, std::clamp(p.z(), 0.0, s.length_m));
+    const double n = v.norm();
+    *gradient = n > kTinyLength_m ? Vec3(v / n) : Vec3::UnitX();
+    return n - s.radius_m;
+  }
+  const Vec3 offset = p - s.center_m;
+  const Vec3 sign = offset.unaryExpr([](double x) { return x < 0 ? -1.0 : 1.0; });
+  const Vec3 excess = offset.cwiseAbs() - s.half_extents_m;
+  const Vec3 outside = excess.cwiseMax(0.0);
+  const double out_norm = outside.norm();
+  if (out_norm > 0) {
+    *gradient = sign.cwiseProduct(outside) / out_norm;
+    return out_norm;
+  }
+  int axis = 0;
+  const double inside = excess.maxCoeff(&axis);
+  *gradient = Vec3::Zero();
+  (*gradient)[axis] = sign[axis];
+  return inside;
+}
+
+// Per candidate: the object points near each collision shape at the unrefined
+// pose, within the shape's reach grown by kObjectNeighbourhood_m (the most a
+// shape moves in one refinement).
+std::vector<std::vector<int>> ShapeNeighbourhoods(const geometry::PointKdTree& object,
+                                                  const Pose& pose) {
+  const hand::ShadowHandModel& model = hand::ShadowHandModel::Default();
+  const auto links = model.LinkTransformsEigen(pose.data());
+  std::vector<std::vector<int>> near;
+  for (const hand::CollisionShape& s : model.CollisionShapes()) {
+    const bool capsule = s.type == hand::CollisionShape::Type::kCapsule;
+    const Vec3 center = capsule ? Vec3(0, 0, 0.5 * s.length_m) : s.center_m;
+    const double radius = capsule ? 0.5 * s.length_m + s.radius_m : s.half_extents_m.norm();
+    const Eigen::Isometry3d to_link = links[s.link].inverse();
+    std::vector<int>& kept = near.emplace_back();
+    Vec3 unused;
+    for (int idx : object.WithinRadius((links[s.link] * center).cast<float>(),
+                                       static_cast<float>(radius) + kObjectNeighbourhood_m)) {
+      const Vec3 local = to_link * object.points()[idx].cast<double>();
+      if (ShapeDistance(s, local, &unused) <= kObjectNeighbourhood_m) kept.push_back(idx);
+    }
+  }
+  return near;
+}
+
+// The energy of refine.h at one pose, its gradient and the final-selection
+// clearance.
+struct Evaluation {
+  double energy = 0.0;
+  std::array<double, hand::kPoseDim> gradient{};
+  double clearance_m = std::numeric_limits<double>::infinity();
+};
+
+class Energy {
+ public:
+  Energy(const RefineScene& scene, const std::vector<int>& named_links,
+         std::vector<std::vector<int>> near)
+      : scene_(scene), near_(std::move(near)) {
+    named_.fill(false);
+    for (int l : named_links) named_[l] = true;
+    has_normals_ = scene.object_normals != nullptr && !scene.object_normals->empty();
+    has_forbidden_ = scene.forbidden != nullptr && !scene.forbidden->empty();
+  }
+
+  Evaluation operator()(const Pose& pose) const {
+    const hand::ShadowHandModel& model = hand::ShadowHandModel::Default();
+    const auto links = model.LinkTransformsEigen(pose.data());
+    Evaluation out;
+    std::array<Vec3, hand::kNumLinks> force, moment;
+    force.fill(Vec3::Zero());
+    moment.fill(Vec3::Zero());
+    // dE/dx = g at a point x attached to `link`.
+    auto push = [&](int link, const Vec3& x, const Vec3& g) {
+      force[link] += g;
+      moment[link] += x.cross(g);
+    };
+
+    // Hand surface points against the object (s_O) and against F (d_F).
+    const auto& local = model.surface_points_local();
+    const auto& point_links = model.surface_point_links();
+    std::array<double, hand::kNumLinks> link_s;
+    std::array<int, hand::kNumLinks> link_arg;
+    std::array<Vec3, hand::kNumLinks> link_dir;
+    link_s.fill(std::numeric_limits<double>::infinity());
+    link_arg.fill(-1);
+    std::vector<Vec3> points(local.size());
+    for (size_t i = 0; i < local.size(); ++i) {
+      const int l = point_links[i];
+      const Vec3 h = links[l] * local[i];
+      points[i] = h;
+      float unused = 0.f;
+      const int j = scene_.object->Nearest(h.cast<float>(), &unused);
+      const Vec3 offset = h - scene_.object->points()[j].cast<double>();
+      Vec3 ds_dh;  // gradient of s_O at h
+      double s = 0.0;
+      if (has_normals_) {
+        ds_dh = (*scene_.object_normals)[j].cast<double>();
+        s = offset.dot(ds_dh);
+      } else {
+        s = offset.norm();
+        ds_dh = s > kTinyLength_m ? Vec3(offset / s) : Vec3::Zero();
+      }
+      if (s < kClearanceTarget_m) {
+        out.energy += kPenetrationWeight * (kClearanceTarget_m - s);
+        push(l, h, -kPenetrationWeight * ds_dh);
+      }
+      if (named_[l] && s < link_s[l]) {
+        link_s[l] = s;
+        link_arg[l] = static_cast<int>(i);
+        link_dir[l] = ds_dh;
+      }
+      if (has_forbidden_) {
+        const int f = scene_.forbidden->Nearest(h.cast<float>(), &unused);
+        const Vec3 away = h - scene_.forbidden->points()[f].cast<double>();
+        const double d = away.norm();
+        out.clearance_m = std::min(out.clearance_m, d);
+        if (d < scene_.margin_m && d > kTinyLength_m) {
+          out.energy += kForbiddenBarrierWeight * (scene_.margin_m - d);
+          push(l, h, -kForbiddenBarrierWeight * away / d);
+        }
+      }
+    }
+    // Named links onto the surface: relu(d_l − a) at the link's point of least
+    // s_O.
+    for (int l = 0; l < hand::kNumLinks; ++l) {
+      if (link_arg[l] < 0 || link_s[l] <= kContactTarget_m) continue;
+      out.energy += kContactWeight * (link_s[l] - kContactTarget_m);
+      push(l, points[link_arg[l]], kContactWeight * link_dir[l]);
+    }
+
+    // Object points against the hand's shapes: relu(c − sd_hand(p)). Moving the
+    // shape by u changes sd by −∇sd·u, so the point pushes on the hand with
+    // dE/dx = w ∇sd (world frame).
+    const auto& shapes = model.CollisionShapes();
+    for (size_t k = 0; k < shapes.size(); ++k) {
+      const hand::CollisionShape& s = shapes[k];
+      const Eigen::Isometry3d to_link = links[s.link].inverse();
+      for (int idx : near_[k]) {
+        const Vec3 p = scene_.object->points()[idx].cast<double>();
+        Vec3 grad_local;
+        const double sd = ShapeDistance(s, to_link * p, &grad_local);
+        if (sd >= kClearanceTarget_m) continue;
+        out.energy += kPenetrationWeight * (kClearanceTarget_m - sd);
+        push(s.link, p, kPenetrationWeight * (links[s.link].linear() * grad_local));
+      }
+    }
+
+    // Fingers out of each other.
+    const Keypoints& keys = FingerKeypoints();
+    std::vector<Vec3> key_world(keys.link.size());
+    for (size_t i = 0; i < keys.link.size(); ++i)
+      key_world[i] = links[keys.link[i]] * keys.local[i];
+    for (const auto& [i, j] : keys.pairs) {
+      const Vec3 d = key_world[i] - key_world[j];
+      const double gap = d.norm();
+      const double reach = keys.radius[i] + keys.radius[j];
+      if (gap >= reach || gap < kTinyLength_m) continue;
+      out.energy += kSelfPenetrationWeight * (reach - gap);
+      push(keys.link[i], key_world[i], -kSelfPenetrationWeight * d / gap);
+      push(keys.link[j], key_world[j], kSelfPenetrationWeight * d / gap);
+    }
+
+    out.gradient = model.PoseGradientFromLinkWrenchesEigen(pose.data(), force, moment);
+    // E_joints (DexGraspNet): the limit violation, linear.
+    for (int j = 0; j < hand::kNumJoints; ++j) {
+      const double q = pose[hand::kJointOffset + j];
+      if (q > hand::JointUpper(j)) {
+        out.energy += kJointLimitWeight * (q - hand::JointUpper(j));
+        out.gradient[hand::kJointOffset + j] += kJointLimitWeight;
+      } else if (q < hand::JointLower(j)) {
+        out.energy += kJointLimitWeight * (hand::JointLower(j) - q);
+        out.gradient[hand::kJointOffset + j] -= kJointLimitWeight;
+      }
+    }
+    return out;
+  }
+
+ private:
+  const RefineScene& scene_;
+  std::vector<std::vector<int>> near_;
+  std::array<bool, hand::kNumLinks> named_;
+  bool has_normals_ = false;
+  bool has_forbidden_ = false;
+};
+
+// Adam's step size per pose value: translation, rotation, joints
+// (refine_config.h).
+double StepSize(int i) {
+  if (i < hand::kRotationOffset) return kTranslationStep_m;
+  if (i < hand::kJointOffset) return kRotationStep_rad;
+  return kJointStep_rad;
+}
+
+absl::Status Invalid(const std::string& what) {
+  return absl::InvalidArgumentError(absl::StrCat("refine: ", what));
+}
+
+absl::Status ValidateInputs(const RefineScene& scene, const std::vector<Pose>& poses,
+                            const std::vector<std::vector<int>>& named_links,
+                            const RefineConfig& config) {
+  if (absl::Status s = ValidateRefineConfig(config); !s.ok()) return s;
+  if (poses.empty()) return Invalid("no candidates");
+  if (static_cast<int>(poses.size()) > kMaxTopK) {
+    return Invalid(absl::StrCat(poses.size(), " candidates exceed the limit of ", kMaxTopK));
+  }
+  if (named_links.size() != poses.size()) {
+    return Invalid(
+        absl::StrCat(named_links.size(), " contact-link lists for ", poses.size(), " candidates"));
+  }
+  if (scene.object == nullptr || scene.object->empty()) return Invalid("empty object");
+  if (scene.object_normals != nullptr && !scene.object_normals->empty()) {
+    if (scene.object_normals->size() != scene.object->size()) {
+      return Invalid(absl::StrCat(scene.object_normals->size(), " normals for ",
+                                  scene.object->size(), " object points"));
+    }
+    for (size_t i = 0; i < scene.object_normals->size(); ++i) {
+      const Eigen::Vector3f& n = (*scene.object_normals)[i];
+      if (!n.allFinite() || std::abs(n.norm() - 1.f) > 1e-3f) {
+        return Invalid(absl::StrCat("normal ", i, " is not a finite unit vector"));
+      }
+    }
+  }
+  if (!std::isfinite(scene.margin_m) || scene.margin_m < 0.f) {
+    return Invalid(absl::StrCat("margin_m must be finite and >= 0, got ", scene.margin_m));
+  }
+  for (size_t k = 0; k < poses.size(); ++k) {
+    for (int i = 0; i < hand::kPoseDim; ++i) {
+      if (!std::isfinite(poses[k][i])) {
+        return Invalid(absl::StrCat("candidate ", k, ": pose[", i, "] is not finite"));
+      }
+    }
+    for (int link : named_links[k]) {
+      if (link < 0 || link >= hand::kNumLinks) {
+        return Invalid(
+            absl::StrCat("candidate ", k, ": link ", link, " outside [0, ", hand::kNumLinks, ")"));
+      }
+    }
+  }
+  return absl::OkStatus();
+}
+
+// C(x) = min(clearance, m) of refine.h.
+double SaturatedClearance(double clearance_m, float margin_m) {
+  return std::min(clearance_m, static_cast<double>(margin_m));
+}
+
+// One candidate: Adam on the 28 pose values, keeping the admissible iterate of
+// lowest energy.
+RefinedGrasp RefineOne(const RefineScene& scene, const Pose& start, const std::vector<int>& named,
+                       const RefineConfig& config) {
+  const Energy energy(scene, named, ShapeNeighbourhoods(*scene.object, start));
+  RefinedGrasp r;
+  Pose x = start, best = start;
+  std::array<double, hand::kPoseDim> m{}, v{};
+  double best_energy = 0.0, start_clearance = 0.0;
+  int best_step = 0;
+  for (int step = 0; step <= config.steps; ++step) {
+    const Evaluation e = energy(x);
+    r.steps_run = step;
+    const double c = SaturatedClearance(e.clearance_m, scene.margin_m);
+    if (step == 0) {
+      r.energy_before = best_energy = e.energy;
+      start_clearance = c;
+    } else if (c >= start_clearance - kClearanceSlack_m && e.energy < best_energy) {
+      best_energy = e.energy;
+      best = x;
+      best_step = step;
+    }
+    if (e.energy == 0.0 || step == config.steps) break;
+    const double bias1 = 1.0 - std::pow(kAdamBeta1, step + 1);
+    const double bias2 = 1.0 - std::pow(kAdamBeta2, step + 1);
+    for (int i = 0; i < hand::kPoseDim; ++i) {
+      m[i] = kAdamBeta1 * m[i] + (1 - kAdamBeta1) * e.gradient[i];
+      v[i] = kAdamBeta2 * v[i] + (1 - kAdamBeta2) * e.gradient[i] * e.gradient[i];
+      x[i] -= StepSize(i) * (m[i] / bias1) / (std::sqrt(v[i] / bias2) + kAdamEpsilon);
+    }
+  }
+
+  r.before = MeasureGrasp(scene, start);
+  r.pose = start;
+  r.after = r.before;
+  r.energy_after = r.energy_before;
+  if (best_step == 0) {
+    r.rejected_reason =
+        r.energy_before == 0.0 ? "nothing to refine" : "no admissible step lowered the energy";
+    return r;
+  }
+  hand::ShadowHandModel::ClampJointsInPlace(best.data());
+  const GraspMeasures after = MeasureGrasp(scene, best);
+  if (SaturatedClearance(after.forbidden_clearance_m, scene.margin_m) <
+      SaturatedClearance(r.before.forbidden_clearance_m, scene.margin_m) - kClearanceSlack_m) {
+    r.rejected_reason = "closer to the forbidden region";
+    return r;
+  }
+  if (after.max_penetration_m > r.before.max_penetration_m + kPenetrationSlack_m) {
+    r.rejected_reason = "deeper penetration";
+    return r;
+  }
+  r.accepted = true;
+  r.pose = best;
+  r.after = after;
+  r.energy_after = best_energy;
+  return r;
+}
+
+}  // namespace
+
+float ForbiddenClearance(const geometry::PointKdTree& forbidden, const double* pose28) {
+  if (forbidden.empty()) return kInf;
+  const hand::SurfacePointDistances d = hand::SurfacePointDistancesToCloud(forbidden, pose28);
+  float clearance = kInf;
+  for (float v : d.distance_m) clearance = std::min(clearance, v);
+  return clearance;
+}
+
+GraspMeasures MeasureGrasp(const RefineScene& scene, const Pose& pose) {
+  GraspMeasures m;
+  double depth = hand::MaxObjectPointDepthInHand(*scene.object, pose.data());
+  if (scene.object_normals != nullptr && !scene.object_normals->empty()) {
+    const hand::SurfacePointDistances d =
+        hand::SurfacePointDistancesToCloud(*scene.object, pose.data());
+    const std::vector<Vec3> points =
+        hand::ShadowHandModel::Default().SurfacePointsEigen(pose.data());
+    for (size_t i = 0; i < points.size(); ++i) {
+      const int j = d.nearest_point[i];
+      if (j < 0) continue;
+      const Vec3 n = (*scene.object_normals)[j].cast<double>();
+      depth = std::max(depth, -(points[i] - scene.object->points()[j].cast<double>()).dot(n));
+    }
+  }
+  m.max_penetration_m = static_cast<float>(depth);
+  m.forbidden_clearance_m =
+      scene.forbidden == nullptr ? kInf : ForbiddenClearance(*scene.forbidden, pose.data());
+  m.contact_links =
+      hand::LinkContactsWithCloud(*scene.object, pose.data(), metrics::kContactThresholdM)
+          .num_links_in_contact;
+  return m;
+}
+
+absl::StatusOr<std::vector<RefinedGrasp>> RefineGrasps(
+    const RefineScene& scene, const std::vector<Pose>& poses,
+    const std::vector<std::vector<int>>& named_links, const RefineConfig& config) {
+  if (absl::Status s = ValidateInputs(scene, poses, named_links, config); !s.ok()) return s;
+  std::vector<RefinedGrasp> out;
+  out.reserve(poses.size());
+  for (size_t k = 0; k < poses.size(); ++k) {
+    Pose start = poses[k];
+    hand::ShadowHandModel::ClampJointsInPlace(start.data());
+    out.push_back(RefineOne(scene, start, named_links[k], config));
+  }
+  return out;
+}
+
+}  // namespace negrasp::refine

@@ -1,0 +1,27 @@
+#include "common/refine/refine_config.h"
+
+#include <cmath>
+
+#include "absl/strings/str_cat.h"
+
+namespace negrasp::refine {
+
+absl::Status ValidateRefineConfig(const RefineConfig& c) {
+  if (c.steps < 1 || c.steps > kMaxSteps) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("refine.steps: must be in [1, ", kMaxSteps, "], got ", c.steps));
+  }
+  if (c.top_k < 1 || c.top_k > kMaxTopK) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("refine.top_k: must be in [1, ", kMaxTopK, "], got ", c.top_k));
+  }
+  if (!std::isfinite(c.penetration_tolerance_m) || c.penetration_tolerance_m <= 0.f ||
+      c.penetration_tolerance_m > kMaxPenetrationTolerance_m) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("refine.penetration_tolerance_m: must be in (0, ", kMaxPenetrationTolerance_m,
+                     "] m, got ", c.penetration_tolerance_m));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace negrasp::refine
