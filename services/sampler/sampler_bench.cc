@@ -90,6 +90,19 @@ v1::SampleRequest MugRequest(v1::SteeringMode mode, uint64_t seed) {
   return r;
 }
 
+// Seconds for one request; a failed request ends the benchmark.
+double TimedRun(sampler::SamplerService& service, const v1::SampleRequest& request,
+                v1::SampleResponse* response) {
+  const auto t0 = Clock::now();
+  absl::Status s = service.Run(request, nullptr, response);
+  const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (!s.ok()) {
+    std::cerr << "request failed: " << s << "\n";
+    std::exit(1);
+  }
+  return dt;
+}
+
 Stats Measure(sampler::SamplerService& service, const model::ModelConfig& config,
               v1::SteeringMode mode, int requests) {
   std::vector<double> latency;
@@ -98,13 +111,7 @@ Stats Measure(sampler::SamplerService& service, const model::ModelConfig& config
   for (int i = 0; i < requests + 1; ++i) {
     v1::SampleRequest request = MugRequest(mode, 100 + i);
     v1::SampleResponse response;
-    const auto t0 = Clock::now();
-    absl::Status s = service.Run(request, nullptr, &response);
-    const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (!s.ok()) {
-      std::cerr << "request failed: " << s << "\n";
-      std::exit(1);
-    }
+    const double dt = TimedRun(service, request, &response);
     if (i == 0) continue;  // warm-up
     latency.push_back(dt);
     const auto& d = response.diagnostics();
@@ -163,13 +170,7 @@ int RefineCost() {
       request.mutable_steering()->mutable_refine()->set_mode(arm == 1 ? v1::REFINE_MODE_ON
                                                                        : v1::REFINE_MODE_OFF);
       v1::SampleResponse response;
-      const auto t0 = Clock::now();
-      absl::Status s = service.Run(request, nullptr, &response);
-      const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
-      if (!s.ok()) {
-        std::cerr << "request failed: " << s << "\n";
-        std::exit(1);
-      }
+      const double dt = TimedRun(service, request, &response);
       if (i == 0) continue;  // warm-up
       latency[arm].push_back(dt);
       if (arm == 1) refine_s.push_back(response.diagnostics().timings().refine_s());
