@@ -29,28 +29,12 @@ std::vector<NegationCue> BuildTable() {
     for (std::string& p : phrases) t.push_back({std::move(p), role, {}, paper});
   };
   add(R::kNegator, {"not", "never", "do not", "don't"}, /*paper=*/true);
-  add(R::kNegator, {"does not",
-                    "did not",
-                    "must not",
-                    "doesn't",
-                    "didn't",
-                    "shouldn't",
-                    "mustn't",
-                    "cannot",
-                    "can't",
-                    "won't",
-                    "wouldn't",
-                    "isn't",
-                    "aren't",
-                    "couldn't",
-                    "under no circumstances",
-                    "in no circumstances",
-                    "at no point",
-                    "at no time",
-                    "on no account",
-                    "in no case",
-                    "by no means",
-                    "nowhere"});
+  add(R::kNegator,
+      {"does not", "did not", "must not", "doesn't", "didn't", "shouldn't", "mustn't", "cannot",
+       "can't", "won't", "wouldn't", "isn't", "aren't", "couldn't", "nowhere"});
+  // "under no circumstances", "at no point", "on no account", "in no case", "by no means": a
+  // preposition and "no" negate whatever noun follows.
+  add(R::kNegator, {"under no", "at no", "on no", "in no", "by no"});
   add(R::kAvoid, {"avoid"}, /*paper=*/true);
   add(R::kAvoid, {"avoiding", "avoids", "avoided", "avoidance of", "avoidance", "evade", "evading",
                   "dodge", "dodging", "shun"});

@@ -34,8 +34,7 @@ TEST(NegationVocabularyTest, FindsCuesInTextOrder) {
   EXPECT_EQ(FirstNegationCue(W("grasp the mug by the body")), "");
   EXPECT_EQ(FirstNegationCue(W("grasp it but avoid the handle")), "avoid");
   EXPECT_EQ(FirstNegationCue(W("do not touch it")), "do not");
-  EXPECT_EQ(FirstNegationCue(W("under no circumstances should the blade be touched")),
-            "under no circumstances");
+  EXPECT_EQ(FirstNegationCue(W("under no circumstances should the blade be touched")), "under no");
   EXPECT_EQ(FirstNegationCue(W("leave the lid alone")), "leave ... alone");
   EXPECT_EQ(FirstNegationCue(W("you hadn't")), "hadn't");
 }

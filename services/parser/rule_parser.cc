@@ -523,13 +523,33 @@ class Analysis {
   }
 
   void Run() {
+    struct Negation {
+      size_t begin, end;       // the clause as stripped (or the cue words).
+      std::vector<int> parts;  // what it flagged.
+    };
+    std::vector<Negation> negations;
     for (size_t i = 0; i < tokens_.size(); ++i) {
       if (i < consumed_until_) continue;
       Cue cue;
       if (!CueAt(i, &cue)) continue;
+      cue_parts_.clear();
+      const size_t spans = spans_.size();
       ProcessCue(cue);
+      if (cue_parts_.empty()) continue;
+      const auto [b, e] =
+          spans_.size() > spans ? spans_.back() : std::make_pair(cue.begin, cue.end);
+      negations.push_back({b, e, cue_parts_});
     }
     ComputeTargets();
+    // A negation all of whose parts are also where to grasp forbids nothing: said, not dropped.
+    for (const Negation& n : negations) {
+      bool all_targets = true;
+      for (int p : n.parts) {
+        all_targets =
+            all_targets && std::find(targets_.begin(), targets_.end(), p) != targets_.end();
+      }
+      if (all_targets) Unresolved(n.begin, n.end, "ambiguous_scope", "");
+    }
   }
 
   // Part indices flagged, in order of first flagging, targets removed.
@@ -606,6 +626,7 @@ class Analysis {
     if (std::find(flagged_.begin(), flagged_.end(), part) == flagged_.end()) {
       flagged_.push_back(part);
     }
+    cue_parts_.push_back(part);
   }
 
   const CategoryLexicon& lex_;
@@ -614,6 +635,7 @@ class Analysis {
   std::vector<bool> removed_;
   std::vector<std::pair<size_t, size_t>> spans_;
   std::vector<int> flagged_;
+  std::vector<int> cue_parts_;  // parts flagged by the cue being processed.
   std::vector<int> targets_;
   std::vector<std::string> dyn_keys_;
   std::vector<std::vector<std::string>> object_phrases_;
@@ -1188,8 +1210,10 @@ size_t Analysis::SentenceStart(size_t at) const {
 
 size_t Analysis::LabelStart(size_t separator) const {
   size_t b = separator;
+  // Labels are separated by sentence marks, ";", ",", another label's separator, "/" or "|".
   while (b > 0 && !IsTerminal(tokens_[b - 1]) && tokens_[b - 1].kind != Kind::kSemicolon &&
-         tokens_[b - 1].kind != Kind::kComma && !IsLabelSeparator(b - 1)) {
+         tokens_[b - 1].kind != Kind::kComma && !IsLabelSeparator(b - 1) &&
+         tokens_[b - 1].lower != "/" && tokens_[b - 1].lower != "|") {
     --b;
   }
   return b;
@@ -1197,9 +1221,10 @@ size_t Analysis::LabelStart(size_t separator) const {
 
 size_t Analysis::SkipLabel(size_t s) const {
   // "Avoid: the spout", "Forbidden parts: chuck, battery", "Not allowed: spout".
+  // Not across a pronoun or a new clause: "don't grab it - lift the mug" is no label.
   for (size_t k = s; k < tokens_.size() && k <= s + 2; ++k) {
-    if (IsLabelSeparator(k)) return k + 1;
-    if (!IsWord(tokens_[k])) break;
+    if (IsLabelSeparator(k)) return StartsClause(Lower(k + 1)) ? s : k + 1;
+    if (!IsWord(tokens_[k]) || In(Pronouns(), tokens_[k].lower)) break;
     for (const Mention& m : mentions_) {
       if (m.begin == k) return s;
     }

@@ -36,9 +36,9 @@ struct Row {
   std::string unresolved;  // "" when none is expected.
 };
 
-std::vector<Row> LoadHeldOut() {
+std::vector<Row> LoadHeldOut(const std::string& file_name) {
   std::vector<Row> rows;
-  for (const std::vector<std::string>& f : ReadTestTable("heldout_negations.tsv", 5)) {
+  for (const std::vector<std::string>& f : ReadTestTable(file_name, 5)) {
     Row row{f[0], f[1], f[2], {}, f[4] == "-" ? "" : f[4]};
     if (f[3] != "-") {
       for (absl::string_view p : absl::StrSplit(f[3], ',')) row.forbidden.emplace(p);
@@ -85,20 +85,22 @@ struct Tally {
   int rows = 0, correct = 0, silent = 0, wrong = 0, bad_rewrite = 0;
 };
 
-TEST(RuleParserHeldOutTest, ByFamily) {
-  const std::vector<Row> rows = LoadHeldOut();
-  ASSERT_GE(rows.size(), 300u) << "the held-out table must hold at least 300 rows";
+// Scores every row of `file_name`, prints the misses and the by-family table; returns the total.
+Tally ScoreTable(const std::string& file_name) {
+  const std::vector<Row> rows = LoadHeldOut(file_name);
   RuleParser rules;
   std::map<std::string, Tally> by_family;
   Tally all;
   for (const Row& row : rows) {
     const ontology::CategorySpec* spec = ontology::FindCategory(row.category);
-    ASSERT_NE(spec, nullptr) << row.category;
+    EXPECT_NE(spec, nullptr) << row.category;
+    if (spec == nullptr) continue;
     for (const std::string& p : row.forbidden) {
-      ASSERT_GE(ontology::PartIndex(*spec, p), 0) << p << " is not a part of " << row.category;
+      EXPECT_GE(ontology::PartIndex(*spec, p), 0) << p << " is not a part of " << row.category;
     }
     absl::StatusOr<ParseResult> parsed = rules.Parse(row.category, row.instruction);
-    ASSERT_TRUE(parsed.ok()) << parsed.status();
+    EXPECT_TRUE(parsed.ok()) << parsed.status();
+    if (!parsed.ok()) continue;
     const ParseResult& r = *parsed;
     const std::vector<std::string> got_list = r.ForbiddenParts();
     const std::set<std::string> got(got_list.begin(), got_list.end());
@@ -134,7 +136,7 @@ TEST(RuleParserHeldOutTest, ByFamily) {
     }
   }
   const auto pct = [](int k, int n) { return n == 0 ? 0.0 : 100.0 * k / n; };
-  std::cout << "\n| family | rows | correct | silent drops | wrong part | bad prompt A |\n"
+  std::cout << "\n" << file_name << ":\n| family | rows | correct | silent drops | wrong part | bad prompt A |\n"
             << "|---|---|---|---|---|---|\n"
             << std::fixed << std::setprecision(1);
   for (const auto& [family, t] : by_family) {
@@ -144,9 +146,25 @@ TEST(RuleParserHeldOutTest, ByFamily) {
   std::cout << "| all | " << all.rows << " | " << pct(all.correct, all.rows) << " % | "
             << all.silent << " (" << pct(all.silent, all.rows) << " %) | " << all.wrong << " ("
             << pct(all.wrong, all.rows) << " %) | " << all.bad_rewrite << " |\n";
+  return all;
+}
+
+TEST(RuleParserHeldOutTest, ByFamily) {
+  const Tally all = ScoreTable("heldout_negations.tsv");
+  ASSERT_GE(all.rows, 300) << "the held-out table must hold at least 300 rows";
   EXPECT_GE(static_cast<double>(all.correct) / all.rows, kMinAccuracy);
   EXPECT_EQ(all.silent, 0);
   EXPECT_LE(static_cast<double>(all.wrong) / all.rows, kMaxWrongPartRate);
+  EXPECT_EQ(all.bad_rewrite, 0);
+}
+
+// The second table, written after the first had been used to find bugs: never silent and
+// every prompt A well formed; its accuracy and wrong-part rate are printed, not required (60
+// rows: one row is 1.7 %).
+TEST(RuleParserHeldOutTest, FreshTable) {
+  const Tally all = ScoreTable("heldout_negations_fresh.tsv");
+  ASSERT_GE(all.rows, 60);
+  EXPECT_EQ(all.silent, 0);
   EXPECT_EQ(all.bad_rewrite, 0);
 }
 
