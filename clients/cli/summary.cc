@@ -11,8 +11,9 @@
 namespace negrasp::cli {
 namespace {
 
-// The sampler's encoding of "no forbidden region" in Particle.clearance_m (sampler.proto).
-constexpr float kNoRegionClearance_m = 1e9f;
+// The sampler's encoding of "no forbidden region" in Particle.clearance_m and in
+// GraspMeasures.forbidden_distance_mm (sampler.proto), whatever the unit.
+constexpr float kNoRegion = 1e9f;
 
 std::string Mm(double metres) { return absl::StrFormat("%.1f mm", 1000.0 * metres); }
 // Millimetres for hand-sized distances, metres for a dropped object's fall.
@@ -50,6 +51,34 @@ void AppendParse(const v1::GraspResponse& r, std::string* out) {
   }
 }
 
+// "6.1 -> 0.8 mm": a measure before and after refinement (the same when it was not accepted).
+std::string BeforeAfter(float before, float after, const char* unit) {
+  return before == after ? absl::StrFormat("%.1f %s", before, unit)
+                         : absl::StrFormat("%.1f -> %.1f %s", before, after, unit);
+}
+
+void AppendRefinement(const v1::Particle& chosen, bool refined, std::string* out) {
+  absl::StrAppend(out, "  refinement          ");
+  if (!chosen.has_refinement()) {
+    absl::StrAppend(out, refined ? "not among the refined candidates\n" : "off\n");
+    return;
+  }
+  const v1::RefinementReport& r = chosen.refinement();
+  const v1::GraspMeasures &b = r.before(), &a = r.after();
+  const bool no_f = b.forbidden_distance_mm() >= kNoRegion;
+  absl::StrAppend(
+      out,
+      r.accepted() ? absl::StrCat("accepted after ", r.steps(), " steps")
+                   : absl::StrCat("not accepted (", r.rejected_reason(), ")"),
+      ": penetration ", BeforeAfter(b.max_penetration_mm(), a.max_penetration_mm(), "mm"),
+      ", distance to F ",
+      no_f ? "no F" : BeforeAfter(b.forbidden_distance_mm(), a.forbidden_distance_mm(), "mm"),
+      ", links in contact ", b.contact_links() == a.contact_links()
+                                 ? absl::StrCat(a.contact_links())
+                                 : absl::StrCat(b.contact_links(), " -> ", a.contact_links()),
+      " (point-cloud estimates)\n");
+}
+
 void AppendGrasp(const v1::GraspResponse& r, std::string* out) {
   const v1::SampleResponse& s = r.sample();
   if (s.selected() < 0 || s.selected() >= s.particles_size()) {
@@ -64,10 +93,11 @@ void AppendGrasp(const v1::GraspResponse& r, std::string* out) {
                   s.model().empty() ? "" : absl::StrCat(", model ", s.model()), ", seed ",
                   s.diagnostics().seed(), "\n");
   absl::StrAppend(out, "  distance to F       ",
-                  chosen.clearance_m() >= kNoRegionClearance_m ? "no F"
+                  chosen.clearance_m() >= kNoRegion ? "no F"
                                                                : Mm(chosen.clearance_m()),
                   "\n");
   absl::StrAppend(out, "  distance to object  ", Mm(chosen.object_distance_m()), "\n");
+  AppendRefinement(chosen, s.diagnostics().refined(), out);
   // Occupied slots, each link once in slot order (two slots may name the same link).
   std::vector<std::string> links;
   int slots = 0;
@@ -108,7 +138,12 @@ void AppendPhysics(const v1::GraspResponse& r, std::string* out) {
   const v1::PoseResult& result = physics.result();
   absl::StrAppend(out, "physics: ", result.stable() ? "stable" : "UNSTABLE",
                   result.reason().empty() ? "" : absl::StrCat(" (", result.reason(), ")"),
-                  ", max penetration ", Mm(result.max_penetration_m()), "\n");
+                  ", max penetration ", Mm(result.max_penetration_m()),
+                  r.physics_candidates_tried() > 1
+                      ? absl::StrCat(", after validating ", r.physics_candidates_tried(),
+                                     " candidates")
+                      : "",
+                  "\n");
   for (const v1::DirectionResult& d : result.directions()) {
     absl::StrAppend(out,
                     absl::StrFormat("  gravity %-4s %-7s moved %9s, turned %5.1f deg, "
@@ -134,7 +169,8 @@ void AppendTimings(const v1::GraspResponse& r, std::string* out) {
     absl::StrAppend(out, "  sampler: queue ", Sec(t.queue_s()), ", encode ", Sec(t.encode_s()),
                     ", model ", Sec(t.model_s()), ", guidance ", Sec(t.guidance_s()),
                     ", distance ", Sec(t.distance_s()), ", resample ", Sec(t.resample_s()),
-                    ", selection ", Sec(t.selection_s()), "\n");
+                    ", refine ", Sec(t.refine_s()), ", selection ", Sec(t.selection_s()),
+                    "\n");
   }
 }
 

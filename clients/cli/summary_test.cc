@@ -28,15 +28,25 @@ constexpr char kValidated[] = R"pb(
   }
   forbidden_points: 412
   sample {
-    particles { clearance_m: 0.0234 object_distance_m: 0.0012 }
+    particles {
+      clearance_m: 0.0234
+      object_distance_m: 0.0012
+      refinement {
+        accepted: true
+        steps: 30
+        before { max_penetration_mm: 6.1 forbidden_distance_mm: 24.0 contact_links: 3 }
+        after { max_penetration_mm: 0.8 forbidden_distance_mm: 23.4 contact_links: 5 }
+      }
+    }
     selected: 0
     model: "small"
     diagnostics {
       seed: 7
+      refined: true
       unique_particles: [ 16, 12, 9 ]
       resampling { step: 10 }
       resampling { step: 20 }
-      timings { queue_s: 0.001 encode_s: 0.01 model_s: 0.2 total_s: 0.3 }
+      timings { queue_s: 0.001 encode_s: 0.01 model_s: 0.2 refine_s: 0.05 total_s: 0.3 }
     }
   }
   contacts { occupancy: 1 link: 3 link_name: "ffdistal" }
@@ -59,6 +69,7 @@ constexpr char kValidated[] = R"pb(
   stages { stage: "sample" code: "OK" duration_s: 0.31 attempts: 2 }
   stages { stage: "validate" code: "OK" duration_s: 0.04 attempts: 1 }
   total_s: 0.41
+  physics_candidates_tried: 2
 )pb";
 
 TEST(GraspSummaryTest, SaysWhatAPersonChecksFirst) {
@@ -76,12 +87,17 @@ TEST(GraspSummaryTest, SaysWhatAPersonChecksFirst) {
   EXPECT_THAT(s, HasSubstr("  contact links       ffdistal, thdistal (2 links, 3 slots)\n"));
   EXPECT_THAT(s, HasSubstr("  steering            resampled at step 10, 20, 9 unique particles "
                            "at the end\n"));
-  EXPECT_THAT(s, HasSubstr("physics: UNSTABLE (lost contact under +x), max penetration 3.1 mm\n"));
+  EXPECT_THAT(s, HasSubstr("  refinement          accepted after 30 steps: penetration 6.1 -> 0.8 "
+                           "mm, distance to F 24.0 -> 23.4 mm, links in contact 3 -> 5 "
+                           "(point-cloud estimates)\n"));
+  EXPECT_THAT(s, HasSubstr("physics: UNSTABLE (lost contact under +x), max penetration 3.1 mm, "
+                           "after validating 2 candidates\n"));
   EXPECT_THAT(s, HasSubstr("  gravity -z   held    moved    0.4 mm, turned   0.0 deg, 3 contacts\n"));
   EXPECT_THAT(s, HasSubstr("  gravity +x   DROPPED moved    9.47 m, turned  28.6 deg, 0 contacts\n"));
   EXPECT_THAT(s, HasSubstr("time 0.410 s: parse 0.002 s, ground 0.050 s, sample 0.310 s "
                            "(2 attempts), validate 0.040 s\n"));
   EXPECT_THAT(s, HasSubstr("  sampler: queue 0.001 s, encode 0.010 s, model 0.200 s"));
+  EXPECT_THAT(s, HasSubstr(", refine 0.050 s, selection 0.000 s\n"));
 }
 
 TEST(GraspSummaryTest, SaysWhatDidNotRun) {
@@ -102,11 +118,35 @@ TEST(GraspSummaryTest, SaysWhatDidNotRun) {
   EXPECT_THAT(s, HasSubstr("forbidden region F: none grounded (sampled unsteered)\n"));
   EXPECT_THAT(s, HasSubstr("grasp (particle 1 of 2), seed 0\n"));
   EXPECT_THAT(s, HasSubstr("  distance to F       no F\n"));
+  EXPECT_THAT(s, HasSubstr("  refinement          off\n"));
   EXPECT_THAT(s, HasSubstr("  contact links       none\n"));
   EXPECT_THAT(s, HasSubstr("physics: skipped (run with --validate)\n"));
   EXPECT_THAT(s, HasSubstr("ground 0.000 s [SKIPPED]"));
   EXPECT_THAT(s, Not(HasSubstr("sampler:")));
   EXPECT_THAT(s, Not(HasSubstr("steering")));
+}
+
+TEST(GraspSummaryTest, RefusedRefinementSaysWhy) {
+  const std::string s = GraspSummary(Parse(R"pb(
+    sample {
+      particles {
+        refinement {
+          rejected_reason: "closer to the forbidden region"
+          before { max_penetration_mm: 2 forbidden_distance_mm: 1e9 contact_links: 4 }
+          after { max_penetration_mm: 2 forbidden_distance_mm: 1e9 contact_links: 4 }
+        }
+      }
+      particles {}
+      selected: 0
+      diagnostics { refined: true }
+    }
+  )pb"));
+  EXPECT_THAT(s, HasSubstr("  refinement          not accepted (closer to the forbidden region): "
+                           "penetration 2.0 mm, distance to F no F, links in contact 4 "
+                           "(point-cloud estimates)\n"));
+  v1::GraspResponse unrefined = Parse("sample { particles {} selected: 0 diagnostics { refined: true } }");
+  EXPECT_THAT(GraspSummary(unrefined),
+              HasSubstr("  refinement          not among the refined candidates\n"));
 }
 
 TEST(GraspSummaryTest, NoSelectedParticleIsSaid) {
