@@ -18,6 +18,7 @@
 #include "common/instructions/instructions.h"
 #include "common/ontology/ontology.h"
 #include "services/parser/negation_cues.h"
+#include "services/parser/rewrite_check.h"
 #include "services/parser/test_tables.h"
 
 namespace negrasp::parser {
@@ -87,14 +88,14 @@ TEST_F(RuleParserTest, Table) {
     for (const std::string& c : row.not_contains)
       rw &= !absl::StrContains(Lower(r.positive_instruction), Lower(c));
     rewrite_ok += rw;
-    const std::string cue = FindNegationCue(r.positive_instruction);
-    with_cue += !cue.empty();
-    if (!ok || !rw || !cue.empty()) {
+    const std::string problem = RewriteProblem(r.positive_instruction);
+    with_cue += !problem.empty();
+    if (!ok || !rw || !problem.empty()) {
       std::cout << (ok ? "  " : "F ") << (rw ? "  " : "R ") << row.category << " | "
                 << row.instruction << "\n    -> \"" << r.positive_instruction << "\" forbidden ["
                 << absl::StrJoin(r.ForbiddenParts(), ",") << "] first " << r.forbidden_part
                 << " (want " << absl::StrJoin(row.forbidden, ",") << ")"
-                << (cue.empty() ? "" : " cue: " + cue) << "\n";
+                << (problem.empty() ? "" : " rewrite " + problem) << "\n";
     }
     // Invariants of every answer.
     EXPECT_EQ(r.prompt_a, r.positive_instruction);
@@ -108,7 +109,8 @@ TEST_F(RuleParserTest, Table) {
   const double n = static_cast<double>(rows.size());
   std::cout << "rule table: " << rows.size() << " instructions, forbidden-part accuracy "
             << correct / n * 100 << " %, rewrite checks " << rewrite_ok / n * 100
-            << " %, rewrites with a negation cue " << with_cue / n * 100 << " %\n";
+            << " %, rewrites with a negation cue or a dangling end " << with_cue / n * 100
+            << " %\n";
   EXPECT_GE(correct / n, kMinTableAccuracy);
   EXPECT_GE(rewrite_ok / n, kMinTableRewriteChecks);
   EXPECT_EQ(with_cue, 0);
@@ -167,7 +169,7 @@ TEST_F(RuleParserTest, GeneratorExpressionTemplates) {
           ++total;
           const bool ok = ForbiddenMatches(r, {forbidden.name});
           correct += ok;
-          const std::string cue = FindNegationCue(r.positive_instruction);
+          const std::string cue = RewriteProblem(r.positive_instruction);
           with_cue += !cue.empty();
           if (!ok || !cue.empty()) {
             std::cout << "  gen " << c.name << " | " << s << "\n    -> \"" << r.positive_instruction
@@ -179,7 +181,7 @@ TEST_F(RuleParserTest, GeneratorExpressionTemplates) {
   }
   std::cout << "generator templates: " << total << " sentences, forbidden-part accuracy "
             << 100.0 * correct / total << " %, rewrites with a negation cue "
-            << 100.0 * with_cue / total << " %\n";
+            << 100.0 * with_cue / total << " % (with a negation cue or a dangling end)\n";
   EXPECT_GE(static_cast<double>(correct) / total, kMinGeneratedAccuracy);
   EXPECT_EQ(with_cue, 0);
 }
@@ -217,7 +219,7 @@ TEST_F(RuleParserTest, GeneratedNegGraspSplit) {
     ++total;
     const bool ok = ForbiddenMatches(r, {ni.forbidden_part});
     correct += ok;
-    const std::string cue = FindNegationCue(r.positive_instruction);
+    const std::string cue = RewriteProblem(r.positive_instruction);
     with_cue += !cue.empty();
     if (!ok || !cue.empty()) {
       std::cout << "  neggrasp " << requests[i].facts.category << " [" << ni.expression << ", "
@@ -229,7 +231,7 @@ TEST_F(RuleParserTest, GeneratedNegGraspSplit) {
   ASSERT_GT(total, 100);
   std::cout << "generated NegGrasp split: " << total << " instructions, forbidden-part accuracy "
             << 100.0 * correct / total << " %, rewrites with a negation cue "
-            << 100.0 * with_cue / total << " %\n";
+            << 100.0 * with_cue / total << " % (with a negation cue or a dangling end)\n";
   EXPECT_GE(static_cast<double>(correct) / total, kMinGeneratedAccuracy);
   EXPECT_EQ(with_cue, 0);
 }
@@ -320,6 +322,74 @@ TEST_F(RuleParserTest, UnknownCategoryUsesThePartsInTheText) {
   const ParseResult odd = Parse("lamp_robot", "Pick it up without touching the glowing orb.");
   EXPECT_EQ(odd.forbidden_part, "robot_glowing_orb");
   EXPECT_EQ(odd.prompt_b, "Grasp the lamp robot by the glowing orb");
+}
+
+// Issue 17: a negation is reported when it cannot be tied to a part, never dropped.
+TEST_F(RuleParserTest, UnknownPartIsReportedNotMappedToANeighbour) {
+  const ParseResult r = Parse("spray_bottle", "Grip the body and keep off the safety latch.");
+  EXPECT_THAT(r.ForbiddenParts(), IsEmpty());
+  EXPECT_THAT(r.unresolved, ElementsAre(UnresolvedNegation{"keep off the safety latch",
+                                                           "unknown_part", "safety latch"}));
+  EXPECT_EQ(r.positive_instruction, "Grip the body.");
+}
+
+TEST_F(RuleParserTest, NegationWithoutAPartIsReported) {
+  const ParseResult r = Parse("teapot", "Lift the teapot by its handle; never tilt it sideways.");
+  EXPECT_EQ(r.unresolved.size(), 0u);  // "tilt" is an outcome: nothing to forbid.
+  const ParseResult none = Parse("teapot", "Lift the teapot by its handle and never rest it down.");
+  ASSERT_EQ(none.unresolved.size(), 1u);
+  EXPECT_EQ(none.unresolved[0].reason, "no_part");
+  EXPECT_EQ(none.unresolved[0].phrase, "never rest it down");
+  EXPECT_THAT(none.ForbiddenParts(), IsEmpty());
+}
+
+TEST_F(RuleParserTest, NegationOfTheGraspTargetIsReported) {
+  // The only part it names is where to grasp: it forbids nothing, and says so.
+  const ParseResult r = Parse("knife", "Hold the knife by the handle but do not touch the handle.");
+  EXPECT_THAT(r.ForbiddenParts(), IsEmpty());
+  ASSERT_EQ(r.unresolved.size(), 1u);
+  EXPECT_EQ(r.unresolved[0].reason, "ambiguous_scope");
+}
+
+TEST_F(RuleParserTest, ExclusiveFormsForbidEveryOtherPart) {
+  EXPECT_THAT(Parse("teapot", "Grab the teapot solely by its handle.").ForbiddenParts(),
+              ElementsAre("teapot_body", "teapot_spout", "teapot_lid"));
+  EXPECT_THAT(Parse("kettle", "Hold the handle and nothing else.").ForbiddenParts(),
+              ElementsAre("kettle_body", "kettle_spout", "kettle_lid"));
+  EXPECT_THAT(Parse("hammer", "Touch nothing but the handle.").ForbiddenParts(),
+              ElementsAre("hammer_head"));
+  // "anywhere except X" forbids X, "every part except X is off-limits" everything but X.
+  EXPECT_THAT(Parse("kettle", "Grab it anywhere except the spout.").ForbiddenParts(),
+              ElementsAre("kettle_spout"));
+  EXPECT_THAT(Parse("bottle", "Every part except the body is off-limits.").ForbiddenParts(),
+              ElementsAre("bottle_cap"));
+  // "not only" restricts nothing.
+  EXPECT_THAT(Parse("mug", "Hold not only the body but also the handle.").ForbiddenParts(),
+              IsEmpty());
+}
+
+TEST_F(RuleParserTest, LabelsTieTheCueToTheirPart) {
+  const ParseResult r = Parse("kettle", "Spout: off-limits. Handle: OK.");
+  EXPECT_THAT(r.ForbiddenParts(), ElementsAre("kettle_spout"));
+  EXPECT_EQ(r.positive_instruction, "Grasp the kettle by the handle.");
+  EXPECT_THAT(Parse("hammer", "Head - none. Grip - fine.").ForbiddenParts(),
+              ElementsAre("hammer_head"));
+}
+
+TEST_F(RuleParserTest, ItselfIsTheObjectsBody) {
+  EXPECT_THAT(Parse("mug", "Hold it by the handle; keep clear of the mug itself.").ForbiddenParts(),
+              ElementsAre("mug_body"));
+  // An object with no body part: "itself" names none, and that is reported.
+  const ParseResult knife = Parse("knife", "Grab the knife by the handle, never the knife itself.");
+  EXPECT_THAT(knife.ForbiddenParts(), IsEmpty());
+  EXPECT_EQ(knife.unresolved.size(), 1u);
+}
+
+TEST_F(RuleParserTest, PromptAIsAFinishedSentence) {
+  const ParseResult r =
+      Parse("kettle", "Lift the kettle by the handle, and the spout should see no contact at all.");
+  EXPECT_THAT(r.ForbiddenParts(), ElementsAre("kettle_spout"));
+  EXPECT_EQ(r.positive_instruction, "Lift the kettle by the handle.");
 }
 
 TEST_F(RuleParserTest, InjectedTextIsOnlyData) {
