@@ -44,6 +44,7 @@ RUN apt-get update \
         libcivetweb1 \
         libcurl4 \
         libstemmer0d \
+        libtinygltf2d \
         libtorch1.13 \
         libopenblas0-openmp \
         libgomp1 \
