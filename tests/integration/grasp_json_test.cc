@@ -1,9 +1,10 @@
 // POST /v1/grasp on the gateway's HTTP port against the real services: the same result as gRPC
 // for the same request and seed, errors as google.rpc.Status JSON with the HTTP status of their
-// code, and the gRPC port's bearer tokens.
+// code, the gRPC port's bearer tokens, and no JSON over plaintext when gRPC uses TLS.
 #include <google/protobuf/util/json_util.h>
 #include <google/protobuf/util/message_differencer.h>
 
+#include <cstdlib>
 #include <fstream>
 
 #include "absl/strings/str_cat.h"
@@ -89,6 +90,20 @@ TEST(GraspJsonTest, BearerTokensAreTheGrpcPortsAndDownStagesAre503) {
   ExpectError(HttpPost(GraspUrl(**gateway), body, {"Authorization: Bearer wrong"}), 401, 16, "");
   ExpectError(HttpPost(GraspUrl(**gateway), body, {"Authorization: Bearer s3cret"}), 503, 14,
               "parse");
+}
+
+TEST(GraspJsonTest, ATlsGatewayRefusesJsonOverPlaintext) {
+  const std::string pki = ::testing::TempDir() + "/grasp_json_pki";
+  const std::string script =
+      std::string(std::getenv("NEGRASP_SOURCE_DIR")) + "/scripts/make-test-certs.sh";
+  ASSERT_EQ(std::system(("bash " + script + " " + pki + " >/dev/null").c_str()), 0);
+  auto gateway = ServiceProcess::Start(
+      "negrasp-gateway", {"--tls_cert=" + pki + "/server.pem", "--tls_key=" + pki + "/server.key",
+                          "--parser=127.0.0.1:1", "--grounding=127.0.0.1:1",
+                          "--sampler=127.0.0.1:1", "--physics=127.0.0.1:1"});
+  ASSERT_TRUE(gateway.ok()) << gateway.status();
+  ExpectError(HttpPost(GraspUrl(**gateway), R"({"instruction": "Grasp the mug"})"), 501, 12,
+              "the gRPC port uses TLS");
 }
 
 }  // namespace
