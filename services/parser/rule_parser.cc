@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <set>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "absl/strings/match.h"
@@ -223,6 +224,14 @@ const WordSet& OutcomeWords() {
       "tightly",  "fast",      "quickly",  "force",    "forcing",   "roughly",    "too",
       "much",     "forget",    "worry",    "squeeze",  "squeezing", "wake",       "rotate",
       "rotating", "open",      "opening",  "loosen",   "loosening", "unscrew",    "spin"};
+  return *k;
+}
+
+// The hand itself, never a part of the object: "with the thumb", "keep the palm off".
+const WordSet& HandWords() {
+  static const auto* const k = new WordSet{
+      "finger", "fingers", "fingertip", "fingertips", "hand",   "hands",   "palm", "palms",
+      "thumb",  "thumbs",  "knuckle",   "knuckles",   "digits", "gripper", "robot"};
   return *k;
 }
 
@@ -482,6 +491,16 @@ const std::vector<TableCue>& TableCues() {
   }();
   return *k;
 }
+// The table's cues by first word, so a token that starts none costs one lookup.
+const std::unordered_map<std::string, std::vector<const TableCue*>>& CuesByFirstWord() {
+  static const auto* const k = [] {
+    auto* out = new std::unordered_map<std::string, std::vector<const TableCue*>>;
+    for (const TableCue& c : TableCues()) (*out)[c.words.front()].push_back(&c);
+    return out;
+  }();
+  return *k;
+}
+
 // The words before "off" that make it a cue ("keep your fingers off"); they also start the
 // removed clause of "stay away from" and "steer clear of".
 const std::vector<std::string>& Keepers() {
@@ -610,6 +629,7 @@ class Analysis {
   void Unresolved(size_t b, size_t e, const char* reason, std::string part);
   // Reports the negation [b, e) whose scope [s, e) named no vocabulary part.
   void ReportUnresolved(size_t b, size_t s, size_t e);
+  void ReportUnknownInList(size_t s, size_t e);
   size_t SentenceStart(size_t at) const;
   size_t LabelStart(size_t separator) const;
   size_t SkipLabel(size_t s) const;
@@ -780,7 +800,11 @@ const instructions::NegationCue* Analysis::LongestCueAt(size_t i, size_t* length
                                                         size_t* close) const {
   const instructions::NegationCue* best = nullptr;
   size_t best_words = 0;
-  for (const TableCue& c : TableCues()) {
+  const auto& index = CuesByFirstWord();
+  const auto candidates = index.find(tokens_[i].lower);
+  if (candidates == index.end()) return nullptr;
+  for (const TableCue* entry : candidates->second) {
+    const TableCue& c = *entry;
     if (c.words.size() <= best_words) continue;
     size_t at = i;
     size_t gap_close = 0;
@@ -1120,6 +1144,7 @@ std::vector<std::string> Analysis::NounPhraseIn(size_t s, size_t e) const {
   for (const Mention& m : mentions_) {
     if (m.begin == j && m.object) return {};  // the object itself, not a part.
   }
+  if (j < e && In(HandWords(), Lower(j))) return {};  // the hand, not a part.
   std::vector<std::string> words;
   while (j < e && IsWord(tokens_[j]) && words.size() < 3) {
     const std::string& w = tokens_[j].lower;
@@ -1200,6 +1225,37 @@ void Analysis::ReportUnresolved(size_t b, size_t s, size_t e) {
     Unresolved(b, e, "unknown_part", absl::StrJoin(words, " "));
   } else {
     Unresolved(b, e, "no_part", "");
+  }
+}
+
+void Analysis::ReportUnknownInList(size_t s, size_t e) {
+  // "avoid the trigger and the chuck" on a drill: the chuck is flagged, the trigger the
+  // vocabulary lacks is reported; a noun phrase joined to a part by and / or / nor / ",".
+  if (lex_.spec == nullptr) return;
+  const auto mention_at = [&](size_t k) {
+    for (const Mention& m : mentions_) {
+      if (m.begin == k) return true;
+    }
+    return false;
+  };
+  const auto joiner = [&](size_t k) {
+    return k < tokens_.size() && (WordAt(k, "and") || WordAt(k, "or") || WordAt(k, "nor") ||
+                                  tokens_[k].kind == Kind::kComma);
+  };
+  for (size_t k = s; k + 1 < e; ++k) {
+    if (!(WordAt(k, "the") || WordAt(k, "its") || WordAt(k, "their"))) continue;
+    if (mention_at(k + 1)) continue;
+    size_t end = k + 1;
+    while (end < e && IsWord(tokens_[end]) && !mention_at(end) && !joiner(end) &&
+           !In(ClauseConnectives(), Lower(end)) && end - k <= 3) {
+      ++end;
+    }
+    const bool joined =
+        (k > s && joiner(k - 1)) || (joiner(end) && mention_at(end + 1)) ||
+        (joiner(end) && (WordAt(end + 1, "the") || WordAt(end + 1, "its")) && mention_at(end + 2));
+    if (!joined) continue;
+    const std::vector<std::string> words = NounPhraseIn(k, end);
+    if (!words.empty()) Unresolved(k, end, "unknown_part", absl::StrJoin(words, " "));
   }
 }
 
@@ -1495,6 +1551,7 @@ void Analysis::ProcessCue(const Cue& cue) {
     outcome_only = true;
   } else if (first_mention < e) {
     found = FlagMentionsIn(s, e);
+    ReportUnknownInList(s, e);
   } else {
     // "the kettle itself": the object's main part.
     for (const Mention& m : mentions_) {

@@ -333,6 +333,16 @@ TEST_F(RuleParserTest, UnknownPartIsReportedNotMappedToANeighbour) {
   EXPECT_EQ(r.positive_instruction, "Grip the body.");
 }
 
+TEST_F(RuleParserTest, UnknownPartNextToAKnownOneIsReportedToo) {
+  const ParseResult r = Parse("power_drill", "Hold the grip; avoid the trigger and the chuck.");
+  EXPECT_THAT(r.ForbiddenParts(), ElementsAre("drill_chuck"));
+  EXPECT_THAT(r.unresolved,
+              ElementsAre(UnresolvedNegation{"the trigger", "unknown_part", "trigger"}));
+  // A hand word is no part: nothing to report.
+  EXPECT_THAT(Parse("knife", "Never touch the blade with the thumb or the palm.").unresolved,
+              IsEmpty());
+}
+
 TEST_F(RuleParserTest, NegationWithoutAPartIsReported) {
   const ParseResult r = Parse("teapot", "Lift the teapot by its handle; never tilt it sideways.");
   EXPECT_EQ(r.unresolved.size(), 0u);  // "tilt" is an outcome: nothing to forbid.
