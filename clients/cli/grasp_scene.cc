@@ -43,7 +43,8 @@ absl::flat_hash_set<int> ForbiddenLabels(const v1::ParseResponse& parse,
 }  // namespace
 
 absl::StatusOr<GraspScene> GraspSceneOf(const v1::GraspRequest& request,
-                                        const v1::GraspResponse& response, bool particles) {
+                                        const v1::GraspResponse& response, bool particles,
+                                        const geometry::TriangleMesh* object_file) {
   ASSIGN_OR_RETURN(const hand::Pose chosen, PoseOf(response.pose(), "response"));
   std::vector<hand::Pose> others;
   if (particles) {
@@ -56,7 +57,11 @@ absl::StatusOr<GraspScene> GraspSceneOf(const v1::GraspRequest& request,
   const v1::ObjectModel& object = request.object();
   std::vector<std::string> forbidden;
   absl::StatusOr<scene::Scene> scene;
-  if (object.mesh().triangles_size() > 0) {
+  if (object_file != nullptr && !object_file->triangles.empty()) {
+    const absl::flat_hash_set<int> labels =
+        ForbiddenLabels(response.parse(), object_file->part_names, &forbidden);
+    scene = hand::MakeGraspScene(*object_file, labels, chosen.data(), others);
+  } else if (object.mesh().triangles_size() > 0) {
     // The contract's Mesh has no face labels: one colour, no F.
     scene = hand::MakeGraspScene(convert::MeshFromProto(object.mesh()), {}, chosen.data(), others);
   } else if (object.points().xyz_size() > 0) {

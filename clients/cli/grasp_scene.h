@@ -13,6 +13,7 @@
 #include <string>
 
 #include "absl/status/statusor.h"
+#include "common/geometry/triangle_mesh.h"
 #include "common/scene/scene.h"
 #include "gateway.pb.h"
 
@@ -26,9 +27,12 @@ struct GraspScene {
 };
 
 // `particles`: add every particle of response.sample as a translucent hand (the request needs
-// return_all_particles for more than the chosen one). INVALID_ARGUMENT for a response without a
-// pose or an unknown built-in category.
+// return_all_particles for more than the chosen one). `object_file`: the caller's mesh as read
+// from its file (a PLY from export_objects keeps its face labels and part names, which the
+// contract's Mesh drops), drawn instead of request.object when given. INVALID_ARGUMENT for a
+// response without a pose or an unknown built-in category.
 absl::StatusOr<GraspScene> GraspSceneOf(const v1::GraspRequest& request,
-                                        const v1::GraspResponse& response, bool particles);
+                                        const v1::GraspResponse& response, bool particles,
+                                        const geometry::TriangleMesh* object_file = nullptr);
 
 }  // namespace negrasp::cli

@@ -56,6 +56,16 @@ TEST_F(GraspSceneTest, BuiltInExampleHasItsPartsWithTheForbiddenOneRed) {
             mug->mesh.triangles.size());
 }
 
+TEST_F(GraspSceneTest, ALabelledMeshFromAFileKeepsItsParts) {
+  // As export_objects writes it and ReadMesh reads it back: face labels with part names.
+  geometry::TriangleMesh mesh = objects::MakeObject("mug", 5)->mesh;
+  request_.mutable_object()->clear_category();
+  convert::MeshToProto(mesh, request_.mutable_object()->mutable_mesh());
+  auto s = GraspSceneOf(request_, response_, /*particles=*/false, &mesh);
+  ASSERT_TRUE(s.ok()) << s.status();
+  EXPECT_THAT(Names(s->scene), ElementsAre("object/mug_body", "object/mug_handle (F)", "hand"));
+}
+
 TEST_F(GraspSceneTest, CallerMeshesHaveNoPartsAndBadResponsesAreRefused) {
   geometry::TriangleMesh box;
   box.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};

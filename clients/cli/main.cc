@@ -23,6 +23,7 @@
 #include <chrono>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -167,8 +168,14 @@ absl::StatusOr<v1::GraspRequest> RequestFromFlags() {
 int WriteScene(const v1::GraspRequest& request, const v1::GraspResponse& response) {
   const std::string path = absl::GetFlag(FLAGS_scene);
   if (path.empty()) return 0;
+  // The --object file again: its face labels and part names colour the parts.
+  std::optional<geometry::TriangleMesh> labelled;
+  if (const std::string object = absl::GetFlag(FLAGS_object); !object.empty()) {
+    if (auto mesh = geometry::ReadMesh(object); mesh.ok()) labelled = *std::move(mesh);
+  }
   absl::StatusOr<cli::GraspScene> scene =
-      cli::GraspSceneOf(request, response, absl::GetFlag(FLAGS_scene_particles));
+      cli::GraspSceneOf(request, response, absl::GetFlag(FLAGS_scene_particles),
+                        labelled ? &*labelled : nullptr);
   absl::Status written = scene.ok() ? scene::WriteSceneFile(scene->scene, path) : scene.status();
   if (!written.ok()) {
     std::cerr << "scene: " << written.message() << "\n";
