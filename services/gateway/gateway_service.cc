@@ -74,9 +74,13 @@ std::vector<std::string> UngroundedForbidden(const v1::GroundRequest& request,
 
 // The caller's choice for a constraint that cannot be enforced: fail naming it, or go on
 // without it and say so in the response (GraspRequest.accept_unresolved_negation).
-absl::Status Unenforced(const v1::GraspRequest& request, const std::string& what,
+// Counted by stage ("parse", "ground") and outcome ("refused", "accepted").
+absl::Status Unenforced(const v1::GraspRequest& request, const char* stage, const std::string& what,
+                        prometheus::Family<prometheus::Counter>* counter,
                         v1::GraspResponse* response) {
-  if (!request.accept_unresolved_negation()) {
+  const bool accepted = request.accept_unresolved_negation();
+  counter->Add({{"stage", stage}, {"outcome", accepted ? "accepted" : "refused"}}).Increment();
+  if (!accepted) {
     return absl::FailedPreconditionError(
         absl::StrCat(what, "; set accept_unresolved_negation to grasp without this constraint"));
   }
@@ -90,6 +94,7 @@ struct GatewayService::Metrics {
   prometheus::Family<prometheus::Histogram>* stage_seconds;
   prometheus::Family<prometheus::Counter>* stage_results;
   prometheus::Family<prometheus::Counter>* no_region;
+  prometheus::Family<prometheus::Counter>* unenforced;
   prometheus::Family<prometheus::Counter>* stream_requests;
 };
 
@@ -118,6 +123,13 @@ GatewayService::GatewayService(GatewayOptions options, rpc::ServiceHost* host,
                              .Name("negrasp_gateway_no_region_total")
                              .Help("Requests whose forbidden part grounded to no point")
                              .Register(*registry);
+  metrics_->unenforced =
+      &prometheus::BuildCounter()
+           .Name("negrasp_gateway_unenforced_constraints_total")
+           .Help(
+               "Stated constraints that could not be enforced (an unresolved negation, a "
+               "forbidden part with no point), by stage and outcome (refused or accepted)")
+           .Register(*registry);
   metrics_->stream_requests = &prometheus::BuildCounter()
                                    .Name("negrasp_gateway_stream_requests_total")
                                    .Help("Requests received on GraspStream")
@@ -202,8 +214,8 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
   }
   // A negation with no part to forbid never reaches the sampler unless the caller opted in.
   for (const v1::UnresolvedNegation& u : parse->unresolved()) {
-    RETURN_IF_ERROR(
-        Unenforced(request, DescribeUnresolved(u, *parse, object.category()), response));
+    RETURN_IF_ERROR(Unenforced(request, "parse", DescribeUnresolved(u, *parse, object.category()),
+                               metrics_->unenforced, response));
   }
 
   // 2. Ground: every flagged part forms F (paper Sec. 3.2).
@@ -242,10 +254,10 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
     const std::vector<std::string> missing = UngroundedForbidden(ground_request, ground);
     if (!missing.empty()) {
       RETURN_IF_ERROR(Unenforced(
-          request,
+          request, "ground",
           absl::StrCat("ground: no point of the object was labelled ", absl::StrJoin(missing, ", "),
                        ground.empty_reason().empty() ? "" : " (" + ground.empty_reason() + ")"),
-          response));
+          metrics_->unenforced, response));
     }
   } else {
     v1::StageReport* report = response->add_stages();

@@ -148,6 +148,24 @@ TEST_F(NegationSafetyTest, AcceptedNoRegionGraspsWithAWarning) {
   EXPECT_EQ(response.pose().joints_size(), 22);
 }
 
+TEST_F(NegationSafetyTest, RefusalsAndAcceptancesAreCounted) {
+  const auto count = [](const char* stage, const char* outcome) {
+    return testing::ScrapeSample(cluster_->gateway(),
+                                 std::string("negrasp_gateway_unenforced_constraints_total{") +
+                                     "outcome=\"" + outcome + "\",stage=\"" + stage + "\"}");
+  };
+  const double refused = count("parse", "refused");
+  const double accepted = count("ground", "accepted");
+  v1::GraspResponse response;
+  Grasp(MugRequest("Hold the mug by its body and do not press the trigger."), &response);
+  v1::GraspRequest opted_in =
+      BodyOnlyMugRequest("Grasp the mug by the body but never touch the handle");
+  opted_in.set_accept_unresolved_negation(true);
+  ASSERT_TRUE(Grasp(opted_in, &response).ok());
+  EXPECT_EQ(count("parse", "refused"), refused + 1);
+  EXPECT_EQ(count("ground", "accepted"), accepted + 1);
+}
+
 TEST_F(NegationSafetyTest, ResolvedNegationHasNoWarning) {
   v1::GraspResponse response;
   const grpc::Status s =
