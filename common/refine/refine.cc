@@ -7,6 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "common/hand/hand_object.h"
 #include "common/metrics/metrics.h"
+#include "common/physics/protocol.h"
 
 namespace negrasp::refine {
 namespace {
@@ -20,6 +21,12 @@ constexpr double kClearanceSlack_m = 1e-6;
 constexpr float kPenetrationSlack_m = 1e-5f;
 // Below this length (m) a direction is undefined; the gradient term is skipped.
 constexpr double kTinyLength_m = 1e-12;
+// Nearest neighbours are queried afresh every this many steps (Energy::operator()).
+constexpr int kNeighbourRefreshSteps = 4;
+// Hand points farther than the margin plus this from F at a refresh are not queried against F
+// until the next one: in kNeighbourRefreshSteps steps a hand point moves less (step sizes of
+// refine_config.h on the hand's ~0.2 m lever arms: about 2 mm a step at most).
+constexpr double kForbiddenRequery_m = 0.01;
 // Adam (Kingma and Ba): the paper's defaults.
 constexpr double kAdamBeta1 = 0.9, kAdamBeta2 = 0.999, kAdamEpsilon = 1e-8;
 
@@ -124,20 +131,39 @@ struct Evaluation {
   double energy = 0.0;
   std::array<double, hand::kPoseDim> gradient{};
   double clearance_m = std::numeric_limits<double>::infinity();
+  std::array<double, hand::kNumLinks> link_distance_m{};  // d_l of every link
 };
 
 class Energy {
  public:
+  // Every link gets a contact target: kContactTarget_m for the named ones, +inf (none) for the
+  // rest until KeepContacts.
   Energy(const RefineScene& scene, const std::vector<int>& named_links,
          std::vector<std::vector<int>> near)
       : scene_(scene), near_(std::move(near)) {
-    named_.fill(false);
-    for (int l : named_links) named_[l] = true;
+    target_.fill(std::numeric_limits<double>::infinity());
+    for (int l : named_links) target_[l] = kContactTarget_m;
     has_normals_ = scene.object_normals != nullptr && !scene.object_normals->empty();
     has_forbidden_ = scene.forbidden != nullptr && !scene.forbidden->empty();
   }
 
-  Evaluation operator()(const Pose& pose) const {
+  // The links within the squeeze reach at `start` (`in_reach`) keep their contact: their target
+  // becomes the larger of kContactTarget_m and their distance d_l at `start`, so a contact is
+  // held where it is rather than pulled closer.
+  void KeepContacts(const std::array<bool, hand::kNumLinks>& in_reach,
+                    const std::array<double, hand::kNumLinks>& start_distance_m) {
+    for (int l = 0; l < hand::kNumLinks; ++l) {
+      if (in_reach[l] && !std::isfinite(target_[l])) {
+        target_[l] = std::max(kContactTarget_m, start_distance_m[l]);
+      }
+    }
+  }
+
+  // `refresh`: query every nearest neighbour afresh. Otherwise each hand point keeps its last
+  // nearest object point (its tangent plane moves little over kNeighbourRefreshSteps steps),
+  // and only the hand points that were within kForbiddenRequery_m of the margin query F again
+  // (the rest cannot reach the margin before the next refresh and would saturate C anyway).
+  Evaluation operator()(const Pose& pose, bool refresh = true) {
     const hand::ShadowHandModel& model = hand::ShadowHandModel::Default();
     const auto links = model.LinkTransformsEigen(pose.data());
     Evaluation out;
@@ -159,12 +185,19 @@ class Energy {
     link_s.fill(std::numeric_limits<double>::infinity());
     link_arg.fill(-1);
     std::vector<Vec3> points(local.size());
+    if (refresh || object_nearest_.size() != local.size()) {
+      object_nearest_.assign(local.size(), -1);
+      forbidden_nearest_.assign(local.size(), -1);
+      forbidden_distance_m_.assign(local.size(), std::numeric_limits<double>::infinity());
+      refresh = true;
+    }
     for (size_t i = 0; i < local.size(); ++i) {
       const int l = point_links[i];
       const Vec3 h = links[l] * local[i];
       points[i] = h;
       float unused = 0.f;
-      const int j = scene_.object->Nearest(h.cast<float>(), &unused);
+      if (refresh) object_nearest_[i] = scene_.object->Nearest(h.cast<float>(), &unused);
+      const int j = object_nearest_[i];
       const Vec3 offset = h - scene_.object->points()[j].cast<double>();
       Vec3 ds_dh;  // gradient of s_O at h
       double s = 0.0;
@@ -179,15 +212,18 @@ class Energy {
         out.energy += kPenetrationWeight * (kClearanceTarget_m - s);
         push(l, h, -kPenetrationWeight * ds_dh);
       }
-      if (named_[l] && s < link_s[l]) {
+      if (s < link_s[l]) {
         link_s[l] = s;
         link_arg[l] = static_cast<int>(i);
         link_dir[l] = ds_dh;
       }
       if (has_forbidden_) {
-        const int f = scene_.forbidden->Nearest(h.cast<float>(), &unused);
-        const Vec3 away = h - scene_.forbidden->points()[f].cast<double>();
+        if (refresh || forbidden_distance_m_[i] < scene_.margin_m + kForbiddenRequery_m) {
+          forbidden_nearest_[i] = scene_.forbidden->Nearest(h.cast<float>(), &unused);
+        }
+        const Vec3 away = h - scene_.forbidden->points()[forbidden_nearest_[i]].cast<double>();
         const double d = away.norm();
+        if (refresh) forbidden_distance_m_[i] = d;
         out.clearance_m = std::min(out.clearance_m, d);
         if (d < scene_.margin_m && d > kTinyLength_m) {
           out.energy += kForbiddenBarrierWeight * (scene_.margin_m - d);
@@ -198,8 +234,9 @@ class Energy {
     // Named links onto the surface: relu(d_l − a) at the link's point of least
     // s_O.
     for (int l = 0; l < hand::kNumLinks; ++l) {
-      if (link_arg[l] < 0 || link_s[l] <= kContactTarget_m) continue;
-      out.energy += kContactWeight * (link_s[l] - kContactTarget_m);
+      out.link_distance_m[l] = link_s[l];
+      if (link_arg[l] < 0 || link_s[l] <= target_[l]) continue;
+      out.energy += kContactWeight * (link_s[l] - target_[l]);
       push(l, points[link_arg[l]], kContactWeight * link_dir[l]);
     }
 
@@ -253,7 +290,10 @@ class Energy {
  private:
   const RefineScene& scene_;
   std::vector<std::vector<int>> near_;
-  std::array<bool, hand::kNumLinks> named_;
+  std::array<double, hand::kNumLinks> target_;  // per link: d_l target (m), +inf for none
+  // Nearest-neighbour caches per hand surface point (see operator()).
+  std::vector<int> object_nearest_, forbidden_nearest_;
+  std::vector<double> forbidden_distance_m_;  // at the last refresh
   bool has_normals_ = false;
   bool has_forbidden_ = false;
 };
@@ -323,14 +363,19 @@ double SaturatedClearance(double clearance_m, float margin_m) {
 // lowest energy.
 RefinedGrasp RefineOne(const RefineScene& scene, const Pose& start, const std::vector<int>& named,
                        const RefineConfig& config) {
-  const Energy energy(scene, named, ShapeNeighbourhoods(*scene.object, start));
+  Energy energy(scene, named, ShapeNeighbourhoods(*scene.object, start));
+  // The contacts the sampled grasp already makes are kept while its overlap is resolved: every
+  // link within the physics squeeze reach (or inside the object) at the start.
+  energy.KeepContacts(
+      hand::LinkContactsWithCloud(*scene.object, start.data(), physics::kSqueezeReach_m).in_contact,
+      energy(start).link_distance_m);
   RefinedGrasp r;
   Pose x = start, best = start;
   std::array<double, hand::kPoseDim> m{}, v{};
   double best_energy = 0.0, start_clearance = 0.0;
   int best_step = 0;
   for (int step = 0; step <= config.steps; ++step) {
-    const Evaluation e = energy(x);
+    const Evaluation e = energy(x, step % kNeighbourRefreshSteps == 0);
     r.steps_run = step;
     const double c = SaturatedClearance(e.clearance_m, scene.margin_m);
     if (step == 0) {

@@ -10,12 +10,12 @@
 
 namespace negrasp::eval {
 
-std::vector<EvalCase> TestCases(const dataset::Dataset& data, int limit) {
+std::vector<EvalCase> TestCases(const dataset::Dataset& data, int limit, dataset::Split split) {
   std::vector<EvalCase> all;
   for (int i = 0; i < static_cast<int>(data.neggrasp.size()); ++i) {
     const dataset::InstructionRecord& r = data.neggrasp[i];
     const int o = data.ObjectIndex(r.object_id);
-    if (o < 0 || data.objects[o].split != dataset::Split::kTest) continue;
+    if (o < 0 || data.objects[o].split != split) continue;
     if (r.grasp_index < 0 || r.grasp_index >= static_cast<int>(data.grasps.size())) continue;
     const dataset::ObjectRecord& object = data.objects[o];
     EvalCase c;

@@ -24,9 +24,11 @@ struct EvalCase {
   std::string cell() const { return category + "/" + forbidden_part; }
 };
 
-// The test-split negated instructions whose object and reference grasp are present. `limit` > 0
-// keeps an even spread of at most that many (every k-th case), for quick runs.
-std::vector<EvalCase> TestCases(const dataset::Dataset& data, int limit);
+// The negated instructions of one split whose object and reference grasp are present: the test
+// split for every reported figure, the training split for choosing settings without looking at
+// the test split. `limit` > 0 keeps an even spread of at most that many (every k-th case).
+std::vector<EvalCase> TestCases(const dataset::Dataset& data, int limit,
+                                dataset::Split split = dataset::Split::kTest);
 
 // The request for a case: the object's points (no labels: grounding must work from language),
 // and its mesh regenerated from the procedural generator when it matches the stored points.

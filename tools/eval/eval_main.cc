@@ -49,6 +49,8 @@ ABSL_FLAG(bool, physics_checked_selection, false,
           "stable one (needs --validate)");
 ABSL_FLAG(bool, sweeps, false, "Add the sweeps of N, w, eta and R to --methods");
 ABSL_FLAG(int, limit, 0, "Evaluate at most this many cases, evenly spread (0 = all)");
+ABSL_FLAG(std::string, split, "test",
+          "Split to evaluate: test (every reported figure) or train (choosing settings)");
 ABSL_FLAG(int, concurrency, 4, "Requests in flight");
 ABSL_FLAG(bool, validate, true, "Physics validation of every grasp (Stable, TSR)");
 ABSL_FLAG(double, timeout_s, 600, "Deadline per request");
@@ -376,7 +378,8 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
                         " | ", mm(a[2]), " | ", pct(a[3]), ci(m, Metric::kCsr, true), " | ",
                         pct(a[4]), ci(m, Metric::kTsr, true), " |\n");
   };
-  std::string md = "# NegGrasp evaluation (synthetic test split)\n\n";
+  std::string md = absl::StrCat("# NegGrasp evaluation (synthetic ", absl::GetFlag(FLAGS_split),
+                                " split)\n\n");
   absl::StrAppendFormat(&md,
                         "%zu test cases; %zu evaluated (grounded and answered by every method), "
                         "%d with no grounded region, %d failed calls. Macro averages over %d "
@@ -495,8 +498,14 @@ int main(int argc, char** argv) {
     std::cerr << "negrasp-eval: " << data.status() << "\n";
     return 1;
   }
-  const auto cases = eval::TestCases(*data, absl::GetFlag(FLAGS_limit));
-  std::cerr << "negrasp-eval: " << cases.size() << " test cases\n";
+  absl::StatusOr<dataset::Split> split = dataset::ParseSplit(absl::GetFlag(FLAGS_split));
+  if (!split.ok()) {
+    std::cerr << split.status() << "\n";
+    return 2;
+  }
+  const auto cases = eval::TestCases(*data, absl::GetFlag(FLAGS_limit), *split);
+  std::cerr << "negrasp-eval: " << cases.size() << " " << absl::GetFlag(FLAGS_split)
+            << " cases\n";
   const std::string command = args[1];
   if (command == "run") return Run(*data, cases);
   if (command == "score") return Score(*data, cases);
