@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: builds negrasp if needed, starts the five services with the embedded defaults
-# (rule parser, shipped model), grasps the built-in example mug while forbidding its handle,
-# prints the summary, writes the scene to /tmp/negrasp-example.glb (any glTF viewer opens it),
+# (rule parser, shipped model), grasps the built-in example mug while forbidding its handle
+# (refined candidates checked by physics in order, the first stable one returned), prints the
+# summary, writes the scene to /tmp/negrasp-example.glb (any glTF viewer opens it),
 # and stops the services.
 #
 #   scripts/run-example.sh ["instruction"] [category]
@@ -16,5 +17,5 @@ trap 'bash "$here/scripts/negrasp-local.sh" down >/dev/null 2>&1 || true' EXIT
 bash "$here/scripts/negrasp-local.sh" up
 echo "negrasp: grasping the example $category: \"$instruction\""
 "$here/build/bin/negrasp-cli" grasp --target=127.0.0.1:7000 --category="$category" \
-  --instruction="$instruction" --validate --timeout_s=300 \
+  --instruction="$instruction" --validate --physics_checked_selection --timeout_s=300 \
   --scene=/tmp/negrasp-example.glb --scene_particles

@@ -58,6 +58,10 @@ ABSL_FLAG(int, steps, 0, "Steps S (0 = default 25)");
 ABSL_FLAG(uint64_t, seed, 1, "Sampler seed (0 = random)");
 ABSL_FLAG(bool, validate, false, "Run physics validation on the chosen grasp");
 ABSL_FLAG(bool, all_particles, false, "Return every particle");
+ABSL_FLAG(bool, physics_checked_selection, false,
+          "With --validate: validate the refined candidates in the sampler's order and return "
+          "the first stable one");
+ABSL_FLAG(bool, refine, true, "Test-time refinement of the top candidates (off: as sampled)");
 ABSL_FLAG(std::string, parser_backend, "", "'' (server default) | rules | llm");
 ABSL_FLAG(bool, json, false, "grasp: print the full response as JSON instead of the summary");
 ABSL_FLAG(std::string, scene, "",
@@ -156,7 +160,9 @@ absl::StatusOr<v1::GraspRequest> RequestFromFlags() {
   steering->set_num_particles(absl::GetFlag(FLAGS_particles));
   steering->set_num_steps(absl::GetFlag(FLAGS_steps));
   steering->set_seed(absl::GetFlag(FLAGS_seed));
+  if (!absl::GetFlag(FLAGS_refine)) steering->mutable_refine()->set_mode(v1::REFINE_MODE_OFF);
   request.set_validate(absl::GetFlag(FLAGS_validate));
+  request.set_physics_checked_selection(absl::GetFlag(FLAGS_physics_checked_selection));
   // The particles' hands need every particle back.
   request.set_return_all_particles(absl::GetFlag(FLAGS_all_particles) ||
                                    absl::GetFlag(FLAGS_scene_particles));
