@@ -137,7 +137,21 @@ class RequestTest(unittest.TestCase):
         r.physics.state = "validated"
         r.physics.result.stable = True
         r.physics.result.directions.add().displacement_m = 0.004
+        r.physics_candidates_tried = 3
+        p = r.sample.particles.add()
+        p.refinement.accepted = True
+        p.refinement.steps = 40
+        p.refinement.before.max_penetration_mm = 8.5
+        p.refinement.after.max_penetration_mm = 0.2
+        p.refinement.after.contact_links = 5
+        r.sample.diagnostics.timings.refine_s = 0.05
         s = summarize(r)
+        self.assertEqual(s["physics"]["candidates_tried"], 3)
+        self.assertTrue(s["refinement"]["accepted"])
+        self.assertAlmostEqual(s["refinement"]["before"]["max_penetration_mm"], 8.5, places=5)
+        self.assertAlmostEqual(s["refinement"]["after"]["max_penetration_mm"], 0.2, places=5)
+        self.assertEqual(s["refinement"]["after"]["contact_links"], 5)
+        self.assertEqual(s["refinement"]["steps"], 40)
         for got, want in zip(s["pose"]["translation_m"], [0.1, 0.2, 0.3]):
             self.assertAlmostEqual(got, want, places=6)
         self.assertEqual(len(s["pose"]["joints_rad"]), 22)

@@ -328,6 +328,27 @@ def summarize(response):
             "reason": r.reason,
             "displacement_m": [d.displacement_m for d in r.directions],
         })
+    out["physics"]["candidates_tried"] = response.physics_candidates_tried
+    # Test-time refinement of the returned grasp (point-cloud estimates, before and after).
+    sample = response.sample
+    if 0 <= sample.selected < len(sample.particles):
+        chosen = sample.particles[sample.selected]
+        if chosen.HasField("refinement"):
+            rep = chosen.refinement
+
+            def measures(m):
+                return {"max_penetration_mm": m.max_penetration_mm,
+                        "forbidden_distance_mm": m.forbidden_distance_mm,
+                        "contact_links": m.contact_links}
+
+            out["refinement"] = {
+                "accepted": rep.accepted,
+                "rejected_reason": rep.rejected_reason,
+                "steps": rep.steps,
+                "before": measures(rep.before),
+                "after": measures(rep.after),
+                "refine_s": sample.diagnostics.timings.refine_s,
+            }
     return out
 
 
