@@ -13,18 +13,16 @@ namespace negrasp::refine {
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
-// Clearances equal up to float rounding of the two distance paths (double here,
-// float k-d tree).
+// Clearances equal up to float rounding of the two distance paths (double here, float k-d tree).
 constexpr double kClearanceSlack_m = 1e-6;
-// Measured penetration may rise by this much (m) without counting as worse
-// (float noise).
+// Measured penetration may rise by this much (m) without counting as worse (float noise).
 constexpr float kPenetrationSlack_m = 1e-5f;
 // Below this length (m) a direction is undefined; the gradient term is skipped.
 constexpr double kTinyLength_m = 1e-12;
 // Nearest neighbours are queried afresh every this many steps (Energy::operator()).
 constexpr int kNeighbourRefreshSteps = 4;
-// Hand points farther than the margin plus this from F at a refresh are not queried against F
-// until the next one: in kNeighbourRefreshSteps steps a hand point moves less (step sizes of
+// Hand points farther than the margin plus this from F at a refresh are not queried against F until
+// the next one: in kNeighbourRefreshSteps steps a hand point moves less (step sizes of
 // refine_config.h on the hand's ~0.2 m lever arms: about 2 mm a step at most).
 constexpr double kForbiddenRequery_m = 0.01;
 // Adam (Kingma and Ba): the paper's defaults.
@@ -32,8 +30,7 @@ constexpr double kAdamBeta1 = 0.9, kAdamBeta2 = 0.999, kAdamEpsilon = 1e-8;
 
 using Vec3 = Eigen::Vector3d;
 
-// Finger of a link for E_spen: 0 palm, 1 first, 2 middle, 3 ring, 4 little, 5
-// thumb.
+// Finger of a link for E_spen: 0 palm, 1 first, 2 middle, 3 ring, 4 little, 5 thumb.
 int FingerOfLink(int link) {
   if (link == hand::kPalm) return 0;
   if (link <= hand::kFfDistal) return 1;
@@ -43,8 +40,8 @@ int FingerOfLink(int link) {
   return 5;
 }
 
-// E_spen keypoints: the ends and middle of every finger capsule, with its
-// radius, and the pairs on different fingers.
+// E_spen keypoints: the ends and middle of every finger capsule, with its radius, and the pairs on
+// different fingers.
 struct Keypoints {
   std::vector<int> link;
   std::vector<Vec3> local;
@@ -76,8 +73,7 @@ const Keypoints& FingerKeypoints() {
   return *k;
 }
 
-// Signed distance (m) of a point in a shape's link frame to the shape, and its
-// gradient.
+// Signed distance (m) of a point in a shape's link frame to the shape, and its gradient.
 double ShapeDistance(const hand::CollisionShape& s, const Vec3& p, Vec3* gradient) {
   if (s.type == hand::CollisionShape::Type::kCapsule) {
     const Vec3 v = p - Vec3(0, 0, std::clamp(p.z(), 0.0, s.length_m));
@@ -101,9 +97,8 @@ double ShapeDistance(const hand::CollisionShape& s, const Vec3& p, Vec3* gradien
   return inside;
 }
 
-// Per candidate: the object points near each collision shape at the unrefined
-// pose, within the shape's reach grown by kObjectNeighbourhood_m (the most a
-// shape moves in one refinement).
+// Per candidate: the object points near each collision shape at the unrefined pose, within the
+// shape's reach grown by kObjectNeighbourhood_m (the most a shape moves in one refinement).
 std::vector<std::vector<int>> ShapeNeighbourhoods(const geometry::PointKdTree& object,
                                                   const Pose& pose) {
   const hand::ShadowHandModel& model = hand::ShadowHandModel::Default();
@@ -125,8 +120,7 @@ std::vector<std::vector<int>> ShapeNeighbourhoods(const geometry::PointKdTree& o
   return near;
 }
 
-// The energy of refine.h at one pose, its gradient and the final-selection
-// clearance.
+// The energy of refine.h at one pose, its gradient and the final-selection clearance.
 struct Evaluation {
   double energy = 0.0;
   std::array<double, hand::kPoseDim> gradient{};
@@ -136,8 +130,8 @@ struct Evaluation {
 
 class Energy {
  public:
-  // Every link gets a contact target: kContactTarget_m for the named ones, +inf (none) for the
-  // rest until KeepContacts.
+  // Every link gets a contact target: kContactTarget_m for the named ones, +inf (none) for the rest
+  // until KeepContacts.
   Energy(const RefineScene& scene, const std::vector<int>& named_links,
          std::vector<std::vector<int>> near)
       : scene_(scene), near_(std::move(near)) {
@@ -148,8 +142,8 @@ class Energy {
   }
 
   // The links within the squeeze reach at `start` (`in_reach`) keep their contact: their target
-  // becomes the larger of kContactTarget_m and their distance d_l at `start`, so a contact is
-  // held where it is rather than pulled closer.
+  // becomes the larger of kContactTarget_m and their distance d_l at `start`, so a contact is held
+  // where it is rather than pulled closer.
   void KeepContacts(const std::array<bool, hand::kNumLinks>& in_reach,
                     const std::array<double, hand::kNumLinks>& start_distance_m) {
     for (int l = 0; l < hand::kNumLinks; ++l) {
@@ -160,9 +154,9 @@ class Energy {
   }
 
   // `refresh`: query every nearest neighbour afresh. Otherwise each hand point keeps its last
-  // nearest object point (its tangent plane moves little over kNeighbourRefreshSteps steps),
-  // and only the hand points that were within kForbiddenRequery_m of the margin query F again
-  // (the rest cannot reach the margin before the next refresh and would saturate C anyway).
+  // nearest object point (its tangent plane moves little over kNeighbourRefreshSteps steps), and
+  // only the hand points that were within kForbiddenRequery_m of the margin query F again (the rest
+  // cannot reach the margin before the next refresh and would saturate C anyway).
   Evaluation operator()(const Pose& pose, bool refresh = true) {
     const hand::ShadowHandModel& model = hand::ShadowHandModel::Default();
     const auto links = model.LinkTransformsEigen(pose.data());
@@ -231,8 +225,7 @@ class Energy {
         }
       }
     }
-    // Named links onto the surface: relu(d_l − a) at the link's point of least
-    // s_O.
+    // Named links onto the surface: relu(d_l − a) at the link's point of least s_O.
     for (int l = 0; l < hand::kNumLinks; ++l) {
       out.link_distance_m[l] = link_s[l];
       if (link_arg[l] < 0 || link_s[l] <= target_[l]) continue;
@@ -240,9 +233,8 @@ class Energy {
       push(l, points[link_arg[l]], kContactWeight * link_dir[l]);
     }
 
-    // Object points against the hand's shapes: relu(c − sd_hand(p)). Moving the
-    // shape by u changes sd by −∇sd·u, so the point pushes on the hand with
-    // dE/dx = w ∇sd (world frame).
+    // Object points against the hand's shapes: relu(c − sd_hand(p)). Moving the shape by u changes
+    // sd by −∇sd·u, so the point pushes on the hand with dE/dx = w ∇sd (world frame).
     const auto& shapes = model.CollisionShapes();
     for (size_t k = 0; k < shapes.size(); ++k) {
       const hand::CollisionShape& s = shapes[k];
@@ -298,8 +290,7 @@ class Energy {
   bool has_forbidden_ = false;
 };
 
-// Adam's step size per pose value: translation, rotation, joints
-// (refine_config.h).
+// Adam's step size per pose value: translation, rotation, joints (refine_config.h).
 double StepSize(int i) {
   if (i < hand::kRotationOffset) return kTranslationStep_m;
   if (i < hand::kJointOffset) return kRotationStep_rad;
@@ -359,13 +350,12 @@ double SaturatedClearance(double clearance_m, float margin_m) {
   return std::min(clearance_m, static_cast<double>(margin_m));
 }
 
-// One candidate: Adam on the 28 pose values, keeping the admissible iterate of
-// lowest energy.
+// One candidate: Adam on the 28 pose values, keeping the admissible iterate of lowest energy.
 RefinedGrasp RefineOne(const RefineScene& scene, const Pose& start, const std::vector<int>& named,
                        const RefineConfig& config) {
   Energy energy(scene, named, ShapeNeighbourhoods(*scene.object, start));
-  // The contacts the sampled grasp already makes are kept while its overlap is resolved: every
-  // link within the physics squeeze reach (or inside the object) at the start.
+  // The contacts the sampled grasp already makes are kept while its overlap is resolved: every link
+  // within the physics squeeze reach (or inside the object) at the start.
   energy.KeepContacts(
       hand::LinkContactsWithCloud(*scene.object, start.data(), physics::kSqueezeReach_m).in_contact,
       energy(start).link_distance_m);

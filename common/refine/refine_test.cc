@@ -1,9 +1,8 @@
-// Refinement against an analytic mug body (a cylinder of radius 4 cm along z,
-// sampled as the gateway samples a mesh: points with outward normals) and the
-// open ShadowHand (zero joints) held with its palm (normal -y) over the top of
-// the cylinder: pushed in, resting on it, a centimetre away, and with a
-// forbidden region right behind the escape direction. Penetration is also
-// checked exactly, with FCL against the mesh, as physics does.
+// Refinement against an analytic mug body (a cylinder of radius 4 cm along z, sampled as the
+// gateway samples a mesh: points with outward normals) and the open ShadowHand (zero joints) held
+// with its palm (normal -y) over the top of the cylinder: pushed in, resting on it, a centimetre
+// away, and with a forbidden region right behind the escape direction. Penetration is also checked
+// exactly, with FCL against the mesh, as physics does.
 
 #include "common/refine/refine.h"
 
@@ -24,8 +23,7 @@ using ::testing::HasSubstr;
 
 constexpr float kRadius_m = 0.04f;  // 30 cm long: the whole open hand lies over it
 constexpr int kObjectPoints = 6000;
-// The palm's -y face lies 11.1 mm below the palm frame (docs/reference.md, ShadowHand,
-// palm box).
+// The palm's -y face lies 11.1 mm below the palm frame (docs/reference.md, ShadowHand, palm box).
 constexpr double kPalmHalfThickness_m = 0.0111;
 
 class RefineTest : public ::testing::Test {
@@ -35,8 +33,7 @@ class RefineTest : public ::testing::Test {
         cloud_(geometry::SampleSurface(mesh_, kObjectPoints, 11)),
         object_(cloud_.points) {}
 
-  // The open hand with its palm face `gap_m` above the cylinder's top line
-  // (negative: inside).
+  // The open hand with its palm face `gap_m` above the cylinder's top line (negative: inside).
   static Pose PalmOverMug(double gap_m) {
     Pose pose{};
     pose[1] = kRadius_m + kPalmHalfThickness_m + gap_m;
@@ -48,8 +45,7 @@ class RefineTest : public ::testing::Test {
     return RefineScene{&object_, &cloud_.normals, forbidden, margin_m};
   }
 
-  // Exact penetration of the hand shapes into the mesh (m), as the physics
-  // service measures it.
+  // Exact penetration of the hand shapes into the mesh (m), as the physics service measures it.
   double MeshPenetration(const Pose& pose) const {
     auto collider = geometry::MeshCollider::Create(mesh_);
     EXPECT_TRUE(collider.ok());
@@ -103,8 +99,8 @@ TEST_F(RefineTest, LeavesAValidGraspNearlyUnchanged) {
 }
 
 TEST_F(RefineTest, NeverBringsTheHandCloserToAForbiddenRegionAtTheMargin) {
-  // F: a patch 1 cm behind the palm's back face, exactly where escaping the
-  // object would go; the margin is the unrefined clearance itself.
+  // F: a patch 1 cm behind the palm's back face, exactly where escaping the object would go; the
+  // margin is the unrefined clearance itself.
   const Pose start = PalmOverMug(-0.006);
   const double back_y = start[1] + kPalmHalfThickness_m;
   std::vector<Eigen::Vector3f> patch;
