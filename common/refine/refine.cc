@@ -97,6 +97,19 @@ double ShapeDistance(const hand::CollisionShape& s, const Vec3& p, Vec3* gradien
   return inside;
 }
 
+// s_O(h) of refine.h against object point j (the nearest to h), and its gradient in h: along
+// j's outward normal when the scene has normals, else the unsigned distance.
+double SurfaceDistance(const RefineScene& scene, const Vec3& h, int j, Vec3* gradient) {
+  const Vec3 offset = h - scene.object->points()[j].cast<double>();
+  if (scene.object_normals != nullptr && !scene.object_normals->empty()) {
+    *gradient = (*scene.object_normals)[j].cast<double>();
+    return offset.dot(*gradient);
+  }
+  const double s = offset.norm();
+  *gradient = s > kTinyLength_m ? Vec3(offset / s) : Vec3::Zero();
+  return s;
+}
+
 // Per candidate: the object points near each collision shape at the unrefined pose, within the
 // shape's reach grown by kObjectNeighbourhood_m (the most a shape moves in one refinement).
 std::vector<std::vector<int>> ShapeNeighbourhoods(const geometry::PointKdTree& object,
@@ -137,7 +150,6 @@ class Energy {
       : scene_(scene), near_(std::move(near)) {
     target_.fill(std::numeric_limits<double>::infinity());
     for (int l : named_links) target_[l] = kContactTarget_m;
-    has_normals_ = scene.object_normals != nullptr && !scene.object_normals->empty();
     has_forbidden_ = scene.forbidden != nullptr && !scene.forbidden->empty();
   }
 
@@ -191,17 +203,8 @@ class Energy {
       points[i] = h;
       float unused = 0.f;
       if (refresh) object_nearest_[i] = scene_.object->Nearest(h.cast<float>(), &unused);
-      const int j = object_nearest_[i];
-      const Vec3 offset = h - scene_.object->points()[j].cast<double>();
       Vec3 ds_dh;  // gradient of s_O at h
-      double s = 0.0;
-      if (has_normals_) {
-        ds_dh = (*scene_.object_normals)[j].cast<double>();
-        s = offset.dot(ds_dh);
-      } else {
-        s = offset.norm();
-        ds_dh = s > kTinyLength_m ? Vec3(offset / s) : Vec3::Zero();
-      }
+      const double s = SurfaceDistance(scene_, h, object_nearest_[i], &ds_dh);
       if (s < kClearanceTarget_m) {
         out.energy += kPenetrationWeight * (kClearanceTarget_m - s);
         push(l, h, -kPenetrationWeight * ds_dh);
@@ -286,7 +289,6 @@ class Energy {
   // Nearest-neighbour caches per hand surface point (see operator()).
   std::vector<int> object_nearest_, forbidden_nearest_;
   std::vector<double> forbidden_distance_m_;  // at the last refresh
-  bool has_normals_ = false;
   bool has_forbidden_ = false;
 };
 
@@ -431,11 +433,10 @@ GraspMeasures MeasureGrasp(const RefineScene& scene, const Pose& pose) {
         hand::SurfacePointDistancesToCloud(*scene.object, pose.data());
     const std::vector<Vec3> points =
         hand::ShadowHandModel::Default().SurfacePointsEigen(pose.data());
+    Vec3 unused;
     for (size_t i = 0; i < points.size(); ++i) {
       const int j = d.nearest_point[i];
-      if (j < 0) continue;
-      const Vec3 n = (*scene.object_normals)[j].cast<double>();
-      depth = std::max(depth, -(points[i] - scene.object->points()[j].cast<double>()).dot(n));
+      if (j >= 0) depth = std::max(depth, -SurfaceDistance(scene, points[i], j, &unused));
     }
   }
   m.max_penetration_m = static_cast<float>(depth);

@@ -91,21 +91,23 @@ absl::StatusOr<Selection> SelectBest(const std::vector<ParticleGeometry>& geomet
   return s;
 }
 
-absl::StatusOr<std::vector<int>> RankCandidates(const std::vector<ParticleGeometry>& geometry,
-                                                float margin_m, int relaxations, int k) {
+absl::StatusOr<std::vector<Selection>> RankCandidates(
+    const std::vector<ParticleGeometry>& geometry, float margin_m, int relaxations, int k) {
   if (k < 1) {
     return absl::InvalidArgumentError(absl::StrCat("RankCandidates: k must be >= 1, got ", k));
   }
   std::vector<ParticleGeometry> rest = geometry;
   std::vector<int> index(geometry.size());
   for (size_t i = 0; i < index.size(); ++i) index[i] = static_cast<int>(i);
-  std::vector<int> order;
+  std::vector<Selection> order;
   while (static_cast<int>(order.size()) < k && !rest.empty()) {
     absl::StatusOr<Selection> pick = SelectBest(rest, margin_m, relaxations);
     if (!pick.ok()) return pick.status();
-    order.push_back(index[pick->index]);
-    rest.erase(rest.begin() + pick->index);
-    index.erase(index.begin() + pick->index);
+    const int local = pick->index;
+    pick->index = index[local];
+    order.push_back(*pick);
+    rest.erase(rest.begin() + local);
+    index.erase(index.begin() + local);
   }
   return order;
 }

@@ -55,9 +55,10 @@ absl::StatusOr<Selection> SelectBest(const std::vector<ParticleGeometry>& geomet
                                      int relaxations);
 
 // The first min(k, size) candidates in the order SelectBest picks them: the best, then the best
-// of the rest, and so on (test-time refinement takes the top k of this order). Same REQUIRES as
-// SelectBest, and k >= 1.
-absl::StatusOr<std::vector<int>> RankCandidates(const std::vector<ParticleGeometry>& geometry,
-                                                float margin_m, int relaxations, int k);
+// of the rest, and so on (test-time refinement takes the top k of this order). Each Selection is
+// SelectBest's among the candidates left at its turn, with `index` into `geometry`; the first is
+// SelectBest(geometry) itself. Same REQUIRES as SelectBest, and k >= 1.
+absl::StatusOr<std::vector<Selection>> RankCandidates(
+    const std::vector<ParticleGeometry>& geometry, float margin_m, int relaxations, int k);
 
 }  // namespace negrasp::steering

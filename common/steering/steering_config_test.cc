@@ -267,13 +267,21 @@ TEST(SelectBestTest, ExecutableWinsAtTheSameMarginButNeverOverCompliance) {
 TEST(RankCandidatesTest, OrdersAsRepeatedSelection) {
   const std::vector<ParticleGeometry> g = {
       {0.000f, 0.001f}, {0.020f, 0.010f}, {0.015f, 0.004f}, {0.009f, 0.002f}};
+  auto indices = [](const std::vector<Selection>& order) {
+    std::vector<int> out;
+    for (const Selection& s : order) out.push_back(s.index);
+    return out;
+  };
   auto order = RankCandidates(g, 0.01f, 3, 3);
   ASSERT_TRUE(order.ok());
   // 2 then 1 clear the margin; then 3 at the relaxed 5 mm.
-  EXPECT_EQ(*order, (std::vector<int>{2, 1, 3}));
+  EXPECT_EQ(indices(*order), (std::vector<int>{2, 1, 3}));
+  EXPECT_FLOAT_EQ((*order)[0].margin_used_m, 0.01f);
+  EXPECT_FLOAT_EQ((*order)[2].margin_used_m, 0.005f);
+  EXPECT_EQ((*order)[2].rule, SelectionRule::kRelaxedMargin);
   auto all = RankCandidates(g, 0.01f, 3, 10);
   ASSERT_TRUE(all.ok());
-  EXPECT_EQ(*all, (std::vector<int>{2, 1, 3, 0}));
+  EXPECT_EQ(indices(*all), (std::vector<int>{2, 1, 3, 0}));
   EXPECT_EQ(RankCandidates(g, 0.01f, 3, 0).status().code(), absl::StatusCode::kInvalidArgument);
 }
 

@@ -307,9 +307,11 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
   float selection_margin_m = result.selection.margin_used_m;
   const absl::Time refine_start = absl::Now();
   if (refine_config.enabled) {
-    ASSIGN_OR_RETURN(std::vector<int> top,
+    ASSIGN_OR_RETURN(std::vector<steering::Selection> ranked,
                      steering::RankCandidates(geometry, config.margin_m, config.margin_relaxations,
                                               std::min(refine_config.top_k, N)));
+    std::vector<int> top;
+    for (const steering::Selection& s : ranked) top.push_back(s.index);
     std::vector<refine::Pose> poses(top.size());
     std::vector<std::vector<int>> named(top.size());
     for (size_t j = 0; j < top.size(); ++j) {
@@ -337,16 +339,14 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
       std::copy(refined[j].pose.begin(), refined[j].pose.end(), s);
       geometry[top[j]] = refined_geometry[j];
     }
-    ASSIGN_OR_RETURN(steering::Selection pick,
-                     steering::SelectBest(refined_geometry, config.margin_m,
-                                          config.margin_relaxations));
-    ASSIGN_OR_RETURN(std::vector<int> order,
+    // The same selection among the refined ones; its first pick is the returned grasp.
+    ASSIGN_OR_RETURN(std::vector<steering::Selection> order,
                      steering::RankCandidates(refined_geometry, config.margin_m,
                                               config.margin_relaxations,
                                               static_cast<int>(top.size())));
-    for (int j : order) candidate_order.push_back(top[j]);
-    selected = top[pick.index];
-    selection_margin_m = pick.margin_used_m;
+    for (const steering::Selection& s : order) candidate_order.push_back(top[s.index]);
+    selected = candidate_order[0];
+    selection_margin_m = order[0].margin_used_m;
     for (size_t j = 0; j < top.size(); ++j) report_of[top[j]] = std::move(refined[j]);
   }
   const double refine_s = absl::ToDoubleSeconds(absl::Now() - refine_start);
