@@ -4,21 +4,50 @@
 #include <limits>
 
 #include "absl/strings/str_cat.h"
+#include "common/metrics/metrics.h"
 
 namespace negrasp::steering {
 
 namespace {
 
-// True when candidate a beats b among already-qualified candidates: executable first, then
-// closer to the object, then larger clearance, then (implicitly, by scan order) lower index.
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+float OrInf(float v) { return std::isnan(v) ? kInf : v; }
+
+// True when candidate a beats b at a rung at or above τ_v: executable first, then closer to the
+// object, then larger clearance, then (implicitly, by scan order) lower index.
 bool CloserToObject(const ParticleGeometry& a, const ParticleGeometry& b) {
   if (a.executable != b.executable) return a.executable;
-  const float da = std::isnan(a.object_distance_m) ? std::numeric_limits<float>::infinity()
-                                                   : a.object_distance_m;
-  const float db = std::isnan(b.object_distance_m) ? std::numeric_limits<float>::infinity()
-                                                   : b.object_distance_m;
+  const float da = OrInf(a.object_distance_m);
+  const float db = OrInf(b.object_distance_m);
   if (da != db) return da < db;
   return a.clearance_m > b.clearance_m;
+}
+
+// True when a beats b below τ_v: larger clearance, then executable, then closer to the object.
+// REQUIRES: neither clearance is NaN.
+bool ClearerOfF(const ParticleGeometry& a, const ParticleGeometry& b) {
+  if (a.clearance_m != b.clearance_m) return a.clearance_m > b.clearance_m;
+  if (a.executable != b.executable) return a.executable;
+  return OrInf(a.object_distance_m) < OrInf(b.object_distance_m);
+}
+
+// The rungs m, m/2, ..., m/2^K with τ_v inserted between them when m > τ_v, then 0
+// (Sec. 3.4: "a progressively relaxed margin"), strictly decreasing.
+std::vector<float> MarginLadder(float margin_m, int relaxations) {
+  const float threshold_m = metrics::kContactThresholdM;
+  std::vector<float> ladder;
+  auto push = [&ladder](float rung) {
+    if (ladder.empty() || rung < ladder.back()) ladder.push_back(rung);
+  };
+  for (int j = 0; j <= relaxations; ++j) {
+    const float rung = std::ldexp(margin_m, -j);
+    if (j > 0 && rung < threshold_m && ladder.back() > threshold_m) push(threshold_m);
+    push(rung);
+  }
+  if (ladder.back() > threshold_m) push(threshold_m);
+  push(0.f);
+  return ladder;
 }
 
 }  // namespace
@@ -29,6 +58,8 @@ std::string_view SelectionRuleName(SelectionRule rule) {
       return "margin";
     case SelectionRule::kRelaxedMargin:
       return "relaxed";
+    case SelectionRule::kRelaxedClearance:
+      return "relaxed_clearance";
     case SelectionRule::kLeastViolating:
       return "least_violating";
   }
@@ -48,40 +79,40 @@ absl::StatusOr<Selection> SelectBest(const std::vector<ParticleGeometry>& geomet
     return absl::InvalidArgumentError(
         absl::StrCat("SelectBest: relaxations must be in [0, 16], got ", relaxations));
   }
-  // The margin ladder m, m/2, ..., m/2^K, 0 (Sec. 3.4: "a progressively relaxed margin").
-  std::vector<float> ladder;
-  for (int j = 0; j <= relaxations; ++j) ladder.push_back(std::ldexp(margin_m, -j));
-  if (ladder.back() != 0.f) ladder.push_back(0.f);
-
+  const std::vector<float> ladder = MarginLadder(margin_m, relaxations);
+  const int n = static_cast<int>(geometry.size());
   for (size_t level = 0; level < ladder.size(); ++level) {
-    const float margin = ladder[level];
+    const float rung = ladder[level];
+    // The first rung is the caller's margin as given; a relaxed rung under τ_v admits only
+    // candidates that violate the metric, so it takes the one farthest from F.
+    const bool by_clearance = level > 0 && rung < metrics::kContactThresholdM;
     int best = -1;
     int qualified = 0;
-    for (int k = 0; k < static_cast<int>(geometry.size()); ++k) {
-      // NaN >= margin is false: an unmeasured candidate never qualifies.
-      if (!(geometry[k].clearance_m >= margin)) continue;
+    for (int k = 0; k < n; ++k) {
+      // NaN >= rung is false: an unmeasured candidate never qualifies.
+      if (!(geometry[k].clearance_m >= rung)) continue;
       ++qualified;
-      if (best < 0 || CloserToObject(geometry[k], geometry[best])) best = k;
+      if (best < 0 || (by_clearance ? ClearerOfF(geometry[k], geometry[best])
+                                    : CloserToObject(geometry[k], geometry[best]))) {
+        best = k;
+      }
     }
     if (best >= 0) {
       Selection s;
       s.index = best;
-      s.rule = level == 0 ? SelectionRule::kMargin : SelectionRule::kRelaxedMargin;
-      s.margin_used_m = margin;
+      s.rule = level == 0     ? SelectionRule::kMargin
+               : by_clearance ? SelectionRule::kRelaxedClearance
+                              : SelectionRule::kRelaxedMargin;
+      s.margin_used_m = rung;
       s.num_qualified = qualified;
       return s;
     }
   }
-  // Nobody is clear of F: the least-violating candidate (largest clearance), ties to the one
-  // closer to the object.
+  // Every measured candidate penetrates F: the least-violating one (largest signed clearance).
   int best = -1;
-  for (int k = 0; k < static_cast<int>(geometry.size()); ++k) {
+  for (int k = 0; k < n; ++k) {
     if (std::isnan(geometry[k].clearance_m)) continue;
-    if (best < 0 || geometry[k].clearance_m > geometry[best].clearance_m ||
-        (geometry[k].clearance_m == geometry[best].clearance_m &&
-         CloserToObject(geometry[k], geometry[best]))) {
-      best = k;
-    }
+    if (best < 0 || ClearerOfF(geometry[k], geometry[best])) best = k;
   }
   Selection s;
   s.index = best < 0 ? 0 : best;  // all NaN: nothing to rank, take the first.

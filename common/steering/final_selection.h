@@ -3,16 +3,33 @@
 // survivors by the exact hand-surface check rather than the contact proxy Φ.
 //
 // The caller measures every final particle with forward kinematics of the hand (this library
-// knows no hand model) and hands over, per particle, the clearance of the hand surface from the
-// forbidden region F and the distance of the hand to the object O. SelectBest keeps the
-// candidates whose clearance is at least the margin m and returns the one closest to the object;
-// when none qualifies it relaxes the margin stepwise (m, m/2, ..., m/2^K, 0) and finally falls
-// back to the candidate of largest clearance (the least violating one).
+// knows no hand model) and hands over, per particle, the SIGNED clearance of the hand from the
+// forbidden region F (negative when the hand penetrates F) and the distance of the hand to the
+// object O. The paper keeps the candidates at least the margin m from F, returns the one closest
+// to the object, and otherwise "falls back to the least-violating candidate under a
+// progressively relaxed margin". Here that reads, with τ_v = metrics::kContactThresholdM (4 mm,
+// the violation threshold of Viol_i = 1[d(H, F) < τ_v]; docs/reference.md, "The paper"):
 //
-//   ASSIGN_OR_RETURN(Selection pick, SelectBest(geometry, /*margin_m=*/0.01f, /*relax=*/3));
+//   rung        admits               picks                                     rule
+//   m           clearance >= m       executable first, then closest to O       kMargin
+//   m/2^j >= τ_v, and τ_v itself (inserted when m > τ_v)
+//               clearance >= rung    executable first, then closest to O       kRelaxedMargin
+//   m/2^j < τ_v, and 0
+//               clearance >= rung    the LARGEST clearance                     kRelaxedClearance
+//   none        (every clearance < 0: all penetrate F)
+//                                    the largest (least negative) clearance    kLeastViolating
+//
+// Below τ_v every admitted candidate violates the metric, so a rung there must not trade
+// clearance for closeness: that is what let a violating particle win over a compliant one. With
+// the τ_v rung in the ladder, a compliant candidate (clearance >= τ_v) is always chosen before
+// any violating one when m >= τ_v (the default). With m < τ_v the first rung admits violating
+// candidates by the caller's explicit choice (the margin sweep). Signed clearances make the last
+// branch reachable: a candidate inside F never passes the rung at 0.
+//
+//   ASSIGN_OR_RETURN(Selection pick, SelectBest(geometry, config.margin_m, /*relax=*/3));
 //   const HandPose& chosen = poses[pick.index];
 //
-// Torch-free on purpose: services may run it on poses from anywhere.
+// Torch-free on purpose: services may run it on poses from anywhere. Stateless, thread-safe.
 
 #include <string_view>
 #include <vector>
@@ -23,41 +40,47 @@ namespace negrasp::steering {
 
 // What the caller's forward kinematics reports for one final particle.
 struct ParticleGeometry {
-  // Minimum distance (m) from the hand surface to F; <= 0 means touching or penetrating F.
-  // +inf when F is empty. NaN never qualifies and ranks last.
+  // Signed clearance (m) of the hand from F: the minimum distance from the hand surface to F
+  // when the hand and F do not overlap, negative (minus the penetration depth) when they do; 0
+  // means touching. +inf when F is empty. NaN never qualifies and ranks last.
   float clearance_m = 0.f;
   // Distance (m) from the hand to the object surface; smaller is a firmer grasp. The caller
   // decides the exact measure (e.g. mean fingertip-to-surface distance). NaN ranks last.
   float object_distance_m = 0.f;
   // False when the caller knows the grasp cannot be executed as it stands (after test-time
   // refinement: its estimated penetration exceeds the tolerance). Among candidates admitted at
-  // the same margin, executable ones win before distance to the object is compared.
+  // the same rung at or above τ_v, executable ones win before distance to the object is
+  // compared; below τ_v it only breaks ties of clearance.
   bool executable = true;
 };
 
 enum class SelectionRule {
-  kMargin,          // clearance >= m.
-  kRelaxedMargin,   // clearance >= a relaxed margin in (0, m) or >= 0.
-  kLeastViolating,  // nobody clear of F even at margin 0: the largest clearance.
+  kMargin,            // clearance >= m, closest to the object.
+  kRelaxedMargin,     // clearance >= a relaxed rung in [τ_v, m), closest to the object.
+  kRelaxedClearance,  // clearance >= a rung below τ_v (0 included): the largest clearance.
+  kLeastViolating,    // every candidate penetrates F (or is NaN): the largest clearance.
 };
-std::string_view SelectionRuleName(SelectionRule rule);  // "margin", "relaxed", "least_violating"
+// "margin", "relaxed", "relaxed_clearance", "least_violating".
+std::string_view SelectionRuleName(SelectionRule rule);
 
 struct Selection {
   int index = -1;
   SelectionRule rule = SelectionRule::kMargin;
-  float margin_used_m = 0.f;  // the margin that admitted `index` (NaN for kLeastViolating).
+  float margin_used_m = 0.f;  // the rung that admitted `index` (NaN for kLeastViolating).
   int num_qualified = 0;      // candidates admitted at margin_used_m.
 };
 
 // REQUIRES: geometry non-empty, margin_m finite and >= 0, 0 <= relaxations <= 16.
-// Ties on object distance go to the larger clearance, then to the lower index.
+// Ties on object distance go to the larger clearance, then to the lower index; ties on
+// clearance (below τ_v) to the executable one, then to the closer one, then to the lower index.
 absl::StatusOr<Selection> SelectBest(const std::vector<ParticleGeometry>& geometry, float margin_m,
                                      int relaxations);
 
 // The first min(k, size) candidates in the order SelectBest picks them: the best, then the best
 // of the rest, and so on (test-time refinement takes the top k of this order). Each Selection is
 // SelectBest's among the candidates left at its turn, with `index` into `geometry`; the first is
-// SelectBest(geometry) itself. Same REQUIRES as SelectBest, and k >= 1.
+// SelectBest(geometry) itself, and no violating candidate precedes a compliant one. Same
+// REQUIRES as SelectBest, and k >= 1.
 absl::StatusOr<std::vector<Selection>> RankCandidates(
     const std::vector<ParticleGeometry>& geometry, float margin_m, int relaxations, int k);
 

@@ -37,6 +37,13 @@ inline constexpr int kMaxSteps = 200;
 inline constexpr float kMaxChurnEta = 10.f;
 inline constexpr int kMaxMarginRelaxations = 16;
 
+// The final selection's margin m from F (the one default; requests and sweeps override it). The
+// paper leaves m unspecified; 10 mm is a "clearly clear" hand-surface clearance, 2.5x the 4 mm
+// violation threshold τ_v of the metrics (docs/reference.md, "The paper"), so a selected
+// compliant grasp still passes the metric with room for FK and point-sampling error (F's points
+// lie about 4 mm apart on the small dataset's 2,048-point clouds).
+inline constexpr float kDefaultSelectionMargin_m = 0.01f;
+
 enum class SteeringMode { kSingle, kBestOfN, kCfg, kSmc, kFull };
 
 // "single", "bon", "cfg", "smc", "full".
@@ -68,11 +75,9 @@ struct SteeringConfig {
   // Churn (Eq. 6); 0 is the deterministic Euler ODE, bit for bit.
   float churn_eta = 0.1f;
 
-  // Final selection. The paper leaves m unspecified; 10 mm is a "clearly clear" hand-surface
-  // clearance, 2.5x the 4 mm violation threshold τ_v of the metrics (DESIGN.md section 8), so a
-  // selected compliant grasp also passes the metric with room for FK error. Relaxed as
-  // m, m/2, ..., m/2^margin_relaxations, then 0, then the least-violating candidate.
-  float margin_m = 0.01f;
+  // Final selection (final_selection.h): the margin m and the relaxation ladder m, m/2, ...,
+  // m/2^margin_relaxations with τ_v inserted, then 0, then the least-violating candidate.
+  float margin_m = kDefaultSelectionMargin_m;
   int margin_relaxations = 3;
 
   // Seeds the CPU torch::Generator of the initial noise, churn noise and resampling.

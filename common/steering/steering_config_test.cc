@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
+#include "common/metrics/metrics.h"
 #include "common/steering/final_selection.h"
 #include "common/steering/state_codec.h"
 #include "gmock/gmock.h"
@@ -201,20 +203,97 @@ TEST(SelectBestTest, PrefersCompliantOverCloser) {
   EXPECT_EQ(s->num_qualified, 2);
 }
 
-TEST(SelectBestTest, RelaxesTheMarginStepwise) {
-  // Nobody reaches 10 mm or 5 mm; two reach 2.5 mm; the closer of those wins.
+TEST(SelectBestTest, RelaxedRungsDownToTheViolationThresholdPreferTheObject) {
+  // Nobody reaches 10 mm or 5 mm; two are compliant (>= τ_v = 4 mm): the closer of those wins
+  // at the τ_v rung, although a violating one is closer still.
   const std::vector<ParticleGeometry> g = {
-      {0.0030f, 0.008f},
-      {0.0040f, 0.006f},
-      {0.0010f, 0.001f},  // passes only at 1.25 mm: must not win at 2.5 mm.
-      {-0.002f, 0.000f},
+      {0.0045f, 0.006f},
+      {0.0042f, 0.002f},
+      {0.0039f, 0.000f},
   };
   auto s = SelectBest(g, 0.01f, 3);
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(s->index, 1);
   EXPECT_EQ(s->rule, SelectionRule::kRelaxedMargin);
+  EXPECT_FLOAT_EQ(s->margin_used_m, metrics::kContactThresholdM);
+  EXPECT_EQ(s->num_qualified, 2);
+}
+
+TEST(SelectBestTest, BelowTheViolationThresholdTheLargestClearanceWins) {
+  // Everybody violates the metric. At the 2.5 mm rung candidates 0 and 1 qualify; the old rule
+  // took 1 (closer to the object), the paper's least-violating reading takes 0.
+  const std::vector<ParticleGeometry> g = {
+      {0.0030f, 0.008f},
+      {0.0026f, 0.001f},
+      {0.0010f, 0.000f},
+      {-0.002f, 0.000f},
+  };
+  auto s = SelectBest(g, 0.01f, 3);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s->index, 0);
+  EXPECT_EQ(s->rule, SelectionRule::kRelaxedClearance);
   EXPECT_FLOAT_EQ(s->margin_used_m, 0.0025f);
   EXPECT_EQ(s->num_qualified, 2);
+}
+
+TEST(SelectBestTest, LadderRungsInOrder) {
+  // Equal object distances, one candidate per rung of m = 10 mm, K = 3:
+  // 10, 5, τ_v = 4, 2.5, 1.25, 0, then the least-violating fallback.
+  const std::vector<ParticleGeometry> g = {{-0.001f, 0.01f}, {0.0005f, 0.01f}, {0.0015f, 0.01f},
+                                           {0.003f, 0.01f},  {0.0045f, 0.01f}, {0.007f, 0.01f},
+                                           {0.012f, 0.01f}};
+  auto order = RankCandidates(g, 0.01f, 3, 7);
+  ASSERT_TRUE(order.ok());
+  const std::vector<int> expected_index = {6, 5, 4, 3, 2, 1, 0};
+  const std::vector<float> expected_rung = {0.01f, 0.005f, metrics::kContactThresholdM,
+                                            0.0025f, 0.00125f, 0.f};
+  const std::vector<SelectionRule> expected_rule = {
+      SelectionRule::kMargin,           SelectionRule::kRelaxedMargin,
+      SelectionRule::kRelaxedMargin,    SelectionRule::kRelaxedClearance,
+      SelectionRule::kRelaxedClearance, SelectionRule::kRelaxedClearance,
+      SelectionRule::kLeastViolating};
+  for (size_t i = 0; i < order->size(); ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ((*order)[i].index, expected_index[i]);
+    EXPECT_EQ((*order)[i].rule, expected_rule[i]);
+    if (i < expected_rung.size()) {
+      EXPECT_FLOAT_EQ((*order)[i].margin_used_m, expected_rung[i]);
+    }
+  }
+  EXPECT_TRUE(std::isnan(order->back().margin_used_m));
+  EXPECT_EQ(SelectionRuleName(SelectionRule::kRelaxedClearance), "relaxed_clearance");
+}
+
+TEST(SelectBestTest, AViolatingCandidateNeverWinsOverACompliantOne) {
+  // The case the old rule got wrong: the compliant candidate is neither executable nor close;
+  // the violating one is both.
+  std::vector<ParticleGeometry> g = {{0.0045f, 0.030f}, {0.003f, 0.000f}};
+  g[0].executable = false;
+  auto s = SelectBest(g, kDefaultSelectionMargin_m, SteeringConfig().margin_relaxations);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s->index, 0);
+  // And over random populations at the default margin: the pick is compliant whenever anybody
+  // is, and no violating candidate precedes a compliant one in RankCandidates' order.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> clearance(-0.004f, 0.012f), distance(0.f, 0.03f);
+  std::bernoulli_distribution executable(0.5);
+  const SteeringConfig config;
+  for (int trial = 0; trial < 500; ++trial) {
+    std::vector<ParticleGeometry> population(1 + trial % 16);
+    for (ParticleGeometry& p : population) {
+      p = {clearance(rng), distance(rng)};
+      p.executable = executable(rng);
+    }
+    auto order = RankCandidates(population, config.margin_m, config.margin_relaxations,
+                                static_cast<int>(population.size()));
+    ASSERT_TRUE(order.ok());
+    bool seen_violating = false;
+    for (const Selection& pick : *order) {
+      const bool compliant = population[pick.index].clearance_m >= metrics::kContactThresholdM;
+      ASSERT_FALSE(compliant && seen_violating) << "trial " << trial;
+      seen_violating = seen_violating || !compliant;
+    }
+  }
 }
 
 TEST(SelectBestTest, MarginZeroAdmitsTouchingButNotPenetrating) {
@@ -222,11 +301,13 @@ TEST(SelectBestTest, MarginZeroAdmitsTouchingButNotPenetrating) {
   auto s = SelectBest(g, 0.01f, 3);
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(s->index, 1);
-  EXPECT_EQ(s->rule, SelectionRule::kRelaxedMargin);
+  EXPECT_EQ(s->rule, SelectionRule::kRelaxedClearance);
   EXPECT_EQ(s->margin_used_m, 0.f);
 }
 
 TEST(SelectBestTest, FallsBackToLeastViolating) {
+  // Signed clearances: every candidate penetrates F, so no rung (0 included) admits anyone and
+  // the fallback is reached; the shallowest penetration wins, NaN ranks last.
   const std::vector<ParticleGeometry> g = {
       {-0.010f, 0.000f}, {-0.002f, 0.030f}, {kNaN, 0.0f}, {-0.005f, 0.001f}};
   auto s = SelectBest(g, 0.01f, 3);
@@ -234,6 +315,22 @@ TEST(SelectBestTest, FallsBackToLeastViolating) {
   EXPECT_EQ(s->index, 1);
   EXPECT_EQ(s->rule, SelectionRule::kLeastViolating);
   EXPECT_TRUE(std::isnan(s->margin_used_m));
+  EXPECT_EQ(s->num_qualified, 0);
+  // Nothing measured at all: the first, still as the fallback.
+  auto nan = SelectBest({{kNaN, 0.f}, {kNaN, 0.f}}, 0.01f, 3);
+  ASSERT_TRUE(nan.ok());
+  EXPECT_EQ(nan->index, 0);
+  EXPECT_EQ(nan->rule, SelectionRule::kLeastViolating);
+}
+
+TEST(SelectBestTest, AMarginUnderTheThresholdIsTakenAsGiven) {
+  // m = 2 mm < τ_v: the first rung keeps the paper's rule (closest to the object) with the
+  // caller's margin; only the relaxed rungs switch to the largest clearance.
+  const std::vector<ParticleGeometry> g = {{0.006f, 0.010f}, {0.0025f, 0.001f}};
+  auto s = SelectBest(g, 0.002f, 3);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s->index, 1);
+  EXPECT_EQ(s->rule, SelectionRule::kMargin);
 }
 
 TEST(SelectBestTest, TiesAndNaNDistances) {

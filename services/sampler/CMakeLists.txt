@@ -1,5 +1,5 @@
 negrasp_library(NAME negrasp_sampler_lib
-  SOURCES sampler_service.cc velocity_batcher.cc
+  SOURCES sampler_service.cc selection_geometry.cc velocity_batcher.cc
   DEPS negrasp_rpc negrasp_proto negrasp_convert negrasp_model negrasp_model_steering negrasp_steering negrasp_refine negrasp_hand negrasp_hand_object
        negrasp_geometry negrasp_status prometheus-cpp::core ${TORCH_LIBRARIES})
 negrasp_executable(NAME negrasp-sampler SOURCES main.cc
@@ -9,3 +9,5 @@ negrasp_benchmark(NAME sampler_bench SOURCES sampler_bench.cc
        absl::str_format)
 negrasp_test(NAME sampler_service_test SOURCES sampler_service_test.cc TIMEOUT 300
   DEPS negrasp_sampler_lib negrasp_objects negrasp_convert negrasp_testing)
+negrasp_test(NAME selection_geometry_test SOURCES selection_geometry_test.cc TIMEOUT 60
+  DEPS negrasp_sampler_lib)

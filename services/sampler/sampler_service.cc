@@ -25,6 +25,7 @@
 #include "common/rpc/status_convert.h"
 #include "common/status/status_macros.h"
 #include "common/steering/steering.h"
+#include "services/sampler/selection_geometry.h"
 #include "services/sampler/velocity_batcher.h"
 
 namespace negrasp::sampler {
@@ -72,32 +73,6 @@ absl::Status ValidateRequest(const v1::SampleRequest& r) {
     }
   }
   return absl::OkStatus();
-}
-
-// Links whose distance to the object measures "closeness" in the final selection: the palm and
-// the five distal links, the parts of a hand that hold an object.
-constexpr int kHoldingLinks[] = {hand::kPalm,     hand::kFfDistal, hand::kMfDistal,
-                                 hand::kRfDistal, hand::kLfDistal, hand::kThDistal};
-
-// What the final selection sees of one pose (joints already clamped): the hand surface's
-// clearance from F and the mean distance of the holding links to the object.
-steering::ParticleGeometry SelectionGeometry(const geometry::PointKdTree& forbidden,
-                                             const geometry::PointKdTree& object,
-                                             const double* pose) {
-  steering::ParticleGeometry g;
-  g.clearance_m = refine::ForbiddenClearance(forbidden, pose);
-  const hand::SurfacePointDistances d_o = hand::SurfacePointDistancesToCloud(object, pose);
-  const std::vector<int>& link_of_point = hand::ShadowHandModel::Default().surface_point_links();
-  std::array<float, hand::kNumLinks> link_min;
-  link_min.fill(std::numeric_limits<float>::infinity());
-  for (size_t p = 0; p < d_o.distance_m.size(); ++p) {
-    float& m = link_min[link_of_point[p]];
-    m = std::min(m, d_o.distance_m[p]);
-  }
-  float sum = 0;
-  for (int link : kHoldingLinks) sum += link_min[link];
-  g.object_distance_m = sum / static_cast<float>(std::size(kHoldingLinks));
-  return g;
 }
 
 // Millimetres for the response; +inf (an empty F) as 1e9 like Particle.clearance_m.
