@@ -2,11 +2,13 @@
 //
 //   negrasp-eval run   --dataset=data/small --target=127.0.0.1:7000 --out=out/eval
 //                      [--methods=single,bon,cfg,smc,full] [--sweeps] [--limit=0] [--validate]
-//   negrasp-eval score --dataset=data/small --out=out/eval
+//                      [--seeds=1,2,3]
+//   negrasp-eval score --dataset=data/small --out=out/eval [--seeds=1,2,3] [--min_cell_cases=30]
 //
 // run writes out/predictions/<method>.jsonl (one JSON line per case); score recomputes every
 // table from those files: out/results.json, out/report.md and out/*.png. A method is a mode with
-// optional knobs: "full", "full@N=32", "full@w=8", "full@eta=0.3", "full@R=5+15".
+// optional knobs: "full", "full@N=32", "full@w=8", "full@eta=0.3", "full@R=5+15",
+// "full@margin=5" (the final selection's margin m, mm).
 #include <grpcpp/grpcpp.h>
 
 #include <algorithm>
@@ -37,17 +39,19 @@
 #include "nlohmann/json.hpp"
 #include "tools/eval/eval_cases.h"
 #include "tools/eval/eval_plots.h"
+#include "tools/eval/eval_stats.h"
 
 ABSL_FLAG(std::string, dataset, "data/small", "Dataset directory (negrasp-gen-dataset output)");
 ABSL_FLAG(std::string, target, "127.0.0.1:7000", "Gateway address");
 ABSL_FLAG(std::string, out, "out/eval", "Output directory");
 ABSL_FLAG(std::string, methods, "single,bon,cfg,smc,full,full@refine=off",
           "Methods to run or score: a mode, optionally @knob=value;... with knobs N, S, w, eta, "
-          "lambda, R (steps joined by +), refine (on|off), refine_steps, refine_k");
+          "lambda, margin, gate, tau, delta (mm), window (lo+hi), R (steps joined by +), refine "
+          "(on|off), refine_steps, refine_k");
 ABSL_FLAG(bool, physics_checked_selection, false,
           "Ask the gateway to validate the refined candidates in order and return the first "
           "stable one (needs --validate)");
-ABSL_FLAG(bool, sweeps, false, "Add the sweeps of N, w, eta and R to --methods");
+ABSL_FLAG(bool, sweeps, false, "Add the sweeps of N, w, eta, R and the selection margin to --methods");
 ABSL_FLAG(int, limit, 0, "Evaluate at most this many cases, evenly spread (0 = all)");
 ABSL_FLAG(std::string, split, "test",
           "Split to evaluate: test (every reported figure) or train (choosing settings)");
@@ -56,6 +60,14 @@ ABSL_FLAG(bool, validate, true, "Physics validation of every grasp (Stable, TSR)
 ABSL_FLAG(double, timeout_s, 600, "Deadline per request");
 ABSL_FLAG(int, bootstrap, 10000, "Bootstrap resamples B");
 ABSL_FLAG(std::string, baseline, "bon", "Method the bootstrap differences are taken against");
+ABSL_FLAG(int, min_cell_cases, negrasp::eval::kMinCellCases,
+          "Cell-size floor of the macro averages: smaller cells are pooled per category, and "
+          "dropped from the macro averages when the pool is still smaller (0 keeps every cell)");
+ABSL_FLAG(std::string, seeds, "1",
+          "Seeds to run or score, comma-separated (e.g. 1,2,3): seed k sends request seed "
+          "1 + case id + (k - 1) * 1000003; seed 1 writes predictions/<method>.jsonl, seed k "
+          "predictions/<method>.seed<k>.jsonl. The first seed listed makes the tables; with "
+          "several, the report adds the mean and σ of macro Viol and CSR over seeds");
 
 namespace {
 
@@ -64,7 +76,8 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string> kSweeps = {"full@N=4", "full@N=8",  "full@N=32", "full@w=1",
                                           "full@w=8", "full@eta=0", "full@eta=0.3",
-                                          "full@R=5+15", "full@R=15"};
+                                          "full@R=5+15", "full@R=15", "full@margin=4",
+                                          "full@margin=20"};
 
 std::vector<std::string> Methods() {
   std::vector<std::string> m = absl::StrSplit(absl::GetFlag(FLAGS_methods), ',', absl::SkipEmpty());
@@ -96,6 +109,18 @@ absl::StatusOr<v1::SteeringConfig> MethodConfig(const std::string& method) {
         }
         continue;
       }
+      if (p[0] == "window") {  // window=lo+hi, steps
+        std::vector<std::string> lohi = absl::StrSplit(p[1], '+');
+        int lo = 0, hi = 0;
+        if (lohi.size() != 2 || !absl::SimpleAtoi(lohi[0], &lo) ||
+            !absl::SimpleAtoi(lohi[1], &hi)) {
+          return absl::InvalidArgumentError(absl::StrCat("window must be lo+hi in ", method));
+        }
+        c.set_window_set(true);
+        c.set_window_lo(lo);
+        c.set_window_hi(hi);
+        continue;
+      }
       if (p[0] == "refine") {
         if (p[1] != "on" && p[1] != "off") {
           return absl::InvalidArgumentError(absl::StrCat("refine must be on or off in ", method));
@@ -109,6 +134,10 @@ absl::StatusOr<v1::SteeringConfig> MethodConfig(const std::string& method) {
       else if (p[0] == "w") { c.set_guidance_weight(v); c.set_guidance_weight_set(true); }
       else if (p[0] == "eta") { c.set_churn_eta(v); c.set_churn_eta_set(true); }
       else if (p[0] == "lambda") c.set_lambda(v);
+      else if (p[0] == "margin") { c.set_margin_m(v / 1000); c.set_margin_set(true); }
+      else if (p[0] == "gate") c.set_gate_m(v / 1000);
+      else if (p[0] == "tau") c.set_tau_m(v / 1000);
+      else if (p[0] == "delta") c.set_delta_m(v / 1000);
       else if (p[0] == "refine_steps") c.mutable_refine()->set_steps(static_cast<int>(v));
       else if (p[0] == "refine_k") c.mutable_refine()->set_top_k(static_cast<int>(v));
       else return absl::InvalidArgumentError(absl::StrCat("unknown knob '", p[0], "'"));
@@ -123,6 +152,28 @@ std::string FileName(const std::string& method) {
     if (ch == '@' || ch == '=' || ch == ';' || ch == '+') ch = '_';
   }
   return f;
+}
+
+// Request seeds of different run seeds never meet: the stride exceeds any split's case count.
+constexpr uint64_t kSeedStride = 1000003;
+
+absl::StatusOr<std::vector<int>> Seeds() {
+  std::vector<int> seeds;
+  for (absl::string_view s : absl::StrSplit(absl::GetFlag(FLAGS_seeds), ',', absl::SkipEmpty())) {
+    int seed = 0;
+    if (!absl::SimpleAtoi(s, &seed) || seed < 1) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("--seeds: '", s, "' is not a positive integer"));
+    }
+    seeds.push_back(seed);
+  }
+  if (seeds.empty()) return absl::InvalidArgumentError("--seeds: empty");
+  return seeds;
+}
+
+std::string PredictionFile(const fs::path& out, const std::string& method, int seed) {
+  const std::string suffix = seed == 1 ? "" : absl::StrCat(".seed", seed);
+  return (out / "predictions" / (FileName(method) + suffix + ".jsonl")).string();
 }
 
 int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases) {
@@ -142,8 +193,20 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases) 
     objects[c.object] = *o;
     have[c.object] = true;
   }
+  absl::StatusOr<std::vector<int>> seeds = Seeds();
+  if (!seeds.ok()) {
+    std::cerr << seeds.status() << "\n";
+    return 2;
+  }
+  // Every method under the first seed, then under the next, and so on.
+  std::vector<std::pair<int, std::string>> runs;
+  for (int seed : *seeds) {
+    for (const std::string& method : Methods()) runs.emplace_back(seed, method);
+  }
   nlohmann::json timing;
-  for (const std::string& method : Methods()) {
+  for (const auto& run : runs) {
+    const int seed = run.first;
+    const std::string& method = run.second;
     auto config = MethodConfig(method);
     if (!config.ok()) {
       std::cerr << config.status() << "\n";
@@ -161,7 +224,7 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases) 
         *request.mutable_object() = objects[c.object];
         request.set_instruction(c.instruction);
         *request.mutable_steering() = *config;
-        request.mutable_steering()->set_seed(1 + c.id);
+        request.mutable_steering()->set_seed(1 + c.id + (seed - 1) * kSeedStride);
         request.set_validate(absl::GetFlag(FLAGS_validate));
         request.set_physics_checked_selection(absl::GetFlag(FLAGS_physics_checked_selection));
         grpc::ClientContext ctx;
@@ -176,8 +239,9 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases) 
         const int n = ++done;
         if (n % 10 == 0 || n == static_cast<int>(cases.size())) {
           const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          std::cerr << absl::StrFormat("\r[%s] %d/%zu cases  %.1f s  ETA %.0f s   ", method, n,
-                                       cases.size(), el, el / n * (cases.size() - n));
+          std::cerr << absl::StrFormat("\r[%s seed %d] %d/%zu cases  %.1f s  ETA %.0f s   ",
+                                       method, seed, n, cases.size(), el,
+                                       el / n * (cases.size() - n));
         }
       }
     };
@@ -186,8 +250,9 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases) 
     for (auto& t : threads) t.join();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cerr << "\n";
-    timing[method] = {{"wall_s", wall}, {"cases", cases.size()}};
-    absl::Status w = eval::WritePredictions((out / "predictions" / (FileName(method) + ".jsonl")).string(), rows);
+    timing[seed == 1 ? method : absl::StrCat(method, " seed ", seed)] = {{"wall_s", wall},
+                                                                          {"cases", cases.size()}};
+    absl::Status w = eval::WritePredictions(PredictionFile(out, method, seed), rows);
     if (!w.ok()) {
       std::cerr << w << "\n";
       return 1;
@@ -198,8 +263,9 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases) 
 }
 
 struct MethodScores {
-  std::vector<metrics::ScoredCase> cases;  // over the shared case set, in case order
-  metrics::Aggregate aggregate;
+  std::vector<metrics::ScoredCase> cases;        // over the shared case set, in case order
+  std::vector<metrics::ScoredCase> macro_cases;  // the cell plan applied: what macro averages
+  metrics::Aggregate aggregate;  // micro over `cases`; macro and cells over `macro_cases`
   double diversity_translation_cm = 0, diversity_rotation_deg = 0, diversity_joints_deg = 0;
   double mean_sample_s = 0;
   // Physics (FCL against the mesh) of the returned grasps that were validated, metres.
@@ -207,109 +273,240 @@ struct MethodScores {
   double mean_refine_s = 0, mean_physics_tries = 0;
 };
 
-// The q-quantile (0..1) of values by the nearest rank; NaN when empty.
-double Quantile(std::vector<float> values, double q) {
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  const size_t rank = static_cast<size_t>(std::ceil(q * values.size()));
-  return values[std::clamp<size_t>(rank, 1, values.size()) - 1];
+using eval::Quantile;
+
+// Predictions per method, then per seed, then per case id.
+using PredictionTable = std::map<std::string, std::map<int, std::map<int, eval::Prediction>>>;
+
+// Diversity (DexGYS): per object, std of translation (cm), rotation (deg), joints (deg),
+// averaged over objects with at least two grasps.
+void AddDiversity(const std::map<int, std::vector<std::array<double, 28>>>& poses_by_object,
+                  MethodScores* ms) {
+  int objects_counted = 0;
+  for (const auto& [o, poses] : poses_by_object) {
+    if (poses.size() < 2) continue;
+    auto stdev = [&poses](int lo, int hi) {
+      double total = 0;
+      for (int k = lo; k < hi; ++k) {
+        double mean = 0, sq = 0;
+        for (const auto& q : poses) mean += q[k];
+        mean /= poses.size();
+        for (const auto& q : poses) sq += (q[k] - mean) * (q[k] - mean);
+        total += std::sqrt(sq / poses.size());
+      }
+      return total / (hi - lo);
+    };
+    ms->diversity_translation_cm += 100 * stdev(0, 3);
+    ms->diversity_rotation_deg += 180 / M_PI * stdev(3, 6);
+    ms->diversity_joints_deg += 180 / M_PI * stdev(6, 28);
+    ++objects_counted;
+  }
+  if (objects_counted > 0) {
+    ms->diversity_translation_cm /= objects_counted;
+    ms->diversity_rotation_deg /= objects_counted;
+    ms->diversity_joints_deg /= objects_counted;
+  }
+}
+
+// One method's predictions on the shared cases S, scored by Eq. 7-9, with the cell plan applied
+// to the macro averages (eval_stats.h) and micro averages over all of S.
+MethodScores ScoreMethod(const dataset::Dataset& data,
+                         const std::map<int, const eval::EvalCase*>& by_id,
+                         const std::vector<int>& shared,
+                         const std::map<int, eval::Prediction>& preds,
+                         const eval::CellPlan& plan, std::map<int, geometry::PointKdTree>* trees) {
+  const hand::ShadowHandModel& hand_model = hand::ShadowHandModel::Default();
+  MethodScores ms;
+  std::map<int, std::vector<std::array<double, 28>>> poses_by_object;
+  double sample_sum = 0;
+  for (int id : shared) {
+    const eval::EvalCase& c = *by_id.at(id);
+    const eval::Prediction& p = preds.at(id);
+    const dataset::ObjectRecord& object = data.objects[c.object];
+    std::array<double, 28> pose{};
+    for (int k = 0; k < 28; ++k) pose[k] = p.pose[k];
+    poses_by_object[c.object].push_back(pose);
+    const auto surface = hand_model.SurfacePointsEigen(pose.data());
+    std::vector<Eigen::Vector3f> hand_points;
+    hand_points.reserve(surface.size());
+    for (const auto& q : surface) hand_points.push_back(q.cast<float>());
+    std::vector<Eigen::Vector3f> object_points;
+    for (const auto& q : object.points) object_points.emplace_back(q[0], q[1], q[2]);
+    std::vector<int> labels(object.labels.begin(), object.labels.end());
+    metrics::CaseScore score = metrics::ScoreCase(hand_points, object_points, labels,
+                                                  c.forbidden_label, c.target_labels, p.stable);
+    auto tree = trees->find(c.object);
+    if (tree == trees->end()) {
+      tree = trees->emplace(c.object, geometry::PointKdTree(object_points)).first;
+    }
+    score.penetration_m =
+        static_cast<float>(hand::MaxObjectPointDepthInHand(tree->second, pose.data()));
+    ms.cases.push_back({c.cell(), score});
+    sample_sum += p.sample_s;
+    if (p.physics_penetration_m >= 0) ms.physics_penetration_m.push_back(p.physics_penetration_m);
+    ms.mean_refine_s += p.refine_s;
+    ms.mean_physics_tries += p.physics_tries;
+  }
+  if (!shared.empty()) {
+    ms.mean_refine_s /= shared.size();
+    ms.mean_physics_tries /= shared.size();
+    ms.mean_sample_s = sample_sum / shared.size();
+  }
+  ms.macro_cases = eval::ApplyCellPlan(plan, ms.cases);
+  ms.aggregate = metrics::AggregateScores(ms.cases);
+  const metrics::Aggregate macro = metrics::AggregateScores(ms.macro_cases);
+  ms.aggregate.macro = macro.macro;
+  ms.aggregate.cells = macro.cells;
+  AddDiversity(poses_by_object, &ms);
+  return ms;
+}
+
+// Markdown: the difficulty of the evaluated cases beside the paper's (issue 16, item 2).
+std::string DifficultySection(const eval::Difficulty& d,
+                              const std::map<std::string, MethodScores>& scores) {
+  const auto bon = scores.find("bon");
+  const std::string bon_viol =
+      bon == scores.end()
+          ? std::string("– (bon not scored)")
+          : absl::StrFormat("%.1f %%", 100 * bon->second.aggregate.macro[static_cast<int>(
+                                                 metrics::Metric::kViol)]);
+  return absl::StrFormat(
+      "## Difficulty of the evaluated cases\n\n"
+      "| statistic | here | paper |\n|---|---|---|\n"
+      "| median avoidance margin of the reference grasp (mm) | %.1f | 26.4 |\n"
+      "| ground-truth grasps per object touching the forbidden part (median / mean over %d "
+      "(object, part) pairs) | %.1f %% / %.1f %% | – |\n"
+      "| BoN Viol. (macro) | %s | 19.6 %% |\n\n",
+      d.median_avoid_margin_mm, d.object_part_pairs, 100 * d.median_touching_share,
+      100 * d.mean_touching_share, bon_viol);
+}
+
+// Markdown: every cell's size and fate under the cell-size rule (eval_stats.h).
+std::string CellSizeSection(const eval::CellPlan& plan) {
+  std::string md = absl::StrFormat(
+      "## Cell sizes (floor %d cases)\n\nCells under the floor are pooled per category into "
+      "`<category>/(merged)`; a pool still under the floor is dropped from the macro averages "
+      "(micro keeps every case). %d macro cells; %d cases outside the macro averages.\n\n"
+      "| cell | n | fate | averaged in |\n|---|---|---|---|\n",
+      plan.min_cases, plan.macro_cells, plan.dropped_cases);
+  for (const eval::CellFate& f : plan.cells) {
+    md += absl::StrFormat("| %s | %d | %s | %s |\n", f.cell, f.cases, eval::CellFateName(f.kind),
+                          f.macro_cell.empty() ? "–" : f.macro_cell);
+  }
+  return md;
+}
+
+// Markdown and JSON: macro Viol and CSR over seeds, mean ± σ (issue 16, item 5), and which
+// differences to the baseline are under the larger σ of the two.
+std::string SeedSection(const std::map<std::string, std::vector<MethodScores>>& by_seed,
+                        const std::vector<int>& seeds, const std::string& baseline,
+                        nlohmann::json* results) {
+  using metrics::Metric;
+  std::map<std::string, std::map<Metric, eval::MeanSigma>> spread;
+  for (const auto& [m, runs] : by_seed) {
+    for (Metric metric : {Metric::kViol, Metric::kCsr}) {
+      std::vector<double> v;
+      for (const MethodScores& r : runs) v.push_back(r.aggregate.macro[static_cast<int>(metric)]);
+      spread[m][metric] = eval::MeanAndSigma(v);
+      (*results)["seeds"][m][metrics::MetricName(metric)] = {
+          {"mean", spread[m][metric].mean}, {"sigma", spread[m][metric].sigma},
+          {"runs", spread[m][metric].n}};
+    }
+  }
+  std::string md = absl::StrFormat(
+      "## Run-to-run variance (seeds %s)\n\nMacro over the same cells; mean ± σ (sample standard "
+      "deviation over seeds). A difference to `%s` smaller than the larger σ of the two is "
+      "marked ≈ (within the seed floor).\n\n| Method | runs | Viol. (%%) | CSR (%%) |\n"
+      "|---|---|---|---|\n",
+      absl::StrJoin(seeds, ","), baseline);
+  for (const auto& [m, per_metric] : spread) {
+    std::string cells[2];
+    int k = 0;
+    for (Metric metric : {Metric::kViol, Metric::kCsr}) {
+      const eval::MeanSigma& s = per_metric.at(metric);
+      cells[k] = absl::StrFormat("%.1f ± %.1f", 100 * s.mean, 100 * s.sigma);
+      const auto base = spread.find(baseline);
+      if (m != baseline && base != spread.end()) {
+        const eval::MeanSigma& b = base->second.at(metric);
+        const double diff = s.mean - b.mean;
+        const bool within = std::fabs(diff) < std::max(s.sigma, b.sigma);
+        absl::StrAppendFormat(&cells[k], " (%+.1f%s)", 100 * diff, within ? " ≈" : "");
+        (*results)["seeds"][m][metrics::MetricName(metric)]["within_seed_floor_vs_" + baseline] =
+            within;
+      }
+      ++k;
+    }
+    md += absl::StrFormat("| %s | %d | %s | %s |\n", m, per_metric.at(Metric::kViol).n, cells[0],
+                          cells[1]);
+  }
+  return md + "\n";
 }
 
 int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases) {
   const fs::path out = absl::GetFlag(FLAGS_out);
+  absl::StatusOr<std::vector<int>> seeds = Seeds();
+  if (!seeds.ok()) {
+    std::cerr << seeds.status() << "\n";
+    return 2;
+  }
   std::map<int, const eval::EvalCase*> by_id;
   for (const auto& c : cases) by_id[c.id] = &c;
   std::vector<std::string> methods;
-  std::map<std::string, std::map<int, eval::Prediction>> preds;
+  PredictionTable preds;
   for (const std::string& method : Methods()) {
-    auto rows = eval::ReadPredictions((out / "predictions" / (FileName(method) + ".jsonl")).string());
-    if (!rows.ok()) {
-      std::cerr << "skipping " << method << ": " << rows.status() << "\n";
-      continue;
+    for (int seed : *seeds) {
+      auto rows = eval::ReadPredictions(PredictionFile(out, method, seed));
+      if (!rows.ok()) {
+        std::cerr << "skipping " << method << " seed " << seed << ": " << rows.status() << "\n";
+        continue;
+      }
+      for (auto& p : *rows) preds[method][seed][p.case_id] = p;
     }
-    methods.push_back(method);
-    for (auto& p : *rows) preds[method][p.case_id] = p;
+    if (preds[method].count(seeds->front())) methods.push_back(method);
+    else preds.erase(method);
   }
   if (methods.empty()) {
     std::cerr << "no predictions under " << out << "\n";
     return 1;
   }
-  // The evaluated set S: grounded and answered in every method (shared, as in the paper).
+  // The evaluated set S: grounded and answered in every method and seed (shared, as in the paper).
   std::vector<int> shared;
   int no_region = 0, failed = 0;
   for (const auto& c : cases) {
     bool ok = true, grounded = true;
-    for (const auto& m : methods) {
-      auto it = preds[m].find(c.id);
-      if (it == preds[m].end() || it->second.code != 0) ok = false;
-      else if (it->second.no_region) grounded = false;
+    for (const auto& [m, per_seed] : preds) {
+      for (const auto& [seed, rows] : per_seed) {
+        auto it = rows.find(c.id);
+        if (it == rows.end() || it->second.code != 0) ok = false;
+        else if (it->second.no_region) grounded = false;
+      }
     }
     if (!ok) ++failed;
     else if (!grounded) ++no_region;
     else shared.push_back(c.id);
   }
-  const hand::ShadowHandModel& hand_model = hand::ShadowHandModel::Default();
+  std::vector<std::string> shared_cells;
+  std::vector<eval::EvalCase> shared_cases;
+  for (int id : shared) {
+    shared_cells.push_back(by_id[id]->cell());
+    shared_cases.push_back(*by_id[id]);
+  }
+  const eval::CellPlan plan = eval::PlanCells(shared_cells, absl::GetFlag(FLAGS_min_cell_cases));
+  if (plan.macro_cells == 0) {
+    std::cerr << "negrasp-eval: every cell is under the floor of " << plan.min_cases
+              << " cases: no macro average (lower --min_cell_cases to see one)\n";
+  }
+  const eval::Difficulty difficulty = eval::ComputeDifficulty(data, shared_cases);
   std::map<int, geometry::PointKdTree> trees;
   std::map<std::string, MethodScores> scores;
+  std::map<std::string, std::vector<MethodScores>> by_seed;  // methods with several seeds
   for (const auto& m : methods) {
-    MethodScores& ms = scores[m];
-    std::map<int, std::vector<std::array<double, 28>>> poses_by_object;
-    double sample_sum = 0;
-    for (int id : shared) {
-      const eval::EvalCase& c = *by_id[id];
-      const eval::Prediction& p = preds[m][id];
-      const dataset::ObjectRecord& object = data.objects[c.object];
-      std::array<double, 28> pose{};
-      for (int k = 0; k < 28; ++k) pose[k] = p.pose[k];
-      poses_by_object[c.object].push_back(pose);
-      const auto surface = hand_model.SurfacePointsEigen(pose.data());
-      std::vector<Eigen::Vector3f> hand_points;
-      hand_points.reserve(surface.size());
-      for (const auto& s : surface) hand_points.push_back(s.cast<float>());
-      std::vector<Eigen::Vector3f> object_points;
-      for (const auto& q : object.points) object_points.emplace_back(q[0], q[1], q[2]);
-      std::vector<int> labels(object.labels.begin(), object.labels.end());
-      metrics::CaseScore score = metrics::ScoreCase(hand_points, object_points, labels,
-                                                    c.forbidden_label, c.target_labels, p.stable);
-      auto tree = trees.find(c.object);
-      if (tree == trees.end()) tree = trees.emplace(c.object, geometry::PointKdTree(object_points)).first;
-      score.penetration_m = static_cast<float>(hand::MaxObjectPointDepthInHand(tree->second, pose.data()));
-      ms.cases.push_back({c.cell(), score});
-      sample_sum += p.sample_s;
-      if (p.physics_penetration_m >= 0) ms.physics_penetration_m.push_back(p.physics_penetration_m);
-      ms.mean_refine_s += p.refine_s;
-      ms.mean_physics_tries += p.physics_tries;
-    }
-    if (!shared.empty()) {
-      ms.mean_refine_s /= shared.size();
-      ms.mean_physics_tries /= shared.size();
-    }
-    ms.aggregate = metrics::AggregateScores(ms.cases);
-    ms.mean_sample_s = shared.empty() ? 0 : sample_sum / shared.size();
-    // Diversity (DexGYS): per object, std of translation (cm), rotation (deg), joints (deg).
-    int objects_counted = 0;
-    for (const auto& [o, poses] : poses_by_object) {
-      if (poses.size() < 2) continue;
-      auto stdev = [&](int lo, int hi) {
-        double total = 0;
-        for (int k = lo; k < hi; ++k) {
-          double mean = 0, sq = 0;
-          for (const auto& q : poses) mean += q[k];
-          mean /= poses.size();
-          for (const auto& q : poses) sq += (q[k] - mean) * (q[k] - mean);
-          total += std::sqrt(sq / poses.size());
-        }
-        return total / (hi - lo);
-      };
-      ms.diversity_translation_cm += 100 * stdev(0, 3);
-      ms.diversity_rotation_deg += 180 / M_PI * stdev(3, 6);
-      ms.diversity_joints_deg += 180 / M_PI * stdev(6, 28);
-      ++objects_counted;
-    }
-    if (objects_counted > 0) {
-      ms.diversity_translation_cm /= objects_counted;
-      ms.diversity_rotation_deg /= objects_counted;
-      ms.diversity_joints_deg /= objects_counted;
+    scores[m] = ScoreMethod(data, by_id, shared, preds[m][seeds->front()], plan, &trees);
+    if (preds[m].size() < 2) continue;
+    for (const auto& [seed, rows] : preds[m]) {
+      by_seed[m].push_back(seed == seeds->front() ? scores[m]
+                                                  : ScoreMethod(data, by_id, shared, rows, plan,
+                                                                &trees));
     }
   }
   // JSON results.
@@ -322,6 +519,17 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
   results["cases_evaluated"] = shared.size();
   results["cases_no_region"] = no_region;
   results["cases_failed"] = failed;
+  results["difficulty"] = {{"median_avoid_margin_mm", difficulty.median_avoid_margin_mm},
+                           {"object_part_pairs", difficulty.object_part_pairs},
+                           {"median_touching_share", difficulty.median_touching_share},
+                           {"mean_touching_share", difficulty.mean_touching_share}};
+  results["cell_plan"]["min_cases"] = plan.min_cases;
+  results["cell_plan"]["macro_cells"] = plan.macro_cells;
+  results["cell_plan"]["dropped_cases"] = plan.dropped_cases;
+  for (const eval::CellFate& f : plan.cells) {
+    results["cell_plan"]["cells"][f.cell] = {
+        {"cases", f.cases}, {"fate", eval::CellFateName(f.kind)}, {"macro_cell", f.macro_cell}};
+  }
   for (const auto& m : methods) {
     const MethodScores& ms = scores[m];
     nlohmann::json jm;
@@ -347,18 +555,25 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
   const std::string baseline = absl::GetFlag(FLAGS_baseline);
   const int B = absl::GetFlag(FLAGS_bootstrap);
   std::map<std::string, std::map<Metric, metrics::BootstrapInterval>> intervals;
+  std::map<std::string, int> varying_cells;  // Viol cells that contribute variance, per method
   if (scores.count(baseline)) {
+    const auto& base = scores[baseline].macro_cases;
     for (const auto& m : methods) {
       if (m == baseline) continue;
       for (Metric metric : {Metric::kViol, Metric::kCont, Metric::kClear, Metric::kCsr, Metric::kTsr}) {
-        auto d = metrics::PairedBootstrap(scores[baseline].cases, scores[m].cases, metric, B, 17);
+        auto d = metrics::PairedBootstrap(base, scores[m].macro_cases, metric, B, 17);
+        const int varying =
+            eval::CellsContributingVariance(base, scores[m].macro_cases, metric);
+        if (metric == Metric::kViol) varying_cells[m] = varying;
         intervals[m][metric] = d;
         results["bootstrap_vs_" + baseline][m][metrics::MetricName(metric)] = {
             {"difference", d.difference}, {"low", d.low}, {"high", d.high},
-            {"excludes_zero", d.excludes_zero()}};
+            {"excludes_zero", d.excludes_zero()}, {"cells_contributing_variance", varying}};
       }
     }
   }
+  const std::string seed_md =
+      by_seed.empty() ? std::string() : SeedSection(by_seed, *seeds, baseline, &results);
   std::ofstream(out / "results.json") << results.dump(2) << "\n";
 
   // Markdown report laid out like the paper's Tables 1-3.
@@ -383,11 +598,20 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
   absl::StrAppendFormat(&md,
                         "%zu test cases; %zu evaluated (grounded and answered by every method), "
                         "%d with no grounded region, %d failed calls. Macro averages over %d "
-                        "(category, forbidden part) cells; τ_v = 4 mm. In parentheses: the "
-                        "difference to `%s` with its 95%% stratified paired bootstrap interval "
-                        "(B = %d); * marks an interval excluding zero.\n\n",
+                        "(category, forbidden part) cells of at least %d cases (see Cell sizes); "
+                        "τ_v = 4 mm. In parentheses: the difference to `%s` with its 95%% "
+                        "stratified paired bootstrap interval (B = %d, cases resampled within "
+                        "cells); * marks an interval excluding zero.",
                         cases.size(), shared.size(), no_region, failed,
-                        scores.begin()->second.aggregate.cells, baseline, B);
+                        scores.begin()->second.aggregate.cells, plan.min_cases, baseline, B);
+  if (!varying_cells.empty()) {
+    md += " Cells contributing variance to the Viol. interval:";
+    for (const auto& [m, k] : varying_cells) {
+      absl::StrAppendFormat(&md, " %s %d of %d;", m, k, plan.macro_cells);
+    }
+    md.back() = '.';
+  }
+  md += "\n\n" + DifficultySection(difficulty, scores);
   const std::string header =
       "| Method | Viol. ↓ (%) | Cont. ↓ (%) | Clear. ↑ (mm) | CSR ↑ (%) | TSR ↑ (%) |\n"
       "|---|---|---|---|---|---|\n";
@@ -449,6 +673,7 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
     md += absl::StrCat("| ", m, " | ", pct(a[0]), " | ", pct(a[1]), " | ", mm(a[2]), " | ",
                        pct(a[3]), " | ", pct(a[4]), " |\n");
   }
+  md += "\n" + seed_md + CellSizeSection(plan);
   // Per-cell table for the main methods.
   md += "\n## Per cell (Viol. / CSR, %)\n\n| cell | n |";
   for (const auto& m : methods) md += " " + m + " |";
