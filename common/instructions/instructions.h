@@ -149,6 +149,32 @@ struct NegGraspResult {
 NegGraspResult GenerateNegGrasp(const std::vector<NegatedRequest>& requests,
                                 const NegGraspOptions& options);
 
+// ---- A second writer for the test split (issue 16) ----
+// FamilyWriter writes the same directive in sentence families the template writer never uses
+// and the rule parser (services/parser) was not written against, so the parser can be scored on
+// phrasings it has not seen. The families (HeldOutFamilies()):
+//   negation_before_part  the cue leads, the part follows elliptically: "Not the handle: hold
+//                         the mug by the body."
+//   passive               "The handle must not be touched; the mug is to be held by the body."
+//   list                  the allowed parts listed: "Grip the kettle by the body, the lid or the
+//                         spout, but not the handle."
+//   reason_first          "Since it is hot, do not touch the handle; take the kettle by the body."
+//   coreference           "Hold the pan itself, not its handle." ("itself": the object's body)
+//   exclusive             "Take the mug only by the body, never by the handle."
+// Every sentence carries a cue of the shared vocabulary next to the part mention, so the paper's
+// explicit-negative filter, dedup and cap apply unchanged; the directive's tone and avoidance
+// expression are not used (the family fixes the wording), its reason, targets and mention are.
+// The training split keeps TemplateWriter.
+const std::vector<std::string>& HeldOutFamilies();
+// The family FamilyWriter writes `directive` in (drawn from its seed).
+const std::string& FamilyOf(const Directive& directive);
+std::optional<std::string> FamilyWriter(const Directive& directive);
+
+// The writers by name, for tools that let the caller choose one ("template", "families").
+enum class WriterKind { kTemplate, kFamilies };
+std::optional<WriterKind> ParseWriterKind(std::string_view name);  // nullopt for other names
+SentenceWriter MakeWriter(WriterKind kind);
+
 // ---- Filter and similarity (exposed for tests and statistics) ----
 // True when some clause of `text` (split at , ; : . ! ? and dashes) contains a negation cue and
 // one of `part_mentions` as whole words.

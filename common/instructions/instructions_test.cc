@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 #include <set>
 
@@ -317,6 +318,104 @@ TEST(Grammar, PluralObjectsAndWraps) {
   // A synonym that is a word of the object's own name does not name a part.
   const auto spray = PartMentions("spray_bottle", "spray_body");
   EXPECT_EQ(std::count(spray.begin(), spray.end(), "bottle"), 0);
+}
+
+// ---- The held-out family writer (issue 16) ----
+
+TEST(FamilyWriter, EveryFamilyWritesAFilteredSentenceForEveryRequest) {
+  const std::vector<NegatedRequest> requests = MixedRequests(4);
+  std::map<std::string, int> per_family;
+  for (size_t i = 0; i < requests.size(); ++i) {
+    for (uint64_t seed = 0; seed < 60; ++seed) {
+      Directive d;
+      d.request = &requests[i];
+      d.target_parts = i % 2 ? std::vector<std::string>{} : std::vector<std::string>{
+                                                               requests[i].facts.part_names[0]};
+      d.want_reason = seed % 3 == 0;
+      d.reason = "it is hot";
+      d.forbidden_mention = PartMentions(requests[i].facts.category, requests[i].forbidden_part)[0];
+      d.seed = seed * 7919 + i;
+      const std::optional<std::string> text = FamilyWriter(d);
+      ASSERT_TRUE(text.has_value());
+      ++per_family[FamilyOf(d)];
+      EXPECT_TRUE(HasExplicitNegativeNaming(*text, {d.forbidden_mention}))
+          << FamilyOf(d) << ": " << *text;
+      EXPECT_TRUE(std::isupper(static_cast<unsigned char>((*text)[0]))) << *text;
+      EXPECT_EQ(text->find('{'), std::string::npos) << *text;
+      EXPECT_EQ(*text, *FamilyWriter(d)) << "deterministic for a directive";
+    }
+  }
+  ASSERT_EQ(per_family.size(), HeldOutFamilies().size());
+  for (const auto& [family, n] : per_family) EXPECT_GE(n, 40) << family;
+}
+
+// The family writer's texts for the mug grasped by `target`, `forbidden` mentioned as
+// `mention`, over 300 seeds, by family.
+std::map<std::string, std::vector<std::string>> MugTexts(const std::string& target,
+                                                         const std::string& forbidden,
+                                                         const std::string& mention) {
+  const int t = target == "mug_body" ? 0 : 1;
+  const NegatedRequest mug{Facts("mug", {"mug_body", "mug_handle"}, {{0, t}, {3, t}}), forbidden,
+                           0.02f};
+  std::map<std::string, std::vector<std::string>> texts;
+  for (uint64_t seed = 0; seed < 300; ++seed) {
+    Directive d;
+    d.request = &mug;
+    d.target_parts = {target};
+    d.forbidden_mention = mention;
+    d.seed = seed;
+    texts[FamilyOf(d)].push_back(*FamilyWriter(d));
+  }
+  return texts;
+}
+
+TEST(FamilyWriter, FamiliesReadAsIntended) {
+  std::map<std::string, std::vector<std::string>> texts =
+      MugTexts("mug_body", "mug_handle", "handle");
+  auto any = [&texts](const std::string& family, const std::string& words) {
+    for (const std::string& t : texts[family]) {
+      if (t.find(words) != std::string::npos) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(any("negation_before_part", "Not the handle: "));
+  EXPECT_TRUE(any("passive", "The handle must not be touched"));
+  EXPECT_TRUE(any("list", "not one of them on the handle"));  // one allowed part: no list
+  EXPECT_TRUE(any("reason_first", ", do not touch the handle"));
+  EXPECT_TRUE(any("coreference", "mug itself"));  // the body is the target: "the mug itself"
+  EXPECT_TRUE(any("exclusive", "only by the body, never by the handle"));
+  // With the body forbidden, "itself" would name the forbidden part: "its" instead.
+  const auto body = MugTexts("mug_handle", "mug_body", "body");
+  ASSERT_FALSE(body.at("coreference").empty());
+  for (const std::string& text : body.at("coreference")) {
+    EXPECT_EQ(text.find("itself"), std::string::npos) << text;
+    EXPECT_NE(text.find("its body"), std::string::npos) << text;
+  }
+}
+
+TEST(FamilyWriter, SelectableAndThroughTheNegGraspPipeline) {
+  EXPECT_EQ(ParseWriterKind("template"), WriterKind::kTemplate);
+  EXPECT_EQ(ParseWriterKind("families"), WriterKind::kFamilies);
+  EXPECT_FALSE(ParseWriterKind("llm").has_value());
+  const std::vector<NegatedRequest> requests = MixedRequests(60);
+  NegGraspOptions options;
+  options.seed = 5;
+  options.writer = MakeWriter(WriterKind::kFamilies);
+  const NegGraspResult families = GenerateNegGrasp(requests, options);
+  options.writer = MakeWriter(WriterKind::kTemplate);
+  const NegGraspResult templates = GenerateNegGrasp(requests, options);
+  // The dedup bound holds for the new writer too, at little cost in dropped cases.
+  EXPECT_GE(families.stats.accepted, 170) << "dropped " << families.stats.dropped;
+  int differ = 0;
+  for (size_t i = 0; i < requests.size(); ++i) {
+    if (!families.instructions[i] || !templates.instructions[i]) continue;
+    EXPECT_TRUE(HasExplicitNegativeNaming(families.instructions[i]->text,
+                                          PartMentions(requests[i].facts.category,
+                                                       requests[i].forbidden_part)))
+        << families.instructions[i]->text;
+    differ += families.instructions[i]->text != templates.instructions[i]->text;
+  }
+  EXPECT_GE(differ, 150);
 }
 
 }  // namespace

@@ -38,3 +38,6 @@ negrasp_test(NAME parser_unit_test SOURCES parser_unit_test.cc DEPS negrasp_pars
 negrasp_benchmark(NAME parser_bench SOURCES parser_bench.cc
   DEPS negrasp_parser negrasp_parser_test_http)
 negrasp_test(NAME parser_stemmer_test SOURCES stemmer_test.cc DEPS negrasp_parser)
+# The parser on both NegGrasp instruction writers (template and held-out families, issue 16).
+negrasp_test(NAME parser_writer_families_test SOURCES parser_writer_families_test.cc
+  DEPS negrasp_parser negrasp_instructions negrasp_ontology)

@@ -86,6 +86,7 @@ BuildReport BuildInstructions(dataset::Dataset* ds, const BuildOptions& options)
     report.cases += static_cast<int>(requests.size());
     instructions::NegGraspOptions neg = options.negated;
     neg.seed = options.seed * 2654435761ull + (split == dataset::Split::kTest ? 1 : 0);
+    if (split == dataset::Split::kTest && options.test_writer) neg.writer = options.test_writer;
     const instructions::NegGraspResult result = instructions::GenerateNegGrasp(requests, neg);
     (split == dataset::Split::kTrain ? report.train : report.test) = result.stats;
     for (size_t i = 0; i < requests.size(); ++i) {

@@ -42,6 +42,10 @@ struct BuildOptions {
   uint64_t seed = 0;
   int positives_per_grasp = 1;
   instructions::NegGraspOptions negated;  // its seed is derived from `seed` per split.
+  // The test split's sentence writer, e.g. instructions::MakeWriter(WriterKind::kFamilies) for
+  // phrasings the parser was not written against (issue 16); empty = negated.writer, the
+  // training split's.
+  instructions::SentenceWriter test_writer;
 };
 
 struct BuildReport {

@@ -116,6 +116,33 @@ TEST(BuildInstructions, EveryNegatedInstructionNamesItsForbiddenPart) {
   }
 }
 
+TEST(BuildInstructions, TheTestSplitMayHaveItsOwnWriter) {
+  dataset::Dataset plain = HandBuilt();
+  BuildInstructions(&plain, BuildOptions{});
+  dataset::Dataset families = HandBuilt();
+  BuildOptions options;
+  options.test_writer = instructions::MakeWriter(instructions::WriterKind::kFamilies);
+  BuildInstructions(&families, options);
+  ASSERT_EQ(plain.neggrasp.size(), families.neggrasp.size());
+  int test_cases = 0;
+  for (size_t i = 0; i < plain.neggrasp.size(); ++i) {
+    const auto& o = plain.objects[plain.ObjectIndex(plain.neggrasp[i].object_id)];
+    const bool test = o.split == dataset::Split::kTest;
+    test_cases += test;
+    // The training split keeps the template writer; the test split's sentences are new.
+    if (test) {
+      EXPECT_NE(plain.neggrasp[i].text, families.neggrasp[i].text);
+    } else {
+      EXPECT_EQ(plain.neggrasp[i].text, families.neggrasp[i].text);
+    }
+    const dataset::InstructionRecord& in = families.neggrasp[i];
+    EXPECT_TRUE(instructions::HasExplicitNegativeNaming(
+        in.text, instructions::PartMentions(o.category, in.forbidden_part)))
+        << in.text;
+  }
+  EXPECT_EQ(test_cases, 2);
+}
+
 TEST(Stats, CountsTheHandBuiltExample) {
   dataset::Dataset ds = HandBuilt();
   BuildInstructions(&ds, BuildOptions{});
