@@ -10,4 +10,16 @@ inline constexpr int kMaxInstructionChars = 1000;   // GraspRequest / ParseReque
 inline constexpr int kMaxPromptChars = 1000;        // SampleRequest prompt A and prompt B.
 inline constexpr int kMaxCategoryChars = 64;        // object category names.
 
+// Object geometry (metres, the object frame of common.proto: centred on its bounding box).
+// The largest side of the bounding box must lie in [kMinObjectExtent_m, kMaxObjectExtent_m]: a
+// ShadowHand (palm 98 mm long, distal capsules 7 mm in radius; docs/reference.md "ShadowHand")
+// cannot hold less than about a centimetre or span more than about a metre. Checked at the
+// gateway, where a mesh in millimetres or centimetres is caught and named.
+inline constexpr double kMinObjectExtent_m = 0.01;
+inline constexpr double kMaxObjectExtent_m = 1.0;
+// Every coordinate of an object point or vertex satisfies |v| <= this (ten times the largest
+// object): beyond it the object is not in the object frame, and float arithmetic on squared
+// distances could overflow. Checked by the gateway, the sampler and physics.
+inline constexpr double kMaxObjectCoordinate_m = 10.0;
+
 }  // namespace negrasp::v1

@@ -56,41 +56,57 @@ absl::Status CheckMesh(const geometry::TriangleMesh& mesh) {
   return absl::OkStatus();
 }
 
+absl::Status CheckPose(const GraspPose& pose, size_t p) {
+  for (int k = 0; k < 3; ++k) {
+    if (!std::isfinite(pose[hand::kTranslationOffset + k])) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("poses[", p, "].translation[", k, "] is not finite"));
+    }
+    if (!std::isfinite(pose[hand::kRotationOffset + k])) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("poses[", p, "].axis_angle[", k, "] is not finite"));
+    }
+  }
+  for (int j = 0; j < hand::kNumJoints; ++j) {
+    const double q = pose[hand::kJointOffset + j];
+    if (!std::isfinite(q)) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "poses[", p, "].joints[", j, "] (", std::string(hand::JointName(j)), ") is not finite"));
+    }
+    const double lo = hand::JointLower(j), hi = hand::JointUpper(j);
+    if (q < lo - kJointLimitTolerance_rad || q > hi + kJointLimitTolerance_rad) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "poses[%d].joints[%d] (%s) = %.4f rad is outside "
+          "its limits [%.3f, %.3f] "
+          "(tolerance %.3f rad)",
+          p, j, std::string(hand::JointName(j)), q, lo, hi, kJointLimitTolerance_rad));
+    }
+  }
+  return absl::OkStatus();
+}
+
 absl::Status CheckPoses(absl::Span<const GraspPose> poses) {
   if (static_cast<int>(poses.size()) > kMaxPosesPerCall) {
     return absl::InvalidArgumentError(absl::StrCat("poses has ", poses.size(), " entries; at most ",
                                                    kMaxPosesPerCall, " per call"));
   }
   for (size_t p = 0; p < poses.size(); ++p) {
-    const GraspPose& pose = poses[p];
-    for (int k = 0; k < 3; ++k) {
-      if (!std::isfinite(pose[hand::kTranslationOffset + k])) {
-        return absl::InvalidArgumentError(
-            absl::StrCat("poses[", p, "].translation[", k, "] is not finite"));
-      }
-      if (!std::isfinite(pose[hand::kRotationOffset + k])) {
-        return absl::InvalidArgumentError(
-            absl::StrCat("poses[", p, "].axis_angle[", k, "] is not finite"));
-      }
-    }
-    for (int j = 0; j < hand::kNumJoints; ++j) {
-      const double q = pose[hand::kJointOffset + j];
-      if (!std::isfinite(q)) {
-        return absl::InvalidArgumentError(absl::StrCat("poses[", p, "].joints[", j, "] (",
-                                                       std::string(hand::JointName(j)),
-                                                       ") is not finite"));
-      }
-      const double lo = hand::JointLower(j), hi = hand::JointUpper(j);
-      if (q < lo - kJointLimitTolerance_rad || q > hi + kJointLimitTolerance_rad) {
-        return absl::InvalidArgumentError(absl::StrFormat(
-            "poses[%d].joints[%d] (%s) = %.4f rad is outside "
-            "its limits [%.3f, %.3f] "
-            "(tolerance %.3f rad)",
-            p, j, std::string(hand::JointName(j)), q, lo, hi, kJointLimitTolerance_rad));
-      }
-    }
+    if (absl::Status s = CheckPose(poses[p], p); !s.ok()) return s;
   }
   return absl::OkStatus();
+}
+
+std::vector<int> ClampToJointLimits(GraspPose* pose) {
+  std::vector<int> moved;
+  for (int j = 0; j < hand::kNumJoints; ++j) {
+    double& q = (*pose)[hand::kJointOffset + j];
+    const double lo = hand::JointLower(j), hi = hand::JointUpper(j);
+    if (q < lo || q > hi) {  // NaN compares false and stays for CheckPose to report.
+      q = q < lo ? lo : hi;
+      moved.push_back(j);
+    }
+  }
+  return moved;
 }
 
 absl::Status CheckConfig(const SimConfig& c) {

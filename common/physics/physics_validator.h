@@ -123,6 +123,12 @@ absl::StatusOr<std::vector<PoseResult>> ValidateGrasps(const geometry::TriangleM
 // INVALID_ARGUMENT naming the field ("object.mesh.vertices[12]", "poses[3].joints[5]", ...).
 absl::Status CheckMesh(const geometry::TriangleMesh& mesh);
 absl::Status CheckPoses(absl::Span<const GraspPose> poses);
+// One pose of CheckPoses, named poses[index].*: finite values, joints within their limits
+// (kJointLimitTolerance_rad). PhysicsService uses it to give each pose of a batch its own status.
+absl::Status CheckPose(const GraspPose& pose, size_t index);
+// Moves every joint outside its limits onto the nearest limit; returns the joints moved (0..21).
+// A NaN joint is left for CheckPose to report.
+std::vector<int> ClampToJointLimits(GraspPose* pose);
 absl::Status CheckConfig(const SimConfig& config);
 
 }  // namespace negrasp::physics

@@ -1,7 +1,8 @@
 negrasp_library(NAME negrasp_gateway_lib
   SOURCES gateway_service.cc request_validation.cc example_object.cc
   DEPS negrasp_rpc negrasp_proto negrasp_convert negrasp_geometry negrasp_objects negrasp_status
-       negrasp_steering_config negrasp_refine_config prometheus-cpp::core)
+       negrasp_steering_config negrasp_refine_config prometheus-cpp::core
+       nlohmann_json::nlohmann_json)
 # POST /v1/grasp (proto3 JSON) on the HTTP port, through the gateway's own gRPC port.
 negrasp_library(NAME negrasp_gateway_json SOURCES grasp_json.cc
   DEPS negrasp_rpc negrasp_proto nlohmann_json::nlohmann_json absl::strings)

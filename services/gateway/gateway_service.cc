@@ -5,6 +5,8 @@
 #include <prometheus/histogram.h>
 #include <prometheus/registry.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -16,9 +18,12 @@
 #include <thread>
 #include <vector>
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "absl/time/time.h"
 #include "absl/time/clock.h"
+#include "common/convert/message_checks.h"
 #include "common/rpc/server.h"
 #include "common/rpc/status_convert.h"
 #include "common/status/status_macros.h"
@@ -88,6 +93,28 @@ absl::Status Unenforced(const v1::GraspRequest& request, const char* stage, cons
   return absl::OkStatus();
 }
 
+// The first non-finite number in what the sampler returned (every particle's pose and contacts:
+// any of them may be returned or physics-checked), or OK.
+absl::Status CheckSampleFinite(const v1::SampleResponse& sample) {
+  for (int k = 0; k < sample.particles_size(); ++k) {
+    const v1::Particle& p = sample.particles(k);
+    const std::string at = absl::StrCat("particles[", k, "]");
+    RETURN_IF_ERROR(convert::CheckFinite(p.pose(), absl::StrCat(at, ".pose")));
+    for (int c = 0; c < p.contacts_size(); ++c) {
+      RETURN_IF_ERROR(convert::CheckFinite(p.contacts(c), absl::StrCat(at, ".contacts[", c, "]")));
+    }
+  }
+  return absl::OkStatus();
+}
+
+// The caller's request id, or the x-request-id header the scaffold logs.
+std::string RequestIdOf(const grpc::ServerContext* context, const v1::GraspRequest& request) {
+  if (!request.request_id().empty() || context == nullptr) return request.request_id();
+  const auto& md = context->client_metadata();
+  const auto it = md.find("x-request-id");
+  return it == md.end() ? "" : std::string(it->second.data(), it->second.size());
+}
+
 }  // namespace
 
 struct GatewayService::Metrics {
@@ -96,6 +123,7 @@ struct GatewayService::Metrics {
   prometheus::Family<prometheus::Counter>* no_region;
   prometheus::Family<prometheus::Counter>* unenforced;
   prometheus::Family<prometheus::Counter>* stream_requests;
+  prometheus::Family<prometheus::Counter>* nonfinite;
 };
 
 GatewayService::GatewayService(GatewayOptions options, rpc::ServiceHost* host,
@@ -134,6 +162,37 @@ GatewayService::GatewayService(GatewayOptions options, rpc::ServiceHost* host,
                                    .Name("negrasp_gateway_stream_requests_total")
                                    .Help("Requests received on GraspStream")
                                    .Register(*registry);
+  metrics_->nonfinite = &prometheus::BuildCounter()
+                             .Name("negrasp_gateway_nonfinite_results_total")
+                             .Help("Stage results with a NaN or infinity, answered INTERNAL, by stage")
+                             .Register(*registry);
+}
+
+void GatewayService::CountNonFinite(grpc::ServerContext* context, const v1::GraspRequest& request,
+                                    const char* stage, absl::string_view detail) {
+  metrics_->nonfinite->Add({{"stage", stage}}).Increment();
+  nlohmann::json line = {{"ts", absl::FormatTime(absl::Now(), absl::UTCTimeZone())},
+                         {"service", "gateway"},
+                         {"event", "nonfinite_result"},
+                         {"stage", stage},
+                         {"request_id", RequestIdOf(context, request)},
+                         {"detail", std::string(detail)}};
+  const std::string text = line.dump() + "\n";
+  std::fwrite(text.data(), 1, text.size(), stderr);
+}
+
+absl::Status GatewayService::NonFinite(grpc::ServerContext* context,
+                                       const v1::GraspRequest& request, const char* stage,
+                                       const absl::Status& found, v1::GraspResponse* response) {
+  CountNonFinite(context, request, stage, found.message());
+  // GraspStream writes the response of a failed request too: nothing non-finite goes with it.
+  response->clear_pose();
+  response->clear_contacts();
+  response->mutable_sample()->clear_particles();
+  response->mutable_physics()->clear_result();
+  if (found.code() == absl::StatusCode::kInternal) return rpc::Annotate(found, stage);
+  return absl::InternalError(absl::StrCat(stage, ": ", convert::kNonFiniteResult, " (",
+                                          found.message(), "); no grasp is returned"));
 }
 
 GatewayService::~GatewayService() = default;
@@ -288,11 +347,19 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
                                  return sampler_->Sample(ctx, sample_request, sample);
                                });
     record(*report);
+    // The sampler's own refusal of a non-finite result counts like the gateway's.
+    if (s.code() == absl::StatusCode::kInternal &&
+        absl::StrContains(s.message(), convert::kNonFiniteResult)) {
+      CountNonFinite(context, request, "sample", s.message());
+    }
     RETURN_IF_ERROR(s);
   }
   if (sample->particles_size() == 0 || sample->selected() < 0 ||
       sample->selected() >= sample->particles_size()) {
     return absl::InternalError("sample: sampler returned no selected particle");
+  }
+  if (absl::Status finite = CheckSampleFinite(*sample); !finite.ok()) {
+    return NonFinite(context, request, "sample", finite, response);
   }
   // 4. Validate (optional). With physics_checked_selection the sampler's refined candidates are
   // validated in its selection order and the first stable one is returned; otherwise (or when
@@ -326,7 +393,21 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
                                    return physics_->Validate(ctx, validate_request, &validated);
                                  });
       record(*report);
+      if (s.ok() && validated.results_size() == 1 && validated.results(0).code() != 0) {
+        // The pose's own status (physics.proto PoseResult.code): joints outside limits, or a
+        // simulation that gave a non-finite number (INTERNAL).
+        const absl::Status pose_status(static_cast<absl::StatusCode>(validated.results(0).code()),
+                                       validated.results(0).error());
+        if (pose_status.code() == absl::StatusCode::kInternal) {
+          return NonFinite(context, request, "validate", pose_status, response);
+        }
+        return rpc::Annotate(pose_status, "validate");
+      }
       if (s.ok() && validated.results_size() == 1) {
+        if (absl::Status finite = convert::CheckFinite(validated.results(0), "physics.result");
+            !finite.ok()) {
+          return NonFinite(context, request, "validate", finite, response);
+        }
         ++tried;
         // The first candidate's verdict stands unless a later one is stable.
         if (tried == 1 || validated.results(0).stable()) {

@@ -4,7 +4,9 @@
 // over one channel per downstream service (each a round_robin list of replicas with a retry
 // policy for UNAVAILABLE), propagating the caller's deadline and cancellation to every hop, and
 // returns every stage's output, status and timing. A failing stage names itself in the error.
-// GraspStream runs a batch: one response per request, matched by request_id.
+// GraspStream runs a batch: one response per request, matched by request_id. No NaN or infinity
+// leaves it: a stage result holding one fails the request with INTERNAL (counted in
+// negrasp_gateway_nonfinite_results_total{stage} and logged with the request id).
 //
 // Thread safety: all methods may be called concurrently (gRPC's sync server does).
 
@@ -68,6 +70,15 @@ class GatewayService final : public v1::GraspGateway::Service {
   // Runs one request end to end; `deadline` is the caller's.
   absl::Status RunPipeline(grpc::ServerContext* context, const v1::GraspRequest& request,
                            v1::GraspResponse* response);
+  // Counts a non-finite stage result in negrasp_gateway_nonfinite_results_total{stage} and logs
+  // it with the request id (a JSON line, event "nonfinite_result").
+  void CountNonFinite(grpc::ServerContext* context, const v1::GraspRequest& request,
+                      const char* stage, absl::string_view detail);
+  // A stage result with a NaN or infinity (`found` names it): counted and logged, stripped from
+  // `response`; returns INTERNAL.
+  absl::Status NonFinite(grpc::ServerContext* context, const v1::GraspRequest& request,
+                         const char* stage, const absl::Status& found,
+                         v1::GraspResponse* response);
 
   GatewayOptions options_;
   rpc::ServiceHost* host_;

@@ -4,6 +4,7 @@
 #include <google/protobuf/unknown_field_set.h>
 
 #include "absl/strings/str_cat.h"
+#include "common/convert/message_checks.h"
 #include "common/refine/refine_config.h"
 #include "common/status/status_macros.h"
 
@@ -112,6 +113,12 @@ absl::Status ValidateObject(const v1::ObjectModel& object) {
   RETURN_IF_ERROR(CheckText(object.id(), "object.id", kMaxRequestIdChars));
   RETURN_IF_ERROR(ValidateMesh(object.mesh(), "object.mesh"));
   RETURN_IF_ERROR(ValidatePointCloud(object.points(), "object.points", /*required=*/false));
+  // Size before position: a mesh in millimetres fails here with the unit named.
+  RETURN_IF_ERROR(convert::CheckObjectExtent(object.mesh().vertices(), "object.mesh.vertices"));
+  RETURN_IF_ERROR(convert::CheckObjectExtent(object.points().xyz(), "object.points.xyz"));
+  RETURN_IF_ERROR(
+      convert::CheckObjectCoordinates(object.mesh().vertices(), "object.mesh.vertices"));
+  RETURN_IF_ERROR(convert::CheckObjectCoordinates(object.points().xyz(), "object.points.xyz"));
   const int n = object.points().xyz_size() / 3;
   if (object.point_labels_size() != 0) {
     if (object.point_labels_size() != n) {

@@ -23,6 +23,9 @@ inline constexpr int kMaxSteps = steering::kMaxSteps;
 
 absl::Status ValidatePointCloud(const v1::PointCloud& cloud, const char* field, bool required);
 absl::Status ValidateMesh(const v1::Mesh& mesh, const char* field);
+// Also the object's size and position: the largest side of each of the mesh's and the points'
+// bounding boxes within [v1::kMinObjectExtent_m, v1::kMaxObjectExtent_m] (a mesh in millimetres
+// is named as such) and every coordinate within v1::kMaxObjectCoordinate_m.
 absl::Status ValidateObject(const v1::ObjectModel& object);
 absl::Status ValidateSteering(const v1::SteeringConfig& steering);
 absl::Status ValidateHandPose(const v1::HandPose& pose, const char* field);

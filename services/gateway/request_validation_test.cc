@@ -36,6 +36,40 @@ TEST(RequestValidationTest, RejectsNanCoordinates) {
   ExpectInvalid(r, "object.points.xyz[0]");
 }
 
+// A 60 mm cube written in millimetres (corners at +-30): grasped as a 60 m object before.
+TEST(RequestValidationTest, RejectsMillimetreMeshNamingTheUnit) {
+  auto r = GoodRequest();
+  r.mutable_object()->clear_points();
+  v1::Mesh* mesh = r.mutable_object()->mutable_mesh();
+  for (int c = 0; c < 8; ++c) {
+    for (int k = 0; k < 3; ++k) mesh->add_vertices((c >> k) & 1 ? 30.f : -30.f);
+  }
+  for (uint32_t i : {0u, 1u, 2u}) mesh->add_triangles(i);
+  ExpectInvalid(r, "object.mesh.vertices: extent 60 m: is the mesh in millimetres? scale by 0.001");
+  for (int i = 0; i < mesh->vertices_size(); ++i) mesh->set_vertices(i, mesh->vertices(i) * 1e-3f);
+  EXPECT_TRUE(ValidateGraspRequest(r).ok()) << ValidateGraspRequest(r);
+}
+
+// Coordinates around 1e30 returned OK with a NaN pose before.
+TEST(RequestValidationTest, RejectsHugeAndFarCoordinates) {
+  auto r = GoodRequest();
+  for (int i = 0; i < r.object().points().xyz_size(); ++i) {
+    r.mutable_object()->mutable_points()->set_xyz(i, 1e30f * (1 + i));
+  }
+  ExpectInvalid(r, "object.points.xyz: extent");
+  r = GoodRequest();
+  // A 27 cm object 50 m from the origin: the right size, the wrong frame.
+  for (int i = 0; i < r.object().points().xyz_size(); i += 3) {
+    r.mutable_object()->mutable_points()->set_xyz(i, r.object().points().xyz(i) + 50.f);
+  }
+  ExpectInvalid(r, "object.points.xyz[0]: 50 m is beyond +-10 m");
+  r = GoodRequest();
+  for (int i = 0; i < r.object().points().xyz_size(); ++i) {
+    r.mutable_object()->mutable_points()->set_xyz(i, 1e-5f * i);
+  }
+  ExpectInvalid(r, "object.points.xyz: extent 0.00027 m, but a ShadowHand grasps objects 0.01");
+}
+
 TEST(RequestValidationTest, RejectsBadShapes) {
   auto r = GoodRequest();
   r.mutable_object()->mutable_points()->add_xyz(1.f);

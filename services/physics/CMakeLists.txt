@@ -1,6 +1,7 @@
 negrasp_library(NAME negrasp_physics_service
   SOURCES physics_service.cc
-  DEPS negrasp_physics negrasp_rpc negrasp_proto prometheus-cpp::core absl::strings)
+  DEPS negrasp_physics negrasp_rpc negrasp_proto negrasp_convert prometheus-cpp::core
+       absl::strings)
 
 negrasp_executable(NAME negrasp-physics SOURCES main.cc
   DEPS negrasp_physics_service negrasp_geometry absl::flags absl::flags_parse)

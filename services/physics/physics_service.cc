@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "common/convert/message_checks.h"
 #include "common/rpc/status_convert.h"
 #include "common/status/status_macros.h"
 
@@ -41,6 +42,7 @@ absl::StatusOr<ValidateInputs> InputsFromProto(const v1::ValidateRequest& reques
                                                    " entries; at most ", physics::kMaxPosesPerCall,
                                                    " per call"));
   }
+  RETURN_IF_ERROR(convert::CheckObjectCoordinates(mesh.vertices(), "object.mesh.vertices"));
   in.mesh.vertices.reserve(mesh.vertices_size() / 3);
   for (int i = 0; i + 2 < mesh.vertices_size(); i += 3) {
     in.mesh.vertices.emplace_back(mesh.vertices(i), mesh.vertices(i + 1), mesh.vertices(i + 2));
@@ -65,6 +67,10 @@ absl::StatusOr<ValidateInputs> InputsFromProto(const v1::ValidateRequest& reques
     for (int k = 0; k < 3; ++k) g[k] = pose.translation(k);
     for (int k = 0; k < 3; ++k) g[3 + k] = pose.axis_angle(k);
     for (int k = 0; k < 22; ++k) g[6 + k] = pose.joints(k);
+    in.clamped_joints.push_back(request.clamp_to_limits() ? physics::ClampToJointLimits(&g)
+                                                          : std::vector<int>{});
+    // Values are checked per pose: one bad pose of a batch fails only itself.
+    in.pose_status.push_back(physics::CheckPose(g, p));
     in.poses.push_back(g);
   }
   // SimConfig: zero keeps the default (physics.proto).
@@ -135,6 +141,12 @@ PhysicsService::PhysicsService(rpc::ServiceHost* host,
            .Register(registry)
            .Add({}, prometheus::Histogram::BucketBoundaries{0.001, 0.002, 0.005, 0.01, 0.02, 0.05,
                                                             0.1, 0.2, 0.5, 1.0, 2.0});
+  nonfinite_results_ = &prometheus::BuildCounter()
+                            .Name("negrasp_physics_nonfinite_results_total")
+                            .Help("Simulated poses whose result held a NaN or infinity "
+                                  "(answered with PoseResult.code INTERNAL)")
+                            .Register(registry)
+                            .Add({});
 }
 
 grpc::Status PhysicsService::Validate(grpc::ServerContext* context,
@@ -145,18 +157,48 @@ grpc::Status PhysicsService::Validate(grpc::ServerContext* context,
   absl::StatusOr<ValidateInputs> in = InputsFromProto(*request);
   if (!in.ok()) return rpc::ToGrpcStatus(in.status());
   if (context->IsCancelled()) return grpc::Status(grpc::StatusCode::CANCELLED, "cancelled");
-  absl::StatusOr<std::vector<physics::PoseResult>> results =
-      validator_->Validate(in->mesh, in->poses, in->config);
-  if (!results.ok()) return rpc::ToGrpcStatus(results.status());
+  // Whole-request checks first: with every pose refused the validator is never called.
+  if (absl::Status s = physics::CheckConfig(in->config); !s.ok()) return rpc::ToGrpcStatus(s);
+  if (absl::Status s = physics::CheckMesh(in->mesh); !s.ok()) return rpc::ToGrpcStatus(s);
+  std::vector<physics::GraspPose> runnable;
+  for (size_t p = 0; p < in->poses.size(); ++p) {
+    if (in->pose_status[p].ok()) runnable.push_back(in->poses[p]);
+  }
+  std::vector<physics::PoseResult> results;
+  if (!runnable.empty()) {
+    absl::StatusOr<std::vector<physics::PoseResult>> simulated =
+        validator_->Validate(in->mesh, runnable, in->config);
+    if (!simulated.ok()) return rpc::ToGrpcStatus(simulated.status());
+    results = std::move(*simulated);
+  }
   int stable = 0;
-  for (const physics::PoseResult& r : *results) {
-    ResultToProto(r, response->add_results());
+  size_t next = 0;
+  for (size_t p = 0; p < in->poses.size(); ++p) {
+    v1::PoseResult* out = response->add_results();
+    if (!in->pose_status[p].ok()) {
+      out->set_code(static_cast<int>(in->pose_status[p].code()));
+      out->set_error(std::string(in->pose_status[p].message()));
+      continue;
+    }
+    const physics::PoseResult& r = results[next++];
+    ResultToProto(r, out);
+    for (int j : in->clamped_joints[p]) out->add_clamped_joints(j);
+    // A diverged simulation must not leak NaN: this pose becomes INTERNAL, the others stand.
+    if (absl::Status finite = convert::CheckFinite(*out, absl::StrCat("poses[", p, "]"));
+        !finite.ok()) {
+      nonfinite_results_->Increment();
+      out->Clear();
+      out->set_code(static_cast<int>(absl::StatusCode::kInternal));
+      out->set_error(absl::StrCat("physics: ", convert::kNonFiniteResult, " (", finite.message(),
+                                  ")"));
+      continue;
+    }
     simulation_seconds_->Observe(r.sim_time_s);
     stable += r.stable;
   }
   {
     std::lock_guard<std::mutex> lock(share_mutex_);
-    poses_validated_->Increment(static_cast<double>(results->size()));
+    poses_validated_->Increment(static_cast<double>(results.size()));
     stable_poses_->Increment(stable);
     if (poses_validated_->Value() > 0) {
       stable_share_->Set(stable_poses_->Value() / poses_validated_->Value());

@@ -7,6 +7,8 @@
 //   negrasp_physics_stable_share                 stable / validated since start
 //   (gauge) negrasp_physics_simulation_seconds           worker seconds per
 //   pose (histogram)
+//   negrasp_physics_nonfinite_results_total      poses whose simulation gave a
+//   NaN or infinity (answered INTERNAL in PoseResult.code)
 //
 //   ServiceHost host(ServerOptionsFromFlags("physics"));
 //   PhysicsService service(&host, NewOdePhysicsValidator());
@@ -32,10 +34,14 @@ class Histogram;
 namespace negrasp::physics_service {
 
 // Request -> library inputs. INVALID_ARGUMENT naming the field for wrong
-// lengths; the library checks values (finite, limits, mesh degeneracy) itself.
+// lengths and coordinates beyond v1::kMaxObjectCoordinate_m; each pose's values
+// (finite, joint limits after the optional clamp) get their own status, so one
+// bad pose of a batch fails only itself (PoseResult.code).
 struct ValidateInputs {
   geometry::TriangleMesh mesh;
   std::vector<physics::GraspPose> poses;
+  std::vector<absl::Status> pose_status;        // one per pose
+  std::vector<std::vector<int>> clamped_joints;  // one per pose; empty without clamp_to_limits
   physics::SimConfig config;
 };
 absl::StatusOr<ValidateInputs> InputsFromProto(const v1::ValidateRequest& request);
@@ -55,6 +61,7 @@ class PhysicsService final : public v1::PhysicsValidator::Service {
   prometheus::Counter* stable_poses_;
   prometheus::Gauge* stable_share_;
   prometheus::Histogram* simulation_seconds_;
+  prometheus::Counter* nonfinite_results_;
   std::mutex share_mutex_;
 };
 

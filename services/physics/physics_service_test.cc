@@ -115,11 +115,9 @@ TEST_F(PhysicsServiceTest, BadInputIsInvalidArgumentNamingTheField) {
        "poses[0].joints must have 22 values, got 21"},
       {"long translation", [](v1::ValidateRequest* r) { r->mutable_poses(0)->add_translation(0); },
        "poses[0].translation"},
-      {"nan axis angle",
-       [](v1::ValidateRequest* r) { r->mutable_poses(0)->set_axis_angle(2, std::nanf("")); },
-       "poses[0].axis_angle[2]"},
-      {"joint limit", [](v1::ValidateRequest* r) { r->mutable_poses(0)->set_joints(18, 2.0f); },
-       "poses[0].joints[18] (THJ3)"},
+      {"huge vertex",
+       [](v1::ValidateRequest* r) { r->mutable_object()->mutable_mesh()->set_vertices(4, 1e30f); },
+       "object.mesh.vertices[4]: 1e+30 m is beyond +-10 m"},
       {"too many poses",
        [](v1::ValidateRequest* r) {
          for (int i = 0; i < 64; ++i) *r->add_poses() = r->poses(0);
@@ -156,6 +154,42 @@ TEST_F(PhysicsServiceTest, BadInputIsInvalidArgumentNamingTheField) {
   grpc::health::v1::HealthCheckResponse hres;
   ASSERT_TRUE(health->Check(&ctx, hreq, &hres).ok());
   EXPECT_EQ(hres.status(), grpc::health::v1::HealthCheckResponse::SERVING);
+}
+
+// A batch from data with soft joint limits: one pose out of limits, one valid, one NaN. Each
+// gets its own status; only the bad ones fail, and clamp_to_limits simulates the first.
+TEST_F(PhysicsServiceTest, MixedBatchReportsAStatusPerPose) {
+  const auto grasp = physics::testing::PowerGraspOnCylinder(0.02, 0.16);
+  v1::ValidateRequest request;
+  AddMesh(grasp.object, request.mutable_object()->mutable_mesh());
+  AddPose(grasp.pose, &request);
+  AddPose(grasp.pose, &request);
+  AddPose(grasp.pose, &request);
+  request.mutable_poses(0)->set_joints(18, 2.0f);  // THJ3, limits [0, 1.222]
+  request.mutable_poses(2)->set_axis_angle(2, std::nanf(""));
+  v1::ValidateResponse response;
+  grpc::Status s = Call(request, &response);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  ASSERT_EQ(response.results_size(), 3);
+  EXPECT_EQ(response.results(0).code(), static_cast<int>(grpc::StatusCode::INVALID_ARGUMENT));
+  EXPECT_THAT(response.results(0).error(), HasSubstr("poses[0].joints[18] (THJ3) = 2.0000 rad"));
+  EXPECT_EQ(response.results(0).directions_size(), 0);
+  EXPECT_EQ(response.results(1).code(), 0) << response.results(1).error();
+  EXPECT_TRUE(response.results(1).stable()) << response.results(1).reason();
+  EXPECT_EQ(response.results(1).directions_size(), 6);
+  EXPECT_EQ(response.results(2).code(), static_cast<int>(grpc::StatusCode::INVALID_ARGUMENT));
+  EXPECT_THAT(response.results(2).error(), HasSubstr("poses[2].axis_angle[2] is not finite"));
+
+  request.set_clamp_to_limits(true);
+  response.Clear();
+  s = Call(request, &response);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  ASSERT_EQ(response.results_size(), 3);
+  EXPECT_EQ(response.results(0).code(), 0) << response.results(0).error();
+  EXPECT_EQ(response.results(0).directions_size(), 6);
+  EXPECT_THAT(response.results(0).clamped_joints(), ::testing::ElementsAre(18));
+  EXPECT_EQ(response.results(1).clamped_joints_size(), 0);
+  EXPECT_EQ(response.results(2).code(), static_cast<int>(grpc::StatusCode::INVALID_ARGUMENT));
 }
 
 }  // namespace

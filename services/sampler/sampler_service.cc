@@ -1,6 +1,8 @@
 #include "services/sampler/sampler_service.h"
 
 #include <grpcpp/grpcpp.h>
+#include <prometheus/counter.h>
+#include <prometheus/registry.h>
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -14,6 +16,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
 #include "common/convert/convert.h"
+#include "common/convert/message_checks.h"
 #include "common/geometry/point_kdtree.h"
 #include "common/hand/hand_object.h"
 #include "common/hand/shadow_hand.h"
@@ -45,9 +48,7 @@ absl::Status ValidateRequest(const v1::SampleRequest& r) {
   if (n > kMaxPoints) {
     return Invalid("points", absl::StrCat(n, " points exceed the limit of ", kMaxPoints));
   }
-  for (int i = 0; i < xyz.size(); ++i) {
-    if (!std::isfinite(xyz[i])) return Invalid(absl::StrCat("points.xyz[", i, "]"), "not finite");
-  }
+  RETURN_IF_ERROR(convert::CheckObjectCoordinates(xyz, "points.xyz"));
   const auto& normals = r.points().normals();
   if (!normals.empty() && normals.size() != xyz.size()) {
     return Invalid("points.normals", absl::StrCat("length ", normals.size(),
@@ -70,6 +71,23 @@ absl::Status ValidateRequest(const v1::SampleRequest& r) {
     if (idx < 0 || idx >= n) {
       return Invalid(absl::StrCat("forbidden_indices[", i, "]"),
                      absl::StrCat(idx, " outside [0, ", n, ")"));
+    }
+  }
+  return absl::OkStatus();
+}
+
+// INTERNAL naming the first NaN or infinity in a particle's pose or contacts: none leaves the
+// sampler.
+absl::Status CheckOutputFinite(const v1::SampleResponse& response) {
+  for (int k = 0; k < response.particles_size(); ++k) {
+    const v1::Particle& p = response.particles(k);
+    absl::Status s = convert::CheckFinite(p.pose(), absl::StrCat("particles[", k, "].pose"));
+    for (int c = 0; s.ok() && c < p.contacts_size(); ++c) {
+      s = convert::CheckFinite(p.contacts(c), absl::StrCat("particles[", k, "].contacts[", c, "]"));
+    }
+    if (!s.ok()) {
+      return absl::InternalError(
+          absl::StrCat("sampler: ", convert::kNonFiniteResult, " (", s.message(), ")"));
     }
   }
   return absl::OkStatus();
@@ -154,7 +172,16 @@ absl::StatusOr<steering::SteeringConfig> SteeringConfigFromProto(const v1::Steer
 }
 
 SamplerService::SamplerService(rpc::ServiceHost* host, prometheus::Registry* registry)
-    : host_(host), registry_(registry) {}
+    : host_(host), registry_(registry) {
+  if (registry_ != nullptr) {
+    nonfinite_outputs_ = &prometheus::BuildCounter()
+                              .Name("negrasp_sampler_nonfinite_outputs_total")
+                              .Help("Results with a NaN or infinity in a pose or contact, "
+                                    "answered INTERNAL")
+                              .Register(*registry_)
+                              .Add({});
+  }
+}
 
 SamplerService::~SamplerService() = default;
 
@@ -179,6 +206,11 @@ grpc::Status SamplerService::Sample(grpc::ServerContext* context,
     return context->IsCancelled() || context->deadline() < std::chrono::system_clock::now();
   };
   absl::Status status = Run(*request, cancelled, response);
+  if (status.ok()) status = CheckOutputFinite(*response);
+  if (status.code() == absl::StatusCode::kInternal) {
+    if (nonfinite_outputs_ != nullptr) nonfinite_outputs_->Increment();
+    response->Clear();
+  }
   if (!status.ok() && cancelled()) {
     return grpc::Status(context->IsCancelled() ? grpc::StatusCode::CANCELLED
                                                : grpc::StatusCode::DEADLINE_EXCEEDED,

@@ -22,6 +22,7 @@
 #include "sampler.grpc.pb.h"
 
 namespace prometheus {
+class Counter;
 class Registry;
 }
 namespace negrasp::model {
@@ -72,6 +73,7 @@ class SamplerService final : public v1::GraspSampler::Service {
   std::unique_ptr<VelocityBatcher> batcher_;
   std::string model_name_;
   bool prompt_b_with_a_ = false;
+  prometheus::Counter* nonfinite_outputs_ = nullptr;  // null without a registry
 };
 
 }  // namespace negrasp::sampler

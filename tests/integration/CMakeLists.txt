@@ -11,3 +11,5 @@ negrasp_test(NAME negation_safety_test SOURCES negation_safety_test.cc TIMEOUT 3
 negrasp_test(NAME grasp_json_integration_test SOURCES grasp_json_test.cc TIMEOUT 300
   LABELS integration DEPS negrasp_test_cluster negrasp_testing negrasp_proto
   nlohmann_json::nlohmann_json absl::strings)
+negrasp_test(NAME object_checks_integration_test SOURCES object_checks_test.cc TIMEOUT 300
+  LABELS integration DEPS negrasp_test_cluster negrasp_proto absl::strings)
