@@ -27,9 +27,20 @@ RUN --mount=type=cache,target=/ccache \
  && strip --strip-unneeded /build/bin/negrasp-*
 
 FROM debian:bookworm-slim AS runtime
+# OCI annotations (https://github.com/opencontainers/image-spec/blob/main/annotations.md):
+# `docker build --build-arg NEGRASP_VERSION=1.2.0 --build-arg NEGRASP_REVISION=$(git rev-parse HEAD)`.
+ARG NEGRASP_VERSION=dev
+ARG NEGRASP_REVISION=unknown
+LABEL org.opencontainers.image.title="negrasp" \
+      org.opencontainers.image.description="ShadowHand grasps that obey negated instructions, over gRPC: gateway, parser, grounding, sampler and physics in one image" \
+      org.opencontainers.image.version="${NEGRASP_VERSION}" \
+      org.opencontainers.image.revision="${NEGRASP_REVISION}" \
+      org.opencontainers.image.base.name="docker.io/library/debian:bookworm-slim" \
+      org.opencontainers.image.documentation="deploy/README.md"
 ENV DEBIAN_FRONTEND=noninteractive
 # Runtime shared libraries only (the -dev packages of scripts/install-deps.sh without headers,
-# compilers or Python). libopenblas0-openmp, not -pthread: its threads obey
+# compilers or Python), each linked by a shipped binary; apt adds their own dependencies
+# (libccd2 for FCL, libgomp1 for libtorch and OpenBLAS). tests/deploy checks both directions. libopenblas0-openmp, not -pthread: its threads obey
 # torch::set_num_threads (REFERENCE.md section 8), and it provides libblas.so.3/liblapack.so.3
 # so libtorch does not fall back to the 20x slower reference BLAS.
 RUN apt-get update \
@@ -40,17 +51,13 @@ RUN apt-get update \
         libgrpc29 \
         libgrpc++1.51 \
         libprometheus-cpp-core1.0 \
-        libprometheus-cpp-pull1.0 \
-        libcivetweb1 \
         libcurl4 \
         libstemmer0d \
         libtinygltf2d \
         libtorch1.13 \
         libopenblas0-openmp \
-        libgomp1 \
         libode8 \
         libfcl0.7 \
-        libccd2 \
  && rm -rf /var/lib/apt/lists/*
 
 # A fixed numeric uid so Kubernetes' runAsNonRoot can verify it without /etc/passwd lookups.
@@ -64,15 +71,20 @@ COPY --from=build /build/bin/negrasp-grounding /usr/local/bin/negrasp-grounding
 COPY --from=build /build/bin/negrasp-sampler /usr/local/bin/negrasp-sampler
 COPY --from=build /build/bin/negrasp-physics /usr/local/bin/negrasp-physics
 COPY --from=build /build/bin/negrasp-cli /usr/local/bin/negrasp-cli
+COPY deploy/docker/healthcheck.sh /usr/local/bin/negrasp-healthcheck
 # The shipped checkpoint (models/small) and its config; owned by root, read-only for the user.
 COPY models/ /opt/negrasp/models/
 
 WORKDIR /opt/negrasp
 USER 10001:10001
-# The gRPC port the health check asks; compose and Kubernetes set their own per service.
-ENV NEGRASP_GRPC_PORT=7000
 EXPOSE 7000 9000
+# Asks grpc.health.v1 on the port the container's service listens on: its --listen (command line
+# or --flagfile), or $NEGRASP_GRPC_PORT when set (deploy/docker/healthcheck.sh).
 HEALTHCHECK --interval=10s --timeout=5s --start-period=60s --retries=3 \
-    CMD negrasp-cli health --target=127.0.0.1:${NEGRASP_GRPC_PORT} --timeout_s=3 || exit 1
-# No ENTRYPOINT: the command names the binary, so one image runs every service.
-CMD ["negrasp-gateway", "--listen=0.0.0.0:7000", "--metrics_listen=0.0.0.0:9000"]
+    CMD ["negrasp-healthcheck"]
+# No ENTRYPOINT: the command names the binary, so one image runs every service. The default is
+# the gateway with its workers at the names compose and deploy/README.md's `docker run` examples
+# give them (parser, grounding, sampler, physics on one network); alone it has no workers.
+CMD ["negrasp-gateway", "--listen=0.0.0.0:7000", "--metrics_listen=0.0.0.0:9000", \
+     "--parser=dns:///parser:7101", "--grounding=dns:///grounding:7201", \
+     "--sampler=dns:///sampler:7301", "--physics=dns:///physics:7401"]

@@ -1,9 +1,9 @@
 # negrasp on one host: the five services from the one image (Dockerfile), Prometheus scraping
 # every metrics port, and Grafana with the negrasp dashboard provisioned.
 #
-#   docker compose -f deploy/compose.yaml up --build -d
-#   docker compose -f deploy/compose.yaml up -d --scale sampler=2 --scale physics=2
-#   negrasp-cli grasp --target=127.0.0.1:7000 --validate
+#   docker compose -f deploy/compose.yaml up --build -d --wait
+#   docker compose -f deploy/compose.yaml exec gateway negrasp-cli grasp --validate
+#   docker compose -f deploy/compose.yaml up -d --wait --scale sampler=2 --scale physics=2
 #   Grafana http://127.0.0.1:3000 (dashboard "negrasp"), Prometheus http://127.0.0.1:9090
 #
 # Ports follow deploy/local.conf: gRPC gateway 7000, parser 7101, grounding 7201, sampler 7301,
@@ -131,8 +131,6 @@ services:
     ports:
       - "127.0.0.1:7000:7000"
       - "127.0.0.1:9000:9000"
-    environment:
-      NEGRASP_GRPC_PORT: "7000"
     healthcheck:
       test: ["CMD", "negrasp-cli", "health", "--target=127.0.0.1:7000", "--timeout_s=3"]
       interval: 10s

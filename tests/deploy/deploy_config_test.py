@@ -50,8 +50,26 @@ ABSL_BUILTIN_FLAGS = {"flagfile", "fromenv", "tryfromenv", "undefok", "help", "h
 # Libraries every Debian image has (bookworm-slim included): no need to list their packages.
 BASE_PACKAGES = {"libc6", "libstdc++6", "libgcc-s1", "zlib1g"}
 K8S_FLAGFILE_DIR_KEY = "flagfile"
+# The image's HEALTHCHECK command: deploy/docker/healthcheck.sh, copied to this name.
+HEALTHCHECK_SCRIPT = "negrasp-healthcheck"
+HEALTHCHECK_SOURCE = os.path.join("deploy", "docker", "healthcheck.sh")
+# Runtime packages no shipped binary links directly, each with the reason it is installed.
+RUNTIME_NOT_LINKED = {
+    "ca-certificates": "TLS roots for an LLM endpoint or workers",
+    "libopenblas0-openmp": "libtorch's BLAS (libblas.so.3/liblapack.so.3 alternatives)",
+}
+# Kustomizations rendered and checked: the base and the two overlays.
+KUSTOMIZATIONS = {"base": os.path.join("deploy", "k8s"),
+                  "dev": os.path.join("deploy", "k8s-overlays", "dev"),
+                  "prod": os.path.join("deploy", "k8s-overlays", "prod")}
+DASHBOARD_CONFIGMAP = "negrasp-grafana-dashboard"
+OCI_LABELS = ("org.opencontainers.image.title", "org.opencontainers.image.version",
+              "org.opencontainers.image.revision", "org.opencontainers.image.description")
 
 ARGS = None  # set in main()
+# libyaml's parser when PyYAML has it (Debian's python3-yaml does): the mutation test parses
+# every file and render dozens of times.
+YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _HELP_FLAGS = {}  # binary name -> flags from --helpfull, shared by every check
 
 
@@ -136,6 +154,24 @@ def read_local_conf(root):
 
 _LIBRARY_PACKAGES = {}
 _INSTALLED_DEPENDS = None
+_HEALTHCHECK_RUNS = {}  # (script, argv) -> output of the image health check
+_RENDERS = {}  # digest of the kustomization's files -> (documents or None, stderr)
+
+
+
+def _tree_digest(root, folders):
+    """A key for a render: the contents of every file under `folders` (relative to root)."""
+    import hashlib
+    h = hashlib.sha256()
+    for folder in folders:
+        h.update(folder.encode())
+        top = os.path.join(root, folder)
+        for path in sorted(glob.glob(os.path.join(top, "**", "*"), recursive=True)):
+            if os.path.isfile(path):
+                h.update(os.path.relpath(path, top).encode())
+                with open(path, "rb") as f:
+                    h.update(f.read())
+    return h.hexdigest()
 
 
 def dependency_closure(packages):
@@ -286,7 +322,7 @@ class Deployment:
         self.k8s = []  # (file, document)
         for path in self.k8s_files:
             with open(path) as f:
-                for doc in yaml.safe_load_all(f):
+                for doc in yaml.load_all(f, Loader=YAML_LOADER):
                     if doc:
                         self.k8s.append((os.path.basename(path), doc))
         with open(os.path.join(root, "deploy", "grafana", "dashboards", "negrasp.json")) as f:
@@ -296,10 +332,36 @@ class Deployment:
         self.grafana_providers = self._yaml(
             os.path.join("deploy", "grafana", "provisioning", "dashboards", "negrasp.yaml"))
         self.dockerfile = parse_dockerfile(os.path.join(root, "Dockerfile"))
+        self.healthcheck_path = os.path.join(root, HEALTHCHECK_SOURCE)
+        with open(os.path.join(root, "deploy", "README.md")) as f:
+            self.readme = f.read()
+
+    def readme_docker_runs(self):
+        """argv after the image of every `docker run ... negrasp:TAG [argv]` in the README's
+        code blocks (continuation lines joined), with the --name given; [] = default CMD."""
+        runs = []
+        for block in re.findall(r"```(?:bash|sh)?\n(.*?)```", self.readme, flags=re.S):
+            text = re.sub(r"\\\n", " ", block)
+            for line in text.splitlines():
+                line = line.split(" #")[0].strip()
+                if not line.startswith("docker run"):
+                    continue
+                words = shlex.split(line)
+                image = next((i for i, w in enumerate(words) if w.startswith("negrasp:")), None)
+                if image is None:
+                    continue
+                name = None
+                for i, w in enumerate(words[:image]):
+                    if w == "--name" and i + 1 < image:
+                        name = words[i + 1]
+                    elif w.startswith("--name="):
+                        name = w.split("=", 1)[1]
+                runs.append((name, words[image + 1:]))
+        return runs
 
     def _yaml(self, rel):
         with open(os.path.join(self.root, rel)) as f:
-            return yaml.safe_load(f)
+            return yaml.load(f, Loader=YAML_LOADER)
 
     def docs(self, kind):
         return [(f, d) for f, d in self.k8s if d.get("kind") == kind]
@@ -335,7 +397,10 @@ class Checker:
         self.check_k8s()
         self.check_dockerfile()
         self.check_runtime_packages()
+        self.check_readme_runs()
         self.check_dashboard()
+        self.check_dashboard_configmap()
+        self.check_rendered()
         return self.errors
 
     # -- invocations ------------------------------------------------------------------------
@@ -372,8 +437,28 @@ class Checker:
                         self.invocations.append(Invocation("Dockerfile CMD", argv))
                 if word == "HEALTHCHECK":
                     argv = healthcheck_argv(rest)
+                    if argv and argv[0] == HEALTHCHECK_SCRIPT:
+                        argv = self._healthcheck_script_argv()
                     if argv:
                         self.invocations.append(Invocation("Dockerfile HEALTHCHECK", argv))
+        for i, (name, argv) in enumerate(self.d.readme_docker_runs()):
+            if argv and argv[0].startswith("negrasp-"):
+                inv = Invocation(f"deploy/README.md docker run #{i + 1}", argv)
+                inv.container_name = name
+                self.invocations.append(inv)
+
+    def _healthcheck_script_argv(self):
+        """The negrasp-cli command deploy/docker/healthcheck.sh execs."""
+        if not os.path.exists(self.d.healthcheck_path):
+            self.error(f"Dockerfile: HEALTHCHECK runs {HEALTHCHECK_SCRIPT}, but "
+                       f"{HEALTHCHECK_SOURCE} does not exist")
+            return None
+        with open(self.d.healthcheck_path) as f:
+            m = re.search(r"^exec (negrasp-cli .*)$", f.read(), flags=re.M)
+        if not m:
+            self.error(f"{HEALTHCHECK_SOURCE}: no `exec negrasp-cli ...` line")
+            return None
+        return shlex.split(m.group(1))
 
     def _flagfile_flags(self, inv, container, cm_by_volume):
         """Flags from --flagfile=... files that come from a mounted ConfigMap."""
@@ -530,6 +615,12 @@ class Checker:
 
         for name, (inv, _) in services.items():
             if inv.service == "gateway":
+                self._check_worker_targets(inv, resolve)
+        # The image's default command and the README's gateway runs find the workers by the
+        # compose names too.
+        for inv in self.invocations:
+            if inv.service == "gateway" and (inv.origin == "Dockerfile CMD" or
+                                             inv.origin.startswith("deploy/README.md")):
                 self._check_worker_targets(inv, resolve)
         depends = (self.d.compose["services"].get(
             next((n for n, (i, _) in services.items() if i.service == "gateway"), ""), {})
@@ -761,11 +852,14 @@ class Checker:
             self.error("Dockerfile: no HEALTHCHECK")
         env = dict(re.findall(r"(\w+)=(\S+)", " ".join(r for w, r in runtime["lines"]
                                                       if w == "ENV")))
-        cmd = [i for i in self.invocations if i.origin == "Dockerfile CMD"]
-        if cmd and env.get("NEGRASP_GRPC_PORT") and \
-                port_of(cmd[0].flag("listen")) != int(env["NEGRASP_GRPC_PORT"]):
-            self.error("Dockerfile: NEGRASP_GRPC_PORT (health check) differs from the CMD's "
-                       "--listen port")
+        if "NEGRASP_GRPC_PORT" in env:
+            self.error("Dockerfile: ENV NEGRASP_GRPC_PORT pins the health check to one port for "
+                       "every service; set it per container, if at all")
+        labels = " ".join(r for w, r in runtime["lines"] if w == "LABEL")
+        for label in OCI_LABELS:
+            if f"{label}=" not in labels:
+                self.error(f"Dockerfile: the runtime stage has no LABEL {label}")
+        self.check_image_healthcheck(runtime, copied)
         for word, rest in runtime["lines"]:
             if word == "COPY" and "--from=" not in rest:
                 src = rest.split()[-2]
@@ -787,6 +881,69 @@ class Checker:
                     if not os.path.exists(os.path.join(self.source_root, rel)):
                         self.error(f"{inv.origin}: {a}: {rel} is not in the repository, so "
                                    f"not in the image")
+
+    def check_image_healthcheck(self, runtime, copied):
+        """The image's HEALTHCHECK asks the port each container's command listens on: the
+        script runs here with each command as its /proc/1/cmdline and a stand-in negrasp-cli."""
+        hc = [healthcheck_argv(r) for w, r in runtime["lines"] if w == "HEALTHCHECK"]
+        if not hc or not hc[-1] or hc[-1][0] != HEALTHCHECK_SCRIPT:
+            return
+        installed = any(w == "COPY" and HEALTHCHECK_SOURCE in r and
+                        r.split()[-1] == f"/usr/local/bin/{HEALTHCHECK_SCRIPT}"
+                        for w, r in runtime["lines"])
+        if not installed:
+            self.error(f"Dockerfile: the runtime stage does not copy {HEALTHCHECK_SOURCE} to "
+                       f"/usr/local/bin/{HEALTHCHECK_SCRIPT}")
+        if not os.path.exists(self.d.healthcheck_path) or not shutil.which("sh"):
+            return
+        with tempfile.TemporaryDirectory() as tmp:
+            fake = os.path.join(tmp, "negrasp-cli")
+            with open(fake, "w") as f:
+                f.write('#!/bin/sh\necho "$@"\n')
+            os.chmod(fake, 0o755)
+            for inv in self.invocations:
+                if inv.service is None or "healthcheck" in inv.origin:
+                    continue
+                cmdline = os.path.join(tmp, "cmdline")
+                with open(cmdline, "wb") as f:
+                    f.write(b"\0".join(a.encode() for a in [inv.binary] + inv.args) + b"\0")
+                env = {"PATH": tmp + os.pathsep + os.environ.get("PATH", ""),
+                       "NEGRASP_CMDLINE": cmdline}
+                with open(self.d.healthcheck_path, "rb") as f:
+                    key = (f.read(), tuple([inv.binary] + inv.args))
+                if key not in _HEALTHCHECK_RUNS:  # the mutation test repeats most runs
+                    _HEALTHCHECK_RUNS[key] = subprocess.run(
+                        ["sh", self.d.healthcheck_path], env=env, timeout=30,
+                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT).stdout
+                out = _HEALTHCHECK_RUNS[key]
+                asked = re.search(r"--target=\S*:(\d+)", out.decode())
+                want = self.ports[inv.service]
+                if not asked or int(asked.group(1)) != want:
+                    said = asked.group(0) if asked else repr(out.decode())
+                    self.error(f"image HEALTHCHECK for {inv.origin}: asks {said}, the service "
+                               f"listens on {want}")
+
+    def check_readme_runs(self):
+        """`docker run` examples: each worker runs under its compose name (where the image's
+        default gateway looks for it), and together they start every service."""
+        services = self._compose_services()
+        runs = self.d.readme_docker_runs()
+        started = {"gateway" for _, argv in runs if not argv}  # the image's default command
+        for inv in self.invocations:
+            if not inv.origin.startswith("deploy/README.md") or inv.service is None:
+                continue
+            started.add(inv.service)
+            name = getattr(inv, "container_name", None)
+            if inv.service in WORKERS:
+                want = [n for n, (i, _) in services.items() if i.service == inv.service]
+                if name not in want:
+                    self.error(f"{inv.origin}: runs negrasp-{inv.service} as --name {name}, the "
+                               f"gateway's default target names {want}")
+        if runs:
+            for s in SERVICES:
+                if s not in started:
+                    self.error(f"deploy/README.md: the docker run examples never start "
+                               f"negrasp-{s}")
 
     def runtime_packages(self):
         pkgs = set()
@@ -811,6 +968,21 @@ class Checker:
                 elif not (owners & pkgs):
                     self.error(f"Dockerfile: runtime stage lacks {sorted(owners)} for {lib} "
                                f"(needed by {b})")
+        # The other way round: every package installed is one a shipped binary links (or a
+        # listed exception), so nothing unused rides in the image.
+        shipped = {f"negrasp-{s}" for s in SERVICES} | {"negrasp-cli"}
+        if not all(self.bins.exists(b) for b in shipped):
+            self.bins.notes.append("not every shipped binary is built: unused runtime packages "
+                                   "not checked")
+            return
+        linked = set()
+        for b in shipped:
+            for owners in library_packages(os.path.join(self.bins.bin_dir, b)).values():
+                linked |= owners
+        for p in sorted(self.runtime_packages()):
+            if p not in linked and p not in RUNTIME_NOT_LINKED:
+                self.error(f"Dockerfile: the runtime stage installs {p}, which no shipped "
+                           f"binary links")
 
     # -- Grafana ----------------------------------------------------------------------------
 
@@ -861,6 +1033,204 @@ class Checker:
         if not paths & mounts:
             self.error(f"grafana: dashboards provider reads {sorted(paths)}, compose mounts the "
                        f"dashboards at {sorted(mounts)}")
+
+
+    def check_dashboard_configmap(self):
+        """deploy/k8s/grafana-dashboard.yaml carries the same dashboard as the JSON file."""
+        data = self.d.configmap_data(DASHBOARD_CONFIGMAP)
+        if data is None:
+            self.error(f"deploy/k8s: no ConfigMap {DASHBOARD_CONFIGMAP} (the Grafana dashboard)")
+            return
+        try:
+            same = json.loads(data.get("negrasp.json", "")) == self.d.dashboard
+        except ValueError:
+            same = False
+        if not same:
+            self.error(f"ConfigMap {DASHBOARD_CONFIGMAP}: negrasp.json differs from "
+                       f"deploy/grafana/dashboards/negrasp.json (rewrite it with "
+                       f"--write_dashboard_configmap)")
+
+    # -- rendered kustomizations ------------------------------------------------------------
+
+    def check_rendered(self):
+        """The base and both overlays rendered by `kubectl kustomize`, checked as applied."""
+        kubectl = shutil.which("kubectl")
+        todo = {}  # name -> (rel, cache key)
+        for name, rel in KUSTOMIZATIONS.items():
+            if not os.path.exists(os.path.join(self.d.root, rel, "kustomization.yaml")):
+                self.error(f"{rel}: no kustomization.yaml")
+            elif kubectl is None:
+                self._check_kustomization_files(rel)
+            else:
+                todo[name] = (rel, _tree_digest(self.d.root, [KUSTOMIZATIONS["base"], rel]))
+        if kubectl is None:
+            self.bins.notes.append("kubectl missing: overlays checked as YAML files, not rendered")
+            return
+        # Renders not cached yet run side by side (the mutation test changes one file a time).
+        running = {key: subprocess.Popen([kubectl, "kustomize", os.path.join(self.d.root, rel)],
+                                         stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                   for rel, key in todo.values() if key not in _RENDERS}
+        for key, proc in running.items():
+            stdout, stderr = proc.communicate(timeout=120)
+            docs = [d for d in yaml.load_all(stdout.decode(), Loader=YAML_LOADER) if d] \
+                if proc.returncode == 0 else None
+            _RENDERS[key] = (docs, stderr.decode())
+        for name, (rel, key) in todo.items():
+            docs, stderr = _RENDERS[key]
+            if docs is None:
+                self.error(f"kubectl kustomize {rel}: {stderr[-500:]}")
+            else:
+                self._check_render(name, rel, docs)
+
+    def _check_kustomization_files(self, rel):
+        with open(os.path.join(self.d.root, rel, "kustomization.yaml")) as f:
+            kust = yaml.safe_load(f)
+        for r in kust.get("resources", []):
+            if not os.path.exists(os.path.join(self.d.root, rel, r)):
+                self.error(f"{rel}: resource {r} does not exist")
+
+    def _check_render(self, name, rel, docs):
+        where = f"kubectl kustomize {rel}"
+        deps = [d for d in docs if d["kind"] == "Deployment"]
+        pods = {d["metadata"]["name"]: d["spec"]["template"] for d in deps}
+
+        def selects(selector, labels):
+            ml = (selector or {}).get("matchLabels", {})
+            return bool(ml) and all(labels.get(k) == v for k, v in ml.items())
+
+        pdbs = [d for d in docs if d["kind"] == "PodDisruptionBudget"]
+        for dep, tpl in pods.items():
+            labels = tpl["metadata"].get("labels", {})
+            if not any(selects(p["spec"].get("selector"), labels) for p in pdbs):
+                self.error(f"{where}: no PodDisruptionBudget selects {dep}")
+            spread = tpl["spec"].get("topologySpreadConstraints", [])
+            if not any(selects(t.get("labelSelector"), labels) for t in spread):
+                self.error(f"{where}: {dep} has no topologySpreadConstraints over its own pods")
+        self._check_network_policies(where, docs, pods)
+
+        containers = {}  # deployment -> (Invocation, container, pod spec)
+        for dep in deps:
+            spec = dep["spec"]["template"]["spec"]
+            c = spec["containers"][0]
+            argv = (split_command(c.get("command")) or []) + [str(a) for a in c.get("args", [])]
+            inv = Invocation(f"{where} {dep['metadata']['name']}", argv)
+            containers[dep["metadata"]["name"]] = (inv, c, spec)
+            probes = [inv]
+            for probe in ("startupProbe", "readinessProbe", "livenessProbe"):
+                cmd = (c.get(probe) or {}).get("exec", {}).get("command")
+                if cmd:
+                    probes.append(Invocation(f"{where} {dep['metadata']['name']} {probe}", cmd))
+            for p in probes:
+                accepted = self.bins.flags(p.binary)
+                for a in p.args:
+                    flag = a[2:].partition("=")[0] if a.startswith("--") else None
+                    if flag and accepted is not None and flag not in accepted:
+                        self.error(f"{p.origin}: {p.binary} has no flag --{flag}")
+        tls_args = {n: [a for a in inv.args if a.startswith(("--tls_", "--upstream_"))]
+                    for n, (inv, _, _) in containers.items()}
+        hpas = [d for d in docs if d["kind"] == "HorizontalPodAutoscaler"]
+        if name == "dev":
+            for dep in deps:
+                if dep["spec"].get("replicas", 1) > 1:
+                    self.error(f"{where}: {dep['metadata']['name']} has "
+                               f"{dep['spec']['replicas']} replicas; dev runs one")
+            for h in hpas:
+                if h["spec"]["maxReplicas"] > 1:
+                    self.error(f"{where}: HPA {h['metadata']['name']} maxReplicas "
+                               f"{h['spec']['maxReplicas']}; dev runs one")
+            for n, args in tls_args.items():
+                if args:
+                    self.error(f"{where}: {n} has TLS flags {args}; dev is plaintext")
+        if name == "prod":
+            self._check_prod(where, docs, containers)
+
+    def _check_network_policies(self, where, docs, pods):
+        policies = [d for d in docs if d["kind"] == "NetworkPolicy"]
+        if not any(p["spec"].get("podSelector") == {} and "Ingress" in
+                   p["spec"].get("policyTypes", []) and not p["spec"].get("ingress")
+                   for p in policies):
+            self.error(f"{where}: no default-deny ingress NetworkPolicy")
+        gateway_labels = pods.get("negrasp-gateway", {}).get("metadata", {}).get("labels", {})
+        for dep, tpl in pods.items():
+            svc = dep[len("negrasp-"):]
+            if svc not in WORKERS:
+                continue
+            labels = tpl["metadata"].get("labels", {})
+            rules = [r for p in policies
+                     if all(labels.get(k) == v for k, v in
+                            p["spec"].get("podSelector", {}).get("matchLabels", {}).items())
+                     and p["spec"].get("podSelector", {}).get("matchLabels")
+                     for r in p["spec"].get("ingress", [])]
+            for port, who in ((self.ports[svc], "gateway"),
+                              (self.metrics_ports[svc], "prometheus")):
+                admitting = [r for r in rules
+                             if not r.get("ports") or any(p.get("port") == port
+                                                          for p in r["ports"])]
+                if not admitting:
+                    self.error(f"{where}: no NetworkPolicy admits the {who} to {dep}'s port {port}")
+                for r in admitting:
+                    peers = r.get("from") or [{}]
+                    for peer in peers:
+                        ml = peer.get("podSelector", {}).get("matchLabels", {})
+                        ok = (ml and all(gateway_labels.get(k) == v for k, v in ml.items())
+                              and "namespaceSelector" not in peer) if who == "gateway" else \
+                            ml.get("app.kubernetes.io/name") == "prometheus"
+                        if not ok:
+                            self.error(f"{where}: {dep}'s port {port} admits {peer or 'anyone'}, "
+                                       f"not only the {who}")
+
+    def _check_prod(self, where, docs, containers):
+        writes = {d["spec"]["secretName"] for d in docs if d["kind"] == "Certificate"}
+        for n, (inv, c, spec) in containers.items():
+            image = c.get("image", "")
+            if image.endswith(":latest") or not re.search(r"(:[\w.-]+|@sha256:[0-9a-f]{64})$",
+                                                          image.split("/")[-1]):
+                self.error(f"{where}: {n} runs image {image}; prod pins a version tag or digest")
+            want = ["tls_cert", "tls_key"] + (["upstream_ca", "upstream_cert", "upstream_key"]
+                                              if n == "negrasp-gateway" else ["tls_client_ca"])
+            secrets = {v["name"]: v["secret"]["secretName"] for v in spec.get("volumes", [])
+                       if "secret" in v}
+            mounts = {m["mountPath"].rstrip("/") + "/": m["name"]
+                      for m in c.get("volumeMounts", [])}
+            for flag in want:
+                value = inv.flag(flag)
+                if not value:
+                    self.error(f"{where}: {n} lacks --{flag}; prod is mutual TLS")
+                    continue
+                mount = next((m for m in mounts if value.startswith(m)), None)
+                if mount is None or mounts[mount] not in secrets:
+                    self.error(f"{where}: {n} --{flag}={value} is not on a mounted Secret")
+                elif secrets[mounts[mount]] not in writes:
+                    self.error(f"{where}: {n} mounts Secret {secrets[mounts[mount]]}, which no "
+                               f"Certificate writes")
+            for probe in ("readinessProbe", "livenessProbe"):
+                if "grpc" in (c.get(probe) or {}):
+                    self.error(f"{where}: {n} {probe} is a grpc probe, which speaks no TLS")
+        monitors = [d for d in docs if d["kind"] == "ServiceMonitor"]
+        services = [d for d in docs if d["kind"] == "Service" and
+                    any(p.get("name") == "metrics" for p in d["spec"].get("ports", []))]
+        for svc in services:
+            labels = svc["metadata"].get("labels", {})
+            if not any(all(labels.get(k) == v for k, v in
+                           m["spec"]["selector"].get("matchLabels", {}).items()) and
+                       any(e.get("port") == "metrics" for e in m["spec"].get("endpoints", []))
+                       for m in monitors):
+                self.error(f"{where}: no ServiceMonitor scrapes Service "
+                           f"{svc['metadata']['name']}'s metrics port")
+
+
+def write_dashboard_configmap(root):
+    """Rewrites deploy/k8s/grafana-dashboard.yaml from the dashboard JSON."""
+    path = os.path.join(root, "deploy", "k8s", "grafana-dashboard.yaml")
+    with open(path) as f:
+        header = [l for l in f.read().splitlines() if l.startswith("#")]
+    with open(os.path.join(root, "deploy", "grafana", "dashboards", "negrasp.json")) as f:
+        body = f.read().rstrip("\n").split("\n")
+    lines = header + ["apiVersion: v1", "kind: ConfigMap", "metadata:",
+                      f"  name: {DASHBOARD_CONFIGMAP}", "  labels:", '    grafana_dashboard: "1"',
+                      "data:", "  negrasp.json: |"] + [("    " + l) if l else "" for l in body]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
 
 
 # ----------------------------------------------------------------------------------------------
@@ -931,6 +1301,40 @@ class MutationTest(unittest.TestCase):
         ("Dockerfile", "USER 10001:10001", "USER root", "must end as a non-root USER"),
         ("grafana/dashboards/negrasp.json", "negrasp_rpc_requests_total",
          "negrasp_rpc_request_total", "metric negrasp_rpc_request_total is registered nowhere"),
+        ("docker/healthcheck.sh", "print a[n]", "print 7000",
+         "image HEALTHCHECK for compose sampler command: asks --target=127.0.0.1:7000"),
+        ("Dockerfile", "COPY deploy/docker/healthcheck.sh /usr/local/bin/negrasp-healthcheck\n",
+         "", "does not copy deploy/docker/healthcheck.sh"),
+        ("Dockerfile", "EXPOSE 7000 9000", "ENV NEGRASP_GRPC_PORT=7000\nEXPOSE 7000 9000",
+         "ENV NEGRASP_GRPC_PORT pins the health check"),
+        ("Dockerfile", "        libcurl4 \\\n", "        libcurl4 \\\n        libcivetweb1 \\\n",
+         "installs libcivetweb1, which no shipped binary links"),
+        ("Dockerfile", 'org.opencontainers.image.revision=', 'org.opencontainers.image.rev=',
+         "no LABEL org.opencontainers.image.revision"),
+        ("Dockerfile", '"--sampler=dns:///sampler:7301"', '"--sampler=dns:///samplers:7301"',
+         "Dockerfile CMD: --sampler=dns:///samplers:7301: no compose service named 'samplers'"),
+        ("k8s/networkpolicy.yaml", "        - port: 7301\n", "        - port: 7302\n",
+         "no NetworkPolicy admits the gateway to negrasp-sampler's port 7301"),
+        ("k8s/networkpolicy.yaml", "              app.kubernetes.io/name: prometheus\n      ports:\n"
+         "        - port: 9401", "              app.kubernetes.io/name: prometheus\n    - ports:\n"
+         "        - port: 9401", "negrasp-physics's port 9401 admits anyone"),
+        ("k8s/pdb.yaml", "  name: negrasp-physics\nspec:\n  maxUnavailable: 1\n  selector:\n"
+         "    matchLabels:\n      app.kubernetes.io/name: negrasp-physics",
+         "  name: negrasp-physics\nspec:\n  maxUnavailable: 1\n  selector:\n"
+         "    matchLabels:\n      app.kubernetes.io/name: negrasp-physic",
+         "no PodDisruptionBudget selects negrasp-physics"),
+        ("k8s/grafana-dashboard.yaml", "negrasp_rpc_requests_total", "negrasp_rpc_requests",
+         "negrasp.json differs from deploy/grafana/dashboards/negrasp.json"),
+        ("k8s-overlays/prod/certificates.yaml", "secretName: negrasp-physics-tls",
+         "secretName: negrasp-physic-tls", "mounts Secret negrasp-physics-tls, which no Certificate"),
+        ("k8s-overlays/prod/kustomization.yaml", "newTag: 1.0.0", "newTag: latest",
+         "prod pins a version tag or digest"),
+        ("k8s-overlays/dev/kustomization.yaml", "path: /spec/maxReplicas\n        value: 1",
+         "path: /spec/maxReplicas\n        value: 2", "maxReplicas 2; dev runs one"),
+        ("README.md", "--name physics", "--name phys",
+         "runs negrasp-physics as --name phys"),
+        ("README.md", "negrasp-sampler --listen=0.0.0.0:7301", "negrasp-sampler --listen=0.0.0.0:7302",
+         "--listen=0.0.0.0:7302, expected port 7301"),
     ]
 
     def test_each_mutation_is_reported(self):
@@ -940,7 +1344,8 @@ class MutationTest(unittest.TestCase):
                 shutil.copy(os.path.join(ARGS.root, "Dockerfile"), tmp)
                 target = os.path.join(tmp, rel if rel == "Dockerfile" else
                                       os.path.join("deploy", rel))
-                if "runtime stage lacks" in expected and not shutil.which("dpkg"):
+                if ("runtime stage lacks" in expected or "no shipped binary links" in expected) \
+                        and not shutil.which("dpkg"):
                     continue  # no Debian package database to check against
                 _replace(target, old, new)
                 errors, _ = check(tmp)
@@ -952,11 +1357,18 @@ class MutationTest(unittest.TestCase):
 def main():
     global ARGS
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--bin", required=True, help="folder of the built binaries")
+    parser.add_argument("--bin", help="folder of the built binaries (required to test)")
     parser.add_argument("--root", required=True, help="repository root")
     parser.add_argument("--allow_missing", default="",
                         help="comma-separated binaries that may be unbuilt (flags from sources)")
+    parser.add_argument("--write_dashboard_configmap", action="store_true",
+                        help="rewrite deploy/k8s/grafana-dashboard.yaml from the JSON and exit")
     args, rest = parser.parse_known_args()
+    if args.write_dashboard_configmap:
+        write_dashboard_configmap(args.root)
+        return
+    if not args.bin:
+        parser.error("--bin is required")
     args.allow_missing = [b for b in args.allow_missing.split(",") if b]
     ARGS = args
     unittest.main(argv=[sys.argv[0], "-v"] + rest)
