@@ -54,7 +54,7 @@ if(NEGRASP_PY3)
                   RESULT_VARIABLE _has_grpc_tools OUTPUT_QUIET ERROR_QUIET)
   if(_has_grpc_tools EQUAL 0)
     set(_py_files)
-    foreach(p ${NEGRASP_PROTOS})
+    foreach(p ${NEGRASP_PROTOS} health)
       list(APPEND _py_files ${_py_out}/${p}_pb2.py ${_py_out}/${p}_pb2_grpc.py)
     endforeach()
     set(_proto_files)
@@ -65,8 +65,15 @@ if(NEGRASP_PY3)
       OUTPUT ${_py_files}
       COMMAND ${NEGRASP_PY3} -m grpc_tools.protoc --proto_path=${CMAKE_CURRENT_SOURCE_DIR}
               --python_out=${_py_out} --grpc_python_out=${_py_out} ${_proto_files}
+      # grpc.health.v1 from its own folder: health_pb2 inside the package, not a grpc/ that
+      # would shadow grpcio (clients/python/setup.py does the same).
+      COMMAND ${NEGRASP_PY3} -m grpc_tools.protoc
+              --proto_path=${CMAKE_CURRENT_SOURCE_DIR}/grpc/health/v1
+              --python_out=${_py_out} --grpc_python_out=${_py_out}
+              ${CMAKE_CURRENT_SOURCE_DIR}/grpc/health/v1/health.proto
       COMMAND ${NEGRASP_PY3} ${PROJECT_SOURCE_DIR}/clients/python/fix_imports.py ${_py_out}
-      DEPENDS ${_proto_files} ${PROJECT_SOURCE_DIR}/clients/python/fix_imports.py
+      DEPENDS ${_proto_files} ${CMAKE_CURRENT_SOURCE_DIR}/grpc/health/v1/health.proto
+              ${PROJECT_SOURCE_DIR}/clients/python/fix_imports.py
       COMMENT "python stubs")
     add_custom_target(negrasp_python_stubs ALL DEPENDS ${_py_files})
   endif()

@@ -3,7 +3,7 @@
 # beside them so PYTHONPATH=build/python holds the whole package.
 if(TARGET negrasp_python_stubs)
   set(_py_pkg ${PROJECT_BINARY_DIR}/python/negrasp_client)
-  set(_py_sources __init__.py client.py)
+  set(_py_sources __init__.py client.py mesh_io.py)
   set(_py_outputs)
   foreach(f ${_py_sources})
     add_custom_command(
@@ -31,6 +31,13 @@ if(TARGET negrasp_python_stubs)
     set_tests_properties(python_client_integration_test PROPERTIES
       REQUIRED_FILES ${PROJECT_BINARY_DIR}/bin/negrasp-gateway)
   endif()
+  # `pip install` of this folder into a fresh venv (offline: Debian's packages through
+  # --system-site-packages), then read_mesh and health() from the installed package (~11 s).
+  add_test(NAME python_package_test
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/package_test.py
+                   --bin ${PROJECT_BINARY_DIR}/bin --venv ${PROJECT_BINARY_DIR}/python-venv)
+  set_tests_properties(python_package_test PROPERTIES LABELS unit TIMEOUT 300
+    REQUIRED_FILES ${PROJECT_BINARY_DIR}/bin/negrasp-gateway)
 else()
   message(STATUS "negrasp_client: python3-grpc-tools missing, no Python stubs and no tests")
 endif()

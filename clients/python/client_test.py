@@ -3,7 +3,7 @@
 
 RequestTest (unit, no server): the generated stubs import, build_request() fills every field
   it is given and the request survives serialization, bad input raises ValueError, the
-  hand-encoded grpc.health.v1 messages match the wire format, summarize() reads a response.
+  generated grpc.health.v1 stubs encode the wire format, summarize() reads a response.
 SceneTest (unit, no server; needs the built negrasp-cli): save_scene() writes a .glb whose
   header, chunks, node names, materials and hand bounds are checked here with struct and json.
 GatewayTest (integration, loopback only): starts the real negrasp-gateway on ephemeral ports
@@ -112,17 +112,13 @@ class RequestTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "normals must have one row per point"):
             build_request("x", points=[(0, 1, 2)], normals=[(0, 0, 1), (0, 1, 0)])
 
-    def test_health_wire_format(self):
-        from negrasp_client import client
-        self.assertEqual(client._encode_health_request(""), b"")
-        self.assertEqual(client._encode_health_request("negrasp.v1.GraspGateway"),
-                         b"\x0a\x17negrasp.v1.GraspGateway")
-        self.assertEqual(client._decode_health_response(b""), 0)
-        self.assertEqual(client._decode_health_response(b"\x08\x01"), 1)
-        # Unknown fields (length-delimited, 64-bit) are skipped.
-        self.assertEqual(client._decode_health_response(b"\x12\x02ab\x19" + b"\0" * 8 +
-                                                        b"\x08\x02"), 2)
-        self.assertEqual(client._varint(300), b"\xac\x02")
+    def test_health_stubs_are_generated(self):
+        from negrasp_client.v1 import health_pb2, health_pb2_grpc
+        request = health_pb2.HealthCheckRequest(service="negrasp.v1.GraspGateway")
+        self.assertEqual(request.SerializeToString(), b"\x0a\x17negrasp.v1.GraspGateway")
+        self.assertEqual(health_pb2.HealthCheckResponse.ServingStatus.Name(1), "SERVING")
+        self.assertEqual(health_pb2.DESCRIPTOR.package, "grpc.health.v1")
+        self.assertTrue(hasattr(health_pb2_grpc, "HealthStub"))
 
     def test_summarize(self):
         from negrasp_client import summarize

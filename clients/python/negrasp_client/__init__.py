@@ -1,7 +1,8 @@
 """negrasp_client: Python client for the negrasp gateway (negrasp.v1.GraspGateway).
 
-`GraspClient` (client.py) is the entry point; the generated protobuf/gRPC modules are in
-`negrasp_client.v1` (built by CMake into build/python/negrasp_client/v1 from proto/). With
+`GraspClient` (client.py) is the entry point and `read_mesh` (mesh_io.py) reads OBJ/PLY; the
+generated protobuf/gRPC modules, grpc.health.v1 included, are in `negrasp_client.v1` (built by
+CMake into build/python/negrasp_client/v1 from proto/, or by `pip install ./clients/python`). With
 PYTHONPATH=build/python the package is complete; with the source folder clients/python first on
 the path, the generated v1 package is found under build/python too (pkgutil.extend_path).
 """
@@ -11,5 +12,7 @@ __path__ = pkgutil.extend_path(__path__, __name__)
 
 from .client import (GraspClient, GraspError, MODES, build_request, save_scene,  # noqa: E402
                      summarize)
+from .mesh_io import read_mesh  # noqa: E402
 
-__all__ = ["GraspClient", "GraspError", "MODES", "build_request", "save_scene", "summarize"]
+__all__ = ["GraspClient", "GraspError", "MODES", "build_request", "read_mesh", "save_scene",
+           "summarize"]

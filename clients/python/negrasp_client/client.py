@@ -25,7 +25,7 @@ import uuid
 
 import grpc
 
-from .v1 import common_pb2, gateway_pb2, gateway_pb2_grpc
+from .v1 import common_pb2, gateway_pb2, gateway_pb2_grpc, health_pb2, health_pb2_grpc
 
 # Steering modes by name (common.proto SteeringMode).
 MODES = {
@@ -35,11 +35,6 @@ MODES = {
     "smc": common_pb2.STEERING_MODE_SMC,
     "single": common_pb2.STEERING_MODE_SINGLE,
 }
-
-# grpc.health.v1.HealthCheckResponse.ServingStatus. Debian ships no Python health stubs, and the
-# two messages have one field each, so they are encoded here (protobuf wire format: field 1).
-_HEALTH_STATUS = {0: "UNKNOWN", 1: "SERVING", 2: "NOT_SERVING", 3: "SERVICE_UNKNOWN"}
-_HEALTH_CHECK = "/grpc.health.v1.Health/Check"
 
 DEFAULT_MAX_MESSAGE_BYTES = 64 << 20  # the servers' --max_message_bytes default
 
@@ -54,56 +49,6 @@ class GraspError(Exception):
         super().__init__(f"{code.name}: {details}")
         self.code = code
         self.details = details
-
-
-def _varint(n):
-    out = bytearray()
-    while True:
-        byte = n & 0x7F
-        n >>= 7
-        if n:
-            out.append(byte | 0x80)
-        else:
-            out.append(byte)
-            return bytes(out)
-
-
-def _encode_health_request(service):
-    data = service.encode("utf-8")
-    return (b"\x0a" + _varint(len(data)) + data) if data else b""
-
-
-def _decode_health_response(data):
-    """Returns the ServingStatus number of a HealthCheckResponse (0 when absent)."""
-    i, status = 0, 0
-    while i < len(data):
-        key, i = _read_varint(data, i)
-        field, wire = key >> 3, key & 7
-        if wire == 0:
-            value, i = _read_varint(data, i)
-            if field == 1:
-                status = value
-        elif wire == 2:
-            length, i = _read_varint(data, i)
-            i += length
-        elif wire == 1:
-            i += 8
-        elif wire == 5:
-            i += 4
-        else:
-            raise ValueError(f"health response: unsupported wire type {wire}")
-    return status
-
-
-def _read_varint(data, i):
-    shift, value = 0, 0
-    while True:
-        byte = data[i]
-        i += 1
-        value |= (byte & 0x7F) << shift
-        if not byte & 0x80:
-            return value, i
-        shift += 7
 
 
 def _read(path):
@@ -155,9 +100,7 @@ class GraspClient:
         else:
             self._channel = grpc.insecure_channel(target, options=options)
         self._stub = gateway_pb2_grpc.GraspGatewayStub(self._channel)
-        self._health = self._channel.unary_unary(
-            _HEALTH_CHECK, request_serializer=_encode_health_request,
-            response_deserializer=_decode_health_response)
+        self._health = health_pb2_grpc.HealthStub(self._channel)
 
     # -- lifecycle ----------------------------------------------------------------------------
 
@@ -182,12 +125,13 @@ class GraspClient:
         """grpc.health.v1 status of `service` ("" = the whole server): "SERVING",
         "NOT_SERVING", "SERVICE_UNKNOWN" or "UNKNOWN". Raises GraspError when unreachable."""
         try:
-            status = self._health(service, timeout=timeout_s, metadata=self._metadata)
+            reply = self._health.Check(health_pb2.HealthCheckRequest(service=service),
+                                       timeout=timeout_s, metadata=self._metadata)
         except grpc.RpcError as e:
             if e.code() == grpc.StatusCode.NOT_FOUND:
                 return "SERVICE_UNKNOWN"
             raise GraspError(e.code(), e.details()) from None
-        return _HEALTH_STATUS.get(status, "UNKNOWN")
+        return health_pb2.HealthCheckResponse.ServingStatus.Name(reply.status)
 
     def wait_until_serving(self, service="", timeout_s=60.0):
         """Blocks until health(service) is SERVING; raises GraspError(DEADLINE_EXCEEDED)."""
