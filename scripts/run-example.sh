@@ -10,9 +10,16 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 instruction="${1:-Grasp the mug by the body but never touch the handle}"
 category="${2:-mug}"
-if [ ! -x "$here/build/bin/negrasp-gateway" ] || [ ! -x "$here/build/bin/negrasp-cli" ]; then
-  bash "$here/scripts/build.sh"
-fi
+# Only what the main job runs (the five services and the CLI: 135 of the tree's 337 build
+# steps; the model files are committed in models/). scripts/test.sh builds the rest.
+binaries=(negrasp-gateway negrasp-parser negrasp-grounding negrasp-sampler negrasp-physics
+          negrasp-cli)
+for b in "${binaries[@]}"; do
+  if [ ! -x "$here/build/bin/$b" ]; then
+    bash "$here/scripts/build.sh" "${binaries[@]}"
+    break
+  fi
+done
 trap 'bash "$here/scripts/negrasp-local.sh" down >/dev/null 2>&1 || true' EXIT
 bash "$here/scripts/negrasp-local.sh" up
 echo "negrasp: grasping the example $category: \"$instruction\""
