@@ -18,10 +18,10 @@
 // What it is not: a reader of .npy pickles (convert them to JSON with numpy first).
 
 #include <array>
-#include "absl/strings/string_view.h"
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
 #include "common.pb.h"
 
 namespace negrasp::convert {

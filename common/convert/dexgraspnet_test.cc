@@ -34,7 +34,8 @@ TEST(DexGraspNetTest, EulerIsStaticXyz) {
   EXPECT_NEAR(x[1], 0.0, 1e-12);
   const std::array<double, 3> z = AxisAngleFromSxyzEuler(0, 0, M_PI / 2);
   EXPECT_NEAR(z[2], M_PI / 2, 1e-12);
-  for (const auto& e : {std::array<double, 3>{0.2, -0.4, 1.1}, {1.2, 0.1, -2.9}, {-3.0, 1.5, 2.0}}) {
+  for (const auto& e :
+       {std::array<double, 3>{0.2, -0.4, 1.1}, {1.2, 0.1, -2.9}, {-3.0, 1.5, 2.0}}) {
     EXPECT_TRUE(FromAxisAngle(AxisAngleFromSxyzEuler(e[0], e[1], e[2]))
                     .isApprox(Sxyz(e[0], e[1], e[2]), 1e-9));
   }
@@ -62,10 +63,11 @@ TEST(DexGraspNetTest, ConvertsAHandWrittenRecord) {
   EXPECT_DOUBLE_EQ(g->pose[0], 0.01);
   EXPECT_DOUBLE_EQ(g->pose[1], -0.09);
   EXPECT_DOUBLE_EQ(g->pose[2], 0.02);
-  EXPECT_TRUE(FromAxisAngle({g->pose[3], g->pose[4], g->pose[5]}).isApprox(Sxyz(1.2, 0.1, -2.9), 1e-9));
-  EXPECT_DOUBLE_EQ(g->pose[6], 0.01);        // FFJ3
-  EXPECT_DOUBLE_EQ(g->pose[6 + 12], 0.13);   // LFJ4
-  EXPECT_DOUBLE_EQ(g->pose[6 + 21], 0.22);   // THJ0
+  EXPECT_TRUE(
+      FromAxisAngle({g->pose[3], g->pose[4], g->pose[5]}).isApprox(Sxyz(1.2, 0.1, -2.9), 1e-9));
+  EXPECT_DOUBLE_EQ(g->pose[6], 0.01);       // FFJ3
+  EXPECT_DOUBLE_EQ(g->pose[6 + 12], 0.13);  // LFJ4
+  EXPECT_DOUBLE_EQ(g->pose[6 + 21], 0.22);  // THJ0
   v1::HandPose proto;
   PoseToProto(g->pose, &proto);
   EXPECT_EQ(proto.joints_size(), 22);

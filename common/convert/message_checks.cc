@@ -31,8 +31,7 @@ absl::Status CheckFiniteScalar(double value, absl::string_view field) {
 
 // The unit a mis-scaled object was most likely written in, as a question for the message, or "".
 std::string UnitHint(double extent_m, absl::string_view field) {
-  const char* subject =
-      absl::StrContains(field, "mesh") ? "is the mesh" : "are the points";
+  const char* subject = absl::StrContains(field, "mesh") ? "is the mesh" : "are the points";
   const struct {
     double scale;
     const char* unit;

@@ -40,9 +40,9 @@ absl::Status CheckObjectCoordinates(const google::protobuf::RepeatedField<float>
 inline constexpr double kExtentFloatSlack = 1e-6;
 
 // INVALID_ARGUMENT naming `field` when the bounding box's largest side is outside
-// [v1::kMinObjectExtent_m, v1::kMaxObjectExtent_m] (give or take kExtentFloatSlack), with the unit the values were most likely
-// written in when rescaling by 0.001 (millimetres) or 0.01 (centimetres) fits. No-op without
-// points. REQUIRES: every value finite.
+// [v1::kMinObjectExtent_m, v1::kMaxObjectExtent_m] (give or take kExtentFloatSlack), with the unit
+// the values were most likely written in when rescaling by 0.001 (millimetres) or 0.01
+// (centimetres) fits. No-op without points. REQUIRES: every value finite.
 absl::Status CheckObjectExtent(const google::protobuf::RepeatedField<float>& xyz,
                                absl::string_view field);
 

@@ -44,8 +44,9 @@ TEST(MessageChecksTest, MillimetreMeshIsNamed) {
 }
 
 TEST(MessageChecksTest, ExtentWithNoLikelyUnit) {
-  EXPECT_EQ(CheckObjectExtent(Cube(2e30f), "object.points.xyz").message(),
-            "object.points.xyz: extent 2e+30 m, but a ShadowHand grasps objects 0.01 to 1 m across");
+  EXPECT_EQ(
+      CheckObjectExtent(Cube(2e30f), "object.points.xyz").message(),
+      "object.points.xyz: extent 2e+30 m, but a ShadowHand grasps objects 0.01 to 1 m across");
   const absl::Status tiny = CheckObjectExtent(Cube(0.001f), "object.mesh.vertices");
   EXPECT_EQ(tiny.code(), absl::StatusCode::kInvalidArgument);
   EXPECT_THAT(std::string(tiny.message()), HasSubstr("extent 0.001 m, but"));

@@ -164,7 +164,8 @@ GatewayService::GatewayService(GatewayOptions options, rpc::ServiceHost* host,
                                    .Register(*registry);
   metrics_->nonfinite = &prometheus::BuildCounter()
                              .Name("negrasp_gateway_nonfinite_results_total")
-                             .Help("Stage results with a NaN or infinity, answered INTERNAL, by stage")
+                             .Help("Stage results with a NaN or infinity, answered INTERNAL, "
+                                   "by stage")
                              .Register(*registry);
 }
 

@@ -1315,9 +1315,10 @@ class MutationTest(unittest.TestCase):
          "Dockerfile CMD: --sampler=dns:///samplers:7301: no compose service named 'samplers'"),
         ("k8s/networkpolicy.yaml", "        - port: 7301\n", "        - port: 7302\n",
          "no NetworkPolicy admits the gateway to negrasp-sampler's port 7301"),
-        ("k8s/networkpolicy.yaml", "              app.kubernetes.io/name: prometheus\n      ports:\n"
-         "        - port: 9401", "              app.kubernetes.io/name: prometheus\n    - ports:\n"
-         "        - port: 9401", "negrasp-physics's port 9401 admits anyone"),
+        ("k8s/networkpolicy.yaml",
+         "              app.kubernetes.io/name: prometheus\n      ports:\n        - port: 9401",
+         "              app.kubernetes.io/name: prometheus\n    - ports:\n        - port: 9401",
+         "negrasp-physics's port 9401 admits anyone"),
         ("k8s/pdb.yaml", "  name: negrasp-physics\nspec:\n  maxUnavailable: 1\n  selector:\n"
          "    matchLabels:\n      app.kubernetes.io/name: negrasp-physics",
          "  name: negrasp-physics\nspec:\n  maxUnavailable: 1\n  selector:\n"
@@ -1326,14 +1327,16 @@ class MutationTest(unittest.TestCase):
         ("k8s/grafana-dashboard.yaml", "negrasp_rpc_requests_total", "negrasp_rpc_requests",
          "negrasp.json differs from deploy/grafana/dashboards/negrasp.json"),
         ("k8s-overlays/prod/certificates.yaml", "secretName: negrasp-physics-tls",
-         "secretName: negrasp-physic-tls", "mounts Secret negrasp-physics-tls, which no Certificate"),
+         "secretName: negrasp-physic-tls",
+         "mounts Secret negrasp-physics-tls, which no Certificate"),
         ("k8s-overlays/prod/kustomization.yaml", "newTag: 1.0.0", "newTag: latest",
          "prod pins a version tag or digest"),
         ("k8s-overlays/dev/kustomization.yaml", "path: /spec/maxReplicas\n        value: 1",
          "path: /spec/maxReplicas\n        value: 2", "maxReplicas 2; dev runs one"),
         ("README.md", "--name physics", "--name phys",
          "runs negrasp-physics as --name phys"),
-        ("README.md", "negrasp-sampler --listen=0.0.0.0:7301", "negrasp-sampler --listen=0.0.0.0:7302",
+        ("README.md", "negrasp-sampler --listen=0.0.0.0:7301",
+         "negrasp-sampler --listen=0.0.0.0:7302",
          "--listen=0.0.0.0:7302, expected port 7301"),
     ]
 

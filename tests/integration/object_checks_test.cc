@@ -6,17 +6,17 @@
 #include <grpcpp/grpcpp.h>
 
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 
 #include "absl/strings/str_cat.h"
 #include "gateway.grpc.pb.h"
-#include "physics.grpc.pb.h"
-#include "sampler.grpc.pb.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "physics.grpc.pb.h"
+#include "sampler.grpc.pb.h"
 #include "tests/integration/cluster.h"
 
 namespace negrasp {
@@ -28,7 +28,8 @@ using ::testing::HasSubstr;
 v1::Mesh Cube(float side_m, float centre_m = 0.f) {
   v1::Mesh mesh;
   for (int c = 0; c < 8; ++c) {
-    for (int k = 0; k < 3; ++k) mesh.add_vertices(centre_m + ((c >> k) & 1 ? 0.5f : -0.5f) * side_m);
+    for (int k = 0; k < 3; ++k)
+      mesh.add_vertices(centre_m + ((c >> k) & 1 ? 0.5f : -0.5f) * side_m);
   }
   const uint32_t faces[] = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
                             2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
@@ -43,8 +44,8 @@ bool AllFinite(const v1::GraspResponse& r) {
     }
     return true;
   };
-  bool ok = finite(r.pose().translation()) && finite(r.pose().axis_angle()) &&
-            finite(r.pose().joints());
+  bool ok =
+      finite(r.pose().translation()) && finite(r.pose().axis_angle()) && finite(r.pose().joints());
   for (const auto& c : r.contacts()) ok = ok && finite(c.xyz()) && std::isfinite(c.occupancy());
   return ok;
 }
@@ -159,8 +160,8 @@ TEST_F(ObjectChecksTest, NoNonFiniteResultLeavesAsOk) {
       EXPECT_TRUE(AllFinite(response)) << "case " << i << ": OK with a non-finite number";
       continue;
     }
-    EXPECT_THAT(s.error_code(), ::testing::AnyOf(grpc::StatusCode::INVALID_ARGUMENT,
-                                                 grpc::StatusCode::INTERNAL))
+    EXPECT_THAT(s.error_code(),
+                ::testing::AnyOf(grpc::StatusCode::INVALID_ARGUMENT, grpc::StatusCode::INTERNAL))
         << "case " << i << ": " << s.error_message();
     if (s.error_code() == grpc::StatusCode::INTERNAL) {
       ++internal;
