@@ -1350,6 +1350,10 @@ class MutationTest(unittest.TestCase):
                 if ("runtime stage lacks" in expected or "no shipped binary links" in expected) \
                         and not shutil.which("dpkg"):
                     continue  # no Debian package database to check against
+                if "no shipped binary links" in expected and not all(
+                        os.access(os.path.join(ARGS.bin, b), os.X_OK)
+                        for b in [f"negrasp-{s}" for s in SERVICES] + ["negrasp-cli"]):
+                    continue  # needs every shipped binary built
                 _replace(target, old, new)
                 errors, _ = check(tmp)
                 self.assertTrue(any(expected in e for e in errors),
