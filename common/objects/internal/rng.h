@@ -1,67 +1,14 @@
 #pragma once
-// A small, platform-independent random source for procedural objects.
-//
-// The standard library's distributions differ between implementations, so an object built from a
-// seed would change shape across toolchains. Rng is SplitMix64 (Steele, Lea and Flood, "Fast
-// splittable pseudorandom number generators", OOPSLA 2014) with our own uniform mapping, so the
-// same seed gives the same object everywhere.
-//
-//   internal::Rng rng(internal::MixSeed(seed, category_index));
-//   const double radius_m = rng.Uniform(0.036, 0.044);
-//
-// Not for cryptography, not thread-safe (one Rng per object build).
+// The procedural objects' random source: common/random's SplitMix64, under the names the shape
+// code uses.
 
-#include <cstdint>
-#include <string_view>
+#include "common/random/random.h"
 
 namespace negrasp::objects::internal {
 
-// One SplitMix64 step: a well-mixed 64-bit function of `x`.
-inline uint64_t SplitMix64(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
-
-// Combines two values into one seed (order matters).
-inline uint64_t MixSeed(uint64_t a, uint64_t b) {
-  return SplitMix64(a ^ (SplitMix64(b) + 0x632BE59BD9B4E019ULL + (a << 6) + (a >> 2)));
-}
-
-// FNV-1a hash of a string, for seeding from names.
-inline uint64_t HashName(std::string_view text) {
-  uint64_t h = 0xCBF29CE484222325ULL;
-  for (char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001B3ULL;
-  }
-  return h;
-}
-
-class Rng {
- public:
-  explicit Rng(uint64_t seed) : state_(seed) {}
-
-  uint64_t Next() {
-    state_ += 0x9E3779B97F4A7C15ULL;
-    uint64_t z = state_;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  // Uniform in [0, 1) with 53 random bits.
-  double Unit() { return static_cast<double>(Next() >> 11) * (1.0 / 9007199254740992.0); }
-  // Uniform in [lo, hi).
-  double Uniform(double lo, double hi) { return lo + (hi - lo) * Unit(); }
-  // Uniform integer in [lo, hi] (inclusive).
-  int UniformInt(int lo, int hi) {
-    return lo + static_cast<int>(Next() % static_cast<uint64_t>(hi - lo + 1));
-  }
-  bool Bernoulli(double p) { return Unit() < p; }
-
- private:
-  uint64_t state_;
-};
+using random::HashName;
+using random::MixSeed;
+using random::Rng;
+using random::SplitMix64;
 
 }  // namespace negrasp::objects::internal
