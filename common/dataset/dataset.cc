@@ -368,6 +368,23 @@ absl::Status ValidateInstructions(const Dataset& ds, const std::vector<Instructi
   return absl::OkStatus();
 }
 
+// Reads a framed binary file of `kind` into `out`, one read_one per record.
+template <typename Record, typename ReadOne>
+absl::Status ReadFramed(const fs::path& path, uint32_t kind, ReadOne read_one,
+                        std::vector<Record>* out) {
+  const std::string file = path.string();
+  ASSIGN_OR_RETURN(std::string bytes, ReadFile(path));
+  std::string payload;
+  uint64_t count = 0;
+  RETURN_IF_ERROR(UnframeBinary(file, bytes, kind, &payload, &count));
+  ByteReader r(payload, file);
+  if (count > kMaxVector) return r.Error("implausible record count");
+  out->resize(count);
+  for (auto& rec : *out) RETURN_IF_ERROR(read_one(&r, &rec));
+  if (!r.AtEnd()) return r.Error("trailing bytes after the last record");
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 const std::array<const char*, kNumLinks>& LinkNames() {
@@ -538,22 +555,8 @@ absl::StatusOr<Dataset> Dataset::Load(const std::string& dir) {
     return absl::DataLossError(absl::StrCat("manifest.json: ", e.what()));
   }
 
-  auto read_binary = [&](const char* name, uint32_t kind, auto&& read_one,
-                         auto* out) -> absl::Status {
-    const std::string file = (root / name).string();
-    ASSIGN_OR_RETURN(std::string bytes, ReadFile(root / name));
-    std::string payload;
-    uint64_t count = 0;
-    RETURN_IF_ERROR(UnframeBinary(file, bytes, kind, &payload, &count));
-    ByteReader r(payload, file);
-    if (count > kMaxVector) return r.Error("implausible record count");
-    out->resize(count);
-    for (auto& rec : *out) RETURN_IF_ERROR(read_one(&r, &rec));
-    if (!r.AtEnd()) return r.Error("trailing bytes after the last record");
-    return absl::OkStatus();
-  };
-  RETURN_IF_ERROR(read_binary("objects.bin", kKindObjects, ReadObject, &ds.objects));
-  RETURN_IF_ERROR(read_binary("grasps.bin", kKindGrasps, ReadGrasp, &ds.grasps));
+  RETURN_IF_ERROR(ReadFramed(root / "objects.bin", kKindObjects, ReadObject, &ds.objects));
+  RETURN_IF_ERROR(ReadFramed(root / "grasps.bin", kKindGrasps, ReadGrasp, &ds.grasps));
 
   for (auto [name, list] : {std::pair{"positives.jsonl", &ds.positives},
                             std::pair{"neggrasp.jsonl", &ds.neggrasp}}) {
@@ -575,6 +578,20 @@ absl::StatusOr<Dataset> Dataset::Load(const std::string& dir) {
   RETURN_IF_ERROR(check_count("neggrasp", ds.neggrasp.size()));
   RETURN_IF_ERROR(ds.Validate());
   return ds;
+}
+
+absl::Status SaveGraspRecords(const std::string& path, const std::vector<GraspRecord>& grasps) {
+  if (!HostIsLittleEndian()) return absl::UnimplementedError("big-endian hosts are not supported");
+  ByteWriter w;
+  for (const auto& g : grasps) WriteGrasp(g, &w);
+  return WriteFile(fs::path(path), FrameBinary(kKindGrasps, grasps.size(), w.bytes()));
+}
+
+absl::StatusOr<std::vector<GraspRecord>> LoadGraspRecords(const std::string& path) {
+  if (!HostIsLittleEndian()) return absl::UnimplementedError("big-endian hosts are not supported");
+  std::vector<GraspRecord> grasps;
+  RETURN_IF_ERROR(ReadFramed(fs::path(path), kKindGrasps, ReadGrasp, &grasps));
+  return grasps;
 }
 
 }  // namespace negrasp::dataset

@@ -151,6 +151,12 @@ struct Dataset {
   static absl::StatusOr<Dataset> Load(const std::string& dir);
 };
 
+// The grasps alone, in grasps.bin's framing (magic, version, checksum): the committed grasp records
+// from which negrasp-gen-dataset rebuilds a dataset (objects regenerate from the seed). Load
+// checks the framing only; Dataset::Validate checks the grasps against their objects.
+absl::Status SaveGraspRecords(const std::string& path, const std::vector<GraspRecord>& grasps);
+absl::StatusOr<std::vector<GraspRecord>> LoadGraspRecords(const std::string& path);
+
 // Per-object count of points per part, handy for checks.
 std::vector<int> PartPointCounts(const ObjectRecord& object);
 

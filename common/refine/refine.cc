@@ -8,6 +8,7 @@
 #include "common/hand/hand_object.h"
 #include "common/metrics/metrics.h"
 #include "common/physics/protocol.h"
+#include "common/random/random.h"
 
 namespace negrasp::refine {
 namespace {
@@ -136,6 +137,7 @@ std::vector<std::vector<int>> ShapeNeighbourhoods(const geometry::PointKdTree& o
 // The energy of refine.h at one pose, its gradient and the final-selection clearance.
 struct Evaluation {
   double energy = 0.0;
+  EnergyTerms terms;  // unweighted
   std::array<double, hand::kPoseDim> gradient{};
   double clearance_m = std::numeric_limits<double>::infinity();
   std::array<double, hand::kNumLinks> link_distance_m{};  // d_l of every link
@@ -145,13 +147,28 @@ class Energy {
  public:
   // Every link gets a contact target: kContactTarget_m for the named ones, +inf (none) for the rest
   // until KeepContacts.
+  // `force_closure`: add E_fc over the named links (synthesis), about `object_center`.
   Energy(const RefineScene& scene, const std::vector<int>& named_links,
-         std::vector<std::vector<int>> near)
-      : scene_(scene), near_(std::move(near)) {
-    target_.fill(std::numeric_limits<double>::infinity());
-    for (int l : named_links) target_[l] = kContactTarget_m;
+         std::vector<std::vector<int>> near, bool force_closure = false,
+         const Vec3& object_center = Vec3::Zero())
+      : scene_(scene),
+        near_(std::move(near)),
+        force_closure_(force_closure),
+        object_center_(object_center) {
+    SetContacts(named_links);
     has_forbidden_ = scene.forbidden != nullptr && !scene.forbidden->empty();
   }
+
+  // The named links get the contact target kContactTarget_m, every other link none.
+  void SetContacts(const std::vector<int>& named_links) {
+    target_.fill(std::numeric_limits<double>::infinity());
+    named_ = named_links;
+    for (int l : named_links) target_[l] = kContactTarget_m;
+  }
+
+  // The object-inside-hand neighbourhoods afresh at `pose` (for runs that move the hand further
+  // than kObjectNeighbourhood_m).
+  void RefreshNeighbourhoods(const Pose& pose) { near_ = ShapeNeighbourhoods(*scene_.object, pose); }
 
   // The links within the squeeze reach at `start` (`in_reach`) keep their contact: their target
   // becomes the larger of kContactTarget_m and their distance d_l at `start`, so a contact is held
@@ -206,6 +223,7 @@ class Energy {
       Vec3 ds_dh;  // gradient of s_O at h
       const double s = SurfaceDistance(scene_, h, object_nearest_[i], &ds_dh);
       if (s < kClearanceTarget_m) {
+        out.terms.penetration += kClearanceTarget_m - s;
         out.energy += kPenetrationWeight * (kClearanceTarget_m - s);
         push(l, h, -kPenetrationWeight * ds_dh);
       }
@@ -223,6 +241,7 @@ class Energy {
         if (refresh) forbidden_distance_m_[i] = d;
         out.clearance_m = std::min(out.clearance_m, d);
         if (d < scene_.margin_m && d > kTinyLength_m) {
+          out.terms.forbidden += scene_.margin_m - d;
           out.energy += kForbiddenBarrierWeight * (scene_.margin_m - d);
           push(l, h, -kForbiddenBarrierWeight * away / d);
         }
@@ -232,9 +251,11 @@ class Energy {
     for (int l = 0; l < hand::kNumLinks; ++l) {
       out.link_distance_m[l] = link_s[l];
       if (link_arg[l] < 0 || link_s[l] <= target_[l]) continue;
+      out.terms.distance += link_s[l] - target_[l];
       out.energy += kContactWeight * (link_s[l] - target_[l]);
       push(l, points[link_arg[l]], kContactWeight * link_dir[l]);
     }
+    if (force_closure_) AddForceClosure(points, link_arg, link_dir, push, &out);
 
     // Object points against the hand's shapes: relu(c − sd_hand(p)). Moving the shape by u changes
     // sd by −∇sd·u, so the point pushes on the hand with dE/dx = w ∇sd (world frame).
@@ -247,6 +268,7 @@ class Energy {
         Vec3 grad_local;
         const double sd = ShapeDistance(s, to_link * p, &grad_local);
         if (sd >= kClearanceTarget_m) continue;
+        out.terms.penetration += kClearanceTarget_m - sd;
         out.energy += kPenetrationWeight * (kClearanceTarget_m - sd);
         push(s.link, p, kPenetrationWeight * (links[s.link].linear() * grad_local));
       }
@@ -262,6 +284,7 @@ class Energy {
       const double gap = d.norm();
       const double reach = keys.radius[i] + keys.radius[j];
       if (gap >= reach || gap < kTinyLength_m) continue;
+      out.terms.self_penetration += reach - gap;
       out.energy += kSelfPenetrationWeight * (reach - gap);
       push(keys.link[i], key_world[i], -kSelfPenetrationWeight * d / gap);
       push(keys.link[j], key_world[j], kSelfPenetrationWeight * d / gap);
@@ -272,9 +295,11 @@ class Energy {
     for (int j = 0; j < hand::kNumJoints; ++j) {
       const double q = pose[hand::kJointOffset + j];
       if (q > hand::JointUpper(j)) {
+        out.terms.joints += q - hand::JointUpper(j);
         out.energy += kJointLimitWeight * (q - hand::JointUpper(j));
         out.gradient[hand::kJointOffset + j] += kJointLimitWeight;
       } else if (q < hand::JointLower(j)) {
+        out.terms.joints += hand::JointLower(j) - q;
         out.energy += kJointLimitWeight * (hand::JointLower(j) - q);
         out.gradient[hand::kJointOffset + j] -= kJointLimitWeight;
       }
@@ -283,8 +308,37 @@ class Energy {
   }
 
  private:
+  // E_fc = ‖Σ n_l‖² + ‖Σ (x_l − o) × n_l‖² over the named links (DexGraspNet's force-closure
+  // relaxation, docs/reference.md): x_l the link's point of least s_O, n_l the outward normal
+  // there (∇s_O), o the object centre. Unit forces along the contact normals must cancel in force
+  // and moment. The normals are piecewise constant in the pose (nearest-point normals), so only
+  // the moment term has a gradient: dE/dx_l = 2 n_l × τ; the force term moves by the annealing's
+  // accepted jumps and contact switches.
+  template <typename Push>
+  void AddForceClosure(const std::vector<Vec3>& points,
+                       const std::array<int, hand::kNumLinks>& link_arg,
+                       const std::array<Vec3, hand::kNumLinks>& link_dir, Push& push,
+                       Evaluation* out) const {
+    Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+    for (int l : named_) {
+      if (link_arg[l] < 0) continue;
+      force += link_dir[l];
+      torque += (points[link_arg[l]] - object_center_).cross(link_dir[l]);
+    }
+    out->terms.force_closure = force.squaredNorm() + torque.squaredNorm();
+    out->energy += kForceClosureWeight * out->terms.force_closure;
+    for (int l : named_) {
+      if (link_arg[l] >= 0) {
+        push(l, points[link_arg[l]], kForceClosureWeight * 2.0 * link_dir[l].cross(torque));
+      }
+    }
+  }
+
   const RefineScene& scene_;
   std::vector<std::vector<int>> near_;
+  bool force_closure_ = false;
+  Vec3 object_center_;
+  std::vector<int> named_;
   std::array<double, hand::kNumLinks> target_;  // per link: d_l target (m), +inf for none
   // Nearest-neighbour caches per hand surface point (see operator()).
   std::vector<int> object_nearest_, forbidden_nearest_;
@@ -459,6 +513,105 @@ absl::StatusOr<std::vector<RefinedGrasp>> RefineGrasps(
     hand::ShadowHandModel::ClampJointsInPlace(start.data());
     out.push_back(RefineOne(scene, start, named_links[k], config));
   }
+  return out;
+}
+
+absl::StatusOr<AnnealedGrasp> AnnealGrasp(const RefineScene& scene, const Pose& start,
+                                          const std::vector<int>& contact_links,
+                                          const AnnealConfig& config) {
+  if (absl::Status s = ValidateAnnealConfig(config); !s.ok()) return s;
+  if (absl::Status s = ValidateInputs(scene, {start}, {contact_links}, RefineConfig{}); !s.ok()) {
+    return s;
+  }
+  if (contact_links.empty() || static_cast<int>(contact_links.size()) > kSynthesisContacts) {
+    return Invalid(absl::StrCat("contact_links: need 1 to ", kSynthesisContacts, " links, got ",
+                                contact_links.size()));
+  }
+  for (size_t i = 0; i < contact_links.size(); ++i) {
+    for (size_t j = i + 1; j < contact_links.size(); ++j) {
+      if (contact_links[i] == contact_links[j]) {
+        return Invalid(absl::StrCat("contact_links: link ", contact_links[i], " twice"));
+      }
+    }
+  }
+  Vec3 center = Vec3::Zero();
+  for (const Eigen::Vector3f& p : scene.object->points()) center += p.cast<double>();
+  center /= static_cast<double>(scene.object->size());
+
+  Pose x = start;
+  hand::ShadowHandModel::ClampJointsInPlace(x.data());
+  std::vector<int> contacts = contact_links;
+  Energy energy(scene, contacts, ShapeNeighbourhoods(*scene.object, x), /*force_closure=*/true,
+                center);
+  random::Rng rng(config.seed);
+  Evaluation current = energy(x);
+  AnnealedGrasp out;
+  out.energy_start = current.energy;
+  out.start = current.terms;
+  const double start_clearance = SaturatedClearance(current.clearance_m, scene.margin_m);
+  Pose best = x;
+  Evaluation best_eval = current;
+  std::vector<int> best_contacts = contacts;
+  std::array<double, hand::kPoseDim> rms{};
+  const double compression = static_cast<double>(config.steps) / kDexGraspNetSteps;
+  const double temperature_period = std::max(1.0, std::round(kAnnealTemperaturePeriod * compression));
+  const double step_period = std::max(1.0, std::round(kAnnealStepPeriod * compression));
+  for (int step = 1; step <= config.steps; ++step) {
+    if (step % kAnnealNeighbourhoodRefreshSteps == 0) {
+      energy.RefreshNeighbourhoods(x);
+      current = energy(x);
+    }
+    // DexGraspNet's schedule compressed to this run's length (refine_config.h).
+    const double temperature =
+        kAnnealInitialTemperature *
+        std::pow(kAnnealTemperatureDecay, std::floor(step / temperature_period));
+    const double scale =
+        kAnnealStepScale * std::pow(kAnnealStepDecay, std::floor(step / step_period));
+    // RMSProp proposal (bias-corrected second moment, so the first step is one step size).
+    Pose y = x;
+    const double bias = 1.0 - std::pow(kAnnealRmsDecay, step);
+    for (int i = 0; i < hand::kPoseDim; ++i) {
+      const double g = current.gradient[i];
+      rms[i] = kAnnealRmsDecay * rms[i] + (1 - kAnnealRmsDecay) * g * g;
+      y[i] -= scale * StepSize(i) * g / (std::sqrt(rms[i] / bias) + kAdamEpsilon);
+    }
+    std::vector<int> proposed = contacts;
+    if (rng.Bernoulli(kContactSwitchProbability)) {
+      const int slot = rng.UniformInt(0, static_cast<int>(proposed.size()) - 1);
+      int link = rng.UniformInt(0, hand::kNumLinks - 1);
+      while (std::find(proposed.begin(), proposed.end(), link) != proposed.end()) {
+        link = (link + 1) % hand::kNumLinks;
+      }
+      proposed[slot] = link;
+    }
+    energy.SetContacts(proposed);
+    const Evaluation next = energy(y);
+    const double drop = current.energy - next.energy;
+    if (drop >= 0.0 || rng.Unit() < std::exp(drop / temperature)) {
+      x = y;
+      current = next;
+      contacts = std::move(proposed);
+      ++out.accepted_steps;
+      if (SaturatedClearance(current.clearance_m, scene.margin_m) >=
+              start_clearance - kClearanceSlack_m &&
+          current.energy < best_eval.energy) {
+        best = x;
+        best_eval = current;
+        best_contacts = contacts;
+      }
+    } else {
+      energy.SetContacts(contacts);
+    }
+  }
+  hand::ShadowHandModel::ClampJointsInPlace(best.data());
+  out.pose = best;
+  out.energy_end = best_eval.energy;
+  out.end = best_eval.terms;
+  out.contact_links = best_contacts;
+  out.measures = MeasureGrasp(scene, best);
+  out.passes_thresholds = out.end.force_closure < kAcceptForceClosure &&
+                          out.end.distance < kAcceptDistance_m &&
+                          out.measures.max_penetration_m < physics::kPenetrationThreshold_m;
   return out;
 }
 

@@ -36,7 +36,8 @@
 // (libtorch's per-op overhead on ~300 small ops a step), 1.5x the p50 of a whole `full` request,
 // against a few milliseconds per candidate here.
 //
-// F is a hard constraint. With clearance(x) = min_h d_F(h) (the final selection's measure) and
+// F is a hard constraint. With clearance(x) = min_h d_F(h) (the unsigned distance of the hand's
+// surface points to F; the final selection's signed clearance equals it outside F) and
 // C(x) = min(clearance(x), m), an iterate is admissible when C(x) >= C(x_0): refinement never
 // brings a grasp closer to F than it was, counting every distance beyond the margin as the margin
 // itself. The result is the admissible iterate of lowest energy (x_0 itself when no step helps),
@@ -103,6 +104,44 @@ struct RefinedGrasp {
   double energy_before = 0.0;
   double energy_after = 0.0;  // of the returned pose (energy_before when rejected)
 };
+
+// ---- Energy-based grasp synthesis (DexGraspNet, docs/reference.md) ----
+// The same energy plus E_fc = ‖Σ n_l‖² + ‖Σ (x_l − o) × n_l‖² over kSynthesisContacts contact
+// links (x_l the link's point nearest the object surface, n_l the outward normal there, o the
+// object's centroid), run from an approach pose by annealed RMSProp steps with Metropolis
+// acceptance at a decaying temperature, contact links switched at random (refine_config.h).
+
+// Unweighted terms of the energy at one pose: sums of distances (m), joints in rad, E_fc in
+// unit-force and metre-moment squares.
+struct EnergyTerms {
+  double force_closure = 0.0;     // E_fc (0 unless synthesis)
+  double distance = 0.0;          // E_dis: Σ relu(d_l − a) over the contact links
+  double penetration = 0.0;       // E_pen: both sums of refine.h
+  double self_penetration = 0.0;  // E_spen
+  double joints = 0.0;            // E_joints
+  double forbidden = 0.0;         // the F barrier's sum
+};
+
+struct AnnealedGrasp {
+  Pose pose{};  // the lowest-energy admissible iterate, joints clamped
+  double energy_start = 0.0, energy_end = 0.0;
+  EnergyTerms start, end;
+  std::vector<int> contact_links;  // the contact links of `pose`
+  int accepted_steps = 0;          // Metropolis acceptances
+  GraspMeasures measures;          // of `pose`
+  // DexGraspNet's acceptance: E_fc < kAcceptForceClosure, E_dis < kAcceptDistance_m, and (our
+  // E_pen carries the clearance offset, so its threshold is on the measure) an estimated
+  // penetration under the physics protocol's gate.
+  bool passes_thresholds = false;
+};
+
+// Anneals one grasp from `start` with `contact_links` (1 to kSynthesisContacts distinct links) as
+// the initial contacts. Deterministic for (scene, start, contact_links, config). F, when given,
+// is a hard constraint as in RefineGrasps. InvalidArgument as RefineGrasps, and for a bad contact
+// list or config.
+absl::StatusOr<AnnealedGrasp> AnnealGrasp(const RefineScene& scene, const Pose& start,
+                                          const std::vector<int>& contact_links,
+                                          const AnnealConfig& config);
 
 // Refines each pose (joints are clamped to their limits first; a refined pose is clamped too).
 // named_links[k]: the link indices (in [0, 17)) that candidate k's occupied contact slots name;

@@ -24,4 +24,12 @@ absl::Status ValidateRefineConfig(const RefineConfig& c) {
   return absl::OkStatus();
 }
 
+absl::Status ValidateAnnealConfig(const AnnealConfig& c) {
+  if (c.steps < 1 || c.steps > kMaxAnnealSteps) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("anneal.steps: must be in [1, ", kMaxAnnealSteps, "], got ", c.steps));
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace negrasp::refine

@@ -9,14 +9,17 @@
 // Every weight and distance of the refinement energy is named here once, with its source
 // (DexGraspNet's grasp energy in docs/reference.md, or ours).
 
+#include <cstdint>
+
 #include "absl/status/status.h"
 #include "common/physics/protocol.h"
 
 namespace negrasp::refine {
 
 // ---- Energy weights. DexGraspNet: E = E_fc + 100 E_dis + 100 E_pen + 10 E_spen + E_joints. We
-// keep its weights for the terms we share; E_fc (force closure) is not used: the contact slots
-// already say which links should touch. ----
+// keep its weights. Test-time refinement leaves E_fc (force closure) out: the contact slots
+// already say which links should touch; synthesis (AnnealGrasp) uses it. ----
+inline constexpr double kForceClosureWeight = 1.0;      // w_fc, DexGraspNet
 inline constexpr double kPenetrationWeight = 100.0;     // w_pen, DexGraspNet
 inline constexpr double kContactWeight = 100.0;         // w_dis, DexGraspNet
 inline constexpr double kSelfPenetrationWeight = 10.0;  // w_spen, DexGraspNet
@@ -49,6 +52,41 @@ inline constexpr int kMaxSteps = 500;
 inline constexpr int kMaxTopK = 64;
 // 5 cm is beyond anything a hand could execute: a larger tolerance is a unit mistake (mm as m).
 inline constexpr float kMaxPenetrationTolerance_m = 0.05f;
+
+// ---- Energy-based synthesis (AnnealGrasp, refine.h). DexGraspNet's schedule: step size
+// 0.005·0.95^⌊k/50⌋, Metropolis temperature 18·0.95^⌊k/30⌋ over 6,000 steps, 4 contacts,
+// acceptance E_fc < 0.3 and E_dis < 0.005 (docs/reference.md). A run of N steps compresses both
+// periods by N / 6,000 (at least one step), so that it ends as cold as DexGraspNet's: at
+// DexGraspNet's periods a 200-step run stays near T = 12 and accepted 95 % of all proposals,
+// random contact switches included (measured on data/tiny's objects). ----
+inline constexpr int kDexGraspNetSteps = 6000;
+inline constexpr int kSynthesisContacts = 4;
+inline constexpr double kAnnealInitialTemperature = 18.0;
+inline constexpr double kAnnealTemperatureDecay = 0.95;
+inline constexpr int kAnnealTemperaturePeriod = 30;
+inline constexpr double kAnnealStepDecay = 0.95;
+inline constexpr int kAnnealStepPeriod = 50;
+inline constexpr double kAcceptForceClosure = 0.3;
+inline constexpr double kAcceptDistance_m = 0.005;
+// Ours. The annealing starts from an approach pose rather than 0.2 m away, so its steps are twice
+// refinement's (1 mm, 0.4 degrees, 1.2 degrees) instead of DexGraspNet's 5 mm.
+inline constexpr double kAnnealStepScale = 2.0;
+// Ours: per step, one contact link is swapped for a random other link with this probability
+// (DexGraspNet re-draws contact points among the hand's candidates; our contacts are links).
+inline constexpr double kContactSwitchProbability = 0.2;
+// Ours: RMSProp's second-moment decay, and how often the object-inside-hand neighbourhoods follow
+// the hand (it moves up to ~2 cm in a run, kObjectNeighbourhood_m is 1 cm).
+inline constexpr double kAnnealRmsDecay = 0.99;
+inline constexpr int kAnnealNeighbourhoodRefreshSteps = 10;
+inline constexpr int kMaxAnnealSteps = 5000;
+
+struct AnnealConfig {
+  int steps = 200;
+  uint64_t seed = 0;
+};
+
+// InvalidArgument naming the field (anneal.steps).
+absl::Status ValidateAnnealConfig(const AnnealConfig& config);
 
 struct RefineConfig {
   bool enabled = true;

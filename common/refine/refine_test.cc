@@ -174,6 +174,60 @@ TEST_F(RefineTest, RejectsBadInputWithAClearStatus) {
   EXPECT_THAT(bad_steps.status().message(), HasSubstr("refine.steps"));
 }
 
+// A pinch started inside the mug: the palm pushed 6 mm in, the thumb and first fingertips named
+// as contacts. Annealing must lower the energy, take the hand out and be a function of its seed.
+TEST_F(RefineTest, AnnealingLowersTheEnergyAndIsDeterministicForASeed) {
+  const Pose start = PalmOverMug(-0.006);
+  const std::vector<int> contacts = {hand::kPalm, hand::kFfDistal, hand::kMfDistal,
+                                     hand::kThDistal};
+  AnnealConfig config;
+  config.steps = 120;
+  config.seed = 7;
+  auto a = AnnealGrasp(Scene(), start, contacts, config);
+  ASSERT_TRUE(a.ok()) << a.status();
+  EXPECT_LT(a->energy_end, a->energy_start);
+  EXPECT_GT(a->accepted_steps, 0);
+  EXPECT_LT(a->end.penetration, a->start.penetration);
+  EXPECT_LT(MeshPenetration(a->pose), MeshPenetration(start));
+  EXPECT_EQ(a->contact_links.size(), contacts.size());
+  // The thresholds are what passes_thresholds says.
+  EXPECT_EQ(a->passes_thresholds, a->end.force_closure < kAcceptForceClosure &&
+                                      a->end.distance < kAcceptDistance_m &&
+                                      a->measures.max_penetration_m < 0.001f);
+
+  auto again = AnnealGrasp(Scene(), start, contacts, config);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->pose, a->pose);
+  EXPECT_EQ(again->energy_end, a->energy_end);
+  config.seed = 8;
+  auto other = AnnealGrasp(Scene(), start, contacts, config);
+  ASSERT_TRUE(other.ok());
+  EXPECT_NE(other->pose, a->pose);
+}
+
+// E_fc of one contact is at least ‖n‖² = 1: a single unit force cannot cancel.
+TEST_F(RefineTest, ForceClosureOfASingleContactIsTheNormalsNorm) {
+  AnnealConfig config;
+  config.steps = 1;
+  auto a = AnnealGrasp(Scene(), PalmOverMug(0.0015), {hand::kPalm}, config);
+  ASSERT_TRUE(a.ok()) << a.status();
+  EXPECT_GE(a->start.force_closure, 1.0 - 1e-6);
+}
+
+TEST_F(RefineTest, AnnealingRejectsBadContactsAndConfig) {
+  AnnealConfig config;
+  EXPECT_THAT(AnnealGrasp(Scene(), PalmOverMug(0.0), {}, config).status().message(),
+              HasSubstr("contact_links"));
+  EXPECT_THAT(
+      AnnealGrasp(Scene(), PalmOverMug(0.0), {hand::kPalm, hand::kPalm}, config).status().message(),
+      HasSubstr("twice"));
+  EXPECT_THAT(AnnealGrasp(Scene(), PalmOverMug(0.0), {0, 1, 2, 3, 4}, config).status().message(),
+              HasSubstr("contact_links"));
+  config.steps = 0;
+  EXPECT_THAT(AnnealGrasp(Scene(), PalmOverMug(0.0), {hand::kPalm}, config).status().message(),
+              HasSubstr("anneal.steps"));
+}
+
 TEST(RefineConfigTest, NamesTheField) {
   RefineConfig c;
   EXPECT_TRUE(ValidateRefineConfig(c).ok());

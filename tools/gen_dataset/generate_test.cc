@@ -1,8 +1,11 @@
 #include "tools/gen_dataset/generate.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "common/instructions/instructions.h"
 #include "common/objects/objects.h"
@@ -135,6 +138,81 @@ TEST(GenerateDataset, DeterministicForASeedAndSavable) {
   absl::StatusOr<dataset::Dataset> c = GenerateDataset(Micro(4));
   ASSERT_TRUE(c.ok());
   EXPECT_NE(c->grasps[0].pose, a->grasps[0].pose);
+}
+
+// Energy-based synthesis: every kept grasp is an annealed pose that passed the penetration gate
+// (estimated depth under the protocol's 1 mm on the synthesiser's clouds) and the geometric
+// filters, and the run is a function of its seed.
+TEST(SynthesizeGrasps, AnnealedGraspsPassThePenetrationGateAndAreDeterministic) {
+  absl::StatusOr<objects::ObjectInstance> mug = objects::MakeInstance("mug", 0, 0);
+  ASSERT_TRUE(mug.ok());
+  const geometry::PointCloud cloud = objects::SampleObjectPoints(*mug, 2048, 1);
+  SynthConfig config;
+  config.grasps_per_object = 3;
+  config.candidates_per_grasp = 4;
+  config.anneal_steps = 100;
+  const SynthResult r = SynthesizeGrasps(*mug, cloud, config, 5);
+  ASSERT_FALSE(r.grasps.empty()) << FormatFilterShares(r.counts);
+  EXPECT_LE(r.counts.pass_energy, r.counts.placed);
+  EXPECT_LE(r.counts.pass_penetration, r.counts.pass_energy);
+  for (const dataset::GraspRecord& g : r.grasps) {
+    EXPECT_LT(g.penetration_m, config.max_penetration_m);
+    EXPECT_GE(ContactRecorder::NumContactLinks(g), config.min_contact_links);
+  }
+  const SynthResult again = SynthesizeGrasps(*mug, cloud, config, 5);
+  ASSERT_EQ(again.grasps.size(), r.grasps.size());
+  for (size_t i = 0; i < r.grasps.size(); ++i) EXPECT_EQ(again.grasps[i].pose, r.grasps[i].pose);
+  // The annealing moved the closed approach poses: the same seed without it keeps other poses.
+  config.anneal_steps = 0;
+  const SynthResult plain = SynthesizeGrasps(*mug, cloud, config, 5);
+  ASSERT_FALSE(plain.grasps.empty());
+  EXPECT_NE(plain.grasps[0].pose, r.grasps[0].pose);
+}
+
+std::string ReadBytes(const std::filesystem::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+// The committed-records path: a dataset rebuilt from its grasp records and seed is the saved
+// dataset byte for byte, for any thread count.
+TEST(GenerateDataset, RebuildsFromGraspRecordsByteForByte) {
+  GenerateConfig config = Micro(3);
+  config.size = "micro";
+  absl::StatusOr<dataset::Dataset> ds = GenerateDataset(config);
+  ASSERT_TRUE(ds.ok()) << ds.status();
+  const std::filesystem::path root = std::filesystem::temp_directory_path() /
+                                     ("negrasp_records_test_" + std::to_string(::getpid()));
+  ASSERT_TRUE(ds->Save((root / "original").string()).ok());
+  ASSERT_TRUE(SaveRecords(*ds, (root / "records").string()).ok());
+  absl::StatusOr<dataset::Dataset> rebuilt = RebuildFromRecords((root / "records").string(), 2);
+  ASSERT_TRUE(rebuilt.ok()) << rebuilt.status();
+  ASSERT_TRUE(rebuilt->Save((root / "rebuilt").string()).ok());
+  for (const char* file :
+       {"manifest.json", "objects.bin", "grasps.bin", "positives.jsonl", "neggrasp.jsonl"}) {
+    EXPECT_EQ(ReadBytes(root / "original" / file), ReadBytes(root / "rebuilt" / file)) << file;
+  }
+
+  // A record naming an object the config does not generate is refused, not dropped.
+  std::vector<dataset::GraspRecord> grasps = ds->grasps;
+  grasps[0].object_id = "mug_999";
+  ASSERT_TRUE(dataset::SaveGraspRecords((root / "records" / "grasps.bin").string(), grasps).ok());
+  EXPECT_THAT(RebuildFromRecords((root / "records").string()).status().message(),
+              ::testing::HasSubstr("mug_999"));
+  std::filesystem::remove_all(root);
+}
+
+TEST(GenerateDataset, SameDatasetForEveryThreadCount) {
+  GenerateConfig config = Micro(3);
+  absl::StatusOr<dataset::Dataset> one = GenerateDataset(config);
+  config.threads = 2;
+  absl::StatusOr<dataset::Dataset> two = GenerateDataset(config);
+  ASSERT_TRUE(one.ok() && two.ok());
+  ASSERT_EQ(one->grasps.size(), two->grasps.size());
+  for (size_t i = 0; i < one->grasps.size(); ++i) {
+    EXPECT_EQ(one->grasps[i].pose, two->grasps[i].pose);
+    EXPECT_EQ(one->grasps[i].object_id, two->grasps[i].object_id);
+  }
 }
 
 TEST(SizePreset, KnownSizes) {

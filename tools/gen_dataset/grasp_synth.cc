@@ -8,6 +8,8 @@
 
 #include "common/hand/hand_object.h"
 #include "common/hand/shadow_hand.h"
+#include "common/physics/protocol.h"
+#include "common/refine/refine.h"
 
 namespace negrasp::gen_dataset {
 namespace {
@@ -226,6 +228,34 @@ void OpenJoints(Rng* rng, double* pose) {
   }
 }
 
+// The annealing's initial contacts (kSynthesisContacts links): the links within the physics
+// squeeze reach of the closed pose, thumb and fingertips first, then nearest first; when fewer
+// touch, fingertips that do not yet (thumb first) fill the set, so that E_dis closes them.
+std::vector<int> InitialContacts(const geometry::PointKdTree& object, const double* pose) {
+  const hand::LinkContacts near =
+      hand::LinkContactsWithCloud(object, pose, physics::kSqueezeReach_m);
+  constexpr std::array<int, 5> kTips = {hand::kThDistal, hand::kFfDistal, hand::kMfDistal,
+                                        hand::kRfDistal, hand::kLfDistal};
+  auto is_tip = [&](int l) { return std::find(kTips.begin(), kTips.end(), l) != kTips.end(); };
+  std::vector<int> touching;
+  for (int l = 0; l < kNumLinks; ++l) {
+    if (near.in_contact[l]) touching.push_back(l);
+  }
+  std::stable_sort(touching.begin(), touching.end(), [&](int a, int b) {
+    if (is_tip(a) != is_tip(b)) return is_tip(a);
+    return near.min_distance_m[a] < near.min_distance_m[b];
+  });
+  std::vector<int> out;
+  for (int l : touching) {
+    if (static_cast<int>(out.size()) < refine::kSynthesisContacts) out.push_back(l);
+  }
+  for (int l : kTips) {
+    if (static_cast<int>(out.size()) >= refine::kSynthesisContacts) break;
+    if (std::find(out.begin(), out.end(), l) == out.end()) out.push_back(l);
+  }
+  return out;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -233,6 +263,8 @@ void OpenJoints(Rng* rng, double* pose) {
 void FilterCounts::Add(const FilterCounts& o) {
   candidates += o.candidates;
   placed += o.placed;
+  pass_energy += o.pass_energy;
+  pass_dexgraspnet_thresholds += o.pass_dexgraspnet_thresholds;
   pass_penetration += o.pass_penetration;
   pass_contact += o.pass_contact;
   pass_opposition += o.pass_opposition;
@@ -347,6 +379,7 @@ SynthResult SynthesizeGrasps(const objects::ObjectInstance& object,
   const Evaluator eval(sdf, config.clearance_m);
   const ContactRecorder recorder(cloud, config.contact_threshold_m);
   const std::vector<objects::PartRegion> regions = objects::PartRegions(dense);
+  const refine::RefineScene scene{&sdf.tree(), &dense.normals, nullptr, 0.f};
 
   // Parts worth aiming at (at least 1 % of the surface), in a random cycling order.
   std::vector<std::vector<int>> part_points(object.part_names.size());
@@ -432,6 +465,26 @@ SynthResult SynthesizeGrasps(const objects::ObjectInstance& object,
     }
     // Close the fingers, thumb last so it opposes the closed fingers.
     for (const Finger& f : Fingers()) CloseFinger(eval, f, config, pose);
+    if (config.anneal_steps > 0) {
+      refine::Pose start;
+      std::copy(pose, pose + kPoseDim, start.begin());
+      refine::AnnealConfig anneal;
+      anneal.steps = config.anneal_steps;
+      anneal.seed = Mix(seed ^ Mix(static_cast<uint64_t>(attempt) + 1));
+      const absl::StatusOr<refine::AnnealedGrasp> annealed =
+          refine::AnnealGrasp(scene, start, InitialContacts(sdf.tree(), pose), anneal);
+      // The gate is the protocol's: estimated penetration under 1 mm (with the contact-link and
+      // physics filters below). DexGraspNet's E_fc and E_dis thresholds are counted, not applied:
+      // on data/tiny's objects E_fc < 0.3 kept a third as many candidates with no gain in the
+      // stable share under physics (README, "Energy-based synthesis").
+      if (!annealed.ok() ||
+          annealed->measures.max_penetration_m >= physics::kPenetrationThreshold_m) {
+        continue;
+      }
+      if (annealed->passes_thresholds) ++result.counts.pass_dexgraspnet_thresholds;
+      std::copy(annealed->pose.begin(), annealed->pose.end(), pose);
+    }
+    ++result.counts.pass_energy;
 
     dataset::GraspRecord rec = recorder.Measure(pose);
     const float dense_depth =

@@ -14,8 +14,10 @@
 //   dataset::GraspRecord rec = recorder.Measure(pose28);
 //   SynthResult r = SynthesizeGrasps(instance, cloud, SynthConfig{}, /*seed=*/3);
 //
-// Not DexGraspNet's energy optimiser (no force-closure term, no annealing): grasps are
-// plausible contact configurations, stability is left to the physics filter hook.
+// With SynthConfig::anneal_steps > 0 the closed pose only initialises DexGraspNet's energy
+// optimisation (refine::AnnealGrasp: force closure, contact distance, penetration, self
+// penetration, joint limits; annealed, Metropolis acceptance, acceptance thresholds); without it
+// grasps are plausible contact configurations and stability is left to the physics filter hook.
 //
 // Thread safety: ContactRecorder is immutable after construction; SynthesizeGrasps is pure.
 
@@ -88,6 +90,13 @@ struct SynthConfig {
   // gate (physics_check.h, README); the validator's squeeze (4 mm reach, protocol.h) closes a
   // small clearance, so with the physics filter on a clearance of ~1-2 mm is the useful setting.
   float clearance_m = 0.f;
+  // Energy-based synthesis (refine::AnnealGrasp: DexGraspNet's energy with force closure,
+  // annealed with Metropolis acceptance). 0 = off: approach and close alone (the original
+  // pipeline, which data/tiny and data/small reproduce byte for byte with --physics off). > 0:
+  // annealing steps from each closed approach pose; only annealed poses whose estimated
+  // penetration is under the physics protocol's 1 mm gate go on to the filters below. Approach and close is then the
+  // initialiser only.
+  int anneal_steps = 0;
   PhysicsFilter physics;  // empty = no physics check (stable stays -1).
 };
 
@@ -95,6 +104,9 @@ struct SynthConfig {
 struct FilterCounts {
   int64_t candidates = 0;
   int64_t placed = 0;            // approach found the surface.
+  int64_t pass_energy = 0;       // annealed pose under the 1 mm gate (all pass when it is off).
+  // Of those, the ones that also meet DexGraspNet's E_fc and E_dis thresholds (counted only).
+  int64_t pass_dexgraspnet_thresholds = 0;
   int64_t pass_penetration = 0;  // ≤ max_penetration_m.
   int64_t pass_contact = 0;      // ≥ min_contact_links.
   int64_t pass_opposition = 0;   // opposing contact normals (all pass when the check is off).

@@ -27,6 +27,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <unistd.h>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -46,6 +47,9 @@ int Usage() {
                "                           [--train N] [--test N] [--grasps N]\n"
                "                           [--opposition X] [--physics on|off] "
                "[--clearance-mm X] [--candidates N]\n"
+               "                           [--anneal-steps N] [--threads N] "
+               "[--save-records DIR]\n"
+               "       negrasp-gen-dataset --from-records DIR --out DIR [--threads N]\n"
                "       negrasp-gen-dataset --validate-existing DIR [--out REPORT.json] "
                "[--every N] [--batch N] [--criterion contact|displacement]\n"
                "       (both: [--physics-penetration-mm X], default 1 = the protocol)\n"
@@ -71,6 +75,8 @@ int main(int argc, char** argv) {
   // < 0: the default, which depends on --physics (below).
   float clearance_mm = -1.f;
   int candidates = -1;  // candidates tried per wanted grasp (SynthConfig, default 8)
+  int anneal_steps = 0, threads = 1;
+  std::string save_records, from_records;
   double penetration_mm = 1000 * physics::kPenetrationThreshold_m;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -121,6 +127,14 @@ int main(int argc, char** argv) {
       criterion = v;
     } else if (a == "--grasps") {
       grasps = std::atoi(v.c_str());
+    } else if (a == "--anneal-steps") {
+      anneal_steps = std::atoi(v.c_str());
+    } else if (a == "--threads") {
+      threads = std::atoi(v.c_str());
+    } else if (a == "--save-records") {
+      save_records = v;
+    } else if (a == "--from-records") {
+      from_records = v;
     } else {
       std::cerr << "unknown flag " << a << "\n";
       return Usage();
@@ -211,14 +225,7 @@ int main(int argc, char** argv) {
     const gen_dataset::BuildReport b = gen_dataset::BuildInstructions(&*ds, build);
     nlohmann::json gen = nlohmann::json::parse(ds->manifest.generator_json, nullptr, false);
     if (gen.is_discarded() || !gen.is_object()) gen = nlohmann::json::object();
-    gen["neggrasp"] = {{"contested_parts", b.contested_parts},
-                       {"cases", b.cases},
-                       {"accepted_train", b.train.accepted},
-                       {"accepted_test", b.test.accepted},
-                       {"dropped", b.train.dropped + b.test.dropped},
-                       {"rejected_filter", b.train.rejected_filter + b.test.rejected_filter},
-                       {"rejected_similar", b.train.rejected_similar + b.test.rejected_similar},
-                       {"rejected_cap", b.train.rejected_cap + b.test.rejected_cap}};
+    gen["neggrasp"] = gen_dataset::NegGraspJson(b);
     gen["instructions_rebuilt"] = true;
     ds->manifest.generator_json = gen.dump();
     const std::string target = out.empty() ? rebuild : out;
@@ -227,6 +234,22 @@ int main(int argc, char** argv) {
       return 1;
     }
     std::cout << gen_dataset::FormatStats(gen_dataset::ComputeStats(*ds));
+    return 0;
+  }
+  if (!from_records.empty()) {
+    if (out.empty()) return Usage();
+    absl::StatusOr<dataset::Dataset> ds = gen_dataset::RebuildFromRecords(from_records, threads);
+    if (!ds.ok()) {
+      std::cerr << "rebuild from " << from_records << " failed: " << ds.status() << "\n";
+      return 1;
+    }
+    if (absl::Status s = ds->Save(out); !s.ok()) {
+      std::cerr << "save " << out << ": " << s << "\n";
+      return 1;
+    }
+    std::printf("rebuilt %s from %s: %zu objects, %zu grasps, %zu positives, %zu negated\n",
+                out.c_str(), from_records.c_str(), ds->objects.size(), ds->grasps.size(),
+                ds->positives.size(), ds->neggrasp.size());
     return 0;
   }
   if (size_name.empty() || out.empty()) return Usage();
@@ -248,11 +271,28 @@ int main(int argc, char** argv) {
   config->synth.min_opposition = opposition;
   config->synth.clearance_m = 1e-3f * clearance_mm;
   if (candidates > 0) config->synth.candidates_per_grasp = candidates;
-  gen_dataset::PhysicsStats physics_stats;
-  if (physics_on) config->synth.physics = gen_dataset::MakeOdePhysicsFilter(sim, &physics_stats);
+  if (anneal_steps < 0 || threads < 1) return Usage();
+  config->synth.anneal_steps = anneal_steps;
+  config->threads = threads;
+  // One physics filter (and its statistics) per worker: the filters are single-threaded.
+  std::vector<gen_dataset::PhysicsStats> worker_stats(threads);
+  if (physics_on) {
+    config->synth.physics = gen_dataset::MakeOdePhysicsFilter(sim, &worker_stats[0]);
+    for (int w = 0; w < threads && threads > 1; ++w) {
+      config->worker_physics.push_back(gen_dataset::MakeOdePhysicsFilter(sim, &worker_stats[w]));
+    }
+  }
   config->progress = [](const std::string& line) {
-    std::printf("%s\n", line.c_str());
-    std::fflush(stdout);
+    // The progress bar rewrites one terminal line; category summaries get their own.
+    const bool bar = !line.empty() && line[0] == '[';
+    if (bar && isatty(fileno(stderr))) {
+      std::fprintf(stderr, "\r%s", line.c_str());
+    } else if (!bar) {
+      std::printf("%s\n", line.c_str());
+      std::fflush(stdout);
+    } else {
+      std::fprintf(stderr, "%s\n", line.c_str());
+    }
   };
   gen_dataset::GenerateReport report;
   absl::StatusOr<dataset::Dataset> ds = gen_dataset::GenerateDataset(*config, &report);
@@ -260,6 +300,8 @@ int main(int argc, char** argv) {
     std::cerr << "generation failed: " << ds.status() << "\n";
     return 1;
   }
+  gen_dataset::PhysicsStats physics_stats;
+  for (const gen_dataset::PhysicsStats& w : worker_stats) physics_stats.Add(w);
   if (physics_on) {
     nlohmann::json gen = nlohmann::json::parse(ds->manifest.generator_json, nullptr, false);
     if (gen.is_object()) {
@@ -274,6 +316,12 @@ int main(int argc, char** argv) {
   if (absl::Status s = ds->Save(out); !s.ok()) {
     std::cerr << "save " << out << ": " << s << "\n";
     return 1;
+  }
+  if (!save_records.empty()) {
+    if (absl::Status s = gen_dataset::SaveRecords(*ds, save_records); !s.ok()) {
+      std::cerr << "save records " << save_records << ": " << s << "\n";
+      return 1;
+    }
   }
   const auto& b = report.build;
   std::printf("\nfilters: %s\n", gen_dataset::FormatFilterShares(report.filters).c_str());
