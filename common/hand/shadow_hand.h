@@ -142,6 +142,10 @@ class ShadowHandModel {
   const at::Tensor& SurfacePointLinks() const;
   // [P, 3] float32 surface points in their link frames (CPU tensor).
   const at::Tensor& SurfacePointsLocal() const;
+  // Signed distance (m, negative inside) of points [B, P, 3] to every collision shape placed by
+  // link frames [B, 17, 4, 4] (LinkTransforms): [B, P, K] with K = CollisionShapes().size(), the
+  // torch form of SignedDistanceToShape (tested against it). Differentiable in both inputs.
+  at::Tensor ShapeSignedDistances(const at::Tensor& frames, const at::Tensor& points) const;
   // Same pose with the 22 joints clamped to their limits (not differentiable at the limits).
   at::Tensor ClampJoints(const at::Tensor& pose) const;
   // E_joints of DexGraspNet: per pose sum over joints of max(0, q - upper) + max(0, lower - q),

@@ -110,6 +110,37 @@ TEST(ShadowHandTorchTest, SurfacePointsMatchEigenPathInFloat32) {
             (std::vector<int64_t>{hand.num_surface_points(), 3}));
 }
 
+TEST(ShadowHandTorchTest, ShapeSignedDistancesMatchThePlainPath) {
+  const auto& hand = ShadowHandModel::Default();
+  torch::Tensor poses = RandomPoses(4, 5, torch::kFloat64);
+  torch::manual_seed(3);
+  // Points around the hand: its own surface points pushed in and out along random offsets.
+  const torch::Tensor points =
+      hand.SurfacePoints(poses).slice(1, 0, 400, 7) +
+      0.01 * torch::randn({4, (400 + 6) / 7, 3}, torch::kFloat64);
+  const torch::Tensor frames = hand.LinkTransforms(poses);
+  const torch::Tensor sd = hand.ShapeSignedDistances(frames, points);
+  const auto& shapes = hand.CollisionShapes();
+  ASSERT_EQ(sd.sizes(), (std::vector<int64_t>{4, points.size(1),
+                                              static_cast<int64_t>(shapes.size())}));
+  int inside = 0;
+  for (int b = 0; b < 4; ++b) {
+    const auto pose = Row(poses, b);
+    const auto links = hand.LinkTransformsEigen(pose.data());
+    for (int64_t i = 0; i < points.size(1); ++i) {
+      const Eigen::Vector3d p(points[b][i][0].item<double>(), points[b][i][1].item<double>(),
+                              points[b][i][2].item<double>());
+      for (size_t k = 0; k < shapes.size(); ++k) {
+        const double expected =
+            SignedDistanceToShape(shapes[k], links[shapes[k].link].inverse() * p);
+        EXPECT_NEAR(sd[b][i][k].item<double>(), expected, 1e-8) << b << " " << i << " " << k;
+        inside += expected < 0;
+      }
+    }
+  }
+  EXPECT_GT(inside, 0);  // the check covered points inside shapes too
+}
+
 // Central differences of sum(W * SurfacePoints(pose)) in float64 against autograd.
 void CheckGradient(const torch::Tensor& pose0) {
   const auto& hand = ShadowHandModel::Default();

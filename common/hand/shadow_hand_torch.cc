@@ -204,6 +204,41 @@ const torch::Tensor& ShadowHandModel::SurfacePointsLocal() const {
   return torch_data().points_local_f32;
 }
 
+torch::Tensor ShadowHandModel::ShapeSignedDistances(const torch::Tensor& frames,
+                                                    const torch::Tensor& points) const {
+  TORCH_CHECK(frames.dim() == 4 && frames.size(1) == kNumLinks && frames.size(2) == 4 &&
+                  frames.size(3) == 4,
+              "ShapeSignedDistances: frames must be [B, ", kNumLinks, ", 4, 4]");
+  TORCH_CHECK(points.dim() == 3 && points.size(0) == frames.size(0) && points.size(2) == 3,
+              "ShapeSignedDistances: points must be [B, P, 3] with the frames' B");
+  // Keeps the norms differentiable where a point sits exactly on a capsule's axis (m²).
+  constexpr double kNormEpsilon_m2 = 1e-18;
+  std::vector<torch::Tensor> out;
+  for (const CollisionShape& s : CollisionShapes()) {
+    const torch::Tensor frame = frames.select(1, s.link);  // [B, 4, 4]
+    const torch::Tensor rot = frame.narrow(1, 0, 3).narrow(2, 0, 3);
+    const torch::Tensor pos = frame.narrow(1, 0, 3).select(2, 3);
+    // Row vectors: (p − t)ᵀ R = (Rᵀ (p − t))ᵀ, the point in the link frame.
+    const torch::Tensor local = torch::matmul(points - pos.unsqueeze(1), rot);  // [B, P, 3]
+    if (s.type == CollisionShape::Type::kCapsule) {
+      const torch::Tensor z = local.select(-1, 2);
+      const torch::Tensor axis = torch::stack(
+          {torch::zeros_like(z), torch::zeros_like(z), z.clamp(0.0, s.length_m)}, -1);
+      out.push_back((local - axis).pow(2).sum(-1).add(kNormEpsilon_m2).sqrt() - s.radius_m);
+    } else {
+      const torch::Tensor center =
+          torch::tensor({s.center_m.x(), s.center_m.y(), s.center_m.z()}, local.options());
+      const torch::Tensor half = torch::tensor(
+          {s.half_extents_m.x(), s.half_extents_m.y(), s.half_extents_m.z()}, local.options());
+      const torch::Tensor q = (local - center).abs() - half;
+      const torch::Tensor outside = torch::relu(q).pow(2).sum(-1).add(kNormEpsilon_m2).sqrt();
+      const torch::Tensor inside = std::get<0>(q.max(-1)).clamp_max(0.0);
+      out.push_back(outside + inside);
+    }
+  }
+  return torch::stack(out, -1);
+}
+
 torch::Tensor ShadowHandModel::ClampJoints(const torch::Tensor& pose) const {
   TORCH_CHECK(pose.size(-1) == kPoseDim, "ClampJoints: last dimension must be ", kPoseDim);
   const TorchData& d = torch_data();

@@ -232,6 +232,11 @@ json TrainConfig::ToJson() const {
               {"w_coord", w_coord},
               {"w_occ", w_occ},
               {"w_link", w_link},
+              {"w_penetration", w_penetration},
+              {"w_slot_link", w_slot_link},
+              {"w_slot_object", w_slot_object},
+              {"physics_warmup_steps", physics_warmup_steps},
+              {"physics_points", physics_points},
               {"grasps_per_object", grasps_per_object},
               {"seg_steps", seg_steps},
               {"seg_batch_objects", seg_batch_objects},
@@ -257,6 +262,11 @@ absl::StatusOr<TrainConfig> TrainConfig::FromJson(const json& j) {
     c.w_coord = j.value("w_coord", c.w_coord);
     c.w_occ = j.value("w_occ", c.w_occ);
     c.w_link = j.value("w_link", c.w_link);
+    c.w_penetration = j.value("w_penetration", c.w_penetration);
+    c.w_slot_link = j.value("w_slot_link", c.w_slot_link);
+    c.w_slot_object = j.value("w_slot_object", c.w_slot_object);
+    c.physics_warmup_steps = j.value("physics_warmup_steps", c.physics_warmup_steps);
+    c.physics_points = j.value("physics_points", c.physics_points);
     c.grasps_per_object = j.value("grasps_per_object", c.grasps_per_object);
     c.seg_steps = j.value("seg_steps", c.seg_steps);
     c.seg_batch_objects = j.value("seg_batch_objects", c.seg_batch_objects);

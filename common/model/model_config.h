@@ -93,6 +93,14 @@ struct TrainConfig {
   double text_dropout = 0.15;  // Appendix "Model": text dropped to the null token
   // Loss weights grasp : coordinate : occupancy : link = 1 : 1 : 1 : 0.5 (Appendix "Model").
   double w_grasp = 1.0, w_coord = 1.0, w_occ = 1.0, w_link = 0.5;
+  // Physics-aware auxiliary losses on the predicted clean grasp x̂₁ = x_t + (1 − t) v, through
+  // the differentiable FK (as DexGYS does; tools/train/trainer.h): object points inside the hand
+  // (w_penetration), occupied contact slots off the surface of the link they name
+  // (w_slot_link), and off the object (w_slot_object), each in mm. 0 = off (the shipped
+  // checkpoints up to session 3). The weights ramp linearly from 0 over physics_warmup_steps.
+  double w_penetration = 0.0, w_slot_link = 0.0, w_slot_object = 0.0;
+  int physics_warmup_steps = 1000;
+  int physics_points = 256;  // object points per row that the penetration term sees
   int grasps_per_object = 2;  // batch = batch_size/grasps_per_object objects, shared geometry
   // Point encoder pretraining on part segmentation, then frozen.
   int seg_steps = 400;

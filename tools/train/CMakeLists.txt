@@ -1,7 +1,7 @@
 # Flow-matching trainer of the grasp generator (paper Sec. 3.1).
 negrasp_library(NAME negrasp_trainer
   SOURCES trainer.cc synthetic_dataset.cc
-  DEPS negrasp_model negrasp_dataset negrasp_ontology)
+  DEPS negrasp_model negrasp_dataset negrasp_ontology negrasp_hand)
 negrasp_executable(NAME negrasp-train
   SOURCES train_main.cc
   DEPS negrasp_trainer absl::flags absl::flags_parse)

@@ -33,6 +33,16 @@ ABSL_FLAG(double, time_budget_min, 0,
 ABSL_FLAG(bool, resume, false, "continue from --out's checkpoint when present");
 ABSL_FLAG(std::string, point_encoder_torchscript, "",
           "use this TorchScript point encoder instead of the builtin one");
+ABSL_FLAG(double, w_penetration, 0,
+          "physics-aware loss: weight of the object's depth (mm) in the predicted hand (0: off)");
+ABSL_FLAG(double, w_slot_link, 0,
+          "physics-aware loss: weight of the slot-to-named-link distance (mm) (0: off)");
+ABSL_FLAG(double, w_slot_object, 0,
+          "physics-aware loss: weight of the slot-to-object distance (mm) (0: off)");
+ABSL_FLAG(int, physics_warmup, -1, "steps over which the physics-aware weights ramp up (-1: 1000)");
+ABSL_FLAG(std::string, point_encoder_from, "",
+          "take the pretrained point encoder of this checkpoint directory instead of pretraining "
+          "one (keeps a grounding head trained on its features valid)");
 ABSL_FLAG(std::string, text_encoder_torchscript, "",
           "use this TorchScript text encoder instead of the builtin one");
 
@@ -59,6 +69,12 @@ int main(int argc, char** argv) {
   if (absl::GetFlag(FLAGS_lr) > 0) train->lr = absl::GetFlag(FLAGS_lr);
   if (absl::GetFlag(FLAGS_warmup) >= 0) train->warmup_steps = absl::GetFlag(FLAGS_warmup);
   train->seed = absl::GetFlag(FLAGS_seed);
+  train->w_penetration = absl::GetFlag(FLAGS_w_penetration);
+  train->w_slot_link = absl::GetFlag(FLAGS_w_slot_link);
+  train->w_slot_object = absl::GetFlag(FLAGS_w_slot_object);
+  if (absl::GetFlag(FLAGS_physics_warmup) >= 0) {
+    train->physics_warmup_steps = absl::GetFlag(FLAGS_physics_warmup);
+  }
   if (!absl::GetFlag(FLAGS_point_encoder_torchscript).empty()) {
     model->point.source = {"torchscript", absl::GetFlag(FLAGS_point_encoder_torchscript)};
   }
@@ -77,6 +93,12 @@ int main(int argc, char** argv) {
                                                  absl::GetFlag(FLAGS_resume));
   if (!trainer.ok()) return Fail(trainer.status());
   (*trainer)->set_time_budget_s(60.0 * absl::GetFlag(FLAGS_time_budget_min));
+  if (!absl::GetFlag(FLAGS_point_encoder_from).empty() && (*trainer)->step() == 0) {
+    if (auto s = (*trainer)->UsePointEncoderFrom(absl::GetFlag(FLAGS_point_encoder_from));
+        !s.ok()) {
+      return Fail(s);
+    }
+  }
   if (auto s = (*trainer)->Run(); !s.ok()) return Fail(s);
   auto v = (*trainer)->Validate(train->val_batches);
   const double secs =

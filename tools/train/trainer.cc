@@ -14,6 +14,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "common/hand/shadow_hand.h"
 #include "common/model/modules.h"
 #include "common/ontology/ontology.h"
 #include "common/status/status_macros.h"
@@ -298,6 +299,17 @@ absl::StatusOr<double> Trainer::PretrainPointEncoder() {
   }
 }
 
+absl::Status Trainer::UsePointEncoderFrom(const std::string& dir) {
+  if (generator_->point_encoder().builtin() == nullptr) {
+    return absl::FailedPreconditionError("the point encoder is not the builtin one");
+  }
+  RETURN_IF_ERROR(generator_->point_encoder().Load(dir + "/point_encoder.pt"));
+  std::ifstream in(dir + "/trainer_state.json");
+  nlohmann::json st = nlohmann::json::parse(in, nullptr, false);
+  if (st.is_object()) seg_accuracy_ = st.value("seg_accuracy", -1.0);
+  return CacheGeometry();
+}
+
 absl::Status Trainer::CacheGeometry() {
   std::vector<torch::Tensor> tokens;
   for (int64_t o = 0; o < points_.size(0); o += 16) {
@@ -365,8 +377,55 @@ absl::StatusOr<Batch> Trainer::MakeBatch(bool test_split, int size, uint64_t see
   return b;
 }
 
+Trainer::PhysicsTerms Trainer::PhysicsLosses(const Batch& batch, const torch::Tensor& x1_hat,
+                                             const torch::Tensor& t) const {
+  constexpr double kMmPerM = 1000.0;
+  const hand::ShadowHandModel& hand = hand::ShadowHandModel::Default();
+  const model::StateStats& stats = generator_->stats();
+  const torch::Tensor mean = torch::from_blob(const_cast<float*>(stats.mean.data()), {kStateDim},
+                                              torch::kFloat);
+  const torch::Tensor std = torch::from_blob(const_cast<float*>(stats.std.data()), {kStateDim},
+                                             torch::kFloat);
+  const torch::Tensor x = x1_hat * std + mean;  // metres / radians
+  const int64_t b = x.size(0);
+  const torch::Tensor pose = x.narrow(1, 0, kGraspDim);
+  const torch::Tensor slots =
+      x.narrow(1, kGraspDim, kNumSlots * kSlotDim).reshape({b, kNumSlots, kSlotDim}).narrow(2, 0, 3);
+  const torch::Tensor frames = hand.LinkTransforms(pose);
+
+  // Each row's object points, strided down to physics_points.
+  const torch::Tensor objects = torch::tensor(
+      std::vector<int64_t>(batch.objects.begin(), batch.objects.end()), torch::kLong);
+  const int64_t n = points_.size(1);
+  const int64_t stride = std::max<int64_t>(1, n / std::max(1, config_.physics_points));
+  const torch::Tensor cloud =
+      points_.index_select(0, objects).index_select(0, batch.object_of_row).slice(1, 0, n, stride);
+  const torch::Tensor row_weight = t / t.sum().clamp_min(1e-6);
+
+  PhysicsTerms out;
+  const torch::Tensor depth = torch::relu(-std::get<0>(hand.ShapeSignedDistances(frames, cloud).min(-1)));
+  out.penetration_mm = kMmPerM * (depth.mean(-1) * row_weight).sum();
+
+  // Slots: distance to the named link's shapes (min over that link's shapes) and to the object.
+  const auto& shapes = hand.CollisionShapes();
+  std::vector<int64_t> shape_link(shapes.size());
+  for (size_t k = 0; k < shapes.size(); ++k) shape_link[k] = shapes[k].link;
+  const torch::Tensor shape_links = torch::tensor(shape_link, torch::kLong);  // [K]
+  const torch::Tensor slot_sd = hand.ShapeSignedDistances(frames, slots);     // [B, 8, K]
+  const torch::Tensor named = batch.links.unsqueeze(-1) == shape_links.view({1, 1, -1});
+  constexpr double kFar_m = 1.0;  // shapes of other links never win the min
+  const torch::Tensor link_distance =
+      std::get<0>(torch::where(named, slot_sd.abs(), torch::full_like(slot_sd, kFar_m)).min(-1));
+  const torch::Tensor object_distance = std::get<0>(torch::cdist(slots, cloud).min(-1));  // [B, 8]
+  const torch::Tensor occupied = batch.occupied * row_weight.unsqueeze(1);
+  const torch::Tensor norm = (batch.occupied * row_weight.unsqueeze(1)).sum().clamp_min(1e-6);
+  out.slot_link_mm = kMmPerM * (link_distance * occupied).sum() / norm;
+  out.slot_object_mm = kMmPerM * (object_distance * occupied).sum() / norm;
+  return out;
+}
+
 absl::StatusOr<Losses> Trainer::Loss(const Batch& batch, uint64_t seed, torch::Tensor* total,
-                                     bool drop_text) const {
+                                     bool drop_text, double physics_scale) const {
   if (!geometry_.defined()) return absl::FailedPreconditionError("geometry not cached");
   try {
     const int64_t b = batch.x1.size(0);
@@ -397,6 +456,15 @@ absl::StatusOr<Losses> Trainer::Loss(const Batch& batch, uint64_t seed, torch::T
     auto loss = config_.w_grasp * grasp + config_.w_coord * coord + config_.w_occ * occ +
                 config_.w_link * link;
     Losses l;
+    if (config_.w_penetration > 0 || config_.w_slot_link > 0 || config_.w_slot_object > 0) {
+      const PhysicsTerms p = PhysicsLosses(batch, xt + (1 - tt) * v, t);
+      loss = loss + physics_scale * (config_.w_penetration * p.penetration_mm +
+                                     config_.w_slot_link * p.slot_link_mm +
+                                     config_.w_slot_object * p.slot_object_mm);
+      l.penetration_mm = p.penetration_mm.item<double>();
+      l.slot_link_mm = p.slot_link_mm.item<double>();
+      l.slot_object_mm = p.slot_object_mm.item<double>();
+    }
     l.total = loss.item<double>();
     l.grasp = grasp.item<double>();
     l.coord = coord.item<double>();
@@ -422,7 +490,9 @@ absl::StatusOr<Losses> Trainer::Step(const Batch& batch, uint64_t seed) {
       static_cast<torch::optim::AdamWOptions&>(group.options()).lr(LearningRate(step_));
     }
     torch::Tensor total;
-    ASSIGN_OR_RETURN(Losses l, Loss(batch, seed, &total, /*drop_text=*/true));
+    const double physics_scale =
+        std::min(1.0, static_cast<double>(step_) / std::max(1, config_.physics_warmup_steps));
+    ASSIGN_OR_RETURN(Losses l, Loss(batch, seed, &total, /*drop_text=*/true, physics_scale));
     optim_->adamw->zero_grad();
     total.backward();
     torch::nn::utils::clip_grad_norm_(generator_->TrainableParameters(), config_.grad_clip);
@@ -449,6 +519,9 @@ absl::StatusOr<Losses> Trainer::Validate(int batches) const {
     sum.link += l.link / batches;
     sum.link_accuracy += l.link_accuracy / batches;
     sum.occupied_link_accuracy += l.occupied_link_accuracy / batches;
+    sum.penetration_mm += l.penetration_mm / batches;
+    sum.slot_link_mm += l.slot_link_mm / batches;
+    sum.slot_object_mm += l.slot_object_mm / batches;
   }
   return sum;
 }
@@ -535,9 +608,11 @@ absl::Status Trainer::Run() {
       ASSIGN_OR_RETURN(Losses v, Validate(config_.val_batches));
       std::fprintf(stderr,
                    "%s[val step %d] loss %.4f (grasp %.4f coord %.4f occ %.4f link %.4f) "
-                   "link acc %.3f (occupied %.3f)\n",
+                   "link acc %.3f (occupied %.3f) | x1_hat penetration %.2f mm, slot-link "
+                   "%.2f mm, slot-object %.2f mm\n",
                    tty ? "\n" : "", step_, v.total, v.grasp, v.coord, v.occ, v.link,
-                   v.link_accuracy, v.occupied_link_accuracy);
+                   v.link_accuracy, v.occupied_link_accuracy, v.penetration_mm, v.slot_link_mm,
+                   v.slot_object_mm);
     }
     if (config_.checkpoint_every > 0 && step_ % config_.checkpoint_every == 0) {
       RETURN_IF_ERROR(SaveCheckpoint());

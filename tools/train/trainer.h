@@ -4,6 +4,17 @@
 //
 //   x_t = (1 − t) x_0 + t x_1,   x_0 ~ N(0, I),  t ~ U(0, 1),   target u = x_1 − x_0
 //   L = 1·MSE_grasp + 1·MSE_coord (occupied slots only) + 1·MSE_occupancy + 0.5·CE_link
+//       + s(step)·(w_pen·L_pen + w_slot_link·L_slot_link + w_slot_object·L_slot_object)
+//
+// The physics-aware terms (TrainConfig, off by default) look at the predicted clean grasp
+// x̂₁ = x_t + (1 − t)·v, de-normalised and posed by the torch FK (as DexGYS does):
+//   L_pen          mean depth (mm) of the object's points inside the hand's collision shapes;
+//   L_slot_link    mean distance (mm) of each ground-truth-occupied slot's predicted point to the
+//                  surface of the link its ground-truth label names (the slots agree with the
+//                  hand they imply);
+//   L_slot_object  mean distance (mm) of those points to the nearest object point.
+// Rows are weighted by t (x̂₁ of a nearly pure noise input says little), and s(step) ramps from 0
+// to 1 over physics_warmup_steps.
 //
 // Text is dropped to the learned null token with p = 0.15; AdamW with linear warmup and cosine
 // decay; gradient clipping; every random draw of step s comes from a generator seeded by
@@ -32,6 +43,8 @@ namespace negrasp::train {
 
 struct Losses {
   double total = 0, grasp = 0, coord = 0, occ = 0, link = 0;
+  // Physics-aware terms (mm, unweighted; computed when their weight is > 0).
+  double penetration_mm = 0, slot_link_mm = 0, slot_object_mm = 0;
   double link_accuracy = 0;  // over all 8 slots (none included)
   double occupied_link_accuracy = 0;  // over GT-occupied slots
 };
@@ -83,12 +96,16 @@ class Trainer {
   absl::StatusOr<double> PretrainPointEncoder();
   // Computes the frozen geometry tokens of every object (call after pretraining / loading).
   absl::Status CacheGeometry();
+  // Takes the pretrained point encoder of checkpoint `dir` (same config) instead of pretraining
+  // one, so that heads trained on its features (the grounding head) stay valid; caches geometry.
+  absl::Status UsePointEncoderFrom(const std::string& dir);
 
   // A batch of `size` examples from the train (or test) split, drawn from `seed`.
   absl::StatusOr<Batch> MakeBatch(bool test_split, int size, uint64_t seed) const;
   // Loss of a batch with noise, t and text dropout drawn from `seed`. With grad when training.
+  // physics_scale multiplies the physics-aware weights (the warm-up's s(step)).
   absl::StatusOr<Losses> Loss(const Batch& batch, uint64_t seed, torch::Tensor* total,
-                              bool drop_text) const;
+                              bool drop_text, double physics_scale = 1.0) const;
   // One optimiser step on `batch`; returns the loss before the step.
   absl::StatusOr<Losses> Step(const Batch& batch, uint64_t seed);
   // Mean losses over `batches` fixed test-split batches.
@@ -109,6 +126,14 @@ class Trainer {
   double seg_accuracy() const { return seg_accuracy_; }
 
  private:
+  struct PhysicsTerms {
+    torch::Tensor penetration_mm, slot_link_mm, slot_object_mm;  // scalars, differentiable
+  };
+  // The physics-aware terms of the file comment for predicted clean states x1_hat [B, 60]
+  // (normalised) at times t [B].
+  PhysicsTerms PhysicsLosses(const Batch& batch, const torch::Tensor& x1_hat,
+                             const torch::Tensor& t) const;
+
   explicit Trainer(const dataset::Dataset& data);
   absl::Status Init(model::ModelConfig model, bool resume);
 

@@ -76,6 +76,43 @@ TEST(TrainerTest, OneStepLowersTheLossOnAFixedBatch) {
   EXPECT_EQ((*trainer)->step(), 3);
 }
 
+// The physics-aware terms: finite, in millimetres, zero weight leaves the loss unchanged, and a
+// few steps with only the penetration term weighted lower it on a fixed batch.
+TEST(TrainerTest, PhysicsAwareTermsAreMeasuredAndCanBeLowered) {
+  auto ds = MakeDataset(4);
+  auto cfg = TinyTrain();
+  auto plain = Trainer::Create(ds, TinyModel(), cfg, "", false);
+  cfg.w_penetration = 1.0;
+  cfg.w_slot_link = 0.1;
+  cfg.w_slot_object = 0.1;
+  cfg.physics_warmup_steps = 0;
+  auto physics = Trainer::Create(ds, TinyModel(), cfg, "", false);
+  ASSERT_TRUE(plain.ok() && physics.ok());
+  ASSERT_TRUE((*plain)->CacheGeometry().ok());
+  ASSERT_TRUE((*physics)->CacheGeometry().ok());
+  auto batch = (*physics)->MakeBatch(false, 8, 5);
+  ASSERT_TRUE(batch.ok());
+  auto without = (*plain)->Loss(*batch, 9, nullptr, false);
+  auto with = (*physics)->Loss(*batch, 9, nullptr, false);
+  ASSERT_TRUE(without.ok() && with.ok()) << with.status();
+  EXPECT_EQ(without->penetration_mm, 0.0);  // not computed without a weight
+  for (double v : {with->penetration_mm, with->slot_link_mm, with->slot_object_mm}) {
+    EXPECT_TRUE(std::isfinite(v));
+    EXPECT_GE(v, 0.0);
+  }
+  EXPECT_GT(with->slot_link_mm + with->slot_object_mm, 0.0);
+  // Same trainer and seed, same flow terms: the warm-up scale adds the weighted physics sum.
+  auto unscaled = (*physics)->Loss(*batch, 9, nullptr, false, /*physics_scale=*/0.0);
+  ASSERT_TRUE(unscaled.ok());
+  EXPECT_NEAR(with->total - unscaled->total,
+              with->penetration_mm + 0.1 * with->slot_link_mm + 0.1 * with->slot_object_mm, 1e-3);
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE((*physics)->Step(*batch, 9).ok());
+  auto after = (*physics)->Loss(*batch, 9, nullptr, false);
+  ASSERT_TRUE(after.ok());
+  EXPECT_LT(after->slot_link_mm + after->slot_object_mm + after->penetration_mm,
+            with->slot_link_mm + with->slot_object_mm + with->penetration_mm);
+}
+
 constexpr double kTolerance = 0.3;
 
 // `tiny` overfits a handful of grasps: 25-step Euler samples reproduce each conditioned grasp.
