@@ -101,6 +101,10 @@ absl::Status ValidateSteeringConfig(const SteeringConfig& c) {
   }
   const int last_step = c.num_steps - 1;
   if (auto s = CheckFiniteNonNegative("guidance_weight", c.guidance_weight); !s.ok()) return s;
+  if (c.guidance_weight > kMaxGuidanceWeight) {
+    return FieldError("guidance_weight", absl::StrCat("at most ", kMaxGuidanceWeight),
+                      absl::StrCat(c.guidance_weight));
+  }
   if (auto s = CheckFiniteNonNegative("gate_m", c.gate_m); !s.ok()) return s;
   if (c.window_lo < 0 || c.window_lo > last_step) {
     return FieldError("window_lo", absl::StrCat("in [0, num_steps - 1 = ", last_step, "]"),

@@ -36,6 +36,10 @@ inline constexpr int kMaxSteps = 200;
 // already fails from η = 0.3); the bound only rejects nonsense.
 inline constexpr float kMaxChurnEta = 10.f;
 inline constexpr int kMaxMarginRelaxations = 16;
+// The paper sweeps w up to 8 (Table 3); a weight 1,000 times the default scales the guidance
+// velocity past anything the flow's steps can integrate (FLT_MAX overflowed to a NaN pose). The
+// bound only rejects nonsense.
+inline constexpr float kMaxGuidanceWeight = 4000.f;
 
 // The final selection's margin m from F (the one default; requests and sweeps override it). The
 // paper leaves m unspecified; 10 mm is a "clearly clear" hand-surface clearance, 2.5x the 4 mm

@@ -103,6 +103,7 @@ TEST(SteeringConfigTest, ValidationNamesTheField) {
       {"num_steps", [](SteeringConfig& c) { c.num_steps = kMaxSteps + 1; }},
       {"guidance_weight", [](SteeringConfig& c) { c.guidance_weight = -1.f; }},
       {"guidance_weight", [](SteeringConfig& c) { c.guidance_weight = kNaN; }},
+      {"guidance_weight", [](SteeringConfig& c) { c.guidance_weight = 3.4e38f; }},
       {"gate_m", [](SteeringConfig& c) { c.gate_m = -0.01f; }},
       {"window_lo", [](SteeringConfig& c) { c.window_lo = -1; }},
       {"window_hi", [](SteeringConfig& c) { c.window_hi = 25; }},

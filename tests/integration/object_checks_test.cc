@@ -171,7 +171,8 @@ TEST_F(ObjectChecksTest, NoNonFiniteResultLeavesAsOk) {
     }
   }
   // Every INTERNAL was a refused non-finite result, counted at the gateway whichever service
-  // caught it (guidance_weight at FLT_MAX without refinement reaches the sampler's output check).
+  // caught it (guidance_weight at FLT_MAX without refinement reached the sampler's output check
+  // until steering_config.h bounded it; it is INVALID_ARGUMENT now).
   EXPECT_EQ(testing::ScrapeSample(cluster_->gateway(), "negrasp_gateway_nonfinite_results_total"),
             internal);
   EXPECT_LE(testing::ScrapeSample(cluster_->sampler(), "negrasp_sampler_nonfinite_outputs_total"),
