@@ -153,7 +153,7 @@ absl::StatusOr<std::vector<int>> ReadIndices(const tinygltf::Model& model, int i
 
 }  // namespace
 
-absl::Status WriteGlb(const Scene& scene, const std::string& path) {
+absl::StatusOr<std::string> EncodeGlb(const Scene& scene) {
   RETURN_IF_ERROR(CheckScene(scene));
   tinygltf::Model model;
   model.asset.version = "2.0";
@@ -169,15 +169,19 @@ absl::Status WriteGlb(const Scene& scene, const std::string& path) {
   gltf_scene.nodes.push_back(static_cast<int>(model.nodes.size()) - 1);
   model.scenes.push_back(gltf_scene);
   model.defaultScene = 0;
-  // To memory first: tinygltf 2.7's file writer reports success when the file cannot be opened.
   std::ostringstream glb;
   tinygltf::TinyGLTF writer;
   if (!writer.WriteGltfSceneToStream(&model, glb, /*prettyPrint=*/false, /*writeBinary=*/true)) {
-    return absl::InternalError(absl::StrCat("tinygltf could not encode '", path, "'"));
+    return absl::InternalError("tinygltf could not encode the scene");
   }
+  return glb.str();
+}
+
+absl::Status WriteGlb(const Scene& scene, const std::string& path) {
+  // To memory first: tinygltf 2.7's file writer reports success when the file cannot be opened.
+  ASSIGN_OR_RETURN(const std::string bytes, EncodeGlb(scene));
   std::ofstream out(path, std::ios::binary);
   if (!out) return absl::NotFoundError(absl::StrCat("cannot open '", path, "' for writing"));
-  const std::string bytes = glb.str();
   if (!out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())).flush()) {
     return absl::DataLossError(absl::StrCat("short write to '", path, "'"));
   }

@@ -44,6 +44,9 @@ inline constexpr std::array<double, 4> kZUpToYUp = {-0.70710678118654752, 0.0, 0
 // INVALID_ARGUMENT for an empty scene, a mesh with no triangles, an index out of range or a
 // non-finite vertex (naming the mesh); NOT_FOUND when the file cannot be written.
 absl::Status WriteGlb(const Scene& scene, const std::string& path);
+// The bytes WriteGlb writes, for a server that sends the scene (the gateway's POST /v1/scene).
+// INVALID_ARGUMENT as WriteGlb.
+absl::StatusOr<std::string> EncodeGlb(const Scene& scene);
 // One coloured PLY (alpha dropped), same checks.
 absl::Status WritePly(const Scene& scene, const std::string& path);
 // By extension: ".glb" or ".ply" (case-insensitive); anything else is INVALID_ARGUMENT.

@@ -55,6 +55,17 @@ TEST_F(SceneTest, GlbHasTheBinaryLayoutOfTheSpec) {
   EXPECT_EQ(bin + 8 + U32At(bytes, bin), bytes.size());
 }
 
+TEST_F(SceneTest, EncodeGlbGivesTheBytesWriteGlbWrites) {
+  const std::string path = Path("encoded.glb");
+  ASSERT_TRUE(WriteGlb(scene_, path).ok());
+  std::ifstream in(path, std::ios::binary);
+  const std::string written((std::istreambuf_iterator<char>(in)), {});
+  absl::StatusOr<std::string> encoded = EncodeGlb(scene_);
+  ASSERT_TRUE(encoded.ok()) << encoded.status();
+  EXPECT_EQ(*encoded, written);
+  EXPECT_EQ(EncodeGlb(Scene{}).status().message(), "scene: no meshes");
+}
+
 TEST_F(SceneTest, GlbReadsBackWithCountsBoundsAndColours) {
   const std::string path = Path("round_trip.glb");
   ASSERT_TRUE(WriteGlb(scene_, path).ok());
