@@ -6,7 +6,10 @@ negrasp_library(NAME negrasp_gateway_lib
 # POST /v1/grasp (proto3 JSON) on the HTTP port, through the gateway's own gRPC port.
 negrasp_library(NAME negrasp_gateway_json SOURCES grasp_json.cc
   DEPS negrasp_rpc negrasp_proto nlohmann_json::nlohmann_json absl::strings)
+# The browser viewer at /viewer and POST /v1/scene (viewer/viewer_http.h).
+add_subdirectory(viewer)
 negrasp_executable(NAME negrasp-gateway SOURCES main.cc
-  DEPS negrasp_gateway_lib negrasp_gateway_json absl::flags absl::flags_parse absl::flags_usage)
+  DEPS negrasp_gateway_lib negrasp_gateway_json negrasp_gateway_viewer absl::flags
+       absl::flags_parse absl::flags_usage)
 negrasp_test(NAME request_validation_test SOURCES request_validation_test.cc
   DEPS negrasp_gateway_lib)

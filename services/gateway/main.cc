@@ -10,6 +10,7 @@
 #include "common/rpc/server.h"
 #include "services/gateway/gateway_service.h"
 #include "services/gateway/grasp_json.h"
+#include "services/gateway/viewer/viewer_http.h"
 
 ABSL_FLAG(std::string, parser, "127.0.0.1:7101",
           "Parser replicas: host:port[,host:port...] or a dns: target");
@@ -63,6 +64,7 @@ int main(int argc, char** argv) {
   host.AddHttpHandler("POST", "/v1/grasp",
                       gateway::MakeGraspJsonHandler(gateway::SelfChannel(server_options, &host),
                                                     absl::GetFlag(FLAGS_http_timeout_s)));
+  gateway::AddViewerRoutes(&host);  // GET /viewer, POST /v1/scene
   gateway::GatewayService service(
       options, &host,
       v1::InstructionParser::NewStub(rpc::MakeChannel(options.parser_target, channel_options)),
