@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The whole synthetic NegGrasp test split end to end, with physics: generates data/small when it
-# is missing, starts the services (shipped model), runs the paper's rows through the gateway and
+# The whole synthetic NegGrasp test split end to end, with physics: rebuilds data/small from its
+# committed grasp records when it is missing, starts the services (shipped model), runs the paper's rows through the gateway and
 # writes out/eval/report.md, results.json, predictions/ and the plots.
 #
 #   scripts/run-eval.sh [--limit N] [--methods single,bon,cfg,smc,full] [--sweeps] [extra negrasp-eval flags]
@@ -9,7 +9,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
 [ -x build/bin/negrasp-eval ] || bash scripts/build.sh
 if [ ! -f data/small/manifest.json ]; then
-  build/bin/negrasp-gen-dataset --size small --out data/small --seed 0
+  build/bin/negrasp-gen-dataset --from-records data/records/small --threads 2 --out data/small
 fi
 trap 'bash scripts/negrasp-local.sh down >/dev/null 2>&1 || true' EXIT
 # Two physics replicas: Debian's ODE keeps global state, so one process validates one grasp at a

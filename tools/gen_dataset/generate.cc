@@ -282,7 +282,7 @@ absl::StatusOr<dataset::Dataset> GenerateDataset(const GenerateConfig& config,
                               {"penetration_max_mm", c.penetration_max_mm},
                               {"mean_contact_links", c.mean_contact_links}});
     }
-    gen["categories"] = per_category;
+    gen["per_category"] = per_category;
   }
   ds.manifest.generator_json = gen.dump();
   ds.manifest.seed = config.seed;

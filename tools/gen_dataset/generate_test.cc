@@ -179,6 +179,7 @@ std::string ReadBytes(const std::filesystem::path& path) {
 TEST(GenerateDataset, RebuildsFromGraspRecordsByteForByte) {
   GenerateConfig config = Micro(3);
   config.size = "micro";
+  config.synth.anneal_steps = 20;  // the manifest then carries the per-category reports too
   absl::StatusOr<dataset::Dataset> ds = GenerateDataset(config);
   ASSERT_TRUE(ds.ok()) << ds.status();
   const std::filesystem::path root = std::filesystem::temp_directory_path() /
