@@ -1,8 +1,11 @@
 // The browser viewer (/viewer on the gateway's HTTP port) in a real headless Chromium against the
 // real services: the page runs a grasp through POST /v1/grasp and POST /v1/scene, and its
 // three.js scene then holds the object, the forbidden part F in red, the chosen hand and every
-// particle. The page reports what its scene holds in <pre id="scene-state">; Chromium's
-// --dump-dom returns it. A second run saves a screenshot, which must show F's red.
+// particle. The page reports what its scene holds in <pre id="scene-state"> and sets
+// document.title when the grasp is shown; the test drives Chromium through its DevTools protocol
+// (--remote-debugging-pipe), waits for the title, reads the state and takes a screenshot, which
+// must show F's red. (--dump-dom with --virtual-time-budget does not wait for the page's fetches
+// reliably: it sometimes dumps the page mid-grasp.)
 //
 // Chromium is Debian's `chromium` (scripts/install-deps.sh), or $NEGRASP_CHROMIUM. The
 // screenshot goes to $NEGRASP_VIEWER_SCREENSHOT (the docs/images picture was taken so), else to
@@ -10,18 +13,27 @@
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_ONLY_PNG
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <stb/stb_image.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
+#include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "absl/status/statusor.h"
+#include "absl/strings/escaping.h"
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
-#include "absl/strings/str_replace.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
@@ -32,42 +44,171 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string Chromium() {
+std::string ChromiumPath() {
   if (const char* env = std::getenv("NEGRASP_CHROMIUM"); env != nullptr && *env) return env;
   return "/usr/bin/chromium";
 }
 
-// Runs headless Chromium on `url` with `mode` ("--dump-dom" or "--screenshot=FILE"); stdout.
-std::string RunChromium(const std::string& url, const std::string& mode) {
-  const std::string profile = absl::StrCat(::testing::TempDir(), "/chromium-profile-", getpid());
-  // Software WebGL (SwiftShader): the test machines have no GPU. The virtual time budget stops
-  // while the page's requests are in flight, so it only bounds the page's own work.
-  const std::string command = absl::StrCat(
-      "timeout 60 ", Chromium(),
-      " --headless --no-sandbox --disable-dev-shm-usage --no-first-run --user-data-dir=", profile,
-      " --use-angle=swiftshader --enable-unsafe-swiftshader --hide-scrollbars",
-      " --window-size=1280,800 --virtual-time-budget=10000 ", mode, " '", url, "' 2>/dev/null");
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return out;
-  std::array<char, 65536> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.append(buffer.data(), n);
-  pclose(pipe);
-  return out;
+// Headless Chromium driven over --remote-debugging-pipe: commands are NUL-terminated JSON
+// written to the browser's fd 3, replies and events NUL-terminated JSON read from its fd 4.
+// Not thread-safe.
+class Chromium {
+ public:
+  Chromium() = default;
+  Chromium(const Chromium&) = delete;
+  Chromium& operator=(const Chromium&) = delete;
+  ~Chromium() {
+    if (pid_ <= 0) return;
+    (void)Call("Browser.close", nlohmann::json::object(), "", std::chrono::seconds(5));
+    for (int i = 0; i < 50 && waitpid(pid_, nullptr, WNOHANG) == 0; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    close(to_browser_);
+    close(from_browser_);
+  }
+
+  absl::Status Start() {
+    int in[2], out[2];  // in: we write, the browser reads (its fd 3); out: the reverse (fd 4)
+    if (pipe(in) != 0 || pipe(out) != 0) return absl::InternalError("pipe failed");
+    const std::string profile = absl::StrCat(::testing::TempDir(), "/chromium-profile-", getpid());
+    // Software WebGL (SwiftShader): the test machines have no GPU.
+    std::vector<std::string> args = {ChromiumPath(),
+                                     "--headless",
+                                     "--no-sandbox",
+                                     "--disable-dev-shm-usage",
+                                     "--no-first-run",
+                                     "--user-data-dir=" + profile,
+                                     "--use-angle=swiftshader",
+                                     "--enable-unsafe-swiftshader",
+                                     "--hide-scrollbars",
+                                     "--remote-debugging-pipe",
+                                     "about:blank"};
+    pid_ = fork();
+    if (pid_ < 0) return absl::InternalError("fork failed");
+    if (pid_ == 0) {
+      const int r = fcntl(in[0], F_DUPFD, 10), w = fcntl(out[1], F_DUPFD, 10);
+      dup2(r, 3);
+      dup2(w, 4);
+      const int null = open("/dev/null", O_WRONLY);
+      dup2(null, 1);
+      dup2(null, 2);
+      for (int fd = 5; fd < 256; ++fd) close(fd);
+      std::vector<char*> argv;
+      for (std::string& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(argv[0], argv.data());
+      _exit(127);
+    }
+    close(in[0]);
+    close(out[1]);
+    to_browser_ = in[1];
+    from_browser_ = out[0];
+    return Call("Browser.getVersion", nlohmann::json::object()).status();
+  }
+
+  // Sends one command and returns its result; events in between are dropped.
+  absl::StatusOr<nlohmann::json> Call(
+      const std::string& method, const nlohmann::json& params, const std::string& session = "",
+      std::chrono::milliseconds timeout = std::chrono::seconds(30)) {
+    const int id = ++last_id_;
+    nlohmann::json command = {{"id", id}, {"method", method}, {"params", params}};
+    if (!session.empty()) command["sessionId"] = session;
+    const std::string bytes = command.dump() + std::string(1, '\0');
+    if (write(to_browser_, bytes.data(), bytes.size()) != static_cast<ssize_t>(bytes.size())) {
+      return absl::UnavailableError(absl::StrCat(method, ": the browser's pipe is closed"));
+    }
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    for (;;) {
+      for (size_t end; (end = buffer_.find('\0')) != std::string::npos;) {
+        const nlohmann::json message =
+            nlohmann::json::parse(buffer_.substr(0, end), nullptr, false);
+        buffer_.erase(0, end + 1);
+        if (!message.is_object() || message.value("id", -1) != id) continue;
+        if (message.contains("error")) {
+          return absl::InternalError(absl::StrCat(method, ": ", message["error"].dump()));
+        }
+        return message.value("result", nlohmann::json::object());
+      }
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+          deadline - std::chrono::steady_clock::now());
+      if (left.count() <= 0) return absl::DeadlineExceededError(absl::StrCat(method, ": no reply"));
+      pollfd p = {from_browser_, POLLIN, 0};
+      if (poll(&p, 1, static_cast<int>(left.count())) <= 0) continue;
+      char chunk[65536];
+      const ssize_t n = read(from_browser_, chunk, sizeof(chunk));
+      if (n <= 0) return absl::UnavailableError(absl::StrCat(method, ": the browser exited"));
+      buffer_.append(chunk, n);
+    }
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int to_browser_ = -1, from_browser_ = -1;
+  int last_id_ = 0;
+  std::string buffer_;
+};
+
+// One page of the viewer in its own tab, 1280 x 800.
+struct PageRun {
+  std::string title;     // "negrasp viewer: ok" or "negrasp viewer: error" when finished
+  nlohmann::json state;  // the page's scene-state
+  std::string png;       // a screenshot, when asked for
+};
+
+absl::StatusOr<std::string> Evaluate(Chromium& browser, const std::string& session,
+                                     const std::string& expression) {
+  absl::StatusOr<nlohmann::json> r = browser.Call(
+      "Runtime.evaluate", {{"expression", expression}, {"returnByValue", true}}, session);
+  if (!r.ok()) return r.status();
+  const nlohmann::json& value = (*r)["result"]["value"];
+  return value.is_string() ? value.get<std::string>() : std::string();
 }
 
-// The page's <pre id="scene-state"> as JSON (text in the dumped DOM is HTML-escaped).
-nlohmann::json SceneState(const std::string& dom) {
-  const std::string open = "<pre id=\"scene-state\">";
-  const size_t begin = dom.find(open);
-  if (begin == std::string::npos) return nullptr;
-  const size_t end = dom.find("</pre>", begin);
-  if (end == std::string::npos) return nullptr;
-  const std::string text = absl::StrReplaceAll(
-      dom.substr(begin + open.size(), end - begin - open.size()),
-      {{"&quot;", "\""}, {"&lt;", "<"}, {"&gt;", ">"}, {"&nbsp;", " "}, {"&amp;", "&"}});
-  return nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+// Opens `url`, waits (at most 45 s) for the page to say it finished, reads its state.
+absl::StatusOr<PageRun> OpenViewer(Chromium& browser, const std::string& url, bool screenshot) {
+  absl::StatusOr<nlohmann::json> target =
+      browser.Call("Target.createTarget", {{"url", "about:blank"}});
+  if (!target.ok()) return target.status();
+  const std::string target_id = (*target)["targetId"];
+  absl::StatusOr<nlohmann::json> attached =
+      browser.Call("Target.attachToTarget", {{"targetId", target_id}, {"flatten", true}});
+  if (!attached.ok()) return attached.status();
+  const std::string session = (*attached)["sessionId"];
+  for (const auto& [method, params] : std::vector<std::pair<std::string, nlohmann::json>>{
+           {"Emulation.setDeviceMetricsOverride",
+            {{"width", 1280}, {"height", 800}, {"deviceScaleFactor", 1}, {"mobile", false}}},
+           {"Page.navigate", {{"url", url}}}}) {
+    if (auto r = browser.Call(method, params, session); !r.ok()) return r.status();
+  }
+  PageRun run;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(45);
+  while (!absl::StartsWith(run.title, "negrasp viewer: ok") &&
+         !absl::StartsWith(run.title, "negrasp viewer: error")) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      return absl::DeadlineExceededError(
+          absl::StrCat("the page did not finish: title '", run.title, "'"));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    absl::StatusOr<std::string> title = Evaluate(browser, session, "document.title");
+    if (!title.ok()) return title.status();
+    run.title = *title;
+  }
+  absl::StatusOr<std::string> text =
+      Evaluate(browser, session, "document.getElementById('scene-state').textContent");
+  if (!text.ok()) return text.status();
+  run.state = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
+  if (screenshot) {
+    absl::StatusOr<nlohmann::json> shot =
+        browser.Call("Page.captureScreenshot", {{"format", "png"}}, session);
+    if (!shot.ok()) return shot.status();
+    if (!absl::Base64Unescape(shot->value("data", ""), &run.png)) {
+      return absl::InternalError("the screenshot is not base64");
+    }
+  }
+  (void)browser.Call("Target.closeTarget", {{"targetId", target_id}});
+  return run;
 }
 
 const nlohmann::json* Mesh(const nlohmann::json& state, const std::string& name) {
@@ -81,19 +222,30 @@ class ViewerTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     struct stat info;
-    chromium_found_ = stat(Chromium().c_str(), &info) == 0;
+    chromium_found_ = stat(ChromiumPath().c_str(), &info) == 0;
     if (!chromium_found_) return;
     cluster_ = new testing::LocalCluster;
     start_ = cluster_->Start();
+    browser_ = new Chromium;
+    browser_start_ = browser_->Start();
   }
   static void TearDownTestSuite() {
+    delete browser_;
+    browser_ = nullptr;
     delete cluster_;
     cluster_ = nullptr;
   }
   void SetUp() override {
-    ASSERT_TRUE(chromium_found_) << Chromium() << " not found: install Debian's chromium "
+    ASSERT_TRUE(chromium_found_) << ChromiumPath() << " not found: install Debian's chromium "
                                  << "(scripts/install-deps.sh) or set NEGRASP_CHROMIUM";
     ASSERT_TRUE(start_.ok()) << start_;
+    ASSERT_TRUE(browser_start_.ok()) << browser_start_;
+  }
+  // The finished page, or a failure naming why it did not finish.
+  static PageRun Open(const std::string& url, bool screenshot = false) {
+    absl::StatusOr<PageRun> run = OpenViewer(*browser_, url, screenshot);
+    EXPECT_TRUE(run.ok()) << run.status();
+    return run.ok() ? *std::move(run) : PageRun{};
   }
 
   static std::string Url(const std::string& query) {
@@ -109,13 +261,34 @@ class ViewerTest : public ::testing::Test {
   static inline bool chromium_found_ = false;
   static inline testing::LocalCluster* cluster_ = nullptr;
   static inline absl::Status start_;
+  static inline Chromium* browser_ = nullptr;
+  static inline absl::Status browser_start_;
 };
 
+// Counts the pixels of F's red (lit, so a range) and of the chosen hand's tan in the 3-D view
+// (right of the panel) of a PNG.
+void CountColours(const std::string& png, int* width, int* height, int* red, int* tan) {
+  int channels = 0;
+  unsigned char* rgb =
+      stbi_load_from_memory(reinterpret_cast<const unsigned char*>(png.data()),
+                            static_cast<int>(png.size()), width, height, &channels, 3);
+  *red = *tan = 0;
+  if (rgb == nullptr) return;
+  for (int y = 0; y < *height; ++y) {
+    for (int x = 340; x < *width; ++x) {
+      const unsigned char* p = rgb + 3 * (y * *width + x);
+      if (p[0] > 150 && p[1] < 110 && p[2] < 110) ++*red;
+      if (p[0] > 150 && p[1] > 100 && p[1] < p[0] - 25 && p[2] < p[1] - 15) ++*tan;
+    }
+  }
+  stbi_image_free(rgb);
+}
+
 TEST_F(ViewerTest, SceneHoldsObjectForbiddenPartHandAndParticles) {
-  const std::string dom = RunChromium(MugUrl(), "--dump-dom");
-  EXPECT_THAT(dom, HasSubstr("<title>negrasp viewer: ok</title>"));
-  const nlohmann::json state = SceneState(dom);
-  ASSERT_TRUE(state.is_object()) << dom.substr(0, 2000);
+  const PageRun run = Open(MugUrl(), /*screenshot=*/true);
+  EXPECT_EQ(run.title, "negrasp viewer: ok");
+  const nlohmann::json& state = run.state;
+  ASSERT_TRUE(state.is_object()) << run.title;
   ASSERT_EQ(state.value("status", ""), "ok") << state.dump();
   EXPECT_TRUE(state.value("webgl", false));
   EXPECT_GE(state.value("frames", 0), 1) << "nothing was drawn";
@@ -140,16 +313,30 @@ TEST_F(ViewerTest, SceneHoldsObjectForbiddenPartHandAndParticles) {
   EXPECT_EQ(state.value("particles", 0), 8);  // N = 8, return_all_particles
   EXPECT_GT(state.value("forbiddenPoints", 0), 0);
   EXPECT_THAT(state.value("physics", ""), ::testing::AnyOf(HasSubstr("STABLE"), "unavailable"));
+
+  // What the screen shows: F's red and the hand.
+  const char* env = std::getenv("NEGRASP_VIEWER_SCREENSHOT");
+  const std::string path = env != nullptr && *env
+                               ? std::string(env)
+                               : absl::StrCat(::testing::TempDir(), "/negrasp-viewer.png");
+  std::ofstream(path, std::ios::binary) << run.png;
+  int width = 0, height = 0, red = 0, tan = 0;
+  CountColours(run.png, &width, &height, &red, &tan);
+  EXPECT_EQ(width, 1280);
+  EXPECT_EQ(height, 800);
+  EXPECT_GT(red, 2000) << "F is not drawn red in " << path;
+  EXPECT_GT(tan, 2000) << "the chosen hand is not drawn in " << path;
+  std::printf("screenshot: %s (%d red and %d hand pixels)\n", path.c_str(), red, tan);
 }
 
 // The check above can fail: a grasp the gateway refuses leaves no object and no hand, and the
 // page says why.
 TEST_F(ViewerTest, RefusedGraspShowsTheErrorAndNoHand) {
-  const std::string dom = RunChromium(
-      Url("object=spaceship&instruction=Grasp%20the%20spaceship&n=4&s=4&run=1"), "--dump-dom");
-  EXPECT_THAT(dom, HasSubstr("<title>negrasp viewer: error</title>"));
-  const nlohmann::json state = SceneState(dom);
-  ASSERT_TRUE(state.is_object()) << dom.substr(0, 2000);
+  const PageRun run =
+      Open(Url("object=spaceship&instruction=Grasp%20the%20spaceship&n=4&s=4&run=1"));
+  EXPECT_EQ(run.title, "negrasp viewer: error");
+  const nlohmann::json& state = run.state;
+  ASSERT_TRUE(state.is_object()) << run.title;
   EXPECT_EQ(state.value("status", ""), "error");
   EXPECT_THAT(state.value("error", ""), HasSubstr("INVALID_ARGUMENT"));
   EXPECT_THAT(state.value("error", ""), HasSubstr("'spaceship' is not a built-in"));
@@ -157,31 +344,41 @@ TEST_F(ViewerTest, RefusedGraspShowsTheErrorAndNoHand) {
   EXPECT_EQ(state.value("object", -1), 0);
 }
 
-TEST_F(ViewerTest, ScreenshotShowsTheForbiddenPartInRed) {
-  const char* env = std::getenv("NEGRASP_VIEWER_SCREENSHOT");
-  const std::string path = env != nullptr && *env
-                               ? std::string(env)
-                               : absl::StrCat(::testing::TempDir(), "/negrasp-viewer.png");
-  std::remove(path.c_str());
-  RunChromium(MugUrl(), absl::StrCat("--screenshot=", path));
-  int width = 0, height = 0, channels = 0;
-  unsigned char* rgb = stbi_load(path.c_str(), &width, &height, &channels, 3);
-  ASSERT_NE(rgb, nullptr) << "no screenshot at " << path;
-  EXPECT_EQ(width, 1280);
-  EXPECT_EQ(height, 800);
-  // Pixels of F's red (lit, so a range) and of the hand's tan in the 3-D view (right of the panel).
-  int red = 0, tan = 0;
-  for (int y = 0; y < height; ++y) {
-    for (int x = 340; x < width; ++x) {
-      const unsigned char* p = rgb + 3 * (y * width + x);
-      if (p[0] > 150 && p[1] < 110 && p[2] < 110) ++red;
-      if (p[0] > 150 && p[1] > 100 && p[1] < p[0] - 25 && p[2] < p[1] - 15) ++tan;
+// RFC 3986 percent-encoding of everything but unreserved characters.
+std::string PercentEncode(const std::string& text) {
+  std::string out;
+  for (unsigned char c : text) {
+    if (std::isalnum(c) || c == '-' || c == '_' || c == '.' || c == '~') {
+      out += static_cast<char>(c);
+    } else {
+      absl::StrAppend(&out, "%", absl::Hex(c, absl::kZeroPad2));
     }
   }
-  stbi_image_free(rgb);
-  EXPECT_GT(red, 2000) << "F is not drawn red in " << path;
-  EXPECT_GT(tan, 2000) << "the chosen hand is not drawn in " << path;
-  std::printf("screenshot: %s (%d red and %d hand pixels)\n", path.c_str(), red, tan);
+  return out;
+}
+
+// The upload path: an OBJ file (here a data: URL through ?mesh_url, as the file input reads a
+// file) parsed by three.js in the page, sent as the request's mesh and drawn in one colour.
+TEST_F(ViewerTest, UploadedObjIsGraspedAndDrawn) {
+  const std::string obj =
+      "# a 6 cm box, quads\n"
+      "v -0.03 -0.03 0\nv 0.03 -0.03 0\nv 0.03 0.03 0\nv -0.03 0.03 0\n"
+      "v -0.03 -0.03 0.06\nv 0.03 -0.03 0.06\nv 0.03 0.03 0.06\nv -0.03 0.03 0.06\n"
+      "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  const PageRun run =
+      Open(Url(absl::StrCat("mesh_url=", PercentEncode("data:text/plain," + PercentEncode(obj)),
+                            "&mesh_name=box.obj&category=mug&instruction=Grasp%20the%20mug",
+                            "&n=4&s=4&validate=0&run=1")));
+  const nlohmann::json& state = run.state;
+  ASSERT_TRUE(state.is_object()) << run.title;
+  ASSERT_EQ(state.value("status", ""), "ok") << state.dump();
+  const nlohmann::json* object = Mesh(state, "object");
+  ASSERT_NE(object, nullptr) << state.dump();
+  EXPECT_EQ(object->value("triangles", 0), 12) << "6 quads";
+  EXPECT_TRUE(object->value("inScene", false));
+  EXPECT_EQ(state.value("forbidden", -1), 0);
+  EXPECT_EQ(state.value("hand", 0), 1);
+  EXPECT_EQ(state.value("particles", 0), 4);
 }
 
 }  // namespace

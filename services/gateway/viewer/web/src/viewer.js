@@ -10,6 +10,7 @@
 //
 // URL parameters fill the form and ?run=1 grasps on load, e.g.
 //   /viewer?object=mug&instruction=...&mode=smc&n=8&s=10&seed=1&validate=1&run=1
+// and mesh_url (with mesh_name and category) loads a mesh file as the upload does.
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
@@ -300,6 +301,37 @@ function meshFromFile(name, buffer) {
   return { vertices, triangles };
 }
 
+// Makes a mesh file the object to grasp; false (and the reason shown) when it cannot be read.
+function useMeshFile(name, buffer) {
+  try {
+    state.uploadedMesh = meshFromFile(name, buffer);
+    $('object').value = kUploaded;
+    setStatus(`${name}: ${state.uploadedMesh.vertices.length / 3} vertices, ` +
+              `${state.uploadedMesh.triangles.length / 3} triangles`);
+    return true;
+  } catch (e) {
+    state.uploadedMesh = null;
+    fail(e.message);
+    return false;
+  }
+}
+
+// ?mesh_url=URL&mesh_name=cup.obj&category=cup: the file input's path for links and tests (the
+// URL must be same-origin or a data: URL).
+async function loadMeshUrl(p) {
+  const url = p.get('mesh_url');
+  const name = p.get('mesh_name') || new URL(url, window.location.href).pathname;
+  try {
+    const r = await fetch(url);
+    if (!r.ok) throw new Error(`HTTP ${r.status}`);
+    if (p.has('category')) $('upload-category').value = p.get('category');
+    return useMeshFile(name, await r.arrayBuffer());
+  } catch (e) {
+    fail(`mesh_url: ${e.message}`);
+    return false;
+  }
+}
+
 function buildRequest() {
   const request = {
     instruction: $('instruction').value,
@@ -457,7 +489,7 @@ function applyUrlParameters() {
   if (p.has('s')) $('steps').value = p.get('s');
   if (p.has('seed')) $('seed').value = p.get('seed');
   if (p.has('validate')) $('validate').checked = p.get('validate') !== '0';
-  return p.get('run') === '1';
+  return p;
 }
 
 async function main() {
@@ -469,16 +501,7 @@ async function main() {
   });
   $('upload').addEventListener('change', async () => {
     const file = $('upload').files[0];
-    if (!file) return;
-    try {
-      state.uploadedMesh = meshFromFile(file.name, await file.arrayBuffer());
-      $('object').value = kUploaded;
-      setStatus(`${file.name}: ${state.uploadedMesh.vertices.length / 3} vertices, ` +
-                `${state.uploadedMesh.triangles.length / 3} triangles`);
-    } catch (e) {
-      state.uploadedMesh = null;
-      setStatus(e.message, true);
-    }
+    if (file) useMeshFile(file.name, await file.arrayBuffer());
   });
   $('download-glb').addEventListener('click', () => {
     download('negrasp-scene.glb', new Blob([state.glb], { type: 'model/gltf-binary' }));
@@ -489,7 +512,9 @@ async function main() {
   });
   state.status = 'idle';
   publishState();
-  if (applyUrlParameters()) await runGrasp();
+  const p = applyUrlParameters();
+  if (p.has('mesh_url') && !(await loadMeshUrl(p))) return;
+  if (p.get('run') === '1') await runGrasp();
 }
 
 main();
