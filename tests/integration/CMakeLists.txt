@@ -13,7 +13,7 @@ negrasp_test(NAME grasp_json_integration_test SOURCES grasp_json_test.cc TIMEOUT
   nlohmann_json::nlohmann_json absl::strings)
 negrasp_test(NAME object_checks_integration_test SOURCES object_checks_test.cc TIMEOUT 300
   LABELS integration DEPS negrasp_test_cluster negrasp_proto absl::strings)
-# The browser viewer in headless Chromium (ctest -L viewer); about 11 s.
+# The browser viewer in headless Chromium (ctest -L viewer); 11-18 s.
 negrasp_test(NAME viewer_integration_test SOURCES viewer_test.cc TIMEOUT 120 LABELS integration
   DEPS negrasp_test_cluster negrasp_proto nlohmann_json::nlohmann_json absl::strings)
 if(TARGET viewer_integration_test)

@@ -34,6 +34,7 @@
 #include "absl/strings/escaping.h"
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_split.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
@@ -357,28 +358,42 @@ std::string PercentEncode(const std::string& text) {
   return out;
 }
 
-// The upload path: an OBJ file (here a data: URL through ?mesh_url, as the file input reads a
-// file) parsed by three.js in the page, sent as the request's mesh and drawn in one colour.
-TEST_F(ViewerTest, UploadedObjIsGraspedAndDrawn) {
-  const std::string obj =
-      "# a 6 cm box, quads\n"
-      "v -0.03 -0.03 0\nv 0.03 -0.03 0\nv 0.03 0.03 0\nv -0.03 0.03 0\n"
-      "v -0.03 -0.03 0.06\nv 0.03 -0.03 0.06\nv 0.03 0.03 0.06\nv -0.03 0.03 0.06\n"
-      "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
-  const PageRun run =
-      Open(Url(absl::StrCat("mesh_url=", PercentEncode("data:text/plain," + PercentEncode(obj)),
-                            "&mesh_name=box.obj&category=mug&instruction=Grasp%20the%20mug",
-                            "&n=4&s=4&validate=0&run=1")));
+// An uploaded mesh file (a data: URL through ?mesh_url, as the file input reads a file): parsed
+// by three.js in the page, sent as the request's mesh, grasped and drawn in one colour.
+void ExpectUploadGrasped(const PageRun& run, const std::string& file) {
   const nlohmann::json& state = run.state;
-  ASSERT_TRUE(state.is_object()) << run.title;
-  ASSERT_EQ(state.value("status", ""), "ok") << state.dump();
+  ASSERT_TRUE(state.is_object()) << file << ": " << run.title;
+  ASSERT_EQ(state.value("status", ""), "ok") << file << ": " << state.dump();
   const nlohmann::json* object = Mesh(state, "object");
-  ASSERT_NE(object, nullptr) << state.dump();
-  EXPECT_EQ(object->value("triangles", 0), 12) << "6 quads";
-  EXPECT_TRUE(object->value("inScene", false));
-  EXPECT_EQ(state.value("forbidden", -1), 0);
-  EXPECT_EQ(state.value("hand", 0), 1);
-  EXPECT_EQ(state.value("particles", 0), 4);
+  ASSERT_NE(object, nullptr) << file << ": " << state.dump();
+  EXPECT_EQ(object->value("triangles", 0), 12) << file << ": a box";
+  EXPECT_TRUE(object->value("inScene", false)) << file;
+  EXPECT_EQ(state.value("forbidden", -1), 0) << file;
+  EXPECT_EQ(state.value("hand", 0), 1) << file;
+  EXPECT_EQ(state.value("particles", 0), 4) << file;
+}
+
+std::string UploadQuery(const std::string& file_name, const std::string& contents) {
+  return absl::StrCat("mesh_url=", PercentEncode("data:text/plain," + PercentEncode(contents)),
+                      "&mesh_name=", file_name,
+                      "&category=mug&instruction=Grasp%20the%20mug&n=4&s=4&validate=0&run=1");
+}
+
+TEST_F(ViewerTest, UploadedObjAndPlyAreGraspedAndDrawn) {
+  const std::string corners =
+      "-0.03 -0.03 0\n0.03 -0.03 0\n0.03 0.03 0\n-0.03 0.03 0\n"
+      "-0.03 -0.03 0.06\n0.03 -0.03 0.06\n0.03 0.03 0.06\n-0.03 0.03 0.06\n";
+  std::string obj = "# a 6 cm box, quads\n";
+  for (const absl::string_view line : absl::StrSplit(corners, '\n', absl::SkipEmpty())) {
+    absl::StrAppend(&obj, "v ", line, "\n");
+  }
+  absl::StrAppend(&obj, "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
+  ExpectUploadGrasped(Open(Url(UploadQuery("box.obj", obj))), "box.obj");
+  const std::string ply = absl::StrCat(
+      "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 6\nproperty list uchar int vertex_indices\nend_header\n",
+      corners, "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n");
+  ExpectUploadGrasped(Open(Url(UploadQuery("box.ply", ply))), "box.ply");
 }
 
 }  // namespace
