@@ -25,6 +25,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -68,19 +69,21 @@ class Chromium {
     waitpid(pid_, nullptr, 0);
     close(to_browser_);
     close(from_browser_);
+    std::error_code ignored;
+    std::filesystem::remove_all(profile_, ignored);
   }
 
   absl::Status Start() {
     int in[2], out[2];  // in: we write, the browser reads (its fd 3); out: the reverse (fd 4)
     if (pipe(in) != 0 || pipe(out) != 0) return absl::InternalError("pipe failed");
-    const std::string profile = absl::StrCat(::testing::TempDir(), "/chromium-profile-", getpid());
+    profile_ = absl::StrCat(::testing::TempDir(), "/negrasp-chromium-profile-", getpid());
     // Software WebGL (SwiftShader): the test machines have no GPU.
     std::vector<std::string> args = {ChromiumPath(),
                                      "--headless",
                                      "--no-sandbox",
                                      "--disable-dev-shm-usage",
                                      "--no-first-run",
-                                     "--user-data-dir=" + profile,
+                                     "--user-data-dir=" + profile_,
                                      "--use-angle=swiftshader",
                                      "--enable-unsafe-swiftshader",
                                      "--hide-scrollbars",
@@ -146,6 +149,7 @@ class Chromium {
 
  private:
   pid_t pid_ = -1;
+  std::string profile_;  // removed when the browser is gone
   int to_browser_ = -1, from_browser_ = -1;
   int last_id_ = 0;
   std::string buffer_;
