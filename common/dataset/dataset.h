@@ -40,14 +40,16 @@ inline constexpr uint32_t kFormatVersion = 1;
 
 // Default number of sampled surface points per object.
 inline constexpr int kDefaultPointsPerObject = 2048;
-// Grasp vector: translation (3, m) + axis-angle (3, rad) + 22 joints (rad), REFERENCE.md §1.
+// Grasp vector: translation (3, m) + axis-angle (3, rad) + 22 joints (rad),
+// docs/reference.md, ShadowHand.
 inline constexpr int kPoseDim = 28;
 inline constexpr int kNumJoints = 22;
-// Contact slots of the model state x_c (DESIGN.md §4: 8 × (xyz, occupancy)).
+// Contact slots of the model state x_c (docs/design.md, Model: 8 × (xyz, occupancy)).
 inline constexpr int kNumContactSlots = 8;
-// Hand links in REFERENCE.md §1 order (the same order as common/hand's link indices):
-// 0 palm; 1-3 ff proximal/middle/distal; 4-6 mf; 7-9 rf; 10 lfmetacarpal, 11-13 lf
-// proximal/middle/distal; 14-16 th proximal/middle/distal. kNoLink (17) marks an empty slot.
+// Hand links in the order of docs/reference.md, ShadowHand, "Links" (the same order as
+// common/hand's link indices): 0 palm; 1-3 ff proximal/middle/distal; 4-6 mf; 7-9 rf;
+// 10 lfmetacarpal, 11-13 lf proximal/middle/distal; 14-16 th proximal/middle/distal. kNoLink (17)
+// marks an empty slot.
 inline constexpr int kNumLinks = 17;
 inline constexpr int kNoLink = 17;
 // Contact threshold τ_v (paper Appendix "Metrics": 4 mm for every contact test).

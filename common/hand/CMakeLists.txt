@@ -1,4 +1,4 @@
-# ShadowHand model (REFERENCE.md section 1). The plain path needs no libtorch:
+# ShadowHand model (docs/reference.md, ShadowHand). The plain path needs no libtorch:
 # services like physics link negrasp_hand_kinematics (+ negrasp_hand_object) only.
 negrasp_library(NAME negrasp_hand_kinematics
   SOURCES shadow_hand.cc

@@ -1,5 +1,5 @@
-// Plain-path tests of the ShadowHand model (no libtorch): tables, FK against REFERENCE.md
-// section 1, collision shapes, surface points, posed meshes, normalisation.
+// Plain-path tests of the ShadowHand model (no libtorch): tables, FK against
+// docs/reference.md (ShadowHand), collision shapes, surface points, posed meshes, normalisation.
 
 #include <gtest/gtest.h>
 

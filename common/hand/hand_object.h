@@ -9,8 +9,8 @@
 //   geometry::PointKdTree tree(object_points);
 //   LinkContacts contacts = LinkContactsWithCloud(tree, pose28, /*threshold_m=*/0.004);
 //
-// Poses are 28 doubles (REFERENCE.md section 1). All functions use the plain Eigen path of
-// ShadowHandModel::Default() and are thread-safe.
+// Poses are 28 doubles (docs/reference.md, ShadowHand). All functions use the plain Eigen
+// path of ShadowHandModel::Default() and are thread-safe.
 
 #include <Eigen/Core>
 #include <array>
@@ -44,8 +44,8 @@ HandMeshPenetration HandPenetrationIntoMesh(const geometry::MeshCollider& object
                                             const double* pose28);
 
 // Exact depth (m) of the deepest object point inside any hand collision shape (0 if none is
-// inside): DexGYS's penetration metric (REFERENCE.md section 4) on object samples. Uses the tree
-// to visit only points near each shape.
+// inside): DexGYS's penetration metric (docs/reference.md, DexGYS metrics) on object samples.
+// Uses the tree to visit only points near each shape.
 double MaxObjectPointDepthInHand(const geometry::PointKdTree& object_points, const double* pose28,
                                  int* deepest_link = nullptr);
 

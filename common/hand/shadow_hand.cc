@@ -21,7 +21,7 @@ struct JointRow {
   double lower, upper;
 };
 
-// REFERENCE.md section 1, "Joint order of the 22 joints" (DexGraspNet / DexGYS).
+// docs/reference.md, ShadowHand, "Joint order and limits" (DexGraspNet / DexGYS).
 constexpr JointRow kJoints[kNumJoints] = {
     {"FFJ3", -0.349, 0.349}, {"FFJ2", 0.0, 1.571},    {"FFJ1", 0.0, 1.571}, {"FFJ0", 0.0, 1.571},
     {"MFJ3", -0.349, 0.349}, {"MFJ2", 0.0, 1.571},    {"MFJ1", 0.0, 1.571}, {"MFJ0", 0.0, 1.571},
@@ -119,7 +119,7 @@ int JointFromName(std::string_view name) {
 }
 
 const std::array<double, kNumJoints>& CanonicalJoints() {
-  // REFERENCE.md section 3: DexGraspNet's initial joint vector mu.
+  // docs/reference.md, DexGraspNet's grasp energy: the initial joint vector mu.
   static const std::array<double, kNumJoints> mu = {
       0.1, 0, 0.6, 0, 0, 0, 0.6, 0, -0.1, 0, 0.6, 0, 0, -0.2, 0, 0.6, 0, 0, 1.2, 0, -0.2, 0};
   return mu;
@@ -210,7 +210,7 @@ const std::array<int, kNumLinks>& LinkBodies() {
 }
 
 std::vector<CollisionShape> BuildCollisionShapes() {
-  // REFERENCE.md section 1, "Collision geometry".
+  // docs/reference.md, ShadowHand: the collision geometry table.
   auto capsule = [](int link, double r, double len) {
     CollisionShape s;
     s.type = CollisionShape::Type::kCapsule;

@@ -1,8 +1,8 @@
 #pragma once
 // ShadowHand: the kinematic and collision model of the wrist-free right ShadowHand used by
-// DexGraspNet / DexGYS (REFERENCE.md section 1), in one place: joint order, names and limits,
-// the body tree, the 17 link-classification links, per-link collision shapes (capsules, boxes),
-// a fixed set of hand surface points, and forward kinematics in two flavours:
+// DexGraspNet / DexGYS (docs/reference.md, ShadowHand), in one place: joint order, names and
+// limits, the body tree, the 17 link-classification links, per-link collision shapes (capsules,
+// boxes), a fixed set of hand surface points, and forward kinematics in two flavours:
 //   * a batched, differentiable libtorch path (sampler guidance, metrics, synthesis energies);
 //   * a plain double-precision Eigen path (physics worker, contact records), which agrees with
 //     the torch path to float precision (tested).
@@ -43,7 +43,7 @@ class Tensor;
 
 namespace negrasp::hand {
 
-// ---- Sizes (REFERENCE.md section 1) ----
+// ---- Sizes (docs/reference.md, ShadowHand) ----
 inline constexpr int kNumJoints = 22;
 inline constexpr int kPoseDim = 28;  // translation 3 + axis-angle 3 + joints 22
 inline constexpr int kTranslationOffset = 0;
@@ -74,7 +74,7 @@ enum LinkIndex : int {
   kThDistal = 16,
 };
 
-// DexGYS pose normalisation to [-1, 1] (REFERENCE.md section 1, "Grasp vector").
+// DexGYS pose normalisation to [-1, 1] (docs/reference.md, ShadowHand, "Pose normalisation").
 inline constexpr double kTranslationRange_m = 0.22;
 inline constexpr double kRotationRange_rad = 3.14159265358979323846;
 
@@ -94,7 +94,8 @@ int LinkFromName(std::string_view name);
 // Index of a joint name ("FFJ3"...), or -1.
 int JointFromName(std::string_view name);
 
-// DexGraspNet's canonical initial joint vector mu (REFERENCE.md section 3), radians.
+// DexGraspNet's canonical initial joint vector mu, radians (docs/reference.md, DexGraspNet's
+// grasp energy).
 const std::array<double, kNumJoints>& CanonicalJoints();
 
 // ---- Pose normalisation (DexGYS): translation / 0.22 m, axis-angle / pi, joints mapped
@@ -125,7 +126,8 @@ double SignedDistanceToShape(const CollisionShape& shape, const Eigen::Vector3d&
 
 class ShadowHandModel {
  public:
-  // The model of REFERENCE.md section 1 with its default surface point set. Built on first use.
+  // The model of docs/reference.md (ShadowHand) with its default surface point set. Built on
+  // first use.
   static const ShadowHandModel& Default();
 
   ~ShadowHandModel();
@@ -160,7 +162,7 @@ class ShadowHandModel {
   // Jacobian d point / d joints (3 x 22, metres per radian) of a point rigidly attached to
   // `link`, given in the object frame at this pose: column j is axis_j x (point - origin_j) for
   // the joints on the link's chain, zero otherwise. For squeezing fingers toward contacts
-  // (REFERENCE.md section 2) without libtorch.
+  // (docs/reference.md, Physics validation) without libtorch.
   Eigen::Matrix<double, 3, kNumJoints> PointJacobianEigen(const double* pose28, int link,
                                                           const Eigen::Vector3d& point) const;
   // Gradient of a scalar energy E with respect to the 28 pose values, from what E's gradient does

@@ -10,7 +10,7 @@
 
 namespace negrasp::hand::internal {
 
-// Bodies: 0 is the palm; body b >= 1 carries joint b - 1 (REFERENCE.md section 1 tables).
+// Bodies: 0 is the palm; body b >= 1 carries joint b - 1 (docs/reference.md, ShadowHand tables).
 inline constexpr int kNumBodies = kNumJoints + 1;
 
 struct Body {

@@ -258,7 +258,7 @@ torch::Tensor ShadowHandModel::JointLimitViolation(const torch::Tensor& pose) co
 
 namespace {
 
-// DexGYS normalisation constants (REFERENCE.md section 1): x_norm = (x - offset) / scale.
+// DexGYS normalisation constants (docs/reference.md, ShadowHand): x_norm = (x - offset) / scale.
 const std::pair<torch::Tensor, torch::Tensor>& NormScaleOffset() {
   static const std::pair<torch::Tensor, torch::Tensor> so = [] {
     std::vector<double> scale(kPoseDim), offset(kPoseDim, 0.0);

@@ -30,7 +30,7 @@
 
 namespace negrasp::instructions {
 
-inline constexpr int kNumLinks = 17;  // REFERENCE.md §1 link order (common/hand LinkIndex).
+inline constexpr int kNumLinks = 17;  // docs/reference.md link order (common/hand LinkIndex).
 
 // ---- Public tables ----
 // The five tones: "plain", "polite", "casual", "firm", "technical".
@@ -64,7 +64,7 @@ const std::vector<std::string>& Intents();
 struct GraspFacts {
   std::string category;                 // ontology category name, e.g. "mug".
   std::vector<std::string> part_names;  // the object's part names (ontology names).
-  // Per link (REFERENCE.md order): index into part_names of the part it touches, -1 for none.
+  // Per link (docs/reference.md order): index into part_names of the part it touches, -1 for none.
   std::array<int, kNumLinks> link_contact_part{};
   std::vector<int> touched_parts;  // parts within 4 mm, indices into part_names.
 };

@@ -148,7 +148,8 @@ absl::StatusOr<ObjectInstance> MakeObject(std::string_view category, uint64_t se
     }
   }
   mesh.part_names = out.part_names;
-  // DexGYSNet convention: the bounding-box centre is the origin (REFERENCE.md §5).
+  // DexGYSNet convention: the bounding-box centre is the origin (docs/reference.md, Real data
+  // formats).
   geometry::Translate(&mesh, -geometry::BoundingBox(mesh).center());
   return out;
 }

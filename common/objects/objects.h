@@ -1,13 +1,14 @@
 #pragma once
 // Procedural, part-labelled, watertight objects for every category of common/ontology: the
 // project's stand-in for the OakInk meshes behind DexGYSNet and NegGrasp (paper Appendix
-// "Datasets"; DESIGN.md section 6).
+// "Datasets"; docs/design.md, Data protocol).
 //
 // Each category has a builder that assembles the object from closed primitives (solids of
 // revolution, swept handles, extruded blades, boxes) with real-world sizes in metres and
 // proportions drawn from a seed. Every face carries its part label, the index of the part in
 // ontology::CategorySpec::parts, so sampled points carry per-point labels. The object is shifted
-// so that its bounding-box centre is the origin (the DexGYSNet convention, REFERENCE.md §5).
+// so that its bounding-box centre is the origin (the DexGYSNet convention,
+// docs/reference.md, Real data formats).
 //
 //   ASSIGN_OR_RETURN(ObjectInstance mug, MakeObject("mug", /*seed=*/7));
 //   geometry::PointCloud cloud = SampleObjectPoints(mug, 2048, /*seed=*/1);
