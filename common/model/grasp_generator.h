@@ -10,10 +10,10 @@
 //                                            prompt_of_row /*0 = A, 1 = B*/));
 //
 // PrepareMemory encodes the geometry once, encodes each prompt, and computes every block's
-// cross-attention keys/values once, contiguous (DESIGN.md section 5); Velocity then runs all rows
-// (particles under A and under B) in one batched forward with the particles of a prompt folded
-// into the query axis, and one adaLN modulation per call (it depends only on t). An empty prompt
-// string selects the learned null-text token (unconditional, CFG).
+// cross-attention keys/values once, contiguous (docs/design.md, Sampler speed); Velocity then
+// runs all rows (particles under A and under B) in one batched forward with the particles of a
+// prompt folded into the query axis, and one adaLN modulation per call (it depends only on t). An
+// empty prompt string selects the learned null-text token (unconditional, CFG).
 //
 // The state is the model's normalised space (x − mean) / std; stats() gives the 60 pairs for the
 // steering's StateCodec. Checkpoint directory: config.json (model config, tokenizer vocabulary,

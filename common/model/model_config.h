@@ -9,7 +9,7 @@
 //   nlohmann::json j = config.ToJson();
 //
 // Also StateStats: the per-dimension mean and standard deviation of the 60-d state
-// (DESIGN.md section 4: "state normalisation statistics are stored with the checkpoint").
+// (docs/design.md, Model: the normalisation statistics are saved with the checkpoint).
 //
 // Not the network itself (dit.h, encoders.h) and free of torch, so cheap to include.
 

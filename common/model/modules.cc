@@ -234,7 +234,7 @@ torch::Tensor DiTBlockImpl::ForwardCached(
   const int64_t n = x.size(0), l = x.size(1), dh = width_ / heads_;
   auto h = x + m(2).unsqueeze(1) * SelfAttention(Modulate(ln1_(x), m(0), m(1)));
   // Queries pre-scaled; all particles of a prompt are folded into the query axis so they share
-  // the prompt's one contiguous K/V (DESIGN.md section 5).
+  // the prompt's one contiguous K/V (docs/design.md, Sampler speed).
   auto q = q_(Modulate(ln2_(h), m(3), m(4))) * (1.0 / std::sqrt(double(dh)));
   torch::Tensor o;
   for (const auto& [prompt, rows] : groups) {

@@ -93,7 +93,7 @@ class TextTransformerImpl : public torch::nn::Module {
 TORCH_MODULE(TextTransformer);
 
 // Cross-attention keys/values of one prompt's memory [text_p ; geometry] for every block, stored
-// contiguous in the layout the inference bmm reads directly (DESIGN.md section 5).
+// contiguous in the layout the inference bmm reads directly (docs/design.md, Sampler speed).
 struct PromptMemory {
   std::vector<torch::Tensor> keys_t;  // per block [H, dh, L] (already transposed, contiguous)
   std::vector<torch::Tensor> values;  // per block [H, L, dh]

@@ -1,6 +1,5 @@
-// physics_bench: cost of the six-direction stability test per pose (DESIGN.md
-// section 9 target:
-// <= 20 ms per grasp on 2 cores). Prints ms per pose for a stable power grasp,
+// physics_bench: cost of the six-direction stability test per pose (docs/design.md,
+// Targets: <= 20 ms per grasp on 2 cores). Prints ms per pose for a stable power grasp,
 // an unstable pose (hand backed away: the object falls), a two-finger pinch and
 // a mixed batch of 16, with 1 and 2 worker threads, with and without the early
 // exits of protocol.h.

@@ -1,6 +1,6 @@
 #pragma once
 // PhysicsValidator: is a ShadowHand grasp physically stable on an object? The
-// Isaac Gym protocol of DexGraspNet (REFERENCE.md section 2, constants in
+// Isaac Gym protocol of DexGraspNet (docs/reference.md, Physics validation; constants in
 // protocol.h) run in ODE: the hand is fixed, posed by forward kinematics
 // (common/hand) as kinematic capsules and boxes and squeezed 1 mm into the
 // object; the object is a free trimesh body with density 500 kg/m^3 and
@@ -43,7 +43,7 @@
 namespace negrasp::physics {
 
 // A grasp: translation (3, m), axis-angle (3, rad), 22 joints (rad) in the
-// DexGraspNet order (REFERENCE.md section 1; common/hand kPoseDim).
+// DexGraspNet order (docs/reference.md, ShadowHand; common/hand kPoseDim).
 using GraspPose = std::array<double, 28>;
 
 enum class StabilityCriterion {

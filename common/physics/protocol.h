@@ -1,17 +1,18 @@
 #pragma once
 // The physics-validation protocol: every constant of the stability test, in one place, with its
 // source. The simulation follows the Isaac Gym protocol of DexGraspNet
-// (`grasp_generation/utils/isaac_validator.py`, REFERENCE.md section 2), which the paper's TSR
-// uses through DextER (paper, Appendix "Metrics": TSR_i = Stable_i * (1 - Viol_i)), re-expressed
-// for ODE 0.16 with a kinematic hand. Where ODE needs a number Isaac Gym does not have (contact
-// stiffness, solver iterations, early exits), the choice and its reason are written beside it.
+// (`grasp_generation/utils/isaac_validator.py`, docs/reference.md, Physics validation), which the
+// paper's TSR uses through DextER (paper, Appendix "Metrics": TSR_i = Stable_i * (1 - Viol_i)),
+// re-expressed for ODE 0.16 with a kinematic hand. Where ODE needs a number Isaac Gym does not
+// have (contact stiffness, solver iterations, early exits), the choice and its reason are written
+// beside it.
 //
 // What it is not: per-request settings. SimConfig (physics_validator.h) starts from these
 // defaults and the service lets callers override a few of them.
 
 namespace negrasp::physics {
 
-// ---- Isaac Gym protocol of DexGraspNet (REFERENCE.md section 2) ----
+// ---- Isaac Gym protocol of DexGraspNet (docs/reference.md, Physics validation) ----
 // Object density, kg/m^3; the mass and inertia follow from the mesh volume.
 inline constexpr double kObjectDensity_kg_m3 = 500.0;
 // Coulomb friction coefficient on hand and object (DexGraspNet sets 3.0 on both; ODE takes one
@@ -30,7 +31,7 @@ inline constexpr int kNumDirections = 6;
 inline constexpr double kDirections[kNumDirections][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
                                                           {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
 
-// ---- Success criteria (REFERENCE.md section 2) ----
+// ---- Success criteria (docs/reference.md, Physics validation) ----
 // Default, DexGraspNet: hand-object contact remains at the end of all six runs, and the grasp
 // is valid only if the initial hand-object penetration (FCL, max over the hand shapes) is below
 // this depth, metres. The penetration gate applies to both criteria.
@@ -38,8 +39,8 @@ inline constexpr double kPenetrationThreshold_m = 0.001;
 // Variant, GenDexGrasp / MultiDex: the object moves less than this in every direction, metres.
 inline constexpr double kDisplacementThreshold_m = 0.02;
 
-// ---- Squeeze (REFERENCE.md section 2: "fingers squeezed ... move 1 mm along the contact
-// normal") ----
+// ---- Squeeze (docs/reference.md, Physics validation: fingers squeezed 1 mm along the contact
+// normal) ----
 // DexGraspNet drives each link whose nearest surface point is in contact 1 mm further along the
 // contact normal. The hand here is kinematic (no joint drive), so the squeeze is applied to the
 // collision geometry directly: every hand shape within kSqueezeReach_m of the object is moved

@@ -4,8 +4,8 @@
 //
 //   auto channel = MakeChannel("127.0.0.1:7101,127.0.0.1:7102", ChannelOptions{});
 //
-// A target with commas becomes "ipv4:a,b" (REFERENCE.md section 7); a "dns:" or other scheme is
-// passed through.
+// A target with commas becomes "ipv4:a,b" (docs/reference.md, Serving); a "dns:" or other scheme
+// is passed through.
 
 #include <memory>
 #include <string>

@@ -4,8 +4,8 @@
 // The flow model denoises x = (x_g ∈ R^28, x_c ∈ R^{8×4}) (paper Eq. 1), flattened here to 60
 // floats per particle: x_g first (translation 3, axis-angle 3, 22 ShadowHand joints), then contact
 // slot k at [28 + 4k, 28 + 4k + 4) = (x, y, z, occupancy). The model works in a normalised space
-// whose per-dimension statistics are stored with the checkpoint (DESIGN.md section 4); steering
-// needs metres for distances, so a StateCodec maps between the two:
+// whose per-dimension statistics are stored with the checkpoint (docs/design.md, Model);
+// steering needs metres for distances, so a StateCodec maps between the two:
 //
 //   metres = normalised * std + mean,        normalised = (metres - mean) / std.
 //
@@ -30,7 +30,8 @@ inline constexpr int kContactSlotDim = 4;   // xyz (m) + occupancy.
 inline constexpr int kContactDim = kNumContactSlots * kContactSlotDim;  // 32.
 inline constexpr int kContactOffset = kGraspDim;                        // x_c starts at 28.
 inline constexpr int kStateDim = kGraspDim + kContactDim;               // 60.
-// DESIGN.md section 5: only slots with de-normalised occupancy > 0.5 count in d(x̂_c, ·).
+// docs/design.md, Steering defaults: only slots with de-normalised occupancy > 0.5 count in
+// d(x̂_c, ·).
 inline constexpr float kOccupiedThreshold = 0.5f;
 
 class StateCodec {

@@ -111,7 +111,8 @@ std::vector<float> ContactSetDistance(const at::Tensor& contacts, const StateCod
 }
 
 at::Tensor Orth(const at::Tensor& g, const at::Tensor& a) {
-  // Per-row projection (dim 1), so particles never mix (Perp-Neg; REFERENCE.md section 6).
+  // Per-row projection (dim 1), so particles never mix (Perp-Neg; docs/reference.md,
+  // Steering).
   const at::Tensor dot = (g * a).sum(1, /*keepdim=*/true);
   const at::Tensor norm2 = (a * a).sum(1, /*keepdim=*/true);
   const at::Tensor coef =

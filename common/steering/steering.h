@@ -116,7 +116,7 @@ std::vector<float> ContactSetDistance(const at::Tensor& contacts, const StateCod
                                       const geometry::PointKdTree& set);
 
 // orth(g, a) = g − (⟨g, a⟩ / ⟨a, a⟩) a, row by row: the dot products are per particle, never over
-// the batch (REFERENCE.md section 6). Rows with a = 0 return g. g, a: [N, D].
+// the batch (docs/reference.md, Steering). Rows with a = 0 return g. g, a: [N, D].
 at::Tensor Orth(const at::Tensor& g, const at::Tensor& a);
 
 // g_⊥ = orth(v_c^A − v_c^B, v_c^A) (Eq. 3). v_c_a, v_c_b: [M, 32].
@@ -230,10 +230,10 @@ struct SteeringResult {
 };
 
 struct SamplerOptions {
-  // When the prompt-B pass runs. kGatedRowsOnly (DESIGN.md section 5): a second Velocity call
-  // with only the gated rows. kWithA: inside the window, one Velocity call with all rows under
-  // both prompts (one forward of 2N rows instead of two smaller ones; identical results for a
-  // row-independent field).
+  // When the prompt-B pass runs. kGatedRowsOnly (docs/design.md, Sampler speed): a second
+  // Velocity call with only the gated rows. kWithA: inside the window, one Velocity call with all
+  // rows under both prompts (one forward of 2N rows instead of two smaller ones; identical results
+  // for a row-independent field).
   enum class BPass { kGatedRowsOnly, kWithA };
   BPass b_pass = BPass::kGatedRowsOnly;
   // Called before every step with its index; a non-OK status (deadline, cancellation) aborts the

@@ -165,8 +165,8 @@ CylinderGrasp WrapCylinder(double radius_m, double height_m, double palm_gap_m, 
   rot.col(0) = Eigen::Vector3d::UnitZ();
   rot.col(1) = Eigen::Vector3d::UnitX();
   rot.col(2) = Eigen::Vector3d::UnitY();
-  // Palm front face at y = -0.0111 (REFERENCE.md section 1); 1 mm gap to the
-  // cylinder.
+  // Palm front face at y = -0.0111 (docs/reference.md, ShadowHand); 1 mm gap to
+  // the cylinder.
   const double y = -(0.0111 + radius_m + palm_gap_m);
   CylinderGrasp best;
   best.links_in_contact = -1;

@@ -3,7 +3,7 @@
 // ShadowHand FK of common/hand: the object is an analytic solid (a cylinder),
 // the palm is placed against it and each finger joint is closed, proximal to
 // distal, until the links it moves come within a small gap of the surface
-// ("close fingers until contact", DESIGN.md section 6). Used by the unit tests,
+// ("close fingers until contact", docs/design.md, Data protocol). Used by the unit tests,
 // the benchmark and the service test; not part of the validator.
 //
 //   CylinderGrasp g = PowerGraspOnCylinder(0.03, 0.16);
