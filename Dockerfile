@@ -41,7 +41,7 @@ ENV DEBIAN_FRONTEND=noninteractive
 # Runtime shared libraries only (the -dev packages of scripts/install-deps.sh without headers,
 # compilers or Python), each linked by a shipped binary; apt adds their own dependencies
 # (libccd2 for FCL, libgomp1 for libtorch and OpenBLAS). tests/deploy checks both directions. libopenblas0-openmp, not -pthread: its threads obey
-# torch::set_num_threads (REFERENCE.md section 8), and it provides libblas.so.3/liblapack.so.3
+# torch::set_num_threads (docs/reference.md, Toolchain), and it provides libblas.so.3/liblapack.so.3
 # so libtorch does not fall back to the 20x slower reference BLAS.
 RUN apt-get update \
  && apt-get install -y --no-install-recommends \

@@ -1,4 +1,4 @@
-# Finds every system dependency once. Names follow REFERENCE.md section 8.
+# Finds every system dependency once. Names follow docs/reference.md, Toolchain.
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Protobuf REQUIRED)

@@ -47,7 +47,7 @@ add_library(negrasp_reflection_client_proto STATIC ${_srcs})
 target_include_directories(negrasp_reflection_client_proto PUBLIC ${_gen})
 target_link_libraries(negrasp_reflection_client_proto PUBLIC negrasp_proto)
 
-# Python stubs for clients/python (python3-grpc-tools, REFERENCE.md section 8).
+# Python stubs for clients/python (python3-grpc-tools, docs/reference.md, Toolchain).
 find_program(NEGRASP_PY3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NEGRASP_PY3)
   execute_process(COMMAND ${NEGRASP_PY3} -c "import grpc_tools.protoc"

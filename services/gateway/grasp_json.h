@@ -9,8 +9,8 @@
 // bearer tokens (the Authorization header is passed on as metadata), x-request-id and the
 // deadline are those of a gRPC call. An error is a google.rpc.Status in JSON,
 // {"code": 3, "status": "INVALID_ARGUMENT", "message": "..."}, with the HTTP status of its code
-// (REFERENCE.md section 9). Not TLS: the HTTP port is plaintext, so a gateway whose gRPC port
-// uses TLS answers 501 here rather than accept tokens in the clear.
+// (docs/reference.md, Serving). Not TLS: the HTTP port is plaintext, so a gateway whose gRPC
+// port uses TLS answers 501 here rather than accept tokens in the clear.
 
 #include <functional>
 #include <memory>

@@ -1,6 +1,6 @@
 #pragma once
 // ChatClient: one OpenAI-compatible chat-completions request over HTTP (libcurl), with
-// structured output (REFERENCE.md section 7):
+// structured output (docs/reference.md, Serving):
 //
 //   "response_format": {"type": "json_schema",
 //                       "json_schema": {"name": ..., "schema": ..., "strict": true}}

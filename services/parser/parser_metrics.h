@@ -1,6 +1,7 @@
 #pragma once
 // ParserMetrics: the parser's Prometheus series, registered on the host's registry
-// (`host.metrics()`), names `negrasp_parser_*` in base units (REFERENCE.md section 7):
+// (`host.metrics()`), names `negrasp_parser_*` in base units (docs/reference.md,
+// Serving):
 //
 //   negrasp_parser_requests_total{backend="rules"|"llm"}        parses answered, by backend
 //   negrasp_parser_llm_attempts_total                           chat-completion requests sent

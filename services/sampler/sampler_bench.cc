@@ -4,8 +4,8 @@
 //  1. the machine's fp32 matmul rate (1024^3 torch::mm), measured in the same run;
 //  2. per-request latency p50/p90 for the tiny, small and paper models, N 16, S 25, in every
 //     mode, with the request's FLOPs (analytic, from the model's shape and the rows the sampler
-//     actually evaluated), the achieved GFLOP/s and p50 / (FLOPs / matmul rate), the DESIGN.md
-//     section 9 target ratio (<= 1.5 for small, full);
+//     actually evaluated), the achieved GFLOP/s and p50 / (FLOPs / matmul rate), the docs/design.md
+//     Targets ratio (<= 1.5 for small, full);
 //  3. throughput at concurrency 1, 2, 4, 8 with and without cross-request batching (small, full);
 //  4. the cost of test-time refinement (small, full): p50 with refinement off and on, requests
 //     interleaved in one run, against the target of at most +30 % (exit status 3 when missed).

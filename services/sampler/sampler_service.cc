@@ -250,7 +250,8 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
   const geometry::PointKdTree object_tree(object_points);
   const geometry::PointKdTree forbidden_tree(forbidden_points);
 
-  // Conditioning once per request: geometry tokens and every block's K/V (DESIGN.md section 5).
+  // Conditioning once per request: geometry tokens and every block's K/V (docs/design.md,
+  // Sampler speed).
   const absl::Time encode_start = absl::Now();
   torch::Tensor points =
       torch::from_blob(const_cast<float*>(request.points().xyz().data()), {n, 3}, torch::kFloat)

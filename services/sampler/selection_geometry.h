@@ -14,7 +14,8 @@
 // inside test, but then the unsigned distance is already under the sample spacing, so the
 // candidate still ranks among the violating ones.
 //
-// Poses are 28 doubles with the joints already clamped (REFERENCE.md section 1). Thread-safe.
+// Poses are 28 doubles with the joints already clamped (docs/reference.md, ShadowHand).
+// Thread-safe.
 
 #include "common/geometry/point_kdtree.h"
 #include "common/steering/final_selection.h"

@@ -111,7 +111,7 @@ struct Finger {
   std::vector<int> links;
 };
 
-// REFERENCE.md §1: ff J3..J0 = 0..3 (links 1-3), mf 4..7 (4-6), rf 8..11 (7-9),
+// docs/reference.md, ShadowHand: ff J3..J0 = 0..3 (links 1-3), mf 4..7 (4-6), rf 8..11 (7-9),
 // lf J4..J0 = 12..16 (10-13), th J4..J0 = 17..21 (14-16).
 const std::vector<Finger>& Fingers() {
   static const std::vector<Finger>* const kFingers = new std::vector<Finger>{
@@ -211,8 +211,8 @@ void CloseFinger(const Evaluator& eval, const Finger& f, const SynthConfig& conf
   }
 }
 
-// Opened DexGraspNet canonical μ (REFERENCE.md §3) with jitter: flexions scaled down so the
-// hand can approach, abductions jittered.
+// Opened DexGraspNet canonical μ (docs/reference.md, DexGraspNet's grasp energy) with
+// jitter: flexions scaled down so the hand can approach, abductions jittered.
 void OpenJoints(Rng* rng, double* pose) {
   const auto& mu = hand::CanonicalJoints();
   const auto& lower = hand::JointLowerLimits();

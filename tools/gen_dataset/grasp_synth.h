@@ -1,14 +1,14 @@
 #pragma once
 // Ground-truth ShadowHand grasp synthesis for the procedural objects, and the contact record
-// measured on any grasp (paper Appendix "Datasets"; DESIGN.md section 6).
+// measured on any grasp (paper Appendix "Datasets"; docs/design.md, Data protocol).
 //
 // Synthesis is approach-and-close-until-contact: pick a target part, put the palm (hand −y,
-// fingers +z, REFERENCE.md §1) over a surface point of that part facing it, at a random roll
-// (fingers wrapping the part's major axis most of the time), slide the open hand in along the
-// surface normal until it touches, back off a random gap, then close each finger from an opened
-// DexGraspNet canonical μ by greedy coordinate descent on its links' signed distances until they
-// touch. A candidate is kept when its penetration is ≤ 5 mm, at least 3 links are within 4 mm
-// of the object, and the optional physics filter accepts it.
+// fingers +z, docs/reference.md, ShadowHand) over a surface point of that part facing it, at a
+// random roll (fingers wrapping the part's major axis most of the time), slide the open hand in
+// along the surface normal until it touches, back off a random gap, then close each finger from
+// an opened DexGraspNet canonical μ by greedy coordinate descent on its links' signed distances
+// until they touch. A candidate is kept when its penetration is ≤ 5 mm, at least 3 links are
+// within 4 mm of the object, and the optional physics filter accepts it.
 //
 //   ContactRecorder recorder(cloud);                 // object points, normals, labels
 //   dataset::GraspRecord rec = recorder.Measure(pose28);

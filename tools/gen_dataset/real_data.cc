@@ -24,7 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-// OakInk spellings (OakBase and Shape differ, REFERENCE.md §5) -> ontology category.
+// OakInk spellings (OakBase and Shape differ, docs/reference.md, Real data formats) -> ontology
+// category.
 const std::map<std::string, std::string>& OakInkCategoryTable() {
   static const std::map<std::string, std::string>* const kTable =
       new std::map<std::string, std::string>{

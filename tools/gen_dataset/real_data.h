@@ -1,7 +1,7 @@
 #pragma once
 // Converters from the real datasets behind NegGrasp into the project's dataset format
-// (REFERENCE.md section 5), so real objects and grasps go through the same NegGrasp builder,
-// trainer and evaluator as the synthetic ones:
+// (docs/reference.md, Real data formats), so real objects and grasps go through the same
+// NegGrasp builder, trainer and evaluator as the synthetic ones:
 //   * OakInk part-labelled objects: OakBase/<category>/<obj_name>/part_XX.ply (points) with
 //     part_XX.json {"name", "attr": [...]}; category spellings differ between OakBase and Shape
 //     (frying_pan / fryingpan, scissor / scissors, ...), mapped by one table here;

@@ -3,8 +3,9 @@
 //   * validation losses (grasp / coordinate / occupancy / link) and link accuracy;
 //   * for 25-step Euler samples under each positive instruction: share whose hand (FK, collision
 //     shapes) touches the object within 4 mm, share touching an instructed part, mean and
-//     median penetration depth of object points inside the hand (DexGYS metric, REFERENCE.md
-//     section 4), and the distance of the predicted occupied contact slots to the object;
+//     median penetration depth of object points inside the hand (DexGYS metric,
+//     docs/reference.md, DexGYS metrics), and the distance of the predicted occupied contact
+//     slots to the object;
 //   * the same FK measures on the dataset's own grasps for the same instructions (reference).
 //
 //   negrasp-eval-generator --model=models/small --data=data/small --instructions=200
