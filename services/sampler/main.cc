@@ -29,7 +29,7 @@ ABSL_FLAG(int, max_batch_rows, 512, "Rows of one batched forward pass");
 ABSL_FLAG(int, max_queue_delay_us, 2000, "How long a forward waits for concurrent requests");
 ABSL_FLAG(std::string, prompt_b_pass, "gated",
           "When prompt B runs: 'gated' (a second pass over only the rows whose gate fired, "
-          "DESIGN.md section 5) or 'with_a' (every row under A and B in one pass)");
+          "docs/design.md, Sampler speed) or 'with_a' (every row under A and B in one pass)");
 ABSL_FLAG(int, max_queued_jobs, 256, "Batcher queue bound; beyond it RESOURCE_EXHAUSTED");
 
 
