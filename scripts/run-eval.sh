@@ -7,9 +7,11 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
-[ -x build/bin/negrasp-eval ] || bash scripts/build.sh
+# Binaries from $NEGRASP_BIN_DIR (default build/bin), as scripts/negrasp-local.sh takes them.
+bin="${NEGRASP_BIN_DIR:-build/bin}"
+[ -x "$bin/negrasp-eval" ] || bash scripts/build.sh
 if [ ! -f data/small/manifest.json ]; then
-  build/bin/negrasp-gen-dataset --from-records data/records/small --threads 2 --out data/small
+  "$bin/negrasp-gen-dataset" --from-records data/records/small --threads 2 --out data/small
 fi
 trap 'bash scripts/negrasp-local.sh down >/dev/null 2>&1 || true' EXIT
 # Two physics replicas: Debian's ODE keeps global state, so one process validates one grasp at a
@@ -18,5 +20,5 @@ bash scripts/negrasp-local.sh up --physics-replicas 2
 out=out/eval
 for arg in "$@"; do case "$arg" in --out=*) out="${arg#--out=}" ;; esac; done
 start=$(date +%s)
-build/bin/negrasp-eval all --dataset=data/small --target=127.0.0.1:7000 --out="$out" "$@"
+"$bin/negrasp-eval" all --dataset=data/small --target=127.0.0.1:7000 --out="$out" "$@"
 echo "run-eval: wall time $(( $(date +%s) - start )) s; report in $out/report.md"
