@@ -168,7 +168,9 @@ class Energy {
 
   // The object-inside-hand neighbourhoods afresh at `pose` (for runs that move the hand further
   // than kObjectNeighbourhood_m).
-  void RefreshNeighbourhoods(const Pose& pose) { near_ = ShapeNeighbourhoods(*scene_.object, pose); }
+  void RefreshNeighbourhoods(const Pose& pose) {
+    near_ = ShapeNeighbourhoods(*scene_.object, pose);
+  }
 
   // The links within the squeeze reach at `start` (`in_reach`) keep their contact: their target
   // becomes the larger of kContactTarget_m and their distance d_l at `start`, so a contact is held
@@ -554,7 +556,8 @@ absl::StatusOr<AnnealedGrasp> AnnealGrasp(const RefineScene& scene, const Pose& 
   std::vector<int> best_contacts = contacts;
   std::array<double, hand::kPoseDim> rms{};
   const double compression = static_cast<double>(config.steps) / kDexGraspNetSteps;
-  const double temperature_period = std::max(1.0, std::round(kAnnealTemperaturePeriod * compression));
+  const double temperature_period =
+      std::max(1.0, std::round(kAnnealTemperaturePeriod * compression));
   const double step_period = std::max(1.0, std::round(kAnnealStepPeriod * compression));
   for (int step = 1; step <= config.steps; ++step) {
     if (step % kAnnealNeighbourhoodRefreshSteps == 0) {

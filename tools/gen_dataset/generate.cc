@@ -220,7 +220,8 @@ absl::StatusOr<dataset::Dataset> GenerateDataset(const GenerateConfig& config,
           "%-14s %5d candidates, energy %5.1f %%, physics %5.1f %% of validated, kept %4d "
           "(%.1f %%, >= %d per object); penetration p50 %.2f p90 %.2f max %.2f mm; %.1f "
           "contact links",
-          cat.category, cat.filters.candidates, Share(cat.filters.pass_energy, cat.filters.candidates),
+          cat.category, cat.filters.candidates,
+          Share(cat.filters.pass_energy, cat.filters.candidates),
           Share(cat.filters.pass_physics, cat.filters.pass_opposition), cat.filters.kept,
           Share(cat.filters.kept, cat.filters.candidates), cat.min_grasps_per_object,
           cat.penetration_p50_mm, cat.penetration_p90_mm, cat.penetration_max_mm,
@@ -310,8 +311,11 @@ nlohmann::json NegGraspJson(const BuildReport& b) {
 absl::Status SaveRecords(const dataset::Dataset& ds, const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) return absl::PermissionDeniedError(absl::StrCat("cannot create ", dir, ": ", ec.message()));
-  const nlohmann::json generator = nlohmann::json::parse(ds.manifest.generator_json, nullptr, false);
+  if (ec) {
+    return absl::PermissionDeniedError(absl::StrCat("cannot create ", dir, ": ", ec.message()));
+  }
+  const nlohmann::json generator =
+      nlohmann::json::parse(ds.manifest.generator_json, nullptr, false);
   if (!generator.is_object()) return absl::InvalidArgumentError("generator_json is not an object");
   RETURN_IF_ERROR(dataset::SaveGraspRecords(dir + "/grasps.bin", ds.grasps));
   const nlohmann::json records = {{"seed", ds.manifest.seed},

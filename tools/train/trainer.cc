@@ -389,8 +389,9 @@ Trainer::PhysicsTerms Trainer::PhysicsLosses(const Batch& batch, const torch::Te
   const torch::Tensor x = x1_hat * std + mean;  // metres / radians
   const int64_t b = x.size(0);
   const torch::Tensor pose = x.narrow(1, 0, kGraspDim);
-  const torch::Tensor slots =
-      x.narrow(1, kGraspDim, kNumSlots * kSlotDim).reshape({b, kNumSlots, kSlotDim}).narrow(2, 0, 3);
+  const torch::Tensor slots = x.narrow(1, kGraspDim, kNumSlots * kSlotDim)
+                                  .reshape({b, kNumSlots, kSlotDim})
+                                  .narrow(2, 0, 3);
   const torch::Tensor frames = hand.LinkTransforms(pose);
 
   // Each row's object points, strided down to physics_points.
@@ -403,7 +404,8 @@ Trainer::PhysicsTerms Trainer::PhysicsLosses(const Batch& batch, const torch::Te
   const torch::Tensor row_weight = t / t.sum().clamp_min(1e-6);
 
   PhysicsTerms out;
-  const torch::Tensor depth = torch::relu(-std::get<0>(hand.ShapeSignedDistances(frames, cloud).min(-1)));
+  const torch::Tensor depth =
+      torch::relu(-std::get<0>(hand.ShapeSignedDistances(frames, cloud).min(-1)));
   out.penetration_mm = kMmPerM * (depth.mean(-1) * row_weight).sum();
 
   // Slots: distance to the named link's shapes (min over that link's shapes) and to the object.
@@ -418,7 +420,7 @@ Trainer::PhysicsTerms Trainer::PhysicsLosses(const Batch& batch, const torch::Te
       std::get<0>(torch::where(named, slot_sd.abs(), torch::full_like(slot_sd, kFar_m)).min(-1));
   const torch::Tensor object_distance = std::get<0>(torch::cdist(slots, cloud).min(-1));  // [B, 8]
   const torch::Tensor occupied = batch.occupied * row_weight.unsqueeze(1);
-  const torch::Tensor norm = (batch.occupied * row_weight.unsqueeze(1)).sum().clamp_min(1e-6);
+  const torch::Tensor norm = occupied.sum().clamp_min(1e-6);
   out.slot_link_mm = kMmPerM * (link_distance * occupied).sum() / norm;
   out.slot_object_mm = kMmPerM * (object_distance * occupied).sum() / norm;
   return out;
