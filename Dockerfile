@@ -23,7 +23,7 @@ RUN --mount=type=cache,target=/ccache \
         -DNEGRASP_WERROR=OFF \
  && ninja -C /build -j "${NEGRASP_JOBS}" \
         negrasp-gateway negrasp-parser negrasp-grounding negrasp-sampler negrasp-physics \
-        negrasp-cli \
+        negrasp-cli negrasp-eval \
  && strip --strip-unneeded /build/bin/negrasp-*
 
 FROM debian:bookworm-slim AS runtime
@@ -71,6 +71,7 @@ COPY --from=build /build/bin/negrasp-grounding /usr/local/bin/negrasp-grounding
 COPY --from=build /build/bin/negrasp-sampler /usr/local/bin/negrasp-sampler
 COPY --from=build /build/bin/negrasp-physics /usr/local/bin/negrasp-physics
 COPY --from=build /build/bin/negrasp-cli /usr/local/bin/negrasp-cli
+COPY --from=build /build/bin/negrasp-eval /usr/local/bin/negrasp-eval
 COPY deploy/docker/healthcheck.sh /usr/local/bin/negrasp-healthcheck
 # The shipped checkpoint (models/small) and its config; owned by root, read-only for the user.
 COPY models/ /opt/negrasp/models/
