@@ -101,6 +101,7 @@ Prediction FromResponse(int case_id, const v1::GraspResponse& response, int code
   p.unique_particles.assign(d.unique_particles().begin(), d.unique_particles().end());
   p.firing_rate.assign(d.guidance_firing_rate().begin(), d.guidance_firing_rate().end());
   p.refine_s = d.timings().refine_s();
+  p.model = response.sample().model();
   return p;
 }
 
@@ -117,7 +118,8 @@ absl::Status WritePredictions(const std::string& path, const std::vector<Predict
                         {"firing_rate", p.firing_rate},
                         {"physics_penetration_m", p.physics_penetration_m},
                         {"physics_tries", p.physics_tries},
-                        {"refine_s", p.refine_s}};
+                        {"refine_s", p.refine_s},
+                        {"model", p.model}};
     out << j.dump() << "\n";
   }
   return absl::OkStatus();
@@ -152,6 +154,7 @@ absl::StatusOr<std::vector<Prediction>> ReadPredictions(const std::string& path)
     p.physics_penetration_m = j.value("physics_penetration_m", -1.0f);
     p.physics_tries = j.value("physics_tries", 0);
     p.refine_s = j.value("refine_s", 0.0);
+    p.model = j.value("model", "");
     if (p.code == 0 && p.pose.size() != 28) {
       return absl::DataLossError(absl::StrCat(path, ":", line_no, ": pose has ", p.pose.size(),
                                               " values, expected 28"));

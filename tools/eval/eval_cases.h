@@ -52,6 +52,7 @@ struct Prediction {
   float physics_penetration_m = -1.f;
   int physics_tries = 0;
   double refine_s = 0;  // sampler's test-time refinement
+  std::string model;    // the sampler's model identifier (a merge refuses shards of two models)
 };
 
 absl::Status WritePredictions(const std::string& path, const std::vector<Prediction>& rows);

@@ -4,11 +4,18 @@
 //                      [--methods=single,bon,cfg,smc,full] [--sweeps] [--limit=0] [--validate]
 //                      [--seeds=1,2,3]
 //   negrasp-eval score --dataset=data/small --out=out/eval [--seeds=1,2,3] [--min_cell_cases=30]
+//   negrasp-eval run   ... --shard=i --num_shards=n --out=out/shards/shard-i
+//   negrasp-eval merge --dataset=data/small --inputs=out/shards --out=out/eval
 //
-// run writes out/predictions/<method>.jsonl (one JSON line per case); score recomputes every
-// table from those files: out/results.json, out/report.md and out/*.png. A method is a mode with
-// optional knobs: "full", "full@N=32", "full@w=8", "full@eta=0.3", "full@R=5+15",
-// "full@margin=5" (the final selection's margin m, mm).
+// run writes out/predictions/<method>.jsonl (one JSON line per case) and out/shard.json (what
+// was run, on which cases); score recomputes every table from those files: out/results.json,
+// out/report.md and out/*.png. A method is a mode with optional knobs: "full", "full@N=32",
+// "full@w=8", "full@eta=0.3", "full@R=5+15", "full@margin=5" (the final selection's margin m,
+// mm). With --num_shards=n, run evaluates only the cases at positions k = shard (mod n) of the
+// case list (eval_shards.h); merge checks that its inputs are the n shards of one evaluation,
+// writes the prediction files a single run would have written and scores them: the same
+// results.json and report.md as one run over every case. merge takes methods, seeds, split,
+// limit and validation from the shards.
 #include <grpcpp/grpcpp.h>
 
 #include <algorithm>
@@ -20,6 +27,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "absl/flags/flag.h"
@@ -39,6 +47,7 @@
 #include "nlohmann/json.hpp"
 #include "tools/eval/eval_cases.h"
 #include "tools/eval/eval_plots.h"
+#include "tools/eval/eval_shards.h"
 #include "tools/eval/eval_stats.h"
 
 ABSL_FLAG(std::string, dataset, "data/small", "Dataset directory (negrasp-gen-dataset output)");
@@ -68,6 +77,14 @@ ABSL_FLAG(std::string, seeds, "1",
           "1 + case id + (k - 1) * 1000003; seed 1 writes predictions/<method>.jsonl, seed k "
           "predictions/<method>.seed<k>.jsonl. The first seed listed makes the tables; with "
           "several, the report adds the mean and σ of macro Viol and CSR over seeds");
+
+ABSL_FLAG(int, shard, 0,
+          "run: this process's shard, 0..num_shards-1 (a Kubernetes Indexed Job passes "
+          "$(JOB_COMPLETION_INDEX)); it evaluates the cases at positions shard mod num_shards");
+ABSL_FLAG(int, num_shards, 1, "run: how many shards the case list is split into");
+ABSL_FLAG(std::string, inputs, "",
+          "merge: comma-separated shard outputs (folders holding shard.json), or folders whose "
+          "subfolders are the shards");
 
 namespace {
 
@@ -176,8 +193,44 @@ std::string PredictionFile(const fs::path& out, const std::string& method, int s
   return (out / "predictions" / (FileName(method) + suffix + ".jsonl")).string();
 }
 
-int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases) {
+// What this invocation evaluates, for the shard manifest: the flags that change a prediction.
+absl::StatusOr<eval::RunConfig> CurrentConfig(const std::vector<int>& seeds, int cases_total) {
+  eval::RunConfig c;
+  absl::StatusOr<std::string> fingerprint = eval::DatasetFingerprint(absl::GetFlag(FLAGS_dataset));
+  if (!fingerprint.ok()) return fingerprint.status();
+  c.dataset_fingerprint = *fingerprint;
+  c.split = absl::GetFlag(FLAGS_split);
+  c.limit = absl::GetFlag(FLAGS_limit);
+  c.methods = Methods();
+  c.seeds = seeds;
+  c.validate = absl::GetFlag(FLAGS_validate);
+  c.physics_checked_selection = absl::GetFlag(FLAGS_physics_checked_selection);
+  c.cases_total = cases_total;
+  return c;
+}
+
+std::vector<int> CaseIds(const std::vector<eval::EvalCase>& cases) {
+  std::vector<int> ids;
+  for (const eval::EvalCase& c : cases) ids.push_back(c.id);
+  return ids;
+}
+
+int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cases) {
   const fs::path out = absl::GetFlag(FLAGS_out);
+  eval::ShardManifest manifest;
+  manifest.shard = absl::GetFlag(FLAGS_shard);
+  manifest.num_shards = absl::GetFlag(FLAGS_num_shards);
+  absl::StatusOr<std::vector<eval::EvalCase>> shard_cases =
+      eval::ShardCases(all_cases, manifest.shard, manifest.num_shards);
+  if (!shard_cases.ok()) {
+    std::cerr << shard_cases.status() << "\n";
+    return 2;
+  }
+  const std::vector<eval::EvalCase>& cases = *shard_cases;
+  if (manifest.num_shards > 1) {
+    std::cerr << "negrasp-eval: shard " << manifest.shard << " of " << manifest.num_shards << ": "
+              << cases.size() << " cases\n";
+  }
   fs::create_directories(out / "predictions");
   rpc::ChannelOptions channel_options;
   auto stub = v1::GraspGateway::NewStub(rpc::MakeChannel(absl::GetFlag(FLAGS_target), channel_options));
@@ -198,6 +251,14 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases) 
     std::cerr << seeds.status() << "\n";
     return 2;
   }
+  absl::StatusOr<eval::RunConfig> run_config = CurrentConfig(*seeds, all_cases.size());
+  if (!run_config.ok()) {
+    std::cerr << run_config.status() << "\n";
+    return 1;
+  }
+  manifest.config = *run_config;
+  manifest.case_ids = CaseIds(cases);
+  std::set<std::string> models;
   // Every method under the first seed, then under the next, and so on.
   std::vector<std::pair<int, std::string>> runs;
   for (int seed : *seeds) {
@@ -257,8 +318,16 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases) 
       std::cerr << w << "\n";
       return 1;
     }
+    for (const eval::Prediction& p : rows) {
+      if (!p.model.empty()) models.insert(p.model);
+    }
   }
   std::ofstream(out / "run_timing.json") << timing.dump(2) << "\n";
+  manifest.models.assign(models.begin(), models.end());
+  if (absl::Status w = eval::WriteShardManifest(out.string(), manifest); !w.ok()) {
+    std::cerr << w << "\n";
+    return 1;
+  }
   return 0;
 }
 
@@ -710,12 +779,98 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
   return 0;
 }
 
+// merge: the shards' records, checked to be one evaluation's, reassembled in case order into
+// the prediction files one run would have written, and scored as that run would be.
+int Merge(const dataset::Dataset& data) {
+  const std::vector<std::string> inputs =
+      absl::StrSplit(absl::GetFlag(FLAGS_inputs), ',', absl::SkipEmpty());
+  if (inputs.empty()) {
+    std::cerr << "negrasp-eval merge: --inputs is empty\n";
+    return 2;
+  }
+  absl::StatusOr<std::vector<eval::ShardManifest>> shards = eval::FindShards(inputs);
+  if (!shards.ok()) {
+    std::cerr << "negrasp-eval merge: " << shards.status() << "\n";
+    return 1;
+  }
+  // Scored as the shards ran: their methods, seeds, split and limit, not this command's flags.
+  const eval::RunConfig config = shards->front().config;
+  absl::SetFlag(&FLAGS_methods, absl::StrJoin(config.methods, ","));
+  absl::SetFlag(&FLAGS_sweeps, false);
+  absl::SetFlag(&FLAGS_seeds, absl::StrJoin(config.seeds, ","));
+  absl::SetFlag(&FLAGS_split, config.split);
+  absl::SetFlag(&FLAGS_limit, config.limit);
+  absl::SetFlag(&FLAGS_validate, config.validate);
+  absl::SetFlag(&FLAGS_physics_checked_selection, config.physics_checked_selection);
+  absl::StatusOr<dataset::Split> split = dataset::ParseSplit(config.split);
+  absl::StatusOr<std::string> fingerprint = eval::DatasetFingerprint(absl::GetFlag(FLAGS_dataset));
+  if (!split.ok() || !fingerprint.ok()) {
+    std::cerr << "negrasp-eval merge: " << (split.ok() ? fingerprint.status() : split.status())
+              << "\n";
+    return 1;
+  }
+  const std::vector<eval::EvalCase> cases = eval::TestCases(data, config.limit, *split);
+  if (absl::Status s = eval::CheckShardSet(*shards, *fingerprint, CaseIds(cases)); !s.ok()) {
+    std::cerr << "negrasp-eval merge: " << s << "\n";
+    return 1;
+  }
+  const fs::path out = absl::GetFlag(FLAGS_out);
+  fs::create_directories(out / "predictions");
+  for (const std::string& method : config.methods) {
+    for (int seed : config.seeds) {
+      std::map<int, eval::Prediction> by_id;
+      for (const eval::ShardManifest& shard : *shards) {
+        auto rows = eval::ReadPredictions(PredictionFile(shard.dir, method, seed));
+        if (!rows.ok()) {
+          std::cerr << "negrasp-eval merge: shard " << shard.shard << ": " << rows.status() << "\n";
+          return 1;
+        }
+        std::vector<int> ids;
+        for (const eval::Prediction& p : *rows) ids.push_back(p.case_id);
+        if (ids != shard.case_ids) {
+          std::cerr << "negrasp-eval merge: shard " << shard.shard << " (" << shard.dir
+                    << "): the predictions of " << method << " seed " << seed << " hold "
+                    << ids.size() << " cases, not the " << shard.case_ids.size()
+                    << " of its shard.json\n";
+          return 1;
+        }
+        for (eval::Prediction& p : *rows) by_id[p.case_id] = std::move(p);
+      }
+      std::vector<eval::Prediction> merged;
+      for (const eval::EvalCase& c : cases) merged.push_back(by_id.at(c.id));
+      if (absl::Status w = eval::WritePredictions(PredictionFile(out, method, seed), merged);
+          !w.ok()) {
+        std::cerr << w << "\n";
+        return 1;
+      }
+    }
+  }
+  nlohmann::json timing;
+  eval::ShardManifest whole;  // the merged folder is one shard of one, so it merges again
+  whole.config = config;
+  whole.case_ids = CaseIds(cases);
+  for (const eval::ShardManifest& shard : *shards) {
+    std::ifstream shard_timing(fs::path(shard.dir) / "run_timing.json");
+    timing[absl::StrCat("shard ", shard.shard)] =
+        nlohmann::json::parse(shard_timing, nullptr, /*allow_exceptions=*/false);
+    if (whole.models.empty()) whole.models = shard.models;
+  }
+  std::ofstream(out / "run_timing.json") << timing.dump(2) << "\n";
+  if (absl::Status w = eval::WriteShardManifest(out.string(), whole); !w.ok()) {
+    std::cerr << w << "\n";
+    return 1;
+  }
+  std::cerr << "negrasp-eval merge: " << shards->size() << " shards, " << cases.size()
+            << " cases\n";
+  return Score(data, cases);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<char*> args = absl::ParseCommandLine(argc, argv);
   if (args.size() < 2) {
-    std::cerr << "usage: negrasp-eval run|score|all [--flags]\n";
+    std::cerr << "usage: negrasp-eval run|score|all|merge [--flags]\n";
     return 2;
   }
   auto data = dataset::Dataset::Load(absl::GetFlag(FLAGS_dataset));
@@ -723,18 +878,23 @@ int main(int argc, char** argv) {
     std::cerr << "negrasp-eval: " << data.status() << "\n";
     return 1;
   }
+  const std::string command = args[1];
+  if (command == "merge") return Merge(*data);
   absl::StatusOr<dataset::Split> split = dataset::ParseSplit(absl::GetFlag(FLAGS_split));
   if (!split.ok()) {
     std::cerr << split.status() << "\n";
     return 2;
   }
   const auto cases = eval::TestCases(*data, absl::GetFlag(FLAGS_limit), *split);
-  std::cerr << "negrasp-eval: " << cases.size() << " " << absl::GetFlag(FLAGS_split)
-            << " cases\n";
-  const std::string command = args[1];
+  std::cerr << "negrasp-eval: " << cases.size() << " " << absl::GetFlag(FLAGS_split) << " cases\n";
   if (command == "run") return Run(*data, cases);
   if (command == "score") return Score(*data, cases);
   if (command == "all") {
+    if (absl::GetFlag(FLAGS_num_shards) > 1) {
+      std::cerr << "negrasp-eval all: a shard is scored with the others: run each shard, then "
+                   "merge\n";
+      return 2;
+    }
     const int rc = Run(*data, cases);
     return rc != 0 ? rc : Score(*data, cases);
   }
