@@ -1,8 +1,12 @@
+# The grasp-vector and link layout (pose_layout.h): constants only, for torch- and Eigen-free users.
+add_library(negrasp_hand_layout INTERFACE)
+target_include_directories(negrasp_hand_layout INTERFACE ${PROJECT_SOURCE_DIR})
+
 # ShadowHand model (docs/reference.md, ShadowHand). The plain path needs no libtorch:
 # services like physics link negrasp_hand_kinematics (+ negrasp_hand_object) only.
 negrasp_library(NAME negrasp_hand_kinematics
   SOURCES shadow_hand.cc
-  DEPS negrasp_geometry Eigen3::Eigen)
+  DEPS negrasp_hand_layout negrasp_geometry Eigen3::Eigen)
 
 # Batched, differentiable torch path (shadow_hand_torch.cc is the one torch TU).
 negrasp_library(NAME negrasp_hand

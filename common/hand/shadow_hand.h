@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "common/geometry/triangle_mesh.h"
+#include "common/hand/pose_layout.h"
 
 namespace at {
 class Tensor;
@@ -44,14 +45,8 @@ class Tensor;
 namespace negrasp::hand {
 
 // ---- Sizes (docs/reference.md, ShadowHand) ----
-inline constexpr int kNumJoints = 22;
-inline constexpr int kPoseDim = 28;  // translation 3 + axis-angle 3 + joints 22
-inline constexpr int kTranslationOffset = 0;
-inline constexpr int kRotationOffset = 3;
-inline constexpr int kJointOffset = 6;
-// Link-classification links; class kNumLinks (17) means "no link".
-inline constexpr int kNumLinks = 17;
-inline constexpr int kNoLink = kNumLinks;
+// kNumJoints (22), kPoseDim (28: translation 3 + axis-angle 3 + joints 22), the offsets of the
+// three blocks, kNumLinks (17) and kNoLink live in pose_layout.h, the one home of the layout.
 
 // Link indices in the link-classification order.
 enum LinkIndex : int {
