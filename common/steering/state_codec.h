@@ -21,10 +21,11 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "common/hand/pose_layout.h"
 
 namespace negrasp::steering {
 
-inline constexpr int kGraspDim = 28;        // x_g: translation 3 + axis-angle 3 + 22 joints.
+inline constexpr int kGraspDim = hand::kPoseDim;  // x_g: translation 3 + axis-angle 3 + 22 joints.
 inline constexpr int kNumContactSlots = 8;  // x_c: 8 slots (paper Eq. 1).
 inline constexpr int kContactSlotDim = 4;   // xyz (m) + occupancy.
 inline constexpr int kContactDim = kNumContactSlots * kContactSlotDim;  // 32.
