@@ -62,19 +62,27 @@ void CloudToProto(const geometry::PointCloud& cloud, v1::PointCloud* out) {
   }
 }
 
-std::array<float, 28> PoseFromProto(const v1::HandPose& pose) {
-  std::array<float, 28> out{};
-  for (int i = 0; i < 3 && i < pose.translation_size(); ++i) out[i] = pose.translation(i);
-  for (int i = 0; i < 3 && i < pose.axis_angle_size(); ++i) out[3 + i] = pose.axis_angle(i);
-  for (int i = 0; i < 22 && i < pose.joints_size(); ++i) out[6 + i] = pose.joints(i);
+std::array<float, hand::kPoseDim> PoseFromProto(const v1::HandPose& pose) {
+  using hand::kJointOffset, hand::kNumJoints, hand::kRotationOffset, hand::kTranslationOffset;
+  std::array<float, hand::kPoseDim> out{};
+  for (int i = 0; i < 3 && i < pose.translation_size(); ++i) {
+    out[kTranslationOffset + i] = pose.translation(i);
+  }
+  for (int i = 0; i < 3 && i < pose.axis_angle_size(); ++i) {
+    out[kRotationOffset + i] = pose.axis_angle(i);
+  }
+  for (int i = 0; i < kNumJoints && i < pose.joints_size(); ++i) {
+    out[kJointOffset + i] = pose.joints(i);
+  }
   return out;
 }
 
 void PoseToProto(const float* pose28, v1::HandPose* out) {
+  using hand::kJointOffset, hand::kNumJoints, hand::kRotationOffset, hand::kTranslationOffset;
   out->Clear();
-  for (int i = 0; i < 3; ++i) out->add_translation(pose28[i]);
-  for (int i = 0; i < 3; ++i) out->add_axis_angle(pose28[3 + i]);
-  for (int i = 0; i < 22; ++i) out->add_joints(pose28[6 + i]);
+  for (int i = 0; i < 3; ++i) out->add_translation(pose28[kTranslationOffset + i]);
+  for (int i = 0; i < 3; ++i) out->add_axis_angle(pose28[kRotationOffset + i]);
+  for (int i = 0; i < kNumJoints; ++i) out->add_joints(pose28[kJointOffset + i]);
 }
 
 }  // namespace negrasp::convert

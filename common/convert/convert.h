@@ -4,8 +4,11 @@
 // each service before converting; these functions assume well-formed input but never read out
 // of bounds (a trailing partial triple is dropped).
 
+#include <array>
+
 #include "common.pb.h"
 #include "common/geometry/triangle_mesh.h"
+#include "common/hand/pose_layout.h"
 
 namespace negrasp::convert {
 
@@ -17,7 +20,7 @@ geometry::PointCloud CloudFromProto(const v1::PointCloud& cloud);
 void CloudToProto(const geometry::PointCloud& cloud, v1::PointCloud* out);
 
 // HandPose <-> the 28-float grasp vector (translation 3, axis-angle 3, joints 22).
-std::array<float, 28> PoseFromProto(const v1::HandPose& pose);
+std::array<float, hand::kPoseDim> PoseFromProto(const v1::HandPose& pose);
 void PoseToProto(const float* pose28, v1::HandPose* out);
 
 }  // namespace negrasp::convert

@@ -108,8 +108,8 @@ absl::StatusOr<std::vector<DexGraspNetGrasp>> ParseDexGraspNetJson(absl::string_
   return grasps;
 }
 
-void PoseToProto(const std::array<double, 28>& pose, v1::HandPose* out) {
-  std::array<float, 28> f;
+void PoseToProto(const std::array<double, hand::kPoseDim>& pose, v1::HandPose* out) {
+  std::array<float, hand::kPoseDim> f;
   for (size_t i = 0; i < pose.size(); ++i) f[i] = static_cast<float>(pose[i]);
   PoseToProto(f.data(), out);
 }

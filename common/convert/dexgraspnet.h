@@ -23,13 +23,14 @@
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
 #include "common.pb.h"
+#include "common/hand/pose_layout.h"
 
 namespace negrasp::convert {
 
 struct DexGraspNetGrasp {
   // Translation (3, m), axis-angle (3, rad), 22 joints (rad) in HandPose order: the palm frame
   // maps to the object frame as p_obj = R * p_hand + t, as in DexGraspNet.
-  std::array<double, 28> pose{};
+  std::array<double, hand::kPoseDim> pose{};
   // Factor DexGraspNet applies to the object's normalised mesh (bounding-box centred, inside
   // the unit sphere); multiply the mesh by it to get the object this grasp was made on.
   double object_scale = 1.0;
@@ -46,7 +47,7 @@ absl::StatusOr<std::vector<DexGraspNetGrasp>> ParseDexGraspNetJson(absl::string_
 // R = Rz(z) * Ry(y) * Rx(x)) as an axis-angle vector.
 std::array<double, 3> AxisAngleFromSxyzEuler(double x_rad, double y_rad, double z_rad);
 
-void PoseToProto(const std::array<double, 28>& pose, v1::HandPose* out);
+void PoseToProto(const std::array<double, hand::kPoseDim>& pose, v1::HandPose* out);
 // Multiplies every vertex by `scale` (the record's object_scale).
 void ScaleMesh(double scale, v1::Mesh* mesh);
 

@@ -32,6 +32,9 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "common/hand/pose_layout.h"
+#include "common/metrics/metrics.h"
+#include "common/steering/state_codec.h"
 
 namespace negrasp::dataset {
 
@@ -41,21 +44,22 @@ inline constexpr uint32_t kFormatVersion = 1;
 // Default number of sampled surface points per object.
 inline constexpr int kDefaultPointsPerObject = 2048;
 // Grasp vector: translation (3, m) + axis-angle (3, rad) + 22 joints (rad),
-// docs/reference.md, ShadowHand.
-inline constexpr int kPoseDim = 28;
-inline constexpr int kNumJoints = 22;
+// docs/reference.md, ShadowHand (common/hand/pose_layout.h).
+using hand::kNumJoints;
+using hand::kPoseDim;
 // Contact slots of the model state x_c (docs/design.md, Model: 8 × (xyz, occupancy)).
-inline constexpr int kNumContactSlots = 8;
+using steering::kNumContactSlots;
 // Hand links in the order of docs/reference.md, ShadowHand, "Links" (the same order as
 // common/hand's link indices): 0 palm; 1-3 ff proximal/middle/distal; 4-6 mf; 7-9 rf;
 // 10 lfmetacarpal, 11-13 lf proximal/middle/distal; 14-16 th proximal/middle/distal. kNoLink (17)
 // marks an empty slot.
-inline constexpr int kNumLinks = 17;
-inline constexpr int kNoLink = 17;
+using hand::kNoLink;
+using hand::kNumLinks;
 // Contact threshold τ_v (paper Appendix "Metrics": 4 mm for every contact test).
-inline constexpr float kContactThresholdM = 0.004f;
-// Contested-part thresholds (Appendix "Datasets", step 1): touched below 4 mm, avoided above 10 mm.
-inline constexpr float kTouchThresholdM = 0.004f;
+using metrics::kContactThresholdM;
+// Contested-part thresholds (Appendix "Datasets", step 1): touched below τ_v (4 mm), avoided
+// above 10 mm.
+inline constexpr float kTouchThresholdM = kContactThresholdM;
 inline constexpr float kAvoidThresholdM = 0.010f;
 
 // Link names in index order (e.g. LinkName(0) == "palm", LinkName(3) == "ffdistal").

@@ -28,9 +28,11 @@
 #include <string_view>
 #include <vector>
 
+#include "common/hand/pose_layout.h"
+
 namespace negrasp::instructions {
 
-inline constexpr int kNumLinks = 17;  // docs/reference.md link order (common/hand LinkIndex).
+using hand::kNumLinks;  // docs/reference.md link order (common/hand LinkIndex).
 
 // ---- Public tables ----
 // The five tones: "plain", "polite", "casual", "firm", "technical".

@@ -1,7 +1,8 @@
 # The grasp generator (paper Sec. 3.1): torch-free config/tokenizer, then the torch modules.
 negrasp_library(NAME negrasp_model_config
   SOURCES model_config.cc tokenizer.cc model_dir.cc
-  DEPS negrasp_status negrasp_ontology nlohmann_json::nlohmann_json absl::status absl::statusor
+  DEPS negrasp_status negrasp_ontology negrasp_text negrasp_hand_layout nlohmann_json::nlohmann_json
+       absl::status absl::statusor
        absl::strings)
 negrasp_library(NAME negrasp_model
   SOURCES modules.cc encoders.cc grasp_generator.cc cpu_runtime.cc

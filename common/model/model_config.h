@@ -18,20 +18,25 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "common/hand/pose_layout.h"
+#include "common/steering/state_codec.h"
 #include "nlohmann/json.hpp"
 
 namespace negrasp::model {
 
 // State layout (paper Eq. 1): x = (x_g ∈ R^28, x_c ∈ R^{8×4}); slot s occupies dims
-// [28 + 4s, 28 + 4s + 4): xyz (m, object frame) then occupancy.
-inline constexpr int kGraspDim = 28;
-inline constexpr int kNumSlots = 8;
-inline constexpr int kSlotDim = 4;
-inline constexpr int kStateDim = kGraspDim + kNumSlots * kSlotDim;  // 60
-inline constexpr int kNumTokens = 1 + kNumSlots;                    // 9
+// [28 + 4s, 28 + 4s + 4): xyz (m, object frame) then occupancy. Its home is
+// common/steering/state_codec.h; these are the model's names for it.
+using steering::kGraspDim;
+using steering::kStateDim;
+inline constexpr int kNumSlots = steering::kNumContactSlots;
+inline constexpr int kSlotDim = steering::kContactSlotDim;
+inline constexpr int kNumTokens = 1 + kNumSlots;  // 9
+static_assert(kGraspDim == hand::kPoseDim, "x_g is the ShadowHand grasp vector");
+static_assert(kStateDim == kGraspDim + kNumSlots * kSlotDim, "x = (x_g, x_c), 60 floats");
 // 17 ShadowHand links + "none" (Appendix "Model", output heads).
-inline constexpr int kNumLinkClasses = 18;
-inline constexpr int kNoLinkClass = 17;
+inline constexpr int kNumLinkClasses = hand::kNumLinks + 1;  // 18
+inline constexpr int kNoLinkClass = hand::kNoLink;           // 17
 
 // Index of slot `s`'s occupancy in the 60-d state.
 constexpr int OccupancyDim(int slot) { return kGraspDim + kSlotDim * slot + 3; }

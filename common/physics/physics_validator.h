@@ -38,13 +38,14 @@
 #include "absl/status/statusor.h"
 #include "absl/types/span.h"
 #include "common/geometry/triangle_mesh.h"
+#include "common/hand/pose_layout.h"
 #include "common/physics/protocol.h"
 
 namespace negrasp::physics {
 
 // A grasp: translation (3, m), axis-angle (3, rad), 22 joints (rad) in the
 // DexGraspNet order (docs/reference.md, ShadowHand; common/hand kPoseDim).
-using GraspPose = std::array<double, 28>;
+using GraspPose = std::array<double, hand::kPoseDim>;
 
 enum class StabilityCriterion {
   // DexGraspNet: contact remains in all six runs, and max penetration below the
