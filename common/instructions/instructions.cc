@@ -9,6 +9,7 @@
 
 #include "common/instructions/negation_vocabulary.h"
 #include "common/ontology/ontology.h"
+#include "common/text/text.h"
 
 namespace negrasp::instructions {
 namespace {
@@ -61,21 +62,7 @@ std::string JoinAnd(const std::vector<std::string>& items) {
 
 // Lower-cased words: letters, digits and inner apostrophes.
 std::vector<std::string> Words(std::string_view text) {
-  std::vector<std::string> words;
-  std::string cur;
-  for (char raw : text) {
-    const unsigned char c = static_cast<unsigned char>(raw);
-    if (std::isalnum(c) || (raw == '\'' && !cur.empty())) {
-      cur.push_back(static_cast<char>(std::tolower(c)));
-    } else if (!cur.empty()) {
-      while (!cur.empty() && cur.back() == '\'') cur.pop_back();
-      if (!cur.empty()) words.push_back(cur);
-      cur.clear();
-    }
-  }
-  while (!cur.empty() && cur.back() == '\'') cur.pop_back();
-  if (!cur.empty()) words.push_back(cur);
-  return words;
+  return text::LowerWords(text, {text::Apostrophes::kInner});
 }
 
 bool ContainsSequence(const std::vector<std::string>& words, const std::vector<std::string>& seq) {

@@ -1,11 +1,11 @@
 #include "common/model/tokenizer.h"
 
 #include <algorithm>
-#include <cctype>
 #include <set>
 
 #include "absl/strings/str_cat.h"
 #include "common/ontology/ontology.h"
+#include "common/text/text.h"
 
 namespace negrasp::model {
 
@@ -22,19 +22,7 @@ void Tokenizer::Add(const std::string& word) {
 }
 
 std::vector<std::string> Tokenizer::Words(std::string_view text) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char ch : text) {
-    unsigned char c = static_cast<unsigned char>(ch);
-    if (std::isalnum(c)) {
-      cur.push_back(static_cast<char>(std::tolower(c)));
-    } else if (!cur.empty()) {
-      out.push_back(std::move(cur));
-      cur.clear();
-    }
-  }
-  if (!cur.empty()) out.push_back(std::move(cur));
-  return out;
+  return text::LowerWords(text);
 }
 
 Tokenizer Tokenizer::Build(const std::vector<std::string>& texts) {

@@ -7,8 +7,8 @@ negrasp_library(NAME negrasp_parser
           reply_validator.cc
           circuit_breaker.cc chat_client.cc parser_metrics.cc llm_parser.cc
           instruction_parser.cc
-  DEPS negrasp_status negrasp_ontology negrasp_negation_vocabulary absl::strings absl::status
-       absl::statusor
+  DEPS negrasp_status negrasp_ontology negrasp_negation_vocabulary negrasp_text absl::strings
+       absl::status absl::statusor
        absl::synchronization absl::time CURL::libcurl nlohmann_json::nlohmann_json
        prometheus-cpp::core ${STEMMER_LIBRARY})
 

@@ -11,6 +11,7 @@
 #include "absl/strings/str_split.h"
 #include "common/instructions/negation_vocabulary.h"
 #include "common/ontology/ontology.h"
+#include "common/text/text.h"
 #include "services/parser/stemmer.h"
 
 namespace negrasp::parser {
@@ -45,19 +46,7 @@ bool In(const WordSet& set, const std::string& w) { return set.count(w) > 0; }
 
 std::vector<Token> Tokenize(std::string_view raw) {
   // Fold the typographic apostrophes ’ ‘ into ASCII first.
-  std::string folded;
-  folded.reserve(raw.size());
-  for (size_t i = 0; i < raw.size(); ++i) {
-    if (static_cast<unsigned char>(raw[i]) == 0xE2 && i + 2 < raw.size() &&
-        static_cast<unsigned char>(raw[i + 1]) == 0x80 &&
-        (static_cast<unsigned char>(raw[i + 2]) == 0x99 ||
-         static_cast<unsigned char>(raw[i + 2]) == 0x98)) {
-      folded.push_back('\'');
-      i += 2;
-    } else {
-      folded.push_back(raw[i]);
-    }
-  }
+  const std::string folded = text::FoldTypographicApostrophes(raw);
   const std::string_view text = folded;
   std::vector<Token> out;
   std::string word;
