@@ -2,8 +2,8 @@
 # evaluation), then the learned and TorchScript backends and the head's training.
 negrasp_library(NAME negrasp_grounding_core
   SOURCES names.cc grounder.cc evaluation.cc
-  DEPS negrasp_ontology negrasp_dataset negrasp_status Eigen3::Eigen absl::status absl::statusor
-       absl::strings)
+  DEPS negrasp_ontology negrasp_dataset negrasp_text negrasp_status Eigen3::Eigen absl::status
+       absl::statusor absl::strings)
 negrasp_library(NAME negrasp_grounding
   SOURCES learned_grounder.cc training.cc
   DEPS negrasp_grounding_core negrasp_model negrasp_geometry nlohmann_json::nlohmann_json

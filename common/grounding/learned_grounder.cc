@@ -4,7 +4,6 @@
 #include <torch/torch.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -17,6 +16,7 @@
 #include "common/model/model_config.h"
 #include "common/model/modules.h"
 #include "common/status/status_macros.h"
+#include "common/text/text.h"
 
 namespace negrasp::grounding {
 namespace {
@@ -219,18 +219,13 @@ float GroundingHeadImpl::scale() const {
 absl::StatusOr<std::string> FileFingerprint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return absl::NotFoundError(absl::StrCat(path, ": cannot open"));
-  uint64_t h = 1469598103934665603ull;
+  uint64_t h = text::kFnv1aSeed;
   char buf[1 << 16];
   while (in) {
     in.read(buf, sizeof(buf));
-    for (std::streamsize i = 0; i < in.gcount(); ++i) {
-      h ^= static_cast<unsigned char>(buf[i]);
-      h *= 1099511628211ull;
-    }
+    h = text::Fnv1aBytes(buf, static_cast<size_t>(in.gcount()), h);
   }
-  char hex[17];
-  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
-  return std::string(hex);
+  return text::HashHex(h);
 }
 
 absl::StatusOr<std::unique_ptr<PointFeatureExtractor>> PointFeatureExtractor::Load(
@@ -247,22 +242,13 @@ absl::StatusOr<std::unique_ptr<PointFeatureExtractor>> PointFeatureExtractor::Lo
   if (model::PatchPointEncoderImpl* builtin = encoder->builtin()) {
     // Of the weights, not the file: every checkpoint of a training run rewrites the frozen
     // encoder, and the head must keep matching it.
-    uint64_t h = 1469598103934665603ull;
-    auto mix = [&h](const void* data, size_t bytes) {
-      const unsigned char* p = static_cast<const unsigned char*>(data);
-      for (size_t i = 0; i < bytes; ++i) {
-        h ^= p[i];
-        h *= 1099511628211ull;
-      }
-    };
+    uint64_t h = text::kFnv1aSeed;
     for (const auto& item : builtin->named_parameters(/*recurse=*/true)) {
-      mix(item.key().data(), item.key().size());
+      h = text::Fnv1a(item.key(), h);
       torch::Tensor t = item.value().detach().to(torch::kFloat).contiguous();
-      mix(t.data_ptr<float>(), t.numel() * sizeof(float));
+      h = text::Fnv1aBytes(t.data_ptr<float>(), t.numel() * sizeof(float), h);
     }
-    char hex[17];
-    std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
-    out->fingerprint_ = hex;
+    out->fingerprint_ = text::HashHex(h);
   } else {
     ASSIGN_OR_RETURN(out->fingerprint_, FileFingerprint(weights));
   }

@@ -1,11 +1,11 @@
 #include "common/grounding/names.h"
 
 #include <algorithm>
-#include <cctype>
 #include <map>
 #include <set>
 
 #include "common/ontology/ontology.h"
+#include "common/text/text.h"
 
 namespace negrasp::grounding {
 namespace {
@@ -36,32 +36,9 @@ std::vector<std::vector<std::string>> ObjectPhrases(const ontology::CategorySpec
   return out;
 }
 
-uint64_t Fnv1a(std::string_view text) {
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 }  // namespace
 
-std::vector<std::string> Words(std::string_view text) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char raw : text) {
-    const unsigned char c = static_cast<unsigned char>(raw);
-    if (std::isalnum(c)) {
-      cur.push_back(static_cast<char>(std::tolower(c)));
-    } else if (!cur.empty()) {
-      out.push_back(std::move(cur));
-      cur.clear();
-    }
-  }
-  if (!cur.empty()) out.push_back(std::move(cur));
-  return out;
-}
+std::vector<std::string> Words(std::string_view text) { return text::LowerWords(text); }
 
 std::string ResolveCategory(std::string_view category, const std::vector<std::string>& vocabulary) {
   if (const ontology::CategorySpec* spec = ontology::FindCategory(category)) return spec->name;
@@ -132,7 +109,8 @@ std::vector<NameFeature> NameFeatures(std::string_view name, std::string_view ca
   const std::vector<std::string> words = PartWords(name, category);
   std::vector<NameFeature> out;
   auto add = [&out, num_buckets](const std::string& text, FeatureKind kind) {
-    out.push_back({static_cast<int64_t>(Fnv1a(text) % static_cast<uint64_t>(num_buckets)), kind});
+    out.push_back(
+        {static_cast<int64_t>(text::Fnv1a(text) % static_cast<uint64_t>(num_buckets)), kind});
   };
   for (size_t i = 0; i < words.size(); ++i) {
     add("w:" + words[i], FeatureKind::kWord);
