@@ -2,7 +2,7 @@
 # Grafana dashboard against the built binaries (their --helpfull flags), deploy/local.conf's
 # ports and the metric names in the sources. No Docker engine is needed.
 set(_deploy_binaries negrasp-gateway negrasp-parser negrasp-grounding negrasp-sampler
-    negrasp-physics negrasp-cli)
+    negrasp-physics negrasp-cli negrasp-eval)
 set(_deploy_required)
 set(_deploy_missing)
 foreach(b ${_deploy_binaries})

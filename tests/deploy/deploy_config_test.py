@@ -19,7 +19,11 @@ reads every deployment file and cross-checks it against the built binaries and t
 * hardening: read-only root filesystem, non-root user, all capabilities dropped;
 * dashboard: every metric name the Grafana dashboard queries is registered in the sources
   (`.Name("negrasp_...")`), quantiles come from `_bucket` series by `le`, the datasource uid
-  matches the provisioned one.
+  matches the provisioned one;
+* batch evaluation (deploy/k8s/eval): the shards Job is Indexed with completions equal to
+  negrasp-eval's --num_shards, takes --shard from JOB_COMPLETION_INDEX, targets the gateway
+  Service on its gRPC port and writes under the shared volume where the merge Job's --inputs
+  reads, on the same --dataset; both render with `kubectl kustomize`.
 
 The test must be able to fail: `MutationTest` copies the deployment files, breaks one thing in
 each copy (a wrong port, an unknown flag, a binary left out of the image, ...) and asserts that
@@ -31,6 +35,7 @@ import argparse
 import glob
 import json
 import os
+import posixpath
 import re
 import shlex
 import shutil
@@ -58,6 +63,11 @@ RUNTIME_NOT_LINKED = {
     "ca-certificates": "TLS roots for an LLM endpoint or workers",
     "libopenblas0-openmp": "libtorch's BLAS (libblas.so.3/liblapack.so.3 alternatives)",
 }
+# The batch evaluation's kustomizations (rendered and checked apart from the stack's) and the
+# annotation the Job controller sets to a pod's completion index.
+EVAL_KUSTOMIZATIONS = {"eval": os.path.join("deploy", "k8s", "eval"),
+                       "eval-merge": os.path.join("deploy", "k8s", "eval", "merge")}
+COMPLETION_INDEX_FIELD = "metadata.annotations['batch.kubernetes.io/job-completion-index']"
 # Kustomizations rendered and checked: the base and the two overlays.
 KUSTOMIZATIONS = {"base": os.path.join("deploy", "k8s"),
                   "dev": os.path.join("deploy", "k8s-overlays", "dev"),
@@ -116,6 +126,7 @@ class Binaries:
         short = name[len("negrasp-"):]
         folders = [os.path.join(self.source_root, "services", short),
                    os.path.join(self.source_root, "clients", short),
+                   os.path.join(self.source_root, "tools", short),
                    os.path.join(self.source_root, "common", "rpc")]
         flags = set(ABSL_BUILTIN_FLAGS)
         for folder in folders:
@@ -138,6 +149,11 @@ def registered_metric_names(source_root):
 def cli_subcommands(source_root):
     with open(os.path.join(source_root, "clients", "cli", "main.cc"), errors="replace") as f:
         return set(re.findall(r"^//\s+negrasp-cli (\w+)", f.read(), flags=re.M))
+
+
+def eval_subcommands(source_root):
+    with open(os.path.join(source_root, "tools", "eval", "eval_main.cc"), errors="replace") as f:
+        return set(re.findall(r"^//\s+negrasp-eval (\w+)", f.read(), flags=re.M))
 
 
 def read_local_conf(root):
@@ -166,7 +182,13 @@ def _tree_digest(root, folders):
     for folder in folders:
         h.update(folder.encode())
         top = os.path.join(root, folder)
+        # The batch evaluation renders apart from the stack: its files do not key the base's.
+        skip = os.path.join(root, EVAL_KUSTOMIZATIONS["eval"]) + os.sep
+        if folder.startswith(EVAL_KUSTOMIZATIONS["eval"]):
+            skip = None
         for path in sorted(glob.glob(os.path.join(top, "**", "*"), recursive=True)):
+            if skip and path.startswith(skip):
+                continue
             if os.path.isfile(path):
                 h.update(os.path.relpath(path, top).encode())
                 with open(path, "rb") as f:
@@ -325,6 +347,15 @@ class Deployment:
                 for doc in yaml.load_all(f, Loader=YAML_LOADER):
                     if doc:
                         self.k8s.append((os.path.basename(path), doc))
+        self.eval_docs = []  # (path under deploy/k8s, document) of the batch evaluation
+        for path in sorted(glob.glob(os.path.join(self.k8s_dir, "eval", "**", "*.yaml"),
+                                     recursive=True)):
+            if os.path.basename(path) == "kustomization.yaml":
+                continue
+            with open(path) as f:
+                for doc in yaml.load_all(f, Loader=YAML_LOADER):
+                    if doc:
+                        self.eval_docs.append((os.path.relpath(path, self.k8s_dir), doc))
         with open(os.path.join(root, "deploy", "grafana", "dashboards", "negrasp.json")) as f:
             self.dashboard = json.load(f)
         self.grafana_datasources = self._yaml(
@@ -401,6 +432,7 @@ class Checker:
         self.check_dashboard()
         self.check_dashboard_configmap()
         self.check_rendered()
+        self.check_eval()
         return self.errors
 
     # -- invocations ------------------------------------------------------------------------
@@ -429,6 +461,14 @@ class Checker:
                 inv = Invocation(f"{f} {dep['metadata']['name']}/{c['name']}", argv)
                 inv.args += self._flagfile_flags(inv, c, mounts_by_volume)
                 self.invocations.append(inv)
+        for f, job in self.d.eval_docs:
+            if job.get("kind") != "Job":
+                continue
+            for c in job["spec"]["template"]["spec"].get("containers", []):
+                argv = (split_command(c.get("command")) or []) + [str(a) for a in c.get("args", [])]
+                if argv and argv[0].startswith("negrasp-"):
+                    self.invocations.append(
+                        Invocation(f"{f} {job['metadata']['name']}/{c['name']}", argv))
         for stage in self.d.dockerfile[-1:]:
             for word, rest in stage["lines"]:
                 if word == "CMD" and rest.startswith("["):
@@ -492,6 +532,7 @@ class Checker:
 
     def check_flags(self):
         subcommands = cli_subcommands(self.source_root)
+        eval_commands = eval_subcommands(self.source_root)
         for inv in self.invocations:
             accepted = self.bins.flags(inv.binary)
             if accepted is None:
@@ -502,6 +543,12 @@ class Checker:
                 if not positional or positional[0] not in subcommands:
                     self.error(f"{inv.origin}: negrasp-cli needs a subcommand of "
                                f"{sorted(subcommands)}, got {positional[:1]}")
+            elif inv.binary == "negrasp-eval":
+                if not positional or positional[0] not in eval_commands:
+                    self.error(f"{inv.origin}: negrasp-eval needs a subcommand of "
+                               f"{sorted(eval_commands)}, got {positional[:1]}")
+                elif positional[1:]:
+                    self.error(f"{inv.origin}: unexpected positional arguments {positional[1:]}")
             elif positional:
                 self.error(f"{inv.origin}: unexpected positional arguments {positional}")
             for a in inv.args:
@@ -1218,6 +1265,155 @@ class Checker:
                 self.error(f"{where}: no ServiceMonitor scrapes Service "
                            f"{svc['metadata']['name']}'s metrics port")
 
+    # -- batch evaluation -------------------------------------------------------------------
+
+    def check_eval(self):
+        """deploy/k8s/eval: the shards Job, the merge Job and their volume, as rendered."""
+        kubectl = shutil.which("kubectl")
+        docs = []
+        for rel in EVAL_KUSTOMIZATIONS.values():
+            if not os.path.exists(os.path.join(self.d.root, rel, "kustomization.yaml")):
+                self.error(f"{rel}: no kustomization.yaml")
+                return
+            if kubectl is None:
+                self._check_kustomization_files(rel)
+                continue
+            key = _tree_digest(self.d.root, [rel])
+            if key not in _RENDERS:
+                out = subprocess.run([kubectl, "kustomize", os.path.join(self.d.root, rel)],
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=120)
+                _RENDERS[key] = ([d for d in yaml.load_all(out.stdout.decode(),
+                                                           Loader=YAML_LOADER) if d]
+                                 if out.returncode == 0 else None, out.stderr.decode())
+            rendered, stderr = _RENDERS[key]
+            if rendered is None:
+                self.error(f"kubectl kustomize {rel}: {stderr[-500:]}")
+                return
+            docs += rendered
+        if kubectl is None:
+            self.bins.notes.append("kubectl missing: deploy/k8s/eval checked as YAML files")
+            docs = [d for f, d in self.d.eval_docs if not f.endswith("loader.yaml")]
+        where = "deploy/k8s/eval"
+        jobs = {}  # negrasp-eval subcommand -> (Job, container, Invocation)
+        for job in docs:
+            if job.get("kind") != "Job":
+                continue
+            pod = job["spec"]["template"]["spec"]
+            self._check_job_pod(where, job["metadata"]["name"], pod)
+            for c in pod.get("containers", []):
+                argv = (split_command(c.get("command")) or []) + [str(a) for a in c.get("args", [])]
+                if len(argv) > 1 and argv[0] == "negrasp-eval":
+                    jobs[argv[1]] = (job, c, Invocation(f"{where} {job['metadata']['name']}", argv))
+        for command in ("run", "merge"):
+            if command not in jobs:
+                self.error(f"{where}: no Job runs negrasp-eval {command}")
+        if "run" not in jobs or "merge" not in jobs:
+            return
+        job, c, inv = jobs["run"]
+        name, spec = job["metadata"]["name"], job["spec"]
+        if spec.get("completionMode") != "Indexed":
+            self.error(f"{where}: Job {name} is not an Indexed Job (completionMode: Indexed)")
+        if str(spec.get("completions")) != str(inv.flag("num_shards")):
+            self.error(f"{where}: Job {name} has completions {spec.get('completions')}, "
+                       f"--num_shards={inv.flag('num_shards')}")
+        if int(spec.get("parallelism", 1)) > int(spec.get("completions") or 1):
+            self.error(f"{where}: Job {name}: parallelism above completions")
+        if inv.flag("shard") != "$(JOB_COMPLETION_INDEX)":
+            self.error(f"{where}: Job {name} does not take --shard from JOB_COMPLETION_INDEX "
+                       f"(--shard={inv.flag('shard')})")
+        env = {e["name"]: e for e in c.get("env", [])}
+        field = (env.get("JOB_COMPLETION_INDEX", {}).get("valueFrom", {})
+                 .get("fieldRef", {}).get("fieldPath"))
+        if field != COMPLETION_INDEX_FIELD:
+            self.error(f"{where}: Job {name}: $(JOB_COMPLETION_INDEX) expands only from an env "
+                       f"entry JOB_COMPLETION_INDEX with fieldRef {COMPLETION_INDEX_FIELD}")
+        out = inv.flag("out") or ""
+        if "$(JOB_COMPLETION_INDEX)" not in out:
+            self.error(f"{where}: Job {name} --out={out}: every shard would write the same folder")
+        pvcs = {d["metadata"]["name"]: d for d in docs if d.get("kind") == "PersistentVolumeClaim"}
+        shard_out = self._on_claim(where, name, "out", out, c, job, pvcs)
+        merge_job, merge_c, merge_inv = jobs["merge"]
+        merge_name = merge_job["metadata"]["name"]
+        inputs = merge_inv.flag("inputs") or ""
+        merge_in = self._on_claim(where, merge_name, "inputs", inputs, merge_c, merge_job, pvcs)
+        if shard_out and merge_in and (shard_out[0], posixpath.dirname(shard_out[1])) != merge_in:
+            self.error(f"{where}: Job {merge_name} --inputs={inputs} is not where the shards "
+                       f"write (--out={out})")
+        datasets = [self._on_claim(where, j["metadata"]["name"], "dataset", i.flag("dataset"),
+                                   ct, j, pvcs) for j, ct, i in (jobs["run"], jobs["merge"])]
+        if None not in datasets and datasets[0] != datasets[1]:
+            self.error(f"{where}: Job {merge_name} --dataset={merge_inv.flag('dataset')} is not "
+                       f"the shards' --dataset={inv.flag('dataset')}")
+        problem = self._gateway_target_problem(inv.flag("target") or "",
+                                               job["metadata"].get("namespace"))
+        if problem:
+            self.error(f"{where}: Job {name} --target={inv.flag('target')}: {problem}")
+
+    def _check_job_pod(self, where, name, pod):
+        if pod.get("restartPolicy") not in ("Never", "OnFailure"):
+            self.error(f"{where}: Job {name}: restartPolicy must be Never or OnFailure")
+        if pod.get("securityContext", {}).get("runAsNonRoot") is not True:
+            self.error(f"{where}: Job {name}: pod securityContext.runAsNonRoot must be true")
+        for c in pod.get("containers", []):
+            sc = c.get("securityContext", {})
+            if sc.get("readOnlyRootFilesystem") is not True:
+                self.error(f"{where}: Job {name}: readOnlyRootFilesystem must be true")
+            if "ALL" not in (sc.get("capabilities", {}).get("drop") or []):
+                self.error(f"{where}: Job {name}: capabilities.drop must include ALL")
+            for part in ("requests", "limits"):
+                for r in ("cpu", "memory"):
+                    if r not in c.get("resources", {}).get(part, {}):
+                        self.error(f"{where}: Job {name}: resources.{part}.{r} missing")
+
+    def _on_claim(self, where, name, flag, path, container, job, pvcs):
+        """(claim, path inside it) of a flag's path on a mounted PersistentVolumeClaim."""
+        volumes = {v["name"]: v for v in job["spec"]["template"]["spec"].get("volumes", [])}
+        for m in container.get("volumeMounts", []):
+            mount = m["mountPath"].rstrip("/") + "/"
+            if not (path or "").startswith(mount):
+                continue
+            claim = volumes.get(m["name"], {}).get("persistentVolumeClaim", {}).get("claimName")
+            if claim is None:
+                break
+            if claim not in pvcs:
+                self.error(f"{where}: Job {name} --{flag}: claim {claim}, which {where} does not "
+                           f"create")
+            elif "ReadWriteMany" not in pvcs[claim]["spec"].get("accessModes", []):
+                self.error(f"{where}: PersistentVolumeClaim {claim} is not ReadWriteMany: shard "
+                           f"pods on several nodes write to it at once")
+            return claim, path[len(mount):]
+        self.error(f"{where}: Job {name} --{flag}={path} is not on a PersistentVolumeClaim")
+        return None
+
+    def _gateway_target_problem(self, target, namespace):
+        """Why `target` does not reach the base's gateway Service on its gRPC port, or None."""
+        m = re.match(r"^(?:dns:///)?([a-z0-9-]+)\.([a-z0-9-]+)\.svc(?:\.cluster\.local)?:(\d+)$",
+                     target)
+        if not m:
+            return "not a Service DNS name NAME.NAMESPACE.svc.cluster.local:PORT"
+        name, ns, port = m.group(1), m.group(2), int(m.group(3))
+        if namespace and ns != namespace:
+            return f"namespace {ns}, the Job runs in {namespace}"
+        gateway_labels = [dep["spec"]["template"]["metadata"].get("labels", {})
+                          for _, dep in self.d.docs("Deployment")
+                          if (split_command(dep["spec"]["template"]["spec"]["containers"][0]
+                                            .get("command")) or [""])[0] == "negrasp-gateway"]
+        for _, svc in self.d.docs("Service"):
+            if svc["metadata"]["name"] != name:
+                continue
+            sel = svc["spec"].get("selector", {})
+            if not any(sel and all(l.get(k) == v for k, v in sel.items())
+                       for l in gateway_labels):
+                return f"Service {name} does not select the gateway"
+            for p in svc["spec"].get("ports", []):
+                if p["port"] == port:
+                    if p.get("targetPort", port) != self.ports["gateway"]:
+                        return (f"Service {name} port {port} targets {p.get('targetPort')}, the "
+                                f"gateway listens on {self.ports['gateway']}")
+                    return None
+            return f"Service {name} has no port {port}"
+        return f"no Service named {name}"
+
 
 def write_dashboard_configmap(root):
     """Rewrites deploy/k8s/grafana-dashboard.yaml from the dashboard JSON."""
@@ -1333,6 +1529,24 @@ class MutationTest(unittest.TestCase):
          "prod pins a version tag or digest"),
         ("k8s-overlays/dev/kustomization.yaml", "path: /spec/maxReplicas\n        value: 1",
          "path: /spec/maxReplicas\n        value: 2", "maxReplicas 2; dev runs one"),
+        ("k8s/eval/shards-job.yaml", "- --num_shards=4", "- --num_shards=3",
+         "has completions 4, --num_shards=3"),
+        ("k8s/eval/shards-job.yaml", "completionMode: Indexed", "completionMode: NonIndexed",
+         "is not an Indexed Job"),
+        ("k8s/eval/shards-job.yaml", "--shard=$(JOB_COMPLETION_INDEX)", "--shard=0",
+         "does not take --shard from JOB_COMPLETION_INDEX"),
+        ("k8s/eval/shards-job.yaml", "- name: JOB_COMPLETION_INDEX", "- name: COMPLETION_INDEX",
+         "expands only from an env entry JOB_COMPLETION_INDEX"),
+        ("k8s/eval/shards-job.yaml", "negrasp-gateway.negrasp.svc", "negrasp-gatewy.negrasp.svc",
+         "no Service named negrasp-gatewy"),
+        ("k8s/eval/merge/merge-job.yaml", "--inputs=/eval/shards", "--inputs=/eval/shard",
+         "--inputs=/eval/shard is not where the shards write"),
+        ("k8s/eval/merge/merge-job.yaml", "            - merge\n", "            - marge\n",
+         "negrasp-eval needs a subcommand"),
+        ("k8s/eval/volume.yaml", 'accessModes: ["ReadWriteMany"]', 'accessModes: ["ReadWriteOnce"]',
+         "is not ReadWriteMany"),
+        ("Dockerfile", "COPY --from=build /build/bin/negrasp-eval /usr/local/bin/negrasp-eval\n",
+         "", "the runtime stage does not copy negrasp-eval"),
         ("README.md", "--name physics", "--name phys",
          "runs negrasp-physics as --name phys"),
         ("README.md", "negrasp-sampler --listen=0.0.0.0:7301",

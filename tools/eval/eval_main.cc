@@ -32,6 +32,7 @@
 
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
+#include "absl/strings/ascii.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
@@ -43,6 +44,7 @@
 #include "common/metrics/metrics.h"
 #include "common/physics/protocol.h"
 #include "common/rpc/client.h"
+#include "common/rpc/files.h"
 #include "gateway.grpc.pb.h"
 #include "nlohmann/json.hpp"
 #include "tools/eval/eval_cases.h"
@@ -81,6 +83,8 @@ ABSL_FLAG(std::string, seeds, "1",
 ABSL_FLAG(int, shard, 0,
           "run: this process's shard, 0..num_shards-1 (a Kubernetes Indexed Job passes "
           "$(JOB_COMPLETION_INDEX)); it evaluates the cases at positions shard mod num_shards");
+ABSL_FLAG(std::string, ca, "", "PEM CA to verify a TLS gateway (empty = plaintext)");
+ABSL_FLAG(std::string, token_file, "", "File holding a bearer token for the gateway");
 ABSL_FLAG(int, num_shards, 1, "run: how many shards the case list is split into");
 ABSL_FLAG(std::string, inputs, "",
           "merge: comma-separated shard outputs (folders holding shard.json), or folders whose "
@@ -233,6 +237,15 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
   }
   fs::create_directories(out / "predictions");
   rpc::ChannelOptions channel_options;
+  channel_options.ca_file = absl::GetFlag(FLAGS_ca);
+  std::string token;
+  if (const std::string path = absl::GetFlag(FLAGS_token_file); !path.empty()) {
+    token = std::string(absl::StripAsciiWhitespace(rpc::ReadTextFile(path)));
+    if (token.empty()) {
+      std::cerr << "--token_file: no token in '" << path << "'\n";
+      return 2;
+    }
+  }
   auto stub = v1::GraspGateway::NewStub(rpc::MakeChannel(absl::GetFlag(FLAGS_target), channel_options));
   std::vector<v1::ObjectModel> objects(data.objects.size());
   std::vector<bool> have(data.objects.size(), false);
@@ -289,6 +302,7 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
         request.set_validate(absl::GetFlag(FLAGS_validate));
         request.set_physics_checked_selection(absl::GetFlag(FLAGS_physics_checked_selection));
         grpc::ClientContext ctx;
+        if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
         ctx.set_deadline(std::chrono::system_clock::now() +
                          std::chrono::milliseconds(
                              static_cast<int64_t>(absl::GetFlag(FLAGS_timeout_s) * 1000)));
