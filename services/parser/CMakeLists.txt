@@ -3,8 +3,9 @@
 find_path(STEMMER_INCLUDE_DIR libstemmer.h REQUIRED)
 find_library(STEMMER_LIBRARY stemmer REQUIRED)
 negrasp_library(NAME negrasp_parser
-  SOURCES input_validation.cc negation_cues.cc stemmer.cc rule_parser.cc prompts.cc
-          reply_validator.cc
+  SOURCES input_validation.cc negation_cues.cc stemmer.cc rule_parser.cc rules/tokenizer.cc
+          rules/word_classes.cc rules/lexicon.cc rules/cues.cc rules/analysis.cc rules/scope.cc
+          rules/cue_processing.cc rules/rewrite.cc prompts.cc reply_validator.cc
           circuit_breaker.cc chat_client.cc parser_metrics.cc llm_parser.cc
           instruction_parser.cc
   DEPS negrasp_status negrasp_ontology negrasp_negation_vocabulary negrasp_text absl::strings
@@ -12,6 +13,10 @@ negrasp_library(NAME negrasp_parser
        absl::synchronization absl::time CURL::libcurl nlohmann_json::nlohmann_json
        prometheus-cpp::core ${STEMMER_LIBRARY})
 
+# The rule parser's parts (rules/): tokenizer, word classes and lexicon, cues, analysis and rewrite.
+negrasp_test(NAME parser_rules_test
+  SOURCES rules/tokenizer_test.cc rules/lexicon_test.cc rules/cues_test.cc rules/analysis_test.cc
+  DEPS negrasp_parser)
 negrasp_test(NAME parser_rule_test SOURCES rule_parser_test.cc
   DEPS negrasp_parser negrasp_instructions absl::strings)
 # The held-out negation table (testdata/heldout_negations.tsv): scored here, read by no rule code.
