@@ -21,6 +21,20 @@ TEST(WordClassesTest, ClassesHoldTheirWords) {
   EXPECT_FALSE(StartsClause("the"));   // not a determiner.
 }
 
+TEST(WordClassesTest, GraspVerbBaseUndoesTheIngSpellingRules) {
+  EXPECT_EQ(GraspVerbBase("lifting"), "lift");
+  EXPECT_EQ(GraspVerbBase("holding"), "hold");
+  EXPECT_EQ(GraspVerbBase("gripping"), "grip");  // doubled consonant
+  EXPECT_EQ(GraspVerbBase("grabbing"), "grab");
+  EXPECT_EQ(GraspVerbBase("taking"), "take");  // silent e
+  EXPECT_EQ(GraspVerbBase("securing"), "secure");
+  EXPECT_EQ(GraspVerbBase("carrying"), "carry");
+  EXPECT_EQ(GraspVerbBase("supporting"), "support");  // two syllables: no doubling
+  EXPECT_EQ(GraspVerbBase("cupping"), "");            // "cup" is no grasp verb of the list
+  EXPECT_EQ(GraspVerbBase("spilling"), "");           // not a grasp verb
+  EXPECT_EQ(GraspVerbBase("grasp"), "");              // not an -ing form
+}
+
 TEST(LexiconTest, KnownCategoryPhrasesLongestFirst) {
   const ontology::CategorySpec* mug = ontology::FindCategory("mug");
   ASSERT_NE(mug, nullptr);

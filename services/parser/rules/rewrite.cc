@@ -165,13 +165,9 @@ void DropLeadingWhile(const Sentence& s, std::string* sentence) {
     *sentence = sentence->substr(s[0]->text.size() + 1 + 4);
     return;
   }
-  static const auto* const kBase = new std::vector<std::pair<std::string, std::string>>{
-      {"lifting", "lift"},  {"holding", "hold"},   {"grasping", "grasp"},
-      {"gripping", "grip"}, {"picking", "pick"},   {"taking", "take"},
-      {"grabbing", "grab"}, {"carrying", "carry"}, {"securing", "secure"}};
-  for (const auto& [ing, base] : *kBase) {
-    if (s[1]->lower == ing) *sentence = base + sentence->substr(s[0]->text.size() + 1 + ing.size());
-  }
+  const std::string& ing = s[1]->lower;
+  const std::string base = GraspVerbBase(ing);
+  if (!base.empty()) *sentence = base + sentence->substr(s[0]->text.size() + 1 + ing.size());
 }
 
 // A fragment that starts with its part or a preposition gets the grasp frame around it.

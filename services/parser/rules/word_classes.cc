@@ -1,5 +1,7 @@
 #include "services/parser/rules/word_classes.h"
 
+#include <string_view>
+
 namespace negrasp::parser::rules {
 
 bool In(const WordSet& set, const std::string& w) { return set.count(w) > 0; }
@@ -97,6 +99,42 @@ const WordSet& Fillers() {
       "so",   "just", "now",  "listen", "important", "task",       "instruction", "note",
       "yet",  "or",   "well", "kindly", "entirely",  "completely", "at",          "all"};
   return *k;
+}
+
+namespace {
+
+bool IsVowel(char c) { return c == 'a' || c == 'e' || c == 'i' || c == 'o' || c == 'u'; }
+
+// The -ing form of a verb by the spelling rules of English: a silent final e goes ("take" ->
+// "taking"), a one-syllable verb ending consonant-vowel-consonant doubles its last letter ("grip"
+// -> "gripping"), any other verb adds "ing" ("carry" -> "carrying").
+std::string IngForm(std::string_view verb) {
+  std::string base(verb);
+  const size_t n = base.size();
+  if (n >= 2 && base[n - 1] == 'e' && base[n - 2] != 'e') return base.substr(0, n - 1) + "ing";
+  int vowel_groups = 0;
+  for (size_t k = 0; k < n; ++k) {
+    vowel_groups += IsVowel(base[k]) && (k == 0 || !IsVowel(base[k - 1]));
+  }
+  const char last = n > 0 ? base[n - 1] : '\0';
+  if (n >= 3 && vowel_groups == 1 && !IsVowel(last) && last != 'w' && last != 'x' && last != 'y' &&
+      IsVowel(base[n - 2]) && !IsVowel(base[n - 3])) {
+    return base + last + "ing";
+  }
+  return base + "ing";
+}
+
+}  // namespace
+
+std::string GraspVerbBase(const std::string& ing_form) {
+  if (ing_form.size() <= 3 || ing_form.compare(ing_form.size() - 3, 3, "ing") != 0 ||
+      !In(GraspVerbs(), ing_form)) {
+    return "";
+  }
+  for (const std::string& verb : GraspVerbs()) {
+    if (verb != ing_form && IngForm(verb) == ing_form) return verb;
+  }
+  return "";
 }
 
 }  // namespace negrasp::parser::rules

@@ -32,5 +32,8 @@ bool StartsClause(const std::string& w);
 const WordSet& Determiners();
 // Words that carry no content of their own: a sentence of only these is dropped from prompt A.
 const WordSet& Fillers();
+// The base form of a grasp verb's -ing form that GraspVerbs() also lists ("gripping" -> "grip",
+// "taking" -> "take"), or "" for any other word.
+std::string GraspVerbBase(const std::string& ing_form);
 
 }  // namespace negrasp::parser::rules
