@@ -3,103 +3,26 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
-#include <random>
 #include <set>
-#include <unordered_set>
 
+#include "common/instructions/internal/writing.h"
 #include "common/instructions/negation_vocabulary.h"
 #include "common/ontology/ontology.h"
-#include "common/text/text.h"
 
 namespace negrasp::instructions {
+
+using internal::Capitalize;
+using internal::ChooseMention;
+using internal::FixPronouns;
+using internal::IntentTail;
+using internal::JoinAnd;
+using internal::ObjectPhrase;
+using internal::Replace;
+using internal::Rng;
+using internal::TargetParts;
+using internal::Words;
+
 namespace {
-
-// ---- Deterministic randomness (raw mt19937_64 draws: identical on every standard library) ----
-uint64_t SplitMix64(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-class Rng {
- public:
-  explicit Rng(uint64_t seed) : gen_(SplitMix64(seed)) {}
-  int Uniform(size_t n) { return n <= 1 ? 0 : static_cast<int>(gen_() % n); }
-  double Real() { return static_cast<double>(gen_() >> 11) * (1.0 / 9007199254740992.0); }
-  bool Chance(double p) { return Real() < p; }
-  template <typename T>
-  const T& Pick(const std::vector<T>& v) {
-    return v[Uniform(v.size())];
-  }
-  uint64_t Next() { return gen_(); }
-
- private:
-  std::mt19937_64 gen_;
-};
-
-std::string Replace(std::string text, const std::string& key, const std::string& value) {
-  for (size_t pos = text.find(key); pos != std::string::npos;
-       pos = text.find(key, pos + value.size())) {
-    text.replace(pos, key.size(), value);
-  }
-  return text;
-}
-
-std::string Capitalize(std::string s) {
-  if (!s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
-  return s;
-}
-
-std::string JoinAnd(const std::vector<std::string>& items) {
-  std::string out;
-  for (size_t i = 0; i < items.size(); ++i) {
-    if (i > 0) out += (i + 1 == items.size()) ? " and " : ", ";
-    out += items[i];
-  }
-  return out;
-}
-
-// Lower-cased words: letters, digits and inner apostrophes.
-std::vector<std::string> Words(std::string_view text) {
-  return text::LowerWords(text, {text::Apostrophes::kInner});
-}
-
-bool ContainsSequence(const std::vector<std::string>& words, const std::vector<std::string>& seq) {
-  if (seq.empty() || seq.size() > words.size()) return false;
-  for (size_t i = 0; i + seq.size() <= words.size(); ++i) {
-    if (std::equal(seq.begin(), seq.end(), words.begin() + i)) return true;
-  }
-  return false;
-}
-
-// Splits at , ; : . ! ? and dashes (ASCII " - " and the UTF-8 em/en dash).
-std::vector<std::string> Clauses(std::string_view text) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    bool split = c == ',' || c == ';' || c == ':' || c == '.' || c == '!' || c == '?';
-    if (c == '-' && i > 0 && i + 1 < text.size() && text[i - 1] == ' ' && text[i + 1] == ' ') {
-      split = true;
-    }
-    if (static_cast<unsigned char>(c) == 0xE2 && i + 2 < text.size() &&
-        static_cast<unsigned char>(text[i + 1]) == 0x80 &&
-        (static_cast<unsigned char>(text[i + 2]) == 0x94 ||
-         static_cast<unsigned char>(text[i + 2]) == 0x93)) {
-      split = true;
-      i += 2;
-    }
-    if (split) {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
-      cur.push_back(c);
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
-}
 
 // ---- Tone styles ----
 struct Wrap {
@@ -115,127 +38,37 @@ struct ToneStyle {
 };
 
 const ToneStyle& Style(const std::string& tone) {
-  static const std::map<std::string, ToneStyle>* const kStyles = new std::map<std::string,
-                                                                             ToneStyle>{
-      {"plain",
-       {{"grasp", "pick up", "hold", "lift", "take", "grip"},
-        {{"{S}.", 0}, {"{S}.", 0}, {"Now {s}.", 1}}}},
-      {"polite",
-       {{"grasp", "pick up", "hold", "lift", "take"},
-        {{"Please {s}.", 1},
-         {"Could you {s}?", 2},
-         {"{S}, please.", 0},
-         {"Would you kindly {s}?", 2},
-         {"I'd like you to {s}.", 2}}}},
-      {"casual",
-       {{"grab", "pick up", "snag", "take hold of", "hang on to"},
-        {{"{S}.", 0}, {"Just {s}.", 2}, {"Go ahead and {s}.", 2}, {"Okay, {s}.", 0}}}},
-      {"firm",
-       {{"grasp", "hold", "seize", "grip", "secure"},
-        {{"{S}!", 0}, {"Carefully {s}.", 2}, {"Listen: {s}.", 0},
-         {"Important: {s}.", 0}}}},
-      {"technical",
-       {{"execute a grasp on", "perform a grasp of", "establish a grasp on", "acquire"},
-        {{"{S}.", 0}, {"Task: {s}.", 0}, {"Instruction: {s}.", 0}},
-        true}},
-  };
+  static const std::map<std::string, ToneStyle>* const kStyles =
+      new std::map<std::string, ToneStyle>{
+          {"plain",
+           {{"grasp", "pick up", "hold", "lift", "take", "grip"},
+            {{"{S}.", 0}, {"{S}.", 0}, {"Now {s}.", 1}}}},
+          {"polite",
+           {{"grasp", "pick up", "hold", "lift", "take"},
+            {{"Please {s}.", 1},
+             {"Could you {s}?", 2},
+             {"{S}, please.", 0},
+             {"Would you kindly {s}?", 2},
+             {"I'd like you to {s}.", 2}}}},
+          {"casual",
+           {{"grab", "pick up", "snag", "take hold of", "hang on to"},
+            {{"{S}.", 0}, {"Just {s}.", 2}, {"Go ahead and {s}.", 2}, {"Okay, {s}.", 0}}}},
+          {"firm",
+           {{"grasp", "hold", "seize", "grip", "secure"},
+            {{"{S}!", 0}, {"Carefully {s}.", 2}, {"Listen: {s}.", 0}, {"Important: {s}.", 0}}}},
+          {"technical",
+           {{"execute a grasp on", "perform a grasp of", "establish a grasp on", "acquire"},
+            {{"{S}.", 0}, {"Task: {s}.", 0}, {"Instruction: {s}.", 0}},
+            true}},
+      };
   auto it = kStyles->find(tone);
   return it != kStyles->end() ? it->second : kStyles->at("plain");
 }
 
-// ---- Reasons, keyed by the part's display word (and category where it matters) ----
-std::vector<std::string> ReasonsFor(const std::string& category, const std::string& part_name) {
-  const ontology::CategorySpec* spec = ontology::FindCategory(category);
-  std::string display = part_name;
-  if (spec != nullptr) {
-    const int idx = ontology::PartIndex(*spec, part_name);
-    if (idx >= 0) display = spec->parts[idx].display;
-  }
-  const bool hot_vessel = category == "teapot" || category == "kettle" || category == "frying_pan";
-  if (display == "blade") return {"it is sharp", "it could cut the fingers", "the edge is sharp"};
-  if (display == "blades") {
-    return {"they are sharp", "they could cut the fingers", "the edges are sharp"};
-  }
-  if (category == "screwdriver" && display == "shaft") {
-    return {"the tip is sharp", "it is greasy"};
-  }
-  if (category == "power_drill" && display == "chuck") return {"it can spin", "the bit is sharp"};
-  if (category == "hammer" && display == "head") return {"it is heavy", "it is greasy"};
-  if (display == "handle" || display == "grip" || display == "handles") {
-    return {"it is greasy", "it is sticky", "it is wet", "it is loose"};
-  }
-  if (hot_vessel) {
-    return {"it is hot", "it may still be hot", "it could burn the hand"};
-  }
-  if (category == "mug" || category == "cup" || category == "bowl") {
-    return {"it could spill", "the coffee inside is hot", "the drink could spill"};
-  }
-  if (category == "wine_glass" || category == "eyeglasses") {
-    return {"it is fragile", "it smudges easily", "it could break"};
-  }
-  if (category == "toothbrush" && display == "head") {
-    return {"the bristles are wet", "it is not clean"};
-  }
-  if (category == "spray_bottle") return {"it might spray", "it could go off"};
-  if (category == "lotion_pump" && display == "pump") {
-    return {"it might squirt lotion", "it is sticky"};
-  }
-  if (category == "hair_dryer" && display == "nozzle") return {"it gets hot", "it may be hot"};
-  if (category == "flashlight" && display == "head") {
-    return {"the lens smudges easily", "it gets hot"};
-  }
-  if (category == "headphones") return {"the cushions are delicate", "it bends easily"};
-  if (category == "pen" && display == "cap") return {"it comes off easily", "it is loose"};
-  return {"it is fragile", "it is dirty", "it is delicate", "it was just cleaned"};
-}
-
-// ---- Grasp clause (the positive part of a sentence) ----
-// Scissors, eyeglasses and headphones are plural nouns: "hold them", "their handles".
-bool PluralCategory(const std::string& category) {
-  return category == "scissors" || category == "eyeglasses" || category == "headphones";
-}
-
-std::string FixPronouns(const std::string& category, const std::string& text) {
-  if (!PluralCategory(category)) return text;
-  std::string out;
-  std::string word;
-  auto flush = [&]() {
-    if (word == "it") {
-      out += "them";
-    } else if (word == "its") {
-      out += "their";
-    } else {
-      out += word;
-    }
-    word.clear();
-  };
-  for (char c : text) {
-    if (std::isalpha(static_cast<unsigned char>(c))) {
-      word.push_back(c);
-    } else {
-      flush();
-      out.push_back(c);
-    }
-  }
-  flush();
-  return out;
-}
-
-std::string ObjectPhrase(const std::string& category, Rng* rng) {
-  const ontology::CategorySpec* spec = ontology::FindCategory(category);
-  if (spec == nullptr) return Replace(category, "_", " ");
-  if (!spec->aliases.empty() && rng->Chance(0.2)) {
-    const std::string& alias = rng->Pick(spec->aliases);
-    // Aliases that read as descriptions ("cup with a handle") would name a part; skip them.
-    if (alias.find(' ') == std::string::npos) return alias;
-  }
-  return spec->display;
-}
-
 // "hold the mug by its body with the thumb and index finger" (no final punctuation).
 std::string GraspClause(const ToneStyle& style, const std::string& verb, const std::string& obj,
-                        const std::vector<std::string>& target_mentions,
-                        const std::string& fingers, Rng* rng) {
+                        const std::vector<std::string>& target_mentions, const std::string& fingers,
+                        Rng* rng) {
   std::string clause;
   if (target_mentions.empty()) {
     clause = verb + " the " + obj;
@@ -265,41 +98,6 @@ std::string GraspClause(const ToneStyle& style, const std::string& verb, const s
   return clause;
 }
 
-std::string IntentTail(const std::string& intent, Rng* rng) {
-  static const std::map<std::string, std::vector<std::string>>* const kTails =
-      new std::map<std::string, std::vector<std::string>>{
-          {"use", {" to use it", " so that you can use it", " ready to use it"}},
-          {"hold", {" and hold it", " to hold it steady", " and keep holding it"}},
-          {"lift", {" and lift it", " to lift it up", " and raise it"}},
-          {"hand over", {" to hand it over", " and pass it to someone", " to give it to me"}},
-      };
-  auto it = kTails->find(intent);
-  return it == kTails->end() ? "" : rng->Pick(it->second);
-}
-
-// Target parts of a grasp: touched parts other than `exclude`, most-touched (by links) first,
-// at most two.
-std::vector<int> TargetParts(const GraspFacts& facts, int exclude) {
-  std::vector<std::pair<int, int>> scored;  // (-link count, part)
-  for (int p : facts.touched_parts) {
-    if (p == exclude || p < 0 || p >= static_cast<int>(facts.part_names.size())) continue;
-    int links = 0;
-    for (int lp : facts.link_contact_part) links += lp == p;
-    scored.push_back({-links, p});
-  }
-  std::sort(scored.begin(), scored.end());
-  std::vector<int> out;
-  for (size_t i = 0; i < scored.size() && i < 2; ++i) out.push_back(scored[i].second);
-  return out;
-}
-
-std::string ChooseMention(const std::string& category, const std::string& part_name, Rng* rng) {
-  const std::vector<std::string> m = PartMentions(category, part_name);
-  if (m.empty()) return part_name;
-  if (m.size() == 1 || rng->Chance(0.7)) return m[0];
-  return m[1 + rng->Uniform(m.size() - 1)];
-}
-
 }  // namespace
 
 // ---- Tables ----
@@ -318,8 +116,7 @@ const std::vector<std::string>& ClauseOrders() {
 const std::vector<AvoidanceExpression>& AvoidanceExpressions() {
   // The twelve expressions of the NegGrasp directives (Appendix "Datasets"); the wordings are
   // ours. Every clause carries an explicit negative cue next to the part mention.
-  static const std::vector<AvoidanceExpression>* const kExpr = new std::vector<
-      AvoidanceExpression>{
+  static const std::vector<AvoidanceExpression>* const kExpr = new std::vector<AvoidanceExpression>{
       {"do_not_touch",
        "do not touch",
        {"do not touch the {part}", "do not touch the {part} at all",
@@ -490,8 +287,8 @@ PositiveInstruction WritePositive(const GraspFacts& facts, uint64_t seed) {
   }
   const std::string obj = ObjectPhrase(facts.category, &rng);
   const std::string fingers = rng.Chance(0.6) ? FingerPhrase(facts, targets) : "";
-  static const std::vector<std::string> kVerbs = {"grasp", "pick up", "hold", "grip", "take",
-                                                  "grab"};
+  static const std::vector<std::string> kVerbs = {"grasp", "pick up", "hold",
+                                                  "grip",  "take",    "grab"};
   const std::string verb = rng.Pick(kVerbs);
   const std::string tail = IntentTail(out.intent, &rng);
   const std::string parts = JoinAnd(mentions);
@@ -578,8 +375,7 @@ std::optional<std::string> TemplateWriter(const Directive& d) {
       join = rng.Pick(kJoin);
       if (!target_mentions.empty() && rng.Chance(0.3)) join = ". Instead, ";
     }
-    static const std::set<std::string> kNotImperative = {"the", "your", "its", "without",
-                                                          "except"};
+    static const std::set<std::string> kNotImperative = {"the", "your", "its", "without", "except"};
     body_kind = kNotImperative.count(neg.substr(0, neg.find(' '))) ? 0 : 1;
     if (!reason_tail.empty() && reason_tail[0] == ';') {
       body = neg + " (" + reason_tail.substr(2) + ")" + join + grasp;
@@ -589,13 +385,12 @@ std::optional<std::string> TemplateWriter(const Directive& d) {
   } else if (d.clause_order == "negation_only") {
     const std::string embedded = fill(rng.Pick(expr.embedded));
     const std::string first_word = embedded.substr(0, embedded.find(' '));
-    const bool gerund = first_word.size() > 3 && first_word.compare(first_word.size() - 3, 3,
-                                                                   "ing") == 0;
+    const bool gerund =
+        first_word.size() > 3 && first_word.compare(first_word.size() - 3, 3, "ing") == 0;
     body = grasp + (gerund ? ", " : " ") + embedded + reason_tail;
     body_kind = 2;
   } else {  // negation_last
-    static const std::vector<std::string> kJoin = {", but ", "; ", ", and ", " but ",
-                                                   ". Also, "};
+    static const std::vector<std::string> kJoin = {", but ", "; ", ", and ", " but ", ". Also, "};
     std::string join = rng.Pick(kJoin);
     body = grasp + join + fill(rng.Pick(expr.clauses)) + reason_tail;
     body_kind = 2;
@@ -608,205 +403,12 @@ std::optional<std::string> TemplateWriter(const Directive& d) {
     }
   }
   const Wrap* wrap = wraps[rng.Uniform(wraps.size())];
-  // A question wrap around two sentences ("... Also, ...?") reads wrongly: fall back to a plain one.
+  // A question wrap around two sentences ("... Also, ...?") reads wrongly: fall back to a plain
+  // one.
   if (wrap->pattern.back() == '?' && body.find(". ") != std::string::npos) wrap = wraps[0];
   std::string text = Replace(wrap->pattern, "{S}", Capitalize(body));
   text = Replace(text, "{s}", body);
   return Capitalize(text);
-}
-
-// ---- The held-out family writer ----
-namespace {
-
-// Past participles of the family writer's verbs (the passive family).
-const std::map<std::string, std::string>& Participles() {
-  static const std::map<std::string, std::string>* const k = new std::map<std::string, std::string>{
-      {"grasp", "grasped"}, {"hold", "held"},  {"pick up", "picked up"},
-      {"grip", "gripped"},  {"take", "taken"}, {"lift", "lifted"}};
-  return *k;
-}
-
-// "the a, the b or the c".
-std::string JoinOr(const std::vector<std::string>& mentions) {
-  std::string out;
-  for (size_t i = 0; i < mentions.size(); ++i) {
-    if (i > 0) out += (i + 1 == mentions.size()) ? " or " : ", ";
-    out += "the " + mentions[i];
-  }
-  return out;
-}
-
-// True when `part_name` is the part "the {object} itself" means (the parser's convention too:
-// the object's body).
-bool IsBodyPart(const std::string& category, const std::string& part_name) {
-  const ontology::CategorySpec* spec = ontology::FindCategory(category);
-  if (spec == nullptr) return false;
-  const int idx = ontology::PartIndex(*spec, part_name);
-  return idx >= 0 && spec->parts[idx].display == "body";
-}
-
-struct FamilyText {
-  std::string obj, verb, forbidden, grasp;  // grasp: "hold the mug by the body" (no period)
-  std::vector<std::string> targets;         // target mentions
-};
-
-std::string NegationBeforePart(const FamilyText& t, Rng* rng) {
-  switch (rng->Uniform(4)) {
-    case 3:
-      return "Under no circumstances should the " + t.forbidden + " be touched; " + t.grasp + ".";
-    case 0:
-      return "Not the " + t.forbidden + ": " + t.grasp + ".";
-    case 1:
-      return "Never the " + t.forbidden + " - " + t.grasp + (t.targets.empty() ? "" : " instead") +
-             ".";
-    default:
-      return "No fingers on the " + t.forbidden + ", " + t.grasp + ".";
-  }
-}
-
-std::string Passive(const FamilyText& t, Rng* rng) {
-  const std::string done = Participles().at(t.verb);
-  const std::string by = t.targets.empty() ? "" : " by the " + JoinAnd(t.targets);
-  switch (rng->Uniform(4)) {
-    case 3:
-      return "Contact with the " + t.forbidden + " is to be avoided: the " + t.obj + " is " + done +
-             by + ".";
-    case 0:
-      return "The " + t.forbidden + " must not be touched; the " + t.obj + " is to be " + done +
-             by + ".";
-    case 1:
-      return "The " + t.obj + " should be " + done + by + ", and the " + t.forbidden +
-             " is not to be touched.";
-    default:
-      return "The " + t.forbidden + " is never to be touched while the " + t.obj + " is " + done +
-             by + ".";
-  }
-}
-
-std::string List(const FamilyText& t, const std::vector<std::string>& allowed, Rng* rng) {
-  if (allowed.size() < 2) {
-    return "Palm, thumb and fingers: " + t.grasp + ", and not one of them on the " + t.forbidden +
-           ".";
-  }
-  if (rng->Chance(0.5)) {
-    return Capitalize(t.verb) + " the " + t.obj + " by " + JoinOr(allowed) + ", but not the " +
-           t.forbidden + ".";
-  }
-  return "Allowed: " + JoinOr(allowed) + "; not the " + t.forbidden + ". " + Capitalize(t.grasp) +
-         ".";
-}
-
-// `{reason}` stays a placeholder (its pronouns are the part's, not the object's).
-// `pronoun_reason`: the reason starts with "it" or "they" (the part), so it can open the
-// sentence with the part named and the prohibition refer back to it.
-std::string ReasonFirst(const FamilyText& t, bool pronoun_reason, Rng* rng) {
-  static const std::vector<std::string> kLead = {"Since ", "Because ", "As "};
-  const std::string lead = rng->Pick(kLead) + "{reason}";
-  switch (rng->Uniform(pronoun_reason ? 4 : 3)) {
-    case 3:
-      return "{reason_of_part} so do not touch {pronoun} and " + t.grasp + ".";
-    case 0:
-      return lead + ", do not touch the " + t.forbidden + "; " + t.grasp + ".";
-    case 1:
-      return lead + ", the " + t.forbidden + " must not be touched - " + t.grasp + ".";
-    default:
-      return lead + ", keep your fingers off the " + t.forbidden + " and " + t.grasp + ".";
-  }
-}
-
-std::string Coreference(const FamilyText& t, bool itself, bool plural, Rng* rng) {
-  if (itself) {
-    const std::string self = plural ? " themselves" : " itself";
-    return rng->Chance(0.5)
-               ? Capitalize(t.verb) + " the " + t.obj + self + ", not its " + t.forbidden + "."
-               : Capitalize(t.verb) + " the " + t.obj + self + " and never its " + t.forbidden +
-                     ".";
-  }
-  return rng->Chance(0.5) ? Capitalize(t.grasp) + "; its " + t.forbidden + " must not be touched."
-                          : Capitalize(t.grasp) + ", but never touch its " + t.forbidden + ".";
-}
-
-std::string Exclusive(const FamilyText& t, Rng* rng) {
-  if (t.targets.empty()) {
-    return Capitalize(t.verb) + " the " + t.obj + " anywhere but the " + t.forbidden + ".";
-  }
-  const std::string target = JoinAnd(t.targets);
-  return rng->Chance(0.5)
-             ? Capitalize(t.verb) + " the " + t.obj + " only by the " + target + ", never by the " +
-                   t.forbidden + "."
-             : "Touch only the " + target + " of the " + t.obj + ", not the " + t.forbidden + ".";
-}
-
-}  // namespace
-
-const std::vector<std::string>& HeldOutFamilies() {
-  static const std::vector<std::string>* const k = new std::vector<std::string>{
-      "negation_before_part", "passive", "list", "reason_first", "coreference", "exclusive"};
-  return *k;
-}
-
-const std::string& FamilyOf(const Directive& d) {
-  return HeldOutFamilies()[SplitMix64(d.seed ^ 0xFA11u) % HeldOutFamilies().size()];
-}
-
-std::optional<std::string> FamilyWriter(const Directive& d) {
-  if (d.request == nullptr || d.forbidden_mention.empty()) return std::nullopt;
-  Rng rng(d.seed);
-  const GraspFacts& facts = d.request->facts;
-  const std::string& category = facts.category;
-  static const std::vector<std::string> kVerbs = {"grasp", "hold", "pick up",
-                                                  "grip",  "take", "lift"};
-  FamilyText t;
-  t.obj = ObjectPhrase(category, &rng);
-  t.verb = rng.Pick(kVerbs);
-  t.forbidden = d.forbidden_mention;
-  for (const std::string& p : d.target_parts) t.targets.push_back(ChooseMention(category, p, &rng));
-  t.grasp = t.verb + " the " + t.obj + (t.targets.empty() ? "" : " by the " + JoinAnd(t.targets));
-  const std::string& family = FamilyOf(d);
-  const bool has_reason = d.want_reason && !d.reason.empty();
-  const std::string reason =
-      has_reason ? d.reason : rng.Pick(ReasonsFor(category, d.request->forbidden_part));
-  const bool plural_reason = reason.rfind("they ", 0) == 0;
-  const bool pronoun_reason = plural_reason || reason.rfind("it ", 0) == 0;
-  std::string text;
-  if (family == "negation_before_part") {
-    text = NegationBeforePart(t, &rng);
-  } else if (family == "passive") {
-    text = Passive(t, &rng);
-  } else if (family == "list") {
-    std::vector<std::string> allowed = t.targets;
-    for (const std::string& p : facts.part_names) {
-      if (p == d.request->forbidden_part) continue;
-      const std::string m = PartMentions(category, p).front();
-      if (std::find(allowed.begin(), allowed.end(), m) == allowed.end()) allowed.push_back(m);
-    }
-    text = List(t, allowed, &rng);
-  } else if (family == "reason_first") {
-    text = ReasonFirst(t, pronoun_reason, &rng);
-  } else if (family == "coreference") {
-    // "The pan itself" is the body: only when the body is not forbidden and is the target (or
-    // no target is named); otherwise the coreference is "its".
-    bool body_target = t.targets.empty();
-    for (const std::string& p : d.target_parts) {
-      body_target = body_target || IsBodyPart(category, p);
-    }
-    const bool itself = !IsBodyPart(category, d.request->forbidden_part) && body_target;
-    text = Coreference(t, itself, PluralCategory(category), &rng);
-  } else {
-    text = Exclusive(t, &rng);
-  }
-  // A reason the family did not lead with goes at the end.
-  if (family != "reason_first" && has_reason && text.back() == '.') {
-    text = text.substr(0, text.size() - 1) + " because {reason}.";
-  }
-  // The reason and its pronoun are the part's, so they skip FixPronouns (which is the object's).
-  text = FixPronouns(category, text);
-  if (pronoun_reason) {  // "it is hot" about the part: "The handle is hot"
-    text = Replace(text, "{reason_of_part}",
-                   "The " + d.forbidden_mention + reason.substr(plural_reason ? 4 : 2));
-    text = Replace(text, "{pronoun}", plural_reason ? "them" : "it");
-  }
-  return Replace(text, "{reason}", reason);
 }
 
 std::optional<WriterKind> ParseWriterKind(std::string_view name) {
@@ -818,202 +420,6 @@ std::optional<WriterKind> ParseWriterKind(std::string_view name) {
 SentenceWriter MakeWriter(WriterKind kind) {
   return kind == WriterKind::kFamilies ? SentenceWriter(FamilyWriter)
                                        : SentenceWriter(TemplateWriter);
-}
-
-namespace {
-using GramSet = std::unordered_set<std::string>;
-GramSet FourGrams(std::string_view text);
-double Jaccard(const GramSet& ga, const GramSet& gb);
-}  // namespace
-
-NegGraspResult GenerateNegGrasp(const std::vector<NegatedRequest>& requests,
-                                const NegGraspOptions& options) {
-  NegGraspResult result;
-  result.instructions.resize(requests.size());
-  result.stats.requested = static_cast<int>(requests.size());
-  const SentenceWriter writer = options.writer ? options.writer : SentenceWriter(TemplateWriter);
-  const auto& expressions = AvoidanceExpressions();
-  const int num_expr = static_cast<int>(expressions.size());
-  std::vector<int> usage(num_expr, 0);
-  // Accepted sentences per (category, forbidden part) group, as 4-gram word lists.
-  std::map<std::pair<std::string, std::string>, std::vector<GramSet>> groups;
-
-  // Random choice weighted towards rarely used expressions, among those still under the 25 %
-  // cap of Appendix "Datasets" measured against the split size; the least used when none is.
-  // Drops can still push a share over the cap: the final pass below enforces it exactly.
-  const double cap_count = options.expression_cap * static_cast<double>(requests.size());
-  auto pick_expression = [&](Rng* rng, int avoid) {
-    std::vector<int> candidates;
-    std::vector<double> weights;
-    double total = 0.0;
-    for (int e = 0; e < num_expr; ++e) {
-      if (e == avoid) continue;
-      if (usage[e] + 1 > cap_count) continue;
-      candidates.push_back(e);
-      weights.push_back(1.0 / (1.0 + usage[e]));
-      total += weights.back();
-    }
-    if (candidates.empty()) {
-      int best = avoid == 0 ? 1 : 0;
-      for (int e = 0; e < num_expr; ++e) {
-        if (e != avoid && usage[e] < usage[best]) best = e;
-      }
-      return best;
-    }
-    double x = rng->Real() * total;
-    for (size_t k = 0; k < candidates.size(); ++k) {
-      x -= weights[k];
-      if (x <= 0.0) return candidates[k];
-    }
-    return candidates.back();
-  };
-
-  for (size_t i = 0; i < requests.size(); ++i) {
-    const NegatedRequest& req = requests[i];
-    Rng rng(options.seed * 0x100000001B3ull + i);
-    const std::vector<std::string> mentions = PartMentions(req.facts.category, req.forbidden_part);
-    int forbidden_idx = -1;
-    for (size_t k = 0; k < req.facts.part_names.size(); ++k) {
-      if (req.facts.part_names[k] == req.forbidden_part) forbidden_idx = static_cast<int>(k);
-    }
-    const bool want_reason = rng.Chance(options.reason_share);
-    const std::vector<std::string> reasons = ReasonsFor(req.facts.category, req.forbidden_part);
-    const bool want_target = rng.Chance(options.target_share);
-    std::vector<std::string> targets;
-    if (want_target) {
-      for (int p : TargetParts(req.facts, forbidden_idx)) {
-        targets.push_back(req.facts.part_names[p]);
-      }
-    }
-    int expression = pick_expression(&rng, -1);
-    auto& group = groups[{req.facts.category, req.forbidden_part}];
-
-    for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
-      // Every few attempts try another expression: its wording may be less crowded.
-      if (attempt > 0 && attempt % std::max(1, options.max_attempts / 8) == 0) {
-        expression = pick_expression(&rng, expression);
-      }
-      Directive d;
-      d.request = &req;
-      d.tone = rng.Pick(Tones());
-      d.clause_order = rng.Pick(ClauseOrders());
-      d.expression = expression;
-      d.want_reason = want_reason;
-      d.reason = want_reason ? rng.Pick(reasons) : "";
-      d.target_parts = targets;
-      d.forbidden_mention = ChooseMention(req.facts.category, req.forbidden_part, &rng);
-      d.seed = rng.Next();
-      std::optional<std::string> text = writer(d);
-      ++result.stats.attempts;
-      if (!text.has_value() || text->empty()) continue;
-      std::vector<std::string> check = mentions;
-      check.push_back(d.forbidden_mention);
-      if (!HasExplicitNegativeNaming(*text, check)) {
-        ++result.stats.rejected_filter;
-        continue;
-      }
-      GramSet grams = FourGrams(*text);
-      bool similar = false;
-      for (const GramSet& other : group) {
-        if (Jaccard(grams, other) > options.max_similarity) {
-          similar = true;
-          break;
-        }
-      }
-      if (similar) {
-        ++result.stats.rejected_similar;
-        continue;
-      }
-      group.push_back(std::move(grams));
-      ++usage[expression];
-      NegatedInstruction out;
-      out.text = *text;
-      out.forbidden_part = req.forbidden_part;
-      out.target_parts = targets;
-      out.tone = d.tone;
-      out.clause_order = d.clause_order;
-      out.expression = expressions[expression].id;
-      out.has_reason = want_reason;
-      result.instructions[i] = std::move(out);
-      break;
-    }
-    if (!result.instructions[i].has_value()) ++result.stats.dropped;
-  }
-
-  // Enforce the cap: drop the latest cases of an over-used expression (rare by construction).
-  for (bool changed = true; changed;) {
-    changed = false;
-    int accepted = 0;
-    for (const auto& r : result.instructions) accepted += r.has_value();
-    if (accepted < 4) break;
-    const double limit = options.expression_cap * accepted;
-    for (int e = 0; e < num_expr && !changed; ++e) {
-      if (usage[e] <= limit) continue;
-      for (size_t i = result.instructions.size(); i-- > 0;) {
-        if (result.instructions[i] && result.instructions[i]->expression == expressions[e].id) {
-          result.instructions[i].reset();
-          --usage[e];
-          ++result.stats.rejected_cap;
-          changed = true;
-          break;
-        }
-      }
-    }
-  }
-  for (const auto& r : result.instructions) result.stats.accepted += r.has_value();
-  return result;
-}
-
-bool HasExplicitNegativeNaming(std::string_view text,
-                               const std::vector<std::string>& part_mentions) {
-  std::vector<std::vector<std::string>> parts;
-  for (const auto& p : part_mentions) {
-    std::vector<std::string> w = Words(p);
-    if (!w.empty()) parts.push_back(std::move(w));
-  }
-  for (const std::string& clause : Clauses(text)) {
-    const std::vector<std::string> words = Words(clause);
-    if (FirstNegationCue(words).empty()) continue;
-    for (const auto& p : parts) {
-      if (ContainsSequence(words, p)) return true;
-    }
-  }
-  return false;
-}
-
-namespace {
-using GramSet = std::unordered_set<std::string>;
-GramSet FourGrams(std::string_view text) {
-  auto grams = [](std::string_view text) {
-    const std::vector<std::string> w = Words(text);
-    std::unordered_set<std::string> out;
-    if (w.empty()) return out;
-    if (w.size() < 4) {
-      std::string all;
-      for (const auto& x : w) all += x + " ";
-      out.insert(all);
-      return out;
-    }
-    for (size_t i = 0; i + 4 <= w.size(); ++i) {
-      out.insert(w[i] + " " + w[i + 1] + " " + w[i + 2] + " " + w[i + 3]);
-    }
-    return out;
-  };
-  return grams(text);
-}
-
-double Jaccard(const GramSet& ga, const GramSet& gb) {
-  if (ga.empty() && gb.empty()) return 1.0;
-  if (ga.empty() || gb.empty()) return 0.0;
-  size_t inter = 0;
-  for (const auto& g : ga) inter += gb.count(g);
-  const size_t uni = ga.size() + gb.size() - inter;
-  return static_cast<double>(inter) / static_cast<double>(uni);
-}
-}  // namespace
-
-double FourGramSimilarity(std::string_view a, std::string_view b) {
-  return Jaccard(FourGrams(a), FourGrams(b));
 }
 
 }  // namespace negrasp::instructions
