@@ -22,4 +22,14 @@ inline constexpr double kMaxObjectExtent_m = 1.0;
 // distances could overflow. Checked by the gateway, the sampler and physics.
 inline constexpr double kMaxObjectCoordinate_m = 10.0;
 
+// The opt-in look-ahead trajectories (GraspRequest.return_lookahead,
+// SampleRequest.record_lookahead) hold, per particle and step, 8 contact slots x (x, y, z,
+// occupancy), the potential and d(x̂_c, F). N x S x that must stay within kMaxLookaheadValues:
+// 1 MiB packed, about 3 MB as proto3 JSON (N 16 x S 25 is 13600; N 256 allows S up to 30).
+inline constexpr int kLookaheadValuesPerParticleStep = 8 * 4 + 2;
+inline constexpr int kMaxLookaheadValues = 1 << 18;
+inline constexpr long long LookaheadValues(int num_particles, int num_steps) {
+  return static_cast<long long>(num_particles) * num_steps * kLookaheadValuesPerParticleStep;
+}
+
 }  // namespace negrasp::v1
