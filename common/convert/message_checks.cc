@@ -103,6 +103,20 @@ absl::Status CheckFinite(const v1::ContactSlot& contact, absl::string_view field
   return CheckFiniteScalar(contact.occupancy(), absl::StrCat(field, ".occupancy"));
 }
 
+absl::Status CheckLookaheadSize(int num_particles, int num_steps, absl::string_view field) {
+  if (v1::LookaheadValues(num_particles, num_steps) <= v1::kMaxLookaheadValues) {
+    return absl::OkStatus();
+  }
+  return absl::InvalidArgumentError(absl::StrCat(
+      field, ": N ", num_particles, " x S ", num_steps, " x ", v1::kLookaheadValuesPerParticleStep,
+      " values exceed the limit of ", v1::kMaxLookaheadValues,
+      "; lower steering.num_particles or steering.num_steps"));
+}
+
+absl::Status CheckFinite(const FloatField& values, absl::string_view field) {
+  return CheckFiniteField(values, field);
+}
+
 absl::Status CheckFinite(const v1::PoseResult& result, absl::string_view field) {
   RETURN_IF_ERROR(
       CheckFiniteScalar(result.max_penetration_m(), absl::StrCat(field, ".max_penetration_m")));

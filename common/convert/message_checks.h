@@ -35,6 +35,10 @@ double BoundingBoxExtent_m(const google::protobuf::RepeatedField<float>& xyz);
 absl::Status CheckObjectCoordinates(const google::protobuf::RepeatedField<float>& xyz,
                                     absl::string_view field);
 
+// INVALID_ARGUMENT naming `field` when the look-ahead trajectories of N particles over S steps
+// would exceed v1::kMaxLookaheadValues ("N 256 x S 31 x 34 values exceed ...").
+absl::Status CheckLookaheadSize(int num_particles, int num_steps, absl::string_view field);
+
 // Relative slack on the extent range: the coordinates are floats, so a 1 cm cube written as
 // +-0.005f measures 0.00999999977 m.
 inline constexpr double kExtentFloatSlack = 1e-6;
@@ -50,5 +54,8 @@ absl::Status CheckObjectExtent(const google::protobuf::RepeatedField<float>& xyz
 absl::Status CheckFinite(const v1::HandPose& pose, absl::string_view field);
 absl::Status CheckFinite(const v1::ContactSlot& contact, absl::string_view field);
 absl::Status CheckFinite(const v1::PoseResult& result, absl::string_view field);
+// FAILED_PRECONDITION "field[i]: nan" for the first non-finite value of a packed float field.
+absl::Status CheckFinite(const google::protobuf::RepeatedField<float>& values,
+                         absl::string_view field);
 
 }  // namespace negrasp::convert

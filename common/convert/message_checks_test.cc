@@ -87,6 +87,22 @@ TEST(MessageChecksTest, NonFiniteOutputsAreNamed) {
   result.add_directions()->set_rotation_rad(-std::numeric_limits<float>::infinity());
   EXPECT_EQ(CheckFinite(result, "physics.result").message(),
             "physics.result.directions[1].rotation_rad: -inf");
+
+  google::protobuf::RepeatedField<float> values;
+  values.Add(0.5f);
+  EXPECT_TRUE(CheckFinite(values, "lookahead.potential").ok());
+  values.Add(std::nanf(""));
+  EXPECT_EQ(CheckFinite(values, "lookahead.potential").message(), "lookahead.potential[1]: nan");
+}
+
+TEST(MessageChecksTest, LookaheadSizeIsCapped) {
+  EXPECT_TRUE(CheckLookaheadSize(16, 25, "return_lookahead").ok());
+  EXPECT_TRUE(CheckLookaheadSize(256, 30, "return_lookahead").ok());  // 261120 values
+  const absl::Status s = CheckLookaheadSize(256, 31, "return_lookahead");
+  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(s.message(),
+            "return_lookahead: N 256 x S 31 x 34 values exceed the limit of 262144; lower "
+            "steering.num_particles or steering.num_steps");
 }
 
 }  // namespace
