@@ -337,6 +337,7 @@ absl::StatusOr<SteeringResult> RunSteeredSamplerImpl(
   diag.guidance_fire_rate.reserve(num_steps);
   diag.phi.reserve(num_steps);
   diag.forbidden_distance_m.reserve(num_steps);
+  if (options.record_lookahead) diag.lookahead_contacts.reserve(num_steps);
 
   at::Generator generator = MakeSteeringGenerator(config.seed);
   const at::Tensor all_rows = torch::arange(static_cast<int64_t>(n), torch::kLong);
@@ -377,6 +378,12 @@ absl::StatusOr<SteeringResult> RunSteeredSamplerImpl(
     {
       StageTimer timer(&timings.guidance_s);
       lookahead = LookaheadContacts(particles.x, particles.v, t);
+    }
+    if (options.record_lookahead) {
+      diag.lookahead_contacts.push_back(
+          DenormaliseStates(torch::cat({particles.x.narrow(1, 0, kGraspDim), lookahead}, 1), codec)
+              .narrow(1, kContactOffset, kContactDim)
+              .contiguous());
     }
     std::vector<float> d_forbidden, d_object, phi;
     {

@@ -214,6 +214,9 @@ struct SteeringDiagnostics {
   std::vector<std::vector<float>> forbidden_distance_m;  // [S][N] d(x̂_c, F), same order.
   std::vector<ResamplingEvent> resampling;               // one per executed resampling.
   std::vector<ParticleGeometry> final_geometry;          // [N] from the FinalGeometryFn.
+  // [S] of [N, 32]: x̂_c of each step (Eq. 2) de-normalised (metres, occupancy), before
+  // resampling; only with SamplerOptions::record_lookahead.
+  std::vector<at::Tensor> lookahead_contacts;
   int model_calls = 0;
   int64_t model_rows_a = 0;  // particle-evaluations under prompt A over the request.
   int64_t model_rows_b = 0;  // under prompt B.
@@ -239,6 +242,10 @@ struct SamplerOptions {
   // Called before every step with its index; a non-OK status (deadline, cancellation) aborts the
   // request with that status.
   std::function<absl::Status(int step)> before_step;
+  // Keep every step's look-ahead contacts in SteeringDiagnostics::lookahead_contacts (a viewer
+  // plays them). Off by default: S x N x 32 floats. Only reads: the result is the same bit for
+  // bit with and without it.
+  bool record_lookahead = false;
 };
 
 // Runs Algorithm 1. Validates `config` first (InvalidArgument naming the field). Φ_max is updated

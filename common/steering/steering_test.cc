@@ -623,6 +623,43 @@ TEST_F(SteeringTest, SameSeedSameResultDifferentSeedDifferent) {
   EXPECT_FALSE(torch::equal(MustRun(c).states, a.states));
 }
 
+// Recording the look-ahead only reads: the same seed gives the same particles, Φ_max and
+// selection bit for bit, and each recorded step is x̂_c in metres, consistent with the distances
+// to F the step used.
+TEST_F(SteeringTest, RecordingTheLookaheadChangesNothingAndMatchesTheDistances) {
+  SteeringConfig c = ConfigForMode(SteeringMode::kFull);
+  c.seed = 7;
+  SamplerOptions recording;
+  recording.record_lookahead = true;
+  const SteeringResult plain = MustRun(c);
+  const SteeringResult recorded = MustRun(c, nullptr, recording);
+  EXPECT_TRUE(plain.diagnostics.lookahead_contacts.empty());
+  EXPECT_TRUE(torch::equal(plain.states, recorded.states));
+  EXPECT_EQ(plain.phi_max, recorded.phi_max);
+  EXPECT_EQ(plain.selected, recorded.selected);
+  EXPECT_EQ(plain.diagnostics.phi, recorded.diagnostics.phi);
+
+  const auto& steps = recorded.diagnostics.lookahead_contacts;
+  ASSERT_EQ(static_cast<int>(steps.size()), c.num_steps);
+  const StateCodec identity;
+  for (int i = 0; i < c.num_steps; ++i) {
+    ASSERT_EQ(steps[i].size(0), c.num_particles);
+    ASSERT_EQ(steps[i].size(1), kContactDim);
+    // Metres: the distances of de-normalised contacts under the identity codec are the step's.
+    const std::vector<float> d = ContactSetDistance(steps[i], identity, forbidden_);
+    const std::vector<float>& used = recorded.diagnostics.forbidden_distance_m[i];
+    for (int k = 0; k < c.num_particles; ++k) {
+      if (std::isinf(used[k])) {
+        EXPECT_TRUE(std::isinf(d[k])) << "step " << i << " particle " << k;
+      } else {
+        EXPECT_NEAR(d[k], used[k], 1e-5f) << "step " << i << " particle " << k;
+      }
+    }
+  }
+  // The look-ahead moves: the first step's contacts are not the last step's.
+  EXPECT_FALSE(torch::allclose(steps.front(), steps.back()));
+}
+
 class BadShapeField : public VelocityField {
  public:
   absl::StatusOr<VelocityBatch> Velocity(const at::Tensor& x, float, const at::Tensor& rows_a,
