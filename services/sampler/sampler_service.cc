@@ -76,8 +76,15 @@ absl::Status ValidateRequest(const v1::SampleRequest& r) {
   return absl::OkStatus();
 }
 
-// INTERNAL naming the first NaN or infinity in a particle's pose or contacts: none leaves the
-// sampler.
+// A failed output check as the INTERNAL status the gateway counts; OK stays OK.
+absl::Status NonFinite(const absl::Status& s) {
+  if (s.ok()) return s;
+  return absl::InternalError(
+      absl::StrCat("sampler: ", convert::kNonFiniteResult, " (", s.message(), ")"));
+}
+
+// INTERNAL naming the first NaN or infinity in a particle's pose or contacts or in the recorded
+// look-ahead: none leaves the sampler.
 absl::Status CheckOutputFinite(const v1::SampleResponse& response) {
   for (int k = 0; k < response.particles_size(); ++k) {
     const v1::Particle& p = response.particles(k);
@@ -85,12 +92,33 @@ absl::Status CheckOutputFinite(const v1::SampleResponse& response) {
     for (int c = 0; s.ok() && c < p.contacts_size(); ++c) {
       s = convert::CheckFinite(p.contacts(c), absl::StrCat("particles[", k, "].contacts[", c, "]"));
     }
-    if (!s.ok()) {
-      return absl::InternalError(
-          absl::StrCat("sampler: ", convert::kNonFiniteResult, " (", s.message(), ")"));
+    if (!s.ok()) return NonFinite(s);
+  }
+  const v1::LookaheadTrajectories& lookahead = response.lookahead();
+  RETURN_IF_ERROR(NonFinite(convert::CheckFinite(lookahead.contacts(), "lookahead.contacts")));
+  RETURN_IF_ERROR(NonFinite(convert::CheckFinite(lookahead.potential(), "lookahead.potential")));
+  return NonFinite(
+      convert::CheckFinite(lookahead.forbidden_distance_m(), "lookahead.forbidden_distance_m"));
+}
+
+// The look-ahead of every step (SampleRequest.record_lookahead) in the response's layout.
+void LookaheadToProto(const steering::SteeringDiagnostics& diag, int num_particles,
+                      v1::LookaheadTrajectories* out) {
+  const int num_steps = static_cast<int>(diag.lookahead_contacts.size());
+  out->set_num_steps(num_steps);
+  out->set_num_particles(num_particles);
+  out->mutable_contacts()->Reserve(num_steps * num_particles * steering::kContactDim);
+  for (const at::Tensor& step : diag.lookahead_contacts) {
+    const float* c = step.data_ptr<float>();
+    out->mutable_contacts()->Add(c, c + step.numel());
+  }
+  for (int i = 0; i < num_steps; ++i) {
+    for (int k = 0; k < num_particles; ++k) {
+      out->add_potential(diag.phi[i][k]);
+      const float d = diag.forbidden_distance_m[i][k];
+      out->add_forbidden_distance_m(std::isinf(d) ? 1e9f : d);
     }
   }
-  return absl::OkStatus();
 }
 
 // Millimetres for the response; +inf (an empty F) as 1e9 like Particle.clearance_m.
@@ -228,6 +256,10 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
   RETURN_IF_ERROR(ValidateRequest(request));
   ASSIGN_OR_RETURN(steering::SteeringConfig config, SteeringConfigFromProto(request.steering()));
   ASSIGN_OR_RETURN(refine::RefineConfig refine_config, RefineConfigFromProto(request.steering()));
+  if (request.record_lookahead()) {
+    RETURN_IF_ERROR(
+        convert::CheckLookaheadSize(config.num_particles, config.num_steps, "record_lookahead"));
+  }
   if (config.seed == 0) config.seed = std::random_device{}() | 1ull;
   const bool has_b = !request.prompt_b().empty() && request.forbidden_indices_size() > 0;
   if (!has_b) config.enable_guidance = false;
@@ -282,6 +314,7 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
   steering::SamplerOptions options;
   options.b_pass = prompt_b_with_a_ ? steering::SamplerOptions::BPass::kWithA
                                     : steering::SamplerOptions::BPass::kGatedRowsOnly;
+  options.record_lookahead = request.record_lookahead();
   options.before_step = [&](int step) -> absl::Status {
     if (cancelled && cancelled()) {
       return absl::DeadlineExceededError(absl::StrCat("cancelled or past deadline at step ", step));
@@ -413,6 +446,7 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
   d->set_seed(config.seed);
   d->set_forward_passes(diag.model_calls);
   d->set_prompt_b_rows(static_cast<int>(diag.model_rows_b));
+  if (request.record_lookahead()) LookaheadToProto(diag, N, response->mutable_lookahead());
   v1::StageTimings* t = d->mutable_timings();
   t->set_encode_s(encode_s);
   t->set_model_s(diag.timings.model_s);

@@ -6,6 +6,7 @@
 #include <grpcpp/grpcpp.h>
 #include <torch/torch.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <thread>
 
@@ -218,6 +219,67 @@ TEST_F(SamplerServiceTest, SeededRequestIsReproducibleAloneAndUnderConcurrency) 
     for (int j = 0; j < 22; ++j) EXPECT_NEAR(a.joints(j), b.joints(j), 1e-5) << k << "/" << j;
     for (int j = 0; j < 3; ++j) EXPECT_NEAR(a.translation(j), b.translation(j), 1e-6);
   }
+}
+
+// record_lookahead only records: a fixed-seed request returns the same particles, selection and
+// diagnostics with and without it, plus every step's look-ahead in the documented layout.
+TEST_F(SamplerServiceTest, RecordingTheLookaheadReturnsTheSameGrasp) {
+  v1::SampleRequest request = Request("mug", 3, 21);
+  v1::SampleResponse plain, recorded;
+  ASSERT_TRUE(service_->Run(request, nullptr, &plain).ok());
+  request.set_record_lookahead(true);
+  ASSERT_TRUE(service_->Run(request, nullptr, &recorded).ok());
+  EXPECT_FALSE(plain.has_lookahead());
+  ASSERT_TRUE(recorded.has_lookahead());
+  const v1::LookaheadTrajectories lookahead = recorded.lookahead();
+  recorded.clear_lookahead();
+  plain.mutable_diagnostics()->clear_timings();
+  recorded.mutable_diagnostics()->clear_timings();
+  EXPECT_EQ(plain.SerializeAsString(), recorded.SerializeAsString());
+
+  const int n = 8, s = 12;  // Request(): N 8, S 12.
+  EXPECT_EQ(lookahead.num_particles(), n);
+  EXPECT_EQ(lookahead.num_steps(), s);
+  ASSERT_EQ(lookahead.contacts_size(), s * n * 8 * 4);
+  ASSERT_EQ(lookahead.potential_size(), s * n);
+  ASSERT_EQ(lookahead.forbidden_distance_m_size(), s * n);
+  // The last step's potentials are the ones the diagnostics report.
+  for (int k = 0; k < n; ++k) {
+    EXPECT_EQ(lookahead.potential((s - 1) * n + k), plain.diagnostics().potential(k));
+  }
+  // Metres in the object frame: the last step's occupied look-ahead contacts lie near the mug
+  // (about 10 cm across), the first step's (from noise, t = 0) farther out on average.
+  auto mean_radius = [&](int step) {
+    double sum = 0;
+    int count = 0;
+    for (int k = 0; k < n; ++k) {
+      for (int j = 0; j < 8; ++j) {
+        const int at = ((step * n + k) * 8 + j) * 4;
+        if (lookahead.contacts(at + 3) <= 0.5f) continue;
+        sum += std::hypot(lookahead.contacts(at), lookahead.contacts(at + 1),
+                          lookahead.contacts(at + 2));
+        ++count;
+      }
+    }
+    return count > 0 ? sum / count : 0.0;
+  };
+  EXPECT_GT(mean_radius(s - 1), 0.0);
+  EXPECT_LT(mean_radius(s - 1), 0.15);
+  EXPECT_NE(mean_radius(0), mean_radius(s - 1));
+}
+
+TEST_F(SamplerServiceTest, LookaheadOverTheSizeLimitIsRefusedNamingTheField) {
+  v1::SampleRequest request = Request("mug", 3, 1);
+  request.set_record_lookahead(true);
+  request.mutable_steering()->set_num_particles(256);
+  request.mutable_steering()->set_num_steps(31);  // 256 x 31 x 34 > 262144
+  v1::SampleResponse response;
+  absl::Status status = service_->Run(request, nullptr, &response);
+  EXPECT_EQ(status.code(), absl::StatusCode::kInvalidArgument) << status;
+  EXPECT_THAT(std::string(status.message()), HasSubstr("record_lookahead"));
+  EXPECT_THAT(std::string(status.message()), HasSubstr("N 256 x S 31"));
+  // The same size without recording is a valid request (not run here: 256 particles).
+  EXPECT_LE(v1::LookaheadValues(256, 30), v1::kMaxLookaheadValues);
 }
 
 TEST(SamplerBinaryTest, ModelThatFailsToLoadStaysNotServing) {
