@@ -40,6 +40,47 @@ absl::flat_hash_set<int> ForbiddenLabels(const v1::ParseResponse& parse,
   return labels;
 }
 
+// Occupied look-ahead slots (occupancy > 0.5) of one recorded step, metres.
+std::vector<Eigen::Vector3f> LookaheadPoints(const v1::LookaheadTrajectories& lookahead, int step) {
+  constexpr int kSlots = 8, kSlotValues = 4;  // sampler.proto, LookaheadTrajectories.contacts
+  std::vector<Eigen::Vector3f> points;
+  const int per_step = lookahead.num_particles() * kSlots * kSlotValues;
+  for (int at = step * per_step; at < (step + 1) * per_step; at += kSlotValues) {
+    if (lookahead.contacts(at + 3) > 0.5f) {
+      points.emplace_back(lookahead.contacts(at), lookahead.contacts(at + 1),
+                          lookahead.contacts(at + 2));
+    }
+  }
+  return points;
+}
+
+// One marker mesh per recorded step, "lookahead/step i", from lavender (t = 0) to dark purple
+// (t = 1), neither a part's colour nor red: a viewer plays the steps by showing one at a time.
+absl::Status AppendLookahead(const v1::LookaheadTrajectories& lookahead, scene::Scene* out) {
+  if (lookahead.num_steps() <= 0) return absl::OkStatus();
+  const int64_t expected = int64_t{lookahead.num_steps()} * lookahead.num_particles() * 8 * 4;
+  if (lookahead.num_particles() <= 0 || lookahead.contacts_size() != expected) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("response.sample.lookahead: ", lookahead.contacts_size(),
+                     " contact values for ", lookahead.num_steps(), " steps x ",
+                     lookahead.num_particles(), " particles (expected ", expected, ")"));
+  }
+  hand::SceneExportOptions markers;
+  markers.marker_size_m = kLookaheadMarker_m;
+  for (int i = 0; i < lookahead.num_steps(); ++i) {
+    geometry::PointCloud cloud;
+    cloud.points = LookaheadPoints(lookahead, i);
+    if (cloud.points.empty()) continue;
+    ASSIGN_OR_RETURN(scene::Scene step, hand::MakeGraspScene(cloud, {}, nullptr, {}, markers));
+    const float u =
+        lookahead.num_steps() > 1 ? static_cast<float>(i) / (lookahead.num_steps() - 1) : 1.f;
+    out->meshes.push_back({absl::StrCat(kLookaheadMeshPrefix, i),
+                           std::move(step.meshes[0].mesh),
+                           {0.8f - 0.4f * u, 0.65f - 0.55f * u, 0.95f - 0.35f * u, 1.f}});
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 absl::StatusOr<GraspScene> GraspSceneOf(const v1::GraspRequest& request,
@@ -85,6 +126,7 @@ absl::StatusOr<GraspScene> GraspSceneOf(const v1::GraspRequest& request,
     scene = hand::MakeGraspScene(example->mesh, labels, chosen.data(), others);
   }
   if (!scene.ok()) return scene.status();
+  RETURN_IF_ERROR(AppendLookahead(response.sample().lookahead(), &*scene));
   GraspScene out{*std::move(scene), ""};
   out.note = forbidden.empty()
                  ? "no F drawn (the object has no labelled part the parser forbade)"

@@ -19,6 +19,12 @@
 
 namespace negrasp::cli {
 
+// With response.sample.lookahead (GraspRequest.return_lookahead), every recorded step's
+// occupied look-ahead contacts of all particles become one mesh of small markers named
+// kLookaheadMeshPrefix + step ("lookahead/step 0", ...): a viewer shows one step at a time.
+inline constexpr char kLookaheadMeshPrefix[] = "lookahead/step ";
+inline constexpr double kLookaheadMarker_m = 0.005;
+
 struct GraspScene {
   scene::Scene scene;
   // One line for the user on what F in the picture is, e.g. "F drawn as object part mug_handle
@@ -27,10 +33,11 @@ struct GraspScene {
 };
 
 // `particles`: add every particle of response.sample as a translucent hand (the request needs
-// return_all_particles for more than the chosen one). `object_file`: the caller's mesh as read
-// from its file (a PLY from export_objects keeps its face labels and part names, which the
-// contract's Mesh drops), drawn instead of request.object when given. INVALID_ARGUMENT for a
-// response without a pose or an unknown built-in category.
+// return_all_particles for more than the chosen one). INVALID_ARGUMENT too for look-ahead
+// trajectories whose size does not match their num_steps and num_particles. `object_file`: the
+// caller's mesh as read from its file (a PLY from export_objects keeps its face labels and part
+// names, which the contract's Mesh drops), drawn instead of request.object when given.
+// INVALID_ARGUMENT for a response without a pose or an unknown built-in category.
 absl::StatusOr<GraspScene> GraspSceneOf(const v1::GraspRequest& request,
                                         const v1::GraspResponse& response, bool particles,
                                         const geometry::TriangleMesh* object_file = nullptr);

@@ -88,5 +88,42 @@ TEST_F(GraspSceneTest, CallerMeshesHaveNoPartsAndBadResponsesAreRefused) {
   EXPECT_THAT(bad.message(), HasSubstr("'spaceship' is not a built-in category"));
 }
 
+// Look-ahead trajectories become one marker mesh per step with an occupied slot, at the slots'
+// positions; a step with none is left out, and a trajectory of the wrong size is refused.
+TEST_F(GraspSceneTest, LookaheadStepsBecomeOneMarkerMeshEach) {
+  v1::LookaheadTrajectories* lookahead = response_.mutable_sample()->mutable_lookahead();
+  const int steps = 3, particles = 2;
+  lookahead->set_num_steps(steps);
+  lookahead->set_num_particles(particles);
+  for (int i = 0; i < steps; ++i) {
+    for (int k = 0; k < particles; ++k) {
+      for (int j = 0; j < 8; ++j) {
+        // Step 1 has no occupied slot; elsewhere slot 0 of each particle at x = 1 cm x step.
+        const bool occupied = i != 1 && j == 0;
+        for (float v : {0.01f * i, 0.02f * k, 0.f, occupied ? 1.f : 0.f})
+          lookahead->add_contacts(v);
+      }
+    }
+  }
+  auto s = GraspSceneOf(request_, response_, /*particles=*/false);
+  ASSERT_TRUE(s.ok()) << s.status();
+  EXPECT_THAT(Names(s->scene), ElementsAre("object/mug_body", "object/mug_handle (F)", "hand",
+                                           "lookahead/step 0", "lookahead/step 2"));
+  const scene::SceneMesh& last = s->scene.meshes.back();
+  EXPECT_EQ(last.mesh.triangles.size(), 2u * 4u);  // two occupied slots, a tetrahedron each
+  Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+  for (const auto& v : last.mesh.vertices) mean += v;
+  mean /= static_cast<float>(last.mesh.vertices.size());
+  EXPECT_NEAR(mean.x(), 0.02f, 1e-6f);
+  EXPECT_NEAR(mean.y(), 0.01f, 1e-6f);
+  EXPECT_NE(last.colour, hand::kForbiddenColour);
+  EXPECT_NE(last.colour, s->scene.meshes[3].colour);  // steps are told apart by shade
+
+  lookahead->add_contacts(0.f);
+  auto bad = GraspSceneOf(request_, response_, /*particles=*/false);
+  EXPECT_EQ(bad.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(bad.status().message()), HasSubstr("response.sample.lookahead"));
+}
+
 }  // namespace
 }  // namespace negrasp::cli

@@ -6,7 +6,7 @@
 //                       --instruction="Grasp the mug by the body but never touch the handle"
 //                       [--object=mug.ply] [--mode=full] [--particles=16] [--seed=1]
 //                       [--validate] [--all_particles] [--token_file=FILE] [--json]
-//                       [--scene=grasp.glb|grasp.ply [--scene_particles]]
+//                       [--scene=grasp.glb|grasp.ply [--scene_particles]] [--lookahead]
 //   negrasp-cli scene   --response_file=r.json [--request_file=req.pb | the grasp flags]
 //                       --scene=grasp.glb [--scene_particles]
 //   negrasp-cli metrics --url=http://127.0.0.1:9000/metrics
@@ -68,6 +68,9 @@ ABSL_FLAG(std::string, scene, "",
           "grasp, scene: write the object (parts coloured, F red) and the hand to this .glb or .ply");
 ABSL_FLAG(bool, scene_particles, false,
           "grasp, scene: add every particle's hand to --scene, translucent");
+ABSL_FLAG(bool, lookahead, false,
+          "grasp: return every step's look-ahead contacts (sample.lookahead), drawn by --scene as "
+          "one marker mesh per step (lookahead/step i)");
 ABSL_FLAG(std::string, request_file, "", "scene: the GraspRequest (protobuf binary or .json)");
 ABSL_FLAG(std::string, response_file, "",
           "scene: the GraspResponse (protobuf binary, or .json as grasp --json prints it)");
@@ -167,6 +170,7 @@ absl::StatusOr<v1::GraspRequest> RequestFromFlags() {
   request.set_return_all_particles(absl::GetFlag(FLAGS_all_particles) ||
                                    absl::GetFlag(FLAGS_scene_particles));
   request.set_parser_backend(absl::GetFlag(FLAGS_parser_backend));
+  request.set_return_lookahead(absl::GetFlag(FLAGS_lookahead));
   return request;
 }
 

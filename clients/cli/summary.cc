@@ -126,6 +126,21 @@ void AppendGrasp(const v1::GraspResponse& r, std::string* out) {
                         : "",
                     "\n");
   }
+  if (s.has_lookahead()) {
+    // The look-ahead's distance to F at the last step, nearest particle first.
+    const v1::LookaheadTrajectories& l = s.lookahead();
+    float nearest_m = kNoRegion;
+    const int last = (l.num_steps() - 1) * l.num_particles();
+    for (int k = 0; k < l.num_particles() && last + k < l.forbidden_distance_m_size(); ++k) {
+      nearest_m = std::min(nearest_m, l.forbidden_distance_m(last + k));
+    }
+    absl::StrAppend(out, "  look-ahead          ", l.num_steps(), " steps x ", l.num_particles(),
+                    " particles recorded",
+                    nearest_m < kNoRegion
+                        ? absl::StrCat("; nearest to F at the last step ", Mm(nearest_m))
+                        : "",
+                    "\n");
+  }
 }
 
 void AppendPhysics(const v1::GraspResponse& r, std::string* out) {

@@ -100,6 +100,23 @@ TEST(GraspSummaryTest, SaysWhatAPersonChecksFirst) {
   EXPECT_THAT(s, HasSubstr(", refine 0.050 s, selection 0.000 s\n"));
 }
 
+TEST(GraspSummaryTest, RecordedLookaheadIsCountedWithItsNearestApproachToF) {
+  const std::string s = GraspSummary(Parse(R"pb(
+    sample {
+      particles {}
+      selected: 0
+      lookahead {
+        num_steps: 2
+        num_particles: 2
+        forbidden_distance_m: [ 0.001, 0.002, 0.0315, 0.012 ]
+      }
+    }
+  )pb"));
+  EXPECT_THAT(s, HasSubstr("  look-ahead          2 steps x 2 particles recorded; nearest to F "
+                           "at the last step 12.0 mm\n"));
+  EXPECT_THAT(GraspSummary(Parse(kValidated)), Not(HasSubstr("look-ahead")));
+}
+
 TEST(GraspSummaryTest, SaysWhatDidNotRun) {
   const std::string s = GraspSummary(Parse(R"pb(
     parse { backend: "rules" prompt_a: "Grasp the mug" }

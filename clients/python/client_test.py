@@ -112,6 +112,29 @@ class RequestTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "normals must have one row per point"):
             build_request("x", points=[(0, 1, 2)], normals=[(0, 0, 1), (0, 1, 0)])
 
+    def test_lookahead_is_asked_for_and_read_per_step(self):
+        from negrasp_client import build_request, lookahead_steps
+        from negrasp_client.v1 import gateway_pb2
+        r = build_request("Grasp the mug", category="mug", return_lookahead=True,
+                          return_grounding=True)
+        self.assertTrue(r.return_lookahead and r.return_grounding)
+        self.assertFalse(build_request("Grasp the mug", category="mug").return_lookahead)
+        response = gateway_pb2.GraspResponse()
+        lookahead = response.sample.lookahead
+        lookahead.num_steps, lookahead.num_particles = 2, 1
+        for i in range(2):
+            for j in range(8):  # slot 0 occupied at step 0, slots 0 and 1 at step 1
+                lookahead.contacts.extend([0.01 * i, 0.02 * j, 0.0, 1.0 if j <= i else 0.0])
+        steps = lookahead_steps(response)
+        self.assertEqual(len(steps), 2)
+        self.assertEqual(len(steps[0][0]), 1)
+        self.assertEqual(len(steps[1][0]), 2)
+        self.assertAlmostEqual(steps[1][0][1][1], 0.02, places=6)
+        self.assertEqual(lookahead_steps(gateway_pb2.GraspResponse()), [])
+        lookahead.contacts.append(0.0)
+        with self.assertRaisesRegex(ValueError, "sample.lookahead: 65 contact values"):
+            lookahead_steps(response)
+
     def test_health_stubs_are_generated(self):
         from negrasp_client.v1 import health_pb2, health_pb2_grpc
         request = health_pb2.HealthCheckRequest(service="negrasp.v1.GraspGateway")

@@ -104,7 +104,10 @@ absl::Status CheckSampleFinite(const v1::SampleResponse& sample) {
       RETURN_IF_ERROR(convert::CheckFinite(p.contacts(c), absl::StrCat(at, ".contacts[", c, "]")));
     }
   }
-  return absl::OkStatus();
+  const v1::LookaheadTrajectories& lookahead = sample.lookahead();
+  RETURN_IF_ERROR(convert::CheckFinite(lookahead.contacts(), "lookahead.contacts"));
+  RETURN_IF_ERROR(convert::CheckFinite(lookahead.potential(), "lookahead.potential"));
+  return convert::CheckFinite(lookahead.forbidden_distance_m(), "lookahead.forbidden_distance_m");
 }
 
 // The caller's request id, or the x-request-id header the scaffold logs.
@@ -190,6 +193,7 @@ absl::Status GatewayService::NonFinite(grpc::ServerContext* context,
   response->clear_pose();
   response->clear_contacts();
   response->mutable_sample()->clear_particles();
+  response->mutable_sample()->clear_lookahead();
   response->mutable_physics()->clear_result();
   if (found.code() == absl::StatusCode::kInternal) return rpc::Annotate(found, stage);
   return absl::InternalError(absl::StrCat(stage, ": ", convert::kNonFiniteResult, " (",
@@ -256,6 +260,9 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
   // The object the stages see: the caller's, or the built-in example of its category.
   v1::ObjectModel object = request.object();
   RETURN_IF_ERROR(CompleteObject(request.example_seed(), options_.mesh_sample_points, &object));
+  if (request.return_grounding()) {
+    *response->mutable_object_points()->mutable_xyz() = object.points().xyz();
+  }
 
   // 1. Parse.
   v1::ParseRequest parse_request;
@@ -304,6 +311,7 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
     record(*report);
     RETURN_IF_ERROR(s);
     forbidden_indices.assign(ground.forbidden_indices().begin(), ground.forbidden_indices().end());
+    if (request.return_grounding()) *response->mutable_grounding() = ground;
     if (forbidden_indices.empty()) {
       // Counted like the paper's ungrounded cases (Appendix "Metrics").
       response->set_no_region(true);
@@ -335,6 +343,7 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
   sample_request.set_prompt_b(prompt_b);
   for (int idx : forbidden_indices) sample_request.add_forbidden_indices(idx);
   *sample_request.mutable_steering() = request.steering();
+  sample_request.set_record_lookahead(request.return_lookahead());
   if (request.steering().mode() == v1::STEERING_MODE_SINGLE) {
     // The baseline row conditions on the raw (mixed) instruction, unsteered.
     sample_request.set_prompt_a(request.instruction());

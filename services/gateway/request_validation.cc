@@ -209,6 +209,16 @@ absl::Status ValidateGraspRequest(const v1::GraspRequest& request) {
   if (request.physics_checked_selection() && !request.validate()) {
     return Invalid("physics_checked_selection", "needs validate = true");
   }
+  if (request.return_lookahead()) {
+    // The sampler's N and S for this request (zero takes the default; single runs one particle).
+    const v1::SteeringConfig& s = request.steering();
+    const steering::SteeringConfig defaults;
+    const int n = s.mode() == v1::STEERING_MODE_SINGLE ? 1
+                  : s.num_particles() > 0              ? s.num_particles()
+                                                       : defaults.num_particles;
+    const int steps = s.num_steps() > 0 ? s.num_steps() : defaults.num_steps;
+    RETURN_IF_ERROR(convert::CheckLookaheadSize(n, steps, "return_lookahead"));
+  }
   const std::string& backend = request.parser_backend();
   if (!backend.empty() && backend != "rules" && backend != "llm") {
     return Invalid("parser_backend", absl::StrCat("'", backend, "' is not one of '', rules, llm"));

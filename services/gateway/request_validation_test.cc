@@ -113,6 +113,27 @@ TEST(RequestValidationTest, RejectsSteeringOutOfRange) {
   ExpectInvalid(r, "steering.churn_eta");
 }
 
+// N and S as the sampler will run them: zero takes the defaults (16 x 25), single runs one.
+TEST(RequestValidationTest, LookaheadOverTheSizeLimitIsRefused) {
+  auto r = GoodRequest();
+  r.set_return_lookahead(true);
+  EXPECT_TRUE(ValidateGraspRequest(r).ok());
+  r.mutable_steering()->set_num_particles(256);
+  r.mutable_steering()->set_num_steps(31);
+  ExpectInvalid(r, "return_lookahead: N 256 x S 31 x 34 values exceed the limit of 262144");
+  r.mutable_steering()->set_mode(v1::STEERING_MODE_SINGLE);
+  EXPECT_TRUE(ValidateGraspRequest(r).ok());
+  r.mutable_steering()->set_mode(v1::STEERING_MODE_FULL);
+  r.mutable_steering()->set_num_steps(0);  // S 25
+  EXPECT_TRUE(ValidateGraspRequest(r).ok());
+  r.mutable_steering()->set_num_particles(0);  // N 16
+  r.mutable_steering()->set_num_steps(200);
+  EXPECT_TRUE(ValidateGraspRequest(r).ok());  // 108800 values
+  r.set_return_lookahead(false);
+  r.mutable_steering()->set_num_particles(256);
+  EXPECT_TRUE(ValidateGraspRequest(r).ok()) << "the cap applies only when recording";
+}
+
 TEST(RequestValidationTest, RejectsWrongLengthPose) {
   v1::HandPose pose;
   for (int i = 0; i < 3; ++i) pose.add_translation(0);

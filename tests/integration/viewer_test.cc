@@ -23,8 +23,10 @@
 
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -160,19 +162,39 @@ struct PageRun {
   std::string title;     // "negrasp viewer: ok" or "negrasp viewer: error" when finished
   nlohmann::json state;  // the page's scene-state
   std::string png;       // a screenshot, when asked for
+  // After each of the `actions` given to OpenViewer, once the page has drawn a new frame: its
+  // scene-state and (with screenshots) a screenshot.
+  std::vector<nlohmann::json> after_states;
+  std::vector<std::string> after_pngs;
 };
 
+// Evaluates `expression` in the page; a promise is awaited.
 absl::StatusOr<std::string> Evaluate(Chromium& browser, const std::string& session,
                                      const std::string& expression) {
   absl::StatusOr<nlohmann::json> r = browser.Call(
-      "Runtime.evaluate", {{"expression", expression}, {"returnByValue", true}}, session);
+      "Runtime.evaluate",
+      {{"expression", expression}, {"returnByValue", true}, {"awaitPromise", true}}, session);
   if (!r.ok()) return r.status();
   const nlohmann::json& value = (*r)["result"]["value"];
   return value.is_string() ? value.get<std::string>() : std::string();
 }
 
-// Opens `url`, waits (at most 45 s) for the page to say it finished, reads its state.
-absl::StatusOr<PageRun> OpenViewer(Chromium& browser, const std::string& url, bool screenshot) {
+absl::StatusOr<std::string> Screenshot(Chromium& browser, const std::string& session) {
+  absl::StatusOr<nlohmann::json> shot =
+      browser.Call("Page.captureScreenshot", {{"format", "png"}}, session);
+  if (!shot.ok()) return shot.status();
+  std::string png;
+  if (!absl::Base64Unescape(shot->value("data", ""), &png)) {
+    return absl::InternalError("the screenshot is not base64");
+  }
+  return png;
+}
+
+// Opens `url`, waits (at most 45 s) for the page to say it finished, reads its state; then runs
+// each of `actions` (JavaScript statements, e.g. moving a slider) and reads the state again once
+// two more frames have been drawn.
+absl::StatusOr<PageRun> OpenViewer(Chromium& browser, const std::string& url, bool screenshot,
+                                   const std::vector<std::string>& actions = {}) {
   absl::StatusOr<nlohmann::json> target =
       browser.Call("Target.createTarget", {{"url", "about:blank"}});
   if (!target.ok()) return target.status();
@@ -192,8 +214,15 @@ absl::StatusOr<PageRun> OpenViewer(Chromium& browser, const std::string& url, bo
   while (!absl::StartsWith(run.title, "negrasp viewer: ok") &&
          !absl::StartsWith(run.title, "negrasp viewer: error")) {
     if (std::chrono::steady_clock::now() > deadline) {
+      const absl::StatusOr<std::string> status =
+          Evaluate(browser, session,
+                   "document.getElementById('status').textContent + ' | ' + "
+                   "document.getElementById('scene-state').textContent + ' | ' + "
+                   "JSON.stringify(performance.getEntriesByType('resource').map("
+                   "(e) => [e.name, e.decodedBodySize, Math.round(e.duration)]))");
       return absl::DeadlineExceededError(
-          absl::StrCat("the page did not finish: title '", run.title, "'"));
+          absl::StrCat("the page did not finish: title '", run.title, "', status '",
+                       status.ok() ? *status : std::string(status.status().message()), "'"));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
     absl::StatusOr<std::string> title = Evaluate(browser, session, "document.title");
@@ -205,11 +234,22 @@ absl::StatusOr<PageRun> OpenViewer(Chromium& browser, const std::string& url, bo
   if (!text.ok()) return text.status();
   run.state = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
   if (screenshot) {
-    absl::StatusOr<nlohmann::json> shot =
-        browser.Call("Page.captureScreenshot", {{"format", "png"}}, session);
-    if (!shot.ok()) return shot.status();
-    if (!absl::Base64Unescape(shot->value("data", ""), &run.png)) {
-      return absl::InternalError("the screenshot is not base64");
+    absl::StatusOr<std::string> png = Screenshot(browser, session);
+    if (!png.ok()) return png.status();
+    run.png = *std::move(png);
+  }
+  for (const std::string& action : actions) {
+    absl::StatusOr<std::string> after = Evaluate(
+        browser, session,
+        absl::StrCat("(async () => { ", action,
+                     "; for (let i = 0; i < 2; ++i) await new Promise(requestAnimationFrame);"
+                     " return document.getElementById('scene-state').textContent; })()"));
+    if (!after.ok()) return after.status();
+    run.after_states.push_back(nlohmann::json::parse(*after, nullptr, false));
+    if (screenshot) {
+      absl::StatusOr<std::string> png = Screenshot(browser, session);
+      if (!png.ok()) return png.status();
+      run.after_pngs.push_back(*std::move(png));
     }
   }
   (void)browser.Call("Target.closeTarget", {{"targetId", target_id}});
@@ -247,8 +287,9 @@ class ViewerTest : public ::testing::Test {
     ASSERT_TRUE(browser_start_.ok()) << browser_start_;
   }
   // The finished page, or a failure naming why it did not finish.
-  static PageRun Open(const std::string& url, bool screenshot = false) {
-    absl::StatusOr<PageRun> run = OpenViewer(*browser_, url, screenshot);
+  static PageRun Open(const std::string& url, bool screenshot = false,
+                      const std::vector<std::string>& actions = {}) {
+    absl::StatusOr<PageRun> run = OpenViewer(*browser_, url, screenshot, actions);
     EXPECT_TRUE(run.ok()) << run.status();
     return run.ok() ? *std::move(run) : PageRun{};
   }
@@ -289,8 +330,54 @@ void CountColours(const std::string& png, int* width, int* height, int* red, int
   stbi_image_free(rgb);
 }
 
+// Pixels of the 3-D view (right of the panel) that differ between two screenshots.
+int ChangedPixels(const std::string& png_a, const std::string& png_b) {
+  int w[2], h[2], channels = 0;
+  unsigned char* rgb[2];
+  const std::string* pngs[2] = {&png_a, &png_b};
+  for (int i = 0; i < 2; ++i) {
+    rgb[i] = stbi_load_from_memory(reinterpret_cast<const unsigned char*>(pngs[i]->data()),
+                                   static_cast<int>(pngs[i]->size()), &w[i], &h[i], &channels, 3);
+  }
+  int changed = -1;
+  if (rgb[0] != nullptr && rgb[1] != nullptr && w[0] == w[1] && h[0] == h[1]) {
+    changed = 0;
+    for (int y = 0; y < h[0]; ++y) {
+      for (int x = 340; x < w[0]; ++x) {
+        const int at = 3 * (y * w[0] + x);
+        changed += std::memcmp(rgb[0] + at, rgb[1] + at, 3) != 0;
+      }
+    }
+  }
+  for (unsigned char* p : rgb) stbi_image_free(p);
+  return changed;
+}
+
+// What the page does after the grasp: the look-ahead slider to its first and last step, the
+// point colouring to confidence and back.
+const std::vector<std::string>& ViewerActions() {
+  static const std::vector<std::string> actions = {
+      "const s = document.getElementById('lookahead-step'); s.value = '0';"
+      " s.dispatchEvent(new Event('input'))",
+      "const s = document.getElementById('lookahead-step'); s.value = s.max;"
+      " s.dispatchEvent(new Event('input'))",
+      "const r = document.getElementById('colour-confidence'); r.checked = true;"
+      " r.dispatchEvent(new Event('change'))",
+      "const r = document.getElementById('colour-part'); r.checked = true;"
+      " r.dispatchEvent(new Event('change'))",
+  };
+  return actions;
+}
+
+double Distance3(const nlohmann::json& a, const nlohmann::json& b) {
+  if (!a.is_array() || !b.is_array() || a.size() != 3 || b.size() != 3) return -1;
+  double sum = 0;
+  for (int k = 0; k < 3; ++k) sum += std::pow(a[k].get<double>() - b[k].get<double>(), 2);
+  return std::sqrt(sum);
+}
+
 TEST_F(ViewerTest, SceneHoldsObjectForbiddenPartHandAndParticles) {
-  const PageRun run = Open(MugUrl(), /*screenshot=*/true);
+  const PageRun run = Open(MugUrl(), /*screenshot=*/true, ViewerActions());
   EXPECT_EQ(run.title, "negrasp viewer: ok");
   const nlohmann::json& state = run.state;
   ASSERT_TRUE(state.is_object()) << run.title;
@@ -332,6 +419,43 @@ TEST_F(ViewerTest, SceneHoldsObjectForbiddenPartHandAndParticles) {
   EXPECT_GT(red, 2000) << "F is not drawn red in " << path;
   EXPECT_GT(tan, 2000) << "the chosen hand is not drawn in " << path;
   std::printf("screenshot: %s (%d red and %d hand pixels)\n", path.c_str(), red, tan);
+
+  // The look-ahead (S = 10 steps recorded): the last step is shown after the grasp; the slider
+  // shows step 0 instead, and its markers are elsewhere and drawn elsewhere.
+  ASSERT_EQ(run.after_states.size(), ViewerActions().size());
+  ASSERT_EQ(run.after_pngs.size(), ViewerActions().size());
+  const nlohmann::json& lookahead = state["lookahead"];
+  EXPECT_EQ(lookahead.value("steps", 0), 10) << lookahead.dump();
+  EXPECT_EQ(lookahead.value("step", -1), 9);
+  EXPECT_EQ(lookahead["shown"], nlohmann::json({"lookahead/step 9"})) << lookahead.dump();
+  const nlohmann::json& first = run.after_states[0]["lookahead"];
+  const nlohmann::json& last = run.after_states[1]["lookahead"];
+  EXPECT_EQ(first.value("step", -1), 0) << first.dump();
+  EXPECT_EQ(first["shown"], nlohmann::json({"lookahead/step 0"})) << first.dump();
+  EXPECT_EQ(last["shown"], nlohmann::json({"lookahead/step 9"})) << last.dump();
+  EXPECT_EQ(last["centre"], lookahead["centre"]) << "back at the last step, back in place";
+  EXPECT_GT(Distance3(first["centre"], last["centre"]), 0.002)
+      << first.dump() << " vs " << last.dump();
+  EXPECT_GT(run.after_states[0].value("frames", 0), state.value("frames", 0)) << "not redrawn";
+  EXPECT_GT(ChangedPixels(run.after_pngs[0], run.after_pngs[1]), 50)
+      << "steps 0 and 9 look the same on screen: " << run.after_states[0].dump();
+
+  // The object's points with the grounding: F's points exactly red by part; by confidence the
+  // colours change (on screen too), and by part again they are what they were.
+  const nlohmann::json& by_part = state["points"];
+  const nlohmann::json& by_confidence = run.after_states[2]["points"];
+  const nlohmann::json& back = run.after_states[3]["points"];
+  EXPECT_GT(by_part.value("count", 0), 100) << by_part.dump();
+  EXPECT_TRUE(by_part.value("visible", false));
+  EXPECT_EQ(by_part.value("mode", ""), "part");
+  EXPECT_EQ(by_part.value("red", -1), state.value("forbiddenPoints", -2)) << by_part.dump();
+  EXPECT_GE(by_part.value("distinct", 0), 2) << "F and the body in one colour";
+  EXPECT_EQ(by_confidence.value("mode", ""), "confidence");
+  EXPECT_NE(by_confidence.value("sum", 0.0), by_part.value("sum", 0.0)) << by_confidence.dump();
+  EXPECT_GT(ChangedPixels(run.after_pngs[1], run.after_pngs[2]), 50)
+      << "the confidence colours are not drawn";
+  EXPECT_EQ(back.value("sum", 0.0), by_part.value("sum", 0.0));
+  EXPECT_EQ(back.value("red", -1), by_part.value("red", -2));
 }
 
 // The check above can fail: a grasp the gateway refuses leaves no object and no hand, and the

@@ -10,9 +10,9 @@ import pkgutil
 
 __path__ = pkgutil.extend_path(__path__, __name__)
 
-from .client import (GraspClient, GraspError, MODES, build_request, save_scene,  # noqa: E402
-                     summarize)
+from .client import (GraspClient, GraspError, MODES, build_request,  # noqa: E402
+                     lookahead_steps, save_scene, summarize)
 from .mesh_io import read_mesh  # noqa: E402
 
-__all__ = ["GraspClient", "GraspError", "MODES", "build_request", "read_mesh", "save_scene",
-           "summarize"]
+__all__ = ["GraspClient", "GraspError", "MODES", "build_request", "lookahead_steps", "read_mesh",
+           "save_scene", "summarize"]

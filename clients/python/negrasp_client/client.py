@@ -179,7 +179,8 @@ class GraspClient:
 def build_request(instruction, *, category=None, points=None, normals=None, mesh=None,
                   object_id="", example_seed=1, mode="full", num_particles=0, num_steps=0,
                   seed=1, validate=False, physics_required=False, return_all_particles=False,
-                  parser_backend="", request_id=None, steering=None):
+                  parser_backend="", request_id=None, steering=None, return_lookahead=False,
+                  return_grounding=False):
     """A gateway_pb2.GraspRequest from plain values.
 
     Args:
@@ -196,6 +197,11 @@ def build_request(instruction, *, category=None, points=None, normals=None, mesh
         num_steps and seed above are written into it.
       validate: run physics on the chosen grasp; physics_required: fail the request if
         physics is down (otherwise the grasp comes back marked "unavailable").
+      return_lookahead: the sampler's per-step look-ahead contacts in
+        response.sample.lookahead (lookahead_steps() reads them; save_scene draws them).
+        N x S x 34 values must stay within 262144, else INVALID_ARGUMENT.
+      return_grounding: the object's points and the grounding's per-point labels and
+        confidences in response.object_points and response.grounding.
     """
     if mode not in MODES:
         raise ValueError(f"mode must be one of {sorted(MODES)}, got {mode!r}")
@@ -206,7 +212,9 @@ def build_request(instruction, *, category=None, points=None, normals=None, mesh
         physics_required=physics_required,
         return_all_particles=return_all_particles,
         parser_backend=parser_backend,
-        example_seed=example_seed)
+        example_seed=example_seed,
+        return_lookahead=return_lookahead,
+        return_grounding=return_grounding)
     obj = request.object
     obj.id = object_id
     if category:
@@ -294,6 +302,29 @@ def summarize(response):
                 "refine_s": sample.diagnostics.timings.refine_s,
             }
     return out
+
+
+def lookahead_steps(response):
+    """The recorded look-ahead (build_request(return_lookahead=True)) as one list per step of
+    one list per particle of its occupied contact slots, each (x, y, z) in metres; [] when the
+    response has none. Row k of a step is the population's row k then (sampler.proto,
+    LookaheadTrajectories: after a resampling, rows follow SamplerDiagnostics.resampling)."""
+    lookahead = response.sample.lookahead
+    n, values = lookahead.num_particles, lookahead.contacts
+    slot_values = 4  # x, y, z, occupancy
+    if len(values) != lookahead.num_steps * n * 8 * slot_values:
+        raise ValueError(f"sample.lookahead: {len(values)} contact values for "
+                         f"{lookahead.num_steps} steps x {n} particles")
+    steps = []
+    for i in range(lookahead.num_steps):
+        particles = []
+        for k in range(n):
+            base = (i * n + k) * 8 * slot_values
+            particles.append([tuple(values[a:a + 3])
+                              for a in range(base, base + 8 * slot_values, slot_values)
+                              if values[a + 3] > 0.5])
+        steps.append(particles)
+    return steps
 
 
 def _find_cli(cli):

@@ -4,9 +4,16 @@
 // it with three.js. The hand mesh comes from the gateway's C++ scene export; this page has no
 // kinematics of its own.
 //
+// With the look-ahead asked for (GraspRequest.return_lookahead), the scene also holds one marker
+// mesh per step, "lookahead/step i" (every particle's occupied look-ahead contacts x̂_c at step
+// i), and a slider (or Play) shows one step at a time. The object's points come back with the
+// grounding's labels and confidences (return_grounding) and are drawn as a point layer, coloured
+// by part (F red) or by the grounding's confidence.
+//
 // For tests and tools, the page keeps a JSON summary of what its three.js scene holds in
-// <pre id="scene-state"> (mesh names, triangle counts, colours, visibility) and sets
-// document.title to "negrasp viewer: <status>" when a grasp is shown or fails.
+// <pre id="scene-state"> (mesh names, triangle counts, colours, visibility, the look-ahead step
+// shown and where its markers are, the point colours) and sets document.title to
+// "negrasp viewer: <status>" when a grasp is shown or fails.
 //
 // URL parameters fill the form and ?run=1 grasps on load, e.g.
 //   /viewer?object=mug&instruction=...&mode=smc&n=8&s=10&seed=1&validate=1&run=1
@@ -21,6 +28,13 @@ import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
 
 const kUploaded = '(uploaded file)';
 const kChosenHandColour = 0xd8a25e;  // never red: red is F
+const kForbiddenRgb = [0.86, 0.12, 0.12];  // hand::kForbiddenColour, as the .glb draws F
+const kLookaheadPrefix = 'lookahead/step ';  // clients/cli/grasp_scene.h kLookaheadMeshPrefix
+// Part colours for labels the .glb has no mesh for (never red).
+const kPartPalette = [[0.35, 0.55, 0.85], [0.45, 0.75, 0.45], [0.85, 0.7, 0.3], [0.6, 0.45, 0.8]];
+// The confidence ramp: low confidence pale, high confidence dark green.
+const kLowConfidenceRgb = [0.88, 0.88, 0.85];
+const kHighConfidenceRgb = [0.1, 0.45, 0.2];
 const kModeNames = {
   full: 'STEERING_MODE_FULL', bon: 'STEERING_MODE_BON', cfg: 'STEERING_MODE_CFG',
   smc: 'STEERING_MODE_SMC', single: 'STEERING_MODE_SINGLE',
@@ -38,6 +52,12 @@ const state = {
   glb: null,           // ArrayBuffer of the last scene
   root: null,          // the glTF scene in the three.js scene
   uploadedMesh: null,  // {vertices: [...], triangles: [...]} of the uploaded file
+  lookahead: [],       // [step] -> its marker mesh or null (a step with no occupied slot)
+  lookaheadStep: 0,
+  lookaheadOn: true,   // the layer's checkbox
+  points: null,        // THREE.Points of the object's points, coloured from the grounding
+  pointColours: 'part',
+  playTimer: null,
 };
 
 // ---- three.js setup -------------------------------------------------------------------------
@@ -90,6 +110,7 @@ function requestRender() {
     renderPending = false;
     renderer.render(scene, camera);
     state.frames += 1;
+    if (state.status === 'ok') publishState();  // what is drawn now, frames counted
   });
 }
 
@@ -137,11 +158,53 @@ function publishState() {
     particles: meshes.filter((m) => m.name.startsWith('particle ')).length,
     forbiddenPoints: resp ? (resp.forbiddenPoints || 0) : 0,
     physics: resp && resp.physics ? physicsVerdict(resp.physics) : '',
+    lookahead: lookaheadState(),
+    points: pointsState(),
   };
   $('scene-state').textContent = JSON.stringify(summary);
   if (state.status === 'ok' || state.status === 'error') {
     document.title = `negrasp viewer: ${state.status}`;
   }
+}
+
+// Which look-ahead step is shown and where its markers are (world frame, from the geometry
+// three.js draws), so a test can tell that the slider moved them.
+function lookaheadState() {
+  const shown = state.lookahead.filter((m) => m && m.visible && isInScene(m));
+  const box = new THREE.Box3();
+  for (const m of shown) box.expandByObject(m);
+  const centre = box.isEmpty() ? null : box.getCenter(new THREE.Vector3()).toArray()
+    .map((v) => Math.round(v * 1e5) / 1e5);
+  return {
+    steps: state.lookahead.length,
+    step: state.lookaheadStep,
+    shown: shown.map((m) => nodeName(m)),
+    centre,
+  };
+}
+
+// The point layer's colours as drawn (its colour attribute): how many are F's red, and a sum
+// that changes when the colouring does.
+function pointsState() {
+  const p = state.points;
+  if (!p) return { count: 0 };
+  const colours = p.geometry.attributes.color.array;
+  let red = 0, sum = 0;
+  const distinct = new Set();
+  for (let i = 0; i < colours.length; i += 3) {
+    const rgb = [colours[i], colours[i + 1], colours[i + 2]];
+    if (rgb.every((v, k) => Math.abs(v - kForbiddenRgb[k]) < 1e-3)) red += 1;
+    sum += rgb[0] + rgb[1] + rgb[2];
+    distinct.add(rgb.map((v) => Math.round(v * 100)).join(','));
+  }
+  return {
+    count: colours.length / 3,
+    mode: state.pointColours,
+    visible: p.visible && isInScene(p),
+    red,
+    distinct: distinct.size,
+    sum: Math.round(sum * 1000) / 1000,
+  };
 }
 
 function isInScene(object) {
@@ -153,7 +216,9 @@ function layerGroups(meshes) {
   const groups = new Map();
   for (const m of meshes) {
     const name = nodeName(m);
-    const key = name.startsWith('particle ') ? 'particles (all)' : name;
+    let key = name;
+    if (name.startsWith('particle ')) key = 'particles (all)';
+    if (name.startsWith(kLookaheadPrefix)) key = 'look-ahead contacts (slider)';
     if (!groups.has(key)) groups.set(key, []);
     groups.get(key).push(m);
   }
@@ -168,8 +233,14 @@ function showLayers() {
     const check = document.createElement('input');
     check.type = 'checkbox';
     check.checked = true;
+    const isLookahead = nodeName(meshes[0]).startsWith(kLookaheadPrefix);
     check.addEventListener('change', () => {
-      for (const m of meshes) m.visible = check.checked;
+      if (isLookahead) {
+        state.lookaheadOn = check.checked;
+        showLookaheadStep(state.lookaheadStep);
+      } else {
+        for (const m of meshes) m.visible = check.checked;
+      }
       requestRender();
       publishState();
     });
@@ -179,6 +250,139 @@ function showLayers() {
     label.append(check, swatch, `${name}${meshes.length > 1 ? ` (${meshes.length})` : ''}`);
     box.append(label);
   }
+  if (state.points) {
+    const label = document.createElement('label');
+    const check = document.createElement('input');
+    check.type = 'checkbox';
+    check.id = 'points-layer';
+    check.checked = state.points.visible;
+    check.addEventListener('change', () => {
+      state.points.visible = check.checked;
+      requestRender();
+      publishState();
+    });
+    label.append(check, `object points (${state.points.geometry.attributes.position.count})`);
+    box.append(label);
+  }
+}
+
+// ---- look-ahead: one step's markers at a time -----------------------------------------------
+
+// The .glb's look-ahead meshes by step (the response says how many steps were recorded).
+function collectLookahead(root, numSteps) {
+  const bySteps = new Array(numSteps).fill(null);
+  for (const m of meshesOf(root)) {
+    const name = nodeName(m);
+    if (!name.startsWith(kLookaheadPrefix)) continue;
+    const step = Number(name.slice(kLookaheadPrefix.length));
+    if (Number.isInteger(step) && step >= 0 && step < numSteps) bySteps[step] = m;
+  }
+  return bySteps;
+}
+
+function lookaheadCaption(step) {
+  const l = (state.response && state.response.sample && state.response.sample.lookahead) || {};
+  const n = l.numParticles || 0, steps = l.numSteps || 0;
+  const phi = (l.potential || []).slice(step * n, (step + 1) * n);
+  const d = (l.forbiddenDistanceM || []).slice(step * n, (step + 1) * n).filter((v) => v < 1e8);
+  const meanPhi = phi.length ? phi.reduce((a, b) => a + b, 0) / phi.length : 0;
+  const nearest = d.length ? ` nearest to F ${mm(Math.min(...d))},` : '';
+  const events = ((state.response.sample.diagnostics || {}).resampling || [])
+    .filter((e) => (e.step || 0) === step);
+  return `step ${step} of ${steps} (t = ${(step / Math.max(1, steps)).toFixed(2)}):` +
+         `${nearest} mean potential ${meanPhi.toFixed(2)}` +
+         `${events.length ? ', resampled after it' : ''}`;
+}
+
+function showLookaheadStep(step) {
+  state.lookaheadStep = step;
+  state.lookahead.forEach((m, i) => { if (m) m.visible = state.lookaheadOn && i === step; });
+  if (state.lookahead.length) $('lookahead-caption').textContent = lookaheadCaption(step);
+  requestRender();
+}
+
+function stopPlaying() {
+  if (state.playTimer) clearInterval(state.playTimer);
+  state.playTimer = null;
+  $('lookahead-play').textContent = 'Play';
+}
+
+function setupLookahead() {
+  stopPlaying();
+  const numSteps = (((state.response || {}).sample || {}).lookahead || {}).numSteps || 0;
+  state.lookahead = collectLookahead(state.root, numSteps);
+  const slider = $('lookahead-step');
+  $('lookahead-box').hidden = numSteps === 0;
+  slider.max = String(Math.max(0, numSteps - 1));
+  slider.value = slider.max;
+  if (numSteps > 0) showLookaheadStep(numSteps - 1);
+}
+
+// ---- the object's points, coloured by part or by the grounding's confidence -----------------
+
+// The colour of each part label (index into parse.parts): the .glb's colour of that part where
+// it has one, so points and mesh agree.
+function partColours(root, parts) {
+  const byName = new Map();
+  for (const m of meshesOf(root)) {
+    const name = nodeName(m).replace(/^object\//, '').replace(/ \(F\)$/, '');
+    byName.set(name, m.material.color);
+  }
+  return parts.map((p, i) => {
+    const c = byName.get(p.name);
+    return c ? [c.r, c.g, c.b] : kPartPalette[i % kPartPalette.length];
+  });
+}
+
+function colourPoints() {
+  const p = state.points;
+  if (!p) return;
+  const { labels, confidence, forbidden, parts } = p.userData;
+  const colours = p.geometry.attributes.color.array;
+  for (let i = 0; i < colours.length / 3; ++i) {
+    let rgb;
+    const c = Math.min(1, Math.max(0, confidence[i] === undefined ? 1 : confidence[i]));
+    if (state.pointColours === 'confidence') {
+      // F stays red, darker where the grounding was less sure.
+      rgb = forbidden.has(i) ? kForbiddenRgb.map((v, k) => (k === 0 ? v * (0.35 + 0.65 * c) : v))
+        : kLowConfidenceRgb.map((v, k) => v + (kHighConfidenceRgb[k] - v) * c);
+    } else {
+      rgb = forbidden.has(i) ? kForbiddenRgb : (parts[labels[i]] || [0.6, 0.6, 0.6]);
+    }
+    colours.set(rgb, 3 * i);
+  }
+  p.geometry.attributes.color.needsUpdate = true;
+  requestRender();
+}
+
+// THREE.Points of response.objectPoints under the .glb's object-frame root (z up), so they sit
+// on the mesh; null without points.
+function makePoints(root, resp) {
+  const xyz = (resp.objectPoints || {}).xyz || [];
+  if (xyz.length < 3) return null;
+  const g = resp.grounding || {};
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute(xyz, 3));
+  geometry.setAttribute('color', new THREE.Float32BufferAttribute(new Float32Array(xyz.length), 3));
+  const material = new THREE.PointsMaterial({
+    size: 3, sizeAttenuation: false, vertexColors: true,
+  });
+  const points = new THREE.Points(geometry, material);
+  points.name = 'object points';
+  points.userData = {
+    labels: g.labels || [],
+    confidence: g.confidence || [],
+    forbidden: new Set(g.forbiddenIndices || []),
+    parts: partColours(root, (resp.parse || {}).parts || []),
+  };
+  const frame = new THREE.Group();
+  frame.name = 'object points frame (z up)';
+  frame.rotation.x = -Math.PI / 2;  // common/scene: the .glb's root maps +z to +y the same way
+  frame.add(points);
+  root.add(frame);
+  // Confidence needs a grounding that ran.
+  $('colour-confidence').disabled = !(g.confidence && g.confidence.length);
+  return points;
 }
 
 // ---- the result in words ---------------------------------------------------------------------
@@ -343,6 +547,8 @@ function buildRequest() {
     },
     validate: $('validate').checked,
     returnAllParticles: true,
+    returnLookahead: $('lookahead').checked,
+    returnGrounding: true,
   };
   const choice = $('object').value;
   if (choice === kUploaded) {
@@ -416,6 +622,10 @@ function styleHands(root) {
       m.material.color.setHex(kChosenHandColour);
     } else if (name.startsWith('particle ')) {
       m.material.depthWrite = false;
+    } else if (name.startsWith(kLookaheadPrefix)) {
+      // Drawn over everything: look-ahead contacts inside the object or behind the hand count.
+      m.material.depthTest = false;
+      m.renderOrder = 10;
     }
   }
 }
@@ -445,6 +655,13 @@ async function runGrasp() {
     state.glb = glb;
     styleHands(state.root);
     frameGrasp(state.root);
+    state.points = makePoints(state.root, response);
+    if (state.pointColours === 'confidence' && $('colour-confidence').disabled) {
+      state.pointColours = 'part';
+      $('colour-part').checked = true;
+    }
+    colourPoints();
+    setupLookahead();
     showLayers();
     $('summary').textContent = summaryText(response);
     $('download-glb').disabled = false;
@@ -489,10 +706,13 @@ function applyUrlParameters() {
   if (p.has('s')) $('steps').value = p.get('s');
   if (p.has('seed')) $('seed').value = p.get('seed');
   if (p.has('validate')) $('validate').checked = p.get('validate') !== '0';
+  if (p.has('lookahead')) $('lookahead').checked = p.get('lookahead') !== '0';
   return p;
 }
 
 async function main() {
+  // An error outside runGrasp's try (a frame callback, a control) still ends the page's wait.
+  window.addEventListener('error', (e) => fail(`page error: ${e.message}`));
   resize();
   await loadObjects();
   $('form').addEventListener('submit', (e) => {
@@ -510,6 +730,38 @@ async function main() {
     const text = JSON.stringify({ request: state.request, response: state.response }, null, 2);
     download('negrasp-grasp.json', new Blob([text], { type: 'application/json' }));
   });
+  $('lookahead-step').addEventListener('input', () => {
+    stopPlaying();
+    showLookaheadStep(Number($('lookahead-step').value));
+    publishState();
+  });
+  $('lookahead-play').addEventListener('click', () => {
+    if (state.playTimer) {
+      stopPlaying();
+      return;
+    }
+    $('lookahead-play').textContent = 'Pause';
+    const slider = $('lookahead-step');
+    if (Number(slider.value) >= Number(slider.max)) slider.value = '0';
+    showLookaheadStep(Number(slider.value));
+    state.playTimer = setInterval(() => {
+      const next = Number(slider.value) + 1;
+      if (next > Number(slider.max)) {
+        stopPlaying();
+        return;
+      }
+      slider.value = String(next);
+      showLookaheadStep(next);
+      publishState();
+    }, 150);
+  });
+  for (const id of ['colour-part', 'colour-confidence']) {
+    $(id).addEventListener('change', () => {
+      state.pointColours = $(id).value;
+      colourPoints();
+      publishState();
+    });
+  }
   state.status = 'idle';
   publishState();
   const p = applyUrlParameters();
