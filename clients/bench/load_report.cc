@@ -8,6 +8,20 @@
 #include "absl/strings/str_format.h"
 
 namespace negrasp::bench {
+namespace {
+
+// Nearest-rank quantile of sorted values; 0 when empty.
+double NearestRank(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return 0;
+  const size_t rank = static_cast<size_t>(std::ceil(q * sorted.size()));
+  return sorted[std::min(sorted.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+double Mean(const std::vector<double>& v) {
+  return v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+}
+
+}  // namespace
 
 void LoadReport::Sent(const std::string& id) {
   std::lock_guard<std::mutex> lock(mu_);
@@ -16,7 +30,8 @@ void LoadReport::Sent(const std::string& id) {
 }
 
 void LoadReport::Record(const std::string& id, double latency_s, const std::string& code,
-                        const std::string& error) {
+                        const std::string& error,
+                        const std::vector<std::pair<std::string, double>>& stages_s) {
   std::lock_guard<std::mutex> lock(mu_);
   ++received_;
   if (outstanding_.erase(id) == 0 || !seen_.insert(id).second) {
@@ -26,6 +41,7 @@ void LoadReport::Record(const std::string& id, double latency_s, const std::stri
   ++codes_[code];
   if (code == "OK") {
     ok_latencies_.push_back(latency_s);
+    for (const auto& [stage, seconds] : stages_s) stage_s_[stage].push_back(seconds);
   } else if (!error.empty()) {
     ++errors_[error.substr(0, 120)];
   }
@@ -53,9 +69,60 @@ double LoadReport::Quantile(double q) const {
   if (ok_latencies_.empty()) return 0;
   std::vector<double> v = ok_latencies_;
   std::sort(v.begin(), v.end());
-  // Nearest-rank quantile.
-  const size_t rank = static_cast<size_t>(std::ceil(q * v.size()));
-  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
+  return NearestRank(v, q);
+}
+
+std::map<std::string, LoadReport::StageSummary> LoadReport::Stages() const {
+  std::map<std::string, std::vector<double>> stages;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    stages = stage_s_;
+  }
+  std::map<std::string, StageSummary> out;
+  for (auto& [stage, v] : stages) {
+    std::sort(v.begin(), v.end());
+    out[stage] = {static_cast<int>(v.size()),
+                  Mean(v),
+                  NearestRank(v, 0.5),
+                  NearestRank(v, 0.9),
+                  NearestRank(v, 0.95),
+                  NearestRank(v, 0.99),
+                  v.back()};
+  }
+  return out;
+}
+
+nlohmann::json LoadReport::Json() const {
+  std::vector<double> v;
+  nlohmann::json j;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    v = ok_latencies_;
+    j = {{"sent", sent_},
+         {"received", received_},
+         {"ok", ok_latencies_.size()},
+         {"lost", outstanding_.size()},
+         {"duplicated", duplicated_},
+         {"wall_s", wall_s_},
+         {"requests_per_s", wall_s_ > 0 ? received_ / wall_s_ : 0.0},
+         {"codes", codes_},
+         {"errors", errors_}};
+  }
+  std::sort(v.begin(), v.end());
+  j["latency_s"] = {{"mean", Mean(v)},
+                    {"min", v.empty() ? 0 : v.front()},
+                    {"p50", NearestRank(v, 0.5)},
+                    {"p90", NearestRank(v, 0.9)},
+                    {"p95", NearestRank(v, 0.95)},
+                    {"p99", NearestRank(v, 0.99)},
+                    {"max", v.empty() ? 0 : v.back()}};
+  j["stages"] = nlohmann::json::object();
+  for (const auto& [stage, st] : Stages()) {
+    j["stages"][stage] = {{"count", st.count}, {"mean_s", st.mean_s}, {"p50_s", st.p50_s},
+                          {"p90_s", st.p90_s}, {"p95_s", st.p95_s},   {"p99_s", st.p99_s},
+                          {"max_s", st.max_s}};
+  }
+  return j;
 }
 
 std::string LoadReport::Text(const std::string& title) const {
@@ -101,6 +168,16 @@ std::string LoadReport::Text(const std::string& title) const {
   }
   out += "\nStatus code distribution:\n";
   for (const auto& [code, n] : codes) absl::StrAppendFormat(&out, "  [%s]\t%d responses\n", code, n);
+  if (const auto stages = Stages(); !stages.empty()) {
+    out +=
+        "\nServer stages (successful requests; ms):\n  stage       n     mean    p50    p90    "
+        "p99    max\n";
+    for (const auto& [stage, st] : stages) {
+      absl::StrAppendFormat(&out, "  %-9s %4d %7.1f %6.1f %6.1f %6.1f %6.1f\n", stage, st.count,
+                            1e3 * st.mean_s, 1e3 * st.p50_s, 1e3 * st.p90_s, 1e3 * st.p99_s,
+                            1e3 * st.max_s);
+    }
+  }
   if (!errors.empty()) {
     out += "\nError distribution:\n";
     for (const auto& [e, n] : errors) absl::StrAppendFormat(&out, "  [%d]\t%s\n", n, e);

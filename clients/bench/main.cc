@@ -3,28 +3,40 @@
 //   negrasp-bench --target=127.0.0.1:7000 --concurrency=1,2,4,8 --count=32 --mode=unary
 //                 [--duration_s=0] [--rate=0] [--csv=sweep.csv] [--steering=full]
 //                 [--particles=16] [--steps=25] [--mix=examples|FILE.tsv]
+//                 [--stream_in_flight=K] [--json=run.json] [--ca=ca.pem [--cert= --key=]]
+//                 [--token_file=FILE]
 //
 // For every concurrency level it prints a ghz-style report (count, total, requests/s,
 // fastest/slowest/average, quantiles over successful requests, histogram, status and error
-// distributions), checks that every request sent got exactly one response, and appends a CSV row.
-// Exit status 0 only when nothing was lost or duplicated at every level.
+// distributions, the server's per-stage times from the responses' stage reports), checks that
+// every request sent got exactly one response, and appends a CSV row. Concurrency is the number
+// of requests in flight in unary mode and the number of streams in stream mode, where
+// --stream_in_flight caps the requests outstanding on each stream (0: a stream writes its share
+// without waiting). --json writes every level and the run's metadata (git revision, flags,
+// machine) to one file. Exit status 0 only when nothing was lost or duplicated at every level.
 #include <grpcpp/grpcpp.h>
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <thread>
 
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
+#include "absl/flags/reflection.h"
 #include "absl/status/status.h"
+#include "absl/strings/ascii.h"
+#include "absl/strings/match.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "clients/bench/load_report.h"
 #include "common/ontology/ontology.h"
 #include "common/rpc/client.h"
+#include "common/rpc/files.h"
 #include "gateway.grpc.pb.h"
 
 ABSL_FLAG(std::string, target, "127.0.0.1:7000", "Gateway address");
@@ -43,6 +55,21 @@ ABSL_FLAG(std::string, mix, "examples",
           "'examples' (built-in objects of every multi-part category) or a TSV file of "
           "category<TAB>instruction lines");
 ABSL_FLAG(std::string, token_file, "", "Bearer token file for the gateway");
+ABSL_FLAG(std::string, ca, "", "PEM CA to verify a TLS gateway (empty = plaintext)");
+ABSL_FLAG(std::string, cert, "", "PEM client certificate (mTLS)");
+ABSL_FLAG(std::string, key, "", "PEM client key (mTLS)");
+ABSL_FLAG(std::string, tls_server_name, "",
+          "Name expected in the gateway's certificate (empty = the target's host)");
+ABSL_FLAG(int, stream_in_flight, 0,
+          "stream mode: requests outstanding on each stream at most (0 = no limit: each stream "
+          "writes its share without waiting for responses)");
+ABSL_FLAG(std::string, json, "", "Write the run (metadata and every level) as JSON to this file");
+ABSL_FLAG(std::string, git_revision, "",
+          "Revision recorded in --json (empty = the revision the build was configured at)");
+
+#ifndef NEGRASP_GIT_REVISION
+#define NEGRASP_GIT_REVISION "unknown"
+#endif
 
 namespace {
 
@@ -98,10 +125,32 @@ v1::GraspRequest MakeRequest(const std::vector<MixEntry>& mix, int64_t index, in
 std::string Token() {
   const std::string path = absl::GetFlag(FLAGS_token_file);
   if (path.empty()) return "";
-  std::ifstream in(path);
-  std::string token;
-  std::getline(in, token);
-  return token;
+  // The first line, as the CLI reads it.
+  const std::string text = rpc::ReadTextFile(path);
+  return std::string(absl::StripAsciiWhitespace(text.substr(0, text.find('\n'))));
+}
+
+// Requests in flight over a level, and the most there were at once.
+class InFlight {
+ public:
+  void Up() {
+    const int now = ++now_;
+    for (int peak = peak_; now > peak && !peak_.compare_exchange_weak(peak, now);) {
+    }
+  }
+  void Down() { --now_; }
+  int peak() const { return peak_; }
+
+ private:
+  std::atomic<int> now_{0}, peak_{0};
+};
+
+std::vector<std::pair<std::string, double>> StageTimes(const v1::GraspResponse& response) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const auto& st : response.stages()) {
+    if (st.code() == "OK") out.emplace_back(st.stage(), st.duration_s());
+  }
+  return out;
 }
 
 // Paces request starts at --rate across workers; no-op when the rate is 0.
@@ -126,7 +175,7 @@ std::string CodeName(grpc::StatusCode code) {
 }
 
 void RunUnary(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, int level,
-              bench::LoadReport* report) {
+              bench::LoadReport* report, InFlight* in_flight) {
   const int count = absl::GetFlag(FLAGS_count);
   const double duration = absl::GetFlag(FLAGS_duration_s);
   const auto stop_at = std::chrono::steady_clock::now() +
@@ -150,9 +199,12 @@ void RunUnary(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, in
       report->Sent(request.request_id());
       v1::GraspResponse response;
       const auto t0 = std::chrono::steady_clock::now();
+      in_flight->Up();
       grpc::Status s = stub->Grasp(&ctx, request, &response);
+      in_flight->Down();
       const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      report->Record(request.request_id(), dt, CodeName(s.error_code()), s.error_message());
+      report->Record(request.request_id(), dt, CodeName(s.error_code()), s.error_message(),
+                     StageTimes(response));
     }
   };
   std::vector<std::thread> threads;
@@ -161,8 +213,10 @@ void RunUnary(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, in
 }
 
 void RunStream(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, int level,
-               bench::LoadReport* report) {
-  // `level` streams, each writing its share and reading responses matched by request_id.
+               bench::LoadReport* report, InFlight* in_flight) {
+  // `level` streams, each writing its share and reading responses matched by request_id, with
+  // at most --stream_in_flight of its requests unanswered at a time.
+  const int cap = absl::GetFlag(FLAGS_stream_in_flight);
   const int count = absl::GetFlag(FLAGS_count);
   const double duration = absl::GetFlag(FLAGS_duration_s);
   const std::string token = Token();
@@ -176,6 +230,9 @@ void RunStream(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, i
     if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
     auto stream = stub->GraspStream(&ctx);
     std::mutex mu;
+    std::condition_variable answered;
+    int outstanding = 0;  // this stream's requests without a response, under mu
+    bool reading = true;  // false once the stream has no more responses
     std::map<std::string, std::chrono::steady_clock::time_point> started;
     std::thread reader([&] {
       v1::GraspResponse response;
@@ -185,12 +242,21 @@ void RunStream(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, i
           std::lock_guard<std::mutex> lock(mu);
           auto it = started.find(response.request_id());
           t0 = it == started.end() ? std::chrono::steady_clock::now() : it->second;
+          --outstanding;
         }
+        in_flight->Down();
+        answered.notify_one();
         const double dt =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         report->Record(response.request_id(), dt,
-                       CodeName(static_cast<grpc::StatusCode>(response.code())), response.error());
+                       CodeName(static_cast<grpc::StatusCode>(response.code())), response.error(),
+                       StageTimes(response));
       }
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        reading = false;
+      }
+      answered.notify_all();
     });
     const auto stop_at = std::chrono::steady_clock::now() +
                          std::chrono::milliseconds(static_cast<int64_t>(duration * 1000));
@@ -201,9 +267,13 @@ void RunStream(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, i
       pacer.Wait();
       v1::GraspRequest request = MakeRequest(mix, i, level);
       {
-        std::lock_guard<std::mutex> lock(mu);
+        std::unique_lock<std::mutex> lock(mu);
+        if (cap > 0) answered.wait(lock, [&] { return outstanding < cap || !reading; });
+        if (!reading) break;
         started[request.request_id()] = std::chrono::steady_clock::now();
+        ++outstanding;
       }
+      in_flight->Up();
       report->Sent(request.request_id());
       if (!stream->Write(request)) break;
     }
@@ -218,6 +288,32 @@ void RunStream(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, i
   for (auto& t : threads) t.join();
 }
 
+// What --json records beside the figures: the revision, this tool's flags and the machine.
+nlohmann::json RunMetadata() {
+  nlohmann::json meta;
+  const std::string revision = absl::GetFlag(FLAGS_git_revision);
+  meta["git_revision"] = revision.empty() ? NEGRASP_GIT_REVISION : revision;
+  std::time_t now = std::time(nullptr);
+  char started[32];
+  std::strftime(started, sizeof(started), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  meta["started_at"] = started;
+  for (const auto& [name, flag] : absl::GetAllFlags()) {
+    if (absl::StrContains(flag->Filename(), "clients/bench/")) {
+      meta["flags"][std::string(name)] = flag->CurrentValue();
+    }
+  }
+  std::string cpu_model = "unknown";
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);) {
+    if (absl::StartsWith(line, "model name")) {
+      cpu_model = std::string(absl::StripAsciiWhitespace(line.substr(line.find(':') + 1)));
+      break;
+    }
+  }
+  meta["machine"] = {{"cores", std::thread::hardware_concurrency()}, {"cpu_model", cpu_model}};
+  return meta;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -229,6 +325,19 @@ int main(int argc, char** argv) {
   }
   rpc::ChannelOptions channel_options;
   channel_options.max_attempts = 1;
+  channel_options.ca_file = absl::GetFlag(FLAGS_ca);
+  channel_options.cert_file = absl::GetFlag(FLAGS_cert);
+  channel_options.key_file = absl::GetFlag(FLAGS_key);
+  channel_options.server_name_override = absl::GetFlag(FLAGS_tls_server_name);
+  if (!absl::GetFlag(FLAGS_token_file).empty() && Token().empty()) {
+    std::cerr << "negrasp-bench: --token_file: no token in '" << absl::GetFlag(FLAGS_token_file)
+              << "'\n";
+    return 2;
+  }
+  if (absl::GetFlag(FLAGS_stream_in_flight) < 0) {
+    std::cerr << "negrasp-bench: --stream_in_flight must be >= 0\n";
+    return 2;
+  }
   auto stub = v1::GraspGateway::NewStub(rpc::MakeChannel(absl::GetFlag(FLAGS_target), channel_options));
   std::vector<int> levels;
   for (absl::string_view part : absl::StrSplit(absl::GetFlag(FLAGS_concurrency), ',')) {
@@ -248,13 +357,16 @@ int main(int argc, char** argv) {
   std::cout << bench::LoadReport::CsvHeader() << "\n";
   bool complete = true;
   std::vector<std::string> rows;
+  nlohmann::json run = {{"meta", RunMetadata()}, {"levels", nlohmann::json::array()}};
+  const bool stream_mode = absl::GetFlag(FLAGS_mode) == "stream";
   for (int level : levels) {
     bench::LoadReport report;
+    InFlight in_flight;
     const auto t0 = std::chrono::steady_clock::now();
-    if (absl::GetFlag(FLAGS_mode) == "stream") {
-      RunStream(stub.get(), mix, level, &report);
+    if (stream_mode) {
+      RunStream(stub.get(), mix, level, &report, &in_flight);
     } else {
-      RunUnary(stub.get(), mix, level, &report);
+      RunUnary(stub.get(), mix, level, &report, &in_flight);
     }
     report.SetWallTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     std::cout << report.Text(absl::StrCat("== ", absl::GetFlag(FLAGS_mode), ", concurrency ",
@@ -262,6 +374,24 @@ int main(int argc, char** argv) {
     rows.push_back(report.CsvRow(level));
     if (csv.is_open()) csv << rows.back() << "\n";
     complete = complete && report.Complete();
+    nlohmann::json j = report.Json();
+    j["mode"] = absl::GetFlag(FLAGS_mode);
+    j["concurrency"] = level;
+    if (stream_mode) {
+      j["streams"] = level;
+      j["stream_in_flight"] = absl::GetFlag(FLAGS_stream_in_flight);
+    }
+    j["peak_in_flight"] = in_flight.peak();
+    run["levels"].push_back(j);
+  }
+  run["complete"] = complete;
+  if (const std::string path = absl::GetFlag(FLAGS_json); !path.empty()) {
+    std::ofstream out(path);
+    out << run.dump(2) << "\n";
+    if (!out) {
+      std::cerr << "negrasp-bench: cannot write --json " << path << "\n";
+      return 1;
+    }
   }
   std::cout << "\n" << bench::LoadReport::CsvHeader() << "\n";
   for (const auto& row : rows) std::cout << row << "\n";
