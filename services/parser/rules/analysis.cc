@@ -98,6 +98,46 @@ void Analysis::ResolveSides(Mention* m, int group) {
   }
 }
 
+bool Analysis::SideMentionAt(size_t i, Mention* m) const {
+  // "not the right one": the side of the category's only left/right pair.
+  if (lex_.spec == nullptr || !(tokens_[i].lower == "left" || tokens_[i].lower == "right") ||
+      !(WordAt(i + 1, "one") || WordAt(i + 1, "side"))) {
+    return false;
+  }
+  m->begin = i;
+  m->end = i + 2;
+  for (size_t k = 0; k < lex_.spec->parts.size(); ++k) {
+    if (lex_.spec->parts[k].side == tokens_[i].lower) m->parts.push_back(static_cast<int>(k));
+  }
+  return m->parts.size() == 1;
+}
+
+void Analysis::FillPartMention(size_t i, const Phrase& phrase, Mention* m) {
+  if (lex_.spec == nullptr) {
+    std::string key = lex_.keys[phrase.part];
+    if (i > 0 && (Lower(i - 1) == "left" || Lower(i - 1) == "right")) {
+      key = Lower(i - 1) + "_" + key;
+      m->begin = i - 1;
+    }
+    m->parts.push_back(DynamicIndex(key));
+  } else if (phrase.group >= 0) {
+    ResolveSides(m, phrase.group);
+  } else {
+    m->parts.push_back(phrase.part);
+    const int g = lex_.part_group[phrase.part];
+    // "left and right ear cups": the full right-side phrase plus "left and" before it.
+    if (g >= 0 && i >= 2 && (Lower(i - 1) == "and" || Lower(i - 1) == "or")) {
+      const std::string& other = Lower(i - 2);
+      for (int k : lex_.groups[g]) {
+        if (lex_.spec->parts[k].side == other && k != phrase.part) {
+          m->parts.insert(m->parts.begin(), k);  // in the order written.
+          m->begin = i - 2;
+        }
+      }
+    }
+  }
+}
+
 void Analysis::FindMentions() {
   size_t i = 0;
   while (i < tokens_.size()) {
@@ -105,6 +145,7 @@ void Analysis::FindMentions() {
       ++i;
       continue;
     }
+    // The longest part phrase (not used as a verb) and the longest object phrase here.
     size_t best_part = 0;
     const Phrase* part_phrase = nullptr;
     size_t best_object = 0;
@@ -121,26 +162,16 @@ void Analysis::FindMentions() {
     for (const auto& words : object_phrases_) {
       best_object = std::max(best_object, MatchAt(tokens_, i, words));
     }
+    Mention m;
     if (best_object == 0 && best_part == 0) {
-      // "not the right one": the side of the category's only left/right pair.
-      if (lex_.spec != nullptr && (tokens_[i].lower == "left" || tokens_[i].lower == "right") &&
-          (WordAt(i + 1, "one") || WordAt(i + 1, "side"))) {
-        Mention m;
-        m.begin = i;
-        m.end = i + 2;
-        for (size_t k = 0; k < lex_.spec->parts.size(); ++k) {
-          if (lex_.spec->parts[k].side == tokens_[i].lower) m.parts.push_back(static_cast<int>(k));
-        }
-        if (m.parts.size() == 1) {
-          i = m.end;
-          mentions_.push_back(std::move(m));
-          continue;
-        }
+      if (SideMentionAt(i, &m)) {
+        i = m.end;
+        mentions_.push_back(std::move(m));
+      } else {
+        ++i;
       }
-      ++i;
       continue;
     }
-    Mention m;
     m.begin = i;
     if (best_object >= best_part) {
       m.object = true;
@@ -150,29 +181,7 @@ void Analysis::FindMentions() {
       }
     } else {
       m.end = i + best_part;
-      if (lex_.spec == nullptr) {
-        std::string key = lex_.keys[part_phrase->part];
-        if (i > 0 && (Lower(i - 1) == "left" || Lower(i - 1) == "right")) {
-          key = Lower(i - 1) + "_" + key;
-          m.begin = i - 1;
-        }
-        m.parts.push_back(DynamicIndex(key));
-      } else if (part_phrase->group >= 0) {
-        ResolveSides(&m, part_phrase->group);
-      } else {
-        m.parts.push_back(part_phrase->part);
-        const int g = lex_.part_group[part_phrase->part];
-        // "left and right ear cups": the full right-side phrase plus "left and" before it.
-        if (g >= 0 && i >= 2 && (Lower(i - 1) == "and" || Lower(i - 1) == "or")) {
-          const std::string& other = Lower(i - 2);
-          for (int k : lex_.groups[g]) {
-            if (lex_.spec->parts[k].side == other && k != part_phrase->part) {
-              m.parts.insert(m.parts.begin(), k);  // in the order written.
-              m.begin = i - 2;
-            }
-          }
-        }
-      }
+      FillPartMention(i, *part_phrase, &m);
     }
     i = m.end;
     mentions_.push_back(std::move(m));

@@ -72,6 +72,8 @@ class Analysis {
   }
 
   void FindMentions();
+  bool SideMentionAt(size_t i, Mention* m) const;
+  void FillPartMention(size_t i, const Phrase& phrase, Mention* m);
   void ResolveSides(Mention* m, int group);
   bool IsLabelSeparator(size_t k) const { return rules::IsLabelSeparator(tokens_, k); }
   bool CueAt(size_t i, Cue* cue) const { return rules::CueAt(tokens_, i, cue); }

@@ -97,45 +97,37 @@ const instructions::NegationCue* LongestCueAt(const std::vector<Token>& tokens, 
   return best;
 }
 
-bool CueAt(const std::vector<Token>& tokens, size_t i, Cue* cue) {
-  if (!IsWord(tokens[i])) return false;
-  {
-    // "never mind the label", "not only ... but also": the shared list of non-negations.
-    std::vector<std::string> words;
-    for (size_t k = i; k < tokens.size() && k < i + 4 && IsWord(tokens[k]); ++k) {
-      words.push_back(tokens[k].lower);
+namespace {
+
+// "never mind the label", "not only ... but also": the shared list of non-negations.
+bool NonNegatingAt(const std::vector<Token>& tokens, size_t i) {
+  std::vector<std::string> words;
+  for (size_t k = i; k < tokens.size() && k < i + 4 && IsWord(tokens[k]); ++k) {
+    words.push_back(tokens[k].lower);
+  }
+  return instructions::NonNegatingPhraseAt(words, 0) > 0;
+}
+
+// The nearest keeper ("keep", "fingers", ...) within four words before `at`, or `at`.
+size_t KeeperBefore(const std::vector<Token>& tokens, size_t at) {
+  const auto& keepers = Keepers();
+  for (size_t k = 1; k <= 4 && k <= at; ++k) {
+    if (IsPunct(tokens[at - k])) break;
+    if (std::find(keepers.begin(), keepers.end(), LowerAt(tokens, at - k)) != keepers.end()) {
+      return at - k;
     }
-    if (instructions::NonNegatingPhraseAt(words, 0) > 0) return false;
   }
-  size_t length = 0;
-  size_t close = 0;
-  const instructions::NegationCue* match = LongestCueAt(tokens, i, &length, &close);
-  *cue = Cue{};
-  cue->begin = i;
-  cue->end = i + length;
-  cue->strip_begin = i;
-  if (match == nullptr) {
-    // A contraction of not the table lacks ("hadn't") still negates, as the cue finder says.
-    if (!absl::EndsWith(tokens[i].lower, "n't")) return false;
-    cue->end = i + 1;
-    cue->post_ok = WordAt(tokens, i + 1, "be");
-    return true;
-  }
-  cue->role = match->role;
-  const std::string& next = LowerAt(tokens, cue->end);
+  return at;
+}
+
+// How the table cue `match` at tokens[i] scopes; false when it is no cue in this place.
+bool ScopeByRole(const std::vector<Token>& tokens, size_t i, const instructions::NegationCue& match,
+                 size_t close, Cue* cue) {
   static const auto* const kPassive =
       new WordSet{"be", "get", "to", "allowed", "permitted", "ever", "once"};
-  const auto keeper_before = [&](size_t at) {
-    for (size_t k = 1; k <= 4 && k <= at; ++k) {
-      if (IsPunct(tokens[at - k])) break;
-      const auto& keepers = Keepers();
-      if (std::find(keepers.begin(), keepers.end(), LowerAt(tokens, at - k)) != keepers.end()) {
-        return at - k;
-      }
-    }
-    return at;
-  };
-  switch (match->role) {
+  cue->role = match.role;
+  const std::string& next = LowerAt(tokens, cue->end);
+  switch (match.role) {
     case CueRole::kNegator:
       cue->post_ok = In(*kPassive, next);
       return true;
@@ -154,12 +146,9 @@ bool CueAt(const std::vector<Token>& tokens, size_t i, Cue* cue) {
     case CueRole::kExclusive:
       return true;
     case CueRole::kKeepOff:
-      cue->strong = false;
-      cue->strip_begin = keeper_before(i);
-      return true;
     case CueRole::kAwayFrom:
       cue->strong = false;
-      cue->strip_begin = keeper_before(i);
+      cue->strip_begin = KeeperBefore(tokens, i);
       return true;
     case CueRole::kLeaveAlone:
       cue->leave = true;
@@ -168,7 +157,7 @@ bool CueAt(const std::vector<Token>& tokens, size_t i, Cue* cue) {
     case CueRole::kPredicate:
       cue->post = true;
       // "a no-go zone".
-      if (match->phrase == "no go" && (next == "zone" || next == "area")) ++cue->end;
+      if (match.phrase == "no go" && (next == "zone" || next == "area")) ++cue->end;
       return true;
     case CueRole::kRestrictive:
       return !(i > 0 && LowerAt(tokens, i - 1) == "not");  // "not only" restricts nothing.
@@ -178,6 +167,27 @@ bool CueAt(const std::vector<Token>& tokens, size_t i, Cue* cue) {
              (cue->end >= tokens.size() || IsPunct(tokens[cue->end]));
   }
   return false;
+}
+
+}  // namespace
+
+bool CueAt(const std::vector<Token>& tokens, size_t i, Cue* cue) {
+  if (!IsWord(tokens[i]) || NonNegatingAt(tokens, i)) return false;
+  size_t length = 0;
+  size_t close = 0;
+  const instructions::NegationCue* match = LongestCueAt(tokens, i, &length, &close);
+  *cue = Cue{};
+  cue->begin = i;
+  cue->end = i + length;
+  cue->strip_begin = i;
+  if (match == nullptr) {
+    // A contraction of not the table lacks ("hadn't") still negates, as the cue finder says.
+    if (!absl::EndsWith(tokens[i].lower, "n't")) return false;
+    cue->end = i + 1;
+    cue->post_ok = WordAt(tokens, i + 1, "be");
+    return true;
+  }
+  return ScopeByRole(tokens, i, *match, close, cue);
 }
 
 }  // namespace negrasp::parser::rules

@@ -17,6 +17,40 @@ void SortPhrases(std::vector<Phrase>* phrases) {
   });
 }
 
+// Common part nouns of objects outside the ontology ("the trigger", "the zipper").
+std::vector<std::string> GenericPartNouns() {
+  return {"handle",     "lid",        "cap",        "body",
+          "spout",      "blade",      "strap",      "shoulder strap",
+          "zipper",     "zip",        "button",     "switch",
+          "trigger",    "wheel",      "cord",       "cable",
+          "plug",       "screen",     "display",    "keyboard",
+          "key",        "hinge",      "leg",        "seat",
+          "backrest",   "armrest",    "buckle",     "pocket",
+          "string",     "neck",       "lens",       "bristles",
+          "head",       "tip",        "point",      "edge",
+          "rim",        "base",       "bottom",     "top",
+          "knob",       "dial",       "stem",       "foot",
+          "frame",      "arm",        "ear cup",    "band",
+          "headband",   "battery",    "chuck",      "grip",
+          "shaft",      "barrel",     "bulb",       "filter",
+          "tank",       "hose",       "brush",      "lever",
+          "latch",      "mouthpiece", "straw",      "tab",
+          "ring",       "loop",       "pump",       "nozzle",
+          "spray head", "cover",      "side",       "front",
+          "back",       "middle",     "end",        "corner",
+          "panel",      "door",       "drawer",     "shelf",
+          "wing",       "tail",       "nose",       "face",
+          "mouth",      "teeth",      "jaw",        "claw",
+          "hook",       "clip",       "spring",     "pedal",
+          "saddle",     "handlebar",  "cushion",    "pad",
+          "sole",       "heel",       "toe",        "lace",
+          "collar",     "sleeve",     "cuff",       "bezel",
+          "crown",      "dial",       "needle",     "screw",
+          "bolt",       "nut",        "socket",     "port",
+          "antenna",    "speaker",    "microphone", "camera",
+          "lamp",       "shade",      "bowl"};
+}
+
 }  // namespace
 
 CategoryLexicon BuildKnownLexicon(const ontology::CategorySpec& spec) {
@@ -73,36 +107,7 @@ CategoryLexicon BuildKnownLexicon(const ontology::CategorySpec& spec) {
 
 CategoryLexicon BuildGenericLexicon() {
   CategoryLexicon lex;
-  std::vector<std::string> phrases = {"handle",     "lid",        "cap",        "body",
-                                      "spout",      "blade",      "strap",      "shoulder strap",
-                                      "zipper",     "zip",        "button",     "switch",
-                                      "trigger",    "wheel",      "cord",       "cable",
-                                      "plug",       "screen",     "display",    "keyboard",
-                                      "key",        "hinge",      "leg",        "seat",
-                                      "backrest",   "armrest",    "buckle",     "pocket",
-                                      "string",     "neck",       "lens",       "bristles",
-                                      "head",       "tip",        "point",      "edge",
-                                      "rim",        "base",       "bottom",     "top",
-                                      "knob",       "dial",       "stem",       "foot",
-                                      "frame",      "arm",        "ear cup",    "band",
-                                      "headband",   "battery",    "chuck",      "grip",
-                                      "shaft",      "barrel",     "bulb",       "filter",
-                                      "tank",       "hose",       "brush",      "lever",
-                                      "latch",      "mouthpiece", "straw",      "tab",
-                                      "ring",       "loop",       "pump",       "nozzle",
-                                      "spray head", "cover",      "side",       "front",
-                                      "back",       "middle",     "end",        "corner",
-                                      "panel",      "door",       "drawer",     "shelf",
-                                      "wing",       "tail",       "nose",       "face",
-                                      "mouth",      "teeth",      "jaw",        "claw",
-                                      "hook",       "clip",       "spring",     "pedal",
-                                      "saddle",     "handlebar",  "cushion",    "pad",
-                                      "sole",       "heel",       "toe",        "lace",
-                                      "collar",     "sleeve",     "cuff",       "bezel",
-                                      "crown",      "dial",       "needle",     "screw",
-                                      "bolt",       "nut",        "socket",     "port",
-                                      "antenna",    "speaker",    "microphone", "camera",
-                                      "lamp",       "shade",      "bowl"};
+  std::vector<std::string> phrases = GenericPartNouns();
   for (const ontology::CategorySpec& c : ontology::Categories()) {
     for (const ontology::PartSpec& p : c.parts) {
       std::vector<std::string> syns = p.synonyms;

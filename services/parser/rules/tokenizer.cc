@@ -7,132 +7,166 @@
 
 namespace negrasp::parser::rules {
 
-std::vector<Token> Tokenize(std::string_view raw) {
-  // Fold the typographic apostrophes ’ ‘ into ASCII first.
-  const std::string folded = text::FoldTypographicApostrophes(raw);
-  const std::string_view text = folded;
-  std::vector<Token> out;
-  std::string word;
-  bool space = false;
-  bool hyphen = false;
-  auto flush_word = [&]() {
-    if (word.empty()) return;
+namespace {
+
+// One left-to-right pass over the text; each Take* step consumes the byte at i_ and any bytes
+// that belong with it.
+class Scanner {
+ public:
+  explicit Scanner(std::string_view text) : text_(text) {}
+
+  std::vector<Token> Run() {
+    for (i_ = 0; i_ < text_.size(); ++i_) {
+      const unsigned char c = At(i_);
+      if (TakeThreeByteMark()) continue;
+      if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+        FlushWord();
+        space_ = true;
+      } else if (std::isalnum(c) || c >= 0x80) {
+        word_.push_back(static_cast<char>(c));
+      } else if (c == '\'') {
+        TakeApostrophe();
+      } else if (c == '-') {
+        TakeHyphen();
+      } else {
+        TakeMark(c);
+      }
+    }
+    FlushWord();
+    return std::move(out_);
+  }
+
+ private:
+  unsigned char At(size_t k) const {
+    return k < text_.size() ? static_cast<unsigned char>(text_[k]) : 0;
+  }
+
+  void FlushWord() {
+    if (word_.empty()) return;
     Token t;
-    t.text = word;
-    for (char c : word)
+    t.text = word_;
+    for (char c : word_) {
       t.lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+    }
     t.lower = instructions::FoldContraction(t.lower);
-    t.space_before = space;
-    t.hyphen_before = hyphen;
-    out.push_back(std::move(t));
-    word.clear();
-    space = false;
-    hyphen = false;
-  };
-  auto punct = [&](TokenKind kind, std::string s) {
-    flush_word();
+    t.space_before = space_;
+    t.hyphen_before = hyphen_;
+    out_.push_back(std::move(t));
+    word_.clear();
+    space_ = false;
+    hyphen_ = false;
+  }
+
+  void Punct(TokenKind kind, std::string s) {
+    FlushWord();
     Token t;
     t.text = s;
     t.lower = s;
     t.kind = kind;
-    t.space_before = space;
-    out.push_back(std::move(t));
-    space = false;
-    hyphen = false;
-  };
-  const auto at = [&](size_t k) -> unsigned char {
-    return k < text.size() ? static_cast<unsigned char>(text[k]) : 0;
-  };
-  for (size_t i = 0; i < text.size(); ++i) {
-    const unsigned char c = at(i);
-    // Three-byte punctuation: “ ” (quotes), — – (dashes); apostrophes were folded above.
-    if (c == 0xE2 && at(i + 1) == 0x80) {
-      const unsigned char d = at(i + 2);
-      if (d == 0x9C || d == 0x9D) {
-        i += 2;
-        punct(TokenKind::kQuote, "\"");
-        continue;
+    t.space_before = space_;
+    out_.push_back(std::move(t));
+    space_ = false;
+    hyphen_ = false;
+  }
+
+  // Three-byte punctuation: “ ” (quotes), — – (dashes); apostrophes were folded before.
+  bool TakeThreeByteMark() {
+    if (At(i_) != 0xE2 || At(i_ + 1) != 0x80) return false;
+    const unsigned char d = At(i_ + 2);
+    if (d == 0x9C || d == 0x9D) {
+      i_ += 2;
+      Punct(TokenKind::kQuote, "\"");
+      return true;
+    }
+    if (d == 0x93 || d == 0x94) {
+      i_ += 2;
+      Punct(TokenKind::kDash, "-");
+      return true;
+    }
+    return false;
+  }
+
+  // Inside a word ("don't"), a possessive "'s" of its own, or a quote.
+  void TakeApostrophe() {
+    if (!word_.empty() && std::isalpha(At(i_ + 1))) {
+      if ((At(i_ + 1) == 's' || At(i_ + 1) == 'S') && !std::isalnum(At(i_ + 2))) {
+        FlushWord();
+        word_ = "'";
+        return;
       }
-      if (d == 0x93 || d == 0x94) {
-        i += 2;
-        punct(TokenKind::kDash, "-");
-        continue;
-      }
+      word_.push_back('\'');
+      return;
     }
-    if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
-      flush_word();
-      space = true;
-      continue;
+    Punct(TokenKind::kQuote, "'");
+  }
+
+  // A hyphen joins two words ("off-limits"); otherwise a run of them is one dash.
+  void TakeHyphen() {
+    if (!word_.empty() && std::isalnum(At(i_ + 1))) {
+      FlushWord();
+      hyphen_ = true;
+      return;
     }
-    if (std::isalnum(c) || c >= 0x80) {
-      word.push_back(static_cast<char>(c));
-      continue;
-    }
-    if (c == '\'') {
-      if (!word.empty() && std::isalpha(at(i + 1))) {
-        if ((at(i + 1) == 's' || at(i + 1) == 'S') && !std::isalnum(at(i + 2))) {
-          flush_word();
-          word = "'";
-          continue;
-        }
-        word.push_back('\'');
-        continue;
-      }
-      punct(TokenKind::kQuote, "'");
-      continue;
-    }
-    if (c == '-') {
-      if (!word.empty() && std::isalnum(at(i + 1))) {
-        flush_word();
-        hyphen = true;
-        continue;
-      }
-      while (at(i + 1) == '-') ++i;
-      punct(TokenKind::kDash, "-");
-      continue;
-    }
+    while (At(i_ + 1) == '-') ++i_;
+    Punct(TokenKind::kDash, "-");
+  }
+
+  void TakeMark(unsigned char c) {
     switch (c) {
       case ',':
-        punct(TokenKind::kComma, ",");
+        Punct(TokenKind::kComma, ",");
         break;
       case ';':
-        punct(TokenKind::kSemicolon, ";");
+        Punct(TokenKind::kSemicolon, ";");
         break;
       case ':':
-        punct(TokenKind::kColon, ":");
+        Punct(TokenKind::kColon, ":");
         break;
       case '.':
       case '!':
       case '?': {
         std::string s(1, static_cast<char>(c));
-        while (at(i + 1) == '.' || at(i + 1) == '!' || at(i + 1) == '?') {
-          s.push_back(static_cast<char>(at(i + 1)));
-          ++i;
+        while (At(i_ + 1) == '.' || At(i_ + 1) == '!' || At(i_ + 1) == '?') {
+          s.push_back(static_cast<char>(At(i_ + 1)));
+          ++i_;
         }
-        punct(TokenKind::kTerminal, s);
+        Punct(TokenKind::kTerminal, s);
         break;
       }
       case '(':
       case '[':
-        punct(TokenKind::kOpen, "(");
+        Punct(TokenKind::kOpen, "(");
         break;
       case ')':
       case ']':
-        punct(TokenKind::kClose, ")");
+        Punct(TokenKind::kClose, ")");
         break;
       case '"':
-        punct(TokenKind::kQuote, "\"");
+        Punct(TokenKind::kQuote, "\"");
         break;
       default:
         // Any other symbol ("/", "&") stands alone as a word so phrases do not run across it.
-        flush_word();
-        word.push_back(static_cast<char>(c));
-        flush_word();
+        FlushWord();
+        word_.push_back(static_cast<char>(c));
+        FlushWord();
         break;
     }
   }
-  flush_word();
-  return out;
+
+  const std::string_view text_;
+  size_t i_ = 0;
+  std::vector<Token> out_;
+  std::string word_;
+  bool space_ = false;
+  bool hyphen_ = false;
+};
+
+}  // namespace
+
+std::vector<Token> Tokenize(std::string_view raw) {
+  // Fold the typographic apostrophes ’ ‘ into ASCII first.
+  const std::string folded = text::FoldTypographicApostrophes(raw);
+  return Scanner(folded).Run();
 }
 
 std::vector<std::string> PhraseWords(std::string_view phrase) {
