@@ -6,7 +6,10 @@
 #include <array>
 #include <cstdio>
 #include <memory>
+#include <utility>
+#include <vector>
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "common/hand/shadow_hand.h"
@@ -126,6 +129,48 @@ TEST_F(CliClusterTest, SceneWritesTheGraspForAViewer) {
   const CliRun bad = GraspMug({"--scene=" + path + ".obj"}, true);
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.output, HasSubstr("--scene: '" + path + ".obj' must end in .glb or .ply"));
+}
+
+// --lookahead through the real gateway and sampler: the same seeded grasp as without it, the
+// record counted in the summary and drawn in --scene one marker mesh per step, near the mug; over
+// the size cap the gateway refuses the request naming return_lookahead.
+TEST_F(CliClusterTest, LookaheadIsRecordedWithoutChangingTheGrasp) {
+  v1::GraspResponse plain, recorded;
+  for (auto [flags, response] :
+       {std::pair{std::vector<std::string>{"--json"}, &plain},
+        std::pair{std::vector<std::string>{"--json", "--lookahead"}, &recorded}}) {
+    const CliRun run = GraspMug(flags);
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(run.output, response).ok());
+  }
+  EXPECT_FALSE(plain.sample().has_lookahead());
+  EXPECT_EQ(recorded.sample().lookahead().num_steps(), 5);
+  EXPECT_EQ(recorded.sample().lookahead().num_particles(), 4);
+  EXPECT_EQ(recorded.pose().SerializeAsString(), plain.pose().SerializeAsString());
+  EXPECT_EQ(recorded.sample().selected(), plain.sample().selected());
+
+  const std::string path = ::testing::TempDir() + "/cli_mug_lookahead.glb";
+  const CliRun run = GraspMug({"--lookahead", "--scene=" + path}, /*capture_stderr=*/true);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("  look-ahead          5 steps x 4 particles recorded"));
+  absl::StatusOr<scene::GlbContents> glb = scene::ReadGlb(path);
+  ASSERT_TRUE(glb.ok()) << glb.status();
+  int steps = 0;
+  for (size_t m = 0; m < glb->scene.meshes.size(); ++m) {
+    if (!absl::StartsWith(glb->scene.meshes[m].name, "lookahead/step ")) continue;
+    ++steps;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_GT(glb->position_min[m][k], -0.5f) << glb->scene.meshes[m].name;
+      EXPECT_LT(glb->position_max[m][k], 0.5f) << glb->scene.meshes[m].name;
+    }
+  }
+  EXPECT_GE(steps, 1);
+  EXPECT_LE(steps, 5);
+
+  const CliRun refused = GraspMug({"--lookahead", "--particles=256", "--steps=31"}, true);
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_THAT(refused.output, HasSubstr("code 3: "));  // INVALID_ARGUMENT
+  EXPECT_THAT(refused.output, HasSubstr("return_lookahead: N 256 x S 31"));
 }
 
 }  // namespace
