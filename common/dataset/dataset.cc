@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "absl/strings/str_cat.h"
+#include "common/hand/link_names.h"
 #include "common/status/status_macros.h"
 #include "nlohmann/json.hpp"
 
@@ -387,13 +388,7 @@ absl::Status ReadFramed(const fs::path& path, uint32_t kind, ReadOne read_one,
 
 }  // namespace
 
-const std::array<const char*, kNumLinks>& LinkNames() {
-  static const std::array<const char*, kNumLinks> kNames = {
-      "palm",         "ffproximal", "ffmiddle",   "ffdistal",   "mfproximal",   "mfmiddle",
-      "mfdistal",     "rfproximal", "rfmiddle",   "rfdistal",   "lfmetacarpal", "lfproximal",
-      "lfmiddle",     "lfdistal",   "thproximal", "thmiddle",   "thdistal"};
-  return kNames;
-}
+const std::array<const char*, kNumLinks>& LinkNames() { return hand::kLinkNames; }
 
 const char* SplitName(Split split) { return split == Split::kTrain ? "train" : "test"; }
 

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "common/geometry/primitives.h"
+#include "common/hand/link_names.h"
 #include "common/hand/shadow_hand_internal.h"
 
 namespace negrasp::hand {
@@ -30,11 +31,6 @@ constexpr JointRow kJoints[kNumJoints] = {
     {"LFJ0", 0.0, 1.571},    {"THJ4", -1.047, 1.047}, {"THJ3", 0.0, 1.222}, {"THJ2", -0.209, 0.209},
     {"THJ1", -0.524, 0.524}, {"THJ0", -1.571, 0.0},
 };
-
-constexpr const char* kLinkNames[kNumLinks + 1] = {
-    "palm",     "ffproximal", "ffmiddle",   "ffdistal", "mfproximal",   "mfmiddle",
-    "mfdistal", "rfproximal", "rfmiddle",   "rfdistal", "lfmetacarpal", "lfproximal",
-    "lfmiddle", "lfdistal",   "thproximal", "thmiddle", "thdistal",     "none"};
 
 Eigen::Isometry3d RootTransform(const double* pose) {
   Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
@@ -103,7 +99,8 @@ const std::array<double, kNumJoints>& JointUpperLimits() {
 Eigen::Vector3d JointAxis(int joint) { return internal::Bodies()[joint + 1].axis; }
 
 std::string_view LinkName(int link) {
-  return link >= 0 && link <= kNumLinks ? kLinkNames[link] : "";
+  if (link == kNoLink) return kNoLinkName;
+  return link >= 0 && link < kNumLinks ? kLinkNames[link] : "";
 }
 int LinkFromName(std::string_view name) {
   for (int l = 0; l < kNumLinks; ++l) {
