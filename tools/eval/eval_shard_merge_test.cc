@@ -1,16 +1,18 @@
 // The shard/merge identity (issue 20): the real negrasp-eval against a real local stack on
-// data/tiny's test split, once as one run and once as three shards, then `score` on the one run
-// and `merge` on the shards. Every per-case result must be the same in both (the stack is
-// deterministic for a seeded request), and from the same records the merge must write the same
-// prediction files, results.json and report.md, byte for byte. The records' wall-clock fields
-// (latency_s, sample_s, refine_s) differ between any two runs, so they are zeroed in both sets
-// of records before scoring; everything else is the tool's own output.
+// data/tiny's test split, once as one run and once as three concurrent shards, then `score` on
+// the one run and `merge` on the shards. Every per-case result must be the same in both (the
+// stack is deterministic for a seeded request), and from the same records the merge must write
+// the same prediction files, results.json and report.md, byte for byte. The records' wall-clock
+// fields (latency_s, sample_s, refine_s) differ between any two runs, so they are zeroed in both
+// sets of records before scoring; everything else is the tool's own output.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <future>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -101,11 +103,19 @@ TEST(EvalShardMergeTest, MergedShardsScoreExactlyLikeOneRun) {
   const fs::path single = root / "single", shards = root / "shards";
   EvalRun one = RunEval(with({"run", "--out=" + single.string()}), root / "single.log");
   ASSERT_EQ(one.exit_code, 0) << one.output;
+  // The shards run at once, as n processes (or pods) against one stack do.
+  std::vector<std::future<EvalRun>> running;
   for (int i = 0; i < kShards; ++i) {
     const fs::path dir = shards / ("shard-" + std::to_string(i));
-    EvalRun s = RunEval(with({"run", "--shard=" + std::to_string(i),
-                              "--num_shards=" + std::to_string(kShards), "--out=" + dir.string()}),
-                        root / ("shard-" + std::to_string(i) + ".log"));
+    running.push_back(
+        std::async(std::launch::async, RunEval,
+                   with({"run", "--shard=" + std::to_string(i),
+                         "--num_shards=" + std::to_string(kShards), "--out=" + dir.string()}),
+                   root / ("shard-" + std::to_string(i) + ".log")));
+  }
+  for (int i = 0; i < kShards; ++i) {
+    const fs::path dir = shards / ("shard-" + std::to_string(i));
+    EvalRun s = running[i].get();
     ASSERT_EQ(s.exit_code, 0) << s.output;
     // Shard i holds the cases at positions i, i + 3, ... of the case list.
     absl::StatusOr<ShardManifest> m = ReadShardManifest(dir.string());
