@@ -6,11 +6,15 @@
 #include <set>
 
 #include "common/instructions/internal/writing.h"
-#include "common/instructions/negation_vocabulary.h"
+#include "common/text/negation_vocabulary.h"
 #include "common/ontology/ontology.h"
 
 namespace negrasp::instructions {
 
+using text::CueRole;
+using text::IsNegative;
+using text::NegationCue;
+using text::NegationCueTable;
 using internal::Capitalize;
 using internal::ChooseMention;
 using internal::FixPronouns;
@@ -184,7 +188,7 @@ int ExpressionIndex(std::string_view id) {
 }
 
 const std::vector<std::string>& NegationCues() {
-  // The shared table's negative phrases (common/instructions/negation_vocabulary.h).
+  // The shared table's negative phrases (common/text/negation_vocabulary.h).
   static const std::vector<std::string>* const kCues = [] {
     auto* out = new std::vector<std::string>;
     for (const NegationCue& c : NegationCueTable()) {

@@ -55,7 +55,7 @@ const std::vector<AvoidanceExpression>& AvoidanceExpressions();
 int ExpressionIndex(std::string_view id);
 
 // Negative cues the filter accepts: the negative phrases of the shared table
-// (negation_vocabulary.h, the one list the parser reads too): "not", "never", "avoid",
+// (common/text/negation_vocabulary.h, the one list the parser reads too): "not", "never", "avoid",
 // "without", "don't", "except", "refrain", "away from", "clear of", "leave ... alone", ...
 const std::vector<std::string>& NegationCues();
 // The four DexGYS action intents (action_id 1..4): "use", "hold", "lift", "hand over".

@@ -11,10 +11,11 @@
 
 #include "common/instructions/instructions.h"
 #include "common/instructions/internal/writing.h"
-#include "common/instructions/negation_vocabulary.h"
+#include "common/text/negation_vocabulary.h"
 
 namespace negrasp::instructions {
 
+using text::FirstNegationCue;
 using internal::ChooseMention;
 using internal::Clauses;
 using internal::ContainsSequence;

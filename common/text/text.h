@@ -12,8 +12,8 @@
 // unchanged. The callers' older splitters differed only in these options; each keeps its own.
 //
 // What it is not: a linguistic tokenizer (the rule parser's tokenizer keeps punctuation and
-// positions, services/parser), and not the negation vocabulary (common/instructions/
-// negation_vocabulary.h).
+// positions, services/parser/rules/tokenizer.h). The negation cue table is this library's too,
+// in negation_vocabulary.h.
 //
 // Thread safety: every function is pure.
 

@@ -8,7 +8,7 @@ negrasp_library(NAME negrasp_parser
           rules/cue_processing.cc rules/rewrite.cc prompts.cc reply_validator.cc
           circuit_breaker.cc chat_client.cc parser_metrics.cc llm_parser.cc
           instruction_parser.cc
-  DEPS negrasp_status negrasp_ontology negrasp_negation_vocabulary negrasp_text absl::strings
+  DEPS negrasp_status negrasp_ontology negrasp_text absl::strings
        absl::status absl::statusor
        absl::synchronization absl::time CURL::libcurl nlohmann_json::nlohmann_json
        prometheus-cpp::core ${STEMMER_LIBRARY})

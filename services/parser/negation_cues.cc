@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "common/instructions/negation_vocabulary.h"
+#include "common/text/negation_vocabulary.h"
 #include "common/text/text.h"
 
 namespace negrasp::parser {
@@ -14,14 +14,14 @@ std::vector<std::string> LowerWords(std::string_view text) {
   std::vector<std::string> words =
       text::LowerWords(text::FoldTypographicApostrophes(text, /*left_too=*/false),
                        {text::Apostrophes::kKeep, /*non_ascii=*/true});
-  for (std::string& w : words) w = instructions::FoldContraction(w);
+  for (std::string& w : words) w = text::FoldContraction(w);
   return words;
 }
 
 }  // namespace
 
 std::string FindNegationCue(std::string_view text) {
-  return instructions::FirstNegationCue(LowerWords(text));
+  return text::FirstNegationCue(LowerWords(text));
 }
 
 }  // namespace negrasp::parser

@@ -5,7 +5,7 @@
 //   FindNegationCue("Grasp the mug by the body.")           == ""
 //   FindNegationCue("Grasp the mug but avoid the handle.")  == "avoid"
 //
-// The cues are the negative phrases of the one shared table (common/instructions/
+// The cues are the negative phrases of the one shared table (common/text/
 // negation_vocabulary.h), which the rule parser's recognisers and the NegGrasp writer read too.
 // It is a detector, not a parser: it does not say which part is forbidden.
 

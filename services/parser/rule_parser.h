@@ -14,7 +14,7 @@
 // `{noun}_body` so that grounding always has a part that is not forbidden.
 //
 // Grammar: a part is forbidden when it falls in the scope of a negation cue. The cues are the
-// one shared table (common/instructions/negation_vocabulary.h), each with its role: forward cues
+// one shared table (common/text/negation_vocabulary.h), each with its role: forward cues
 // (never, don't, under no circumstances, avoid, no contact with, without, except, refrain from)
 // scope to the end of their clause; spatial ones (keep off, stay away from, steer clear of) only
 // forbid a thing; post-positioned ones ("the spout is off-limits", "the lid must not be

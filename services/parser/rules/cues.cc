@@ -10,11 +10,11 @@ namespace negrasp::parser::rules {
 
 namespace {
 
-// The shared negation table (common/instructions/negation_vocabulary.h), split into words once.
+// The shared negation table (common/text/negation_vocabulary.h), split into words once.
 const std::vector<TableCue>& TableCues() {
   static const auto* const k = [] {
     auto* out = new std::vector<TableCue>;
-    for (const instructions::NegationCue& c : instructions::NegationCueTable()) {
+    for (const text::NegationCue& c : text::NegationCueTable()) {
       out->push_back({absl::StrSplit(c.phrase, ' ', absl::SkipEmpty()), &c});
     }
     return out;
@@ -46,9 +46,9 @@ bool IsLabelSeparator(const std::vector<Token>& tokens, size_t k) {
   return t.kind == TokenKind::kColon || t.kind == TokenKind::kDash || t.lower == "=";
 }
 
-const instructions::NegationCue* LongestCueAt(const std::vector<Token>& tokens, size_t i,
+const text::NegationCue* LongestCueAt(const std::vector<Token>& tokens, size_t i,
                                               size_t* length, size_t* close) {
-  const instructions::NegationCue* best = nullptr;
+  const text::NegationCue* best = nullptr;
   size_t best_words = 0;
   const auto& index = CuesByFirstWord();
   const auto candidates = index.find(tokens[i].lower);
@@ -105,7 +105,7 @@ bool NonNegatingAt(const std::vector<Token>& tokens, size_t i) {
   for (size_t k = i; k < tokens.size() && k < i + 4 && IsWord(tokens[k]); ++k) {
     words.push_back(tokens[k].lower);
   }
-  return instructions::NonNegatingPhraseAt(words, 0) > 0;
+  return text::NonNegatingPhraseAt(words, 0) > 0;
 }
 
 // The nearest keeper ("keep", "fingers", ...) within four words before `at`, or `at`.
@@ -121,7 +121,7 @@ size_t KeeperBefore(const std::vector<Token>& tokens, size_t at) {
 }
 
 // How the table cue `match` at tokens[i] scopes; false when it is no cue in this place.
-bool ScopeByRole(const std::vector<Token>& tokens, size_t i, const instructions::NegationCue& match,
+bool ScopeByRole(const std::vector<Token>& tokens, size_t i, const text::NegationCue& match,
                  size_t close, Cue* cue) {
   static const auto* const kPassive =
       new WordSet{"be", "get", "to", "allowed", "permitted", "ever", "once"};
@@ -175,7 +175,7 @@ bool CueAt(const std::vector<Token>& tokens, size_t i, Cue* cue) {
   if (!IsWord(tokens[i]) || NonNegatingAt(tokens, i)) return false;
   size_t length = 0;
   size_t close = 0;
-  const instructions::NegationCue* match = LongestCueAt(tokens, i, &length, &close);
+  const text::NegationCue* match = LongestCueAt(tokens, i, &length, &close);
   *cue = Cue{};
   cue->begin = i;
   cue->end = i + length;

@@ -1,5 +1,5 @@
 #pragma once
-// Cue recognisers: where a negation cue of the shared table (common/instructions/
+// Cue recognisers: where a negation cue of the shared table (common/text/
 // negation_vocabulary.h) starts in a token sequence, how many words it spans, and how it scopes.
 //
 //   std::vector<Token> t = Tokenize("keep your fingers off the spout");
@@ -15,12 +15,12 @@
 #include <unordered_map>
 #include <vector>
 
-#include "common/instructions/negation_vocabulary.h"
+#include "common/text/negation_vocabulary.h"
 #include "services/parser/rules/tokenizer.h"
 
 namespace negrasp::parser::rules {
 
-using instructions::CueRole;
+using text::CueRole;
 
 struct Cue {
   size_t begin = 0;        // first cue word.
@@ -37,7 +37,7 @@ struct Cue {
 // The table's cues by first word, so a token that starts none costs one lookup.
 struct TableCue {
   std::vector<std::string> words;  // "..." marks the gap of a split cue.
-  const instructions::NegationCue* cue = nullptr;
+  const text::NegationCue* cue = nullptr;
 };
 const std::unordered_map<std::string, std::vector<const TableCue*>>& CuesByFirstWord();
 
@@ -50,7 +50,7 @@ bool IsLabelSeparator(const std::vector<Token>& tokens, size_t k);
 
 // The longest table cue at tokens[i] (its length in tokens in *length, the closing word of a
 // gapped cue in *close), or null.
-const instructions::NegationCue* LongestCueAt(const std::vector<Token>& tokens, size_t i,
+const text::NegationCue* LongestCueAt(const std::vector<Token>& tokens, size_t i,
                                               size_t* length, size_t* close);
 
 // True when a cue starts at tokens[i]; fills *cue with its extent and scoping.

@@ -60,7 +60,7 @@ TEST(CuesTest, GapsLabelsAndNonNegations) {
 }
 
 TEST(CuesTest, EveryTableCueIsIndexedByItsFirstWord) {
-  for (const instructions::NegationCue& c : instructions::NegationCueTable()) {
+  for (const text::NegationCue& c : text::NegationCueTable()) {
     const std::string first = c.phrase.substr(0, c.phrase.find(' '));
     const auto it = CuesByFirstWord().find(first);
     ASSERT_NE(it, CuesByFirstWord().end()) << c.phrase;

@@ -2,7 +2,7 @@
 
 #include <cctype>
 
-#include "common/instructions/negation_vocabulary.h"
+#include "common/text/negation_vocabulary.h"
 #include "common/text/text.h"
 
 namespace negrasp::parser::rules {
@@ -48,7 +48,7 @@ class Scanner {
     for (char c : word_) {
       t.lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
     }
-    t.lower = instructions::FoldContraction(t.lower);
+    t.lower = text::FoldContraction(t.lower);
     t.space_before = space_;
     t.hyphen_before = hyphen_;
     out_.push_back(std::move(t));

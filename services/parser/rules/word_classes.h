@@ -6,7 +6,7 @@
 //   In(GraspVerbs(), "grab") && In(OutcomeWords(), "spilling") && !In(HandWords(), "lid")
 //
 // Vocabulary only: which part a word names is the lexicon's business (rules/lexicon.h), and what
-// a negation cue is comes from the shared table (common/instructions/negation_vocabulary.h).
+// a negation cue is comes from the shared table (common/text/negation_vocabulary.h).
 
 #include <string>
 #include <unordered_set>

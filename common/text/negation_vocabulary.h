@@ -1,7 +1,7 @@
 #pragma once
 // The one negation vocabulary of negrasp: every word or phrase that makes a part off-limits,
 // with the role it plays in a sentence. Three readers share it (issue 17):
-//   - the rule parser's cue recognisers (services/parser/rule_parser.cc) scope each cue by role;
+//   - the rule parser's cue recognisers (services/parser/rules/cues.h) scope each cue by role;
 //   - the NegGrasp writer's explicit-negative filter (common/instructions) accepts a clause
 //     only when it holds a cue;
 //   - the cue finder (services/parser/negation_cues.h) checks that a prompt A holds none, and
@@ -12,13 +12,14 @@
 //
 // The table starts from the paper's scan list (Appendix "Datasets": avoid, not, never, without,
 // do not, don't, except, refrain, away from) and adds the phrasings the parser handles. It is a
-// vocabulary, not a grammar: which words a cue scopes over is the parser's business.
+// vocabulary, not a grammar: which words a cue scopes over is the parser's business. (It lived
+// in common/instructions, namespace instructions, until issue 19.)
 
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace negrasp::instructions {
+namespace negrasp::text {
 
 // How a cue scopes (the rule parser's view).
 enum class CueRole {
@@ -74,4 +75,4 @@ std::string FirstNegationCue(const std::vector<std::string>& words);
 // "can't"); any other word unchanged.
 std::string FoldContraction(std::string_view lower_word);
 
-}  // namespace negrasp::instructions
+}  // namespace negrasp::text

@@ -1,11 +1,11 @@
-#include "common/instructions/negation_vocabulary.h"
+#include "common/text/negation_vocabulary.h"
 
 #include <algorithm>
 
 #include "absl/strings/match.h"
 #include "absl/strings/str_split.h"
 
-namespace negrasp::instructions {
+namespace negrasp::text {
 namespace {
 
 // Where "off" and "but" are cues: after a keeper ("keep your fingers off") or a universal
@@ -172,4 +172,4 @@ std::string FirstNegationCue(const std::vector<std::string>& words) {
   return "";
 }
 
-}  // namespace negrasp::instructions
+}  // namespace negrasp::text

@@ -1,4 +1,4 @@
-#include "common/instructions/negation_vocabulary.h"
+#include "common/text/negation_vocabulary.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 
 #include "absl/strings/str_split.h"
 
-namespace negrasp::instructions {
+namespace negrasp::text {
 namespace {
 
 std::vector<std::string> W(const char* text) {
@@ -52,4 +52,4 @@ TEST(NegationVocabularyTest, RestrictiveWordsAreNotNegations) {
 }
 
 }  // namespace
-}  // namespace negrasp::instructions
+}  // namespace negrasp::text
