@@ -437,6 +437,11 @@ TEST_F(ViewerTest, SceneHoldsObjectForbiddenPartHandAndParticles) {
   EXPECT_GT(Distance3(first["centre"], last["centre"]), 0.002)
       << first.dump() << " vs " << last.dump();
   EXPECT_GT(run.after_states[0].value("frames", 0), state.value("frames", 0)) << "not redrawn";
+  // Each final particle's path through its ancestry is drawn up to the step shown.
+  EXPECT_EQ(lookahead.value("paths", 0), 8);
+  EXPECT_EQ(lookahead.value("pathVertices", 0), 8 * 10);
+  EXPECT_EQ(first.value("pathVertices", 0), 8 * 1);
+  EXPECT_EQ(last.value("pathVertices", 0), 8 * 10);
   EXPECT_GT(ChangedPixels(run.after_pngs[0], run.after_pngs[1]), 50)
       << "steps 0 and 9 look the same on screen: " << run.after_states[0].dump();
 

@@ -6,7 +6,8 @@
 //
 // With the look-ahead asked for (GraspRequest.return_lookahead), the scene also holds one marker
 // mesh per step, "lookahead/step i" (every particle's occupied look-ahead contacts x̂_c at step
-// i), and a slider (or Play) shows one step at a time. The object's points come back with the
+// i), and a slider (or Play) shows one step at a time with each final particle's path through
+// its ancestry up to that step. The object's points come back with the
 // grounding's labels and confidences (return_grounding) and are drawn as a point layer, coloured
 // by part (F red) or by the grounding's confidence.
 //
@@ -55,6 +56,7 @@ const state = {
   lookahead: [],       // [step] -> its marker mesh or null (a step with no occupied slot)
   lookaheadStep: 0,
   lookaheadOn: true,   // the layer's checkbox
+  paths: null,         // THREE.Group of one line per final particle through its ancestry
   points: null,        // THREE.Points of the object's points, coloured from the grounding
   pointColours: 'part',
   playTimer: null,
@@ -175,11 +177,15 @@ function lookaheadState() {
   for (const m of shown) box.expandByObject(m);
   const centre = box.isEmpty() ? null : box.getCenter(new THREE.Vector3()).toArray()
     .map((v) => Math.round(v * 1e5) / 1e5);
+  const lines = state.paths ? state.paths.children : [];
   return {
     steps: state.lookahead.length,
     step: state.lookaheadStep,
     shown: shown.map((m) => nodeName(m)),
     centre,
+    paths: lines.length,
+    pathVertices: lines.filter((l) => l.visible)
+      .reduce((n, l) => n + Math.min(l.geometry.drawRange.count, l.userData.length), 0),
   };
 }
 
@@ -218,7 +224,7 @@ function layerGroups(meshes) {
     const name = nodeName(m);
     let key = name;
     if (name.startsWith('particle ')) key = 'particles (all)';
-    if (name.startsWith(kLookaheadPrefix)) key = 'look-ahead contacts (slider)';
+    if (name.startsWith(kLookaheadPrefix)) key = 'look-ahead contacts, paths (slider)';
     if (!groups.has(key)) groups.set(key, []);
     groups.get(key).push(m);
   }
@@ -294,9 +300,71 @@ function lookaheadCaption(step) {
          `${events.length ? ', resampled after it' : ''}`;
 }
 
+// Per final particle k, its row at every step: walking back from the end, a resampling at step i
+// (recorded after that step's look-ahead) maps row k to ancestors[k] (sampler.proto).
+function ancestryRows(lookahead, resampling) {
+  const events = new Map(resampling.map((e) => [e.step || 0, e.ancestors || []]));
+  const rows = [];
+  for (let k = 0; k < lookahead.numParticles; ++k) {
+    const path = new Array(lookahead.numSteps);
+    let row = k;
+    for (let i = lookahead.numSteps - 1; i >= 0; --i) {
+      if (events.has(i)) row = events.get(i)[row];
+      path[i] = row;
+    }
+    rows.push(path);
+  }
+  return rows;
+}
+
+// One line per final particle through the mean of its occupied look-ahead contacts at each step
+// (a step without one repeats the previous point); the returned grasp's line in the hand's colour.
+function makePaths(root, resp) {
+  const l = ((resp.sample || {}).lookahead) || {};
+  if (!l.numSteps || !l.numParticles) return null;
+  const contacts = l.contacts || [];
+  const group = new THREE.Group();
+  group.name = 'look-ahead paths';
+  group.rotation.x = -Math.PI / 2;  // the object frame, z up, as makePoints
+  ancestryRows(l, ((resp.sample.diagnostics || {}).resampling) || []).forEach((rows, k) => {
+    const xyz = [];
+    let last = null;
+    rows.forEach((row, i) => {
+      const sum = [0, 0, 0];
+      let count = 0;
+      for (let j = 0; j < 8; ++j) {
+        const at = ((i * l.numParticles + row) * 8 + j) * 4;
+        if (!(contacts[at + 3] > 0.5)) continue;
+        for (let c = 0; c < 3; ++c) sum[c] += contacts[at + c];
+        count += 1;
+      }
+      if (count) last = sum.map((v) => v / count);
+      xyz.push(...(last || [0, 0, 0]));
+    });
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.Float32BufferAttribute(xyz, 3));
+    const chosen = k === (resp.sample.selected || 0);
+    const line = new THREE.Line(geometry, new THREE.LineBasicMaterial({
+      color: chosen ? kChosenHandColour : 0x6a3d9a, depthTest: false,
+      transparent: !chosen, opacity: chosen ? 1 : 0.6,
+    }));
+    line.renderOrder = 11;
+    line.userData.length = rows.length;
+    group.add(line);
+  });
+  root.add(group);
+  return group;
+}
+
 function showLookaheadStep(step) {
   state.lookaheadStep = step;
   state.lookahead.forEach((m, i) => { if (m) m.visible = state.lookaheadOn && i === step; });
+  if (state.paths) {
+    for (const line of state.paths.children) {
+      line.geometry.setDrawRange(0, step + 1);  // the path so far
+      line.visible = state.lookaheadOn;
+    }
+  }
   if (state.lookahead.length) $('lookahead-caption').textContent = lookaheadCaption(step);
   requestRender();
 }
@@ -311,6 +379,7 @@ function setupLookahead() {
   stopPlaying();
   const numSteps = (((state.response || {}).sample || {}).lookahead || {}).numSteps || 0;
   state.lookahead = collectLookahead(state.root, numSteps);
+  state.paths = makePaths(state.root, state.response);
   const slider = $('lookahead-step');
   $('lookahead-box').hidden = numSteps === 0;
   slider.max = String(Math.max(0, numSteps - 1));
