@@ -6,15 +6,11 @@
 #include <set>
 
 #include "common/instructions/internal/writing.h"
-#include "common/text/negation_vocabulary.h"
 #include "common/ontology/ontology.h"
+#include "common/text/negation_vocabulary.h"
 
 namespace negrasp::instructions {
 
-using text::CueRole;
-using text::IsNegative;
-using text::NegationCue;
-using text::NegationCueTable;
 using internal::Capitalize;
 using internal::ChooseMention;
 using internal::FixPronouns;
@@ -25,6 +21,10 @@ using internal::Replace;
 using internal::Rng;
 using internal::TargetParts;
 using internal::Words;
+using text::CueRole;
+using text::IsNegative;
+using text::NegationCue;
+using text::NegationCueTable;
 
 namespace {
 
@@ -320,6 +320,103 @@ PositiveInstruction WritePositive(const GraspFacts& facts, uint64_t seed) {
   return out;
 }
 
+namespace {
+
+// The template writer's grasp clause: object, verb, the targets' mentions (into
+// *target_mentions), sometimes the fingers, and for two-clause orders sometimes an intent tail.
+std::string TemplateGrasp(const Directive& d, const ToneStyle& style, const std::string& obj,
+                          const std::string& verb, std::vector<std::string>* target_mentions,
+                          Rng* rng) {
+  const GraspFacts& facts = d.request->facts;
+  std::vector<int> target_idx;
+  for (const auto& t : d.target_parts) {
+    target_mentions->push_back(ChooseMention(facts.category, t, rng));
+    for (size_t k = 0; k < facts.part_names.size(); ++k) {
+      if (facts.part_names[k] == t) target_idx.push_back(static_cast<int>(k));
+    }
+  }
+  std::string fingers;
+  if (!target_idx.empty() && rng->Chance(0.5)) fingers = FingerPhrase(facts, target_idx);
+  std::string grasp = GraspClause(style, verb, obj, *target_mentions, fingers, rng);
+  // Intent tails read badly before an embedded prohibition, so only the two-clause orders get one.
+  if (d.clause_order != "negation_only" && rng->Chance(0.3)) {
+    const std::string tail = IntentTail(rng->Pick(Intents()), rng);
+    if (tail.find(verb) == std::string::npos) grasp += tail;  // no "lift it to lift it up"
+  }
+  return FixPronouns(facts.category, grasp);
+}
+
+// Fills "{part}" of a template with the directive's mention ("the {part}" as `part_np`).
+struct PartFill {
+  const std::string& category;
+  std::string part_np;
+  const std::string& mention;
+  std::string operator()(const std::string& tmpl) const {
+    std::string s = FixPronouns(category, Replace(tmpl, "the {part}", part_np));
+    return Replace(s, "{part}", mention);
+  }
+};
+
+// The sentence body in the directive's clause order; *body_kind as Wrap::needs reads it (0
+// other, 1 imperative, 2 grasp verb first).
+std::string TemplateBody(const Directive& d, const AvoidanceExpression& expr, const PartFill& fill,
+                         const std::string& grasp, const std::string& reason_tail, bool has_targets,
+                         int* body_kind, Rng* rng) {
+  if (d.clause_order == "negation_first") {
+    std::string neg;
+    std::string join;
+    if (expr.id == "without_touching") {
+      neg = fill(rng->Pick(expr.embedded));
+      join = ", ";
+    } else if (expr.id == "except") {
+      neg = fill("except for the {part}");
+      join = rng->Chance(0.5) ? ", " : ", feel free to ";
+    } else {
+      neg = fill(rng->Pick(expr.clauses));
+      static const std::vector<std::string> kJoin = {"; ", ", and ", ": ", " - "};
+      join = rng->Pick(kJoin);
+      if (has_targets && rng->Chance(0.3)) join = ". Instead, ";
+    }
+    static const std::set<std::string> kNotImperative = {"the", "your", "its", "without", "except"};
+    *body_kind = kNotImperative.count(neg.substr(0, neg.find(' '))) ? 0 : 1;
+    if (!reason_tail.empty() && reason_tail[0] == ';') {
+      return neg + " (" + reason_tail.substr(2) + ")" + join + grasp;
+    }
+    return neg + reason_tail + join + grasp;
+  }
+  *body_kind = 2;
+  if (d.clause_order == "negation_only") {
+    const std::string embedded = fill(rng->Pick(expr.embedded));
+    const std::string first_word = embedded.substr(0, embedded.find(' '));
+    const bool gerund =
+        first_word.size() > 3 && first_word.compare(first_word.size() - 3, 3, "ing") == 0;
+    return grasp + (gerund ? ", " : " ") + embedded + reason_tail;
+  }
+  // negation_last
+  static const std::vector<std::string> kJoin = {", but ", "; ", ", and ", " but ", ". Also, "};
+  std::string join = rng->Pick(kJoin);
+  return grasp + join + fill(rng->Pick(expr.clauses)) + reason_tail;
+}
+
+// The body in one of the tone's wraps that suits it.
+std::string WrapInTone(const ToneStyle& style, const std::string& body, int body_kind, Rng* rng) {
+  std::vector<const Wrap*> wraps;
+  for (const Wrap& w : style.wraps) {
+    if (w.needs == 0 || (w.needs == 1 && body_kind >= 1) || (w.needs == 2 && body_kind == 2)) {
+      wraps.push_back(&w);
+    }
+  }
+  const Wrap* wrap = wraps[rng->Uniform(wraps.size())];
+  // A question wrap around two sentences ("... Also, ...?") reads wrongly: fall back to a plain
+  // one.
+  if (wrap->pattern.back() == '?' && body.find(". ") != std::string::npos) wrap = wraps[0];
+  std::string text = Replace(wrap->pattern, "{S}", Capitalize(body));
+  text = Replace(text, "{s}", body);
+  return Capitalize(text);
+}
+
+}  // namespace
+
 std::optional<std::string> TemplateWriter(const Directive& d) {
   if (d.request == nullptr) return std::nullopt;
   Rng rng(d.seed);
@@ -328,91 +425,23 @@ std::optional<std::string> TemplateWriter(const Directive& d) {
     return std::nullopt;
   }
   const AvoidanceExpression& expr = expressions[d.expression];
-  const GraspFacts& facts = d.request->facts;
+  const std::string& category = d.request->facts.category;
   const ToneStyle& style = Style(d.tone);
-  const std::string obj = ObjectPhrase(facts.category, &rng);
+  const std::string obj = ObjectPhrase(category, &rng);
   const std::string verb = rng.Pick(style.verbs);
-
   std::vector<std::string> target_mentions;
-  std::vector<int> target_idx;
-  for (const auto& t : d.target_parts) {
-    target_mentions.push_back(ChooseMention(facts.category, t, &rng));
-    for (size_t k = 0; k < facts.part_names.size(); ++k) {
-      if (facts.part_names[k] == t) target_idx.push_back(static_cast<int>(k));
-    }
-  }
-  std::string fingers;
-  if (!target_idx.empty() && rng.Chance(0.5)) fingers = FingerPhrase(facts, target_idx);
-  std::string grasp = GraspClause(style, verb, obj, target_mentions, fingers, &rng);
-  // Intent tails read badly before an embedded prohibition, so only the two-clause orders get one.
-  if (d.clause_order != "negation_only" && rng.Chance(0.3)) {
-    const std::string tail = IntentTail(rng.Pick(Intents()), &rng);
-    if (tail.find(verb) == std::string::npos) grasp += tail;  // no "lift it to lift it up"
-  }
-  grasp = FixPronouns(facts.category, grasp);
-
-  const std::string part_np = (rng.Chance(0.2) ? "its " : "the ") + std::string("{part}");
-  auto fill = [&](const std::string& tmpl) {
-    std::string s = FixPronouns(facts.category, Replace(tmpl, "the {part}", part_np));
-    return Replace(s, "{part}", d.forbidden_mention);
-  };
+  const std::string grasp = TemplateGrasp(d, style, obj, verb, &target_mentions, &rng);
+  const PartFill fill{category, (rng.Chance(0.2) ? "its " : "the ") + std::string("{part}"),
+                      d.forbidden_mention};
   const std::string reason_tail = [&]() -> std::string {
     if (!d.want_reason || d.reason.empty()) return "";
     static const std::vector<std::string> kJoin = {" because ", " since ", " as ", "; "};
     return rng.Pick(kJoin) + d.reason;
   }();
-
-  std::string body;
-  int body_kind = 0;  // 0 other, 1 imperative, 2 grasp verb first (see Wrap::needs).
-  if (d.clause_order == "negation_first") {
-    std::string neg;
-    std::string join;
-    if (expr.id == "without_touching") {
-      neg = fill(rng.Pick(expr.embedded));
-      join = ", ";
-    } else if (expr.id == "except") {
-      neg = fill("except for the {part}");
-      join = rng.Chance(0.5) ? ", " : ", feel free to ";
-    } else {
-      neg = fill(rng.Pick(expr.clauses));
-      static const std::vector<std::string> kJoin = {"; ", ", and ", ": ", " - "};
-      join = rng.Pick(kJoin);
-      if (!target_mentions.empty() && rng.Chance(0.3)) join = ". Instead, ";
-    }
-    static const std::set<std::string> kNotImperative = {"the", "your", "its", "without", "except"};
-    body_kind = kNotImperative.count(neg.substr(0, neg.find(' '))) ? 0 : 1;
-    if (!reason_tail.empty() && reason_tail[0] == ';') {
-      body = neg + " (" + reason_tail.substr(2) + ")" + join + grasp;
-    } else {
-      body = neg + reason_tail + join + grasp;
-    }
-  } else if (d.clause_order == "negation_only") {
-    const std::string embedded = fill(rng.Pick(expr.embedded));
-    const std::string first_word = embedded.substr(0, embedded.find(' '));
-    const bool gerund =
-        first_word.size() > 3 && first_word.compare(first_word.size() - 3, 3, "ing") == 0;
-    body = grasp + (gerund ? ", " : " ") + embedded + reason_tail;
-    body_kind = 2;
-  } else {  // negation_last
-    static const std::vector<std::string> kJoin = {", but ", "; ", ", and ", " but ", ". Also, "};
-    std::string join = rng.Pick(kJoin);
-    body = grasp + join + fill(rng.Pick(expr.clauses)) + reason_tail;
-    body_kind = 2;
-  }
-
-  std::vector<const Wrap*> wraps;
-  for (const Wrap& w : style.wraps) {
-    if (w.needs == 0 || (w.needs == 1 && body_kind >= 1) || (w.needs == 2 && body_kind == 2)) {
-      wraps.push_back(&w);
-    }
-  }
-  const Wrap* wrap = wraps[rng.Uniform(wraps.size())];
-  // A question wrap around two sentences ("... Also, ...?") reads wrongly: fall back to a plain
-  // one.
-  if (wrap->pattern.back() == '?' && body.find(". ") != std::string::npos) wrap = wraps[0];
-  std::string text = Replace(wrap->pattern, "{S}", Capitalize(body));
-  text = Replace(text, "{s}", body);
-  return Capitalize(text);
+  int body_kind = 0;
+  const std::string body =
+      TemplateBody(d, expr, fill, grasp, reason_tail, !target_mentions.empty(), &body_kind, &rng);
+  return WrapInTone(style, body, body_kind, &rng);
 }
 
 std::optional<WriterKind> ParseWriterKind(std::string_view name) {
