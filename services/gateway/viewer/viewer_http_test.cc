@@ -53,7 +53,8 @@ void ExpectBadRequest(const rpc::HttpResponse& r, const std::string& message_par
 }
 
 TEST(ViewerAssetsTest, PageLoadsTheEmbeddedBundle) {
-  EXPECT_THAT(std::string(ViewerPage()), HasSubstr("<script src=\"/viewer/viewer.js\">"));
+  EXPECT_THAT(std::string(ViewerPage()),
+              HasSubstr("script.src = attempt === 1 ? '/viewer/viewer.js'"));
   EXPECT_THAT(std::string(ViewerPage()), HasSubstr("id=\"scene-state\""));
   EXPECT_THAT(std::string(ViewerScript()), StartsWith("/* negrasp viewer bundle, sources sha256 "));
   EXPECT_GT(ViewerScript().size(), 100000u);  // three.js is in it
