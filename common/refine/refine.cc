@@ -147,12 +147,15 @@ class Energy {
  public:
   // Every link gets a contact target: kContactTarget_m for the named ones, +inf (none) for the rest
   // until KeepContacts.
-  // `force_closure`: add E_fc over the named links (synthesis), about `object_center`.
+  // `clearance_m`: the penetration terms' c (refine_config.h: test-time refinement and synthesis
+  // use different ones). `force_closure`: add E_fc over the named links (synthesis), about
+  // `object_center`.
   Energy(const RefineScene& scene, const std::vector<int>& named_links,
-         std::vector<std::vector<int>> near, bool force_closure = false,
+         std::vector<std::vector<int>> near, double clearance_m, bool force_closure = false,
          const Vec3& object_center = Vec3::Zero())
       : scene_(scene),
         near_(std::move(near)),
+        clearance_m_(clearance_m),
         force_closure_(force_closure),
         object_center_(object_center) {
     SetContacts(named_links);
@@ -224,9 +227,9 @@ class Energy {
       if (refresh) object_nearest_[i] = scene_.object->Nearest(h.cast<float>(), &unused);
       Vec3 ds_dh;  // gradient of s_O at h
       const double s = SurfaceDistance(scene_, h, object_nearest_[i], &ds_dh);
-      if (s < kClearanceTarget_m) {
-        out.terms.penetration += kClearanceTarget_m - s;
-        out.energy += kPenetrationWeight * (kClearanceTarget_m - s);
+      if (s < clearance_m_) {
+        out.terms.penetration += clearance_m_ - s;
+        out.energy += kPenetrationWeight * (clearance_m_ - s);
         push(l, h, -kPenetrationWeight * ds_dh);
       }
       if (s < link_s[l]) {
@@ -269,9 +272,9 @@ class Energy {
         const Vec3 p = scene_.object->points()[idx].cast<double>();
         Vec3 grad_local;
         const double sd = ShapeDistance(s, to_link * p, &grad_local);
-        if (sd >= kClearanceTarget_m) continue;
-        out.terms.penetration += kClearanceTarget_m - sd;
-        out.energy += kPenetrationWeight * (kClearanceTarget_m - sd);
+        if (sd >= clearance_m_) continue;
+        out.terms.penetration += clearance_m_ - sd;
+        out.energy += kPenetrationWeight * (clearance_m_ - sd);
         push(s.link, p, kPenetrationWeight * (links[s.link].linear() * grad_local));
       }
     }
@@ -338,6 +341,7 @@ class Energy {
 
   const RefineScene& scene_;
   std::vector<std::vector<int>> near_;
+  double clearance_m_;
   bool force_closure_ = false;
   Vec3 object_center_;
   std::vector<int> named_;
@@ -411,7 +415,7 @@ double SaturatedClearance(double clearance_m, float margin_m) {
 // One candidate: Adam on the 28 pose values, keeping the admissible iterate of lowest energy.
 RefinedGrasp RefineOne(const RefineScene& scene, const Pose& start, const std::vector<int>& named,
                        const RefineConfig& config) {
-  Energy energy(scene, named, ShapeNeighbourhoods(*scene.object, start));
+  Energy energy(scene, named, ShapeNeighbourhoods(*scene.object, start), kClearanceTarget_m);
   // The contacts the sampled grasp already makes are kept while its overlap is resolved: every link
   // within the physics squeeze reach (or inside the object) at the start.
   energy.KeepContacts(
@@ -543,8 +547,8 @@ absl::StatusOr<AnnealedGrasp> AnnealGrasp(const RefineScene& scene, const Pose& 
   Pose x = start;
   hand::ShadowHandModel::ClampJointsInPlace(x.data());
   std::vector<int> contacts = contact_links;
-  Energy energy(scene, contacts, ShapeNeighbourhoods(*scene.object, x), /*force_closure=*/true,
-                center);
+  Energy energy(scene, contacts, ShapeNeighbourhoods(*scene.object, x), kSynthesisClearance_m,
+                /*force_closure=*/true, center);
   random::Rng rng(config.seed);
   Evaluation current = energy(x);
   AnnealedGrasp out;

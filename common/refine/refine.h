@@ -26,7 +26,8 @@
 //   k_i, r_i    the ends and middle of each finger capsule and its radius (DexGraspNet's
 //               E_spen over keypoints, with the capsule radii as the distance);
 //   E_joints    the joint-limit violation; d_F(h) the distance of h to the nearest point of F;
-//   m the selection margin, c = kClearanceTarget_m, a = kContactTarget_m.
+//   m the selection margin, c = kClearanceTarget_m (kSynthesisClearance_m in AnnealGrasp),
+//   a = kContactTarget_m.
 //
 // The pose (translation, axis-angle, joints) is stepped with Adam, per-block step sizes in
 // refine_config.h. The gradient is exact: each term's dE/dx at points on the links is summed

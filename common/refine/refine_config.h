@@ -29,15 +29,22 @@ inline constexpr double kJointLimitWeight = 1.0;        // w_joints, DexGraspNet
 inline constexpr double kForbiddenBarrierWeight = 1000.0;
 
 // ---- Distances (ours). ----
-// Hand and object are pushed this far apart (m): the physics protocol rejects 1 mm of FCL
-// penetration, and the point-cloud estimate of the depth is about a millimetre short on curved
-// links (hand surface points lie ~7 mm apart on a fingertip capsule).
-inline constexpr double kClearanceTarget_m = 0.001;
+// Test-time refinement pushes hand and object this far apart (m): the physics protocol rejects
+// 1 mm of FCL penetration, and the point-cloud estimate of the depth falls short of FCL's on
+// curved links (hand surface points lie ~7 mm apart on a fingertip capsule). At 1 mm, 20 of 150
+// NegGrasp train-split requests (`full`, data/small) still failed the gate at 1.0-2.5 mm of FCL
+// depth; at 2 mm, 15 did, and 65 rather than 62 were stable (docs/results/refine-clearance/).
+inline constexpr double kClearanceTarget_m = 0.002;
+// Synthesis (AnnealGrasp) keeps 1 mm: the committed grasp records (data/records) were made with
+// it, and the ODE filter after it measures FCL depth exactly.
+inline constexpr double kSynthesisClearance_m = 0.001;
 // A link that touches (a contact slot names it, or it lies within the squeeze reach of the
 // physics protocol at the unrefined pose) is held this close to the surface (m): inside the 4 mm
 // reach (common/physics/protocol.h kSqueezeReach_m) by the millimetre the point estimate can be
-// off, above the clearance target, so the two terms leave a 2 mm band where neither pulls.
+// off, above the clearance targets, so the two terms leave a band where neither pulls.
 inline constexpr double kContactTarget_m = 0.003;
+static_assert(kContactTarget_m > kClearanceTarget_m && kContactTarget_m > kSynthesisClearance_m,
+              "the contact term must not pull a link back inside the clearance");
 // The object-inside-hand term looks at the object points within a shape's bounding sphere grown
 // by this much (m) at the unrefined pose: a shape moves about a centimetre in one refinement.
 inline constexpr float kObjectNeighbourhood_m = 0.01f;

@@ -87,7 +87,8 @@ TEST_F(RefineTest, PullsANamedLinkOntoTheSurface) {
 }
 
 TEST_F(RefineTest, LeavesAValidGraspNearlyUnchanged) {
-  const Pose start = PalmOverMug(0.0015);
+  // Clear of the object by more than the clearance target c and within the contact target a.
+  const Pose start = PalmOverMug(0.0025);
   ASSERT_EQ(MeshPenetration(start), 0.0);
   auto out = RefineGrasps(Scene(), {start}, {{hand::kPalm}}, RefineConfig{});
   ASSERT_TRUE(out.ok()) << out.status();

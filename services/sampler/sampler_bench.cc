@@ -23,6 +23,7 @@
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
 #include "absl/strings/match.h"
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
 #include "common/convert/convert.h"
@@ -42,6 +43,8 @@ ABSL_FLAG(bool, throughput, true, "also run the throughput table");
 ABSL_FLAG(std::string, prompt_b_pass, "gated", "gated | with_a (see negrasp-sampler --help)");
 ABSL_FLAG(bool, refine_cost, true, "also run the refinement cost table");
 ABSL_FLAG(int, refine_requests, 12, "requests per arm of the refinement cost table");
+ABSL_FLAG(int, refine_steps, 0,
+          "refinement steps of the cost table's 'on' arm (0 = the default, refine_config.h)");
 
 namespace {
 
@@ -169,6 +172,9 @@ int RefineCost() {
       v1::SampleRequest request = MugRequest(v1::STEERING_MODE_FULL, 900 + i);
       request.mutable_steering()->mutable_refine()->set_mode(arm == 1 ? v1::REFINE_MODE_ON
                                                                        : v1::REFINE_MODE_OFF);
+      if (arm == 1 && absl::GetFlag(FLAGS_refine_steps) > 0) {
+        request.mutable_steering()->mutable_refine()->set_steps(absl::GetFlag(FLAGS_refine_steps));
+      }
       v1::SampleResponse response;
       const double dt = TimedRun(service, request, &response);
       if (i == 0) continue;  // warm-up
@@ -183,10 +189,13 @@ int RefineCost() {
   const double off = p50(latency[0]), on = p50(latency[1]), refine = p50(refine_s);
   const double ratio = on / off;
   std::cout << absl::StrFormat(
-      "\nrefinement cost, small, full, N 16, S 25, %d requests per arm (interleaved)\n"
+      "\nrefinement cost, small, full, N 16, S 25, %d requests per arm (interleaved), %s steps\n"
       "refine  p50_ms\noff     %6.1f\non      %6.1f   (refinement stage p50 %.1f ms)\n"
       "ratio on/off %.2f, target <= %.2f: %s\n",
-      n, 1e3 * off, 1e3 * on, 1e3 * refine, ratio, kBudgetRatio,
+      n,
+      absl::GetFlag(FLAGS_refine_steps) > 0 ? absl::StrCat(absl::GetFlag(FLAGS_refine_steps))
+                                            : std::string("default"),
+      1e3 * off, 1e3 * on, 1e3 * refine, ratio, kBudgetRatio,
       ratio <= kBudgetRatio ? "met" : "MISSED");
   return ratio <= kBudgetRatio ? 0 : 3;
 }
