@@ -173,6 +173,18 @@ void MetricsHttpServer::Serve() {
       if (n <= 0) break;
       head.append(buf, static_cast<size_t>(n));
     }
+    // A connection that sent nothing (a browser's speculative preconnect, idle past the timeout)
+    // gets no answer: a response written to it would be read as the reply to whatever request the
+    // browser sends on it later, or reset it, and that request would fail empty. A head cut short
+    // is a bad request.
+    if (head.empty()) {
+      close(fd);
+      continue;
+    }
+    if (head.find("\r\n\r\n") == std::string::npos) {
+      Send(fd, {400, "text/plain", "incomplete request head\n"});
+      continue;
+    }
     if (head.rfind("GET /metrics", 0) == 0) {
       Send(fd, {200, "text/plain; version=0.0.4", Render()});
       continue;

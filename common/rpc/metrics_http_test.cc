@@ -1,7 +1,11 @@
 #include "common/rpc/metrics_http.h"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <prometheus/counter.h>
 #include <prometheus/registry.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include "absl/strings/str_cat.h"
 #include "common/testing/service_process.h"
@@ -50,6 +54,29 @@ TEST(MetricsHttpServerTest, HandlersGetMethodPathHeadersAndBody) {
   EXPECT_EQ(testing::HttpPost(url + "/v1/other", "{}")->status, 404);
   // /metrics still answers beside the handlers.
   EXPECT_TRUE(testing::HttpGet(absl::StrCat("http://127.0.0.1:", server.port(), "/metrics")).ok());
+}
+
+// A browser opens connections before it has a request for them; one that stays silent past the
+// server's read timeout must be closed unanswered, and must not hold up other clients for longer.
+TEST(MetricsHttpServerTest, ClosesASilentConnectionWithoutAnAnswer) {
+  MetricsHttpServer server(std::make_shared<prometheus::Registry>());
+  ASSERT_TRUE(server.Start("127.0.0.1:0").ok());
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<uint16_t>(server.port()));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)), 0);
+  timeval timeout{10, 0};
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof(timeout));
+  char buf[64];
+  // The server closes after its read timeout: end of stream, no bytes.
+  EXPECT_EQ(recv(fd, buf, sizeof(buf), 0), 0);
+  close(fd);
+  auto body = testing::HttpGet(absl::StrCat("http://127.0.0.1:", server.port(), "/healthz"));
+  ASSERT_TRUE(body.ok()) << body.status();
+  EXPECT_EQ(*body, "ok\n");
 }
 
 TEST(MetricsHttpServerTest, RejectsBadAddresses) {
