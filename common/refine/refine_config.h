@@ -31,9 +31,9 @@ inline constexpr double kForbiddenBarrierWeight = 1000.0;
 // ---- Distances (ours). ----
 // Test-time refinement pushes hand and object this far apart (m): the physics protocol rejects
 // 1 mm of FCL penetration, and the point-cloud estimate of the depth falls short of FCL's on
-// curved links (hand surface points lie ~7 mm apart on a fingertip capsule). At 1 mm, 20 of 150
-// NegGrasp train-split requests (`full`, data/small) still failed the gate at 1.0-2.5 mm of FCL
-// depth; at 2 mm, 15 did, and 65 rather than 62 were stable (docs/results/refine-clearance/).
+// curved links (hand surface points lie ~7 mm apart on a fingertip capsule). At 1 mm, 38 of 150
+// NegGrasp train-split requests (`full`, data/small) failed the gate (18 of them at 1.0-2.5 mm of
+// FCL depth); at 2 mm, 30 did, and 65 rather than 62 were stable (docs/results/refine-clearance/).
 inline constexpr double kClearanceTarget_m = 0.002;
 // Synthesis (AnnealGrasp) keeps 1 mm: the committed grasp records (data/records) were made with
 // it, and the ODE filter after it measures FCL depth exactly.
