@@ -122,12 +122,15 @@ v1::GraspRequest MakeRequest(const std::vector<MixEntry>& mix, int64_t index, in
   return r;
 }
 
-std::string Token() {
-  const std::string path = absl::GetFlag(FLAGS_token_file);
-  if (path.empty()) return "";
-  // The first line, as the CLI reads it.
-  const std::string text = rpc::ReadTextFile(path);
-  return std::string(absl::StripAsciiWhitespace(text.substr(0, text.find('\n'))));
+// The bearer token, read once; "" without --token_file or when it holds none (main refuses that).
+const std::string& Token() {
+  static const std::string* const token = [] {
+    const std::string path = absl::GetFlag(FLAGS_token_file);
+    absl::StatusOr<std::string> read =
+        path.empty() ? absl::StatusOr<std::string>("") : rpc::ReadBearerToken(path);
+    return new std::string(read.ok() ? *read : "");
+  }();
+  return *token;
 }
 
 // Requests in flight over a level, and the most there were at once.
@@ -329,10 +332,11 @@ int main(int argc, char** argv) {
   channel_options.cert_file = absl::GetFlag(FLAGS_cert);
   channel_options.key_file = absl::GetFlag(FLAGS_key);
   channel_options.server_name_override = absl::GetFlag(FLAGS_tls_server_name);
-  if (!absl::GetFlag(FLAGS_token_file).empty() && Token().empty()) {
-    std::cerr << "negrasp-bench: --token_file: no token in '" << absl::GetFlag(FLAGS_token_file)
-              << "'\n";
-    return 2;
+  if (const std::string path = absl::GetFlag(FLAGS_token_file); !path.empty()) {
+    if (absl::StatusOr<std::string> read = rpc::ReadBearerToken(path); !read.ok()) {
+      std::cerr << "negrasp-bench: " << read.status().message() << "\n";
+      return 2;
+    }
   }
   if (absl::GetFlag(FLAGS_stream_in_flight) < 0) {
     std::cerr << "negrasp-bench: --stream_in_flight must be >= 0\n";

@@ -39,6 +39,7 @@
 #include "common/convert/convert.h"
 #include "common/geometry/mesh_io.h"
 #include "common/rpc/client.h"
+#include "common/rpc/files.h"
 #include "common/scene/scene.h"
 #include "common/status/status_macros.h"
 #include "gateway.grpc.pb.h"
@@ -206,12 +207,13 @@ int Grasp() {
   grpc::ClientContext ctx;
   SetDeadline(&ctx, absl::GetFlag(FLAGS_timeout_s));
   if (!request->request_id().empty()) ctx.AddMetadata("x-request-id", request->request_id());
-  const std::string token_file = absl::GetFlag(FLAGS_token_file);
-  if (!token_file.empty()) {
-    std::ifstream in(token_file);
-    std::string token;
-    std::getline(in, token);
-    ctx.AddMetadata("authorization", "Bearer " + token);
+  if (const std::string path = absl::GetFlag(FLAGS_token_file); !path.empty()) {
+    absl::StatusOr<std::string> token = rpc::ReadBearerToken(path);
+    if (!token.ok()) {
+      std::cerr << "grasp: " << token.status().message() << "\n";
+      return 2;
+    }
+    ctx.AddMetadata("authorization", "Bearer " + *token);
   }
   v1::GraspResponse response;
   grpc::Status status = stub->Grasp(&ctx, *request, &response);

@@ -6,6 +6,11 @@
 #include <sstream>
 #include <string>
 
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "absl/strings/ascii.h"
+#include "absl/strings/str_cat.h"
+
 namespace negrasp::rpc {
 
 inline std::string ReadTextFile(const std::string& path) {
@@ -13,6 +18,17 @@ inline std::string ReadTextFile(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// A bearer-token file (the clients' --token_file): its first line without surrounding
+// whitespace. InvalidArgument naming the path when the file cannot be read or holds no token.
+inline absl::StatusOr<std::string> ReadBearerToken(const std::string& path) {
+  const std::string text = ReadTextFile(path);
+  std::string token(absl::StripAsciiWhitespace(text.substr(0, text.find('\n'))));
+  if (token.empty()) {
+    return absl::InvalidArgumentError(absl::StrCat("--token_file: no token in '", path, "'"));
+  }
+  return token;
 }
 
 }  // namespace negrasp::rpc

@@ -32,7 +32,6 @@
 
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
-#include "absl/strings/ascii.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
@@ -240,11 +239,12 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
   channel_options.ca_file = absl::GetFlag(FLAGS_ca);
   std::string token;
   if (const std::string path = absl::GetFlag(FLAGS_token_file); !path.empty()) {
-    token = std::string(absl::StripAsciiWhitespace(rpc::ReadTextFile(path)));
-    if (token.empty()) {
-      std::cerr << "--token_file: no token in '" << path << "'\n";
+    absl::StatusOr<std::string> read = rpc::ReadBearerToken(path);
+    if (!read.ok()) {
+      std::cerr << read.status().message() << "\n";
       return 2;
     }
+    token = *read;
   }
   auto stub = v1::GraspGateway::NewStub(rpc::MakeChannel(absl::GetFlag(FLAGS_target), channel_options));
   std::vector<v1::ObjectModel> objects(data.objects.size());
