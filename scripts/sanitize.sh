@@ -1,20 +1,44 @@
 #!/usr/bin/env bash
 # Builds negrasp with AddressSanitizer and UndefinedBehaviorSanitizer in build-asan/ and runs
 # the unit tests there (the CI job for hostile input; integration tests too with --all).
+# Only what the selected tests run is built: the test executables, the binaries they name in
+# REQUIRED_FILES and the Python client package (about 300 of the tree's 373 build steps);
+# --all builds everything.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 bash "$here/scripts/install-deps.sh"
 build="$here/build-asan"
 cmake -S "$here" -B "$build" -G Ninja -DNEGRASP_SANITIZE=ON -DNEGRASP_STRICT=ON \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo
-ninja -C "$build" -j "$(nproc)"
 # deploy_config_test checks the shipped Dockerfile against the binaries' shared libraries, which
 # here include libasan/libubsan: it belongs to the plain build only.
 label=(-L unit -E deploy_config_test)
 # --all adds the integration tests (real binaries, sanitized). No sanitizer reports there so far;
 # two timing-bound checks (SIGTERM drain of a 64 x 50 request, expiry while queued) can miss
 # their windows at ASan's speed.
-[ "${1:-}" = "--all" ] && label=(-E deploy_config_test)
+if [ "${1:-}" = "--all" ]; then
+  label=(-E deploy_config_test)
+  ninja -C "$build" -j "$(nproc)"
+else
+  # The ninja targets behind the selected tests, read from ctest's own listing.
+  mapfile -t targets < <(ctest --test-dir "$build" -N "${label[@]}" --show-only=json-v1 |
+    /usr/bin/python3 -c '
+import json, os, sys
+build = sys.argv[1]
+targets = set()
+for test in json.load(sys.stdin)["tests"]:
+    files = [test["command"][0]]
+    for prop in test.get("properties", []):
+        if prop["name"] == "REQUIRED_FILES":
+            files += prop["value"]
+    targets.update(os.path.basename(f) for f in files if f.startswith(build + "/"))
+print("\n".join(sorted(targets)))' "$build")
+  # The Python tests import the generated client package, which no executable depends on.
+  if ninja -C "$build" -t query negrasp_python_client >/dev/null 2>&1; then
+    targets+=(negrasp_python_client)
+  fi
+  ninja -C "$build" -j "$(nproc)" "${targets[@]}"
+fi
 # libtorch's own static initialisers leak by design; leaks are not what this job hunts.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$build" --output-on-failure -j 2 "${label[@]}"
