@@ -164,4 +164,11 @@ absl::StatusOr<std::vector<Prediction>> ReadPredictions(const std::string& path)
   return rows;
 }
 
+std::vector<int> CaseIds(const std::vector<EvalCase>& cases) {
+  std::vector<int> ids;
+  ids.reserve(cases.size());
+  for (const EvalCase& c : cases) ids.push_back(c.id);
+  return ids;
+}
+
 }  // namespace negrasp::eval

@@ -30,6 +30,9 @@ struct EvalCase {
 std::vector<EvalCase> TestCases(const dataset::Dataset& data, int limit,
                                 dataset::Split split = dataset::Split::kTest);
 
+// The ids of `cases`, in their order.
+std::vector<int> CaseIds(const std::vector<EvalCase>& cases);
+
 // The request for a case: the object's points (no labels: grounding must work from language),
 // and its mesh regenerated from the procedural generator when it matches the stored points.
 absl::StatusOr<v1::ObjectModel> ObjectForCase(const dataset::Dataset& data, const EvalCase& c);

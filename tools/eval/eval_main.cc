@@ -47,6 +47,8 @@
 #include "gateway.grpc.pb.h"
 #include "nlohmann/json.hpp"
 #include "tools/eval/eval_cases.h"
+#include "tools/eval/eval_merge.h"
+#include "tools/eval/eval_methods.h"
 #include "tools/eval/eval_plots.h"
 #include "tools/eval/eval_shards.h"
 #include "tools/eval/eval_stats.h"
@@ -94,84 +96,12 @@ namespace {
 using namespace negrasp;
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kSweeps = {"full@N=4", "full@N=8",  "full@N=32", "full@w=1",
-                                          "full@w=8", "full@eta=0", "full@eta=0.3",
-                                          "full@R=5+15", "full@R=15", "full@margin=4",
-                                          "full@margin=20"};
-
 std::vector<std::string> Methods() {
   std::vector<std::string> m = absl::StrSplit(absl::GetFlag(FLAGS_methods), ',', absl::SkipEmpty());
-  if (absl::GetFlag(FLAGS_sweeps)) m.insert(m.end(), kSweeps.begin(), kSweeps.end());
+  if (absl::GetFlag(FLAGS_sweeps)) {
+    m.insert(m.end(), eval::kSweepMethods.begin(), eval::kSweepMethods.end());
+  }
   return m;
-}
-
-absl::StatusOr<v1::SteeringConfig> MethodConfig(const std::string& method) {
-  v1::SteeringConfig c;
-  std::vector<std::string> parts = absl::StrSplit(method, '@');
-  const std::string& mode = parts[0];
-  if (mode == "single") c.set_mode(v1::STEERING_MODE_SINGLE);
-  else if (mode == "bon") c.set_mode(v1::STEERING_MODE_BON);
-  else if (mode == "cfg") c.set_mode(v1::STEERING_MODE_CFG);
-  else if (mode == "smc") c.set_mode(v1::STEERING_MODE_SMC);
-  else if (mode == "full") c.set_mode(v1::STEERING_MODE_FULL);
-  else return absl::InvalidArgumentError(absl::StrCat("unknown mode in method '", method, "'"));
-  if (parts.size() > 1) {
-    for (absl::string_view kv : absl::StrSplit(parts[1], ';')) {
-      std::vector<std::string> p = absl::StrSplit(kv, '=');
-      if (p.size() != 2) return absl::InvalidArgumentError(absl::StrCat("bad knob in ", method));
-      double v = 0;
-      if (p[0] == "R") {
-        c.set_resample_set(true);
-        for (absl::string_view s : absl::StrSplit(p[1], '+')) {
-          int step = 0;
-          if (!absl::SimpleAtoi(s, &step)) return absl::InvalidArgumentError(method);
-          c.add_resample_steps(step);
-        }
-        continue;
-      }
-      if (p[0] == "window") {  // window=lo+hi, steps
-        std::vector<std::string> lohi = absl::StrSplit(p[1], '+');
-        int lo = 0, hi = 0;
-        if (lohi.size() != 2 || !absl::SimpleAtoi(lohi[0], &lo) ||
-            !absl::SimpleAtoi(lohi[1], &hi)) {
-          return absl::InvalidArgumentError(absl::StrCat("window must be lo+hi in ", method));
-        }
-        c.set_window_set(true);
-        c.set_window_lo(lo);
-        c.set_window_hi(hi);
-        continue;
-      }
-      if (p[0] == "refine") {
-        if (p[1] != "on" && p[1] != "off") {
-          return absl::InvalidArgumentError(absl::StrCat("refine must be on or off in ", method));
-        }
-        c.mutable_refine()->set_mode(p[1] == "on" ? v1::REFINE_MODE_ON : v1::REFINE_MODE_OFF);
-        continue;
-      }
-      if (!absl::SimpleAtod(p[1], &v)) return absl::InvalidArgumentError(method);
-      if (p[0] == "N") c.set_num_particles(static_cast<int>(v));
-      else if (p[0] == "S") c.set_num_steps(static_cast<int>(v));
-      else if (p[0] == "w") { c.set_guidance_weight(v); c.set_guidance_weight_set(true); }
-      else if (p[0] == "eta") { c.set_churn_eta(v); c.set_churn_eta_set(true); }
-      else if (p[0] == "lambda") c.set_lambda(v);
-      else if (p[0] == "margin") { c.set_margin_m(v / 1000); c.set_margin_set(true); }
-      else if (p[0] == "gate") c.set_gate_m(v / 1000);
-      else if (p[0] == "tau") c.set_tau_m(v / 1000);
-      else if (p[0] == "delta") c.set_delta_m(v / 1000);
-      else if (p[0] == "refine_steps") c.mutable_refine()->set_steps(static_cast<int>(v));
-      else if (p[0] == "refine_k") c.mutable_refine()->set_top_k(static_cast<int>(v));
-      else return absl::InvalidArgumentError(absl::StrCat("unknown knob '", p[0], "'"));
-    }
-  }
-  return c;
-}
-
-std::string FileName(const std::string& method) {
-  std::string f = method;
-  for (char& ch : f) {
-    if (ch == '@' || ch == '=' || ch == ';' || ch == '+') ch = '_';
-  }
-  return f;
 }
 
 // Request seeds of different run seeds never meet: the stride exceeds any split's case count.
@@ -191,11 +121,6 @@ absl::StatusOr<std::vector<int>> Seeds() {
   return seeds;
 }
 
-std::string PredictionFile(const fs::path& out, const std::string& method, int seed) {
-  const std::string suffix = seed == 1 ? "" : absl::StrCat(".seed", seed);
-  return (out / "predictions" / (FileName(method) + suffix + ".jsonl")).string();
-}
-
 // What this invocation evaluates, for the shard manifest: the flags that change a prediction.
 absl::StatusOr<eval::RunConfig> CurrentConfig(const std::vector<int>& seeds, int cases_total) {
   eval::RunConfig c;
@@ -210,12 +135,6 @@ absl::StatusOr<eval::RunConfig> CurrentConfig(const std::vector<int>& seeds, int
   c.physics_checked_selection = absl::GetFlag(FLAGS_physics_checked_selection);
   c.cases_total = cases_total;
   return c;
-}
-
-std::vector<int> CaseIds(const std::vector<eval::EvalCase>& cases) {
-  std::vector<int> ids;
-  for (const eval::EvalCase& c : cases) ids.push_back(c.id);
-  return ids;
 }
 
 int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cases) {
@@ -270,7 +189,7 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
     return 1;
   }
   manifest.config = *run_config;
-  manifest.case_ids = CaseIds(cases);
+  manifest.case_ids = eval::CaseIds(cases);
   std::set<std::string> models;
   // Every method under the first seed, then under the next, and so on.
   std::vector<std::pair<int, std::string>> runs;
@@ -281,7 +200,7 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
   for (const auto& run : runs) {
     const int seed = run.first;
     const std::string& method = run.second;
-    auto config = MethodConfig(method);
+    auto config = eval::MethodConfig(method);
     if (!config.ok()) {
       std::cerr << config.status() << "\n";
       return 2;
@@ -294,7 +213,7 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
       for (size_t i = next++; i < cases.size(); i = next++) {
         const eval::EvalCase& c = cases[i];
         v1::GraspRequest request;
-        request.set_request_id(absl::StrCat(FileName(method), "-", c.id));
+        request.set_request_id(absl::StrCat(eval::MethodFileName(method), "-", c.id));
         *request.mutable_object() = objects[c.object];
         request.set_instruction(c.instruction);
         *request.mutable_steering() = *config;
@@ -327,7 +246,8 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
     std::cerr << "\n";
     timing[seed == 1 ? method : absl::StrCat(method, " seed ", seed)] = {{"wall_s", wall},
                                                                           {"cases", cases.size()}};
-    absl::Status w = eval::WritePredictions(PredictionFile(out, method, seed), rows);
+    absl::Status w =
+        eval::WritePredictions(eval::PredictionFile(out.string(), method, seed), rows);
     if (!w.ok()) {
       std::cerr << w << "\n";
       return 1;
@@ -538,7 +458,7 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
   PredictionTable preds;
   for (const std::string& method : Methods()) {
     for (int seed : *seeds) {
-      auto rows = eval::ReadPredictions(PredictionFile(out, method, seed));
+      auto rows = eval::ReadPredictions(eval::PredictionFile(out.string(), method, seed));
       if (!rows.ok()) {
         std::cerr << "skipping " << method << " seed " << seed << ": " << rows.status() << "\n";
         continue;
@@ -793,22 +713,17 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
   return 0;
 }
 
-// merge: the shards' records, checked to be one evaluation's, reassembled in case order into
-// the prediction files one run would have written, and scored as that run would be.
+// merge: eval_merge.h, then scored as the shards ran: their methods, seeds, split, limit and
+// validation, not this command's flags.
 int Merge(const dataset::Dataset& data) {
-  const std::vector<std::string> inputs =
-      absl::StrSplit(absl::GetFlag(FLAGS_inputs), ',', absl::SkipEmpty());
-  if (inputs.empty()) {
-    std::cerr << "negrasp-eval merge: --inputs is empty\n";
-    return 2;
+  absl::StatusOr<eval::MergedRun> merged = eval::MergeShards(
+      data, absl::GetFlag(FLAGS_dataset),
+      absl::StrSplit(absl::GetFlag(FLAGS_inputs), ',', absl::SkipEmpty()), absl::GetFlag(FLAGS_out));
+  if (!merged.ok()) {
+    std::cerr << "negrasp-eval merge: " << merged.status() << "\n";
+    return merged.status().code() == absl::StatusCode::kInvalidArgument ? 2 : 1;
   }
-  absl::StatusOr<std::vector<eval::ShardManifest>> shards = eval::FindShards(inputs);
-  if (!shards.ok()) {
-    std::cerr << "negrasp-eval merge: " << shards.status() << "\n";
-    return 1;
-  }
-  // Scored as the shards ran: their methods, seeds, split and limit, not this command's flags.
-  const eval::RunConfig config = shards->front().config;
+  const eval::RunConfig& config = merged->config;
   absl::SetFlag(&FLAGS_methods, absl::StrJoin(config.methods, ","));
   absl::SetFlag(&FLAGS_sweeps, false);
   absl::SetFlag(&FLAGS_seeds, absl::StrJoin(config.seeds, ","));
@@ -816,67 +731,9 @@ int Merge(const dataset::Dataset& data) {
   absl::SetFlag(&FLAGS_limit, config.limit);
   absl::SetFlag(&FLAGS_validate, config.validate);
   absl::SetFlag(&FLAGS_physics_checked_selection, config.physics_checked_selection);
-  absl::StatusOr<dataset::Split> split = dataset::ParseSplit(config.split);
-  absl::StatusOr<std::string> fingerprint = eval::DatasetFingerprint(absl::GetFlag(FLAGS_dataset));
-  if (!split.ok() || !fingerprint.ok()) {
-    std::cerr << "negrasp-eval merge: " << (split.ok() ? fingerprint.status() : split.status())
-              << "\n";
-    return 1;
-  }
-  const std::vector<eval::EvalCase> cases = eval::TestCases(data, config.limit, *split);
-  if (absl::Status s = eval::CheckShardSet(*shards, *fingerprint, CaseIds(cases)); !s.ok()) {
-    std::cerr << "negrasp-eval merge: " << s << "\n";
-    return 1;
-  }
-  const fs::path out = absl::GetFlag(FLAGS_out);
-  fs::create_directories(out / "predictions");
-  for (const std::string& method : config.methods) {
-    for (int seed : config.seeds) {
-      std::map<int, eval::Prediction> by_id;
-      for (const eval::ShardManifest& shard : *shards) {
-        auto rows = eval::ReadPredictions(PredictionFile(shard.dir, method, seed));
-        if (!rows.ok()) {
-          std::cerr << "negrasp-eval merge: shard " << shard.shard << ": " << rows.status() << "\n";
-          return 1;
-        }
-        std::vector<int> ids;
-        for (const eval::Prediction& p : *rows) ids.push_back(p.case_id);
-        if (ids != shard.case_ids) {
-          std::cerr << "negrasp-eval merge: shard " << shard.shard << " (" << shard.dir
-                    << "): the predictions of " << method << " seed " << seed << " hold "
-                    << ids.size() << " cases, not the " << shard.case_ids.size()
-                    << " of its shard.json\n";
-          return 1;
-        }
-        for (eval::Prediction& p : *rows) by_id[p.case_id] = std::move(p);
-      }
-      std::vector<eval::Prediction> merged;
-      for (const eval::EvalCase& c : cases) merged.push_back(by_id.at(c.id));
-      if (absl::Status w = eval::WritePredictions(PredictionFile(out, method, seed), merged);
-          !w.ok()) {
-        std::cerr << w << "\n";
-        return 1;
-      }
-    }
-  }
-  nlohmann::json timing;
-  eval::ShardManifest whole;  // the merged folder is one shard of one, so it merges again
-  whole.config = config;
-  whole.case_ids = CaseIds(cases);
-  for (const eval::ShardManifest& shard : *shards) {
-    std::ifstream shard_timing(fs::path(shard.dir) / "run_timing.json");
-    timing[absl::StrCat("shard ", shard.shard)] =
-        nlohmann::json::parse(shard_timing, nullptr, /*allow_exceptions=*/false);
-    if (whole.models.empty()) whole.models = shard.models;
-  }
-  std::ofstream(out / "run_timing.json") << timing.dump(2) << "\n";
-  if (absl::Status w = eval::WriteShardManifest(out.string(), whole); !w.ok()) {
-    std::cerr << w << "\n";
-    return 1;
-  }
-  std::cerr << "negrasp-eval merge: " << shards->size() << " shards, " << cases.size()
+  std::cerr << "negrasp-eval merge: " << merged->num_shards << " shards, " << merged->cases.size()
             << " cases\n";
-  return Score(data, cases);
+  return Score(data, merged->cases);
 }
 
 }  // namespace

@@ -18,18 +18,12 @@ std::vector<EvalCase> Cases(int n) {
   return cases;
 }
 
-std::vector<int> Ids(const std::vector<EvalCase>& cases) {
-  std::vector<int> ids;
-  for (const EvalCase& c : cases) ids.push_back(c.id);
-  return ids;
-}
-
 TEST(ShardCasesTest, PositionModuloShardCountAndTogetherEveryCaseOnce) {
   const std::vector<EvalCase> cases = Cases(8);
-  EXPECT_EQ(Ids(*ShardCases(cases, 0, 3)), (std::vector<int>{0, 30, 60}));
-  EXPECT_EQ(Ids(*ShardCases(cases, 1, 3)), (std::vector<int>{10, 40, 70}));
-  EXPECT_EQ(Ids(*ShardCases(cases, 2, 3)), (std::vector<int>{20, 50}));
-  EXPECT_EQ(Ids(*ShardCases(cases, 0, 1)), Ids(cases));
+  EXPECT_EQ(CaseIds(*ShardCases(cases, 0, 3)), (std::vector<int>{0, 30, 60}));
+  EXPECT_EQ(CaseIds(*ShardCases(cases, 1, 3)), (std::vector<int>{10, 40, 70}));
+  EXPECT_EQ(CaseIds(*ShardCases(cases, 2, 3)), (std::vector<int>{20, 50}));
+  EXPECT_EQ(CaseIds(*ShardCases(cases, 0, 1)), CaseIds(cases));
   EXPECT_TRUE(ShardCases(cases, 0, 20)->size() == 1 && ShardCases(cases, 9, 20)->empty());
 }
 
@@ -44,14 +38,14 @@ class ShardSetTest : public ::testing::Test {
   // The three shards of one evaluation of 8 cases.
   void SetUp() override {
     const std::vector<EvalCase> cases = Cases(8);
-    ids_ = Ids(cases);
+    ids_ = CaseIds(cases);
     RunConfig config{"00ff", "test", 0, {"bon", "full@N=4"}, {1, 2}, true, false, 8};
     for (int i = 0; i < 3; ++i) {
       ShardManifest m;
       m.config = config;
       m.shard = i;
       m.num_shards = 3;
-      m.case_ids = Ids(*ShardCases(cases, i, 3));
+      m.case_ids = CaseIds(*ShardCases(cases, i, 3));
       m.models = {"small"};
       m.dir = "shard-" + std::to_string(i);
       shards_.push_back(m);

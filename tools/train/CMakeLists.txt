@@ -8,5 +8,5 @@ negrasp_executable(NAME negrasp-train
 negrasp_test(NAME trainer_test SOURCES trainer_test.cc DEPS negrasp_trainer TIMEOUT 120)
 negrasp_benchmark(NAME train_bench SOURCES train_bench.cc DEPS negrasp_trainer)
 negrasp_executable(NAME negrasp-eval-generator
-  SOURCES eval_main.cc
+  SOURCES eval_generator_main.cc
   DEPS negrasp_trainer negrasp_hand_object negrasp_geometry absl::flags absl::flags_parse)
