@@ -20,10 +20,9 @@
 #include <string>
 #include <vector>
 
-namespace negrasp::metrics {
+#include "common/metrics/contact_threshold.h"
 
-// τ_v of the paper (Metrics appendix): 4 mm for every contact test.
-inline constexpr float kContactThresholdM = 0.004f;
+namespace negrasp::metrics {
 
 struct CaseScore {
   bool viol = false;

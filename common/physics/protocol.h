@@ -10,6 +10,8 @@
 // What it is not: per-request settings. SimConfig (physics_validator.h) starts from these
 // defaults and the service lets callers override a few of them.
 
+#include "common/metrics/contact_threshold.h"
+
 namespace negrasp::physics {
 
 // ---- Isaac Gym protocol of DexGraspNet (docs/reference.md, Physics validation) ----
@@ -51,8 +53,12 @@ inline constexpr double kDisplacementThreshold_m = 0.02;
 inline constexpr double kSqueezeDepth_m = 0.001;
 // Reach of the squeeze, metres. DexGraspNet's optimised grasps sit on the surface (E_dis drives
 // contacts to < 1 mm); learned grasps stop a few millimetres short, which Isaac Gym's position
-// drive would close. We use the paper's single contact threshold, 4 mm (paper, Sec. "Metrics").
+// drive would close. We use the paper's single contact threshold τ_v, 4 mm (paper, Sec.
+// "Metrics"), metrics::kContactThresholdM, held here in double as ODE takes it (the float's
+// widening would move the reach by 2e-10 m and every verdict's rounding with it).
 inline constexpr double kSqueezeReach_m = 0.004;
+static_assert(static_cast<float>(kSqueezeReach_m) == metrics::kContactThresholdM,
+              "the squeeze reach is the contact threshold");
 
 // ---- ODE contact model (our choice; Isaac Gym's rigid contacts have no direct equivalent) ----
 // Each hand shape touching the object is a damped spring: soft ERP/CFM set from stiffness k and

@@ -15,6 +15,7 @@
 #include "common/geometry/mesh_collision.h"
 #include "common/geometry/primitives.h"
 #include "common/hand/hand_object.h"
+#include "common/metrics/contact_threshold.h"
 
 namespace negrasp::refine {
 namespace {
@@ -69,7 +70,8 @@ TEST_F(RefineTest, LowersPenetrationBelowThePhysicsLimit) {
   EXPECT_LT(r.energy_after, r.energy_before);
   EXPECT_LT(MeshPenetration(r.pose), 0.001);
   // The palm stays on the object: it was named by a contact slot.
-  const hand::LinkContacts contacts = hand::LinkContactsWithCloud(object_, r.pose.data(), 0.004);
+  const hand::LinkContacts contacts =
+      hand::LinkContactsWithCloud(object_, r.pose.data(), metrics::kContactThresholdM);
   EXPECT_TRUE(contacts.in_contact[hand::kPalm]);
 }
 
@@ -81,7 +83,8 @@ TEST_F(RefineTest, PullsANamedLinkOntoTheSurface) {
   ASSERT_TRUE(r.accepted) << r.rejected_reason;
   EXPECT_EQ(r.before.contact_links, 0);
   EXPECT_GE(r.after.contact_links, 1);
-  const hand::LinkContacts contacts = hand::LinkContactsWithCloud(object_, r.pose.data(), 0.004);
+  const hand::LinkContacts contacts =
+      hand::LinkContactsWithCloud(object_, r.pose.data(), metrics::kContactThresholdM);
   EXPECT_LT(contacts.min_distance_m[hand::kPalm], 0.003);
   EXPECT_LT(MeshPenetration(r.pose), 0.001);
 }

@@ -397,8 +397,8 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
     const float* s = states.data_ptr<float>() + k * states.size(1);
     v1::Particle* particle = response->add_particles();
     convert::PoseToProto(s, particle->mutable_pose());
-    for (int slot = 0; slot < 8; ++slot) {
-      const float* c = s + 28 + 4 * slot;
+    for (int slot = 0; slot < steering::kNumContactSlots; ++slot) {
+      const float* c = s + steering::kContactOffset + steering::kContactSlotDim * slot;
       v1::ContactSlot* contact = particle->add_contacts();
       for (int d = 0; d < 3; ++d) contact->add_xyz(c[d]);
       contact->set_occupancy(c[3]);

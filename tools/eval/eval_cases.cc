@@ -5,6 +5,7 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "common/convert/convert.h"
+#include "common/hand/pose_layout.h"
 #include "common/objects/objects.h"
 #include "nlohmann/json.hpp"
 
@@ -155,9 +156,9 @@ absl::StatusOr<std::vector<Prediction>> ReadPredictions(const std::string& path)
     p.physics_tries = j.value("physics_tries", 0);
     p.refine_s = j.value("refine_s", 0.0);
     p.model = j.value("model", "");
-    if (p.code == 0 && p.pose.size() != 28) {
+    if (p.code == 0 && p.pose.size() != hand::kPoseDim) {
       return absl::DataLossError(absl::StrCat(path, ":", line_no, ": pose has ", p.pose.size(),
-                                              " values, expected 28"));
+                                              " values, expected ", hand::kPoseDim));
     }
     rows.push_back(std::move(p));
   }

@@ -41,7 +41,7 @@ struct Prediction {
   int case_id = 0;
   int code = 0;  // gRPC code of the call
   std::string error;
-  std::vector<float> pose;  // 28
+  std::vector<float> pose;  // hand::kPoseDim
   bool no_region = false;
   std::string parsed_forbidden;
   int forbidden_points = 0;

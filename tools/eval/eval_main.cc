@@ -39,6 +39,7 @@
 #include "absl/strings/str_split.h"
 #include "common/geometry/point_kdtree.h"
 #include "common/hand/hand_object.h"
+#include "common/hand/pose_layout.h"
 #include "common/hand/shadow_hand.h"
 #include "common/metrics/metrics.h"
 #include "common/physics/protocol.h"
@@ -283,8 +284,9 @@ using PredictionTable = std::map<std::string, std::map<int, std::map<int, eval::
 
 // Diversity (DexGYS): per object, std of translation (cm), rotation (deg), joints (deg),
 // averaged over objects with at least two grasps.
-void AddDiversity(const std::map<int, std::vector<std::array<double, 28>>>& poses_by_object,
-                  MethodScores* ms) {
+void AddDiversity(
+    const std::map<int, std::vector<std::array<double, hand::kPoseDim>>>& poses_by_object,
+    MethodScores* ms) {
   int objects_counted = 0;
   for (const auto& [o, poses] : poses_by_object) {
     if (poses.size() < 2) continue;
@@ -299,9 +301,9 @@ void AddDiversity(const std::map<int, std::vector<std::array<double, 28>>>& pose
       }
       return total / (hi - lo);
     };
-    ms->diversity_translation_cm += 100 * stdev(0, 3);
-    ms->diversity_rotation_deg += 180 / M_PI * stdev(3, 6);
-    ms->diversity_joints_deg += 180 / M_PI * stdev(6, 28);
+    ms->diversity_translation_cm += 100 * stdev(hand::kTranslationOffset, hand::kRotationOffset);
+    ms->diversity_rotation_deg += 180 / M_PI * stdev(hand::kRotationOffset, hand::kJointOffset);
+    ms->diversity_joints_deg += 180 / M_PI * stdev(hand::kJointOffset, hand::kPoseDim);
     ++objects_counted;
   }
   if (objects_counted > 0) {
@@ -320,14 +322,14 @@ MethodScores ScoreMethod(const dataset::Dataset& data,
                          const eval::CellPlan& plan, std::map<int, geometry::PointKdTree>* trees) {
   const hand::ShadowHandModel& hand_model = hand::ShadowHandModel::Default();
   MethodScores ms;
-  std::map<int, std::vector<std::array<double, 28>>> poses_by_object;
+  std::map<int, std::vector<std::array<double, hand::kPoseDim>>> poses_by_object;
   double sample_sum = 0;
   for (int id : shared) {
     const eval::EvalCase& c = *by_id.at(id);
     const eval::Prediction& p = preds.at(id);
     const dataset::ObjectRecord& object = data.objects[c.object];
-    std::array<double, 28> pose{};
-    for (int k = 0; k < 28; ++k) pose[k] = p.pose[k];
+    std::array<double, hand::kPoseDim> pose{};
+    for (int k = 0; k < hand::kPoseDim; ++k) pose[k] = p.pose[k];
     poses_by_object[c.object].push_back(pose);
     const auto surface = hand_model.SurfacePointsEigen(pose.data());
     std::vector<Eigen::Vector3f> hand_points;

@@ -60,8 +60,8 @@ TEST(SynthesizeGrasps, KeptGraspsPassTheFilters) {
       EXPECT_EQ(touched, g.part_clearance_m[p] < dataset::kContactThresholdM);
     }
     // Re-measuring the stored pose gives the same record (up to float rounding of the pose).
-    double pose[28];
-    for (int k = 0; k < 28; ++k) pose[k] = g.pose[k];
+    double pose[dataset::kPoseDim];
+    for (int k = 0; k < dataset::kPoseDim; ++k) pose[k] = g.pose[k];
     const dataset::GraspRecord again = recorder.Measure(pose);
     EXPECT_EQ(again.touched_parts, g.touched_parts);
   }

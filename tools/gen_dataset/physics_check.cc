@@ -9,6 +9,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "common/hand/pose_layout.h"
 #include "common/objects/objects.h"
 
 namespace negrasp::gen_dataset {
@@ -68,7 +69,9 @@ std::vector<std::string> ReasonClasses(const physics::PoseResult& r,
 // grasps holding in five of six directions), so the verdict is taken on the stored value.
 physics::GraspPose ToPose(const double* pose28) {
   physics::GraspPose p;
-  for (int k = 0; k < 28; ++k) p[k] = static_cast<double>(static_cast<float>(pose28[k]));
+  for (int k = 0; k < hand::kPoseDim; ++k) {
+    p[k] = static_cast<double>(static_cast<float>(pose28[k]));
+  }
   return p;
 }
 
@@ -212,7 +215,7 @@ absl::StatusOr<ValidationReport> ValidateExisting(const dataset::Dataset& ds,
       std::vector<physics::GraspPose> poses;
       for (size_t j = first; j < last; ++j) {
         physics::GraspPose p;
-        for (int k = 0; k < 28; ++k) p[k] = ds.grasps[grasps[j]].pose[k];
+        for (int k = 0; k < hand::kPoseDim; ++k) p[k] = ds.grasps[grasps[j]].pose[k];
         poses.push_back(p);
       }
       const double cpu0 = ProcessCpuSeconds();

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/hand/pose_layout.h"
 #include "common/objects/objects.h"
 #include "common/physics/testing/grasp_fixtures.h"
 #include "tools/gen_dataset/generate.h"
@@ -62,7 +63,7 @@ void CheckPipeline(const std::string& category, float clearance_m, float min_opp
   for (const dataset::GraspRecord& rec : r.grasps) {
     EXPECT_EQ(rec.stable, 1);
     physics::GraspPose p;
-    for (int k = 0; k < 28; ++k) p[k] = rec.pose[k];
+    for (int k = 0; k < hand::kPoseDim; ++k) p[k] = rec.pose[k];
     absl::StatusOr<std::vector<physics::PoseResult>> again =
         physics::ValidateGrasps(mug->mesh, {p});
     ASSERT_TRUE(again.ok());
@@ -99,7 +100,7 @@ TEST(SynthesizeGrasps, ClearanceBringsThePenetrationUnderTheProtocolGate) {
     std::vector<physics::GraspPose> poses;
     for (const dataset::GraspRecord& g : r.grasps) {
       physics::GraspPose p;
-      for (int k = 0; k < 28; ++k) p[k] = g.pose[k];
+      for (int k = 0; k < hand::kPoseDim; ++k) p[k] = g.pose[k];
       poses.push_back(p);
     }
     absl::StatusOr<std::vector<physics::PoseResult>> res =

@@ -248,7 +248,8 @@ absl::StatusOr<std::vector<DexGysRecord>> ParseDexGysJson(const std::string& tex
       rec.action_id = r.at("action_id").get<int>();
       const std::vector<double> g = r.at("dex_grasp").get<std::vector<double>>();
       if (g.size() != dataset::kPoseDim) {
-        return bad(absl::StrCat("dex_grasp has ", g.size(), " values, expected 28"));
+        return bad(
+            absl::StrCat("dex_grasp has ", g.size(), " values, expected ", dataset::kPoseDim));
       }
       for (int k = 0; k < dataset::kPoseDim; ++k) {
         if (!std::isfinite(g[k])) return bad("non-finite dex_grasp");

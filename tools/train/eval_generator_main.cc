@@ -25,6 +25,8 @@
 #include "common/dataset/dataset.h"
 #include "common/geometry/point_kdtree.h"
 #include "common/hand/hand_object.h"
+#include "common/hand/pose_layout.h"
+#include "common/metrics/contact_threshold.h"
 #include "common/model/cpu_runtime.h"
 #include "common/model/grasp_generator.h"
 #include "tools/train/trainer.h"
@@ -44,15 +46,13 @@ namespace {
 using negrasp::dataset::Dataset;
 namespace hand = negrasp::hand;
 
-constexpr double kContactM = 0.004;  // τ_v, paper Appendix "Metrics"
-
 struct FkStats {
   int n = 0, contact = 0, on_part = 0;
   std::vector<double> penetration_m;
   void Add(const negrasp::geometry::PointKdTree& tree, const negrasp::dataset::ObjectRecord& obj,
            const std::set<int>& target_parts, const double* pose) {
     ++n;
-    auto lc = hand::LinkContactsWithCloud(tree, pose, kContactM);
+    auto lc = hand::LinkContactsWithCloud(tree, pose, negrasp::metrics::kContactThresholdM);
     if (lc.num_links_in_contact > 0) ++contact;
     bool part = false;
     for (int l = 0; l < hand::kNumLinks; ++l) {
@@ -140,8 +140,8 @@ int main(int argc, char** argv) {
     auto states = generator->Denormalize(*x).to(torch::kDouble).contiguous();
     auto acc = states.accessor<double, 2>();
     for (int64_t s = 0; s < states.size(0); ++s) {
-      double pose[28];
-      for (int d = 0; d < 28; ++d) pose[d] = acc[s][d];
+      double pose[hand::kPoseDim];
+      for (int d = 0; d < hand::kPoseDim; ++d) pose[d] = acc[s][d];
       sampled.Add(tree, obj, targets, pose);
       bool any = false;
       for (int slot = 0; slot < negrasp::model::kNumSlots; ++slot) {
@@ -155,8 +155,8 @@ int main(int argc, char** argv) {
       }
       if (!any) ++samples_without_contacts;
     }
-    double gt[28];
-    for (int d = 0; d < 28; ++d) gt[d] = data->grasps[rec.grasp_index].pose[d];
+    double gt[hand::kPoseDim];
+    for (int d = 0; d < hand::kPoseDim; ++d) gt[d] = data->grasps[rec.grasp_index].pose[d];
     reference.Add(tree, obj, targets, gt);
   }
   const double secs =

@@ -38,7 +38,9 @@ dataset::Dataset MakeSyntheticDataset(int num_objects, int grasps_per_object,
       const int gi = static_cast<int>(ds.grasps.size());
       dataset::GraspRecord g;
       g.object_id = obj.id;
-      for (int d = 0; d < 28; ++d) g.pose[d] = 0.3f * std::sin(1.7f * d + o + 0.37f * k);
+      for (int d = 0; d < dataset::kPoseDim; ++d) {
+        g.pose[d] = 0.3f * std::sin(1.7f * d + o + 0.37f * k);
+      }
       const int links[3] = {0, 3, 16};
       for (int s = 0; s < 3; ++s) {
         g.contacts[s].occupied = 1.f;
