@@ -9,6 +9,9 @@ inline constexpr int kMaxObjectPoints = 20000;      // GraspRequest / SampleRequ
 inline constexpr int kMaxInstructionChars = 1000;   // GraspRequest / ParseRequest instruction.
 inline constexpr int kMaxPromptChars = 1000;        // SampleRequest prompt A and prompt B.
 inline constexpr int kMaxCategoryChars = 64;        // object category names.
+// Points the gateway samples from a mesh sent without points; a client that samples a labelled
+// mesh itself (so its labels travel with the points) takes the same number.
+inline constexpr int kMeshSamplePoints = 2048;
 
 // Object geometry (metres, the object frame of common.proto: centred on its bounding box).
 // The largest side of the bounding box must lie in [kMinObjectExtent_m, kMaxObjectExtent_m]: a

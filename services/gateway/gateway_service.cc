@@ -77,6 +77,42 @@ std::vector<std::string> UngroundedForbidden(const v1::GroundRequest& request,
   return missing;
 }
 
+// A forbidden name whose points all have a confidence below the gateway's threshold.
+struct LowConfidencePart {
+  std::string name;
+  int label = -1;  // its index in the vocabulary
+  int points = 0;
+  float highest = 0;  // the highest confidence among its points
+};
+
+// The forbidden names of `request` that label at least one point of `ground`, every one of them
+// with a confidence below `min_confidence`. None when the backend returned no label or
+// confidence per point.
+std::vector<LowConfidencePart> LowConfidenceForbidden(const v1::GroundRequest& request,
+                                                      const v1::GroundResponse& ground,
+                                                      double min_confidence) {
+  const int n = request.points().xyz_size() / 3;
+  if (ground.labels_size() != n || ground.confidence_size() != n) return {};
+  std::vector<LowConfidencePart> parts(request.vocabulary_size());
+  for (int i = 0; i < n; ++i) {
+    const int label = ground.labels(i);
+    if (label < 0 || label >= request.vocabulary_size()) continue;
+    ++parts[label].points;
+    parts[label].highest = std::max(parts[label].highest, ground.confidence(i));
+  }
+  std::vector<LowConfidencePart> low;
+  for (const std::string& name : request.forbidden()) {
+    const auto it = std::find(request.vocabulary().begin(), request.vocabulary().end(), name);
+    if (it == request.vocabulary().end()) continue;
+    LowConfidencePart part = parts[it - request.vocabulary().begin()];
+    if (part.points == 0 || part.highest >= min_confidence) continue;
+    part.name = name;
+    part.label = static_cast<int>(it - request.vocabulary().begin());
+    low.push_back(part);
+  }
+  return low;
+}
+
 // The caller's choice for a constraint that cannot be enforced: fail naming it, or go on
 // without it and say so in the response (GraspRequest.accept_unresolved_negation).
 // Counted by stage ("parse", "ground") and outcome ("refused", "accepted").
@@ -294,6 +330,7 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
     v1::GroundRequest ground_request;
     *ground_request.mutable_points() = object.points();
     ground_request.set_category(object.category());
+    ground_request.set_backend(request.grounding_backend());
     for (const auto& part : parse->parts()) {
       ground_request.add_vocabulary(part.name());
       if (part.forbidden()) ground_request.add_forbidden(part.name());
@@ -312,6 +349,23 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
     RETURN_IF_ERROR(s);
     forbidden_indices.assign(ground.forbidden_indices().begin(), ground.forbidden_indices().end());
     if (request.return_grounding()) *response->mutable_grounding() = ground;
+    // A part grounding is unsure of everywhere is no better than an empty region: its points
+    // leave F and the caller decides, as for a part with no point (issue 22, item 3).
+    for (const LowConfidencePart& low :
+         LowConfidenceForbidden(ground_request, ground, options_.min_forbidden_confidence)) {
+      forbidden_indices.erase(std::remove_if(forbidden_indices.begin(), forbidden_indices.end(),
+                                             [&](int idx) {
+                                               return idx >= 0 && idx < ground.labels_size() &&
+                                                      ground.labels(idx) == low.label;
+                                             }),
+                              forbidden_indices.end());
+      RETURN_IF_ERROR(Unenforced(
+          request, "ground",
+          absl::StrCat("ground: the region of ", low.name, " was dropped for low confidence (its ",
+                       low.points, " points all below min_forbidden_confidence ",
+                       options_.min_forbidden_confidence, ", highest ", low.highest, ")"),
+          metrics_->unenforced, response));
+    }
     if (forbidden_indices.empty()) {
       // Counted like the paper's ungrounded cases (Appendix "Metrics").
       response->set_no_region(true);

@@ -19,6 +19,7 @@
 #include "grounding.grpc.pb.h"
 #include "parser.grpc.pb.h"
 #include "physics.grpc.pb.h"
+#include "proto/request_limits.h"
 #include "sampler.grpc.pb.h"
 
 namespace prometheus {
@@ -30,6 +31,13 @@ class ServiceHost;
 }
 
 namespace negrasp::gateway {
+
+// The default of GatewayOptions.min_forbidden_confidence (--min_forbidden_confidence). On the
+// synthetic objects (21 categories x 5 instances of export_objects, every part forbidden in turn,
+// 254 parts grounded by the shipped learned head) the most confident point of a part never fell
+// below 0.672, so 0.5 changes none of them; a part whose best point is under 0.5 is at most a
+// coin toss between two names. The labels backend answers confidence 1 and is never affected.
+inline constexpr double kDefaultMinForbiddenConfidence = 0.5;
 
 struct GatewayOptions {
   std::string parser_target;
@@ -43,7 +51,11 @@ struct GatewayOptions {
   // Concurrent requests of one GraspStream.
   int stream_concurrency = 8;
   // Points sampled from a mesh when the object carries none.
-  int mesh_sample_points = 2048;
+  int mesh_sample_points = v1::kMeshSamplePoints;
+  // A forbidden part whose points all have a grounding confidence below this is treated like a
+  // part with no point (FAILED_PRECONDITION unless accept_unresolved_negation). In [0, 1];
+  // kDefaultMinForbiddenConfidence says why the default is what it is.
+  double min_forbidden_confidence = kDefaultMinForbiddenConfidence;
   // Bearer tokens / API keys admitted; empty = authentication off.
   rpc::TokenAuthenticator auth;
 };

@@ -27,6 +27,10 @@ ABSL_FLAG(std::string, auth_tokens_file, "",
 ABSL_FLAG(std::string, upstream_server_name, "",
           "Expected name in the workers' certificates (default: from the target)");
 ABSL_FLAG(double, http_timeout_s, 300, "Deadline of a POST /v1/grasp call on the HTTP port");
+ABSL_FLAG(double, min_forbidden_confidence, negrasp::gateway::kDefaultMinForbiddenConfidence,
+          "A forbidden part whose points all have a grounding confidence below this (0..1) is "
+          "dropped like a part with no point: FAILED_PRECONDITION unless the request sets "
+          "accept_unresolved_negation (0 = never)");
 
 int main(int argc, char** argv) {
   absl::SetProgramUsageMessage(
@@ -49,6 +53,12 @@ int main(int argc, char** argv) {
   options.physics_target = absl::GetFlag(FLAGS_physics);
   options.max_stage_attempts = std::max(1, absl::GetFlag(FLAGS_stage_attempts));
   options.stream_concurrency = absl::GetFlag(FLAGS_stream_concurrency);
+  options.min_forbidden_confidence = absl::GetFlag(FLAGS_min_forbidden_confidence);
+  if (!(options.min_forbidden_confidence >= 0 && options.min_forbidden_confidence <= 1)) {
+    std::cerr << "negrasp-gateway: --min_forbidden_confidence: "
+              << options.min_forbidden_confidence << " is outside [0, 1]" << std::endl;
+    return 2;
+  }
 
   if (const std::string tokens = absl::GetFlag(FLAGS_auth_tokens_file); !tokens.empty()) {
     auto auth = rpc::TokenAuthenticator::FromFile(tokens);
@@ -65,13 +75,23 @@ int main(int argc, char** argv) {
                       gateway::MakeGraspJsonHandler(gateway::SelfChannel(server_options, &host),
                                                     absl::GetFlag(FLAGS_http_timeout_s)));
   gateway::AddViewerRoutes(&host);  // GET /viewer, POST /v1/scene
-  gateway::GatewayService service(
-      options, &host,
-      v1::InstructionParser::NewStub(rpc::MakeChannel(options.parser_target, channel_options)),
-      v1::PartGrounding::NewStub(rpc::MakeChannel(options.grounding_target, channel_options)),
-      v1::GraspSampler::NewStub(rpc::MakeChannel(options.sampler_target, channel_options)),
-      v1::PhysicsValidator::NewStub(rpc::MakeChannel(options.physics_target, channel_options)),
-      &host.metrics());
+  // One channel per stage, in the order parser, grounding, sampler, physics.
+  std::vector<std::shared_ptr<grpc::Channel>> channels;
+  for (const std::string* target : {&options.parser_target, &options.grounding_target,
+                                    &options.sampler_target, &options.physics_target}) {
+    absl::StatusOr<std::shared_ptr<grpc::Channel>> channel =
+        rpc::MakeChannel(*target, channel_options);
+    if (!channel.ok()) {
+      std::cerr << "negrasp-gateway: --upstream_ca/--upstream_cert/--upstream_key: "
+                << channel.status() << std::endl;
+      return 2;
+    }
+    channels.push_back(*std::move(channel));
+  }
+  gateway::GatewayService service(options, &host, v1::InstructionParser::NewStub(channels[0]),
+                                  v1::PartGrounding::NewStub(channels[1]),
+                                  v1::GraspSampler::NewStub(channels[2]),
+                                  v1::PhysicsValidator::NewStub(channels[3]), &host.metrics());
   host.AddService(&service, "negrasp.v1.GraspGateway");
   if (absl::Status s = host.Start(); !s.ok()) {
     std::cerr << "negrasp-gateway: " << s << std::endl;

@@ -223,6 +223,16 @@ absl::Status ValidateGraspRequest(const v1::GraspRequest& request) {
   if (!backend.empty() && backend != "rules" && backend != "llm") {
     return Invalid("parser_backend", absl::StrCat("'", backend, "' is not one of '', rules, llm"));
   }
+  const std::string& grounding = request.grounding_backend();
+  if (!grounding.empty() && grounding != "learned" && grounding != "labels" &&
+      grounding != "torchscript") {
+    return Invalid("grounding_backend", absl::StrCat("'", grounding,
+                                                     "' is not one of '', learned, labels, "
+                                                     "torchscript"));
+  }
+  if (grounding == "labels" && request.object().point_labels_size() == 0) {
+    return Invalid("grounding_backend", "'labels' needs object.point_labels");
+  }
   return absl::OkStatus();
 }
 

@@ -156,5 +156,18 @@ TEST(RequestValidationTest, RejectsLabelMismatch) {
   ExpectInvalid(r, "object.point_labels: 1 labels for 10 points");
 }
 
+TEST(RequestValidationTest, GroundingBackendIsOneTheServiceHas) {
+  auto r = GoodRequest();
+  r.set_grounding_backend("find3d");
+  ExpectInvalid(r, "grounding_backend: 'find3d' is not one of '', learned, labels, torchscript");
+  r.set_grounding_backend("labels");
+  ExpectInvalid(r, "grounding_backend: 'labels' needs object.point_labels");
+  for (int i = 0; i < 10; ++i) r.mutable_object()->add_point_labels(0);
+  r.mutable_object()->add_part_names("mug_body");
+  EXPECT_TRUE(ValidateGraspRequest(r).ok()) << ValidateGraspRequest(r);
+  r.set_grounding_backend("learned");
+  EXPECT_TRUE(ValidateGraspRequest(r).ok()) << ValidateGraspRequest(r);
+}
+
 }  // namespace
 }  // namespace negrasp::gateway

@@ -1,12 +1,16 @@
 // Integration tests of issue 17 over the real binaries: a negation the parser cannot tie to a
 // part, or a forbidden part grounding finds no point for, never reaches the sampler unless the
 // caller opted in (GraspRequest.accept_unresolved_negation); with the opt-in the grasp comes back
-// with a warning naming what was not enforced.
+// with a warning naming what was not enforced. A forbidden part whose points all have a
+// grounding confidence below the gateway's --min_forbidden_confidence counts as one with no
+// point (issue 22, item 3).
 #include <grpcpp/grpcpp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
+#include "absl/strings/str_format.h"
 #include "gateway.grpc.pb.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -164,6 +168,68 @@ TEST_F(NegationSafetyTest, RefusalsAndAcceptancesAreCounted) {
   ASSERT_TRUE(Grasp(opted_in, &response).ok());
   EXPECT_EQ(count("parse", "refused"), refused + 1);
   EXPECT_EQ(count("ground", "accepted"), accepted + 1);
+}
+
+// The example mug's handle under a second gateway whose threshold lies just above the highest
+// confidence the learned grounding gives any handle point: the region is dropped for low
+// confidence, refused before the sampler, or with the opt-in grasped unconstrained with a warning.
+TEST_F(NegationSafetyTest, LowConfidenceForbiddenPartCountsAsNoRegion) {
+  v1::GraspRequest request = MugRequest("Grasp the mug by the body but never touch the handle");
+  request.set_return_grounding(true);
+  v1::GraspResponse measured;
+  ASSERT_TRUE(Grasp(request, &measured).ok());
+  ASSERT_EQ(measured.grounding().backend(), "learned");
+  const v1::GroundResponse& ground = measured.grounding();
+  int handle = -1;
+  for (int k = 0; k < measured.parse().parts_size(); ++k) {
+    if (measured.parse().parts(k).name() == "mug_handle") handle = k;
+  }
+  float highest = 0;
+  int points = 0;
+  for (int i = 0; i < ground.labels_size(); ++i) {
+    if (ground.labels(i) != handle) continue;
+    ++points;
+    highest = std::max(highest, ground.confidence(i));
+  }
+  ASSERT_GT(points, 0);
+  ASSERT_LT(highest, 1.f) << "no threshold can lie above the handle's confidence";
+  EXPECT_GE(highest, 0.5f) << "the default threshold would drop the example's handle";
+  const double threshold = (highest + 1.0) / 2;
+
+  auto strict = testing::ServiceProcess::Start(
+      "negrasp-gateway",
+      {"--parser=" + cluster_->parser().address(), "--grounding=" + cluster_->grounding().address(),
+       "--sampler=" + cluster_->sampler().address(), "--physics=127.0.0.1:1",
+       absl::StrFormat("--min_forbidden_confidence=%.9g", threshold)});
+  ASSERT_TRUE(strict.ok()) << strict.status();
+  ASSERT_TRUE((*strict)->WaitServing().ok());
+  auto stub = v1::GraspGateway::NewStub(testing::ChannelTo(**strict));
+  const auto grasp = [&](const v1::GraspRequest& r, v1::GraspResponse* response) {
+    grpc::ClientContext ctx;
+    ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(120));
+    return stub->Grasp(&ctx, r, response);
+  };
+  const std::string dropped = absl::StrFormat(
+      "ground: the region of mug_handle was dropped for low confidence (its %d points all below "
+      "min_forbidden_confidence %g, highest %g)",
+      points, threshold, highest);
+  const int before = SamplerCalls();
+  v1::GraspResponse response;
+  grpc::Status s = grasp(request, &response);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::FAILED_PRECONDITION) << s.error_message();
+  EXPECT_EQ(s.error_message(),
+            dropped + "; set accept_unresolved_negation to grasp without this constraint");
+  EXPECT_EQ(SamplerCalls(), before);
+
+  request.set_accept_unresolved_negation(true);
+  response.Clear();
+  s = grasp(request, &response);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  EXPECT_TRUE(response.no_region());
+  EXPECT_EQ(response.forbidden_points(), 0);
+  ASSERT_EQ(response.warnings_size(), 1);
+  EXPECT_EQ(response.warnings(0), dropped);
+  EXPECT_EQ(response.pose().joints_size(), 22);
 }
 
 TEST_F(NegationSafetyTest, ResolvedNegationHasNoWarning) {
