@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -12,6 +13,8 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "common/geometry/mesh_io.h"
+#include "common/geometry/primitives.h"
 #include "common/hand/shadow_hand.h"
 #include "common/scene/scene.h"
 #include "common/testing/service_process.h"
@@ -55,6 +58,67 @@ TEST(CliTest, UnknownEnumValuesAreRefusedBeforeAnyCall) {
   const CliRun backend = RunCli({"grasp", "--target=127.0.0.1:1", "--parser_backend=gpt"}, true);
   EXPECT_EQ(backend.exit_code, 2);
   EXPECT_THAT(backend.output, HasSubstr("--parser_backend: unknown value 'gpt'"));
+}
+
+// A mug of two boxes, mug_body for x < 0.02 m and mug_handle (the part the instruction forbids)
+// for x > 0.03 m, each box labelled by part.
+geometry::TriangleMesh TwoBoxMug() {
+  geometry::TriangleMesh body = geometry::MakeBox(
+      {0.035f, 0.03f, 0.04f}, Eigen::Affine3f(Eigen::Translation3f(-0.015f, 0.f, 0.f)));
+  geometry::SetAllFaceLabels(&body, 0, "mug_body");
+  geometry::TriangleMesh handle = geometry::MakeBox(
+      {0.01f, 0.01f, 0.02f}, Eigen::Affine3f(Eigen::Translation3f(0.04f, 0.f, 0.f)));
+  geometry::SetAllFaceLabels(&handle, 1, "mug_handle");
+  return geometry::MergeMeshes({body, handle});
+}
+constexpr float kHandleFromX_m = 0.025f;  // between the boxes
+
+// The mug as an ASCII PLY whose labels are on the vertex element.
+std::string WriteVertexLabelledPly(const geometry::TriangleMesh& mesh, const std::string& path) {
+  std::vector<int> vertex_labels(mesh.num_vertices(), -1);
+  for (size_t t = 0; t < mesh.num_triangles(); ++t) {
+    for (int k = 0; k < 3; ++k) vertex_labels[mesh.triangles[t][k]] = mesh.face_labels[t];
+  }
+  std::ofstream out(path);
+  out << "ply\nformat ascii 1.0\ncomment part 0 mug_body\ncomment part 1 mug_handle\n"
+      << "element vertex " << mesh.num_vertices()
+      << "\nproperty float x\nproperty float y\nproperty float z\nproperty int label\n"
+      << "element face " << mesh.num_triangles()
+      << "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (size_t v = 0; v < mesh.num_vertices(); ++v) {
+    out << mesh.vertices[v].x() << " " << mesh.vertices[v].y() << " " << mesh.vertices[v].z() << " "
+        << vertex_labels[v] << "\n";
+  }
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+  }
+  return path;
+}
+
+TEST(CliTest, BadLabelsAndGroundingBackendsAreRefusedBeforeAnyCall) {
+  const CliRun backend =
+      RunCli({"grasp", "--target=127.0.0.1:1", "--grounding_backend=find3d"}, true);
+  EXPECT_EQ(backend.exit_code, 2);
+  EXPECT_EQ(backend.output,
+            "grasp: --grounding_backend: unknown value 'find3d' (expected one of: '', labels, "
+            "learned, torchscript)\n");
+  const std::string unnamed = ::testing::TempDir() + "/cli_unnamed_label.ply";
+  std::ofstream(unnamed) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                            "property float y\nproperty float z\nelement face 1\nproperty "
+                            "list uchar int vertex_indices\nproperty int label\nend_header\n"
+                            "0 0 0\n0.05 0 0\n0 0.05 0\n3 0 1 2 1\n";
+  const CliRun label = RunCli({"grasp", "--target=127.0.0.1:1", "--object=" + unnamed}, true);
+  EXPECT_EQ(label.exit_code, 2);
+  EXPECT_EQ(label.output, "grasp: --object: " + unnamed +
+                              ": face 0 has label 1, which has no name; add the header line "
+                              "'comment part 1 <name>'\n");
+  const std::string plain = ::testing::TempDir() + "/cli_unlabelled.obj";
+  ASSERT_TRUE(geometry::WriteMeshObj(plain, geometry::MakeBox({0.03f, 0.03f, 0.03f})).ok());
+  const CliRun labels = RunCli(
+      {"grasp", "--target=127.0.0.1:1", "--object=" + plain, "--grounding_backend=labels"}, true);
+  EXPECT_EQ(labels.exit_code, 2);
+  EXPECT_EQ(labels.output, "grasp: --grounding_backend=labels: " + plain +
+                               " has no part labels (PLY: a `label` property; OBJ: `g` groups)\n");
 }
 
 class CliClusterTest : public ::testing::Test {
@@ -171,6 +235,41 @@ TEST_F(CliClusterTest, LookaheadIsRecordedWithoutChangingTheGrasp) {
   EXPECT_NE(refused.exit_code, 0);
   EXPECT_THAT(refused.output, HasSubstr("code 3: "));  // INVALID_ARGUMENT
   EXPECT_THAT(refused.output, HasSubstr("return_lookahead: N 256 x S 31"));
+}
+
+// The file's part labels reach the grounding's labels backend, whichever format carries them:
+// F is exactly the points of the labelled handle. --grounding_backend=learned overrides them.
+TEST_F(CliClusterTest, PartLabelsOfTheObjectFileReachTheLabelsBackend) {
+  const geometry::TriangleMesh mug = TwoBoxMug();
+  const std::string dir = ::testing::TempDir();
+  ASSERT_TRUE(geometry::WriteMeshPly(dir + "/cli_faces.ply", mug).ok());
+  ASSERT_TRUE(geometry::WriteMeshObj(dir + "/cli_groups.obj", mug).ok());
+  const std::string files[] = {dir + "/cli_faces.ply", dir + "/cli_groups.obj",
+                               WriteVertexLabelledPly(mug, dir + "/cli_vertices.ply")};
+  for (const std::string& file : files) {
+    SCOPED_TRACE(file);
+    const CliRun run = GraspMug({"--object=" + file, "--json", "--return_grounding"});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    v1::GraspResponse response;
+    ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(run.output, &response).ok());
+    EXPECT_EQ(response.grounding().backend(), "labels");
+    const auto& xyz = response.object_points().xyz();
+    std::vector<int> handle;
+    for (int i = 0; 3 * i < xyz.size(); ++i) {
+      if (xyz[3 * i] > kHandleFromX_m) handle.push_back(i);
+    }
+    EXPECT_GT(handle.size(), 0u);
+    EXPECT_EQ(std::vector<int>(response.grounding().forbidden_indices().begin(),
+                               response.grounding().forbidden_indices().end()),
+              handle);
+    EXPECT_EQ(response.forbidden_points(), static_cast<int>(handle.size()));
+  }
+  const CliRun learned = GraspMug(
+      {"--object=" + files[0], "--grounding_backend=learned", "--json", "--return_grounding"});
+  ASSERT_EQ(learned.exit_code, 0) << learned.output;
+  v1::GraspResponse response;
+  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(learned.output, &response).ok());
+  EXPECT_EQ(response.grounding().backend(), "learned");
 }
 
 }  // namespace

@@ -4,7 +4,8 @@
 //   negrasp-cli wait    --target=127.0.0.1:7000 --timeout_s=60     (until SERVING)
 //   negrasp-cli grasp   --target=127.0.0.1:7000 --category=mug
 //                       --instruction="Grasp the mug by the body but never touch the handle"
-//                       [--object=mug.ply] [--mode=full] [--particles=16] [--seed=1]
+//                       [--object=mug.ply] [--grounding_backend=labels|learned]
+//                       [--mode=full] [--particles=16] [--seed=1] [--return_grounding]
 //                       [--validate] [--all_particles] [--token_file=FILE] [--json]
 //                       [--scene=grasp.glb|grasp.ply [--scene_particles]] [--lookahead]
 //   negrasp-cli scene   --response_file=r.json [--request_file=req.pb | the grasp flags]
@@ -15,7 +16,10 @@
 // GraspResponse as JSON; errors go to stderr with the gRPC code. The exit status is 0 only when
 // the call succeeded, 2 for a bad flag (an unknown --mode names the accepted values). --scene
 // writes the grasp for a viewer (clients/cli/grasp_scene.h); `scene` does the same for a saved
-// response (what the Python client's save_scene runs).
+// response (what the Python client's save_scene runs). --object's part labels (a PLY `label`
+// property on vertices or faces named by `comment part <label> <name>` header lines, or OBJ `g`
+// groups; clients/cli/object_file.h) go out as the object's point labels for the grounding's
+// `labels` backend.
 #include <curl/curl.h>
 #include <google/protobuf/util/json_util.h>
 #include <grpcpp/grpcpp.h>
@@ -35,6 +39,7 @@
 #include "absl/strings/str_cat.h"
 #include "clients/cli/enum_flag.h"
 #include "clients/cli/grasp_scene.h"
+#include "clients/cli/object_file.h"
 #include "clients/cli/summary.h"
 #include "common/convert/convert.h"
 #include "common/geometry/mesh_io.h"
@@ -51,7 +56,17 @@ ABSL_FLAG(double, timeout_s, 60, "Deadline of the call (grasp, health) or of wai
 ABSL_FLAG(std::string, category, "mug", "Object category");
 ABSL_FLAG(std::string, instruction, "Grasp the mug by the body but never touch the handle",
           "The instruction");
-ABSL_FLAG(std::string, object, "", "OBJ or PLY mesh or point cloud; empty = built-in example");
+ABSL_FLAG(std::string, object, "",
+          "OBJ or PLY mesh or point cloud; empty = built-in example. Its part labels are sent "
+          "for the `labels` grounding backend: PLY: int property `label` on the vertex or face "
+          "element, each named by a header line `comment part <label> <name>`; OBJ: faces "
+          "grouped by `g <name>`");
+ABSL_FLAG(std::string, grounding_backend, "",
+          "'' (labels when --object has part labels, else the server default) | labels | "
+          "learned | torchscript");
+ABSL_FLAG(bool, return_grounding, false,
+          "grasp: return the object's points and the grounding's per-point labels and "
+          "confidences (object_points, grounding in --json)");
 ABSL_FLAG(uint64_t, example_seed, 1, "Seed of the built-in example object");
 ABSL_FLAG(std::string, mode, "full", "Steering mode: full | bon | cfg | smc | single");
 ABSL_FLAG(int, particles, 0, "Particles N (0 = default 16)");
@@ -86,7 +101,7 @@ namespace {
 
 using namespace negrasp;
 
-std::shared_ptr<grpc::Channel> Channel() {
+absl::StatusOr<std::shared_ptr<grpc::Channel>> Channel() {
   rpc::ChannelOptions options;
   options.ca_file = absl::GetFlag(FLAGS_ca);
   options.cert_file = absl::GetFlag(FLAGS_cert);
@@ -100,7 +115,12 @@ void SetDeadline(grpc::ClientContext* ctx, double seconds) {
 }
 
 int Health(bool wait) {
-  auto stub = grpc::health::v1::Health::NewStub(Channel());
+  absl::StatusOr<std::shared_ptr<grpc::Channel>> channel = Channel();
+  if (!channel.ok()) {
+    std::cerr << "health: " << channel.status().message() << "\n";
+    return 2;
+  }
+  auto stub = grpc::health::v1::Health::NewStub(*channel);
   const auto give_up = std::chrono::steady_clock::now() +
                        std::chrono::milliseconds(
                            static_cast<int64_t>(absl::GetFlag(FLAGS_timeout_s) * 1000));
@@ -133,6 +153,9 @@ absl::StatusOr<v1::GraspRequest> RequestFromFlags() {
   if (!mode.ok()) return mode.status();
   RETURN_IF_ERROR(cli::CheckChoiceFlag("parser_backend", absl::GetFlag(FLAGS_parser_backend),
                                        {"", "rules", "llm"}));
+  const std::string grounding_backend = absl::GetFlag(FLAGS_grounding_backend);
+  RETURN_IF_ERROR(cli::CheckChoiceFlag("grounding_backend", grounding_backend,
+                                       {"", "labels", "learned", "torchscript"}));
   const std::string scene = absl::GetFlag(FLAGS_scene);
   if (!scene.empty() && !absl::EndsWithIgnoreCase(scene, ".glb") &&
       !absl::EndsWithIgnoreCase(scene, ".ply")) {
@@ -147,17 +170,18 @@ absl::StatusOr<v1::GraspRequest> RequestFromFlags() {
   const std::string path = absl::GetFlag(FLAGS_object);
   if (!path.empty()) {
     request.mutable_object()->set_id(path);
-    auto mesh = geometry::ReadMesh(path);
-    if (mesh.ok() && mesh->num_triangles() > 0) {
-      convert::MeshToProto(*mesh, request.mutable_object()->mutable_mesh());
-    } else {
-      auto cloud = geometry::ReadPointCloud(path);
-      if (!cloud.ok()) {
-        return absl::InvalidArgumentError(
-            absl::StrCat("--object: cannot read ", path, ": ", cloud.status().message()));
-      }
-      convert::CloudToProto(*cloud, request.mutable_object()->mutable_points());
+    absl::StatusOr<cli::ObjectFile> file = cli::ReadObjectFile(path);
+    if (!file.ok()) {
+      return absl::InvalidArgumentError(absl::StrCat("--object: ", file.status().message()));
     }
+    // The seed the gateway samples an unlabelled mesh with (services/gateway/example_object.h).
+    cli::ObjectFileToProto(*file, absl::GetFlag(FLAGS_example_seed) + 1, request.mutable_object());
+  }
+  if (grounding_backend == "labels" && request.object().point_labels_size() == 0) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "--grounding_backend=labels: ",
+        path.empty() ? "needs --object with part labels"
+                     : path + " has no part labels (PLY: a `label` property; OBJ: `g` groups)"));
   }
   auto* steering = request.mutable_steering();
   steering->set_mode(static_cast<v1::SteeringMode>(*mode));
@@ -171,6 +195,8 @@ absl::StatusOr<v1::GraspRequest> RequestFromFlags() {
   request.set_return_all_particles(absl::GetFlag(FLAGS_all_particles) ||
                                    absl::GetFlag(FLAGS_scene_particles));
   request.set_parser_backend(absl::GetFlag(FLAGS_parser_backend));
+  request.set_grounding_backend(grounding_backend);
+  request.set_return_grounding(absl::GetFlag(FLAGS_return_grounding));
   request.set_return_lookahead(absl::GetFlag(FLAGS_lookahead));
   return request;
 }
@@ -182,7 +208,9 @@ int WriteScene(const v1::GraspRequest& request, const v1::GraspResponse& respons
   // The --object file again: its face labels and part names colour the parts.
   std::optional<geometry::TriangleMesh> labelled;
   if (const std::string object = absl::GetFlag(FLAGS_object); !object.empty()) {
-    if (auto mesh = geometry::ReadMesh(object); mesh.ok()) labelled = *std::move(mesh);
+    if (auto file = cli::ReadObjectFile(object); file.ok() && file->is_mesh()) {
+      labelled = std::move(file->mesh);
+    }
   }
   absl::StatusOr<cli::GraspScene> scene =
       cli::GraspSceneOf(request, response, absl::GetFlag(FLAGS_scene_particles),
@@ -203,7 +231,12 @@ int Grasp() {
     std::cerr << "grasp: " << request.status().message() << "\n";
     return 2;
   }
-  auto stub = v1::GraspGateway::NewStub(Channel());
+  absl::StatusOr<std::shared_ptr<grpc::Channel>> channel = Channel();
+  if (!channel.ok()) {
+    std::cerr << "grasp: " << channel.status().message() << "\n";
+    return 2;
+  }
+  auto stub = v1::GraspGateway::NewStub(*channel);
   grpc::ClientContext ctx;
   SetDeadline(&ctx, absl::GetFlag(FLAGS_timeout_s));
   if (!request->request_id().empty()) ctx.AddMetadata("x-request-id", request->request_id());
