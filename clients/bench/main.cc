@@ -342,7 +342,13 @@ int main(int argc, char** argv) {
     std::cerr << "negrasp-bench: --stream_in_flight must be >= 0\n";
     return 2;
   }
-  auto stub = v1::GraspGateway::NewStub(rpc::MakeChannel(absl::GetFlag(FLAGS_target), channel_options));
+  absl::StatusOr<std::shared_ptr<grpc::Channel>> channel =
+      rpc::MakeChannel(absl::GetFlag(FLAGS_target), channel_options);
+  if (!channel.ok()) {
+    std::cerr << "negrasp-bench: " << channel.status().message() << "\n";
+    return 2;
+  }
+  auto stub = v1::GraspGateway::NewStub(*channel);
   std::vector<int> levels;
   for (absl::string_view part : absl::StrSplit(absl::GetFlag(FLAGS_concurrency), ',')) {
     int level = 0;

@@ -3,11 +3,43 @@
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/security/credentials.h>
 
-
 #include "absl/strings/str_cat.h"
 #include "common/rpc/files.h"
 
 namespace negrasp::rpc {
+namespace {
+
+absl::StatusOr<std::shared_ptr<grpc::ChannelCredentials>> Credentials(
+    const ChannelOptions& options) {
+  const bool has_cert = !options.cert_file.empty(), has_key = !options.key_file.empty();
+  if (has_cert != has_key) {
+    return absl::FailedPreconditionError(absl::StrCat("cert_file '", options.cert_file,
+                                                      "' and key_file '", options.key_file,
+                                                      "': a client certificate needs both"));
+  }
+  if (options.ca_file.empty()) {
+    if (has_cert) {
+      return absl::FailedPreconditionError(absl::StrCat(
+          "cert_file '", options.cert_file, "' without ca_file: mutual TLS needs a CA"));
+    }
+    return grpc::InsecureChannelCredentials();
+  }
+  grpc::SslCredentialsOptions ssl;
+  absl::StatusOr<std::string> ca = ReadPemFile("ca_file", options.ca_file);
+  if (!ca.ok()) return ca.status();
+  ssl.pem_root_certs = *std::move(ca);
+  if (has_cert) {
+    absl::StatusOr<std::string> cert = ReadPemFile("cert_file", options.cert_file);
+    if (!cert.ok()) return cert.status();
+    absl::StatusOr<std::string> key = ReadPemFile("key_file", options.key_file);
+    if (!key.ok()) return key.status();
+    ssl.pem_cert_chain = *std::move(cert);
+    ssl.pem_private_key = *std::move(key);
+  }
+  return grpc::SslCredentials(ssl);
+}
+
+}  // namespace
 
 std::string NormalizeTarget(const std::string& target) {
   if (target.find("://") != std::string::npos || target.rfind("dns:", 0) == 0 ||
@@ -19,8 +51,10 @@ std::string NormalizeTarget(const std::string& target) {
   return target;
 }
 
-std::shared_ptr<grpc::Channel> MakeChannel(const std::string& target,
-                                           const ChannelOptions& options) {
+absl::StatusOr<std::shared_ptr<grpc::Channel>> MakeChannel(const std::string& target,
+                                                           const ChannelOptions& options) {
+  absl::StatusOr<std::shared_ptr<grpc::ChannelCredentials>> creds = Credentials(options);
+  if (!creds.ok()) return creds.status();
   grpc::ChannelArguments args;
   args.SetMaxReceiveMessageSize(options.max_message_bytes);
   args.SetMaxSendMessageSize(options.max_message_bytes);
@@ -42,19 +76,7 @@ std::shared_ptr<grpc::Channel> MakeChannel(const std::string& target,
   if (!options.server_name_override.empty()) {
     args.SetSslTargetNameOverride(options.server_name_override);
   }
-  std::shared_ptr<grpc::ChannelCredentials> creds;
-  if (!options.ca_file.empty()) {
-    grpc::SslCredentialsOptions ssl;
-    ssl.pem_root_certs = ReadTextFile(options.ca_file);
-    if (!options.cert_file.empty()) {
-      ssl.pem_cert_chain = ReadTextFile(options.cert_file);
-      ssl.pem_private_key = ReadTextFile(options.key_file);
-    }
-    creds = grpc::SslCredentials(ssl);
-  } else {
-    creds = grpc::InsecureChannelCredentials();
-  }
-  return grpc::CreateCustomChannel(NormalizeTarget(target), creds, args);
+  return grpc::CreateCustomChannel(NormalizeTarget(target), *creds, args);
 }
 
 }  // namespace negrasp::rpc

@@ -2,13 +2,16 @@
 // Channels to negrasp services: one channel per downstream service, a list of replicas behind
 // round_robin, a retry policy for UNAVAILABLE, explicit max message size, optional (m)TLS.
 //
-//   auto channel = MakeChannel("127.0.0.1:7101,127.0.0.1:7102", ChannelOptions{});
+//   absl::StatusOr<std::shared_ptr<grpc::Channel>> channel =
+//       MakeChannel("127.0.0.1:7101,127.0.0.1:7102", ChannelOptions{});
 //
 // A target with commas becomes "ipv4:a,b" (docs/reference.md, Serving); a "dns:" or other scheme
 // is passed through.
 
 #include <memory>
 #include <string>
+
+#include "absl/status/statusor.h"
 
 namespace grpc {
 class Channel;
@@ -30,8 +33,12 @@ struct ChannelOptions {
   std::string server_name_override;
 };
 
-std::shared_ptr<grpc::Channel> MakeChannel(const std::string& target,
-                                           const ChannelOptions& options);
+// INVALID_ARGUMENT naming the option and path when ca_file, cert_file or key_file cannot be
+// read or holds no PEM block; FAILED_PRECONDITION when a client certificate comes without its
+// key (or the key without it), or either without ca_file (mutual TLS over plaintext cannot be
+// honoured). Never falls back to plaintext or to the system roots.
+absl::StatusOr<std::shared_ptr<grpc::Channel>> MakeChannel(const std::string& target,
+                                                           const ChannelOptions& options);
 
 // The target string gRPC sees for a comma-separated replica list.
 std::string NormalizeTarget(const std::string& target);

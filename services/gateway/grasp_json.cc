@@ -81,7 +81,11 @@ std::function<std::shared_ptr<grpc::Channel>()> SelfChannel(const rpc::ServerOpt
       rpc::ChannelOptions loopback;
       loopback.max_message_bytes = options.max_message_bytes;
       loopback.max_attempts = 1;  // no retry of the whole call: the stages retry
-      self->channel = rpc::MakeChannel(absl::StrCat(address, ":", host->grpc_port()), loopback);
+      // Plaintext with no certificate files: MakeChannel has nothing to refuse; were it to, the
+      // handler answers UNIMPLEMENTED as for a TLS gateway.
+      absl::StatusOr<std::shared_ptr<grpc::Channel>> channel =
+          rpc::MakeChannel(absl::StrCat(address, ":", host->grpc_port()), loopback);
+      if (channel.ok()) self->channel = *std::move(channel);
     });
     return self->channel;
   };

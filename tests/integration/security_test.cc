@@ -43,8 +43,13 @@ class SecurityTest : public ::testing::Test {
     options.key_file = key;
     options.server_name_override = "localhost";
     options.max_attempts = 1;
-    auto stub = grpc::health::v1::Health::NewStub(
-        rpc::MakeChannel("127.0.0.1:" + std::to_string(port), options));
+    absl::StatusOr<std::shared_ptr<grpc::Channel>> channel =
+        rpc::MakeChannel("127.0.0.1:" + std::to_string(port), options);
+    if (!channel.ok()) {
+      return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                          std::string(channel.status().message()));
+    }
+    auto stub = grpc::health::v1::Health::NewStub(*channel);
     grpc::ClientContext ctx;
     ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(5));
     grpc::health::v1::HealthCheckRequest request;
@@ -86,7 +91,10 @@ TEST_F(SecurityTest, GatewayRequiresBearerTokenOverTls) {
   rpc::ChannelOptions options;
   options.ca_file = P("ca.pem");
   options.server_name_override = "localhost";
-  auto stub = v1::GraspGateway::NewStub(rpc::MakeChannel((*gateway)->address(), options));
+  absl::StatusOr<std::shared_ptr<grpc::Channel>> channel =
+      rpc::MakeChannel((*gateway)->address(), options);
+  ASSERT_TRUE(channel.ok()) << channel.status();
+  auto stub = v1::GraspGateway::NewStub(*channel);
   std::string token = ReadFile(P("tokens.txt"));
   token.erase(token.find_last_not_of("\n") + 1);
 

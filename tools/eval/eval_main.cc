@@ -166,7 +166,13 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
     }
     token = *read;
   }
-  auto stub = v1::GraspGateway::NewStub(rpc::MakeChannel(absl::GetFlag(FLAGS_target), channel_options));
+  absl::StatusOr<std::shared_ptr<grpc::Channel>> channel =
+      rpc::MakeChannel(absl::GetFlag(FLAGS_target), channel_options);
+  if (!channel.ok()) {
+    std::cerr << "negrasp-eval: --ca: " << channel.status().message() << "\n";
+    return 2;
+  }
+  auto stub = v1::GraspGateway::NewStub(*channel);
   std::vector<v1::ObjectModel> objects(data.objects.size());
   std::vector<bool> have(data.objects.size(), false);
   for (const auto& c : cases) {
