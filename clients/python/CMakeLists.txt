@@ -19,9 +19,9 @@ if(TARGET negrasp_python_stubs)
 
   set(_py_test ${CMAKE_CURRENT_SOURCE_DIR}/client_test.py)
   set(_py_args --bin ${PROJECT_BINARY_DIR}/bin --python_dir ${PROJECT_BINARY_DIR}/python)
-  # No server: stubs import, requests build and serialize, health wire format.
+  # No server: stubs import, requests build and serialize, health wire format, mesh labels.
   add_test(NAME python_client_unit_test COMMAND /usr/bin/python3 ${_py_test} ${_py_args}
-           RequestTest SceneTest)
+           RequestTest MeshLabelsTest SceneTest)
   set_tests_properties(python_client_unit_test PROPERTIES LABELS unit TIMEOUT 60)
   # The real gateway on loopback (plaintext, TLS, tokens), and the full pipeline when built.
   add_test(NAME python_client_integration_test COMMAND /usr/bin/python3 ${_py_test} ${_py_args}

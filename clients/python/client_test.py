@@ -4,6 +4,9 @@
 RequestTest (unit, no server): the generated stubs import, build_request() fills every field
   it is given and the request survives serialization, bad input raises ValueError, the
   generated grpc.health.v1 stubs encode the wire format, summarize() reads a response.
+MeshLabelsTest (unit, no server): read_mesh() returns the part labels of PLY (vertex and face
+  `label` with `comment part` names) and OBJ (groups), also of the files export_objects writes;
+  labelled_points() and build_request(point_labels=...) carry them; bad labels raise ValueError.
 SceneTest (unit, no server; needs the built negrasp-cli): save_scene() writes a .glb whose
   header, chunks, node names, materials and hand bounds are checked here with struct and json.
 GatewayTest (integration, loopback only): starts the real negrasp-gateway on ephemeral ports
@@ -177,6 +180,135 @@ class RequestTest(unittest.TestCase):
         self.assertEqual(s["contacts"][0]["link"], "ffdistal")
         self.assertTrue(s["physics"]["stable"])
         self.assertEqual(len(s["physics"]["displacement_m"]), 1)
+
+
+class MeshLabelsTest(unittest.TestCase):
+    """Part labels through read_mesh, labelled_points and build_request."""
+
+    PARTS = "comment part 0 mug_body\ncomment part 1 mug_handle\n"
+
+    def write(self, tmp, name, data):
+        path = os.path.join(tmp, name)
+        with open(path, "wb") as f:
+            f.write(data.encode() if isinstance(data, str) else data)
+        return path
+
+    def square_ply(self, comments, vertex_labels=None, face_labels=None, fmt="ascii"):
+        """A 4 cm square of faces (0 1 2) and (0 2 3), ascii or binary, labels optional."""
+        import struct
+        header = (f"ply\nformat {fmt} 1.0\n{comments}element vertex 4\nproperty float x\n"
+                  "property float y\nproperty float z\n" +
+                  ("property int label\n" if vertex_labels else "") +
+                  "element face 2\nproperty list uchar int vertex_indices\n" +
+                  ("property int label\n" if face_labels else "") + "end_header\n")
+        xyz = [(-0.02, -0.02, 0), (0.02, -0.02, 0), (0.02, 0.02, 0), (-0.02, 0.02, 0)]
+        faces = [(0, 1, 2), (0, 2, 3)]
+        if fmt == "ascii":
+            body = "".join(" ".join(map(str, p + ((vertex_labels[i],) if vertex_labels else ())))
+                           + "\n" for i, p in enumerate(xyz))
+            body += "".join(" ".join(map(str, (3,) + f + ((face_labels[i],) if face_labels
+                                                          else ()))) + "\n"
+                            for i, f in enumerate(faces))
+            return header + body
+        body = b"".join(struct.pack("<fff" + ("i" if vertex_labels else ""),
+                                    *(p + ((vertex_labels[i],) if vertex_labels else ())))
+                        for i, p in enumerate(xyz))
+        body += b"".join(struct.pack("<Biii" + ("i" if face_labels else ""),
+                                     *((3,) + f + ((face_labels[i],) if face_labels else ())))
+                         for i, f in enumerate(faces))
+        return header.encode() + body
+
+    def test_ply_vertex_and_face_labels(self):
+        from negrasp_client import read_mesh
+        with tempfile.TemporaryDirectory() as tmp:
+            vertex = read_mesh(self.write(tmp, "v.ply", self.square_ply(
+                self.PARTS, vertex_labels=[1, 0, 1, 1])))
+            face = read_mesh(self.write(tmp, "f.ply", self.square_ply(
+                self.PARTS, face_labels=[0, 1], fmt="binary_little_endian")))
+            plain = read_mesh(self.write(tmp, "p.ply", self.square_ply("")))
+        vertices, triangles = vertex  # still unpacks as (vertices, triangles)
+        self.assertEqual(triangles, [(0, 1, 2), (0, 2, 3)])
+        self.assertEqual(vertex.vertex_labels, [1, 0, 1, 1])
+        self.assertIsNone(vertex.face_labels)
+        self.assertEqual(vertex.part_names, ["mug_body", "mug_handle"])
+        self.assertEqual(face.face_labels, [0, 1])
+        self.assertIsNone(face.vertex_labels)
+        self.assertEqual(face.part_names, ["mug_body", "mug_handle"])
+        self.assertEqual((plain.vertex_labels, plain.face_labels, plain.part_names),
+                         (None, None, []))
+
+    def test_obj_groups_name_the_parts(self):
+        from negrasp_client import read_mesh
+        square = "v -0.02 -0.02 0\nv 0.02 -0.02 0\nv 0.02 0.02 0\nv -0.02 0.02 0\n"
+        with tempfile.TemporaryDirectory() as tmp:
+            groups = read_mesh(self.write(tmp, "g.obj", square + "g body\nusemtl red\nf 1 2 3\n"
+                                          "g handle\nf 1 3 4\ng default\nf 2 3 4\n"))
+            materials = read_mesh(self.write(tmp, "m.obj", "# part 0 handle\n" + square +
+                                             "usemtl body\nf 1 2 3\nusemtl handle\nf 1 3 4\n"))
+        self.assertEqual(groups.face_labels, [0, 1, -1])
+        self.assertEqual(groups.part_names, ["body", "handle"])
+        self.assertEqual(materials.face_labels, [1, 0])  # the comment fixes handle's label
+        self.assertEqual(materials.part_names, ["handle", "body"])
+
+    def test_files_the_cpp_writer_wrote(self):
+        from negrasp_client import read_mesh
+        tool = os.path.join(ARGS.bin, "export_objects")
+        if not os.access(tool, os.X_OK):
+            self.skipTest("export_objects not built")
+        with tempfile.TemporaryDirectory() as tmp:
+            subprocess.run([tool, f"--out_dir={tmp}", "--categories=mug", "--seeds=1",
+                            "--points=64"], check=True, capture_output=True)
+            mesh = read_mesh(os.path.join(tmp, "mug_0000.ply"))
+            cloud = read_mesh(os.path.join(tmp, "mug_0000_points.ply"))
+        self.assertEqual(mesh.part_names, ["mug_body", "mug_handle"])
+        self.assertEqual(len(mesh.face_labels), len(mesh.triangles))
+        self.assertEqual(set(mesh.face_labels), {0, 1})
+        self.assertEqual(cloud.triangles, [])
+        self.assertEqual(len(cloud.vertex_labels), 64)
+        self.assertEqual(cloud.part_names, ["mug_body", "mug_handle"])
+
+    def test_labelled_points_reach_the_request(self):
+        from negrasp_client import Mesh, build_request, labelled_points, read_mesh
+        with tempfile.TemporaryDirectory() as tmp:
+            mesh = read_mesh(self.write(tmp, "f.ply", self.square_ply(self.PARTS,
+                                                                      face_labels=[0, 1])))
+        points, labels = labelled_points(mesh, count=200, seed=3)
+        self.assertEqual((len(points), len(labels)), (200, 200))
+        self.assertEqual(labelled_points(mesh, count=200, seed=3), (points, labels))
+        for (x, y, _), label in zip(points, labels):
+            if abs(x - y) > 1e-6:  # face (0 1 2) lies below the diagonal y = x
+                self.assertEqual(label, 1 if y > x else 0)
+        self.assertEqual(set(labels), {0, 1})
+        request = build_request("Grasp the mug but never touch the handle", category="mug",
+                                points=points, point_labels=labels, part_names=mesh.part_names,
+                                mesh=mesh, grounding_backend="labels")
+        self.assertEqual(list(request.object.point_labels), labels)
+        self.assertEqual(list(request.object.part_names), ["mug_body", "mug_handle"])
+        self.assertEqual(request.grounding_backend, "labels")
+        self.assertEqual(len(request.object.mesh.triangles), 6)
+        with self.assertRaisesRegex(ValueError, "point_labels: 199 labels for 200 points"):
+            build_request("x", points=points, point_labels=labels[1:],
+                          part_names=mesh.part_names)
+        with self.assertRaisesRegex(ValueError, r"point_labels\[0\]: label 2 has no name"):
+            build_request("x", points=points[:1], point_labels=[2], part_names=mesh.part_names)
+        with self.assertRaisesRegex(ValueError, "no part labels"):
+            labelled_points(Mesh(points, []))
+
+    def test_bad_labels_name_the_file(self):
+        from negrasp_client import read_mesh
+        with tempfile.TemporaryDirectory() as tmp:
+            unnamed = self.write(tmp, "unnamed.ply", self.square_ply(
+                "comment part 0 mug_body\n", face_labels=[0, 2]))
+            with self.assertRaisesRegex(ValueError, "unnamed.ply: face 1 has label 2, which has "
+                                        "no name; add the header line 'comment part 2 <name>'"):
+                read_mesh(unnamed)
+            nameless = self.write(tmp, "nameless.ply", self.square_ply("", vertex_labels=[0] * 4))
+            with self.assertRaisesRegex(ValueError, "nameless.ply: vertex 0 has label 0"):
+                read_mesh(nameless)
+            fraction = self.write(tmp, "fraction.ply", self.square_ply(
+                self.PARTS, face_labels=[0, 0.5]))
+            with self.assertRaisesRegex(ValueError, "fraction.ply: face 1 has invalid label 0.5"):
+                read_mesh(fraction)
 
 
 class SceneTest(unittest.TestCase):

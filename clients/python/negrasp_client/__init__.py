@@ -1,6 +1,7 @@
 """negrasp_client: Python client for the negrasp gateway (negrasp.v1.GraspGateway).
 
-`GraspClient` (client.py) is the entry point and `read_mesh` (mesh_io.py) reads OBJ/PLY; the
+`GraspClient` (client.py) is the entry point and `read_mesh` (mesh_io.py) reads OBJ/PLY with
+their part labels (`labelled_points` samples a labelled mesh for the `labels` backend); the
 generated protobuf/gRPC modules, grpc.health.v1 included, are in `negrasp_client.v1` (built by
 CMake into build/python/negrasp_client/v1 from proto/, or by `pip install ./clients/python`). With
 PYTHONPATH=build/python the package is complete; with the source folder clients/python first on
@@ -12,7 +13,7 @@ __path__ = pkgutil.extend_path(__path__, __name__)
 
 from .client import (GraspClient, GraspError, MODES, build_request,  # noqa: E402
                      lookahead_steps, save_scene, summarize)
-from .mesh_io import read_mesh  # noqa: E402
+from .mesh_io import Mesh, labelled_points, read_mesh  # noqa: E402
 
-__all__ = ["GraspClient", "GraspError", "MODES", "build_request", "lookahead_steps", "read_mesh",
-           "save_scene", "summarize"]
+__all__ = ["GraspClient", "GraspError", "MODES", "Mesh", "build_request", "labelled_points",
+           "lookahead_steps", "read_mesh", "save_scene", "summarize"]

@@ -180,7 +180,8 @@ def build_request(instruction, *, category=None, points=None, normals=None, mesh
                   object_id="", example_seed=1, mode="full", num_particles=0, num_steps=0,
                   seed=1, validate=False, physics_required=False, return_all_particles=False,
                   parser_backend="", request_id=None, steering=None, return_lookahead=False,
-                  return_grounding=False):
+                  return_grounding=False, point_labels=None, part_names=None,
+                  grounding_backend=""):
     """A gateway_pb2.GraspRequest from plain values.
 
     Args:
@@ -202,6 +203,11 @@ def build_request(instruction, *, category=None, points=None, normals=None, mesh
         N x S x 34 values must stay within 262144, else INVALID_ARGUMENT.
       return_grounding: the object's points and the grounding's per-point labels and
         confidences in response.object_points and response.grounding.
+      point_labels, part_names: the object's own part per point (an index into part_names),
+        for the grounding's `labels` backend; labelled_points(read_mesh(path)) gives both for
+        a labelled file (see mesh_io.py for the label formats).
+      grounding_backend: "" (labels when point_labels are given, else the server default),
+        "labels", "learned" or "torchscript".
     """
     if mode not in MODES:
         raise ValueError(f"mode must be one of {sorted(MODES)}, got {mode!r}")
@@ -214,7 +220,8 @@ def build_request(instruction, *, category=None, points=None, normals=None, mesh
         parser_backend=parser_backend,
         example_seed=example_seed,
         return_lookahead=return_lookahead,
-        return_grounding=return_grounding)
+        return_grounding=return_grounding,
+        grounding_backend=grounding_backend)
     obj = request.object
     obj.id = object_id
     if category:
@@ -225,8 +232,22 @@ def build_request(instruction, *, category=None, points=None, normals=None, mesh
             obj.points.normals.extend(_flatten3(normals, "normals"))
             if len(obj.points.normals) != len(obj.points.xyz):
                 raise ValueError("normals must have one row per point")
+    if point_labels is not None:
+        labels = [int(v) for v in point_labels]
+        names = list(part_names or ())
+        if len(labels) * 3 != len(obj.points.xyz):
+            raise ValueError(f"point_labels: {len(labels)} labels for "
+                             f"{len(obj.points.xyz) // 3} points")
+        for i, label in enumerate(labels):
+            if not 0 <= label < len(names) or not names[label]:
+                raise ValueError(f"point_labels[{i}]: label {label} has no name in part_names "
+                                 f"({len(names)} names)")
+        obj.point_labels.extend(labels)
+        obj.part_names.extend(names)
+    elif part_names:
+        raise ValueError("part_names: given without point_labels")
     if mesh is not None:
-        vertices, triangles = mesh
+        vertices, triangles = mesh[0], mesh[1]
         obj.mesh.vertices.extend(_flatten3(vertices, "mesh vertices"))
         obj.mesh.triangles.extend(int(i) for i in _flatten3(triangles, "mesh triangles"))
     if steering is not None:
