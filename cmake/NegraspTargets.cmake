@@ -5,10 +5,9 @@
 #   negrasp_test(NAME geometry_test SOURCES geometry_test.cc DEPS negrasp_geometry)
 #   negrasp_benchmark(NAME sampler_bench SOURCES sampler_bench.cc DEPS ...)
 
-# While several people edit the tree at once, a folder may name a source that is not written
-# yet. Outside strict mode such a target is skipped with a warning so everyone else still
-# configures; CI runs with -DNEGRASP_STRICT=ON, where a missing source is an error.
-option(NEGRASP_STRICT "Fail on targets whose sources are missing" OFF)
+# A target naming a source that does not exist is a configure error. -DNEGRASP_STRICT=OFF skips
+# such a target with a warning instead, for a tree that is mid-edit; nothing ships that way.
+option(NEGRASP_STRICT "Fail on targets whose sources are missing" ON)
 
 # Sets ${out} to TRUE when every source in ${ARGN} exists (relative to the current folder).
 function(_negrasp_sources_exist out name)

@@ -117,39 +117,21 @@ int main(int argc, char** argv) {
     grounders.MarkUnavailable("torchscript", "no --torchscript_module configured");
   }
 
-  rpc::ServerOptions options = rpc::ServerOptionsFromFlags("grounding");
-  auto host = std::make_unique<rpc::ServiceHost>(options);
-  auto service =
-      std::make_unique<grounding::GroundingService>(&grounders, host.get(), &host->metrics());
-  host->AddService(service.get(), "negrasp.v1.PartGrounding");
-  absl::Status started = host->Start();
-  if (!started.ok() && !options.metrics_listen.empty() &&
-      std::string(started.message()).find("metrics") != std::string::npos) {
-    // Seen here once: Debian's civetweb starts its threads with a fixed ~100 KiB stack, which
-    // can be smaller than the static TLS of the ~350 libraries libtorch loads (pthread_create:
-    // EINVAL). Serve without the Prometheus endpoint rather than not at all, and say so.
-    LogEvent("metrics_disabled", {{"metrics_listen", options.metrics_listen},
-                                  {"error", std::string(started.message())}});
-    service.reset();
-    host.reset();
-    options.metrics_listen.clear();
-    host = std::make_unique<rpc::ServiceHost>(options);
-    service =
-        std::make_unique<grounding::GroundingService>(&grounders, host.get(), &host->metrics());
-    host->AddService(service.get(), "negrasp.v1.PartGrounding");
-    started = host->Start();
-  }
+  rpc::ServiceHost host(rpc::ServerOptionsFromFlags("grounding"));
+  grounding::GroundingService service(&grounders, &host, &host.metrics());
+  host.AddService(&service, "negrasp.v1.PartGrounding");
+  const absl::Status started = host.Start();
   if (!started.ok()) {
     std::cerr << "negrasp-grounding: " << started << std::endl;
     return 1;
   }
   if (fatal) {
     // Stay up and NOT_SERVING so orchestrators see why, rather than crash-looping.
-    return host->WaitForShutdown();
+    return host.WaitForShutdown();
   }
   LogEvent("ready", {{"model_dir", model_dir},
                      {"backends", absl::StrJoin(grounders.Available(), ",")},
                      {"unavailable", absl::StrJoin(grounders.Unavailable(), "; ")}});
-  host->SetServing(true);
-  return host->WaitForShutdown();
+  host.SetServing(true);
+  return host.WaitForShutdown();
 }
