@@ -19,7 +19,9 @@ GatewayTest (integration, loopback only): starts the real negrasp-gateway on eph
 EndToEndTest (integration): when all five service binaries are built and models/small holds a
   checkpoint, starts them all and requires a real grasp of the example mug with physics
   validation: pose sizes 3 + 3 + 22, contacts, the handle as forbidden part, stages, a physics
-  verdict. Skipped (and says why) while a binary or the model is missing.
+  verdict; then a two-box mug read from an OBJ with groups, whose labels reach the grounding's
+  labels backend (F is exactly the handle box's points). Skipped (and says why) while a binary
+  or the model is missing.
 
   client_test.py --bin build/bin --python_dir build/python [unittest args, e.g. RequestTest]
 """
@@ -569,9 +571,38 @@ class EndToEndTest(unittest.TestCase):
                 self.assertEqual([st["stage"] for st in s["stages"]][:3],
                                  ["parse", "ground", "sample"])
                 self.assertIn(s["physics"]["state"], ("validated", "unavailable"))
+                self.labelled_mug_reaches_the_labels_backend(f"127.0.0.1:{port}", tmp)
             finally:
                 for p in reversed(procs):
                     stop_service(p)
+
+    def labelled_mug_reaches_the_labels_backend(self, target, tmp):
+        """mug_body for x < 0.02 m, mug_handle for x > 0.03 m, as OBJ groups."""
+        from negrasp_client import GraspClient, labelled_points, read_mesh
+        lines = []
+        for n, (name, cx, half) in enumerate([("mug_body", -0.015, (0.035, 0.03, 0.04)),
+                                              ("mug_handle", 0.04, (0.01, 0.01, 0.02))]):
+            lines += [f"v {cx + sx * half[0]} {sy * half[1]} {sz * half[2]}"
+                      for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]
+            lines.append(f"g {name}")
+            quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4),
+                     (1, 5, 7, 3)]
+            lines += ["f " + " ".join(str(8 * n + i + 1) for i in q) for q in quads]
+        path = os.path.join(tmp, "two_box_mug.obj")
+        with open(path, "w") as f:
+            f.write("\n".join(lines) + "\n")
+        mesh = read_mesh(path)
+        self.assertEqual(mesh.part_names, ["mug_body", "mug_handle"])
+        points, labels = labelled_points(mesh, count=1024, seed=2)
+        with GraspClient(target, timeout_s=300) as c:
+            r = c.grasp("Grasp the mug by the body but never touch the handle", category="mug",
+                        points=points, point_labels=labels, part_names=mesh.part_names,
+                        mesh=mesh, seed=7, num_particles=4, num_steps=5, return_grounding=True)
+        self.assertEqual(r.grounding.backend, "labels")
+        handle = [i for i, p in enumerate(points) if p[0] > 0.025]
+        self.assertGreater(len(handle), 0)
+        self.assertEqual(list(r.grounding.forbidden_indices), handle)
+        self.assertEqual(r.forbidden_points, len(handle))
 
 
 def main():
