@@ -1,5 +1,5 @@
 negrasp_library(NAME negrasp_load_report SOURCES load_report.cc
-  DEPS absl::strings absl::str_format nlohmann_json::nlohmann_json)
+  DEPS absl::strings absl::str_format absl::synchronization nlohmann_json::nlohmann_json)
 negrasp_executable(NAME negrasp-bench SOURCES main.cc
   DEPS negrasp_load_report negrasp_rpc negrasp_proto negrasp_ontology absl::flags absl::flags_parse
   absl::flags_reflection)

@@ -24,7 +24,7 @@ double Mean(const std::vector<double>& v) {
 }  // namespace
 
 void LoadReport::Sent(const std::string& id) {
-  std::lock_guard<std::mutex> lock(mu_);
+  absl::MutexLock lock(&mu_);
   ++sent_;
   outstanding_.insert(id);
 }
@@ -32,7 +32,7 @@ void LoadReport::Sent(const std::string& id) {
 void LoadReport::Record(const std::string& id, double latency_s, const std::string& code,
                         const std::string& error,
                         const std::vector<std::pair<std::string, double>>& stages_s) {
-  std::lock_guard<std::mutex> lock(mu_);
+  absl::MutexLock lock(&mu_);
   ++received_;
   if (outstanding_.erase(id) == 0 || !seen_.insert(id).second) {
     ++duplicated_;
@@ -48,24 +48,24 @@ void LoadReport::Record(const std::string& id, double latency_s, const std::stri
 }
 
 int LoadReport::sent() const {
-  std::lock_guard<std::mutex> lock(mu_);
+  absl::MutexLock lock(&mu_);
   return sent_;
 }
 int LoadReport::received() const {
-  std::lock_guard<std::mutex> lock(mu_);
+  absl::MutexLock lock(&mu_);
   return received_;
 }
 int LoadReport::lost() const {
-  std::lock_guard<std::mutex> lock(mu_);
+  absl::MutexLock lock(&mu_);
   return static_cast<int>(outstanding_.size());
 }
 int LoadReport::duplicated() const {
-  std::lock_guard<std::mutex> lock(mu_);
+  absl::MutexLock lock(&mu_);
   return duplicated_;
 }
 
 double LoadReport::Quantile(double q) const {
-  std::lock_guard<std::mutex> lock(mu_);
+  absl::MutexLock lock(&mu_);
   if (ok_latencies_.empty()) return 0;
   std::vector<double> v = ok_latencies_;
   std::sort(v.begin(), v.end());
@@ -75,7 +75,7 @@ double LoadReport::Quantile(double q) const {
 std::map<std::string, LoadReport::StageSummary> LoadReport::Stages() const {
   std::map<std::string, std::vector<double>> stages;
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    absl::MutexLock lock(&mu_);
     stages = stage_s_;
   }
   std::map<std::string, StageSummary> out;
@@ -96,7 +96,7 @@ nlohmann::json LoadReport::Json() const {
   std::vector<double> v;
   nlohmann::json j;
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    absl::MutexLock lock(&mu_);
     v = ok_latencies_;
     j = {{"sent", sent_},
          {"received", received_},
@@ -131,7 +131,7 @@ std::string LoadReport::Text(const std::string& title) const {
   double wall = 0;
   int sent = 0, received = 0, lost = 0, dup = 0;
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    absl::MutexLock lock(&mu_);
     v = ok_latencies_;
     codes = codes_;
     errors = errors_;
@@ -199,7 +199,7 @@ std::string LoadReport::CsvRow(int concurrency) const {
   int sent, received, lost, dup, ok;
   double wall;
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    absl::MutexLock lock(&mu_);
     v = ok_latencies_;
     sent = sent_;
     received = received_;

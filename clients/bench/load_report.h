@@ -12,12 +12,13 @@
 // (quantiles per stage, over the successful responses that ran that stage).
 
 #include <map>
-#include <mutex>
 #include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "absl/base/thread_annotations.h"
+#include "absl/synchronization/mutex.h"
 #include "nlohmann/json.hpp"
 
 namespace negrasp::bench {
@@ -30,7 +31,10 @@ class LoadReport {
   void Record(const std::string& id, double latency_s, const std::string& code,
               const std::string& error,
               const std::vector<std::pair<std::string, double>>& stages_s = {});
-  void SetWallTime(double seconds) { wall_s_ = seconds; }
+  void SetWallTime(double seconds) {
+    absl::MutexLock lock(&mu_);
+    wall_s_ = seconds;
+  }
 
   int sent() const;
   int received() const;
@@ -52,18 +56,23 @@ class LoadReport {
   std::string Text(const std::string& title) const;
   static std::string CsvHeader();
   std::string CsvRow(int concurrency) const;
-  const std::map<std::string, int>& codes() const { return codes_; }
+  std::map<std::string, int> codes() const {
+    absl::MutexLock lock(&mu_);
+    return codes_;
+  }
 
  private:
-  mutable std::mutex mu_;
-  std::set<std::string> outstanding_;
-  std::set<std::string> seen_;
-  int sent_ = 0, received_ = 0, duplicated_ = 0;
-  std::vector<double> ok_latencies_;
-  std::map<std::string, std::vector<double>> stage_s_;
-  std::map<std::string, int> codes_;
-  std::map<std::string, int> errors_;
-  double wall_s_ = 0;
+  mutable absl::Mutex mu_;
+  std::set<std::string> outstanding_ ABSL_GUARDED_BY(mu_);
+  std::set<std::string> seen_ ABSL_GUARDED_BY(mu_);
+  int sent_ ABSL_GUARDED_BY(mu_) = 0;
+  int received_ ABSL_GUARDED_BY(mu_) = 0;
+  int duplicated_ ABSL_GUARDED_BY(mu_) = 0;
+  std::vector<double> ok_latencies_ ABSL_GUARDED_BY(mu_);
+  std::map<std::string, std::vector<double>> stage_s_ ABSL_GUARDED_BY(mu_);
+  std::map<std::string, int> codes_ ABSL_GUARDED_BY(mu_);
+  std::map<std::string, int> errors_ ABSL_GUARDED_BY(mu_);
+  double wall_s_ ABSL_GUARDED_BY(mu_) = 0;
 };
 
 }  // namespace negrasp::bench

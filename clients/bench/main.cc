@@ -18,7 +18,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <ctime>
 #include <fstream>
 #include <iostream>
@@ -33,6 +32,7 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
+#include "absl/synchronization/mutex.h"
 #include "clients/bench/load_report.h"
 #include "common/ontology/ontology.h"
 #include "common/rpc/client.h"
@@ -232,34 +232,31 @@ void RunStream(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, i
                          static_cast<int64_t>(absl::GetFlag(FLAGS_timeout_s) * 1000)));
     if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
     auto stream = stub->GraspStream(&ctx);
-    std::mutex mu;
-    std::condition_variable answered;
+    absl::Mutex mu;       // a waiter in Await wakes when a change under mu makes its wait false
     int outstanding = 0;  // this stream's requests without a response, under mu
-    bool reading = true;  // false once the stream has no more responses
+    bool reading = true;  // false once the stream has no more responses, under mu
     std::map<std::string, std::chrono::steady_clock::time_point> started;
     std::thread reader([&] {
       v1::GraspResponse response;
       while (stream->Read(&response)) {
         std::chrono::steady_clock::time_point t0;
         {
-          std::lock_guard<std::mutex> lock(mu);
+          absl::MutexLock lock(&mu);
           auto it = started.find(response.request_id());
           t0 = it == started.end() ? std::chrono::steady_clock::now() : it->second;
+          // Down before the slot frees: the writer wakes as soon as mu is released, and its Up
+          // must not count this request still in flight.
+          in_flight->Down();
           --outstanding;
         }
-        in_flight->Down();
-        answered.notify_one();
         const double dt =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         report->Record(response.request_id(), dt,
                        CodeName(static_cast<grpc::StatusCode>(response.code())), response.error(),
                        StageTimes(response));
       }
-      {
-        std::lock_guard<std::mutex> lock(mu);
-        reading = false;
-      }
-      answered.notify_all();
+      absl::MutexLock lock(&mu);
+      reading = false;
     });
     const auto stop_at = std::chrono::steady_clock::now() +
                          std::chrono::milliseconds(static_cast<int64_t>(duration * 1000));
@@ -270,8 +267,9 @@ void RunStream(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, i
       pacer.Wait();
       v1::GraspRequest request = MakeRequest(mix, i, level);
       {
-        std::unique_lock<std::mutex> lock(mu);
-        if (cap > 0) answered.wait(lock, [&] { return outstanding < cap || !reading; });
+        absl::MutexLock lock(&mu);
+        const auto may_send = [&] { return outstanding < cap || !reading; };
+        if (cap > 0) mu.Await(absl::Condition(&may_send));
         if (!reading) break;
         started[request.request_id()] = std::chrono::steady_clock::now();
         ++outstanding;

@@ -2,7 +2,8 @@
 negrasp_library(NAME negrasp_physics
   SOURCES ode_validator.cc checks.cc internal/thread_pool.cc
   DEPS negrasp_hand_kinematics negrasp_mesh_collision negrasp_geometry negrasp_status PkgConfig::ODE
-       Eigen3::Eigen absl::status absl::statusor absl::strings absl::span Threads::Threads)
+       Eigen3::Eigen absl::status absl::statusor absl::strings absl::span absl::synchronization
+       Threads::Threads)
 
 # Test grasps (cylinder power grasp, pinch) built by closing the fingers with FK; shared by the
 # tests, the benchmark and the service test.

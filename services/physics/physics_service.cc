@@ -197,7 +197,7 @@ grpc::Status PhysicsService::Validate(grpc::ServerContext* context,
     stable += r.stable;
   }
   {
-    std::lock_guard<std::mutex> lock(share_mutex_);
+    absl::MutexLock lock(&share_mutex_);
     poses_validated_->Increment(static_cast<double>(results.size()));
     stable_poses_->Increment(stable);
     if (poses_validated_->Value() > 0) {

@@ -18,9 +18,10 @@
 // RESOURCE_EXHAUSTED.
 
 #include <memory>
-#include <mutex>
 
+#include "absl/base/thread_annotations.h"
 #include "absl/status/statusor.h"
+#include "absl/synchronization/mutex.h"
 #include "common/physics/physics_validator.h"
 #include "common/rpc/server.h"
 #include "physics.grpc.pb.h"
@@ -57,12 +58,13 @@ class PhysicsService final : public v1::PhysicsValidator::Service {
  private:
   rpc::ServiceHost* host_;
   std::unique_ptr<physics::PhysicsValidator> validator_;
-  prometheus::Counter* poses_validated_;
-  prometheus::Counter* stable_poses_;
-  prometheus::Gauge* stable_share_;
+  // The two totals and their ratio move together, so a scrape never sees a stale share.
+  absl::Mutex share_mutex_;
+  prometheus::Counter* poses_validated_ ABSL_PT_GUARDED_BY(share_mutex_);
+  prometheus::Counter* stable_poses_ ABSL_PT_GUARDED_BY(share_mutex_);
+  prometheus::Gauge* stable_share_ ABSL_PT_GUARDED_BY(share_mutex_);
   prometheus::Histogram* simulation_seconds_;
   prometheus::Counter* nonfinite_results_;
-  std::mutex share_mutex_;
 };
 
 }  // namespace negrasp::physics_service

@@ -11,7 +11,7 @@ if(TARGET negrasp_hand_object AND TARGET negrasp_objects)
     SOURCES grasp_synth.cc generate.cc real_data.cc
     DEPS negrasp_neggrasp_builder negrasp_hand_object negrasp_hand_kinematics negrasp_objects
          negrasp_refine negrasp_geometry negrasp_status negrasp_ontology nlohmann_json::nlohmann_json absl::strings
-         absl::str_format)
+         absl::str_format absl::synchronization)
   # The ODE stability test as the synthesiser's filter and as an audit of existing datasets.
   negrasp_library(NAME negrasp_gen_physics
     SOURCES physics_check.cc

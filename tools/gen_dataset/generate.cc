@@ -7,12 +7,12 @@
 #include <chrono>
 #include <limits>
 #include <map>
-#include <mutex>
 #include <thread>
 
 #include "absl/strings/str_cat.h"
 #include "common/status/status_macros.h"
 #include "absl/strings/str_format.h"
+#include "absl/synchronization/mutex.h"
 #include "common/objects/objects.h"
 #include "common/ontology/ontology.h"
 #include "nlohmann/json.hpp"
@@ -128,7 +128,7 @@ absl::StatusOr<dataset::Dataset> GenerateDataset(const GenerateConfig& config,
   }
 
   std::atomic<size_t> next{0}, done{0};
-  std::mutex progress_mu;
+  absl::Mutex progress_mu;  // config.progress is called by one worker at a time
   auto work = [&](int worker) {
     SynthConfig synth = config.synth;
     if (threads > 1 && synth.physics) synth.physics = config.worker_physics[worker];
@@ -161,7 +161,7 @@ absl::StatusOr<dataset::Dataset> GenerateDataset(const GenerateConfig& config,
         const double eta = elapsed / finished * (jobs.size() - finished);
         constexpr int kBarWidth = 30;
         const int filled = static_cast<int>(kBarWidth * finished / jobs.size());
-        std::lock_guard<std::mutex> lock(progress_mu);
+        absl::MutexLock lock(&progress_mu);
         config.progress(absl::StrFormat("[%s%s] %zu/%zu objects, %.0f s elapsed, ETA %.0f s",
                                         std::string(filled, '#'),
                                         std::string(kBarWidth - filled, '.'), finished,

@@ -11,7 +11,6 @@ struct ThreadPool::Batch {
   int count = 0;
   int next = 0;  // next index to hand out, guarded by the pool mutex
   int done = 0;  // finished items, guarded by the pool mutex
-  std::condition_variable finished;
 };
 
 ThreadPool::ThreadPool(int num_threads, std::function<void()> on_thread_start,
@@ -24,10 +23,9 @@ ThreadPool::ThreadPool(int num_threads, std::function<void()> on_thread_start,
 
 ThreadPool::~ThreadPool() {
   {
-    std::lock_guard<std::mutex> lock(mutex_);
+    absl::MutexLock lock(&mutex_);
     stopping_ = true;
   }
-  work_ready_.notify_all();
   for (std::thread& t : threads_) t.join();
 }
 
@@ -36,29 +34,32 @@ void ThreadPool::ParallelFor(int count, const std::function<void(int, int)>& fn)
   Batch batch;
   batch.fn = &fn;
   batch.count = count;
-  std::unique_lock<std::mutex> lock(mutex_);
+  absl::MutexLock lock(&mutex_);
   batches_.push_back(&batch);
-  work_ready_.notify_all();
-  batch.finished.wait(lock, [&] { return batch.done == batch.count; });
+  mutex_.Await(absl::Condition(
+      +[](Batch* b) { return b->done == b->count; }, &batch));
 }
 
 void ThreadPool::WorkerLoop(int worker) {
   if (on_thread_start_) on_thread_start_();
-  std::unique_lock<std::mutex> lock(mutex_);
+  const auto work_or_stop = [this]() ABSL_EXCLUSIVE_LOCKS_REQUIRED(mutex_) {
+    return stopping_ || !batches_.empty();
+  };
+  mutex_.Lock();
   while (true) {
-    work_ready_.wait(lock, [&] { return stopping_ || !batches_.empty(); });
+    mutex_.Await(absl::Condition(&work_or_stop));
     if (batches_.empty()) break;  // stopping and nothing left
     Batch* batch = batches_.front();
     const int index = batch->next++;
     // The last item handed out retires the batch from the queue; it stays alive
     // until done.
     if (batch->next == batch->count) batches_.pop_front();
-    lock.unlock();
+    mutex_.Unlock();
     (*batch->fn)(index, worker);
-    lock.lock();
-    if (++batch->done == batch->count) batch->finished.notify_all();
+    mutex_.Lock();
+    ++batch->done;
   }
-  lock.unlock();
+  mutex_.Unlock();
   if (on_thread_exit_) on_thread_exit_();
 }
 

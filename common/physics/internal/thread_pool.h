@@ -12,12 +12,13 @@
 // What it is not: a general executor (no futures, no priorities, no work
 // stealing).
 
-#include <condition_variable>
 #include <deque>
 #include <functional>
-#include <mutex>
 #include <thread>
 #include <vector>
+
+#include "absl/base/thread_annotations.h"
+#include "absl/synchronization/mutex.h"
 
 namespace negrasp::physics::internal {
 
@@ -42,10 +43,11 @@ class ThreadPool {
 
   std::function<void()> on_thread_start_;
   std::function<void()> on_thread_exit_;
-  std::mutex mutex_;
-  std::condition_variable work_ready_;
-  std::deque<Batch*> batches_;  // guarded by mutex_
-  bool stopping_ = false;       // guarded by mutex_
+  // Guards the queue, the stop flag and every queued Batch's next and done; a waiter in Await
+  // wakes when a change under it makes its condition true.
+  absl::Mutex mutex_;
+  std::deque<Batch*> batches_ ABSL_GUARDED_BY(mutex_);
+  bool stopping_ ABSL_GUARDED_BY(mutex_) = false;
   std::vector<std::thread> threads_;
 };
 
