@@ -9,7 +9,7 @@ negrasp_library(NAME negrasp_mesh_collision
   DEPS negrasp_geometry fcl)
 
 negrasp_test(NAME geometry_test
-  SOURCES triangle_mesh_test.cc primitives_test.cc mesh_io_test.cc
+  SOURCES triangle_mesh_test.cc primitives_test.cc mesh_io_test.cc point_kdtree_test.cc
   DEPS negrasp_geometry)
 
 negrasp_test(NAME mesh_collision_test

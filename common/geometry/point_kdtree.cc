@@ -15,6 +15,28 @@ struct CloudAdaptor {
     return false;
   }
 };
+// nanoflann result set for one nearest neighbour whose search starts from a known bound: only
+// points strictly closer than the current best are offered (searchLevel compares to worstDist()).
+class BoundedNearest {
+ public:
+  BoundedNearest(uint32_t index, float dist_sq) : index_(index), dist_sq_(dist_sq) {}
+  bool full() const { return true; }
+  float worstDist() const { return dist_sq_; }
+  bool addPoint(float dist_sq, uint32_t index) {
+    if (dist_sq < dist_sq_) {
+      dist_sq_ = dist_sq;
+      index_ = index;
+    }
+    return true;
+  }
+  uint32_t index() const { return index_; }
+  float dist_sq() const { return dist_sq_; }
+
+ private:
+  uint32_t index_;
+  float dist_sq_;
+};
+
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<
     nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>, CloudAdaptor, 3, uint32_t>;
 }  // namespace
@@ -55,6 +77,16 @@ int PointKdTree::Nearest(const Eigen::Vector3f& query, float* distance) const {
   index_->tree.findNeighbors(result, query.data(), nanoflann::SearchParams());
   if (distance) *distance = std::sqrt(dist_sq);
   return static_cast<int>(idx);
+}
+
+int PointKdTree::Nearest(const Eigen::Vector3f& query, float* distance, int hint) const {
+  if (!index_ || hint < 0 || static_cast<size_t>(hint) >= points_.size()) {
+    return Nearest(query, distance);
+  }
+  BoundedNearest result(static_cast<uint32_t>(hint), (points_[hint] - query).squaredNorm());
+  index_->tree.findNeighbors(result, query.data(), nanoflann::SearchParams());
+  if (distance) *distance = std::sqrt(result.dist_sq());
+  return static_cast<int>(result.index());
 }
 
 float PointKdTree::NearestDistance(const Eigen::Vector3f& query) const {

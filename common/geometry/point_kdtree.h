@@ -28,6 +28,11 @@ class PointKdTree {
   float NearestDistance(const Eigen::Vector3f& query) const;
   // Index of the nearest point and its distance; -1 and +inf when empty.
   int Nearest(const Eigen::Vector3f& query, float* distance) const;
+  // The same nearest point, found faster when `hint` (an index in [0, size())) is close to it: the
+  // search starts with the hint's distance as its bound, so it prunes from the first node (used for
+  // a query point that has moved a little since its last query). Between points at exactly the
+  // same distance it may answer a different one than the unhinted search.
+  int Nearest(const Eigen::Vector3f& query, float* distance, int hint) const;
   // Indices of all points within `radius` (m) of `query`.
   std::vector<int> WithinRadius(const Eigen::Vector3f& query, float radius) const;
 

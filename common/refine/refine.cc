@@ -26,6 +26,13 @@ constexpr int kNeighbourRefreshSteps = 4;
 // the next one: in kNeighbourRefreshSteps steps a hand point moves less (step sizes of
 // refine_config.h on the hand's ~0.2 m lever arms: about 2 mm a step at most).
 constexpr double kForbiddenRequery_m = 0.01;
+// At a refresh, a hand point is queried against the object again unless it was this far (m)
+// outside the object at its last query, counted along the nearest point's normal (s_O), plus how
+// far it has moved since: s_O against a fixed tangent plane changes by at most the distance moved,
+// so a skipped point stays beyond every penetration term's reach (the clearance targets are 1-2
+// mm), as points do between refreshes. A point beside the object's rim, whose s_O is small while
+// its distance is large, is queried at every refresh.
+constexpr double kObjectRequery_m = 0.01;
 // Adam (Kingma and Ba): the paper's defaults.
 constexpr double kAdamBeta1 = 0.9, kAdamBeta2 = 0.999, kAdamEpsilon = 1e-8;
 
@@ -213,10 +220,12 @@ class Energy {
     link_s.fill(std::numeric_limits<double>::infinity());
     link_arg.fill(-1);
     std::vector<Vec3> points(local.size());
-    if (refresh || object_nearest_.size() != local.size()) {
+    if (object_nearest_.size() != local.size()) {
       object_nearest_.assign(local.size(), -1);
       forbidden_nearest_.assign(local.size(), -1);
       forbidden_distance_m_.assign(local.size(), std::numeric_limits<double>::infinity());
+      object_query_.assign(local.size(), {Vec3::Zero(), 0.0});
+      forbidden_query_.assign(local.size(), {Vec3::Zero(), 0.0});
       refresh = true;
     }
     for (size_t i = 0; i < local.size(); ++i) {
@@ -224,9 +233,14 @@ class Energy {
       const Vec3 h = links[l] * local[i];
       points[i] = h;
       float unused = 0.f;
-      if (refresh) object_nearest_[i] = scene_.object->Nearest(h.cast<float>(), &unused);
+      // The last nearest point bounds the fresh search (the hand moved little since).
+      const bool requery = refresh && object_query_[i].MayBeWithin(h, kObjectRequery_m);
+      if (requery) {
+        object_nearest_[i] = scene_.object->Nearest(h.cast<float>(), &unused, object_nearest_[i]);
+      }
       Vec3 ds_dh;  // gradient of s_O at h
       const double s = SurfaceDistance(scene_, h, object_nearest_[i], &ds_dh);
+      if (requery) object_query_[i] = {h, s};
       if (s < clearance_m_) {
         out.terms.penetration += clearance_m_ - s;
         out.energy += kPenetrationWeight * (clearance_m_ - s);
@@ -238,8 +252,15 @@ class Energy {
         link_dir[l] = ds_dh;
       }
       if (has_forbidden_) {
-        if (refresh || forbidden_distance_m_[i] < scene_.margin_m + kForbiddenRequery_m) {
-          forbidden_nearest_[i] = scene_.forbidden->Nearest(h.cast<float>(), &unused);
+        // A point that cannot have come within the margin plus kForbiddenRequery_m of F keeps its
+        // nearest F point even at a refresh: its distance to that point only overestimates the
+        // true one, which lies beyond the margin, so neither the barrier nor C changes.
+        const double requery_m = scene_.margin_m + kForbiddenRequery_m;
+        if ((refresh && forbidden_query_[i].MayBeWithin(h, requery_m)) ||
+            forbidden_distance_m_[i] < requery_m) {
+          forbidden_nearest_[i] =
+              scene_.forbidden->Nearest(h.cast<float>(), &unused, forbidden_nearest_[i]);
+          forbidden_query_[i] = {h, unused};
         }
         const Vec3 away = h - scene_.forbidden->points()[forbidden_nearest_[i]].cast<double>();
         const double d = away.norm();
@@ -349,6 +370,17 @@ class Energy {
   // Nearest-neighbour caches per hand surface point (see operator()).
   std::vector<int> object_nearest_, forbidden_nearest_;
   std::vector<double> forbidden_distance_m_;  // at the last refresh
+  // Where a hand point was at its last query and its distance then (m): for the object s_O, for F
+  // the distance to the nearest point. Either, less the distance moved since, bounds the same
+  // distance now from below (against the same point or plane, by the triangle inequality).
+  struct LastQuery {
+    Vec3 point;
+    double distance_m;
+    bool MayBeWithin(const Vec3& now, double reach_m) const {
+      return distance_m - (now - point).norm() < reach_m;
+    }
+  };
+  std::vector<LastQuery> object_query_, forbidden_query_;
   bool has_forbidden_ = false;
 };
 

@@ -99,8 +99,13 @@ struct RefineConfig {
   bool enabled = true;
   // Gradient steps per candidate (see docs/results/neggrasp-small/README.md for the choice).
   int steps = 100;
-  // Candidates refined: the first top_k of the final selection's order.
-  int top_k = 8;
+  // Candidates refined: the first top_k of the final selection's order (all of them at the
+  // default N of 16). Choice among refined candidates matters more than depth of refinement: on
+  // 149 NegGrasp train-split requests (`full`, data/small), 16 refined at 100 steps held 77
+  // grasps against 66 for the top 8 (+7.4 points [+2.0, +13.4], paired); 12 at 100 steps held
+  // 71, and the same step budget spent deeper held fewer (4 at 200: 64; 2 at 400: 48), as did 16
+  // at 50 steps (54) (docs/results/refine-top-k/).
+  int top_k = 16;
   // Estimated penetration (m) under which a refined grasp counts as executable; the final
   // selection prefers such candidates among those equally clear of F. The physics protocol's
   // limit.
