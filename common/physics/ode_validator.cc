@@ -22,7 +22,6 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -31,6 +30,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "absl/synchronization/mutex.h"
 #include "common/geometry/mesh_collision.h"
 #include "common/hand/shadow_hand.h"
 #include "common/physics/internal/thread_pool.h"
@@ -43,10 +43,11 @@ namespace {
 // ---- Process-wide ODE state ----
 struct OdeProcess {
   // Serialises QuickStep (its dRand reseeding and the world's default threading object).
-  std::mutex step;
+  absl::Mutex step;
   // Serialises trimesh collisions (one global OPCODE cache) unless ODE_EXT_mt_collisions.
-  // Separate from `step`, so one worker's collision overlaps another's step.
-  std::mutex collision;
+  // Separate from `step`, so one worker's collision overlaps another's step; taken first when
+  // both are needed (OdeExclusiveLock).
+  absl::Mutex collision ABSL_ACQUIRED_BEFORE(step);
   bool mt_collisions = false;
 };
 
@@ -60,11 +61,18 @@ OdeProcess& Ode() {
   return *ode;
 }
 
-std::unique_lock<std::mutex> CollisionLock() {
+// For absl::MutexLockMaybe: the collision mutex, or nullptr when ODE collides thread-safely.
+absl::Mutex* CollisionMutex() {
   OdeProcess& ode = Ode();
-  if (ode.mt_collisions) return std::unique_lock<std::mutex>();
-  return std::unique_lock<std::mutex>(ode.collision);
+  return ode.mt_collisions ? nullptr : &ode.collision;
 }
+
+// Both ODE locks, collision then step (members lock in declaration order), for creating and
+// destroying ODE objects.
+struct OdeExclusiveLock {
+  absl::MutexLock collision{&Ode().collision};
+  absl::MutexLock step{&Ode().step};
+};
 
 void OdeThreadStart() {
   Ode();
@@ -239,7 +247,7 @@ class WorkerSim {
   }
 
   ~WorkerSim() {
-    std::scoped_lock lock(Ode().collision, Ode().step);
+    OdeExclusiveLock lock;
     for (dGeomID p : probes_) dGeomDestroy(p);
     dGeomDestroy(object_geom_);
     dSpaceDestroy(hand_space_);  // destroys the hand geoms it holds (cleanup mode on)
@@ -294,7 +302,7 @@ class WorkerSim {
     const double squeeze = config.squeeze_depth_m;
     out->squeezed_shapes = 0;
     if (squeeze <= 0) return;
-    std::unique_lock<std::mutex> lock = CollisionLock();
+    absl::MutexLockMaybe lock(CollisionMutex());
     for (size_t i = 0; i < n; ++i) {
       const hand::CollisionShape& s = shapes_[i];
       dGeomID probe = probes_[i];
@@ -379,7 +387,7 @@ class WorkerSim {
 
     for (int s = 0; s < total; ++s) {
       {
-        std::unique_lock<std::mutex> lock = CollisionLock();
+        absl::MutexLockMaybe lock(CollisionMutex());
         Collide(&contacts_);
       }
       const int contact_count = static_cast<int>(contacts_.size());
@@ -399,7 +407,7 @@ class WorkerSim {
       {
         // Seeded per (substep, direction) so QuickStep's constraint order, and so the result,
         // does not depend on other threads' use of ODE's global generator.
-        std::lock_guard<std::mutex> lock(Ode().step);
+        absl::MutexLock lock(&Ode().step);
         dRandSetSeed(static_cast<unsigned long>(s) * 7919UL +
                      static_cast<unsigned long>(direction));
         dWorldQuickStep(world_, h);
@@ -463,7 +471,7 @@ class WorkerSim {
     }
     // Links touching the object in the final state.
     if (simulated == total || at_rest) {
-      std::unique_lock<std::mutex> lock = CollisionLock();
+      absl::MutexLockMaybe lock(CollisionMutex());
       Collide(&contacts_);
     } else {
       contacts_.clear();  // fell clear
@@ -606,7 +614,7 @@ class OdePhysicsValidator final : public PhysicsValidator {
                      geometry::MeshCollider::Create(object));
     std::unique_ptr<OdeObject> ode_object;
     {
-      std::scoped_lock lock(Ode().collision, Ode().step);
+      OdeExclusiveLock lock;
       ASSIGN_OR_RETURN(ode_object, OdeObject::Create(object, config.object_density_kg_m3));
     }
     const std::vector<hand::CollisionShape>& shapes =
@@ -615,7 +623,7 @@ class OdePhysicsValidator final : public PhysicsValidator {
     std::vector<std::unique_ptr<WorkerSim>> sims(pool_->size());
     auto sim_for = [&](int worker) -> WorkerSim& {
       if (!sims[worker]) {
-        std::scoped_lock lock(Ode().collision, Ode().step);
+        OdeExclusiveLock lock;
         sims[worker] = std::make_unique<WorkerSim>(*ode_object, shapes);
       }
       return *sims[worker];
