@@ -10,10 +10,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <deque>
 #include <functional>
-#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -21,6 +19,7 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "absl/synchronization/mutex.h"
 #include "absl/time/time.h"
 #include "absl/time/clock.h"
 #include "common/convert/message_checks.h"
@@ -530,24 +529,28 @@ grpc::Status GatewayService::GraspStream(
   }
   // Reader on this thread, a bounded pool of workers; every request read gets exactly one
   // response written (errors included), so a batch client can account for each.
-  std::mutex mu;
-  std::condition_variable cv;
+  // mu guards queue and done_reading; a waiter in Await wakes when a change under mu makes its
+  // condition true.
+  absl::Mutex mu;
   std::deque<v1::GraspRequest> queue;
   bool done_reading = false;
-  std::mutex write_mu;
+  absl::Mutex write_mu;  // one Write at a time
   std::atomic<int64_t> counter{0};
+  const int workers = std::max(1, options_.stream_concurrency);
+  const auto has_work = [&] { return !queue.empty() || done_reading; };
+  // Back-pressure: hold reading while the queue is deep.
+  const auto has_room = [&] { return queue.size() < static_cast<size_t>(2 * workers); };
 
   auto worker = [&] {
     for (;;) {
       v1::GraspRequest request;
       {
-        std::unique_lock<std::mutex> lock(mu);
-        cv.wait(lock, [&] { return !queue.empty() || done_reading; });
+        absl::MutexLock lock(&mu);
+        mu.Await(absl::Condition(&has_work));
         if (queue.empty()) return;
         request = std::move(queue.front());
         queue.pop_front();
       }
-      cv.notify_all();
       v1::GraspResponse response;
       absl::Status status;
       rpc::ServiceHost::Ticket ticket;
@@ -556,11 +559,10 @@ grpc::Status GatewayService::GraspStream(
       response.set_request_id(request.request_id());
       response.set_code(static_cast<int>(status.code()));
       if (!status.ok()) response.set_error(std::string(status.message()));
-      std::lock_guard<std::mutex> lock(write_mu);
+      absl::MutexLock lock(&write_mu);
       stream->Write(response);
     }
   };
-  const int workers = std::max(1, options_.stream_concurrency);
   std::vector<std::thread> pool;
   pool.reserve(workers);
   for (int i = 0; i < workers; ++i) pool.emplace_back(worker);
@@ -571,18 +573,14 @@ grpc::Status GatewayService::GraspStream(
     if (request.request_id().empty()) {
       request.set_request_id(absl::StrCat("stream-", counter.fetch_add(1)));
     }
-    std::unique_lock<std::mutex> lock(mu);
-    // Back-pressure: hold reading while the queue is deep.
-    cv.wait(lock, [&] { return queue.size() < static_cast<size_t>(2 * workers); });
+    absl::MutexLock lock(&mu);
+    mu.Await(absl::Condition(&has_room));
     queue.push_back(std::move(request));
-    lock.unlock();
-    cv.notify_all();
   }
   {
-    std::lock_guard<std::mutex> lock(mu);
+    absl::MutexLock lock(&mu);
     done_reading = true;
   }
-  cv.notify_all();
   for (auto& t : pool) t.join();
   if (context->IsCancelled()) return grpc::Status(grpc::StatusCode::CANCELLED, "stream cancelled");
   return grpc::Status::OK;
