@@ -8,10 +8,10 @@
 #include <atomic>
 #include <chrono>
 #include <map>
-#include <mutex>
 #include <thread>
 
 #include "absl/strings/str_cat.h"
+#include "absl/synchronization/mutex.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/integration/cluster.h"
@@ -34,7 +34,7 @@ TEST(FaultLoadTest, ConcurrencyRampPastCapacityAnswersEveryRequest) {
   ASSERT_TRUE(cluster.Start(options).ok());
   auto stub = cluster.GatewayStub();
   for (int level : {1, 4, 12}) {
-    std::mutex mu;
+    absl::Mutex mu;
     std::map<std::string, int> codes;
     std::vector<double> accepted_s;
     std::vector<std::thread> threads;
@@ -49,7 +49,7 @@ TEST(FaultLoadTest, ConcurrencyRampPastCapacityAnswersEveryRequest) {
         grpc::Status s = stub->Grasp(&ctx, request, &response);
         const double dt =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::lock_guard<std::mutex> lock(mu);
+        absl::MutexLock lock(&mu);
         ++codes[s.ok() ? "OK" : absl::StrCat(s.error_code())];
         if (s.ok()) accepted_s.push_back(dt);
       });
@@ -90,11 +90,11 @@ TEST(FaultLoadTest, KillingASamplerReplicaMidStreamLosesNoRequest) {
   constexpr int kRequests = 12;
   std::map<std::string, int> responses;
   std::atomic<int> received{0};
-  std::mutex mu;
+  absl::Mutex mu;
   std::thread reader([&] {
     v1::GraspResponse response;
     while (stream->Read(&response)) {
-      std::lock_guard<std::mutex> lock(mu);
+      absl::MutexLock lock(&mu);
       ++responses[response.request_id()];
       EXPECT_EQ(response.code(), 0) << response.request_id() << ": " << response.error();
       ++received;
