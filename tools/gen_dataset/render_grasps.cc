@@ -66,8 +66,8 @@ int main(int argc, char** argv) {
     if (gi >= static_cast<int>(ds->grasps.size())) break;
     const dataset::GraspRecord& g = ds->grasps[gi];
     const dataset::ObjectRecord& o = ds->objects[ds->ObjectIndex(g.object_id)];
-    double pose[28];
-    for (int k = 0; k < 28; ++k) pose[k] = g.pose[k];
+    double pose[dataset::kPoseDim];
+    for (int k = 0; k < dataset::kPoseDim; ++k) pose[k] = g.pose[k];
     const std::vector<Eigen::Vector3d> hp = model.SurfacePointsEigen(pose);
     const std::vector<int>& links = model.surface_point_links();
     // Frame all points of this grasp.
