@@ -15,6 +15,7 @@ PACKAGES=(
   python3-grpcio python3-protobuf python3-grpc-tools python3-yaml
   python3-matplotlib libstb-dev libtinygltf-dev
   zlib1g-dev openssl curl ccache
+  clang-format  # scripts/check-format.sh
   chromium  # headless, for the viewer's test (tests/integration/viewer_test.cc)
 )
 
