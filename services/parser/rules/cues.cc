@@ -82,12 +82,16 @@ const text::NegationCue* LongestCueAt(const std::vector<Token>& tokens, size_t i
     if (!c.cue->after_one_of.empty()) {
       // "keep your fingers off", "anything but": the context word within four words before.
       bool context = false;
+      bool hand_between = false;
       for (size_t k = 1; k <= 4 && k <= i && !context; ++k) {
         if (IsPunct(tokens[i - k])) break;
         const auto& ctx = c.cue->after_one_of;
         context = std::find(ctx.begin(), ctx.end(), tokens[i - k].lower) != ctx.end();
+        hand_between = hand_between || (!context && In(HandWords(), tokens[i - k].lower));
       }
-      if (!context) continue;
+      // "with all five fingers but the fingers must not touch the headband": a universal over the
+      // hand is no exception over the object's parts, so "but" is a plain conjunction there.
+      if (!context || (c.cue->role == CueRole::kExceptAfterAny && hand_between)) continue;
     }
     best = c.cue;
     best_words = c.words.size();

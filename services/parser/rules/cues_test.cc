@@ -43,6 +43,9 @@ TEST(CuesTest, ContextBoundCues) {
   EXPECT_FALSE(HasCue("take off the lid", 1));
   EXPECT_TRUE(HasCue("anything but the blade", 1));
   EXPECT_FALSE(HasCue("grasp it but gently", 2));
+  // A universal over the hand is no exception over parts: "but" is a conjunction there.
+  EXPECT_FALSE(HasCue("use all five fingers but keep the fingers off the lid", 4));
+  EXPECT_TRUE(HasCue("grasp all of it but the lid", 4));
 }
 
 TEST(CuesTest, GapsLabelsAndNonNegations) {
