@@ -8,16 +8,21 @@
 //     Targets ratio (<= 1.5 for small, full);
 //  3. throughput at concurrency 1, 2, 4, 8 with and without cross-request batching (small, full);
 //  4. the cost of test-time refinement (small, full): p50 with refinement off and on, requests
-//     interleaved in one run, against the target of at most +30 % (exit status 3 when missed).
+//     interleaved in one run, against the target of at most +30 % (exit status 3 when missed);
+//  5. with --op_profile=K: where the time of one `full` request (small) goes, as the service's
+//     stage timings and a per-op table from the libtorch autograd profiler over K requests
+//     (docs/results/sampler-profile/README.md).
 // The small model is the shipped checkpoint (models/small) when present, otherwise an untrained
 // one of the same shape (the arithmetic is the same; the untrained velocity is zero).
 //
 //   sampler_bench [--threads=2] [--requests=6] [--paper_requests=1] [--model_dir=models/small]
+#include <torch/csrc/autograd/profiler_legacy.h>
 #include <torch/torch.h>
 
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <map>
 #include <thread>
 
 #include "absl/flags/flag.h"
@@ -45,6 +50,8 @@ ABSL_FLAG(bool, refine_cost, true, "also run the refinement cost table");
 ABSL_FLAG(int, refine_requests, 12, "requests per arm of the refinement cost table");
 ABSL_FLAG(int, refine_steps, 0,
           "refinement steps of the cost table's 'on' arm (0 = the default, refine_config.h)");
+ABSL_FLAG(int, op_profile, 0, "requests of the per-op profile of `full` (small); 0 = none");
+ABSL_FLAG(bool, only_profile, false, "run only --op_profile, not the tables");
 
 namespace {
 
@@ -200,6 +207,117 @@ int RefineCost() {
   return ratio <= kBudgetRatio ? 0 : 3;
 }
 
+// Sum of each op's self time (its time minus the time of the ops it called) and calls, from the
+// legacy profiler's push/pop events, per thread, and the ops (or the request scope) calling it.
+struct OpTotals {
+  double self_us = 0;
+  int64_t calls = 0;
+  std::map<std::string, int64_t> callers;
+};
+void AccumulateOps(const torch::autograd::profiler::thread_event_lists& lists,
+                   std::map<std::string, OpTotals>* totals, double* root_us) {
+  using torch::autograd::profiler::EventKind;
+  using torch::autograd::profiler::LegacyEvent;
+  for (const auto& events : lists) {
+    struct Open {
+      const LegacyEvent* push;
+      double child_us;
+    };
+    std::vector<Open> stack;
+    for (const LegacyEvent& e : events) {
+      if (e.kind() == EventKind::PushRange) {
+        stack.push_back({&e, 0});
+      } else if (e.kind() == EventKind::PopRange && !stack.empty()) {
+        Open open = stack.back();
+        stack.pop_back();
+        const double incl = open.push->cpuElapsedUs(e);
+        OpTotals& t = (*totals)[open.push->name()];
+        t.self_us += incl - open.child_us;
+        ++t.calls;
+        if (stack.empty()) {
+          *root_us += incl;
+        } else {
+          stack.back().child_us += incl;
+          ++t.callers[stack.back().push->name()];
+        }
+      }
+    }
+  }
+}
+
+constexpr char kRequestScope[] = "request (outside torch ops)";
+
+int OpProfile(int requests) {
+  sampler::SamplerService service(nullptr, nullptr);
+  sampler::BatcherOptions no_batching;
+  no_batching.enabled = false;
+  service.SetModel(MakeGenerator("small"), "small", no_batching);
+  v1::SampleResponse warm;
+  TimedRun(service, MugRequest(v1::STEERING_MODE_FULL, 700), &warm);
+  // Stage timings without the profiler (it adds a fixed cost per op).
+  std::map<std::string, double> stage_s;
+  double total_s = 0;
+  for (int i = 0; i < requests; ++i) {
+    v1::SampleResponse response;
+    total_s += TimedRun(service, MugRequest(v1::STEERING_MODE_FULL, 701 + i), &response);
+    const auto& t = response.diagnostics().timings();
+    stage_s["encode"] += t.encode_s();
+    stage_s["model"] += t.model_s();
+    stage_s["guidance"] += t.guidance_s();
+    stage_s["distance"] += t.distance_s();
+    stage_s["resample"] += t.resample_s();
+    stage_s["selection"] += t.selection_s();
+    stage_s["refine"] += t.refine_s();
+  }
+  std::cout << absl::StrFormat(
+      "\nstages of `full` (small, N 16, S 25), mean of %d requests, %.1f ms each\nstage      "
+      "share\n",
+      requests, 1e3 * total_s / requests);
+  double staged = 0;
+  for (const auto& [name, s] : stage_s) {
+    staged += s;
+    std::cout << absl::StrFormat("%-10s %5.1f %%\n", name, 100 * s / total_s);
+  }
+  std::cout << absl::StrFormat("%-10s %5.1f %%\n", "other", 100 * (total_s - staged) / total_s);
+
+  torch::autograd::profiler::enableProfilerLegacy(
+      torch::profiler::impl::ProfilerConfig(torch::profiler::impl::ProfilerState::CPU));
+  for (int i = 0; i < requests; ++i) {
+    RECORD_USER_SCOPE(kRequestScope);
+    v1::SampleResponse response;
+    TimedRun(service, MugRequest(v1::STEERING_MODE_FULL, 701 + i), &response);
+  }
+  std::map<std::string, OpTotals> totals;
+  double root_us = 0;
+  AccumulateOps(torch::autograd::profiler::disableProfilerLegacy(), &totals, &root_us);
+  std::vector<std::pair<std::string, OpTotals>> rows(totals.begin(), totals.end());
+  std::sort(rows.begin(), rows.end(),
+            [](const auto& a, const auto& b) { return a.second.self_us > b.second.self_us; });
+  int64_t all_calls = 0;
+  for (const auto& [name, t] : rows) all_calls += name == kRequestScope ? 0 : t.calls;
+  // The profiler adds a cost to every op it records, so ops called often (select) weigh more
+  // here than in an unprofiled run; perf gives the unbiased shares (the README).
+  std::cout << absl::StrFormat(
+      "\nops of `full` under the autograd profiler, %d requests, %.1f ms each profiled (%.1f ms "
+      "unprofiled), %.0f ops per request (nested included)\n"
+      "| op | calls per request | self time share (profiled) | most calls from |\n"
+      "|---|---:|---:|---|\n",
+      requests, 1e-3 * root_us / requests, 1e3 * total_s / requests,
+      static_cast<double>(all_calls) / requests);
+  for (const auto& [name, t] : rows) {
+    if (t.self_us < 0.002 * root_us) continue;
+    std::string caller = "(request)";
+    int64_t most = 0;
+    for (const auto& [c, n] : t.callers) {
+      if (n > most) std::tie(caller, most) = std::tie(c, n);
+    }
+    std::cout << absl::StrFormat("| %s | %.0f | %.1f %% | %s |\n", name,
+                                 static_cast<double>(t.calls) / requests, 100 * t.self_us / root_us,
+                                 caller);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -208,6 +326,8 @@ int main(int argc, char** argv) {
   const double matmul = MatmulGflops();
   std::cout << absl::StrFormat("fp32 matmul 1024^3 on %d threads: %.1f GFLOP/s\n\n",
                                absl::GetFlag(FLAGS_threads), matmul);
+  if (absl::GetFlag(FLAGS_op_profile) > 0) OpProfile(absl::GetFlag(FLAGS_op_profile));
+  if (absl::GetFlag(FLAGS_only_profile)) return 0;
   const std::vector<std::pair<std::string, v1::SteeringMode>> modes = {
       {"single", v1::STEERING_MODE_SINGLE}, {"bon", v1::STEERING_MODE_BON},
       {"cfg", v1::STEERING_MODE_CFG},       {"smc", v1::STEERING_MODE_SMC},
