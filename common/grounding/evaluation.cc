@@ -1,5 +1,6 @@
 #include "common/grounding/evaluation.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -45,6 +46,7 @@ absl::StatusOr<std::vector<CategoryScore>> EvaluateCategories(
   struct Acc {
     int objects = 0, cases = 0, empty = 0;
     double miou = 0, fiou = 0;
+    std::vector<PartScore> parts;
   };
   std::map<std::string, Acc> by_category;
   Acc all;
@@ -73,11 +75,22 @@ absl::StatusOr<std::vector<CategoryScore>> EvaluateCategories(
     absl::StatusOr<GroundingResult> result = grounder.Ground(input);
     if (!result.ok()) return result.status();
     double sum = 0;
+    Acc& acc = by_category[cloud.category];
+    if (acc.parts.empty()) {
+      for (const std::string& name : cloud.part_names) acc.parts.push_back({name});
+    }
     for (size_t v = 0; v < cloud.part_names.size(); ++v) {
-      sum += SetIoU(result->labels, static_cast<int32_t>(v), cloud.labels, static_cast<int32_t>(v));
+      const double iou =
+          SetIoU(result->labels, static_cast<int32_t>(v), cloud.labels, static_cast<int32_t>(v));
+      sum += iou;
+      if (v < acc.parts.size() && acc.parts[v].part == cloud.part_names[v]) {
+        acc.parts[v].objects++;
+        acc.parts[v].iou += iou;
+        acc.parts[v].absent += std::find(cloud.labels.begin(), cloud.labels.end(),
+                                         static_cast<int32_t>(v)) == cloud.labels.end();
+      }
     }
     const double miou = cloud.part_names.empty() ? 1.0 : sum / cloud.part_names.size();
-    Acc& acc = by_category[cloud.category];
     acc.objects++;
     acc.miou += miou;
     all.objects++;
@@ -112,6 +125,10 @@ absl::StatusOr<std::vector<CategoryScore>> EvaluateCategories(
     s.neggrasp_cases = a.cases;
     s.forbidden_iou = a.cases ? a.fiou / a.cases : 0;
     s.empty_regions = a.empty;
+    s.parts = a.parts;
+    for (PartScore& p : s.parts) {
+      if (p.objects > 0) p.iou /= p.objects;
+    }
     return s;
   };
   for (const ontology::CategorySpec& c : ontology::Categories()) {

@@ -43,6 +43,16 @@ enum class NameStyle {
   kHeldOut,  // HeldOutName(): a variant never seen in training.
 };
 
+// One part's IoU, averaged over the objects of a category.
+struct PartScore {
+  std::string part;  // ontology part name
+  int objects = 0;
+  double iou = 0;
+  // Objects whose cloud holds no point of the part (a partial view): their IoU is 1 when no point
+  // is predicted as the part, else 0.
+  int absent = 0;
+};
+
 struct CategoryScore {
   std::string category;
   int objects = 0;
@@ -50,6 +60,7 @@ struct CategoryScore {
   int neggrasp_cases = 0;    // NegGrasp cases on these objects
   double forbidden_iou = 0;  // mean IoU of F against the forbidden part, over cases
   int empty_regions = 0;     // cases whose F came back empty
+  std::vector<PartScore> parts;  // in part_names order; empty on the "all" row
 };
 
 // Grounds every cloud once with its category's full vocabulary in `style` and scores it; for

@@ -7,6 +7,14 @@
 //
 //   negrasp-train-grounding --data=data/small --model_dir=models/small
 //   negrasp-train-grounding --data=data/small --model_dir=models/small --eval_only
+//   negrasp-train-grounding --data=data/small --model_dir=models/small --augment=noise,holes
+//
+// --augment=COND;COND;... adds --augment_copies scan-like clouds of every training object per
+// condition (scan_eval.h, AugmentedTrainingClouds) to the stored ones.
+//
+// --scan_eval=COND;COND;... instead scores the head in --out on the test objects regenerated as
+// scan-like clouds (scan_eval.h; each COND a comma list of objects::ParseAugmentations names, or
+// "clean") and prints the Markdown report (issue 22): no training.
 #include <torch/torch.h>
 
 #include <cstdio>
@@ -16,12 +24,14 @@
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
 #include "absl/flags/usage.h"
+#include "absl/strings/str_split.h"
 #include "common/dataset/dataset.h"
 #include "common/grounding/evaluation.h"
 #include "common/grounding/grounder.h"
 #include "common/grounding/learned_grounder.h"
 #include "common/grounding/training.h"
 #include "common/model/cpu_runtime.h"
+#include "tools/train_grounding/scan_eval.h"
 
 ABSL_FLAG(std::string, data, "data/small", "Dataset directory");
 ABSL_FLAG(std::string, model_dir, "models/small", "Generator checkpoint (its point encoder)");
@@ -34,6 +44,18 @@ ABSL_FLAG(uint64_t, seed, 0, "Seed");
 ABSL_FLAG(int, threads, 2, "libtorch intra-op threads");
 ABSL_FLAG(bool, eval_only, false, "Only evaluate the head in --out");
 ABSL_FLAG(std::string, report, "", "Also write the evaluation tables (Markdown) here");
+ABSL_FLAG(std::string, scan_eval, "",
+          "Only score the head on scan-like test clouds: ';'-separated conditions, each a comma "
+          "list of augmentations (stretch,density,holes,single_view,few_view,deform,noise) or "
+          "clean");
+ABSL_FLAG(int, scan_points, negrasp::dataset::kDefaultPointsPerObject,
+          "--scan_eval: points per cloud");
+ABSL_FLAG(int, scan_repeats, 3, "--scan_eval: augmented clouds per test object and condition");
+ABSL_FLAG(uint64_t, scan_seed, 0, "--scan_eval: seed of the augmentations");
+ABSL_FLAG(std::string, augment, "",
+          "Train also on scan-like copies of the training objects: ';'-separated conditions, each "
+          "a comma list of augmentations as in --scan_eval (e.g. noise,holes;single_view)");
+ABSL_FLAG(int, augment_copies, 2, "--augment: copies per training object and condition");
 
 namespace {
 
@@ -46,7 +68,8 @@ int Fail(const absl::Status& s) {
 
 int main(int argc, char** argv) {
   absl::SetProgramUsageMessage(
-      "negrasp-train-grounding --data=DIR --model_dir=DIR [--out=DIR] [--steps=N] [--eval_only]");
+      "negrasp-train-grounding --data=DIR --model_dir=DIR [--out=DIR] [--steps=N] "
+      "[--augment=A,B;C] [--eval_only | --scan_eval=COND;COND]");
   absl::ParseCommandLine(argc, argv);
   using namespace negrasp;
   negrasp::model::ConfigureCpuRuntime(absl::GetFlag(FLAGS_threads));
@@ -58,13 +81,38 @@ int main(int argc, char** argv) {
   if (!data.ok()) return Fail(data.status());
   auto extractor = grounding::PointFeatureExtractor::Load(model_dir);
   if (!extractor.ok()) return Fail(extractor.status());
-  const std::vector<grounding::LabelledCloud> train =
-      grounding::CloudsOfSplit(*data, dataset::Split::kTrain);
+  // The stored training clouds, then --augment's scan-like copies (seeded by --seed).
+  absl::StatusOr<std::vector<grounding::LabelledCloud>> augmented =
+      grounding_tools::AugmentedTrainingClouds(
+          *data,
+          absl::GetFlag(FLAGS_eval_only) || !absl::GetFlag(FLAGS_scan_eval).empty()
+              ? ""
+              : absl::GetFlag(FLAGS_augment),
+          absl::GetFlag(FLAGS_augment_copies), dataset::kDefaultPointsPerObject,
+          absl::GetFlag(FLAGS_seed));
+  if (!augmented.ok()) return Fail(augmented.status());
+  const std::vector<grounding::LabelledCloud>& train = *augmented;
   const std::vector<grounding::LabelledCloud> test =
       grounding::CloudsOfSplit(*data, dataset::Split::kTest);
-  std::fprintf(stderr, "%zu training and %zu test objects; encoder %s, %d features per point\n",
-               train.size(), test.size(), (*extractor)->fingerprint().c_str(),
-               (*extractor)->feature_dim());
+  std::fprintf(
+      stderr, "%zu training clouds and %zu test objects; encoder %s, %d features per point\n",
+      train.size(), test.size(), (*extractor)->fingerprint().c_str(), (*extractor)->feature_dim());
+
+  if (!absl::GetFlag(FLAGS_scan_eval).empty()) {
+    auto learned = grounding::LoadLearnedGrounder(model_dir, out);
+    if (!learned.ok()) return Fail(learned.status());
+    grounding_tools::ScanEvalOptions options;
+    options.conditions = absl::StrSplit(absl::GetFlag(FLAGS_scan_eval), ';', absl::SkipEmpty());
+    options.num_points = absl::GetFlag(FLAGS_scan_points);
+    options.repeats = absl::GetFlag(FLAGS_scan_repeats);
+    options.seed = absl::GetFlag(FLAGS_scan_seed);
+    auto scores = grounding_tools::EvaluateScanConditions(**learned, *data, options);
+    if (!scores.ok()) return Fail(scores.status());
+    const std::string md = grounding_tools::FormatScanReport(*scores);
+    std::cout << md;
+    if (!absl::GetFlag(FLAGS_report).empty()) std::ofstream(absl::GetFlag(FLAGS_report)) << md;
+    return 0;
+  }
 
   nlohmann::json metadata;
   if (!absl::GetFlag(FLAGS_eval_only)) {
@@ -86,6 +134,8 @@ int main(int argc, char** argv) {
                  head->scale());
     metadata = {{"data", absl::GetFlag(FLAGS_data)},
                 {"train_objects", train.size()},
+                {"augment", absl::GetFlag(FLAGS_augment)},
+                {"augment_copies", absl::GetFlag(FLAGS_augment_copies)},
                 {"steps", report->steps},
                 {"objects_per_step", options.objects_per_step},
                 {"points_per_object", options.points_per_object},

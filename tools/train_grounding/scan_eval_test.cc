@@ -1,0 +1,133 @@
+#include "tools/train_grounding/scan_eval.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "common/grounding/learned_grounder.h"
+#include "common/objects/objects.h"
+
+namespace negrasp::grounding_tools {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string SourceDir() {
+  const char* env = std::getenv("NEGRASP_SOURCE_DIR");
+  return env != nullptr ? env : NEGRASP_TEST_SOURCE_DIR;
+}
+
+// The first test instance of `category`, stored as generate.cc stores it.
+dataset::ObjectRecord TestRecord(const std::string& category) {
+  int index = 0;
+  while (!objects::IsTestInstance(category, index)) ++index;
+  absl::StatusOr<objects::ObjectInstance> o = objects::MakeInstance(category, index, 0);
+  EXPECT_TRUE(o.ok()) << o.status();
+  const geometry::PointCloud cloud = objects::SampleObjectPoints(*o, 2048, 1);
+  dataset::ObjectRecord r;
+  r.id = o->id;
+  r.category = category;
+  r.part_names = o->part_names;
+  r.split = dataset::Split::kTest;
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    r.points.push_back({cloud.points[i].x(), cloud.points[i].y(), cloud.points[i].z()});
+    r.normals.push_back({cloud.normals[i].x(), cloud.normals[i].y(), cloud.normals[i].z()});
+    r.labels.push_back(cloud.labels[i]);
+  }
+  return r;
+}
+
+TEST(ScanEvalTest, RegeneratesTestObjectsUnderAnAugmentation) {
+  dataset::Dataset data;
+  data.objects = {TestRecord("mug"), TestRecord("knife")};
+  data.objects.push_back(TestRecord("cup"));
+  data.objects.back().split = dataset::Split::kTrain;  // not a test object: left out
+  auto clouds =
+      ScanClouds(data, dataset::Split::kTest, {objects::ScanAugmentation::kSingleView}, 256, 2, 0);
+  ASSERT_TRUE(clouds.ok()) << clouds.status();
+  ASSERT_EQ(clouds->size(), 4u);
+  EXPECT_EQ((*clouds)[0].id, data.objects[0].id + "#0");
+  EXPECT_EQ((*clouds)[1].id, data.objects[0].id + "#1");
+  EXPECT_NE((*clouds)[0].points, (*clouds)[1].points);
+  for (const grounding::LabelledCloud& c : *clouds) {
+    EXPECT_EQ(c.points.size(), 256u);
+    EXPECT_EQ(c.labels.size(), 256u);
+    for (int32_t l : c.labels) EXPECT_LT(l, static_cast<int32_t>(c.part_names.size()));
+  }
+}
+
+TEST(ScanEvalTest, RefusesObjectsItCannotRegenerate) {
+  dataset::Dataset data;
+  data.objects = {TestRecord("mug")};
+  data.objects[0].id = "mug_7";
+  auto bad_id = ScanClouds(data, dataset::Split::kTest, {}, 64, 1, 0);
+  EXPECT_EQ(bad_id.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(bad_id.status().message(), HasSubstr("'mug_7'"));
+  data.objects = {TestRecord("mug")};
+  data.objects[0].part_names = {"mug_body", "mug_lid"};
+  EXPECT_EQ(ScanClouds(data, dataset::Split::kTest, {}, 64, 1, 0).status().code(),
+            absl::StatusCode::kFailedPrecondition);
+}
+
+TEST(ScanEvalTest, AugmentedTrainingCloudsFollowTheStoredOnes) {
+  dataset::Dataset data;
+  data.objects = {TestRecord("mug"), TestRecord("knife")};
+  for (dataset::ObjectRecord& r : data.objects) r.split = dataset::Split::kTrain;
+  auto stored = AugmentedTrainingClouds(data, "", 2, 128, 0);
+  ASSERT_TRUE(stored.ok()) << stored.status();
+  ASSERT_EQ(stored->size(), 2u);
+  EXPECT_EQ((*stored)[0].points.size(), 2048u);
+  auto clouds = AugmentedTrainingClouds(data, "noise,holes;single_view", 2, 128, 0);
+  ASSERT_TRUE(clouds.ok()) << clouds.status();
+  ASSERT_EQ(clouds->size(), 2u + 2 * 2 * 2);
+  EXPECT_EQ((*clouds)[0].id, data.objects[0].id);
+  EXPECT_EQ((*clouds)[2].id, data.objects[0].id + "#0@holes+noise");
+  EXPECT_EQ((*clouds)[9].id, data.objects[1].id + "#1@single_view");
+  EXPECT_EQ((*clouds)[9].points.size(), 128u);
+  // Not the draws ScanClouds makes for evaluation with the same seed.
+  auto test_draw =
+      ScanClouds(data, dataset::Split::kTrain, {objects::ScanAugmentation::kSingleView}, 128, 2, 0);
+  ASSERT_TRUE(test_draw.ok());
+  EXPECT_NE((*test_draw)[3].points, (*clouds)[9].points);
+  EXPECT_EQ(AugmentedTrainingClouds(data, "noise,blur", 1, 64, 0).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(AugmentedTrainingClouds(data, "noise", 0, 64, 0).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
+TEST(ScanEvalTest, ShippedHeadScoresRegeneratedCloudsLikeStoredOnes) {
+  auto grounder = grounding::LoadLearnedGrounder(SourceDir() + "/models/small");
+  ASSERT_TRUE(grounder.ok()) << grounder.status();
+  dataset::Dataset data;
+  data.objects = {TestRecord("mug"), TestRecord("hammer")};
+  dataset::InstructionRecord r;
+  r.object_id = data.objects[0].id;
+  r.forbidden_part = "mug_handle";
+  data.neggrasp = {r};
+  ScanEvalOptions options;
+  options.conditions = {"clean", "single_view"};
+  options.repeats = 2;
+  auto scores = EvaluateScanConditions(**grounder, data, options);
+  ASSERT_TRUE(scores.ok()) << scores.status();
+  ASSERT_EQ(scores->size(), 3u);
+  EXPECT_EQ((*scores)[0].condition, "dataset");
+  EXPECT_EQ((*scores)[1].condition, "clean");
+  EXPECT_EQ((*scores)[2].condition, "single_view");
+  const grounding::CategoryScore& stored = (*scores)[0].rows.back();
+  const grounding::CategoryScore& clean = (*scores)[1].rows.back();
+  EXPECT_EQ(stored.objects, 2);
+  EXPECT_EQ(clean.objects, 4);
+  EXPECT_EQ(clean.neggrasp_cases, 2);  // the mug's case, once per repeat
+  // The same objects, resampled: the head sees the same surfaces.
+  EXPECT_NEAR(clean.miou, stored.miou, 0.05);
+  ASSERT_EQ((*scores)[1].rows[0].category, "mug");
+  ASSERT_EQ((*scores)[1].rows[0].parts.size(), 2u);
+  EXPECT_EQ((*scores)[1].rows[0].parts[1].part, "mug_handle");
+  const std::string md = FormatScanReport(*scores);
+  EXPECT_THAT(md, HasSubstr("| single_view | 4 |"));
+  EXPECT_THAT(md, HasSubstr("| mug | mug_handle |"));
+}
+
+}  // namespace
+}  // namespace negrasp::grounding_tools
