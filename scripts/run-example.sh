@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The main job: builds negrasp if needed, starts the five services with the embedded defaults
 # (rule parser, shipped model), grasps the built-in example mug while forbidding its handle
-# (refined candidates checked by physics in order, the first stable one returned), prints the
+# (32 particles, every one refined, checked by physics in the sampler's order and the first
+# stable one returned: at the default 16 none of the example mug's candidates holds for seeds 1-5,
+# at 32 seeds 1-5 all return a stable grasp, docs/results/refine-top-k/), prints the
 # summary, writes the scene to /tmp/negrasp-example.glb (any glTF viewer opens it),
 # and stops the services.
 #
@@ -24,5 +26,6 @@ trap 'bash "$here/scripts/negrasp-local.sh" down >/dev/null 2>&1 || true' EXIT
 bash "$here/scripts/negrasp-local.sh" up
 echo "negrasp: grasping the example $category: \"$instruction\""
 "$here/build/bin/negrasp-cli" grasp --target=127.0.0.1:7000 --category="$category" \
-  --instruction="$instruction" --validate --physics_checked_selection --timeout_s=300 \
+  --instruction="$instruction" --particles=32 --refine_top_k=32 --validate \
+  --physics_checked_selection --timeout_s=300 \
   --scene=/tmp/negrasp-example.glb --scene_particles

@@ -78,6 +78,8 @@ ABSL_FLAG(bool, physics_checked_selection, false,
           "With --validate: validate the refined candidates in the sampler's order and return "
           "the first stable one");
 ABSL_FLAG(bool, refine, true, "Test-time refinement of the top candidates (off: as sampled)");
+ABSL_FLAG(int, refine_top_k, 0,
+          "Candidates refined, in the selection's order (0 = default 16; at most 64 and N)");
 ABSL_FLAG(std::string, parser_backend, "", "'' (server default) | rules | llm");
 ABSL_FLAG(bool, json, false, "grasp: print the full response as JSON instead of the summary");
 ABSL_FLAG(std::string, scene, "",
@@ -189,6 +191,8 @@ absl::StatusOr<v1::GraspRequest> RequestFromFlags() {
   steering->set_num_steps(absl::GetFlag(FLAGS_steps));
   steering->set_seed(absl::GetFlag(FLAGS_seed));
   if (!absl::GetFlag(FLAGS_refine)) steering->mutable_refine()->set_mode(v1::REFINE_MODE_OFF);
+  // Out of range is the gateway's INVALID_ARGUMENT naming steering.refine.top_k.
+  steering->mutable_refine()->set_top_k(absl::GetFlag(FLAGS_refine_top_k));
   request.set_validate(absl::GetFlag(FLAGS_validate));
   request.set_physics_checked_selection(absl::GetFlag(FLAGS_physics_checked_selection));
   // The particles' hands need every particle back.
