@@ -2,7 +2,7 @@
 # Builds negrasp with AddressSanitizer and UndefinedBehaviorSanitizer in build-asan/ and runs
 # the unit tests there (the CI job for hostile input; integration tests too with --all).
 # Only what the selected tests run is built: the test executables, the binaries they name in
-# REQUIRED_FILES and the Python client package (about 300 of the tree's 373 build steps);
+# REQUIRED_FILES and the Python client package (about four fifths of the tree's build steps);
 # --all builds everything.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
