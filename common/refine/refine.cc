@@ -194,10 +194,11 @@ class Energy {
     }
   }
 
-  // `refresh`: query every nearest neighbour afresh. Otherwise each hand point keeps its last
-  // nearest object point (its tangent plane moves little over kNeighbourRefreshSteps steps), and
-  // only the hand points that were within kForbiddenRequery_m of the margin query F again (the rest
-  // cannot reach the margin before the next refresh and would saturate C anyway).
+  // `refresh`: query afresh every nearest neighbour that may have come within reach
+  // (kObjectRequery_m, kForbiddenRequery_m). Otherwise each hand point keeps its last nearest
+  // object point (its tangent plane moves little over kNeighbourRefreshSteps steps), and only the
+  // hand points that were within kForbiddenRequery_m of the margin query F again (the rest cannot
+  // reach the margin before the next refresh and would saturate C anyway).
   Evaluation operator()(const Pose& pose, bool refresh = true) {
     const hand::ShadowHandModel& model = hand::ShadowHandModel::Default();
     const auto links = model.LinkTransformsEigen(pose.data());
