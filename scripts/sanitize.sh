@@ -20,19 +20,28 @@ if [ "${1:-}" = "--all" ]; then
   label=(-E deploy_config_test)
   ninja -C "$build" -j "$(nproc)"
 else
-  # The ninja targets behind the selected tests, read from ctest's own listing.
-  mapfile -t targets < <(ctest --test-dir "$build" -N "${label[@]}" --show-only=json-v1 |
-    /usr/bin/python3 -c '
+  # The ninja targets behind the selected tests, read from ctest's own listing (before the build
+  # a test's command is not resolved yet, so the listing gives names: negrasp_test names each
+  # test after its executable's target), plus the binaries they require.
+  listing=$(ctest --test-dir "$build" -N "${label[@]}" --show-only=json-v1)
+  wanted=$(/usr/bin/python3 -c '
 import json, os, sys
 build = sys.argv[1]
-targets = set()
-for test in json.load(sys.stdin)["tests"]:
-    files = [test["command"][0]]
+names = set()
+for test in json.loads(sys.stdin.read())["tests"]:
+    names.add(test["name"])
     for prop in test.get("properties", []):
         if prop["name"] == "REQUIRED_FILES":
-            files += prop["value"]
-    targets.update(os.path.basename(f) for f in files if f.startswith(build + "/"))
-print("\n".join(sorted(targets)))' "$build")
+            names.update(os.path.basename(f) for f in prop["value"] if f.startswith(build + "/"))
+print("\n".join(sorted(names)))' "$build" <<<"$listing")
+  targets=()
+  while read -r name; do
+    if ninja -C "$build" -t query "$name" >/dev/null 2>&1; then targets+=("$name"); fi
+  done <<<"$wanted"
+  if [ ${#targets[@]} -eq 0 ]; then
+    echo "sanitize: no build targets found for the selected tests" >&2
+    exit 1
+  fi
   # The Python tests import the generated client package, which no executable depends on.
   if ninja -C "$build" -t query negrasp_python_client >/dev/null 2>&1; then
     targets+=(negrasp_python_client)
