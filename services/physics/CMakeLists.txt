@@ -10,3 +10,5 @@ negrasp_test(NAME physics_service_test
   SOURCES physics_service_test.cc
   DEPS negrasp_physics_service negrasp_physics_testing negrasp_testing negrasp_proto
   TIMEOUT 120 LABELS integration)
+# It starts the real binary.
+add_dependencies(physics_service_test negrasp-physics)

@@ -9,5 +9,7 @@ negrasp_benchmark(NAME sampler_bench SOURCES sampler_bench.cc
        absl::str_format)
 negrasp_test(NAME sampler_service_test SOURCES sampler_service_test.cc TIMEOUT 300
   DEPS negrasp_sampler_lib negrasp_objects negrasp_convert negrasp_testing)
+# SamplerBinaryTest starts the real binary.
+add_dependencies(sampler_service_test negrasp-sampler)
 negrasp_test(NAME selection_geometry_test SOURCES selection_geometry_test.cc TIMEOUT 60
   DEPS negrasp_sampler_lib)
