@@ -80,7 +80,7 @@ ABSL_FLAG(std::string, seeds, "1",
           "Seeds to run or score, comma-separated (e.g. 1,2,3): seed k sends request seed "
           "1 + case id + (k - 1) * 1000003; seed 1 writes predictions/<method>.jsonl, seed k "
           "predictions/<method>.seed<k>.jsonl. The first seed listed makes the tables; with "
-          "several, the report adds the mean and σ of macro Viol and CSR over seeds");
+          "several, the report adds the mean and σ of macro Viol, CSR and TSR over seeds");
 
 ABSL_FLAG(int, shard, 0,
           "run: this process's shard, 0..num_shards-1 (a Kubernetes Indexed Job passes "
@@ -414,8 +414,10 @@ std::string SeedSection(const std::map<std::string, std::vector<MethodScores>>& 
                         nlohmann::json* results) {
   using metrics::Metric;
   std::map<std::string, std::map<Metric, eval::MeanSigma>> spread;
+  // The paper's σ rows are Viol. and CSR; TSR is added because physics makes it the noisiest here.
+  constexpr Metric kSpread[] = {Metric::kViol, Metric::kCsr, Metric::kTsr};
   for (const auto& [m, runs] : by_seed) {
-    for (Metric metric : {Metric::kViol, Metric::kCsr}) {
+    for (Metric metric : kSpread) {
       std::vector<double> v;
       for (const MethodScores& r : runs) v.push_back(r.aggregate.macro[static_cast<int>(metric)]);
       spread[m][metric] = eval::MeanAndSigma(v);
@@ -427,13 +429,13 @@ std::string SeedSection(const std::map<std::string, std::vector<MethodScores>>& 
   std::string md = absl::StrFormat(
       "## Run-to-run variance (seeds %s)\n\nMacro over the same cells; mean ± σ (sample standard "
       "deviation over seeds). A difference to `%s` smaller than the larger σ of the two is "
-      "marked ≈ (within the seed floor).\n\n| Method | runs | Viol. (%%) | CSR (%%) |\n"
-      "|---|---|---|---|\n",
+      "marked ≈ (within the seed floor).\n\n"
+      "| Method | runs | Viol. (%%) | CSR (%%) | TSR (%%) |\n|---|---|---|---|---|\n",
       absl::StrJoin(seeds, ","), baseline);
   for (const auto& [m, per_metric] : spread) {
-    std::string cells[2];
+    std::string cells[std::size(kSpread)];
     int k = 0;
-    for (Metric metric : {Metric::kViol, Metric::kCsr}) {
+    for (Metric metric : kSpread) {
       const eval::MeanSigma& s = per_metric.at(metric);
       cells[k] = absl::StrFormat("%.1f ± %.1f", 100 * s.mean, 100 * s.sigma);
       const auto base = spread.find(baseline);
@@ -447,8 +449,8 @@ std::string SeedSection(const std::map<std::string, std::vector<MethodScores>>& 
       }
       ++k;
     }
-    md += absl::StrFormat("| %s | %d | %s | %s |\n", m, per_metric.at(Metric::kViol).n, cells[0],
-                          cells[1]);
+    md += absl::StrFormat("| %s | %d | %s | %s | %s |\n", m, per_metric.at(Metric::kViol).n,
+                          cells[0], cells[1], cells[2]);
   }
   return md + "\n";
 }
