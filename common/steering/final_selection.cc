@@ -14,10 +14,15 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 
 float OrInf(float v) { return std::isnan(v) ? kInf : v; }
 
-// True when candidate a beats b at a rung at or above τ_v: executable first, then closer to the
-// object, then larger clearance, then (implicitly, by scan order) lower index.
+// True when candidate a beats b at a rung at or above τ_v: executable first, then (both
+// executable, both measured) more links in contact, then closer to the object, then larger
+// clearance, then (implicitly, by scan order) lower index.
 bool CloserToObject(const ParticleGeometry& a, const ParticleGeometry& b) {
   if (a.executable != b.executable) return a.executable;
+  if (a.executable && a.contact_links >= 0 && b.contact_links >= 0 &&
+      a.contact_links != b.contact_links) {
+    return a.contact_links > b.contact_links;
+  }
   const float da = OrInf(a.object_distance_m);
   const float db = OrInf(b.object_distance_m);
   if (da != db) return da < db;

@@ -11,9 +11,10 @@
 // the violation threshold of Viol_i = 1[d(H, F) < τ_v]; docs/reference.md, "The paper"):
 //
 //   rung        admits               picks                                     rule
-//   m           clearance >= m       executable first, then closest to O       kMargin
+//   m           clearance >= m       executable first, then most links in      kMargin
+//                                    contact, then closest to O
 //   m/2^j >= τ_v, and τ_v itself (inserted when m > τ_v)
-//               clearance >= rung    executable first, then closest to O       kRelaxedMargin
+//               clearance >= rung    the same order                            kRelaxedMargin
 //   m/2^j < τ_v, and 0
 //               clearance >= rung    the LARGEST clearance                     kRelaxedClearance
 //   none        (every clearance < 0: all penetrate F)
@@ -52,6 +53,14 @@ struct ParticleGeometry {
   // the same rung at or above τ_v, executable ones win before distance to the object is
   // compared; below τ_v it only breaks ties of clearance.
   bool executable = true;
+  // Links within τ_v of the object after test-time refinement, or -1 when not measured (an
+  // unrefined particle's count is inflated by its penetration). Between two executable
+  // candidates admitted at the same rung at or above τ_v that both have a count, more links in
+  // contact win before distance to the object is compared. A refined grasp that touches with more
+  // links is held more often: on 400 NegGrasp train-split requests, 0 % of the refined candidates
+  // with no link in contact passed physics, 24 % with 5, 56 % with 8 and every one with 12 or
+  // more, and picking by it held 190 grasps instead of 168 (docs/results/selection-order/).
+  int contact_links = -1;
 };
 
 enum class SelectionRule {

@@ -203,8 +203,31 @@ double EffectiveSampleSize(const std::vector<double>& weights) {
   return sum_sq > 0.0 ? (sum * sum) / sum_sq : 0.0;
 }
 
-std::vector<int64_t> DrawAncestors(const std::vector<double>& weights, at::Generator& generator) {
+std::vector<int64_t> DrawAncestors(const std::vector<double>& weights, at::Generator& generator,
+                                   ResamplingScheme scheme) {
   const int64_t n = static_cast<int64_t>(weights.size());
+  if (scheme == ResamplingScheme::kSystematic) {
+    // One offset u ~ U[0, 1) from the request's generator; ancestor i is the first particle whose
+    // cumulative weight exceeds (i + u) / N of the total.
+    const double u = torch::rand({1}, generator, torch::kDouble).item<double>();
+    double total = 0.0;
+    for (double w : weights) total += w;
+    std::vector<int64_t> ancestors(n);
+    double cumulative = weights.empty() ? 0.0 : weights[0];
+    int64_t j = 0;
+    for (int64_t i = 0; i < n; ++i) {
+      const double position = (static_cast<double>(i) + u) / static_cast<double>(n) * total;
+      while (j + 1 < n && cumulative <= position) cumulative += weights[++j];
+      ancestors[i] = j;
+    }
+    // Rounding can carry the last positions past the final positive weight.
+    for (int64_t i = n - 1; i >= 0 && weights[ancestors[i]] <= 0.0; --i) {
+      int64_t k = ancestors[i];
+      while (k > 0 && weights[k] <= 0.0) --k;
+      ancestors[i] = k;
+    }
+    return ancestors;
+  }
   const at::Tensor w =
       torch::from_blob(const_cast<double*>(weights.data()), {n}, torch::kDouble).clone();
   const at::Tensor drawn =
@@ -213,27 +236,27 @@ std::vector<int64_t> DrawAncestors(const std::vector<double>& weights, at::Gener
   return ancestors;
 }
 
-absl::StatusOr<std::vector<int64_t>> MultinomialResample(const std::vector<double>& weights,
-                                                         at::Generator& generator,
-                                                         ParticleSet* particles) {
+absl::StatusOr<std::vector<int64_t>> Resample(const std::vector<double>& weights,
+                                              ResamplingScheme scheme, at::Generator& generator,
+                                              ParticleSet* particles) {
   const int64_t n = particles->x.size(0);
   if (static_cast<int64_t>(weights.size()) != n ||
       static_cast<int64_t>(particles->phi_max.size()) != n || particles->v.size(0) != n) {
     return absl::InvalidArgumentError(
-        absl::StrCat("MultinomialResample: sizes disagree: weights ", weights.size(), ", x ", n,
-                     ", v ", particles->v.size(0), ", phi_max ", particles->phi_max.size()));
+        absl::StrCat("Resample: sizes disagree: weights ", weights.size(), ", x ", n, ", v ",
+                     particles->v.size(0), ", phi_max ", particles->phi_max.size()));
   }
   double sum = 0.0;
   for (double w : weights) {
     if (!(w >= 0.0) || !std::isfinite(w)) {
-      return absl::InvalidArgumentError("MultinomialResample: weights must be finite and >= 0");
+      return absl::InvalidArgumentError("Resample: weights must be finite and >= 0");
     }
     sum += w;
   }
   if (!(sum > 0.0)) {
-    return absl::InvalidArgumentError("MultinomialResample: weights sum to zero");
+    return absl::InvalidArgumentError("Resample: weights sum to zero");
   }
-  std::vector<int64_t> ancestors = DrawAncestors(weights, generator);
+  std::vector<int64_t> ancestors = DrawAncestors(weights, generator, scheme);
   const at::Tensor index = RowsTensor(ancestors);
   particles->x = particles->x.index_select(0, index);
   particles->v = particles->v.index_select(0, index);
@@ -431,7 +454,7 @@ absl::StatusOr<SteeringResult> RunSteeredSamplerImpl(
         event.weights = MaxPotentialWeights(particles.phi_max, config.lambda);
         event.ess = EffectiveSampleSize(event.weights);
         ASSIGN_OR_RETURN(event.ancestors,
-                         MultinomialResample(event.weights, generator, &particles));
+                         Resample(event.weights, config.resampling, generator, &particles));
         std::vector<int64_t> distinct = event.ancestors;
         distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
         event.unique_ancestors = static_cast<int>(distinct.size());

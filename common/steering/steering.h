@@ -151,9 +151,10 @@ std::vector<double> MaxPotentialWeights(const std::vector<float>& phi_max, float
 // 1 / Σ ω_k² of normalised weights, in [1, N].
 double EffectiveSampleSize(const std::vector<double>& weights);
 
-// Draws N ancestors with replacement in proportion to `weights` (multinomial), sorted ascending.
-// REQUIRES: weights non-negative with positive sum.
-std::vector<int64_t> DrawAncestors(const std::vector<double>& weights, at::Generator& generator);
+// Draws N ancestors with replacement in proportion to `weights` by `scheme`
+// (steering_config.h), sorted ascending. REQUIRES: weights non-negative with positive sum.
+std::vector<int64_t> DrawAncestors(const std::vector<double>& weights, at::Generator& generator,
+                                   ResamplingScheme scheme = ResamplingScheme::kMultinomial);
 
 // The particle population that resampling permutes: x, v and Φ_max travel together.
 struct ParticleSet {
@@ -162,11 +163,11 @@ struct ParticleSet {
   std::vector<float> phi_max;  // [N]
 };
 
-// Multinomial resampling (Algorithm 1 line 13): draws ancestors from `weights` and replaces
+// Resampling (Algorithm 1 line 13): draws ancestors from `weights` by `scheme` and replaces
 // particle k by particle ancestors[k] in x, v and phi_max. Returns the ancestors.
-absl::StatusOr<std::vector<int64_t>> MultinomialResample(const std::vector<double>& weights,
-                                                         at::Generator& generator,
-                                                         ParticleSet* particles);
+absl::StatusOr<std::vector<int64_t>> Resample(const std::vector<double>& weights,
+                                              ResamplingScheme scheme, at::Generator& generator,
+                                              ParticleSet* particles);
 
 // The deterministic Euler step of the flow ODE: x + v dt.
 at::Tensor EulerStep(const at::Tensor& x, const at::Tensor& v, float dt);

@@ -59,6 +59,16 @@ absl::StatusOr<SteeringMode> ParseSteeringMode(std::string_view name) {
       "steering mode must be one of single, bon, cfg, smc, full; got \"", Sv(name), "\""));
 }
 
+std::string_view ResamplingSchemeName(ResamplingScheme scheme) {
+  switch (scheme) {
+    case ResamplingScheme::kMultinomial:
+      return "multinomial";
+    case ResamplingScheme::kSystematic:
+      return "systematic";
+  }
+  return "unknown";
+}
+
 SteeringConfig ConfigForMode(SteeringMode mode, SteeringConfig base) {
   switch (mode) {
     case SteeringMode::kSingle:
@@ -146,13 +156,13 @@ absl::Status ValidateSteeringConfig(const SteeringConfig& c) {
 }
 
 std::string DebugString(const SteeringConfig& c) {
-  return absl::StrCat("N=", c.num_particles, " S=", c.num_steps,
-                      " guidance=", c.enable_guidance ? "on" : "off", " w=", c.guidance_weight,
-                      " gate=", c.gate_m, "m window=[", c.window_lo, ",", c.window_hi, "]",
-                      " resampling=", c.enable_resampling ? "on" : "off", " R={",
-                      absl::StrJoin(c.resample_steps, ","), "} lambda=", c.lambda, " tau=", c.tau_m,
-                      "m delta=", c.delta_m, "m eta=", c.churn_eta, " margin=", c.margin_m,
-                      "m relax=", c.margin_relaxations, " seed=", c.seed);
+  return absl::StrCat(
+      "N=", c.num_particles, " S=", c.num_steps, " guidance=", c.enable_guidance ? "on" : "off",
+      " w=", c.guidance_weight, " gate=", c.gate_m, "m window=[", c.window_lo, ",", c.window_hi,
+      "]", " resampling=", c.enable_resampling ? "on" : "off", " R={",
+      absl::StrJoin(c.resample_steps, ","), "} ", Sv(ResamplingSchemeName(c.resampling)),
+      " lambda=", c.lambda, " tau=", c.tau_m, "m delta=", c.delta_m, "m eta=", c.churn_eta,
+      " margin=", c.margin_m, "m relax=", c.margin_relaxations, " seed=", c.seed);
 }
 
 }  // namespace negrasp::steering

@@ -50,6 +50,16 @@ inline constexpr float kDefaultSelectionMargin_m = 0.01f;
 
 enum class SteeringMode { kSingle, kBestOfN, kCfg, kSmc, kFull };
 
+// How resampling draws N ancestors "with replacement in proportion to ω" (Eq. 5). Both are
+// unbiased: each particle's expected number of copies is N ω_k. Multinomial draws N independent
+// ancestors; systematic draws one uniform offset u and takes the ancestors at (i + u) / N of the
+// cumulative weights, so a particle gets ⌊N ω_k⌋ or ⌈N ω_k⌉ copies and flat weights keep every
+// particle (docs/reference.md, "Resampling schemes").
+enum class ResamplingScheme { kMultinomial, kSystematic };
+
+// "multinomial", "systematic".
+std::string_view ResamplingSchemeName(ResamplingScheme scheme);
+
 // "single", "bon", "cfg", "smc", "full".
 std::string_view SteeringModeName(SteeringMode mode);
 // Inverse of SteeringModeName (case-sensitive); InvalidArgument naming the value otherwise.
@@ -73,8 +83,9 @@ struct SteeringConfig {
   bool enable_resampling = true;
   std::vector<int> resample_steps = {10, 20};  // R, strictly increasing step indices.
   float lambda = 20.f;                         // weight sharpness λ.
-  float tau_m = 0.02f;                         // saturation distance τ for F.
-  float delta_m = 0.03f;                       // saturation distance δ for O.
+  ResamplingScheme resampling = ResamplingScheme::kMultinomial;
+  float tau_m = 0.02f;    // saturation distance τ for F.
+  float delta_m = 0.03f;  // saturation distance δ for O.
 
   // Churn (Eq. 6); 0 is the deterministic Euler ODE, bit for bit.
   float churn_eta = 0.1f;

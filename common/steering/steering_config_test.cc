@@ -278,12 +278,14 @@ TEST(SelectBestTest, AViolatingCandidateNeverWinsOverACompliantOne) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> clearance(-0.004f, 0.012f), distance(0.f, 0.03f);
   std::bernoulli_distribution executable(0.5);
+  std::uniform_int_distribution<int> links(-1, 12);
   const SteeringConfig config;
   for (int trial = 0; trial < 500; ++trial) {
     std::vector<ParticleGeometry> population(1 + trial % 16);
     for (ParticleGeometry& p : population) {
       p = {clearance(rng), distance(rng)};
       p.executable = executable(rng);
+      p.contact_links = links(rng);
     }
     auto order = RankCandidates(population, config.margin_m, config.margin_relaxations,
                                 static_cast<int>(population.size()));
@@ -357,6 +359,31 @@ TEST(SelectBestTest, ExecutableWinsAtTheSameMarginButNeverOverCompliance) {
   EXPECT_EQ(s->num_qualified, 2);
   // No executable candidate clear of F: the closest of the compliant ones.
   g[1].executable = false;
+  s = SelectBest(g, 0.01f, 3);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s->index, 0);
+}
+
+TEST(SelectBestTest, MoreLinksInContactWinAmongExecutableButNeverOverCompliance) {
+  // 0 is the closest; 1 touches with more links; 2 touches with the most but is inside the
+  // margin; 3 has the most links of the clear ones but is not executable.
+  std::vector<ParticleGeometry> g = {
+      {0.02f, 0.001f}, {0.02f, 0.004f}, {0.008f, 0.002f}, {0.02f, 0.003f}};
+  g[0].contact_links = 4;
+  g[1].contact_links = 7;
+  g[2].contact_links = 11;
+  g[3].contact_links = 12;
+  g[3].executable = false;
+  auto s = SelectBest(g, 0.01f, 3);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s->index, 1);
+  // Equal counts: the closer one, as before.
+  g[0].contact_links = 7;
+  s = SelectBest(g, 0.01f, 3);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s->index, 0);
+  // An unmeasured count (-1, an unrefined particle) compares by distance alone.
+  g[0].contact_links = -1;
   s = SelectBest(g, 0.01f, 3);
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(s->index, 0);

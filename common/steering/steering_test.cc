@@ -485,13 +485,49 @@ TEST_F(SteeringTest, ResamplingFollowsTheWeights) {
   EXPECT_GT(chi2_uniform, 1000.0);  // the counts are far from ignoring the weights.
 }
 
+// Systematic resampling gives particle k floor(N w_k) or ceil(N w_k) copies (so flat weights keep
+// every particle once), never draws a zero weight, and is unbiased over many offsets.
+TEST_F(SteeringTest, SystematicResamplingKeepsEveryShareWithinOneCopy) {
+  constexpr int kN = 16, kDraws = 2000;
+  at::Generator gen = MakeSteeringGenerator(7);
+  const std::vector<double> flat(kN, 1.0 / kN);
+  std::vector<int64_t> identity(kN);
+  for (int k = 0; k < kN; ++k) identity[k] = k;
+  EXPECT_EQ(DrawAncestors(flat, gen, ResamplingScheme::kSystematic), identity);
+
+  std::vector<float> phi(kN);
+  for (int k = 0; k < kN; ++k) phi[k] = static_cast<float>(k) / (kN - 1);
+  std::vector<double> w = MaxPotentialWeights(phi, 3.f);
+  w[0] = w[kN - 1] = 0.0;  // zero weights at both ends
+  double sum = 0.0;
+  for (double x : w) sum += x;
+  for (double& x : w) x /= sum;
+  std::vector<double> mean(kN, 0.0);
+  for (int d = 0; d < kDraws; ++d) {
+    const std::vector<int64_t> anc = DrawAncestors(w, gen, ResamplingScheme::kSystematic);
+    ASSERT_EQ(static_cast<int>(anc.size()), kN);
+    EXPECT_TRUE(std::is_sorted(anc.begin(), anc.end()));
+    std::vector<int> copies(kN, 0);
+    for (int64_t a : anc) ++copies[a];
+    for (int k = 0; k < kN; ++k) {
+      EXPECT_GE(copies[k], static_cast<int>(std::floor(kN * w[k] - 1e-9))) << k;
+      EXPECT_LE(copies[k], static_cast<int>(std::ceil(kN * w[k] + 1e-9))) << k;
+      mean[k] += copies[k] / static_cast<double>(kDraws);
+    }
+  }
+  EXPECT_EQ(mean[0], 0.0);
+  EXPECT_EQ(mean[kN - 1], 0.0);
+  // Unbiased: the mean number of copies is N w_k (a copy count varies by at most one).
+  for (int k = 0; k < kN; ++k) EXPECT_NEAR(mean[k], kN * w[k], 0.05) << k;
+}
+
 TEST_F(SteeringTest, ResamplingCarriesStateVelocityAndPhiMax) {
   ParticleSet p;
   p.x = torch::arange(4, torch::kFloat).unsqueeze(1).repeat({1, kStateDim});
   p.v = -p.x;
   p.phi_max = {0.f, 0.1f, 0.2f, 0.3f};
   at::Generator gen = MakeSteeringGenerator(1);
-  auto anc = MultinomialResample({0.0, 0.5, 0.0, 0.5}, gen, &p);
+  auto anc = Resample({0.0, 0.5, 0.0, 0.5}, ResamplingScheme::kMultinomial, gen, &p);
   ASSERT_TRUE(anc.ok());
   for (int k = 0; k < 4; ++k) {
     const int64_t a = (*anc)[k];
@@ -500,9 +536,9 @@ TEST_F(SteeringTest, ResamplingCarriesStateVelocityAndPhiMax) {
     EXPECT_EQ(p.v[k][59].item<float>(), -static_cast<float>(a));
     EXPECT_EQ(p.phi_max[k], 0.1f * a);
   }
-  EXPECT_EQ(MultinomialResample({1.0, 0.0}, gen, &p).status().code(),
+  EXPECT_EQ(Resample({1.0, 0.0}, ResamplingScheme::kSystematic, gen, &p).status().code(),
             absl::StatusCode::kInvalidArgument);
-  EXPECT_EQ(MultinomialResample({0.0, 0.0, 0.0, 0.0}, gen, &p).status().code(),
+  EXPECT_EQ(Resample({0.0, 0.0, 0.0, 0.0}, ResamplingScheme::kSystematic, gen, &p).status().code(),
             absl::StatusCode::kInvalidArgument);
 }
 

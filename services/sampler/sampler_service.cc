@@ -180,6 +180,12 @@ absl::StatusOr<steering::SteeringConfig> SteeringConfigFromProto(const v1::Steer
   }
   if (p.resample_set()) c.resample_steps.assign(p.resample_steps().begin(), p.resample_steps().end());
   if (p.lambda() != 0) c.lambda = p.lambda();
+  switch (p.resampling()) {
+    case v1::RESAMPLING_SCHEME_MULTINOMIAL: c.resampling = steering::ResamplingScheme::kMultinomial; break;
+    case v1::RESAMPLING_SCHEME_SYSTEMATIC: c.resampling = steering::ResamplingScheme::kSystematic; break;
+    case v1::RESAMPLING_SCHEME_UNSPECIFIED: break;
+    default: return Invalid("steering.resampling", absl::StrCat("unknown scheme ", p.resampling()));
+  }
   if (p.churn_eta_set() || p.churn_eta() != 0) c.churn_eta = p.churn_eta();
   if (p.tau_m() != 0) c.tau_m = p.tau_m();
   if (p.delta_m() != 0) c.delta_m = p.delta_m();
@@ -376,6 +382,7 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
       refined_geometry[j] = SelectionGeometry(forbidden_tree, object_tree, refined[j].pose.data());
       refined_geometry[j].executable =
           refined[j].after.max_penetration_m <= refine_config.penetration_tolerance_m;
+      refined_geometry[j].contact_links = refined[j].after.contact_links;
       double* s = clamped.data_ptr<double>() + top[j] * clamped.size(1);
       std::copy(refined[j].pose.begin(), refined[j].pose.end(), s);
       geometry[top[j]] = refined_geometry[j];

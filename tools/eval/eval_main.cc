@@ -47,6 +47,7 @@
 #include "common/rpc/files.h"
 #include "gateway.grpc.pb.h"
 #include "nlohmann/json.hpp"
+#include "tools/eval/eval_candidates.h"
 #include "tools/eval/eval_cases.h"
 #include "tools/eval/eval_merge.h"
 #include "tools/eval/eval_methods.h"
@@ -64,6 +65,10 @@ ABSL_FLAG(std::string, methods, "single,bon,cfg,smc,full,full@refine=off",
 ABSL_FLAG(bool, physics_checked_selection, false,
           "Ask the gateway to validate the refined candidates in order and return the first "
           "stable one (needs --validate)");
+ABSL_FLAG(std::string, candidates_physics, "",
+          "run: a physics service address; when set, every refined candidate of each response is "
+          "validated there too and written to candidates/<method>.jsonl with the measures the "
+          "final selection saw (for choosing selection rules on the train split)");
 ABSL_FLAG(bool, sweeps, false, "Add the sweeps of N, w, eta, R and the selection margin to --methods");
 ABSL_FLAG(int, limit, 0, "Evaluate at most this many cases, evenly spread (0 = all)");
 ABSL_FLAG(std::string, split, "test",
@@ -173,6 +178,16 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
     return 2;
   }
   auto stub = v1::GraspGateway::NewStub(*channel);
+  std::unique_ptr<v1::PhysicsValidator::Stub> physics_stub;
+  if (const std::string target = absl::GetFlag(FLAGS_candidates_physics); !target.empty()) {
+    absl::StatusOr<std::shared_ptr<grpc::Channel>> physics_channel =
+        rpc::MakeChannel(target, channel_options);
+    if (!physics_channel.ok()) {
+      std::cerr << "negrasp-eval: --candidates_physics: " << physics_channel.status() << "\n";
+      return 2;
+    }
+    physics_stub = v1::PhysicsValidator::NewStub(*physics_channel);
+  }
   std::vector<v1::ObjectModel> objects(data.objects.size());
   std::vector<bool> have(data.objects.size(), false);
   for (const auto& c : cases) {
@@ -213,6 +228,7 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
       return 2;
     }
     std::vector<eval::Prediction> rows(cases.size());
+    std::vector<std::string> candidate_rows(cases.size());
     std::atomic<size_t> next{0};
     std::atomic<int> done{0};
     const auto t0 = std::chrono::steady_clock::now();
@@ -227,6 +243,7 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
         request.mutable_steering()->set_seed(1 + c.id + (seed - 1) * kSeedStride);
         request.set_validate(absl::GetFlag(FLAGS_validate));
         request.set_physics_checked_selection(absl::GetFlag(FLAGS_physics_checked_selection));
+        if (physics_stub) request.set_return_all_particles(true);
         grpc::ClientContext ctx;
         if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
         ctx.set_deadline(std::chrono::system_clock::now() +
@@ -237,6 +254,13 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
         grpc::Status s = stub->Grasp(&ctx, request, &response);
         const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
         rows[i] = eval::FromResponse(c.id, response, s.error_code(), s.error_message(), dt);
+        if (physics_stub && s.ok()) {
+          absl::StatusOr<nlohmann::json> row = eval::ValidateCandidates(
+              *physics_stub, objects[c.object], response, absl::GetFlag(FLAGS_timeout_s));
+          nlohmann::json line = row.ok() ? *row : nlohmann::json{{"error", row.status().ToString()}};
+          line["case"] = c.id;
+          candidate_rows[i] = line.dump();
+        }
         const int n = ++done;
         if (n % 10 == 0 || n == static_cast<int>(cases.size())) {
           const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -253,6 +277,14 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
     std::cerr << "\n";
     timing[seed == 1 ? method : absl::StrCat(method, " seed ", seed)] = {{"wall_s", wall},
                                                                           {"cases", cases.size()}};
+    if (physics_stub) {
+      const fs::path file = fs::path(eval::PredictionFile(out.string(), method, seed));
+      fs::create_directories(out / "candidates");
+      std::ofstream candidates_out(out / "candidates" / file.filename());
+      for (const std::string& line : candidate_rows) {
+        if (!line.empty()) candidates_out << line << "\n";
+      }
+    }
     absl::Status w =
         eval::WritePredictions(eval::PredictionFile(out.string(), method, seed), rows);
     if (!w.ok()) {

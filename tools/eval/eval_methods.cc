@@ -55,6 +55,15 @@ absl::StatusOr<v1::SteeringConfig> MethodConfig(absl::string_view method) {
         c.mutable_refine()->set_mode(p[1] == "on" ? v1::REFINE_MODE_ON : v1::REFINE_MODE_OFF);
         continue;
       }
+      if (p[0] == "resampling") {
+        if (p[1] != "multinomial" && p[1] != "systematic") {
+          return absl::InvalidArgumentError(
+              absl::StrCat("resampling must be multinomial or systematic in ", method));
+        }
+        c.set_resampling(p[1] == "systematic" ? v1::RESAMPLING_SCHEME_SYSTEMATIC
+                                              : v1::RESAMPLING_SCHEME_MULTINOMIAL);
+        continue;
+      }
       if (!absl::SimpleAtod(p[1], &v)) return absl::InvalidArgumentError(method);
       if (p[0] == "N") c.set_num_particles(static_cast<int>(v));
       else if (p[0] == "S") c.set_num_steps(static_cast<int>(v));

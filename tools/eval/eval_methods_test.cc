@@ -18,6 +18,9 @@ TEST(MethodConfigTest, ModeAndKnobsInTheirUnits) {
   EXPECT_EQ(c->resample_steps(1), 15);
   EXPECT_EQ(c->refine().mode(), v1::REFINE_MODE_OFF);
   EXPECT_EQ(MethodConfig("bon")->mode(), v1::STEERING_MODE_BON);
+  EXPECT_EQ(MethodConfig("full@resampling=systematic")->resampling(),
+            v1::RESAMPLING_SCHEME_SYSTEMATIC);
+  EXPECT_EQ(MethodConfig("bon")->resampling(), v1::RESAMPLING_SCHEME_UNSPECIFIED);
 }
 
 TEST(MethodConfigTest, RefusesUnknownModesAndMalformedKnobs) {
@@ -26,6 +29,8 @@ TEST(MethodConfigTest, RefusesUnknownModesAndMalformedKnobs) {
   EXPECT_EQ(MethodConfig("full@N").status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(MethodConfig("full@window=3").status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(MethodConfig("full@refine=maybe").status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(MethodConfig("full@resampling=stratified").status().code(),
+            absl::StatusCode::kInvalidArgument);
 }
 
 TEST(MethodConfigTest, EverySweepParses) {
