@@ -1,10 +1,7 @@
 // negrasp-cli as a user runs it: the real binary against the five real services.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <memory>
 #include <utility>
@@ -27,25 +24,10 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout, or stdout and stderr with capture_stderr
-};
+using CliRun = testing::BinaryRun;
 
 CliRun RunCli(const std::vector<std::string>& args, bool capture_stderr = false) {
-  std::string command = testing::BinaryPath("negrasp-cli");
-  for (const std::string& a : args) absl::StrAppend(&command, " '", a, "'");
-  if (capture_stderr) command += " 2>&1";
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer;
-  for (size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
-    run.output.append(buffer.data(), n);
-  }
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  return testing::RunBinary("negrasp-cli", args, capture_stderr);
 }
 
 TEST(CliTest, UnknownEnumValuesAreRefusedBeforeAnyCall) {

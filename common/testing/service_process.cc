@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -24,6 +26,24 @@ std::string BinaryPath(const std::string& name) {
   return path.substr(0, path.rfind('/')) + "/../bin/" + name;
 }
 
+BinaryRun RunBinary(const std::string& name, const std::vector<std::string>& args,
+                    bool capture_stderr) {
+  // Through the shell, each argument in single quotes: tests pass no quotes of their own.
+  std::string command = BinaryPath(name);
+  for (const std::string& a : args) absl::StrAppend(&command, " '", a, "'");
+  if (capture_stderr) command += " 2>&1";
+  BinaryRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer;
+  for (size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
+    run.output.append(buffer.data(), n);
+  }
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
 absl::StatusOr<std::unique_ptr<ServiceProcess>> ServiceProcess::Start(
     const std::string& binary, const std::vector<std::string>& args,
     std::chrono::milliseconds timeout) {
@@ -38,9 +58,8 @@ absl::StatusOr<std::unique_ptr<ServiceProcess>> ServiceProcess::Start(
   auto process = std::unique_ptr<ServiceProcess>(new ServiceProcess());
   process->log_path_ = absl::StrCat(dir, "/", binary, ".log");
 
-  std::vector<std::string> argv_strings = {path, "--listen=127.0.0.1:0",
-                                           "--metrics_listen=127.0.0.1:0",
-                                           "--port_file=" + port_file};
+  std::vector<std::string> argv_strings = {
+      path, "--listen=127.0.0.1:0", "--metrics_listen=127.0.0.1:0", "--port_file=" + port_file};
   argv_strings.insert(argv_strings.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& s : argv_strings) argv.push_back(s.data());

@@ -55,6 +55,14 @@ class ServiceProcess {
 
 // Path of a built binary: $NEGRASP_BIN_DIR/<name>, else ../bin/<name> next to the test.
 std::string BinaryPath(const std::string& name);
+// Runs a built binary to completion (for command-line tools): its exit code (-1 when it did not
+// exit normally) and its stdout, with stderr too when capture_stderr.
+struct BinaryRun {
+  int exit_code = -1;
+  std::string output;
+};
+BinaryRun RunBinary(const std::string& name, const std::vector<std::string>& args,
+                    bool capture_stderr = false);
 // HTTP GET on loopback (for /metrics); returns the body.
 absl::StatusOr<std::string> HttpGet(const std::string& url);
 struct HttpReply {

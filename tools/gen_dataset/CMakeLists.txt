@@ -20,7 +20,11 @@ if(TARGET negrasp_hand_object AND TARGET negrasp_objects)
   negrasp_executable(NAME negrasp-gen-dataset SOURCES main.cc
     DEPS negrasp_gen_dataset negrasp_gen_physics)
   negrasp_executable(NAME negrasp-render-grasps SOURCES render_grasps.cc
-    DEPS negrasp_dataset negrasp_hand_kinematics negrasp_png)
+    DEPS negrasp_dataset negrasp_hand_kinematics negrasp_png absl::flags absl::flags_parse
+         absl::flags_usage absl::strings)
+  # It starts the real binary.
+  negrasp_test(NAME render_grasps_test SOURCES render_grasps_test.cc DEPS negrasp_testing)
+  add_dependencies(render_grasps_test negrasp-render-grasps)
   negrasp_test(NAME real_data_test SOURCES real_data_test.cc DEPS negrasp_gen_dataset)
   negrasp_test(NAME generate_test SOURCES generate_test.cc DEPS negrasp_gen_dataset TIMEOUT 120)
   negrasp_test(NAME physics_check_test SOURCES physics_check_test.cc

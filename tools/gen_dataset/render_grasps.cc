@@ -2,24 +2,61 @@
 // orthographic views per grasp: object points coloured by part, hand surface points in red,
 // links in contact in yellow), so synthesized grasps can be inspected without a 3-D viewer.
 //
-//   negrasp-render-grasps DIR OUT.png [first_grasp] [count]
+//   negrasp-render-grasps --dataset=DIR --out=OUT.png [--first=0] [--count=4]
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "absl/flags/flag.h"
+#include "absl/flags/parse.h"
+#include "absl/flags/usage.h"
+#include "absl/status/status.h"
+#include "absl/strings/str_cat.h"
 #include "common/dataset/dataset.h"
 #include "common/hand/shadow_hand.h"
 #include "common/image/png.h"
 
+ABSL_FLAG(std::string, dataset, "", "Dataset directory (common/dataset format)");
+ABSL_FLAG(std::string, out, "", "PNG file to write");
+ABSL_FLAG(int, first, 0, "Index of the first grasp to render");
+ABSL_FLAG(int, count, 4, "Grasps to render, one row of three views each");
+
 namespace {
+
+// One row is kCell pixels high; more rows than this make an image no viewer shows whole.
+constexpr int kMaxCount = 64;
+
+// OK, or INVALID_ARGUMENT naming the flag at fault (--first is checked against the dataset later).
+absl::Status CheckFlags(const std::vector<char*>& positional) {
+  if (positional.size() > 1) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("unexpected argument '", positional[1],
+                     "': pass the dataset and the image as --dataset=DIR --out=OUT.png"));
+  }
+  if (absl::GetFlag(FLAGS_dataset).empty()) {
+    return absl::InvalidArgumentError("--dataset is required (a dataset directory)");
+  }
+  if (absl::GetFlag(FLAGS_out).empty()) {
+    return absl::InvalidArgumentError("--out is required (the PNG file to write)");
+  }
+  if (absl::GetFlag(FLAGS_first) < 0) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--first must be >= 0, got ", absl::GetFlag(FLAGS_first)));
+  }
+  const int count = absl::GetFlag(FLAGS_count);
+  if (count < 1 || count > kMaxCount) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--count must be in [1, ", kMaxCount, "], got ", count));
+  }
+  return absl::OkStatus();
+}
 
 struct Image {
   int w, h;
@@ -45,17 +82,30 @@ struct Image {
 
 int main(int argc, char** argv) {
   using namespace negrasp;
-  if (argc < 3) {
-    std::cerr << "usage: negrasp-render-grasps DIR OUT.png [first_grasp] [count]\n";
+  absl::SetProgramUsageMessage(
+      "renders grasps of a dataset to a PNG:\n"
+      "  negrasp-render-grasps --dataset=DIR --out=OUT.png [--first=0] [--count=4]");
+  const std::vector<char*> positional = absl::ParseCommandLine(argc, argv);
+  if (absl::Status s = CheckFlags(positional); !s.ok()) {
+    std::cerr << "negrasp-render-grasps: " << s << "\n";
     return 2;
   }
-  absl::StatusOr<dataset::Dataset> ds = dataset::Dataset::Load(argv[1]);
+  absl::StatusOr<dataset::Dataset> ds = dataset::Dataset::Load(absl::GetFlag(FLAGS_dataset));
   if (!ds.ok()) {
-    std::cerr << ds.status() << "\n";
+    std::cerr << "negrasp-render-grasps: " << ds.status() << "\n";
     return 1;
   }
-  const int first = argc > 3 ? std::atoi(argv[3]) : 0;
-  const int count = argc > 4 ? std::atoi(argv[4]) : 4;
+  const int first = absl::GetFlag(FLAGS_first);
+  if (first >= static_cast<int>(ds->grasps.size())) {
+    std::cerr << "negrasp-render-grasps: "
+              << absl::InvalidArgumentError(absl::StrCat("--first must be below the dataset's ",
+                                                         ds->grasps.size(), " grasps, got ", first))
+              << "\n";
+    return 2;
+  }
+  // Rows past the last grasp are not drawn, so the image holds only real grasps.
+  const int count =
+      std::min(absl::GetFlag(FLAGS_count), static_cast<int>(ds->grasps.size()) - first);
   constexpr int kCell = 260;
   Image img(3 * kCell, count * kCell);
   const hand::ShadowHandModel& model = hand::ShadowHandModel::Default();
@@ -63,7 +113,6 @@ int main(int argc, char** argv) {
       {{120, 120, 120}, {60, 110, 220}, {40, 170, 80}, {170, 90, 200}, {200, 150, 60}}};
   for (int row = 0; row < count; ++row) {
     const int gi = first + row;
-    if (gi >= static_cast<int>(ds->grasps.size())) break;
     const dataset::GraspRecord& g = ds->grasps[gi];
     const dataset::ObjectRecord& o = ds->objects[ds->ObjectIndex(g.object_id)];
     double pose[dataset::kPoseDim];
@@ -89,11 +138,17 @@ int main(int argc, char** argv) {
         const Eigen::Vector3d q = p - c;
         double u, v, d;
         if (view == 0) {
-          u = q.x(); v = q.y(); d = -q.z();
+          u = q.x();
+          v = q.y();
+          d = -q.z();
         } else if (view == 1) {
-          u = q.x(); v = q.z(); d = q.y();
+          u = q.x();
+          v = q.z();
+          d = q.y();
         } else {
-          u = q.y(); v = q.z(); d = -q.x();
+          u = q.y();
+          v = q.z();
+          d = -q.x();
         }
         *px = view * kCell + kCell / 2 + static_cast<int>(u * scale);
         *py = row * kCell + kCell / 2 - static_cast<int>(v * scale);
@@ -110,9 +165,10 @@ int main(int argc, char** argv) {
         float d;
         project(hp[i], &px, &py, &d);
         const bool touching = g.link_contact_part[links[i]] >= 0;
-        img.Splat(px, py, d, touching ? std::array<uint8_t, 3>{230, 200, 0}
-                                      : std::array<uint8_t, 3>{220, 40, 40},
-                  1);
+        img.Splat(
+            px, py, d,
+            touching ? std::array<uint8_t, 3>{230, 200, 0} : std::array<uint8_t, 3>{220, 40, 40},
+            1);
       }
     }
     std::printf("row %d: grasp %d object %s target %s touched", row, gi, o.id.c_str(),
@@ -120,7 +176,8 @@ int main(int argc, char** argv) {
     for (int p : g.touched_parts) std::printf(" %s", o.part_names[p].c_str());
     std::printf(" pen %.1f mm\n", g.penetration_m * 1000);
   }
-  if (absl::Status s = image::WriteRgbPng(argv[2], img.w, img.h, img.rgb); !s.ok()) {
+  if (absl::Status s = image::WriteRgbPng(absl::GetFlag(FLAGS_out), img.w, img.h, img.rgb);
+      !s.ok()) {
     std::cerr << "negrasp-render-grasps: " << s << "\n";
     return 1;
   }
