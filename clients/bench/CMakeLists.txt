@@ -1,7 +1,7 @@
 negrasp_library(NAME negrasp_load_report SOURCES load_report.cc
   DEPS absl::strings absl::str_format absl::synchronization nlohmann_json::nlohmann_json)
 negrasp_executable(NAME negrasp-bench SOURCES main.cc
-  DEPS negrasp_load_report negrasp_rpc negrasp_proto negrasp_ontology absl::flags absl::flags_parse
+  DEPS negrasp_load_report negrasp_rpc_client negrasp_proto negrasp_ontology absl::flags absl::flags_parse
   absl::flags_reflection)
 negrasp_test(NAME load_report_test SOURCES load_report_test.cc DEPS negrasp_load_report)
 # The revision --json records by default: the one the build was configured at.

@@ -1,11 +1,11 @@
 negrasp_library(NAME negrasp_gateway_lib
   SOURCES gateway_service.cc request_validation.cc example_object.cc
-  DEPS negrasp_rpc negrasp_proto negrasp_convert negrasp_geometry negrasp_objects negrasp_status
+  DEPS negrasp_rpc_server negrasp_proto negrasp_convert negrasp_geometry negrasp_objects negrasp_status
        negrasp_steering_config negrasp_refine_config prometheus-cpp::core
        nlohmann_json::nlohmann_json)
 # POST /v1/grasp (proto3 JSON) on the HTTP port, through the gateway's own gRPC port.
 negrasp_library(NAME negrasp_gateway_json SOURCES grasp_json.cc
-  DEPS negrasp_rpc negrasp_proto nlohmann_json::nlohmann_json absl::strings)
+  DEPS negrasp_rpc_server negrasp_rpc_client negrasp_proto nlohmann_json::nlohmann_json absl::strings)
 # The browser viewer at /viewer and POST /v1/scene (viewer/viewer_http.h).
 add_subdirectory(viewer)
 negrasp_executable(NAME negrasp-gateway SOURCES main.cc

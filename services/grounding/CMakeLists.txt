@@ -1,6 +1,6 @@
 negrasp_library(NAME negrasp_grounding_service
   SOURCES grounding_service.cc
-  DEPS negrasp_grounding_core negrasp_rpc negrasp_proto prometheus-cpp::core absl::strings)
+  DEPS negrasp_grounding_core negrasp_rpc_server negrasp_proto prometheus-cpp::core absl::strings)
 negrasp_executable(NAME negrasp-grounding SOURCES main.cc
   DEPS negrasp_grounding_service negrasp_grounding absl::flags absl::flags_parse
        absl::flags_usage nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})

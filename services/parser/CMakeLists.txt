@@ -32,7 +32,7 @@ negrasp_test(NAME parser_llm_test SOURCES llm_parser_test.cc TIMEOUT 120
 
 # The gRPC edge and the binary.
 negrasp_library(NAME negrasp_parser_service SOURCES parser_service.cc
-  DEPS negrasp_parser negrasp_rpc negrasp_proto gRPC::grpc++)
+  DEPS negrasp_parser negrasp_rpc_server negrasp_proto gRPC::grpc++)
 negrasp_executable(NAME negrasp-parser SOURCES main.cc
   DEPS negrasp_parser_service absl::flags absl::flags_parse)
 negrasp_test(NAME parser_service_test SOURCES parser_service_test.cc TIMEOUT 120

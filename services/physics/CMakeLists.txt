@@ -1,6 +1,6 @@
 negrasp_library(NAME negrasp_physics_service
   SOURCES physics_service.cc
-  DEPS negrasp_physics negrasp_rpc negrasp_proto negrasp_convert prometheus-cpp::core
+  DEPS negrasp_physics negrasp_rpc_server negrasp_proto negrasp_convert prometheus-cpp::core
        absl::strings)
 
 negrasp_executable(NAME negrasp-physics SOURCES main.cc

@@ -3,7 +3,7 @@ negrasp_library(NAME negrasp_test_cluster SOURCES cluster.cc
 negrasp_test(NAME services_integration_test SOURCES services_test.cc TIMEOUT 600 LABELS integration
   DEPS negrasp_test_cluster negrasp_reflection_client_proto negrasp_proto absl::strings)
 negrasp_test(NAME security_integration_test SOURCES security_test.cc TIMEOUT 300 LABELS integration
-  DEPS negrasp_testing negrasp_rpc negrasp_proto)
+  DEPS negrasp_testing negrasp_rpc_client negrasp_proto)
 negrasp_test(NAME fault_load_test SOURCES fault_load_test.cc TIMEOUT 600 LABELS integration
   DEPS negrasp_test_cluster negrasp_proto absl::strings)
 negrasp_test(NAME negation_safety_test SOURCES negation_safety_test.cc TIMEOUT 300 LABELS integration

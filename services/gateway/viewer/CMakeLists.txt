@@ -16,7 +16,7 @@ foreach(_asset "web/src/index.html;kViewerPage" "web/dist/viewer.js;kViewerScrip
 endforeach()
 
 negrasp_library(NAME negrasp_gateway_viewer SOURCES viewer_http.cc
-  DEPS negrasp_rpc negrasp_proto negrasp_cli_lib negrasp_scene negrasp_ontology
+  DEPS negrasp_rpc_server negrasp_proto negrasp_cli_lib negrasp_scene negrasp_ontology
        nlohmann_json::nlohmann_json absl::status absl::strings)
 if(TARGET negrasp_gateway_viewer)
   target_sources(negrasp_gateway_viewer PRIVATE ${_viewer_assets})
