@@ -51,6 +51,7 @@ RUN apt-get update \
         libgrpc29 \
         libgrpc++1.51 \
         libprometheus-cpp-core1.0 \
+        libcpp-httplib0.11 \
         libcurl4 \
         libstemmer0d \
         libtinygltf2d \

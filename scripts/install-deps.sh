@@ -10,6 +10,7 @@ PACKAGES=(
   libtorch-dev libopenblas0-openmp
   libfcl-dev libccd-dev libode-dev
   prometheus-cpp-dev  # pulls civetweb, which no negrasp target uses (common/rpc/metrics_http.h)
+  libcpp-httplib-dev  # the services' HTTP port (common/rpc/metrics_http.h)
   libcurl4-openssl-dev nlohmann-json3-dev libnanoflann-dev libstemmer-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-grpcio python3-protobuf python3-grpc-tools python3-yaml

@@ -7,8 +7,9 @@ negrasp_library(NAME negrasp_rpc_client
 negrasp_library(NAME negrasp_rpc_server
   SOURCES server.cc auth.cc metrics_http.cc
   DEPS negrasp_rpc_client negrasp_status gRPC::grpc++ gRPC::grpc++_reflection
-       prometheus-cpp::core nlohmann_json::nlohmann_json
-       absl::flags absl::time absl::strings absl::synchronization absl::flat_hash_map)
+       prometheus-cpp::core PkgConfig::CPPHTTPLIB nlohmann_json::nlohmann_json
+       absl::cleanup absl::flags absl::time absl::strings absl::synchronization
+       absl::flat_hash_map)
 negrasp_test(NAME auth_test SOURCES auth_test.cc DEPS negrasp_rpc_server)
 negrasp_test(NAME rpc_client_test SOURCES client_test.cc DEPS negrasp_rpc_client)
 negrasp_test(NAME metrics_http_test SOURCES metrics_http_test.cc

@@ -2,32 +2,29 @@
 // MetricsHttpServer: serves a Prometheus registry as text exposition format on GET /metrics,
 // and the routes a service adds with Handle() (the gateway's POST /v1/grasp).
 //
-// A small dedicated HTTP/1.1 listener (one thread, one short-lived connection at a time) rather
-// than prometheus-cpp's civetweb Exposer: in processes that also load libtorch, Debian's
-// civetweb 1.15 fails to start ("null context when constructing CivetServer") although its
-// socket binds. Scrapes are tiny and infrequent, so one thread is plenty.
+// Built on cpp-httplib (Debian libcpp-httplib-dev), not prometheus-cpp's civetweb Exposer: in
+// processes that also load libtorch, Debian's civetweb 1.15 fails to start ("null context when
+// constructing CivetServer") although its socket binds. cpp-httplib serves in the sampler, a
+// libtorch process (sampler_service_test scrapes the real binary's /metrics).
 //
 //   MetricsHttpServer server(registry);
-//   server.Handle("POST", "/v1/echo", [](const HttpRequest& r) { return HttpResponse{200, "text/plain", r.body}; });
-//   RETURN_IF_ERROR(server.Start("127.0.0.1:0"));
-//   int port = server.port();
+//   server.Handle("POST", "/v1/echo", [](const HttpRequest& r) { return HttpResponse{200,
+//   "text/plain", r.body}; }); RETURN_IF_ERROR(server.Start("127.0.0.1:0")); int port =
+//   server.port();
 //
-// /metrics is answered on the listener thread; a handler runs on a thread of its own, so a slow
-// one (a grasp takes about a second) never holds up a scrape. Thread safety: handlers may run
-// concurrently, at most kMaxHandlerThreads at once (503 beyond). One request per connection.
+// Requests run on a pool of kMaxHandlerThreads plus a few spare threads, so a slow handler (a
+// grasp takes about a second) never holds up a scrape. Thread safety: handlers may run
+// concurrently, at most kMaxHandlerThreads at once (503 beyond). One request per connection; a
+// connection silent for 2 s is closed unanswered.
 
-#include <atomic>
 #include <functional>
-#include <list>
 #include <map>
 #include <memory>
 #include <string>
-#include <thread>
 #include <utility>
 
 #include "absl/container/flat_hash_map.h"
 #include "absl/status/status.h"
-#include "absl/synchronization/mutex.h"
 
 namespace prometheus {
 class Registry;
@@ -36,8 +33,8 @@ class Registry;
 namespace negrasp::rpc {
 
 struct HttpRequest {
-  std::string method;  // "GET", "POST", ...
-  std::string path;    // without the query string
+  std::string method;                                     // "GET", "POST", ...
+  std::string path;                                       // without the query string
   absl::flat_hash_map<std::string, std::string> headers;  // names in lower case
   std::string body;
 };
@@ -64,27 +61,20 @@ class MetricsHttpServer {
   void Handle(std::string method, std::string path, HttpHandler handler);
   void set_max_body_bytes(size_t bytes) { max_body_bytes_ = bytes; }
 
-  // "host:port" (IPv4 literal or "localhost"; port 0 picks a free one).
+  // "host:port" (IPv4 literal or "localhost"; port 0 picks a free one). INVALID_ARGUMENT for a
+  // bad address or a route whose method is not GET, POST, PUT, PATCH or DELETE.
   absl::Status Start(const std::string& address);
   int port() const { return port_; }
   // The exposition text (what GET /metrics returns).
   std::string Render() const;
 
  private:
-  void Serve();
-  // Answers one connection whose head is read; closes fd.
-  void Answer(int fd, std::string head);
+  struct Impl;  // the cpp-httplib server and its thread, kept out of every includer
   std::shared_ptr<prometheus::Registry> registry_;
   std::map<std::pair<std::string, std::string>, HttpHandler> handlers_;
   size_t max_body_bytes_ = 64 << 20;
-  absl::Mutex workers_mutex_;
-  // Handler threads; finished ones are joined on the next accept and in the destructor.
-  std::list<std::pair<std::thread, std::shared_ptr<std::atomic<bool>>>> workers_
-      ABSL_GUARDED_BY(workers_mutex_);
-  int listen_fd_ = -1;
   int port_ = 0;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace negrasp::rpc

@@ -7,7 +7,14 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
 #include "absl/strings/str_cat.h"
+#include "absl/synchronization/notification.h"
+#include "absl/time/time.h"
 #include "common/testing/service_process.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -19,7 +26,10 @@ using ::testing::HasSubstr;
 
 TEST(MetricsHttpServerTest, ServesTheRegistryOnMetricsAnd404Elsewhere) {
   auto registry = std::make_shared<prometheus::Registry>();
-  prometheus::BuildCounter().Name("negrasp_test_total").Help("a test counter").Register(*registry)
+  prometheus::BuildCounter()
+      .Name("negrasp_test_total")
+      .Help("a test counter")
+      .Register(*registry)
       .Add({{"service", "unit"}})
       .Increment(3);
   MetricsHttpServer server(registry);
@@ -77,6 +87,66 @@ TEST(MetricsHttpServerTest, ClosesASilentConnectionWithoutAnAnswer) {
   auto body = testing::HttpGet(absl::StrCat("http://127.0.0.1:", server.port(), "/healthz"));
   ASSERT_TRUE(body.ok()) << body.status();
   EXPECT_EQ(*body, "ok\n");
+}
+
+// Routes are literal paths: a '.' in one matches only a '.'.
+TEST(MetricsHttpServerTest, RoutesMatchTheirPathLiterally) {
+  MetricsHttpServer server(std::make_shared<prometheus::Registry>());
+  server.Handle("GET", "/viewer/viewer.js", [](const HttpRequest&) {
+    return HttpResponse{200, "text/javascript", "js"};
+  });
+  ASSERT_TRUE(server.Start("127.0.0.1:0").ok());
+  const std::string url = absl::StrCat("http://127.0.0.1:", server.port());
+  auto js = testing::HttpGet(url + "/viewer/viewer.js");
+  ASSERT_TRUE(js.ok()) << js.status();
+  EXPECT_EQ(*js, "js");
+  EXPECT_THAT(std::string(testing::HttpGet(url + "/viewer/viewerxjs").status().message()),
+              HasSubstr("404"));
+  // The method is part of the route.
+  EXPECT_EQ(testing::HttpPost(url + "/viewer/viewer.js", "")->status, 404);
+}
+
+// A handler holds its thread for as long as it runs (a grasp: about a second); scrapes still
+// answer meanwhile, and handlers beyond kMaxHandlerThreads get 503 instead of a queue.
+TEST(MetricsHttpServerTest, SlowHandlersNeitherBlockScrapesNorQueueBeyondTheLimit) {
+  MetricsHttpServer server(std::make_shared<prometheus::Registry>());
+  std::atomic<int> entered{0};
+  absl::Notification release;
+  server.Handle("POST", "/slow", [&](const HttpRequest&) {
+    ++entered;
+    release.WaitForNotificationWithTimeout(absl::Seconds(30));
+    return HttpResponse{200, "text/plain", "done"};
+  });
+  ASSERT_TRUE(server.Start("127.0.0.1:0").ok());
+  const std::string url = absl::StrCat("http://127.0.0.1:", server.port());
+  std::vector<std::thread> callers;
+  std::vector<int> statuses(MetricsHttpServer::kMaxHandlerThreads, 0);
+  for (int i = 0; i < MetricsHttpServer::kMaxHandlerThreads; ++i) {
+    callers.emplace_back([&, i] {
+      auto reply = testing::HttpPost(url + "/slow", "");
+      if (reply.ok()) statuses[i] = reply->status;
+    });
+  }
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (entered < MetricsHttpServer::kMaxHandlerThreads &&
+         std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_EQ(entered, MetricsHttpServer::kMaxHandlerThreads);
+  EXPECT_TRUE(testing::HttpGet(url + "/metrics").ok());
+  auto over = testing::HttpPost(url + "/slow", "");
+  ASSERT_TRUE(over.ok()) << over.status();
+  EXPECT_EQ(over->status, 503);
+  EXPECT_THAT(over->body, HasSubstr("too many requests in flight"));
+  release.Notify();
+  for (std::thread& t : callers) t.join();
+  for (int status : statuses) EXPECT_EQ(status, 200);
+}
+
+TEST(MetricsHttpServerTest, RejectsRoutesWithAnUnsupportedMethod) {
+  MetricsHttpServer server(std::make_shared<prometheus::Registry>());
+  server.Handle("BREW", "/coffee", [](const HttpRequest&) { return HttpResponse{}; });
+  EXPECT_EQ(server.Start("127.0.0.1:0").code(), absl::StatusCode::kInvalidArgument);
 }
 
 TEST(MetricsHttpServerTest, RejectsBadAddresses) {

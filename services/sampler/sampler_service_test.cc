@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <thread>
 
+#include "absl/strings/str_cat.h"
 #include "common/convert/convert.h"
 #include "common/hand/shadow_hand.h"
 #include "common/model/grasp_generator.h"
@@ -289,6 +290,11 @@ TEST(SamplerBinaryTest, ModelThatFailsToLoadStaysNotServing) {
   EXPECT_FALSE(serving.ok());
   EXPECT_THAT(std::string(serving.message()), HasSubstr("NOT_SERVING"));
   EXPECT_THAT((*process)->ReadLog(), HasSubstr("model_load_failed"));
+  // The HTTP port answers in a process that loads libtorch (civetweb did not: metrics_http.h).
+  auto metrics = testing::HttpGet(
+      absl::StrCat("http://127.0.0.1:", (*process)->metrics_port(), "/metrics"));
+  ASSERT_TRUE(metrics.ok()) << metrics.status();
+  EXPECT_THAT(*metrics, HasSubstr("negrasp_build_info"));
   EXPECT_EQ((*process)->Terminate(), 0);
 }
 
