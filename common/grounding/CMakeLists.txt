@@ -8,11 +8,7 @@ negrasp_library(NAME negrasp_grounding
   SOURCES learned_grounder.cc training.cc
   DEPS negrasp_grounding_core negrasp_model negrasp_geometry nlohmann_json::nlohmann_json
        ${TORCH_LIBRARIES})
-negrasp_test(NAME grounder_test SOURCES grounder_test.cc DEPS negrasp_grounding_core)
+negrasp_test(NAME grounder_test SOURCES grounder_test.cc
+  DEPS negrasp_grounding_core negrasp_testing)
 negrasp_test(NAME learned_grounder_test SOURCES learned_grounder_test.cc
-  DEPS negrasp_grounding TIMEOUT 120)
-foreach(t grounder_test learned_grounder_test)
-  if(TARGET ${t})
-    target_compile_definitions(${t} PRIVATE NEGRASP_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  endif()
-endforeach()
+  DEPS negrasp_grounding negrasp_testing TIMEOUT 120)

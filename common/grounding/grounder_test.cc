@@ -5,13 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 
 #include "common/dataset/dataset.h"
 #include "common/grounding/evaluation.h"
 #include "common/grounding/names.h"
 #include "common/ontology/ontology.h"
+#include "common/testing/source_dir.h"
 
 namespace negrasp::grounding {
 namespace {
@@ -76,10 +76,7 @@ TEST(NamesTest, FeatureBucketsAreDeterministicAndInRange) {
   }
 }
 
-std::string SourceDir() {
-  const char* env = std::getenv("NEGRASP_SOURCE_DIR");
-  return env != nullptr ? env : NEGRASP_TEST_SOURCE_DIR;
-}
+using ::negrasp::testing::SourceDir;
 
 GroundingInput SmallInput() {
   GroundingInput in;

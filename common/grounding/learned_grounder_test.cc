@@ -10,7 +10,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -21,16 +20,14 @@
 #include "common/grounding/training.h"
 #include "common/model/encoders.h"
 #include "common/model/model_config.h"
+#include "common/testing/source_dir.h"
 
 namespace negrasp::grounding {
 namespace {
 
 using ::testing::HasSubstr;
 
-std::string SourceDir() {
-  const char* env = std::getenv("NEGRASP_SOURCE_DIR");
-  return env != nullptr ? env : NEGRASP_TEST_SOURCE_DIR;
-}
+using ::negrasp::testing::SourceDir;
 
 // Floors for the shipped head on data/small's test split (measured values in the README).
 // Measured 0.887 / 0.788 / 0.733 with the head shipped on 2026-12-12 (seed 0, 1500 steps).

@@ -11,6 +11,6 @@ negrasp_library(NAME negrasp_rpc_server
        absl::cleanup absl::flags absl::time absl::strings absl::synchronization
        absl::flat_hash_map)
 negrasp_test(NAME auth_test SOURCES auth_test.cc DEPS negrasp_rpc_server)
-negrasp_test(NAME rpc_client_test SOURCES client_test.cc DEPS negrasp_rpc_client)
+negrasp_test(NAME rpc_client_test SOURCES client_test.cc DEPS negrasp_rpc_client negrasp_testing)
 negrasp_test(NAME metrics_http_test SOURCES metrics_http_test.cc
   DEPS negrasp_rpc_server negrasp_testing)

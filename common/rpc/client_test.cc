@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "common/testing/source_dir.h"
+
 namespace negrasp::rpc {
 namespace {
 
@@ -18,8 +20,7 @@ class MakeChannelTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     pki_ = ::testing::TempDir() + "/negrasp-channel-pki";
-    const std::string script =
-        std::string(std::getenv("NEGRASP_SOURCE_DIR")) + "/scripts/make-test-certs.sh";
+    const std::string script = testing::SourceDir() + "/scripts/make-test-certs.sh";
     ASSERT_EQ(std::system(("bash " + script + " " + pki_ + " >/dev/null").c_str()), 0);
     std::ofstream(P("not-pem.txt")) << "just text\n";
   }

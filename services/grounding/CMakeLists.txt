@@ -7,10 +7,4 @@ negrasp_executable(NAME negrasp-grounding SOURCES main.cc
 # Starts the real binary (ServiceProcess); needs negrasp-grounding built.
 negrasp_test(NAME grounding_service_test SOURCES grounding_service_test.cc
   DEPS negrasp_testing negrasp_objects negrasp_proto gRPC::grpc++ TIMEOUT 180 LABELS integration)
-if(TARGET grounding_service_test)
-  target_compile_definitions(grounding_service_test PRIVATE
-    NEGRASP_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  if(TARGET negrasp-grounding)
-    add_dependencies(grounding_service_test negrasp-grounding)
-  endif()
-endif()
+add_dependencies(grounding_service_test negrasp-grounding)

@@ -7,7 +7,6 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -15,6 +14,7 @@
 
 #include "common/objects/objects.h"
 #include "common/testing/service_process.h"
+#include "common/testing/source_dir.h"
 #include "grounding.grpc.pb.h"
 
 namespace negrasp::grounding {
@@ -22,11 +22,7 @@ namespace {
 
 using ::testing::HasSubstr;
 using testing::ServiceProcess;
-
-std::string SourceDir() {
-  const char* env = std::getenv("NEGRASP_SOURCE_DIR");
-  return env != nullptr ? env : NEGRASP_TEST_SOURCE_DIR;
-}
+using testing::SourceDir;
 
 bool ShippedModelPresent() {
   return std::filesystem::exists(SourceDir() + "/models/small/grounding/config.json");

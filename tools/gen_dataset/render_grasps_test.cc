@@ -2,19 +2,19 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "common/testing/service_process.h"
+#include "common/testing/source_dir.h"
 
 namespace negrasp {
 namespace {
 
 using ::testing::HasSubstr;
 
-std::string TinyDataset() { return std::string(std::getenv("NEGRASP_SOURCE_DIR")) + "/data/tiny"; }
+std::string TinyDataset() { return testing::SourceDir() + "/data/tiny"; }
 
 std::string TempPng(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("render_grasps_test_" + name + ".png"))

@@ -4,7 +4,4 @@ negrasp_executable(NAME negrasp-train-grounding SOURCES main.cc
   DEPS negrasp_grounding negrasp_scan_eval negrasp_dataset absl::flags absl::flags_parse
        absl::flags_usage ${TORCH_LIBRARIES})
 negrasp_test(NAME scan_eval_test SOURCES scan_eval_test.cc
-  DEPS negrasp_scan_eval negrasp_grounding TIMEOUT 120)
-if(TARGET scan_eval_test)
-  target_compile_definitions(scan_eval_test PRIVATE NEGRASP_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-endif()
+  DEPS negrasp_scan_eval negrasp_grounding negrasp_testing TIMEOUT 120)

@@ -3,20 +3,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-
 #include "common/grounding/learned_grounder.h"
 #include "common/objects/objects.h"
+#include "common/testing/source_dir.h"
 
 namespace negrasp::grounding_tools {
 namespace {
 
+using ::negrasp::testing::SourceDir;
 using ::testing::HasSubstr;
-
-std::string SourceDir() {
-  const char* env = std::getenv("NEGRASP_SOURCE_DIR");
-  return env != nullptr ? env : NEGRASP_TEST_SOURCE_DIR;
-}
 
 // The first test instance of `category`, stored as generate.cc stores it.
 dataset::ObjectRecord TestRecord(const std::string& category) {
