@@ -34,16 +34,18 @@ for test in json.loads(sys.stdin.read())["tests"]:
         if prop["name"] == "REQUIRED_FILES":
             names.update(os.path.basename(f) for f in prop["value"] if f.startswith(build + "/"))
 print("\n".join(sorted(names)))' "$build" <<<"$listing")
+  # One listing of every ninja target (lines 'name: rule'), not one ninja query a name.
+  known=$(ninja -C "$build" -t targets all | sed 's/: [^:]*$//')
   targets=()
   while read -r name; do
-    if ninja -C "$build" -t query "$name" >/dev/null 2>&1; then targets+=("$name"); fi
+    if grep -qxF -- "$name" <<<"$known"; then targets+=("$name"); fi
   done <<<"$wanted"
   if [ ${#targets[@]} -eq 0 ]; then
     echo "sanitize: no build targets found for the selected tests" >&2
     exit 1
   fi
   # The Python tests import the generated client package, which no executable depends on.
-  if ninja -C "$build" -t query negrasp_python_client >/dev/null 2>&1; then
+  if grep -qxF negrasp_python_client <<<"$known"; then
     targets+=(negrasp_python_client)
   fi
   ninja -C "$build" -j "$(nproc)" "${targets[@]}"
