@@ -14,6 +14,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/testing/service_process.h"
+#include "common/testing/source_dir.h"
 #include "nlohmann/json.hpp"
 #include "tests/integration/cluster.h"
 
@@ -31,8 +32,7 @@ class BenchJsonTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     pki_ = ::testing::TempDir() + "/bench_json_pki";
-    const std::string script =
-        std::string(std::getenv("NEGRASP_SOURCE_DIR")) + "/scripts/make-test-certs.sh";
+    const std::string script = testing::SourceDir() + "/scripts/make-test-certs.sh";
     ASSERT_EQ(std::system(("bash " + script + " " + pki_ + " >/dev/null").c_str()), 0);
     cluster_ = new testing::LocalCluster;
     testing::ClusterOptions options;

@@ -1,6 +1,7 @@
 // The sampler service: explicit limits, reproducibility under concurrency (cross-request
 // batching must not change a seeded result), and a model that fails to load keeping the binary
 // NOT_SERVING. Uses the shipped checkpoint (models/small, or $NEGRASP_MODEL_DIR).
+#include "common/testing/source_dir.h"
 #include "services/sampler/sampler_service.h"
 
 #include <grpcpp/grpcpp.h>
@@ -27,7 +28,7 @@ using ::testing::HasSubstr;
 
 std::string ModelDir() {
   if (const char* env = std::getenv("NEGRASP_MODEL_DIR")) return env;
-  return std::string(std::getenv("NEGRASP_SOURCE_DIR")) + "/models/small";
+  return testing::SourceDir() + "/models/small";
 }
 
 v1::SampleRequest Request(const std::string& category, uint64_t object_seed, uint64_t seed) {

@@ -9,6 +9,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/testing/service_process.h"
+#include "common/testing/source_dir.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
@@ -94,8 +95,7 @@ TEST(GraspJsonTest, BearerTokensAreTheGrpcPortsAndDownStagesAre503) {
 
 TEST(GraspJsonTest, ATlsGatewayRefusesJsonOverPlaintext) {
   const std::string pki = ::testing::TempDir() + "/grasp_json_pki";
-  const std::string script =
-      std::string(std::getenv("NEGRASP_SOURCE_DIR")) + "/scripts/make-test-certs.sh";
+  const std::string script = testing::SourceDir() + "/scripts/make-test-certs.sh";
   ASSERT_EQ(std::system(("bash " + script + " " + pki + " >/dev/null").c_str()), 0);
   auto gateway = ServiceProcess::Start(
       "negrasp-gateway", {"--tls_cert=" + pki + "/server.pem", "--tls_key=" + pki + "/server.key",

@@ -8,6 +8,7 @@
 
 #include "common/rpc/client.h"
 #include "common/testing/service_process.h"
+#include "common/testing/source_dir.h"
 #include "gateway.grpc.pb.h"
 #include "gmock/gmock.h"
 #include "grpc/health/v1/health.grpc.pb.h"
@@ -29,8 +30,7 @@ class SecurityTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     pki_ = ::testing::TempDir() + "/negrasp-pki";
-    const std::string script =
-        std::string(std::getenv("NEGRASP_SOURCE_DIR")) + "/scripts/make-test-certs.sh";
+    const std::string script = testing::SourceDir() + "/scripts/make-test-certs.sh";
     ASSERT_EQ(std::system(("bash " + script + " " + pki_ + " >/dev/null").c_str()), 0);
   }
   static std::string P(const std::string& name) { return pki_ + "/" + name; }

@@ -20,6 +20,7 @@
 #include "absl/strings/str_cat.h"
 #include "common/dataset/dataset.h"
 #include "common/testing/service_process.h"
+#include "common/testing/source_dir.h"
 #include "nlohmann/json.hpp"
 #include "tests/integration/cluster.h"
 #include "tools/eval/eval_cases.h"
@@ -82,7 +83,7 @@ void ExpectSameResult(const Prediction& a, const Prediction& b) {
 }
 
 TEST(EvalShardMergeTest, MergedShardsScoreExactlyLikeOneRun) {
-  const std::string dataset_dir = std::string(std::getenv("NEGRASP_SOURCE_DIR")) + "/data/tiny";
+  const std::string dataset_dir = testing::SourceDir() + "/data/tiny";
   absl::StatusOr<dataset::Dataset> data = dataset::Dataset::Load(dataset_dir);
   ASSERT_TRUE(data.ok()) << data.status() << " (scripts/test.sh rebuilds data/tiny)";
   const std::vector<EvalCase> cases = TestCases(*data, 0);
