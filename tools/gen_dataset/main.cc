@@ -9,7 +9,9 @@
 //    common/physics, DexGraspNet's protocol, and then defaults to --clearance-mm 2
 //    --opposition 0.5; --physics off defaults to 0 and 0 and reproduces data/tiny, data/small)
 //   negrasp-gen-dataset --validate-existing DIR [--out REPORT.json] [--every N] [--batch N]
-//                       [--criterion contact|displacement]
+//                       [--criterion contact|displacement] [--compare-full-length on|off]
+//   (--compare-full-length on also runs each pose with the early exits off and counts the
+//    verdicts they change, with the CPU of both arms)
 //   --candidates N (generation): candidates tried per wanted grasp (default 8; the physics
 //                       filter keeps few on some categories, so raise it to fill them)
 //   --clearance-mm X (generation): links aim X mm off the surface (SynthConfig::clearance_m)
@@ -52,6 +54,7 @@ int Usage() {
                "       negrasp-gen-dataset --from-records DIR --out DIR [--threads N]\n"
                "       negrasp-gen-dataset --validate-existing DIR [--out REPORT.json] "
                "[--every N] [--batch N] [--criterion contact|displacement]\n"
+               "                           [--compare-full-length on|off]\n"
                "       (both: [--physics-penetration-mm X], default 1 = the protocol)\n"
                "       negrasp-gen-dataset --stats DIR\n"
                "       negrasp-gen-dataset --rebuild-instructions DIR [--out DIR2]\n"
@@ -71,6 +74,7 @@ int main(int argc, char** argv) {
   float opposition = -1.f;
   std::string validate, criterion = "contact";
   bool physics_on = true;
+  bool compare_full_length = false;
   int every = 1, batch = 1;
   // < 0: the default, which depends on --physics (below).
   float clearance_mm = -1.f;
@@ -110,6 +114,9 @@ int main(int argc, char** argv) {
     } else if (a == "--physics") {
       if (v != "on" && v != "off") return Usage();
       physics_on = v == "on";
+    } else if (a == "--compare-full-length") {
+      if (v != "on" && v != "off") return Usage();
+      compare_full_length = v == "on";
     } else if (a == "--validate-existing") {
       validate = v;
     } else if (a == "--every") {
@@ -154,6 +161,7 @@ int main(int argc, char** argv) {
     opts.sim = sim;
     opts.every = every;
     opts.batch = batch;
+    opts.compare_full_length = compare_full_length;
     opts.progress = [](const std::string& line) {
       std::fprintf(stderr, "%s\n", line.c_str());
     };

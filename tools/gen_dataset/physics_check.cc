@@ -230,6 +230,27 @@ absl::StatusOr<ValidationReport> ValidateExisting(const dataset::Dataset& ds,
         continue;
       }
       cat.stats.Record(*results, options.sim, wall, cpu);
+      if (options.compare_full_length) {
+        physics::SimConfig full = options.sim;
+        full.early_exit = false;
+        const double full_cpu0 = ProcessCpuSeconds();
+        absl::StatusOr<std::vector<physics::PoseResult>> full_results =
+            physics::ValidateGrasps(inst->mesh, poses, full);
+        report.full_length.full_length_cpu_s += ProcessCpuSeconds() - full_cpu0;
+        if (!full_results.ok()) return full_results.status();  // the same input passed above
+        report.full_length.configured_cpu_s += cpu;
+        for (size_t j = 0; j < poses.size(); ++j) {
+          const physics::PoseResult& a = (*results)[j];
+          const physics::PoseResult& b = (*full_results)[j];
+          ++report.full_length.poses;
+          report.full_length.stable_only_configured += a.stable && !b.stable ? 1 : 0;
+          report.full_length.stable_only_full_length += !a.stable && b.stable ? 1 : 0;
+          for (int d = 0; d < physics::kNumDirections; ++d) {
+            report.full_length.direction_flips +=
+                a.directions[d].held != b.directions[d].held ? 1 : 0;
+          }
+        }
+      }
       for (size_t j = first; j < last; ++j) {
         if (ContactOpposition(ds.grasps[grasps[j]], stored, recorder.tree()) >=
             options.opposition_threshold) {
@@ -316,6 +337,17 @@ std::string FormatValidationReport(const ValidationReport& r) {
     absl::StrAppendFormat(&out, " %d:%d", i, s.unstable_by_directions_held[i]);
   }
   out += "\n";
+  const FullLengthComparison& f = r.full_length;
+  if (f.poses > 0) {
+    absl::StrAppendFormat(
+        &out,
+        "against full-length runs (early exits off), %d poses: stable only with the exits %d, "
+        "stable only at full length %d, directions whose verdict differs %d; CPU %.1f ms per "
+        "pose with the exits, %.1f ms at full length (ratio %.3f)\n",
+        f.poses, f.stable_only_configured, f.stable_only_full_length, f.direction_flips,
+        1e3 * f.configured_cpu_s / f.poses, 1e3 * f.full_length_cpu_s / f.poses,
+        f.full_length_cpu_s > 0 ? f.configured_cpu_s / f.full_length_cpu_s : 0.0);
+  }
   return out;
 }
 
@@ -358,6 +390,13 @@ nlohmann::json ValidationReportJson(const ValidationReport& r) {
           {"penetration_threshold_m", r.penetration_threshold_m},
           {"seconds", r.seconds},
           {"total", cat_json(r.total)},
+          {"full_length",
+           {{"poses", r.full_length.poses},
+            {"stable_only_configured", r.full_length.stable_only_configured},
+            {"stable_only_full_length", r.full_length.stable_only_full_length},
+            {"direction_flips", r.full_length.direction_flips},
+            {"configured_cpu_s", r.full_length.configured_cpu_s},
+            {"full_length_cpu_s", r.full_length.full_length_cpu_s}}},
           {"categories", cats}};
 }
 

@@ -72,6 +72,10 @@ struct ValidateOptions {
   // Opposition split (grasp_synth.h ContactOpposition): stable share of the grasps above and
   // below this value, to judge the --opposition filter without regenerating.
   float opposition_threshold = 0.5f;
+  // Also validate every pose with sim.early_exit off (the full 1.67 s in each direction,
+  // interleaved with the configured call) and count the verdicts the exits change
+  // (ValidationReport::full_length).
+  bool compare_full_length = false;
   // Called after each object with a one-line summary (empty = silent).
   std::function<void(const std::string&)> progress;
 };
@@ -86,6 +90,16 @@ struct CategoryValidation {
   int64_t opposed_held6 = 0;  // held in all six directions (stable or only the gate failed).
 };
 
+// The configured run against the full-length run (ValidateOptions::compare_full_length).
+struct FullLengthComparison {
+  int64_t poses = 0;
+  int64_t stable_only_configured = 0;   // stable as configured, unstable at full length.
+  int64_t stable_only_full_length = 0;  // the reverse.
+  int64_t direction_flips = 0;          // directions whose `held` differs.
+  double configured_cpu_s = 0.0;        // process CPU seconds of each arm.
+  double full_length_cpu_s = 0.0;
+};
+
 struct ValidationReport {
   uint64_t seed = 0;
   int every = 1;
@@ -94,7 +108,8 @@ struct ValidationReport {
   double penetration_threshold_m = physics::kPenetrationThreshold_m;
   std::map<std::string, CategoryValidation> categories;  // by category name.
   CategoryValidation total;
-  double seconds = 0.0;  // wall-clock of the whole run.
+  FullLengthComparison full_length;  // poses == 0 unless compare_full_length.
+  double seconds = 0.0;              // wall-clock of the whole run.
 };
 
 // Regenerates each object with objects::MakeInstance(category, index, ds.manifest.seed) from its

@@ -178,6 +178,39 @@ TEST(ValidateExisting, RegeneratesTheMeshAndFindsThePlantedUnstableGrasp) {
   EXPECT_FALSE(ValidateExisting(ds, opts).ok());
 }
 
+TEST(ValidateExisting, CountsTheVerdictsTheEarlyExitsChange) {
+  dataset::Dataset ds = MicroDataset();
+  ASSERT_FALSE(ds.grasps.empty());
+  dataset::GraspRecord lifted = ds.grasps[0];  // falls clear: the exact free-fall exit
+  lifted.pose[2] += 0.30f;
+  ds.grasps.push_back(lifted);
+  ValidateOptions opts;
+  opts.compare_full_length = true;
+  absl::StatusOr<ValidationReport> r = ValidateExisting(ds, opts);
+  ASSERT_TRUE(r.ok()) << r.status();
+  const FullLengthComparison& f = r->full_length;
+  EXPECT_EQ(f.poses, r->total.stats.calls);
+  EXPECT_GT(f.full_length_cpu_s, 0.0);
+  // The flips account for the difference between the two arms' stable counts.
+  ValidateOptions full = opts;
+  full.compare_full_length = false;
+  full.sim.early_exit = false;
+  absl::StatusOr<ValidationReport> rf = ValidateExisting(ds, full);
+  ASSERT_TRUE(rf.ok()) << rf.status();
+  EXPECT_EQ(rf->full_length.poses, 0);
+  EXPECT_EQ(r->total.stats.stable - f.stable_only_configured + f.stable_only_full_length,
+            rf->total.stats.stable);
+  const std::string table = FormatValidationReport(*r);
+  EXPECT_NE(table.find("against full-length runs"), std::string::npos) << table;
+  // Compared with itself, nothing flips.
+  full.compare_full_length = true;
+  absl::StatusOr<ValidationReport> same = ValidateExisting(ds, full);
+  ASSERT_TRUE(same.ok()) << same.status();
+  EXPECT_EQ(same->full_length.stable_only_configured + same->full_length.stable_only_full_length +
+                same->full_length.direction_flips,
+            0);
+}
+
 TEST(ValidateExisting, RejectsMalformedIds) {
   dataset::Dataset ds = MicroDataset();
   ASSERT_FALSE(ds.grasps.empty());
