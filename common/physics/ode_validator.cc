@@ -431,8 +431,7 @@ class WorkerSim {
         divergence = absl::StrFormat("object ejected at %.1f m/s", v.norm());
         break;
       }
-      if (!config.early_exit) continue;
-      if (contact_count == 0 && v.dot(dir) >= 0) {
+      if (config.early_exit && contact_count == 0 && v.dot(dir) >= 0) {
         // Falling clear: wholly beyond the hand along gravity and moving along
         // it.
         dReal aabb[6];
@@ -446,8 +445,8 @@ class WorkerSim {
         }
       }
       // Quasi-static: still touching and, over the last window, moved and
-      // turned less than the rest tolerances (protocol.h).
-      if ((s + 1) % kRestWindowSubsteps == 0) {
+      // turned less than the rest tolerances (protocol.h; opt-in, not exact).
+      if (config.early_exit && config.rest_exit && (s + 1) % kRestWindowSubsteps == 0) {
         const double moved = (p - window_p).norm();
         const double turned = q.angularDistance(window_q);
         if (contact_count > 0 && s + 1 >= 2 * kRestWindowSubsteps && moved < kRestDisplacement_m &&

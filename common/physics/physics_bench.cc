@@ -1,8 +1,9 @@
 // physics_bench: cost of the six-direction stability test per pose (docs/design.md,
 // Targets: <= 20 ms per grasp on 2 cores). Prints ms per pose for a stable power grasp,
 // an unstable pose (hand backed away: the object falls), a two-finger pinch and
-// a mixed batch of 16, with 1 and 2 worker threads, with and without the early
-// exits of protocol.h.
+// a mixed batch of 16, with 1 and 2 worker threads, and with the early exits of protocol.h
+// as configured: 0 none (the full 1.67 s per direction), 1 the default (falling clear, exact),
+// 2 the default and the opt-in at-rest exit (not exact; SimConfig.rest_exit).
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -36,12 +37,13 @@ double ProcessCpuSeconds() {
 
 enum Case { kStable = 0, kFalling = 1, kPinch = 2, kMixed16 = 3, kStableFineMesh = 4 };
 
-void Run(benchmark::State& state, Case which, int threads, bool early_exit) {
+void Run(benchmark::State& state, Case which, int threads, int exits) {
   OdeValidatorOptions options;
   options.num_threads = threads;
   auto validator = NewOdePhysicsValidator(options);
   SimConfig config;
-  config.early_exit = early_exit;
+  config.early_exit = exits >= 1;
+  config.rest_exit = exits >= 2;
   const geometry::TriangleMesh* mesh = &Power().object;
   std::vector<GraspPose> poses;
   switch (which) {
@@ -109,9 +111,10 @@ void BM_Pinch(benchmark::State& s) { Run(s, kPinch, s.range(0), s.range(1)); }
 void BM_Mixed16(benchmark::State& s) { Run(s, kMixed16, s.range(0), s.range(1)); }
 void BM_StableFineMesh(benchmark::State& s) { Run(s, kStableFineMesh, s.range(0), s.range(1)); }
 
-// Args: {threads, early_exit}.
+// Args: {threads, exits}.
 BENCHMARK(BM_Stable)
     ->Args({1, 1})
+    ->Args({1, 2})
     ->Args({2, 1})
     ->Args({2, 0})
     ->Unit(benchmark::kMillisecond)
@@ -122,8 +125,17 @@ BENCHMARK(BM_Falling)
     ->Args({2, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK(BM_Pinch)->Args({2, 1})->Args({2, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_StableFineMesh)->Args({1, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Pinch)
+    ->Args({2, 1})
+    ->Args({2, 2})
+    ->Args({2, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_StableFineMesh)
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_Mixed16)->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

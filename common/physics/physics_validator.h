@@ -70,10 +70,14 @@ struct SimConfig {
   double squeeze_reach_m = kSqueezeReach_m;
   double contact_stiffness_N_m = kContactStiffness_N_m;
   double contact_damping_N_s_m = kContactDamping_N_s_m;
-  // Stop a run early at rest or once the object has fallen clear (protocol.h);
-  // off gives the full-length simulation (used by tests to check the exits
-  // change no outcome).
+  // Stop a run once the object has fallen clear (protocol.h): exact, it changes no outcome;
+  // off gives the full-length simulation (no exit at all, whatever rest_exit says).
   bool early_exit = true;
+  // With early_exit, also stop a run once the object is at rest (protocol.h). Not exact: a grasp at
+  // rest after 1/3 s can still slip later, so it may call unstable grasps stable (3.8 % of a
+  // data/small sample, docs/results/sampler-profile); off by default, for callers that trade that
+  // for about half the CPU.
+  bool rest_exit = false;
 };
 
 // One gravity direction.

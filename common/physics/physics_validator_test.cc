@@ -189,12 +189,12 @@ TEST_F(PhysicsValidatorTest, ResultsAreDeterministicAcrossRunsAndThreadCounts) {
   }
 }
 
-TEST_F(PhysicsValidatorTest, EarlyExitsDoNotChangeTheOutcome) {
+TEST_F(PhysicsValidatorTest, TheFallingClearExitDoesNotChangeTheOutcome) {
   SimConfig full;
   full.early_exit = false;
-  const std::vector<GraspPose> poses = {Power().pose, OpenedAway(), Pinch().pose};
-  auto fast = validator_->Validate(Power().object, {poses[0], poses[1]}, {});
-  auto slow = validator_->Validate(Power().object, {poses[0], poses[1]}, full);
+  const std::vector<GraspPose> poses = {Power().pose, OpenedAway()};
+  auto fast = validator_->Validate(Power().object, poses, {});
+  auto slow = validator_->Validate(Power().object, poses, full);
   ASSERT_TRUE(fast.ok() && slow.ok());
   for (int i = 0; i < 2; ++i) {
     EXPECT_EQ((*fast)[i].stable, (*slow)[i].stable);
@@ -203,17 +203,44 @@ TEST_F(PhysicsValidatorTest, EarlyExitsDoNotChangeTheOutcome) {
       const DirectionResult& s = (*slow)[i].directions[d];
       EXPECT_EQ(f.held, s.held) << i << " " << d;
       EXPECT_EQ(s.substeps_simulated, kStepsPerDirection * kSubsteps);
-      EXPECT_LE(f.substeps_simulated, s.substeps_simulated);
-      // The at-rest exit stops within creeping distance of the full run; the
-      // free-fall extrapolation is exact up to rounding.
-      EXPECT_NEAR(f.displacement_m, s.displacement_m, 1e-3 + 1e-6 * s.displacement_m)
-          << i << " " << d;
+      // The free-fall extrapolation is exact up to rounding.
+      EXPECT_NEAR(f.displacement_m, s.displacement_m, 1e-6 * s.displacement_m) << i << " " << d;
     }
   }
-  // The early exits make the stable grasp cheaper.
-  int fast_steps = 0;
-  for (const DirectionResult& d : (*fast)[0].directions) fast_steps += d.substeps_simulated;
-  EXPECT_LT(fast_steps, 6 * kStepsPerDirection * kSubsteps);
+  for (int d = 0; d < kNumDirections; ++d) {
+    // The held grasp never falls clear: it runs the full length, bit for bit the same run.
+    EXPECT_EQ((*fast)[0].directions[d].substeps_simulated, kStepsPerDirection * kSubsteps);
+    EXPECT_EQ((*fast)[0].directions[d].displacement_m, (*slow)[0].directions[d].displacement_m);
+    // The open hand lets the object fall clear, and the exit stops the run.
+    EXPECT_LT((*fast)[1].directions[d].substeps_simulated, kStepsPerDirection * kSubsteps) << d;
+  }
+}
+
+TEST_F(PhysicsValidatorTest, TheOptInRestExitStopsAHeldGraspEarly) {
+  // The at-rest exit (off by default, protocol.h) on a grasp that clearly holds and one that
+  // clearly falls: the same verdicts as the full run, the held one after 1/3 s per direction.
+  SimConfig rest;
+  rest.rest_exit = true;
+  SimConfig full = rest;
+  full.early_exit = false;  // no exit at all, rest_exit notwithstanding
+  const std::vector<GraspPose> poses = {Power().pose, OpenedAway()};
+  auto fast = validator_->Validate(Power().object, poses, rest);
+  auto slow = validator_->Validate(Power().object, poses, full);
+  ASSERT_TRUE(fast.ok() && slow.ok());
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ((*fast)[i].stable, (*slow)[i].stable) << Describe((*fast)[i]);
+    for (int d = 0; d < kNumDirections; ++d) {
+      EXPECT_EQ((*fast)[i].directions[d].held, (*slow)[i].directions[d].held) << i << " " << d;
+    }
+  }
+  EXPECT_TRUE((*fast)[0].stable);
+  for (int d = 0; d < kNumDirections; ++d) {
+    const DirectionResult& f = (*fast)[0].directions[d];
+    EXPECT_EQ(f.substeps_simulated, 2 * kRestWindowSubsteps) << Describe((*fast)[0]);
+    EXPECT_EQ((*slow)[0].directions[d].substeps_simulated, kStepsPerDirection * kSubsteps);
+    // Stopped within creeping distance of the full run.
+    EXPECT_NEAR(f.displacement_m, (*slow)[0].directions[d].displacement_m, 1e-3);
+  }
 }
 
 TEST_F(PhysicsValidatorTest, BatchKeepsOrder) {

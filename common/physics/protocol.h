@@ -76,18 +76,23 @@ inline constexpr double kContactDamping_N_s_m = 30.0;
 inline constexpr int kMaxContactsPerShape = 2;
 inline constexpr int kSolverIterations = 40;
 
-// ---- Early exits (ours; they change the cost, not the outcome; SimConfig.early_exit) ----
-// At rest: the run stops once the object, still touching the hand, has moved less than
-// kRestDisplacement_m and turned less than kRestRotation_rad over the last kRestWindowSubsteps
-// substeps (1/6 s; checked from 1/3 s on). Gravity and the hand are constant, so a grasp at rest
-// stays at rest; a creep slower than 1.2 mm/s is ignored (at most 2 mm over a run, a tenth of
-// the 2 cm threshold). The solver leaves a little jitter, hence a window, not a speed.
+// ---- Early exits (ours) ----
+// Falling clear (SimConfig.early_exit, on by default; exact): no contact, the object's extent
+// lies wholly beyond the hand along gravity and it moves along gravity. It can never touch the
+// hand again, so the remaining free fall is extrapolated exactly as ODE's semi-implicit Euler
+// integrator would compute it.
+// At rest (SimConfig.rest_exit, off by default; NOT exact): the run stops once the object,
+// still touching the hand, has moved less than kRestDisplacement_m and turned less than
+// kRestRotation_rad over the last kRestWindowSubsteps substeps (1/6 s; checked from 1/3 s on).
+// The premise, that a grasp at rest stays at rest under constant gravity, fails here: held
+// objects creep (0.1-1 mm/s under the soft contacts, below the tolerance) until a contact runs
+// off a link and the grasp slips. On every 4th grasp of data/small, 19 of 500 poses held at
+// rest by this rule lose contact later in the full run (first at substeps 74 to 200 of 200),
+// and no earlier or stricter window tried avoids it (docs/results/sampler-profile, physics).
+// The solver leaves a little jitter, hence a window, not a speed.
 inline constexpr int kRestWindowSubsteps = 20;
 inline constexpr double kRestDisplacement_m = 2e-4;
 inline constexpr double kRestRotation_rad = 0.01;
-// Falling clear: no contact, the object's extent lies wholly beyond the hand along gravity and
-// it moves along gravity. It can never touch the hand again, so the remaining free fall is
-// extrapolated exactly as ODE's semi-implicit Euler integrator would compute it.
 
 // ---- Divergence (reported as unstable with a reason, never a crash) ----
 // Ejected: faster than free fall could make it (g t) by this margin, m/s.

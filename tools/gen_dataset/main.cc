@@ -10,8 +10,10 @@
 //    --opposition 0.5; --physics off defaults to 0 and 0 and reproduces data/tiny, data/small)
 //   negrasp-gen-dataset --validate-existing DIR [--out REPORT.json] [--every N] [--batch N]
 //                       [--criterion contact|displacement] [--compare-full-length on|off]
+//                       [--rest-exit on|off]
 //   (--compare-full-length on also runs each pose with the early exits off and counts the
-//    verdicts they change, with the CPU of both arms)
+//    verdicts they change, with the CPU of both arms; --rest-exit on adds the opt-in, not
+//    exact, at-rest exit of common/physics/protocol.h)
 //   --candidates N (generation): candidates tried per wanted grasp (default 8; the physics
 //                       filter keeps few on some categories, so raise it to fill them)
 //   --clearance-mm X (generation): links aim X mm off the surface (SynthConfig::clearance_m)
@@ -54,7 +56,7 @@ int Usage() {
                "       negrasp-gen-dataset --from-records DIR --out DIR [--threads N]\n"
                "       negrasp-gen-dataset --validate-existing DIR [--out REPORT.json] "
                "[--every N] [--batch N] [--criterion contact|displacement]\n"
-               "                           [--compare-full-length on|off]\n"
+               "                           [--compare-full-length on|off] [--rest-exit on|off]\n"
                "       (both: [--physics-penetration-mm X], default 1 = the protocol)\n"
                "       negrasp-gen-dataset --stats DIR\n"
                "       negrasp-gen-dataset --rebuild-instructions DIR [--out DIR2]\n"
@@ -75,6 +77,7 @@ int main(int argc, char** argv) {
   std::string validate, criterion = "contact";
   bool physics_on = true;
   bool compare_full_length = false;
+  bool rest_exit = false;
   int every = 1, batch = 1;
   // < 0: the default, which depends on --physics (below).
   float clearance_mm = -1.f;
@@ -117,6 +120,9 @@ int main(int argc, char** argv) {
     } else if (a == "--compare-full-length") {
       if (v != "on" && v != "off") return Usage();
       compare_full_length = v == "on";
+    } else if (a == "--rest-exit") {
+      if (v != "on" && v != "off") return Usage();
+      rest_exit = v == "on";
     } else if (a == "--validate-existing") {
       validate = v;
     } else if (a == "--every") {
@@ -151,6 +157,7 @@ int main(int argc, char** argv) {
   sim.criterion = criterion == "contact" ? physics::StabilityCriterion::kContact
                                          : physics::StabilityCriterion::kDisplacement;
   sim.penetration_threshold_m = 1e-3 * penetration_mm;
+  sim.rest_exit = rest_exit;
   if (!validate.empty()) {
     absl::StatusOr<dataset::Dataset> ds = dataset::Dataset::Load(validate);
     if (!ds.ok()) {
