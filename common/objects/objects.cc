@@ -10,6 +10,7 @@
 #include "common/objects/internal/rng.h"
 #include "common/objects/internal/shapes.h"
 #include "common/ontology/ontology.h"
+#include "common/status/status_macros.h"
 
 namespace negrasp::objects {
 namespace {
@@ -110,30 +111,28 @@ geometry::TriangleMesh ShellMesh(const geometry::TriangleMesh& mesh, int first, 
   return out;
 }
 
-}  // namespace
-
-absl::StatusOr<ObjectInstance> MakeObject(std::string_view category, uint64_t seed) {
-  const ontology::CategorySpec* spec = ontology::FindCategory(category);
-  if (spec == nullptr) {
-    return absl::NotFoundError(
-        absl::StrCat("unknown object category '", std::string(category), "'"));
-  }
-  const internal::BuildFn build = internal::FindBuilder(spec->name);
+// Builds `spec` from `seed`, drawing the settings in `held_out` (may be null) from their family
+// ranges.
+absl::StatusOr<ObjectInstance> Build(const ontology::CategorySpec& spec, uint64_t seed,
+                                     const std::vector<HeldOutSetting>* held_out,
+                                     std::vector<SettingDraw>* draws) {
+  const internal::BuildFn build = internal::FindBuilder(spec.name);
   if (build == nullptr) {
     return absl::UnimplementedError(
-        absl::StrCat("no procedural builder for category '", spec->name, "'"));
+        absl::StrCat("no procedural builder for category '", spec.name, "'"));
   }
-  internal::Rng rng(internal::MixSeed(seed, internal::HashName(spec->name)));
-  internal::Assembly assembly(*spec);
+  internal::ShapeRng rng(internal::MixSeed(seed, internal::HashName(spec.name)), held_out);
+  internal::Assembly assembly(spec);
   build(rng, &assembly);
   if (!assembly.status().ok()) return assembly.status();
+  if (draws != nullptr) *draws = rng.draws();
 
   ObjectInstance out;
-  out.id = absl::StrCat(spec->name, "_s", seed);
-  out.category = ontology::CategoryIndex(spec->name);
-  out.category_name = spec->name;
+  out.id = absl::StrCat(spec.name, "_s", seed);
+  out.category = ontology::CategoryIndex(spec.name);
+  out.category_name = spec.name;
   out.seed = seed;
-  for (const auto& part : spec->parts) out.part_names.push_back(part.name);
+  for (const auto& part : spec.parts) out.part_names.push_back(part.name);
   // Concatenated by hand rather than with geometry::MergeMeshes: labels must stay the ontology's
   // part indices, whatever order the builder added the shells in.
   geometry::TriangleMesh& mesh = out.mesh;
@@ -154,6 +153,19 @@ absl::StatusOr<ObjectInstance> MakeObject(std::string_view category, uint64_t se
   return out;
 }
 
+absl::Status UnknownCategory(std::string_view category) {
+  return absl::NotFoundError(absl::StrCat("unknown object category '", std::string(category), "'"));
+}
+
+}  // namespace
+
+absl::StatusOr<ObjectInstance> MakeObject(std::string_view category, uint64_t seed,
+                                          std::vector<SettingDraw>* draws) {
+  const ontology::CategorySpec* spec = ontology::FindCategory(category);
+  if (spec == nullptr) return UnknownCategory(category);
+  return Build(*spec, seed, /*held_out=*/nullptr, draws);
+}
+
 std::string InstanceId(std::string_view category, int instance_index) {
   char digits[16];
   std::snprintf(digits, sizeof(digits), "%04d", instance_index);
@@ -168,10 +180,7 @@ uint64_t InstanceSeed(std::string_view category, int instance_index, uint64_t da
 absl::StatusOr<ObjectInstance> MakeInstance(std::string_view category, int instance_index,
                                             uint64_t dataset_seed) {
   const ontology::CategorySpec* spec = ontology::FindCategory(category);
-  if (spec == nullptr) {
-    return absl::NotFoundError(
-        absl::StrCat("unknown object category '", std::string(category), "'"));
-  }
+  if (spec == nullptr) return UnknownCategory(category);
   auto object = MakeObject(spec->name, InstanceSeed(spec->name, instance_index, dataset_seed));
   if (!object.ok()) return object.status();
   object->id = InstanceId(spec->name, instance_index);
@@ -196,10 +205,7 @@ absl::StatusOr<std::vector<ObjectInstance>> MakeSplit(std::string_view category,
         absl::StrCat("num_instances must be >= 0, got ", num_instances));
   }
   const ontology::CategorySpec* spec = ontology::FindCategory(category);
-  if (spec == nullptr) {
-    return absl::NotFoundError(
-        absl::StrCat("unknown object category '", std::string(category), "'"));
-  }
+  if (spec == nullptr) return UnknownCategory(category);
   std::vector<ObjectInstance> out;
   for (int i = 0; i < num_instances; ++i) {
     const bool test = IsTestInstance(spec->name, i);
@@ -209,6 +215,105 @@ absl::StatusOr<std::vector<ObjectInstance>> MakeSplit(std::string_view category,
     if (!object.ok()) return object.status();
     out.push_back(*std::move(object));
   }
+  return out;
+}
+
+// Each family moves one or two settings beyond the training range (shapes.cc) by a margin of at
+// least a tenth of that range, to sizes real objects have (a cleaver's 6 cm blade, a stubby
+// screwdriver's 4 cm shaft); geometry that depends on them follows.
+const std::vector<ShapeFamily>& ShapeFamilies() {
+  static const auto* families = new std::vector<ShapeFamily>{
+      {"tall_narrow",
+       "mug",
+       "narrow tall mug (radius 28-33 mm, height 125-145 mm)",
+       {{"body_radius_m", 0.028, 0.033}, {"height_m", 0.125, 0.145}}},
+      {"cleaver", "knife", "cleaver-height blade (55-70 mm)", {{"blade_height_m", 0.055, 0.07}}},
+      {"long_spout",
+       "teapot",
+       "spout reaching 85-105 mm past the body",
+       {{"spout_reach_m", 0.085, 0.105}}},
+      {"big_head",
+       "hammer",
+       "long head (claw 70-85 mm, face 75-90 mm)",
+       {{"claw_length_m", 0.07, 0.085}, {"face_length_m", 0.075, 0.09}}},
+      {"long_neck",
+       "bottle",
+       "shoulder at 42-52 % of the height",
+       {{"shoulder_height_frac", 0.42, 0.52}}},
+      {"steep_handle",
+       "frying_pan",
+       "handle raised 26-36 degrees",
+       {{"handle_elevation_deg", 26.0, 36.0}}},
+      {"steep_grip",
+       "power_drill",
+       "pistol grip raked back 28-38 degrees",
+       {{"grip_rake_deg", 28.0, 38.0}}},
+      {"raked_handle",
+       "hair_dryer",
+       "handle raked back 30-40 degrees",
+       {{"handle_rake_deg", 30.0, 40.0}}},
+      {"blade_heavy",
+       "scissors",
+       "long wide blades (125-145 mm by 19-23 mm)",
+       {{"blade_length_m", 0.125, 0.145}, {"blade_width_m", 0.019, 0.023}}},
+      {"long_kettle_spout", "kettle", "spout 60-75 mm long", {{"spout_length_m", 0.06, 0.075}}},
+      {"tall_pump", "lotion_pump", "pump stem 45-60 mm", {{"stem_length_m", 0.045, 0.06}}},
+      {"long_trigger", "spray_bottle", "trigger 62-72 mm", {{"trigger_length_m", 0.062, 0.072}}},
+      {"tall_band", "headphones", "headband rising 160-190 mm", {{"band_rise_m", 0.16, 0.19}}},
+      {"wide_lens", "eyeglasses", "lenses 62-72 mm wide", {{"lens_half_width_m", 0.031, 0.036}}},
+      {"stubby", "screwdriver", "stubby shaft (35-50 mm)", {{"shaft_length_m", 0.035, 0.05}}},
+      {"tall_stem", "wine_glass", "stem 110-130 mm", {{"stem_length_m", 0.11, 0.13}}},
+      {"wide_head",
+       "flashlight",
+       "head 1.95-2.3 times the barrel's radius",
+       {{"head_radius_ratio", 1.95, 2.3}}},
+      {"thick_barrel", "pen", "barrel radius 5.8-6.8 mm", {{"barrel_radius_m", 0.0058, 0.0068}}},
+      {"long_head", "toothbrush", "head 36-42 mm long", {{"head_length_m", 0.036, 0.042}}},
+  };
+  return *families;
+}
+
+const ShapeFamily* FindShapeFamily(std::string_view name) {
+  for (const ShapeFamily& f : ShapeFamilies()) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
+absl::StatusOr<ObjectInstance> MakeFamilyInstance(std::string_view family, int index,
+                                                  uint64_t dataset_seed,
+                                                  std::vector<SettingDraw>* draws) {
+  const ShapeFamily* f = FindShapeFamily(family);
+  if (f == nullptr) {
+    return absl::NotFoundError(absl::StrCat("unknown shape family '", std::string(family), "'"));
+  }
+  if (index < 0) return absl::InvalidArgumentError(absl::StrCat("index must be >= 0, got ", index));
+  const ontology::CategorySpec* spec = ontology::FindCategory(f->category);
+  if (spec == nullptr) return UnknownCategory(f->category);
+  // Salted with "family:" so a family name can never collide with a category's seed stream.
+  const uint64_t seed = internal::MixSeed(
+      internal::MixSeed(dataset_seed, internal::HashName(absl::StrCat("family:", f->name))),
+      static_cast<uint64_t>(index));
+  std::vector<SettingDraw> drawn;
+  ASSIGN_OR_RETURN(ObjectInstance out, Build(*spec, seed, &f->settings, &drawn));
+  for (const HeldOutSetting& h : f->settings) {
+    bool used = false;
+    for (const SettingDraw& d : drawn) {
+      if (d.setting != h.setting || !d.held_out) continue;
+      used = true;
+      if (h.lo < d.train_hi && d.train_lo < h.hi) {
+        return absl::InternalError(
+            absl::StrCat("family '", f->name, "': ", h.setting, " overlaps its training range"));
+      }
+    }
+    if (!used) {
+      return absl::InternalError(absl::StrCat("family '", f->name, "' names setting '", h.setting,
+                                              "', which the ", f->category,
+                                              " builder never draws"));
+    }
+  }
+  out.id = absl::StrCat(f->category, ".", InstanceId(f->name, index));
+  if (draws != nullptr) *draws = std::move(drawn);
   return out;
 }
 

@@ -57,9 +57,19 @@ struct ObjectInstance {
   std::vector<int> component_first_face;
 };
 
+// One named shape setting drawn by a build (a drill's "grip_rake_deg"): its value and the range
+// the category's builder draws it from for the train and test splits.
+struct SettingDraw {
+  std::string setting;
+  double value = 0, train_lo = 0, train_hi = 0;
+  bool held_out = false;  // drawn from a held-out family's range instead
+};
+
 // Builds `category` (ontology name, display name or alias) from `seed`; the same seed always
-// gives the same mesh. NotFound for an unknown category.
-absl::StatusOr<ObjectInstance> MakeObject(std::string_view category, uint64_t seed);
+// gives the same mesh. NotFound for an unknown category. `draws` (optional) receives the named
+// settings drawn, none of them held out.
+absl::StatusOr<ObjectInstance> MakeObject(std::string_view category, uint64_t seed,
+                                          std::vector<SettingDraw>* draws = nullptr);
 
 // ---- Instances and the object-level split ----
 
@@ -84,6 +94,43 @@ enum class ObjectSplit { kTrain, kTest, kAll };
 // order. NotFound for an unknown category, InvalidArgument for num_instances < 0.
 absl::StatusOr<std::vector<ObjectInstance>> MakeSplit(std::string_view category, int num_instances,
                                                       ObjectSplit split, uint64_t dataset_seed = 0);
+
+// ---- Held-out shape families (issue 22, item 2) ----
+//
+// Whole shape variants never seen in training: a family draws some named settings of its
+// category's builder from a range disjoint from the builder's own (a power drill's grip raked
+// 28-38 degrees where training draws 10-20), every other draw as in training. MakeInstance and
+// MakeSplit never use a family, so the datasets are unchanged.
+//
+//   ASSIGN_OR_RETURN(ObjectInstance drill, MakeFamilyInstance("steep_grip", 3));
+//   // drill.id == "power_drill.steep_grip_0003"
+
+// A setting a family draws from [lo, hi) instead of the training range.
+struct HeldOutSetting {
+  std::string setting;
+  double lo = 0, hi = 0;
+};
+
+struct ShapeFamily {
+  std::string name;      // unique over all categories, e.g. "steep_grip"
+  std::string category;  // ontology name
+  std::string what;      // one line for reports
+  std::vector<HeldOutSetting> settings;
+};
+
+// Every family, in ontology category order: one per category with more than one part (bowl and
+// cup have a single part, so grounding cannot fail on them).
+const std::vector<ShapeFamily>& ShapeFamilies();
+// The family named `name`, or nullptr.
+const ShapeFamily* FindShapeFamily(std::string_view name);
+
+// Instance `index` (>= 0) of family `family`, id "<category>.<family>_<4 digits>", its seed from
+// (dataset_seed, family, index). Deterministic. NotFound for an unknown family, InvalidArgument
+// for index < 0; Internal if the family names a setting its builder never draws or a range that
+// overlaps the training range (a table bug). `draws` (optional) receives every named draw.
+absl::StatusOr<ObjectInstance> MakeFamilyInstance(std::string_view family, int index,
+                                                  uint64_t dataset_seed = 0,
+                                                  std::vector<SettingDraw>* draws = nullptr);
 
 // ---- Surface points ----
 

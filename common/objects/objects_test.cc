@@ -278,5 +278,111 @@ TEST(ObjectsTest, MakeSplitPartitionsInstances) {
   EXPECT_EQ(InstanceSeed("cup", 7, 3), (*all)[7].seed);
 }
 
+// ---- Held-out shape families (issue 22, item 2) ----
+
+std::vector<std::string> AllFamilies() {
+  std::vector<std::string> names;
+  for (const ShapeFamily& f : ShapeFamilies()) names.push_back(f.name);
+  return names;
+}
+
+TEST(ShapeFamiliesTest, OnePerMultiPartCategoryWithUniqueNames) {
+  std::set<std::string> names, categories;
+  for (const ShapeFamily& f : ShapeFamilies()) {
+    EXPECT_TRUE(names.insert(f.name).second) << f.name;
+    EXPECT_TRUE(categories.insert(f.category).second) << f.category;
+    EXPECT_FALSE(f.settings.empty()) << f.name;
+    EXPECT_EQ(FindShapeFamily(f.name), &f);
+  }
+  for (const auto& c : ontology::Categories()) {
+    EXPECT_EQ(categories.count(c.name), c.parts.size() > 1 ? 1u : 0u) << c.name;
+  }
+  EXPECT_EQ(FindShapeFamily("no_such_family"), nullptr);
+  EXPECT_EQ(MakeFamilyInstance("no_such_family", 0).status().code(), absl::StatusCode::kNotFound);
+  EXPECT_EQ(MakeFamilyInstance("steep_grip", -1).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
+class FamilyTest : public ::testing::TestWithParam<std::string> {};
+
+// Every held-out setting of a family instance lies in the family's range and outside the
+// training range; the train/test instances of the category draw every setting inside its
+// training range and never from a family.
+TEST_P(FamilyTest, HeldOutSettingsLieOutsideTheTrainingRanges) {
+  const ShapeFamily* family = FindShapeFamily(GetParam());
+  ASSERT_NE(family, nullptr);
+  for (int index = 0; index < 6; ++index) {
+    std::vector<SettingDraw> draws;
+    auto o = MakeFamilyInstance(family->name, index, /*dataset_seed=*/0, &draws);
+    ASSERT_TRUE(o.ok()) << o.status();
+    EXPECT_EQ(o->id, family->category + "." + InstanceId(family->name, index));
+    for (const HeldOutSetting& h : family->settings) {
+      int seen = 0;
+      for (const SettingDraw& d : draws) {
+        if (d.setting != h.setting) continue;
+        ++seen;
+        EXPECT_TRUE(d.held_out);
+        EXPECT_GE(d.value, h.lo) << h.setting;
+        EXPECT_LT(d.value, h.hi) << h.setting;
+        EXPECT_TRUE(d.value < d.train_lo || d.value >= d.train_hi)
+            << family->name << " " << h.setting << " = " << d.value << " within training ["
+            << d.train_lo << ", " << d.train_hi << ")";
+      }
+      EXPECT_EQ(seen, 1) << h.setting;
+    }
+    for (const SettingDraw& d : draws) {
+      bool listed = false;
+      for (const HeldOutSetting& h : family->settings) listed |= h.setting == d.setting;
+      EXPECT_EQ(d.held_out, listed) << d.setting;
+    }
+  }
+  for (int index = 0; index < 2 * kSplitBlock; ++index) {
+    auto o = MakeInstance(family->category, index);
+    ASSERT_TRUE(o.ok());
+    std::vector<SettingDraw> draws;
+    ASSERT_TRUE(MakeObject(family->category, o->seed, &draws).ok());
+    ASSERT_FALSE(draws.empty()) << family->category;
+    for (const SettingDraw& d : draws) {
+      EXPECT_FALSE(d.held_out);
+      EXPECT_GE(d.value, d.train_lo) << d.setting;
+      EXPECT_LT(d.value, d.train_hi) << d.setting;
+    }
+  }
+}
+
+TEST_P(FamilyTest, DeterministicValidAndCoveringEveryPart) {
+  const ShapeFamily* family = FindShapeFamily(GetParam());
+  ASSERT_NE(family, nullptr);
+  auto a = MakeFamilyInstance(family->name, 2), b = MakeFamilyInstance(family->name, 2);
+  auto c = MakeFamilyInstance(family->name, 3), d = MakeFamilyInstance(family->name, 2, 5);
+  ASSERT_TRUE(a.ok() && b.ok() && c.ok() && d.ok()) << a.status();
+  EXPECT_EQ(a->mesh.vertices, b->mesh.vertices);
+  EXPECT_EQ(a->mesh.triangles, b->mesh.triangles);
+  EXPECT_EQ(a->seed, b->seed);
+  EXPECT_NE(a->mesh.vertices, c->mesh.vertices);
+  EXPECT_NE(a->mesh.vertices, d->mesh.vertices);
+  EXPECT_EQ(a->category_name, family->category);
+  const ontology::CategorySpec* spec = ontology::FindCategory(family->category);
+  ASSERT_NE(spec, nullptr);
+  ASSERT_EQ(a->part_names.size(), spec->parts.size());
+  EXPECT_TRUE(geometry::ValidateMesh(a->mesh).ok());
+  for (const geometry::TriangleMesh& shell : Shells(*a)) {
+    const geometry::EdgeReport report = geometry::AnalyzeEdges(shell);
+    EXPECT_TRUE(report.watertight() && report.consistently_oriented) << family->name;
+    EXPECT_GT(geometry::SignedVolume(shell), 1e-9) << family->name;
+  }
+  const geometry::PointCloud cloud = SampleObjectPoints(*a, 2048, 17);
+  ASSERT_EQ(cloud.size(), 2048u);
+  std::map<int, int> counts;
+  for (int l : cloud.labels) ++counts[l];
+  for (size_t p = 0; p < spec->parts.size(); ++p) {
+    EXPECT_GE(counts[static_cast<int>(p)], 10) << family->name << " " << spec->parts[p].name;
+  }
+  EXPECT_LT(geometry::BoundingBox(a->mesh).center().norm(), 1e-6f);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllFamilies, FamilyTest, ::testing::ValuesIn(AllFamilies()),
+                         [](const auto& info) { return info.param; });
+
 }  // namespace
 }  // namespace negrasp::objects

@@ -36,6 +36,22 @@ void Assembly::Add(std::string_view part_name, geometry::TriangleMesh shell) {
   labels_.push_back(label);
 }
 
+double ShapeRng::Uniform(const char* setting, double lo, double hi) {
+  SettingDraw draw{setting, 0.0, lo, hi, false};
+  double from = lo, to = hi;
+  if (held_out_ != nullptr) {
+    for (const HeldOutSetting& h : *held_out_) {
+      if (h.setting != setting) continue;
+      from = h.lo;
+      to = h.hi;
+      draw.held_out = true;
+    }
+  }
+  draw.value = rng_.Uniform(from, to);
+  draws_.push_back(draw);
+  return draw.value;
+}
+
 namespace {
 
 using V2 = Eigen::Vector2d;
@@ -181,10 +197,10 @@ TriangleMesh Spout(const V3& start, const V3& tip, const V3& tip_dir, double r0,
 // ---------------------------------------------------------------------------------------------
 // Vessels and containers (upright along +z).
 
-void BuildMug(Rng& rng, Assembly* a) {
-  const double r0 = rng.Uniform(0.036, 0.044);  // bottom outer radius
-  const double taper = rng.Uniform(1.0, 1.12);  // top radius / bottom radius
-  const double h = rng.Uniform(0.085, 0.11);
+void BuildMug(ShapeRng& rng, Assembly* a) {
+  const double r0 = rng.Uniform("body_radius_m", 0.036, 0.044);  // bottom outer radius
+  const double taper = rng.Uniform(1.0, 1.12);                   // top radius / bottom radius
+  const double h = rng.Uniform("height_m", 0.085, 0.11);
   const double wall = rng.Uniform(0.003, 0.0045);
   const double floor = rng.Uniform(0.006, 0.009);
   // Two styles: straight or tapered walls, or a barrel bulging 5-12 % at mid-height.
@@ -204,7 +220,7 @@ void BuildMug(Rng& rng, Assembly* a) {
          WallHandle(radius, 0.5 * wall, z_lo, z_hi, rng.Uniform(0.022, 0.032), section, 2.4));
 }
 
-void BuildCup(Rng& rng, Assembly* a) {
+void BuildCup(ShapeRng& rng, Assembly* a) {
   const double r0 = rng.Uniform(0.027, 0.035), r1 = r0 * rng.Uniform(1.05, 1.3);
   const double h = rng.Uniform(0.085, 0.13);
   const double wall = rng.Uniform(0.0025, 0.004), floor = rng.Uniform(0.004, 0.007);
@@ -212,7 +228,7 @@ void BuildCup(Rng& rng, Assembly* a) {
   a->Add("cup_body", Rev(HollowProfile(radius, h, wall, floor, 0.002, 20), kSegLarge));
 }
 
-void BuildBowl(Rng& rng, Assembly* a) {
+void BuildBowl(ShapeRng& rng, Assembly* a) {
   const double rim = rng.Uniform(0.065, 0.09), h = rng.Uniform(0.045, 0.075);
   const double foot = rim * rng.Uniform(0.4, 0.55);
   const double wall = rng.Uniform(0.003, 0.005), floor = rng.Uniform(0.005, 0.008);
@@ -224,7 +240,7 @@ void BuildBowl(Rng& rng, Assembly* a) {
   a->Add("bowl_body", Rev(HollowProfile(radius, h, wall, floor, 0.002, 24), kSegLarge));
 }
 
-void BuildFryingPan(Rng& rng, Assembly* a) {
+void BuildFryingPan(ShapeRng& rng, Assembly* a) {
   const double rim = rng.Uniform(0.11, 0.14), base = rim * rng.Uniform(0.8, 0.88);
   const double h = rng.Uniform(0.04, 0.055);
   const double wall = rng.Uniform(0.004, 0.0055), floor = rng.Uniform(0.004, 0.006);
@@ -235,7 +251,8 @@ void BuildFryingPan(Rng& rng, Assembly* a) {
   // elevation of 8-18 degrees and thickens towards the grip.
   const double z0 = h * rng.Uniform(0.55, 0.72);
   const auto [p0, n0] = WallAnchor(radius, z0, 0.5 * wall);
-  const double len = rng.Uniform(0.17, 0.22), elev = rng.Uniform(8.0, 18.0) * kDeg;
+  const double len = rng.Uniform(0.17, 0.22),
+               elev = rng.Uniform("handle_elevation_deg", 8.0, 18.0) * kDeg;
   const V3 dir(std::cos(elev), 0.0, std::sin(elev));
   const V3 end = p0 + V3(0.02, 0.0, 0.0) + dir * len;
   const std::vector<V3> path = CubicBezier(p0, p0 + n0 * 0.03, end - dir * 0.5 * len, end, 30);
@@ -260,7 +277,7 @@ RadiusFn BulgeRadius(double bottom, double widest, double top, double z_max, dou
   };
 }
 
-void BuildTeapot(Rng& rng, Assembly* a) {
+void BuildTeapot(ShapeRng& rng, Assembly* a) {
   const double widest = rng.Uniform(0.065, 0.085), h = rng.Uniform(0.095, 0.125);
   const double bottom = widest * rng.Uniform(0.6, 0.72), top = widest * rng.Uniform(0.45, 0.58);
   const double z_max = h * rng.Uniform(0.38, 0.5);
@@ -281,7 +298,7 @@ void BuildTeapot(Rng& rng, Assembly* a) {
 
   // Spout on -x: from deep inside the body, out and up to a tip near the rim height.
   const double zs = h * rng.Uniform(0.25, 0.4);
-  const double reach = rng.Uniform(0.045, 0.07);
+  const double reach = rng.Uniform("spout_reach_m", 0.045, 0.07);
   const V3 start(-(radius(zs) - 0.02), 0.0, zs);
   const V3 tip(-(widest + reach), 0.0, h * rng.Uniform(0.85, 1.02));
   a->Add("teapot_spout", Spout(start, tip, V3(-0.55, 0.0, 0.85), rng.Uniform(0.011, 0.015),
@@ -294,7 +311,7 @@ void BuildTeapot(Rng& rng, Assembly* a) {
                     rng.Uniform(0.03, 0.045), section, 2.4));
 }
 
-void BuildKettle(Rng& rng, Assembly* a) {
+void BuildKettle(ShapeRng& rng, Assembly* a) {
   // Two styles: an electric jug kettle with a tall side handle, or a squat stovetop kettle with
   // an arched handle over the lid.
   const bool stovetop = rng.Bernoulli(0.35);
@@ -322,7 +339,7 @@ void BuildKettle(Rng& rng, Assembly* a) {
   a->Add("kettle_lid", geometry::MakeEllipsoid(Eigen::Vector3f(0.014f, 0.009f, 0.009f), 10,
                                                kSegSmall, Tr(0, 0, h + 0.015)));
 
-  const double zs = h * rng.Uniform(0.62, 0.74), len = rng.Uniform(0.035, 0.05);
+  const double zs = h * rng.Uniform(0.62, 0.74), len = rng.Uniform("spout_length_m", 0.035, 0.05);
   const V3 start(-(radius(zs) - 0.012), 0.0, zs);
   const V3 tip(-(radius(zs) + len), 0.0, zs + 0.55 * len);
   const double r0 = rng.Uniform(0.012, 0.016);
@@ -354,10 +371,11 @@ RadiusFn BottleRadius(double body, double neck, double z_shoulder, double z_neck
   };
 }
 
-void BuildBottle(Rng& rng, Assembly* a) {
+void BuildBottle(ShapeRng& rng, Assembly* a) {
   const double r = rng.Uniform(0.03, 0.04), h = rng.Uniform(0.17, 0.24);
   const double neck = rng.Uniform(0.012, 0.015);
-  const double zs = h * rng.Uniform(0.6, 0.72), zn = h * rng.Uniform(0.82, 0.88);
+  const double zs = h * rng.Uniform("shoulder_height_frac", 0.6, 0.72),
+               zn = h * rng.Uniform(0.82, 0.88);
   a->Add("bottle_body", Rev(SolidProfile(BottleRadius(r, neck, zs, zn), h, 0.004, 36), kSegLarge));
   const double cap_r = neck + rng.Uniform(0.0015, 0.003), cap_h = rng.Uniform(0.016, 0.024);
   const double z0 = h - 0.7 * cap_h, z1 = h + 0.3 * cap_h;
@@ -366,7 +384,7 @@ void BuildBottle(Rng& rng, Assembly* a) {
              kSegLarge));
 }
 
-void BuildLotionPump(Rng& rng, Assembly* a) {
+void BuildLotionPump(ShapeRng& rng, Assembly* a) {
   const double r = rng.Uniform(0.028, 0.04), h = rng.Uniform(0.12, 0.17);
   const double neck = rng.Uniform(0.011, 0.014);
   const double zs = h * rng.Uniform(0.8, 0.87), zn = h * rng.Uniform(0.92, 0.95);
@@ -377,7 +395,8 @@ void BuildLotionPump(Rng& rng, Assembly* a) {
       "lotion_pump",
       Rev({{0.0, h - 0.006}, {collar_r, h - 0.006}, {collar_r, h + collar_h}, {0.0, h + collar_h}},
           kSegLarge));
-  const double stem_r = rng.Uniform(0.0035, 0.005), stem_len = rng.Uniform(0.02, 0.035);
+  const double stem_r = rng.Uniform(0.0035, 0.005),
+               stem_len = rng.Uniform("stem_length_m", 0.02, 0.035);
   const double z_top = h + collar_h + stem_len;
   a->Add("lotion_pump", Rev({{0.0, h + collar_h - 0.002},
                              {stem_r, h + collar_h - 0.002},
@@ -399,10 +418,10 @@ void BuildLotionPump(Rng& rng, Assembly* a) {
                                   {V2(nr, nr)}, V3::UnitY(), opt));
 }
 
-void BuildSprayBottle(Rng& rng, Assembly* a) {
+void BuildSprayBottle(ShapeRng& rng, Assembly* a) {
   const double r = rng.Uniform(0.033, 0.045), h = rng.Uniform(0.15, 0.2);
   const double neck = rng.Uniform(0.013, 0.016);
-  const double trigger_len = rng.Uniform(0.04, 0.055);
+  const double trigger_len = rng.Uniform("trigger_length_m", 0.04, 0.055);
   // The shoulder sits below the hanging trigger.
   const double zn = h - trigger_len - rng.Uniform(0.008, 0.018);
   const double zs = zn - rng.Uniform(0.015, 0.025);
@@ -436,9 +455,10 @@ void BuildSprayBottle(Rng& rng, Assembly* a) {
                    opt));
 }
 
-void BuildWineGlass(Rng& rng, Assembly* a) {
+void BuildWineGlass(ShapeRng& rng, Assembly* a) {
   const double base_r = rng.Uniform(0.03, 0.04), base_t = rng.Uniform(0.003, 0.005);
-  const double stem_r = rng.Uniform(0.0032, 0.0045), stem_len = rng.Uniform(0.055, 0.09);
+  const double stem_r = rng.Uniform(0.0032, 0.0045),
+               stem_len = rng.Uniform("stem_length_m", 0.055, 0.09);
   a->Add("glass_base", Rev({{0.0, 0.0},
                             {base_r, 0.0},
                             {base_r, 0.5 * base_t},
@@ -472,7 +492,7 @@ void BuildWineGlass(Rng& rng, Assembly* a) {
 // ---------------------------------------------------------------------------------------------
 // Tools (long axis along +x, working end at +x).
 
-void BuildKnife(Rng& rng, Assembly* a) {
+void BuildKnife(ShapeRng& rng, Assembly* a) {
   const double handle_len = rng.Uniform(0.095, 0.125), blade_len = rng.Uniform(0.12, 0.2);
   const double hz = rng.Uniform(0.009, 0.012), hy = rng.Uniform(0.006, 0.009);
   std::vector<V3> path = Segment(V3(0, 0, 0), V3(handle_len, 0, 0), 12);
@@ -489,7 +509,8 @@ void BuildKnife(Rng& rng, Assembly* a) {
 
   // Blade: a flat polygon in (x, height), spine on top, edge curving up to the tip; its heel
   // runs 12 mm into the handle (the tang).
-  const double blade_h = rng.Uniform(0.022, 0.045), thick = rng.Uniform(0.0016, 0.0025);
+  const double blade_h = rng.Uniform("blade_height_m", 0.022, 0.045),
+               thick = rng.Uniform(0.0016, 0.0025);
   const double x0 = handle_len - 0.012, top = 0.6 * hz, low = top - blade_h;
   const double p = rng.Uniform(2.0, 3.5);
   std::vector<Eigen::Vector2f> poly;
@@ -506,7 +527,7 @@ void BuildKnife(Rng& rng, Assembly* a) {
   a->Add("knife_blade", geometry::MakeExtrudedPolygon(poly, thick, StandUp()));
 }
 
-void BuildHammer(Rng& rng, Assembly* a) {
+void BuildHammer(ShapeRng& rng, Assembly* a) {
   const double len = rng.Uniform(0.26, 0.33);
   const double hz = rng.Uniform(0.012, 0.016), hy = rng.Uniform(0.009, 0.011);
   // The handle stops 3 mm inside the head so no end face is coplanar with the head's side.
@@ -525,14 +546,15 @@ void BuildHammer(Rng& rng, Assembly* a) {
   const double hw = rng.Uniform(0.022, 0.03);            // head size along x
   const double head_half_y = rng.Uniform(0.010, 0.013);  // wider than the slim handle end
   const double xc = len - 0.5 * hw;
-  const double face_r = rng.Uniform(0.0125, 0.016), face_len = rng.Uniform(0.05, 0.065);
+  const double face_r = rng.Uniform(0.0125, 0.016),
+               face_len = rng.Uniform("face_length_m", 0.05, 0.065);
   a->Add("hammer_head", Rev({{0.0, -0.005},
                              {face_r, -0.005},
                              {face_r, face_len - 0.003},
                              {face_r - 0.003, face_len},
                              {0.0, face_len}},
                             kSegSmall * 2, Tr(xc, 0, 0)));
-  const double claw = rng.Uniform(0.045, 0.06);
+  const double claw = rng.Uniform("claw_length_m", 0.045, 0.06);
   std::vector<Eigen::Vector2f> wedge = {
       {static_cast<float>(xc - 0.5 * hw), 0.002f},
       {static_cast<float>(xc - 0.5 * hw), static_cast<float>(-0.3 * claw)},
@@ -544,7 +566,7 @@ void BuildHammer(Rng& rng, Assembly* a) {
   a->Add("hammer_head", geometry::MakeExtrudedPolygon(wedge, 2.0 * head_half_y, StandUp()));
 }
 
-void BuildScrewdriver(Rng& rng, Assembly* a) {
+void BuildScrewdriver(ShapeRng& rng, Assembly* a) {
   const double hl = rng.Uniform(0.08, 0.11), rh = rng.Uniform(0.012, 0.017);
   std::vector<V2> handle = {{0.0, 0.0}};
   for (int i = 1; i <= 6; ++i) {  // rounded butt
@@ -557,7 +579,7 @@ void BuildScrewdriver(Rng& rng, Assembly* a) {
   handle.emplace_back(0.0, hl);
   a->Add("screwdriver_handle", Rev(handle, kSegLarge, AlongX()));
 
-  const double rs = rng.Uniform(0.0025, 0.004), sl = rng.Uniform(0.07, 0.15);
+  const double rs = rng.Uniform(0.0025, 0.004), sl = rng.Uniform("shaft_length_m", 0.07, 0.15);
   const double end = hl + sl - 0.006;
   a->Add("screwdriver_shaft",
          Rev({{0.0, hl - 0.015}, {rs, hl - 0.015}, {rs, end}, {0.0, end}}, kSegSmall, AlongX()));
@@ -569,13 +591,13 @@ void BuildScrewdriver(Rng& rng, Assembly* a) {
                                        static_cast<float>(0.7 * rs), StandUp()));
 }
 
-void BuildFlashlight(Rng& rng, Assembly* a) {
+void BuildFlashlight(ShapeRng& rng, Assembly* a) {
   const double rb = rng.Uniform(0.011, 0.016), lb = rng.Uniform(0.1, 0.16);
   a->Add("flashlight_body",
          Rev({{0.0, 0.0}, {rb - 0.002, 0.0}, {rb, 0.002}, {rb, lb}}, kSegLarge, AlongX()));
   // Switch button on top of the barrel.
   a->Add("flashlight_body", Box(V3(0.65 * lb, 0.0, rb), V3(0.006, 0.004, 0.0018)));
-  const double rh = rb * rng.Uniform(1.3, 1.7), lh = rng.Uniform(0.03, 0.045);
+  const double rh = rb * rng.Uniform("head_radius_ratio", 1.3, 1.7), lh = rng.Uniform(0.03, 0.045);
   a->Add("flashlight_head", Rev({{0.0, lb - 0.004},
                                  {rb * 1.03, lb - 0.004},
                                  {rh, lb + 0.5 * lh},
@@ -586,8 +608,8 @@ void BuildFlashlight(Rng& rng, Assembly* a) {
                                 kSegLarge, AlongX()));
 }
 
-void BuildPen(Rng& rng, Assembly* a) {
-  const double rp = rng.Uniform(0.0038, 0.005), lp = rng.Uniform(0.12, 0.135);
+void BuildPen(ShapeRng& rng, Assembly* a) {
+  const double rp = rng.Uniform("barrel_radius_m", 0.0038, 0.005), lp = rng.Uniform(0.12, 0.135);
   a->Add("pen_body", Rev({{0.0, 0.0},
                           {rp - 0.0008, 0.0},
                           {rp, 0.0015},
@@ -605,7 +627,7 @@ void BuildPen(Rng& rng, Assembly* a) {
   a->Add("pen_cap", Box(V3(xe - 0.0055, 0.0, rc + 0.0003), V3(0.0025, 0.0015, 0.0012)));
 }
 
-void BuildToothbrush(Rng& rng, Assembly* a) {
+void BuildToothbrush(ShapeRng& rng, Assembly* a) {
   const double hl = rng.Uniform(0.125, 0.145), bow = rng.Uniform(0.002, 0.006);
   const double wy = rng.Uniform(0.0055, 0.007), wz = rng.Uniform(0.0038, 0.0048);
   std::vector<V3> path;
@@ -621,7 +643,8 @@ void BuildToothbrush(Rng& rng, Assembly* a) {
   opt.exponent = 2.5;
   a->Add("toothbrush_handle", MakeSweep(path, sections, V3::UnitZ(), opt));
 
-  const double head_len = rng.Uniform(0.022, 0.03), hy = rng.Uniform(0.005, 0.0065);
+  const double head_len = rng.Uniform("head_length_m", 0.022, 0.03),
+               hy = rng.Uniform(0.005, 0.0065);
   const double hz = rng.Uniform(0.0022, 0.003);
   const double zc = path.back().z();
   opt.exponent = 4.0;
@@ -633,7 +656,7 @@ void BuildToothbrush(Rng& rng, Assembly* a) {
              V3(0.5 * head_len - 0.002, hy - 0.0012, 0.5 * bristle_h)));
 }
 
-void BuildPowerDrill(Rng& rng, Assembly* a) {
+void BuildPowerDrill(ShapeRng& rng, Assembly* a) {
   const double lb = rng.Uniform(0.15, 0.2), rb = rng.Uniform(0.027, 0.034);
   std::vector<V2> body = {{0.0, 0.0}};
   for (int i = 1; i <= 8; ++i) {  // rounded back
@@ -657,7 +680,8 @@ void BuildPowerDrill(Rng& rng, Assembly* a) {
          Rev({{0.0, b0}, {bit_r, b0}, {bit_r, b1 - 0.004}, {0.0, b1}}, kSegSmall, AlongX()));
 
   // Pistol grip down from the barrel, raked back, into the battery pack.
-  const double xg = lb * rng.Uniform(0.3, 0.42), rake = rng.Uniform(10.0, 20.0) * kDeg;
+  const double xg = lb * rng.Uniform(0.3, 0.42),
+               rake = rng.Uniform("grip_rake_deg", 10.0, 20.0) * kDeg;
   const double lg = rng.Uniform(0.09, 0.115);
   const V3 g0(xg, 0.0, 0.0), g1 = g0 + lg * V3(-std::sin(rake), 0.0, -std::cos(rake));
   SweepOptions opt;
@@ -671,7 +695,7 @@ void BuildPowerDrill(Rng& rng, Assembly* a) {
              V3(0.5 * rng.Uniform(0.08, 0.1), 0.5 * rng.Uniform(0.06, 0.075), 0.5 * bh)));
 }
 
-void BuildHairDryer(Rng& rng, Assembly* a) {
+void BuildHairDryer(ShapeRng& rng, Assembly* a) {
   const double lb = rng.Uniform(0.12, 0.16), r = rng.Uniform(0.035, 0.045);
   const double back = r * rng.Uniform(0.4, 0.7);
   std::vector<V2> body = {{0.0, 0.0}};
@@ -687,7 +711,8 @@ void BuildHairDryer(Rng& rng, Assembly* a) {
          Rev({{0.0, lb - 0.005}, {0.9 * r, lb - 0.005}, {rn, lb + ln}, {0.0, lb + ln}}, kSegLarge,
              AlongX()));
 
-  const double xh = lb * rng.Uniform(0.3, 0.45), rake = rng.Uniform(5.0, 20.0) * kDeg;
+  const double xh = lb * rng.Uniform(0.3, 0.45),
+               rake = rng.Uniform("handle_rake_deg", 5.0, 20.0) * kDeg;
   const double lh = rng.Uniform(0.1, 0.13);
   const V3 h0(xh, 0.0, 0.0), h1 = h0 + lh * V3(-std::sin(rake), 0.0, -std::cos(rake));
   const std::vector<V3> path = Segment(h0, h1, 12);
@@ -699,8 +724,9 @@ void BuildHairDryer(Rng& rng, Assembly* a) {
                    opt));
 }
 
-void BuildScissors(Rng& rng, Assembly* a) {
-  const double lb = rng.Uniform(0.075, 0.11), wb = rng.Uniform(0.012, 0.017);
+void BuildScissors(ShapeRng& rng, Assembly* a) {
+  const double lb = rng.Uniform("blade_length_m", 0.075, 0.11),
+               wb = rng.Uniform("blade_width_m", 0.012, 0.017);
   const double t = rng.Uniform(0.0018, 0.0028), open = rng.Uniform(2.0, 8.0) * kDeg;
   const double xb = -0.016;
   // Blade outline (piece A, before rotation): slanted cutting edge below, curved spine above.
@@ -765,7 +791,7 @@ void BuildScissors(Rng& rng, Assembly* a) {
 // ---------------------------------------------------------------------------------------------
 // Wearables (facing +x, wearer's left on +y).
 
-void BuildHeadphones(Rng& rng, Assembly* a) {
+void BuildHeadphones(ShapeRng& rng, Assembly* a) {
   const double rc = rng.Uniform(0.035, 0.045), tc = rng.Uniform(0.025, 0.035);
   const double span = rng.Uniform(0.075, 0.09);  // cup centre distance from the midplane
   const std::vector<V2> cup = {{0.0, -0.5 * tc},        {rc - 0.006, -0.5 * tc},
@@ -775,7 +801,7 @@ void BuildHeadphones(Rng& rng, Assembly* a) {
   a->Add("headphones_right_ear_cup", Rev(cup, kSegLarge, Tr(0, -span, 0) * AlongY()));
 
   // Headband: a half-ellipse over the top whose ends sink into the cups.
-  const double zb = rc * rng.Uniform(0.2, 0.45), rise = rng.Uniform(0.11, 0.14);
+  const double zb = rc * rng.Uniform(0.2, 0.45), rise = rng.Uniform("band_rise_m", 0.11, 0.14);
   std::vector<V3> band;
   for (int i = 0; i <= 40; ++i) {
     const double phi = kPi * i / 40;
@@ -788,8 +814,8 @@ void BuildHeadphones(Rng& rng, Assembly* a) {
                    opt));
 }
 
-void BuildEyeglasses(Rng& rng, Assembly* a) {
-  const double ly = rng.Uniform(0.022, 0.028), lz = rng.Uniform(0.015, 0.021);
+void BuildEyeglasses(ShapeRng& rng, Assembly* a) {
+  const double ly = rng.Uniform("lens_half_width_m", 0.022, 0.028), lz = rng.Uniform(0.015, 0.021);
   const double gap = rng.Uniform(0.014, 0.02), ex = rng.Uniform(2.2, 3.2);
   const double ar = rng.Uniform(0.0016, 0.0024), br = rng.Uniform(0.0018, 0.0026);
   auto sp = [ex](double c) {
