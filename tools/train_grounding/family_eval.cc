@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "absl/strings/str_cat.h"
 #include "common/objects/objects.h"
@@ -25,6 +26,20 @@ std::pair<double, std::string> WorstPart(const std::vector<grounding::CategorySc
     }
   }
   return worst;
+}
+
+// Mean object mIoU over the rows of `categories` (the families leave out the single-part bowl and
+// cup, which always score 1, so the test figures are taken over the same categories).
+double MiouOver(const std::vector<grounding::CategoryScore>& rows,
+                const std::set<std::string>& categories) {
+  double sum = 0;
+  int objects = 0;
+  for (const grounding::CategoryScore& r : rows) {
+    if (r.category == "all" || categories.count(r.category) == 0) continue;
+    sum += r.miou * r.objects;
+    objects += r.objects;
+  }
+  return objects > 0 ? sum / objects : 0.0;
 }
 
 const ConditionScore* FindCondition(const FamilyEval& eval, const std::string& name) {
@@ -81,8 +96,8 @@ absl::StatusOr<Reliability> MeasureReliability(const grounding::Grounder& ground
     ASSIGN_OR_RETURN(grounding::GroundingResult result, grounder.Ground(input));
     if (result.confidence.size() != cloud.labels.size() ||
         result.labels.size() != cloud.labels.size()) {
-      return absl::InternalError(absl::StrCat(cloud.id, ": ", grounder.name(),
-                                              " answered a different number of points"));
+      return absl::InternalError(
+          absl::StrCat(cloud.id, ": ", grounder.name(), " answered a different number of points"));
     }
     for (size_t i = 0; i < cloud.labels.size(); ++i) {
       const double c = std::clamp(static_cast<double>(result.confidence[i]), 0.0, 1.0);
@@ -134,15 +149,15 @@ absl::StatusOr<FamilyEval> EvaluateFamilies(const grounding::Grounder& grounder,
                    MeasureReliability(grounder, test_clean, options.bins, "test clean"));
   eval.reliability.push_back(std::move(test_reliability));
 
-  const std::vector<std::pair<std::string, std::vector<objects::ScanAugmentation>>> family_conds =
-      {{"families clean", {}}, {"families single_view", {objects::ScanAugmentation::kSingleView}}};
+  const std::vector<std::pair<std::string, std::vector<objects::ScanAugmentation>>> family_conds = {
+      {"families clean", {}}, {"families single_view", {objects::ScanAugmentation::kSingleView}}};
   for (const auto& [name, augs] : family_conds) {
     ASSIGN_OR_RETURN(std::vector<grounding::LabelledCloud> clouds,
                      FamilyClouds(augs, options.instances, options.num_points, data.manifest.seed,
                                   options.seed));
-    ASSIGN_OR_RETURN(std::vector<grounding::CategoryScore> rows,
-                     grounding::EvaluateCategories(grounder, clouds, {},
-                                                   grounding::NameStyle::kParser));
+    ASSIGN_OR_RETURN(
+        std::vector<grounding::CategoryScore> rows,
+        grounding::EvaluateCategories(grounder, clouds, {}, grounding::NameStyle::kParser));
     eval.scores.push_back({name, std::move(rows)});
     ASSIGN_OR_RETURN(Reliability r, MeasureReliability(grounder, clouds, options.bins, name));
     eval.reliability.push_back(std::move(r));
@@ -172,7 +187,17 @@ std::string FormatFamilyReport(const FamilyEval& eval) {
     }
   }
 
-  out += "\n#### Drops and the target\n\n| comparison | mIoU | against | drop |\n|---|---|---|---|\n";
+  // Like for like: every figure over the categories that have a family.
+  std::set<std::string> family_categories;
+  for (const objects::ShapeFamily& f : objects::ShapeFamilies()) {
+    family_categories.insert(f.category);
+  }
+  std::snprintf(cell, sizeof(cell),
+                "\n#### Drops and the target\n\nmIoU over the %zu categories with a family "
+                "(bowl and cup, one part each, left out of every figure here).\n\n"
+                "| comparison | mIoU | against | drop |\n|---|---|---|---|\n",
+                family_categories.size());
+  out += cell;
   const std::vector<std::pair<std::string, std::string>> pairs = {
       {"families clean", "test clean"},
       {"families single_view", "families clean"},
@@ -182,9 +207,10 @@ std::string FormatFamilyReport(const FamilyEval& eval) {
     const ConditionScore* sa = FindCondition(eval, a);
     const ConditionScore* sb = FindCondition(eval, b);
     if (sa == nullptr || sb == nullptr) continue;
-    const double ma = sa->rows.back().miou, mb = sb->rows.back().miou;
-    std::snprintf(cell, sizeof(cell), "| %s | %.3f | %s %.3f | %+.3f |\n", a.c_str(), ma,
-                  b.c_str(), mb, ma - mb);
+    const double ma = MiouOver(sa->rows, family_categories);
+    const double mb = MiouOver(sb->rows, family_categories);
+    std::snprintf(cell, sizeof(cell), "| %s | %.3f | %s %.3f | %+.3f |\n", a.c_str(), ma, b.c_str(),
+                  mb, ma - mb);
     out += cell;
   }
   out += "\n";
@@ -208,18 +234,36 @@ std::string FormatFamilyReport(const FamilyEval& eval) {
 
   out += "\n" + FormatScanReport(eval.scores);
 
-  out += "\n#### Reliability of the per-point confidence\n\n| condition | points | accuracy | mean "
-         "confidence | ECE | MCE |\n|---|---|---|---|---|---|\n";
+  // "errors at >= 0.9": the share of wrong points that a confidence threshold of 0.9 would miss.
+  out +=
+      "\n#### Reliability of the per-point confidence\n\n| condition | points | accuracy | mean "
+      "confidence | ECE | MCE | points < 0.9 | accuracy < 0.9 | errors at >= 0.9 |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
   for (const Reliability& r : eval.reliability) {
-    std::snprintf(cell, sizeof(cell), "| %s | %lld | %.3f | %.3f | %.3f | %.3f |\n",
-                  r.condition.c_str(), static_cast<long long>(r.points), r.accuracy,
-                  r.mean_confidence, r.ece, r.mce);
+    int64_t low = 0;
+    double low_right = 0, errors = 0, high_errors = 0;
+    for (const ReliabilityBin& b : r.bins) {
+      const double wrong = b.points * (1.0 - b.accuracy);
+      errors += wrong;
+      if (b.lo >= 0.9 - 1e-9) {
+        high_errors += wrong;
+      } else {
+        low += b.points;
+        low_right += b.points * b.accuracy;
+      }
+    }
+    std::snprintf(
+        cell, sizeof(cell), "| %s | %lld | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n",
+        r.condition.c_str(), static_cast<long long>(r.points), r.accuracy, r.mean_confidence, r.ece,
+        r.mce, static_cast<double>(low) / std::max<int64_t>(1, r.points),
+        low > 0 ? low_right / low : 0.0, errors > 0 ? high_errors / errors : 0.0);
     out += cell;
   }
   for (const Reliability& r : eval.reliability) {
-    out += "\n" + r.condition +
-           " (bins of confidence; share of points; accuracy − confidence):\n\n| confidence | points "
-           "| share | mean confidence | accuracy | gap |\n|---|---|---|---|---|---|\n";
+    out +=
+        "\n" + r.condition +
+        " (bins of confidence; share of points; accuracy − confidence):\n\n| confidence | points "
+        "| share | mean confidence | accuracy | gap |\n|---|---|---|---|---|---|\n";
     for (const ReliabilityBin& b : r.bins) {
       if (b.points == 0) {
         std::snprintf(cell, sizeof(cell), "| %.1f-%.1f | 0 | 0.000 | - | - | - |\n", b.lo, b.hi);

@@ -56,7 +56,7 @@ absl::StatusOr<Reliability> MeasureReliability(const grounding::Grounder& ground
                                                int num_bins, const std::string& condition);
 
 struct FamilyEvalOptions {
-  int instances = 5;  // per family
+  int instances = 5;     // per family
   int test_repeats = 3;  // resampled clouds per in-distribution test object and condition
   int num_points = dataset::kDefaultPointsPerObject;
   int bins = 10;

@@ -12,6 +12,11 @@
 // --augment=COND;COND;... adds --augment_copies scan-like clouds of every training object per
 // condition (scan_eval.h, AugmentedTrainingClouds) to the stored ones.
 //
+// --family_eval instead scores the head in --out on the held-out shape families
+// (objects::ShapeFamilies; family_eval.h) beside the test objects, full and single-view, with the
+// reliability of its per-point confidence (--reliability_csv writes the bins for
+// plot_reliability.py): no training.
+//
 // --scan_eval=COND;COND;... instead scores the head in --out on the test objects regenerated as
 // scan-like clouds (scan_eval.h; each COND a comma list of objects::ParseAugmentations names, or
 // "clean") and prints the Markdown report (issue 22): no training.
@@ -31,6 +36,7 @@
 #include "common/grounding/learned_grounder.h"
 #include "common/grounding/training.h"
 #include "common/model/cpu_runtime.h"
+#include "tools/train_grounding/family_eval.h"
 #include "tools/train_grounding/scan_eval.h"
 
 ABSL_FLAG(std::string, data, "data/small", "Dataset directory");
@@ -52,6 +58,13 @@ ABSL_FLAG(int, scan_points, negrasp::dataset::kDefaultPointsPerObject,
           "--scan_eval: points per cloud");
 ABSL_FLAG(int, scan_repeats, 3, "--scan_eval: augmented clouds per test object and condition");
 ABSL_FLAG(uint64_t, scan_seed, 0, "--scan_eval: seed of the augmentations");
+ABSL_FLAG(bool, family_eval, false,
+          "Only score the head on the held-out shape families beside the test objects (full and "
+          "single-view clouds) and report the confidence's reliability; uses --scan_points, "
+          "--scan_repeats (test objects) and --scan_seed");
+ABSL_FLAG(int, family_instances, 5, "--family_eval: objects per held-out family");
+ABSL_FLAG(int, reliability_bins, 10, "--family_eval: confidence bins");
+ABSL_FLAG(std::string, reliability_csv, "", "--family_eval: also write the bins (CSV) here");
 ABSL_FLAG(std::string, augment, "",
           "Train also on scan-like copies of the training objects: ';'-separated conditions, each "
           "a comma list of augmentations as in --scan_eval (e.g. noise,holes;single_view)");
@@ -69,7 +82,7 @@ int Fail(const absl::Status& s) {
 int main(int argc, char** argv) {
   absl::SetProgramUsageMessage(
       "negrasp-train-grounding --data=DIR --model_dir=DIR [--out=DIR] [--steps=N] "
-      "[--augment=A,B;C] [--eval_only | --scan_eval=COND;COND]");
+      "[--augment=A,B;C] [--eval_only | --scan_eval=COND;COND | --family_eval]");
   absl::ParseCommandLine(argc, argv);
   using namespace negrasp;
   negrasp::model::ConfigureCpuRuntime(absl::GetFlag(FLAGS_threads));
@@ -85,7 +98,8 @@ int main(int argc, char** argv) {
   absl::StatusOr<std::vector<grounding::LabelledCloud>> augmented =
       grounding_tools::AugmentedTrainingClouds(
           *data,
-          absl::GetFlag(FLAGS_eval_only) || !absl::GetFlag(FLAGS_scan_eval).empty()
+          absl::GetFlag(FLAGS_eval_only) || !absl::GetFlag(FLAGS_scan_eval).empty() ||
+                  absl::GetFlag(FLAGS_family_eval)
               ? ""
               : absl::GetFlag(FLAGS_augment),
           absl::GetFlag(FLAGS_augment_copies), dataset::kDefaultPointsPerObject,
@@ -98,17 +112,35 @@ int main(int argc, char** argv) {
       stderr, "%zu training clouds and %zu test objects; encoder %s, %d features per point\n",
       train.size(), test.size(), (*extractor)->fingerprint().c_str(), (*extractor)->feature_dim());
 
-  if (!absl::GetFlag(FLAGS_scan_eval).empty()) {
+  // --family_eval and --scan_eval score the head in --out without training.
+  if (absl::GetFlag(FLAGS_family_eval) || !absl::GetFlag(FLAGS_scan_eval).empty()) {
     auto learned = grounding::LoadLearnedGrounder(model_dir, out);
     if (!learned.ok()) return Fail(learned.status());
-    grounding_tools::ScanEvalOptions options;
-    options.conditions = absl::StrSplit(absl::GetFlag(FLAGS_scan_eval), ';', absl::SkipEmpty());
-    options.num_points = absl::GetFlag(FLAGS_scan_points);
-    options.repeats = absl::GetFlag(FLAGS_scan_repeats);
-    options.seed = absl::GetFlag(FLAGS_scan_seed);
-    auto scores = grounding_tools::EvaluateScanConditions(**learned, *data, options);
-    if (!scores.ok()) return Fail(scores.status());
-    const std::string md = grounding_tools::FormatScanReport(*scores);
+    std::string md;
+    if (absl::GetFlag(FLAGS_family_eval)) {
+      grounding_tools::FamilyEvalOptions options;
+      options.instances = absl::GetFlag(FLAGS_family_instances);
+      options.test_repeats = absl::GetFlag(FLAGS_scan_repeats);
+      options.num_points = absl::GetFlag(FLAGS_scan_points);
+      options.bins = absl::GetFlag(FLAGS_reliability_bins);
+      options.seed = absl::GetFlag(FLAGS_scan_seed);
+      auto eval = grounding_tools::EvaluateFamilies(**learned, *data, options);
+      if (!eval.ok()) return Fail(eval.status());
+      md = grounding_tools::FormatFamilyReport(*eval);
+      if (!absl::GetFlag(FLAGS_reliability_csv).empty()) {
+        std::ofstream(absl::GetFlag(FLAGS_reliability_csv))
+            << grounding_tools::ReliabilityCsv(*eval);
+      }
+    } else {
+      grounding_tools::ScanEvalOptions options;
+      options.conditions = absl::StrSplit(absl::GetFlag(FLAGS_scan_eval), ';', absl::SkipEmpty());
+      options.num_points = absl::GetFlag(FLAGS_scan_points);
+      options.repeats = absl::GetFlag(FLAGS_scan_repeats);
+      options.seed = absl::GetFlag(FLAGS_scan_seed);
+      auto scores = grounding_tools::EvaluateScanConditions(**learned, *data, options);
+      if (!scores.ok()) return Fail(scores.status());
+      md = grounding_tools::FormatScanReport(*scores);
+    }
     std::cout << md;
     if (!absl::GetFlag(FLAGS_report).empty()) std::ofstream(absl::GetFlag(FLAGS_report)) << md;
     return 0;

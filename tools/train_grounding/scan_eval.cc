@@ -34,6 +34,17 @@ const grounding::CategoryScore* FindRow(const ConditionScore& s, const std::stri
 
 }  // namespace
 
+grounding::LabelledCloud ToLabelledCloud(std::string id, const objects::ObjectInstance& instance,
+                                         objects::ScanCloud scan) {
+  grounding::LabelledCloud cloud;
+  cloud.id = std::move(id);
+  cloud.category = instance.category_name;
+  cloud.part_names = instance.part_names;
+  cloud.points = std::move(scan.cloud.points);
+  cloud.labels.assign(scan.cloud.labels.begin(), scan.cloud.labels.end());
+  return cloud;
+}
+
 absl::StatusOr<std::vector<grounding::LabelledCloud>> ScanClouds(
     const dataset::Dataset& data, dataset::Split split,
     const std::vector<objects::ScanAugmentation>& augmentations, int num_points, int repeats,
@@ -57,13 +68,8 @@ absl::StatusOr<std::vector<grounding::LabelledCloud>> ScanClouds(
           random::MixSeed(random::MixSeed(seed, r), random::HashName(record.id));
       ASSIGN_OR_RETURN(objects::ScanCloud scan,
                        objects::ScanLikeCloud(instance, num_points, augmentations, cloud_seed));
-      grounding::LabelledCloud cloud;
-      cloud.id = repeats > 1 ? absl::StrCat(record.id, "#", r) : record.id;
-      cloud.category = record.category;
-      cloud.part_names = record.part_names;
-      cloud.points = std::move(scan.cloud.points);
-      cloud.labels.assign(scan.cloud.labels.begin(), scan.cloud.labels.end());
-      out.push_back(std::move(cloud));
+      out.push_back(ToLabelledCloud(repeats > 1 ? absl::StrCat(record.id, "#", r) : record.id,
+                                    instance, std::move(scan)));
     }
   }
   return out;
@@ -132,23 +138,34 @@ absl::StatusOr<std::vector<ConditionScore>> EvaluateScanConditions(
 
 std::string FormatScanReport(const std::vector<ConditionScore>& scores) {
   if (scores.empty()) return "";
-  char cell[128];
+  char cell[256];
   const double base = scores.front().rows.back().miou;
   std::string out =
-      "| condition | clouds | mIoU | drop | parts < 0.5 | NegGrasp cases | forbidden-region IoU | "
-      "empty F |\n|---|---|---|---|---|---|---|---|\n";
+      "| condition | clouds | mIoU | drop | parts < 0.5 | worst part | NegGrasp cases | "
+      "forbidden-region IoU | empty F |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const ConditionScore& s : scores) {
     const grounding::CategoryScore& all = s.rows.back();
     int parts = 0, low = 0;
+    const grounding::PartScore* worst = nullptr;
+    std::string worst_name = "-";
     for (const grounding::CategoryScore& r : s.rows) {
       for (const grounding::PartScore& p : r.parts) {
         ++parts;
         low += p.iou < 0.5;
+        if (worst == nullptr || p.iou < worst->iou) {
+          worst = &p;
+          worst_name = p.part;
+        }
       }
     }
-    std::snprintf(cell, sizeof(cell), "| %s | %d | %.3f | %+.3f | %d of %d | %d | %.3f | %d |\n",
+    char worst_cell[96] = "-", fiou[32] = "-";  // "-": no part or no NegGrasp case
+    if (worst != nullptr) {
+      std::snprintf(worst_cell, sizeof(worst_cell), "%s %.3f", worst_name.c_str(), worst->iou);
+    }
+    if (all.neggrasp_cases > 0) std::snprintf(fiou, sizeof(fiou), "%.3f", all.forbidden_iou);
+    std::snprintf(cell, sizeof(cell), "| %s | %d | %.3f | %+.3f | %d of %d | %s | %d | %s | %d |\n",
                   s.condition.c_str(), all.objects, all.miou, all.miou - base, low, parts,
-                  all.neggrasp_cases, all.forbidden_iou, all.empty_regions);
+                  worst_cell, all.neggrasp_cases, fiou, all.empty_regions);
     out += cell;
   }
   // Per category and per part, one column per condition.

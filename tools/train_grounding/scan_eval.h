@@ -20,6 +20,10 @@
 
 namespace negrasp::grounding_tools {
 
+// `scan`'s points and labels as a LabelledCloud of `instance`'s category and parts, named `id`.
+grounding::LabelledCloud ToLabelledCloud(std::string id, const objects::ObjectInstance& instance,
+                                         objects::ScanCloud scan);
+
 // The objects of `data` in `split`, each regenerated and resampled `repeats` times under
 // `augmentations` (seeds from `seed`, the repeat and the object id; ids get a "#r" suffix when
 // repeats > 1). InvalidArgument for an id that is not <category>_<4 digits>, FailedPrecondition

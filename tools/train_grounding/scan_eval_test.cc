@@ -3,9 +3,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <set>
+
 #include "common/grounding/learned_grounder.h"
 #include "common/objects/objects.h"
 #include "common/testing/source_dir.h"
+#include "tools/train_grounding/family_eval.h"
 
 namespace negrasp::grounding_tools {
 namespace {
@@ -122,6 +126,94 @@ TEST(ScanEvalTest, ShippedHeadScoresRegeneratedCloudsLikeStoredOnes) {
   const std::string md = FormatScanReport(*scores);
   EXPECT_THAT(md, HasSubstr("| single_view | 4 |"));
   EXPECT_THAT(md, HasSubstr("| mug | mug_handle |"));
+}
+
+// ---- Held-out shape families (family_eval.h) ----
+
+TEST(FamilyEvalTest, FamilyCloudsCoverEveryFamilyDeterministically) {
+  auto full = FamilyClouds({}, 2, 128, 0, 0);
+  ASSERT_TRUE(full.ok()) << full.status();
+  ASSERT_EQ(full->size(), 2 * objects::ShapeFamilies().size());
+  std::set<std::string> categories;
+  for (const grounding::LabelledCloud& c : *full) {
+    categories.insert(c.category);
+    EXPECT_EQ(c.points.size(), 128u);
+    EXPECT_EQ(c.labels.size(), 128u);
+    for (int32_t l : c.labels) EXPECT_LT(l, static_cast<int32_t>(c.part_names.size()));
+  }
+  EXPECT_EQ(categories.size(), objects::ShapeFamilies().size());
+  EXPECT_EQ((*full)[0].id, objects::ShapeFamilies()[0].category + "." +
+                               objects::InstanceId(objects::ShapeFamilies()[0].name, 0));
+  auto again = FamilyClouds({}, 2, 128, 0, 0);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ((*again)[3].points, (*full)[3].points);
+  auto view = FamilyClouds({objects::ScanAugmentation::kSingleView}, 2, 128, 0, 0);
+  ASSERT_TRUE(view.ok());
+  EXPECT_NE((*view)[3].points, (*full)[3].points);
+  EXPECT_EQ(FamilyClouds({}, 0, 128, 0, 0).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+TEST(FamilyEvalTest, ReliabilityBinsAddUpAndBoundTheOverallGap) {
+  auto grounder = grounding::LoadLearnedGrounder(SourceDir() + "/models/small");
+  ASSERT_TRUE(grounder.ok()) << grounder.status();
+  auto clouds = FamilyClouds({}, 1, 256, 0, 0);
+  ASSERT_TRUE(clouds.ok());
+  clouds->resize(4);
+  auto r = MeasureReliability(**grounder, *clouds, 10, "families clean");
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->condition, "families clean");
+  EXPECT_EQ(r->points, 4 * 256);
+  ASSERT_EQ(r->bins.size(), 10u);
+  int64_t points = 0;
+  double right = 0, confidence = 0;
+  for (const ReliabilityBin& b : r->bins) {
+    points += b.points;
+    right += b.accuracy * b.points;
+    confidence += b.mean_confidence * b.points;
+    if (b.points == 0) continue;
+    EXPECT_GE(b.mean_confidence, b.lo - 1e-9);
+    EXPECT_LE(b.mean_confidence, b.hi + 1e-9);
+    EXPECT_GE(b.accuracy, 0.0);
+    EXPECT_LE(b.accuracy, 1.0);
+  }
+  EXPECT_EQ(points, r->points);
+  EXPECT_NEAR(right / points, r->accuracy, 1e-9);
+  EXPECT_NEAR(confidence / points, r->mean_confidence, 1e-9);
+  // The binned gap can only exceed the overall one (triangle inequality), and never the worst bin.
+  EXPECT_GE(r->ece + 1e-9, std::abs(r->accuracy - r->mean_confidence));
+  EXPECT_LE(r->ece, r->mce + 1e-9);
+  // The head is right on most points of these objects (it reaches about 0.9 mIoU on them).
+  EXPECT_GT(r->accuracy, 0.6);
+  EXPECT_EQ(MeasureReliability(**grounder, *clouds, 0, "x").status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
+TEST(FamilyEvalTest, ReportPutsFamiliesBesideTheTestObjects) {
+  auto grounder = grounding::LoadLearnedGrounder(SourceDir() + "/models/small");
+  ASSERT_TRUE(grounder.ok()) << grounder.status();
+  // One stored test object stands for the dataset.
+  dataset::Dataset data;
+  data.objects = {TestRecord("mug")};
+  FamilyEvalOptions options;
+  options.instances = 1;
+  options.test_repeats = 1;
+  options.num_points = 256;
+  auto eval = EvaluateFamilies(**grounder, data, options);
+  ASSERT_TRUE(eval.ok()) << eval.status();
+  ASSERT_EQ(eval->scores.size(), 5u);
+  EXPECT_EQ(eval->scores[0].condition, "test (stored)");
+  EXPECT_EQ(eval->scores[2].condition, "test single_view");
+  EXPECT_EQ(eval->scores[3].condition, "families clean");
+  EXPECT_EQ(eval->scores[3].rows.back().objects, static_cast<int>(objects::ShapeFamilies().size()));
+  ASSERT_EQ(eval->reliability.size(), 3u);
+  EXPECT_EQ(eval->reliability[2].condition, "families single_view");
+  const std::string md = FormatFamilyReport(*eval);
+  EXPECT_THAT(md, HasSubstr("| power_drill | steep_grip |"));
+  EXPECT_THAT(md, HasSubstr("| grip_rake_deg | 28-38 | 10-20 |"));
+  EXPECT_THAT(md, HasSubstr("Target on families clean"));
+  EXPECT_THAT(md, HasSubstr("| families single_view | 19 |"));
+  const std::string csv = ReliabilityCsv(*eval);
+  EXPECT_THAT(csv, HasSubstr("families clean,0.900,1.000,"));
 }
 
 }  // namespace
