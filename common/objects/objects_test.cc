@@ -327,6 +327,9 @@ TEST_P(FamilyTest, HeldOutSettingsLieOutsideTheTrainingRanges) {
         EXPECT_TRUE(d.value < d.train_lo || d.value >= d.train_hi)
             << family->name << " " << h.setting << " = " << d.value << " within training ["
             << d.train_lo << ", " << d.train_hi << ")";
+        // Clear of the training range by at least a tenth of its width (objects.cc).
+        const double margin = h.lo >= d.train_hi ? h.lo - d.train_hi : d.train_lo - h.hi;
+        EXPECT_GE(margin, 0.1 * (d.train_hi - d.train_lo)) << family->name << " " << h.setting;
       }
       EXPECT_EQ(seen, 1) << h.setting;
     }
