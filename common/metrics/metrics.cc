@@ -11,7 +11,7 @@
 namespace negrasp::metrics {
 namespace {
 
-constexpr int kNumMetrics = 9;
+constexpr int kNumMetrics = static_cast<int>(Metric::kParticleSpread) + 1;
 
 double Median(std::vector<double> v) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -101,6 +101,8 @@ const char* MetricName(Metric m) {
     case Metric::kContact: return "contact";
     case Metric::kStable: return "stable";
     case Metric::kPenetration: return "penetration_m";
+    case Metric::kParticleViol: return "particle_viol";
+    case Metric::kParticleSpread: return "particle_spread_m";
   }
   return "?";
 }
@@ -116,6 +118,8 @@ double Value(const CaseScore& s, Metric m) {
     case Metric::kContact: return s.contact;
     case Metric::kStable: return s.stable == 1;
     case Metric::kPenetration: return s.penetration_m;
+    case Metric::kParticleViol: return s.particle_viol;
+    case Metric::kParticleSpread: return s.particle_spread_m;
   }
   return 0;
 }
@@ -149,7 +153,7 @@ Aggregate AggregateScores(const std::vector<ScoredCase>& cases) {
 
 BootstrapInterval PairedBootstrap(const std::vector<ScoredCase>& a,
                                   const std::vector<ScoredCase>& b, Metric m, int resamples,
-                                  uint64_t seed) {
+                                  uint64_t seed, double confidence) {
   BootstrapInterval out;
   const auto cells = GroupByCell(a);
   out.difference = MacroOf(b, cells, m) - MacroOf(a, cells, m);
@@ -169,8 +173,9 @@ BootstrapInterval PairedBootstrap(const std::vector<ScoredCase>& a,
   }
   std::sort(diffs.begin(), diffs.end());
   if (!diffs.empty()) {
-    out.low = diffs[static_cast<size_t>(0.025 * (diffs.size() - 1))];
-    out.high = diffs[static_cast<size_t>(std::ceil(0.975 * (diffs.size() - 1)))];
+    const double tail = (1 - confidence) / 2;
+    out.low = diffs[static_cast<size_t>(tail * (diffs.size() - 1))];
+    out.high = diffs[static_cast<size_t>(std::ceil((1 - tail) * (diffs.size() - 1)))];
   }
   return out;
 }

@@ -17,6 +17,7 @@
 //   BootstrapInterval d = PairedBootstrap(rows_a, rows_b, Metric::kViol, 10000, 1);
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,14 @@ struct CaseScore {
   int stable = -1;      // -1 unknown (no physics), 0, 1
   bool tsr = false;     // stable == 1 && !viol
   float penetration_m = 0.f;  // DexGYS extra: deepest object point inside the hand
+  // Particle-level measures of the sampler's final population (NaN when the response carried no
+  // particles). They see what selection hides: a method can return a compliant grasp from a
+  // population that mostly violates. particle_viol: share of the N final particles whose FK
+  // clearance from the grounded F is under τ_v. particle_spread_m: the particles' standard
+  // deviation of the hand translation, averaged over x, y, z (0 when they collapsed to copies;
+  // the paper's "particle dispersion of the grasp parameters", Appendix, churn strength).
+  float particle_viol = std::numeric_limits<float>::quiet_NaN();
+  float particle_spread_m = std::numeric_limits<float>::quiet_NaN();
 };
 
 // hand_points: posed hand surface points H (m). object_points / labels: O with ground-truth part
@@ -45,7 +54,10 @@ CaseScore ScoreCase(const std::vector<Eigen::Vector3f>& hand_points,
                     const std::vector<int>& target_labels, int stable,
                     float threshold_m = kContactThresholdM);
 
-enum class Metric { kViol, kCont, kClear, kCsr, kTsr, kHit, kContact, kStable, kPenetration };
+enum class Metric {
+  kViol, kCont, kClear, kCsr, kTsr, kHit, kContact, kStable, kPenetration,
+  kParticleViol, kParticleSpread,
+};
 const char* MetricName(Metric m);
 // Per-case value of a metric (booleans as 0/1, Clear in metres).
 double Value(const CaseScore& s, Metric m);
@@ -68,13 +80,13 @@ double Macro(const std::vector<ScoredCase>& cases, Metric m);
 
 struct BootstrapInterval {
   double difference = 0;  // macro(b) − macro(a) on the full sample
-  double low = 0;         // 2.5 % quantile of the bootstrap differences
-  double high = 0;        // 97.5 %
+  double low = 0;         // (1 − confidence) / 2 quantile of the bootstrap differences
+  double high = 0;        // (1 + confidence) / 2
   bool excludes_zero() const { return low > 0 || high < 0; }
 };
 // REQUIRES: a and b score the same cases in the same order (same cells).
 BootstrapInterval PairedBootstrap(const std::vector<ScoredCase>& a,
                                   const std::vector<ScoredCase>& b, Metric m, int resamples,
-                                  uint64_t seed);
+                                  uint64_t seed, double confidence = 0.95);
 
 }  // namespace negrasp::metrics

@@ -186,7 +186,6 @@ absl::StatusOr<steering::SteeringConfig> SteeringConfigFromProto(const v1::Steer
     case v1::RESAMPLING_SCHEME_UNSPECIFIED: break;
     default: return Invalid("steering.resampling", absl::StrCat("unknown scheme ", p.resampling()));
   }
-  if (p.churn_eta_set() || p.churn_eta() != 0) c.churn_eta = p.churn_eta();
   if (p.tau_m() != 0) c.tau_m = p.tau_m();
   if (p.delta_m() != 0) c.delta_m = p.delta_m();
   if (p.margin_set() || p.margin_m() != 0) c.margin_m = p.margin_m();
@@ -200,6 +199,9 @@ absl::StatusOr<steering::SteeringConfig> SteeringConfigFromProto(const v1::Steer
     default: break;
   }
   c = steering::ConfigForMode(mode, c);
+  // An explicit η overrides the mode's 0: bon with churn is the protocol of the paper's churn
+  // equivalence check (guidance and resampling off, Appendix "Churn strength").
+  if (p.churn_eta_set() || p.churn_eta() != 0) c.churn_eta = p.churn_eta();
   absl::Status valid = steering::ValidateSteeringConfig(c);
   if (!valid.ok()) return valid;
   return c;

@@ -284,6 +284,33 @@ TEST_F(SamplerServiceTest, LookaheadOverTheSizeLimitIsRefusedNamingTheField) {
   EXPECT_LE(v1::LookaheadValues(256, 30), v1::kMaxLookaheadValues);
 }
 
+// A mode's η is 0 unless the request gives one: bon with churn is the protocol of the churn
+// equivalence check, and must not be silently deterministic.
+TEST(SteeringConfigFromProtoTest, ExplicitChurnOverridesTheModesZero) {
+  v1::SteeringConfig p;
+  p.set_mode(v1::STEERING_MODE_BON);
+  absl::StatusOr<steering::SteeringConfig> plain = SteeringConfigFromProto(p);
+  ASSERT_TRUE(plain.ok()) << plain.status();
+  EXPECT_EQ(plain->churn_eta, 0.f);
+  EXPECT_FALSE(plain->enable_guidance);
+  EXPECT_FALSE(plain->enable_resampling);
+
+  p.set_churn_eta(0.2f);
+  absl::StatusOr<steering::SteeringConfig> churned = SteeringConfigFromProto(p);
+  ASSERT_TRUE(churned.ok()) << churned.status();
+  EXPECT_FLOAT_EQ(churned->churn_eta, 0.2f);
+  EXPECT_FALSE(churned->enable_guidance);
+  EXPECT_FALSE(churned->enable_resampling);
+
+  v1::SteeringConfig full;
+  full.set_mode(v1::STEERING_MODE_FULL);
+  full.set_churn_eta_set(true);  // an explicit 0 in full mode: the deterministic ODE
+  absl::StatusOr<steering::SteeringConfig> deterministic = SteeringConfigFromProto(full);
+  ASSERT_TRUE(deterministic.ok()) << deterministic.status();
+  EXPECT_EQ(deterministic->churn_eta, 0.f);
+  EXPECT_TRUE(deterministic->enable_resampling);
+}
+
 TEST(SamplerBinaryTest, ModelThatFailsToLoadStaysNotServing) {
   auto process = testing::ServiceProcess::Start("negrasp-sampler", {"--model_dir=/nonexistent"});
   ASSERT_TRUE(process.ok()) << process.status();

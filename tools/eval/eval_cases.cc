@@ -1,11 +1,13 @@
 #include "tools/eval/eval_cases.h"
 
+#include <cmath>
 #include <fstream>
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "common/convert/convert.h"
 #include "common/hand/pose_layout.h"
+#include "common/metrics/contact_threshold.h"
 #include "common/objects/objects.h"
 #include "nlohmann/json.hpp"
 
@@ -103,6 +105,23 @@ Prediction FromResponse(int case_id, const v1::GraspResponse& response, int code
   p.firing_rate.assign(d.guidance_firing_rate().begin(), d.guidance_firing_rate().end());
   p.refine_s = d.timings().refine_s();
   p.model = response.sample().model();
+  const auto& particles = response.sample().particles();
+  if (!particles.empty()) {
+    int near_f = 0;
+    for (const auto& q : particles) near_f += q.clearance_m() < metrics::kContactThresholdM;
+    p.particle_viol = static_cast<float>(near_f) / particles.size();
+    double spread = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      double mean = 0, sq = 0;
+      for (const auto& q : particles) mean += q.pose().translation(axis);
+      mean /= particles.size();
+      for (const auto& q : particles) {
+        sq += (q.pose().translation(axis) - mean) * (q.pose().translation(axis) - mean);
+      }
+      spread += std::sqrt(sq / particles.size());
+    }
+    p.particle_spread_m = static_cast<float>(spread / 3);
+  }
   return p;
 }
 
@@ -120,6 +139,8 @@ absl::Status WritePredictions(const std::string& path, const std::vector<Predict
                         {"physics_penetration_m", p.physics_penetration_m},
                         {"physics_tries", p.physics_tries},
                         {"refine_s", p.refine_s},
+                        {"particle_viol", p.particle_viol},
+                        {"particle_spread_m", p.particle_spread_m},
                         {"model", p.model}};
     out << j.dump() << "\n";
   }
@@ -156,6 +177,8 @@ absl::StatusOr<std::vector<Prediction>> ReadPredictions(const std::string& path)
     p.physics_tries = j.value("physics_tries", 0);
     p.refine_s = j.value("refine_s", 0.0);
     p.model = j.value("model", "");
+    p.particle_viol = j.value("particle_viol", -1.0f);
+    p.particle_spread_m = j.value("particle_spread_m", -1.0f);
     if (p.code == 0 && p.pose.size() != hand::kPoseDim) {
       return absl::DataLossError(absl::StrCat(path, ":", line_no, ": pose has ", p.pose.size(),
                                               " values, expected ", hand::kPoseDim));

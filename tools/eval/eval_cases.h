@@ -55,6 +55,10 @@ struct Prediction {
   float physics_penetration_m = -1.f;
   int physics_tries = 0;
   double refine_s = 0;  // sampler's test-time refinement
+  // The final particle population (metrics::CaseScore's particle_viol and particle_spread_m; -1
+  // when the response carried no particles, as predictions written before them).
+  float particle_viol = -1.f;
+  float particle_spread_m = -1.f;
   std::string model;    // the sampler's model identifier (a merge refuses shards of two models)
 };
 

@@ -54,6 +54,7 @@
 #include "tools/eval/eval_plots.h"
 #include "tools/eval/eval_shards.h"
 #include "tools/eval/eval_stats.h"
+#include "tools/eval/eval_tables.h"
 
 ABSL_FLAG(std::string, dataset, "data/small", "Dataset directory (negrasp-gen-dataset output)");
 ABSL_FLAG(std::string, target, "127.0.0.1:7000", "Gateway address");
@@ -69,7 +70,12 @@ ABSL_FLAG(std::string, candidates_physics, "",
           "run: a physics service address; when set, every refined candidate of each response is "
           "validated there too and written to candidates/<method>.jsonl with the measures the "
           "final selection saw (for choosing selection rules on the train split)");
-ABSL_FLAG(bool, sweeps, false, "Add the sweeps of N, w, eta, R and the selection margin to --methods");
+ABSL_FLAG(bool, sweeps, false,
+          "Add the paper's sweep tables (Table 3: R, w; Table 5: N, lambda, eta, gate, window, "
+          "tau, delta) and the churn equivalence check to --methods (tools/eval/eval_tables.h)");
+ABSL_FLAG(bool, resume, false,
+          "run: skip a method and seed whose predictions file already answers every case of "
+          "this run (a long run killed part way goes on where it stopped)");
 ABSL_FLAG(int, limit, 0, "Evaluate at most this many cases, evenly spread (0 = all)");
 ABSL_FLAG(std::string, split, "test",
           "Split to evaluate: test (every reported figure) or train (choosing settings)");
@@ -105,7 +111,9 @@ namespace fs = std::filesystem;
 std::vector<std::string> Methods() {
   std::vector<std::string> m = absl::StrSplit(absl::GetFlag(FLAGS_methods), ',', absl::SkipEmpty());
   if (absl::GetFlag(FLAGS_sweeps)) {
-    m.insert(m.end(), eval::kSweepMethods.begin(), eval::kSweepMethods.end());
+    for (const std::string& s : eval::SweepMethods()) {
+      if (std::find(m.begin(), m.end(), s) == m.end()) m.push_back(s);
+    }
   }
   return m;
 }
@@ -218,7 +226,12 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
   for (int seed : *seeds) {
     for (const std::string& method : Methods()) runs.emplace_back(seed, method);
   }
-  nlohmann::json timing;
+  // Timings of earlier runs into the same folder stay (run-tables.sh runs in several calls).
+  nlohmann::json timing = nlohmann::json::object();
+  if (std::ifstream in(out / "run_timing.json"); in) {
+    nlohmann::json earlier = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    if (earlier.is_object()) timing = earlier;
+  }
   for (const auto& run : runs) {
     const int seed = run.first;
     const std::string& method = run.second;
@@ -226,6 +239,23 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
     if (!config.ok()) {
       std::cerr << config.status() << "\n";
       return 2;
+    }
+    if (absl::GetFlag(FLAGS_resume)) {
+      auto done = eval::ReadPredictions(eval::PredictionFile(out.string(), method, seed));
+      std::set<int> answered;
+      if (done.ok()) {
+        for (const eval::Prediction& p : *done) {
+          if (p.code == 0) answered.insert(p.case_id);
+        }
+      }
+      const bool complete = std::all_of(cases.begin(), cases.end(), [&](const eval::EvalCase& c) {
+        return answered.count(c.id) > 0;
+      });
+      if (complete) {
+        std::cerr << "negrasp-eval: " << method << " seed " << seed << " already answered, "
+                  << "skipped (--resume)\n";
+        continue;
+      }
     }
     std::vector<eval::Prediction> rows(cases.size());
     std::vector<std::string> candidate_rows(cases.size());
@@ -243,7 +273,8 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
         request.mutable_steering()->set_seed(1 + c.id + (seed - 1) * kSeedStride);
         request.set_validate(absl::GetFlag(FLAGS_validate));
         request.set_physics_checked_selection(absl::GetFlag(FLAGS_physics_checked_selection));
-        if (physics_stub) request.set_return_all_particles(true);
+        // Every particle, for the particle-level columns (metrics::CaseScore).
+        request.set_return_all_particles(true);
         grpc::ClientContext ctx;
         if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
         ctx.set_deadline(std::chrono::system_clock::now() +
@@ -384,6 +415,8 @@ MethodScores ScoreMethod(const dataset::Dataset& data,
     }
     score.penetration_m =
         static_cast<float>(hand::MaxObjectPointDepthInHand(tree->second, pose.data()));
+    if (p.particle_viol >= 0) score.particle_viol = p.particle_viol;
+    if (p.particle_spread_m >= 0) score.particle_spread_m = p.particle_spread_m;
     ms.cases.push_back({c.cell(), score});
     sample_sum += p.sample_s;
     if (p.physics_penetration_m >= 0) ms.physics_penetration_m.push_back(p.physics_penetration_m);
@@ -558,7 +591,8 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
   using metrics::Metric;
   const std::vector<Metric> table = {Metric::kViol, Metric::kCont, Metric::kClear, Metric::kCsr,
                                      Metric::kTsr,  Metric::kHit,  Metric::kContact,
-                                     Metric::kStable, Metric::kPenetration};
+                                     Metric::kStable, Metric::kPenetration,
+                                     Metric::kParticleViol, Metric::kParticleSpread};
   nlohmann::json results;
   results["cases_total"] = cases.size();
   results["cases_evaluated"] = shared.size();
@@ -617,6 +651,24 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
       }
     }
   }
+  // The sweep tables' differences are to the final configuration, `full`.
+  std::map<std::string, std::map<Metric, metrics::BootstrapInterval>> vs_full;
+  if (scores.count("full")) {
+    for (const std::string& m : eval::SweepMethods()) {
+      if (!scores.count(m) || m.rfind("full@", 0) != 0) continue;
+      for (Metric metric : {Metric::kViol, Metric::kCsr, Metric::kTsr}) {
+        vs_full[m][metric] =
+            metrics::PairedBootstrap(scores["full"].macro_cases, scores[m].macro_cases, metric, B, 19);
+        const auto& d = vs_full[m][metric];
+        results["bootstrap_vs_full"][m][metrics::MetricName(metric)] = {
+            {"difference", d.difference}, {"low", d.low}, {"high", d.high},
+            {"excludes_zero", d.excludes_zero()}};
+      }
+    }
+  }
+  std::map<std::string, const std::vector<metrics::ScoredCase>*> macro_cases;
+  for (const auto& [m, ms] : scores) macro_cases[m] = &ms.macro_cases;
+  const std::string churn_md = eval::ChurnCheckSection(macro_cases, B, &results);
   const std::string seed_md =
       by_seed.empty() ? std::string() : SeedSection(by_seed, *seeds, baseline, &results);
   std::ofstream(out / "results.json") << results.dump(2) << "\n";
@@ -673,26 +725,47 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
            {"+ CFG + SMC + churn (full)", "full"}}) {
     if (scores.count(m)) md += row(label, m);
   }
-  bool any_sweep = false;
-  for (const auto& m : methods) any_sweep = any_sweep || m.find('@') != std::string::npos;
-  if (any_sweep) {
-    md += "\n## Table 3: sweeps (full steering)\n\n" + header;
-    for (const auto& m : methods) {
-      if (m.find('@') != std::string::npos) md += row(m, m);
+  auto sweep_row = [&](const eval::SweepRow& r) {
+    const auto& a = scores[r.method].aggregate.macro;
+    auto d = [&](Metric metric) -> std::string {
+      auto it = vs_full.find(r.method);
+      if (it == vs_full.end()) return "";
+      const auto& iv = it->second[metric];
+      return absl::StrFormat(" (%+.1f [%+.1f, %+.1f]%s)", 100 * iv.difference, 100 * iv.low,
+                             100 * iv.high, iv.excludes_zero() ? "*" : "");
+    };
+    return absl::StrCat("| ", r.label, " | ", pct(a[0]), d(Metric::kViol), " | ", pct(a[1]),
+                        " | ", mm(a[2]), " | ", pct(a[3]), d(Metric::kCsr), " | ", pct(a[4]),
+                        d(Metric::kTsr), " |\n");
+  };
+  md += eval::SweepTablesSection(sweep_row, [&](const std::string& m) { return scores.count(m) > 0; },
+                                 &results);
+  md += churn_md;
+  // Settings outside the paper's tables (e.g. full@refine=off, full@margin=20).
+  std::string other_rows;
+  const std::vector<std::string> swept = eval::SweepMethods();
+  for (const auto& m : methods) {
+    if (m.find('@') != std::string::npos &&
+        std::find(swept.begin(), swept.end(), m) == swept.end()) {
+      other_rows += row(m, m);
     }
   }
+  if (!other_rows.empty()) md += "\n## Other settings (differences to `" + baseline + "`)\n\n" + header + other_rows;
   md += "\n## Extras (DexGYS columns, micro over the evaluated cases)\n\n"
-        "| Method | penetration (mm, mean) | Hit (%) | Contact (%) | Stable (%) | diversity t (cm) / R (°) / q (°) | sampler time (s, mean) |\n"
-        "|---|---|---|---|---|---|---|\n";
+        "| Method | penetration (mm, mean) | Hit (%) | Contact (%) | Stable (%) | diversity t (cm) / R (°) / q (°) | particles within τ_v of F (%, macro) | particle spread (mm, macro) | sampler time (s, mean) |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& m : methods) {
     const auto& ms = scores[m];
     const auto& a = ms.aggregate.micro;
-    md += absl::StrFormat("| %s | %.1f | %s | %s | %s | %.2f / %.1f / %.1f | %.2f |\n", m,
+    const auto& macro = ms.aggregate.macro;
+    md += absl::StrFormat("| %s | %.1f | %s | %s | %s | %.2f / %.1f / %.1f | %s | %s | %.2f |\n", m,
                           1000 * a[static_cast<int>(Metric::kPenetration)],
                           pct(a[static_cast<int>(Metric::kHit)]),
                           pct(a[static_cast<int>(Metric::kContact)]),
                           pct(a[static_cast<int>(Metric::kStable)]), ms.diversity_translation_cm,
-                          ms.diversity_rotation_deg, ms.diversity_joints_deg, ms.mean_sample_s);
+                          ms.diversity_rotation_deg, ms.diversity_joints_deg,
+                          pct(macro[static_cast<int>(Metric::kParticleViol)]),
+                          mm(macro[static_cast<int>(Metric::kParticleSpread)]), ms.mean_sample_s);
   }
   md += absl::StrFormat(
       "\n## Executability (physics: FCL against the mesh, limit %.0f mm; micro)\n\n"
@@ -743,7 +816,9 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
     }
     md += "\n";
   }
-  // The figures are drawn from results.json and this report's per-cell table.
+  // The figures are drawn from results.json (again: the sweep tables' layout joined it above)
+  // and this report's per-cell table.
+  std::ofstream(out / "results.json") << results.dump(2) << "\n";
   std::ofstream(out / "report.md") << md;
   if (auto figures = eval::WritePlots(out.string(), cell_method); figures.ok()) {
     md += *figures;

@@ -8,10 +8,6 @@
 
 namespace negrasp::eval {
 
-const std::vector<std::string> kSweepMethods = {
-    "full@N=4",     "full@N=8",    "full@N=32", "full@w=1",      "full@w=8",      "full@eta=0",
-    "full@eta=0.3", "full@R=5+15", "full@R=15", "full@margin=4", "full@margin=20"};
-
 absl::StatusOr<v1::SteeringConfig> MethodConfig(absl::string_view method) {
   v1::SteeringConfig c;
   std::vector<std::string> parts = absl::StrSplit(method, '@');
@@ -27,8 +23,9 @@ absl::StatusOr<v1::SteeringConfig> MethodConfig(absl::string_view method) {
       std::vector<std::string> p = absl::StrSplit(kv, '=');
       if (p.size() != 2) return absl::InvalidArgumentError(absl::StrCat("bad knob in ", method));
       double v = 0;
-      if (p[0] == "R") {
+      if (p[0] == "R") {  // R=10+20, or R=none: no resampling event
         c.set_resample_set(true);
+        if (p[1] == "none") continue;
         for (absl::string_view s : absl::StrSplit(p[1], '+')) {
           int step = 0;
           if (!absl::SimpleAtoi(s, &step)) return absl::InvalidArgumentError(method);

@@ -12,13 +12,10 @@
 
 namespace negrasp::eval {
 
-// The sweeps --sweeps adds: N, w, eta, R and the final selection's margin.
-extern const std::vector<std::string> kSweepMethods;
-
 // The steering config of `method`: mode single|bon|cfg|smc|full, then '@' and knobs joined by
 // ';': N, S, w, eta, lambda, margin, gate, tau, delta (mm), window (lo+hi steps), R (steps
-// joined by +), refine (on|off), refine_steps, refine_k. INVALID_ARGUMENT naming the method or
-// knob when one is unknown or malformed.
+// joined by +, or none), refine (on|off), refine_steps, refine_k. INVALID_ARGUMENT naming the
+// method or knob when one is unknown or malformed.
 absl::StatusOr<v1::SteeringConfig> MethodConfig(absl::string_view method);
 
 // `method` with '@', '=', ';' and '+' replaced by '_', for file names and request ids.

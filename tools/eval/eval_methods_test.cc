@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tools/eval/eval_tables.h"
+
 namespace negrasp::eval {
 namespace {
 
@@ -34,9 +36,22 @@ TEST(MethodConfigTest, RefusesUnknownModesAndMalformedKnobs) {
 }
 
 TEST(MethodConfigTest, EverySweepParses) {
-  for (const std::string& method : kSweepMethods) {
+  ASSERT_FALSE(SweepMethods().empty());
+  for (const std::string& method : SweepMethods()) {
     EXPECT_TRUE(MethodConfig(method).ok()) << method;
   }
+}
+
+TEST(MethodConfigTest, NoResamplingAndChurnWithoutSteering) {
+  absl::StatusOr<v1::SteeringConfig> none = MethodConfig("full@R=none");
+  ASSERT_TRUE(none.ok()) << none.status();
+  EXPECT_TRUE(none->resample_set());
+  EXPECT_EQ(none->resample_steps_size(), 0);
+  absl::StatusOr<v1::SteeringConfig> churn = MethodConfig("bon@eta=0.05");
+  ASSERT_TRUE(churn.ok()) << churn.status();
+  EXPECT_EQ(churn->mode(), v1::STEERING_MODE_BON);
+  EXPECT_TRUE(churn->churn_eta_set());
+  EXPECT_FLOAT_EQ(churn->churn_eta(), 0.05f);
 }
 
 TEST(PredictionFileTest, SeedOneHasNoSuffixAndKnobsBecomeUnderscores) {

@@ -86,6 +86,35 @@ TEST_F(EvalPlotsTest, DrawsTheParticleSweepWhenTwoCountsExist) {
   EXPECT_NE(markdown->find("](versus_n.png)"), std::string::npos) << *markdown;
 }
 
+// The sweep tables' layout as negrasp-eval writes it (eval_tables.h: SweepTablesSection).
+TEST_F(EvalPlotsTest, DrawsOnePanelPerSweptAxisFromTheTablesLayout) {
+  Write("results.json", R"json({
+    "cases_evaluated": 3,
+    "sweep_tables": [{"title": "Table 5", "blocks": [
+      {"axis": "Particles N", "rows": [{"label": "N = 4", "method": "full@N=4"},
+                                       {"label": "N = 16 (final)", "method": "full"}]},
+      {"axis": "Churn strength", "rows": [{"label": "eta = 0", "method": "full@eta=0"},
+                                          {"label": "eta = 0.1 (final)", "method": "full"}]}]}],
+    "bootstrap_vs_full": {"full@N=4": {"viol": {"difference": 0.05, "low": 0.01, "high": 0.09}}},
+    "methods": {
+      "full": {"cells": 2, "macro": {"viol": 0.03, "csr": 0.81, "tsr": 0.40}},
+      "full@N=4": {"cells": 2, "macro": {"viol": 0.08, "csr": 0.66, "tsr": 0.30}},
+      "full@eta=0": {"cells": 2, "macro": {"viol": 0.04, "csr": 0.80, "tsr": null}}
+    }
+  })json");
+  Write("report.md", kReport);
+  auto markdown = WritePlots(dir_.string(), "full");
+  ASSERT_TRUE(markdown.ok()) << markdown.status();
+  EXPECT_TRUE(IsPng("sweeps.png"));
+  EXPECT_NE(markdown->find("](sweeps.png)"), std::string::npos) << *markdown;
+}
+
+TEST_F(EvalPlotsTest, NoSweepFigureWithoutTheTablesLayout) {
+  auto markdown = Plot(/*with_n_sweep=*/true);
+  ASSERT_TRUE(markdown.ok()) << markdown.status();
+  EXPECT_FALSE(fs::exists(dir_ / "sweeps.png"));
+}
+
 TEST_F(EvalPlotsTest, MissingOrMalformedInputsFail) {
   auto missing = WritePlots(dir_.string(), "full");
   EXPECT_EQ(missing.status().code(), absl::StatusCode::kInternal);

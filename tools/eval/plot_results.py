@@ -11,7 +11,8 @@ table is the only place per-cell rates are written). Error bars are the 95 % boo
 of the difference to the baseline, placed on the baseline's value; the baseline itself has none.
 
 Figures (PNG, 150 dpi): methods.png (Viol. and CSR per method), cells.png (per cell, one method),
-versus_n.png (full steering against N), load.png (negrasp-bench CSVs). With --markdown the script
+versus_n.png (full steering against N), sweeps.png (one panel per block of the paper's sweep
+tables, from results.json's sweep_tables), load.png (negrasp-bench CSVs). With --markdown the script
 prints the report's figure section (image links and captions) on stdout, so the captions live
 beside the code that draws the figures.
 """
@@ -75,9 +76,10 @@ def interval(results, method, metric):
     if base is None or method == base:
         return None
     boot = results["bootstrap_vs_" + base].get(method, {}).get(metric)
-    if boot is None:
-        return None
     value = results["methods"][base]["macro"][metric]
+    # JSON null: a rate or interval that is not a number (no case, no physics).
+    if boot is None or None in (value, boot["low"], boot["high"]):
+        return None
     return value + boot["low"], value + boot["high"]
 
 
@@ -267,12 +269,63 @@ def plot_load(csv_paths, path, title):
     plt.close(fig)
 
 
+# The sweep panels' metrics (rates in [0, 1]); TSR joins Viol. and CSR because the sweeps move it
+# most here.
+SWEEP_METRICS = (("viol", "Viol.", "#d62728"), ("csr", "CSR", "#2ca02c"), ("tsr", "TSR", "#1f77b4"))
+
+
+def plot_sweeps(results, path, title):
+    """One panel per swept axis: macro Viol., CSR and TSR per setting, the final one marked."""
+    blocks = [b for t in results.get("sweep_tables", []) for b in t["blocks"]]
+    if not blocks:
+        return False
+    cols = 3
+    rows = math.ceil(len(blocks) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols, 3.9 * rows), squeeze=False)
+    vs_full = results.get("bootstrap_vs_full", {})
+    for ax, block in zip(axes.flat, blocks):
+        labels = [r["label"].replace(" (final)", "*") for r in block["rows"]]
+        xs = list(range(len(labels)))
+        for metric, name, colour in SWEEP_METRICS:
+            values, low, high = [], [], []
+            for r in block["rows"]:
+                v = results["methods"][r["method"]]["macro"].get(metric)
+                v = 100 * v if isinstance(v, (int, float)) else float("nan")
+                values.append(v)
+                iv = vs_full.get(r["method"], {}).get(metric)
+                low.append(100 * (iv["difference"] - iv["low"]) if iv else 0)
+                high.append(100 * (iv["high"] - iv["difference"]) if iv else 0)
+            ax.errorbar(xs, values, yerr=[low, high], color=colour, marker="o", capsize=3,
+                        label=name)
+        final = [i for i, r in enumerate(block["rows"]) if r["method"] == "full"]
+        for i in final:
+            ax.axvline(i, color="#bbbbbb", ls=":", zorder=0)
+        ax.set_xticks(xs)
+        ax.set_xticklabels(labels, rotation=20, ha="right", fontsize=8)
+        ax.set_ylim(-5, 105)
+        ax.set_ylabel("macro rate (%)")
+        ax.set_title(block["axis"], fontsize=10)
+        ax.grid(color="#dddddd")
+        ax.legend(fontsize=7, loc="center right")
+    for ax in list(axes.flat)[len(blocks):]:
+        ax.axis("off")
+    fig.suptitle("%s: the paper's sweep tables (* = final configuration)\n%s"
+                 % (title, case_summary(results)))
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+    return True
+
+
 CAPTIONS = {
     "methods": "Viol. and CSR per method (macro over cells); error bars: 95 % stratified paired "
                "bootstrap interval of the difference to the baseline, placed on its value.",
     "cells": "Viol. and CSR per (category, forbidden part) cell for one method; n = test cases.",
     "versus_n": "Viol. and CSR of full steering against the particle count N, with the "
                 "baseline at N = 16 dashed.",
+    "sweeps": "Macro Viol., CSR and TSR for each setting of the paper's sweep tables (one panel "
+              "per axis, every other knob at the final configuration, marked *); error bars: "
+              "95 % stratified paired interval of the difference to the final configuration.",
     "load": "Gateway throughput and latency against requests in flight (negrasp-bench).",
 }
 
@@ -282,8 +335,8 @@ def main():
     parser.add_argument("results", nargs="?", help="negrasp-eval results.json")
     parser.add_argument("--report", help="report.md whose per-cell table cells.png draws")
     parser.add_argument("--out_dir", required=True)
-    parser.add_argument("--plots", default="methods,cells,versus_n",
-                        help="comma-separated subset of methods,cells,versus_n")
+    parser.add_argument("--plots", default="methods,cells,versus_n,sweeps",
+                        help="comma-separated subset of methods,cells,versus_n,sweeps")
     parser.add_argument("--prefix", default="", help="file name prefix of every figure")
     parser.add_argument("--cell_method", default="full", help="method of the per-cell figure")
     parser.add_argument("--title", default="NegGrasp test split")
@@ -293,9 +346,10 @@ def main():
     args = parser.parse_args()
 
     plots = [p for p in args.plots.split(",") if p]
-    unknown = sorted(set(plots) - {"methods", "cells", "versus_n"})
+    unknown = sorted(set(plots) - {"methods", "cells", "versus_n", "sweeps"})
     if unknown:
-        fail("--plots: unknown figure(s) %s (known: methods, cells, versus_n)" % ", ".join(unknown))
+        fail("--plots: unknown figure(s) %s (known: methods, cells, versus_n, sweeps)"
+             % ", ".join(unknown))
     if args.results is None and not args.load:
         fail("give a results.json, --load, or both")
     os.makedirs(args.out_dir, exist_ok=True)
@@ -316,6 +370,8 @@ def main():
             made.append("cells")
         if "versus_n" in plots and plot_versus_n(results, out("versus_n"), args.title):
             made.append("versus_n")
+        if "sweeps" in plots and plot_sweeps(results, out("sweeps"), args.title):
+            made.append("sweeps")
     if args.load:
         plot_load([p for p in args.load.split(",") if p], out("load"),
                   "Gateway load (negrasp-bench)")
