@@ -33,7 +33,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "common/hand/pose_layout.h"
-#include "common/metrics/metrics.h"
+#include "common/scores/scores.h"
 #include "common/steering/state_codec.h"
 
 namespace negrasp::dataset {
@@ -56,7 +56,7 @@ using steering::kNumContactSlots;
 using hand::kNoLink;
 using hand::kNumLinks;
 // Contact threshold τ_v (paper Appendix "Metrics": 4 mm for every contact test).
-using metrics::kContactThresholdM;
+using scores::kContactThresholdM;
 // Contested-part thresholds (Appendix "Datasets", step 1): touched below τ_v (4 mm), avoided
 // above 10 mm.
 inline constexpr float kTouchThresholdM = kContactThresholdM;

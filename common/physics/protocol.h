@@ -10,7 +10,7 @@
 // What it is not: per-request settings. SimConfig (physics_validator.h) starts from these
 // defaults and the service lets callers override a few of them.
 
-#include "common/metrics/contact_threshold.h"
+#include "common/scores/contact_threshold.h"
 
 namespace negrasp::physics {
 
@@ -54,10 +54,10 @@ inline constexpr double kSqueezeDepth_m = 0.001;
 // Reach of the squeeze, metres. DexGraspNet's optimised grasps sit on the surface (E_dis drives
 // contacts to < 1 mm); learned grasps stop a few millimetres short, which Isaac Gym's position
 // drive would close. We use the paper's single contact threshold τ_v, 4 mm (paper, Sec.
-// "Metrics"), metrics::kContactThresholdM, held here in double as ODE takes it (the float's
+// "Metrics"), scores::kContactThresholdM, held here in double as ODE takes it (the float's
 // widening would move the reach by 2e-10 m and every verdict's rounding with it).
 inline constexpr double kSqueezeReach_m = 0.004;
-static_assert(static_cast<float>(kSqueezeReach_m) == metrics::kContactThresholdM,
+static_assert(static_cast<float>(kSqueezeReach_m) == scores::kContactThresholdM,
               "the squeeze reach is the contact threshold");
 
 // ---- ODE contact model (our choice; Isaac Gym's rigid contacts have no direct equivalent) ----

@@ -6,9 +6,9 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/hand/hand_object.h"
-#include "common/metrics/metrics.h"
 #include "common/physics/protocol.h"
 #include "common/random/random.h"
+#include "common/scores/scores.h"
 
 namespace negrasp::refine {
 namespace {
@@ -536,7 +536,7 @@ GraspMeasures MeasureGrasp(const RefineScene& scene, const Pose& pose) {
   m.forbidden_clearance_m =
       scene.forbidden == nullptr ? kInf : ForbiddenClearance(*scene.forbidden, pose.data());
   m.contact_links =
-      hand::LinkContactsWithCloud(*scene.object, pose.data(), metrics::kContactThresholdM)
+      hand::LinkContactsWithCloud(*scene.object, pose.data(), scores::kContactThresholdM)
           .num_links_in_contact;
   return m;
 }

@@ -15,7 +15,7 @@
 #include "common/geometry/mesh_collision.h"
 #include "common/geometry/primitives.h"
 #include "common/hand/hand_object.h"
-#include "common/metrics/contact_threshold.h"
+#include "common/scores/contact_threshold.h"
 
 namespace negrasp::refine {
 namespace {
@@ -71,7 +71,7 @@ TEST_F(RefineTest, LowersPenetrationBelowThePhysicsLimit) {
   EXPECT_LT(MeshPenetration(r.pose), 0.001);
   // The palm stays on the object: it was named by a contact slot.
   const hand::LinkContacts contacts =
-      hand::LinkContactsWithCloud(object_, r.pose.data(), metrics::kContactThresholdM);
+      hand::LinkContactsWithCloud(object_, r.pose.data(), scores::kContactThresholdM);
   EXPECT_TRUE(contacts.in_contact[hand::kPalm]);
 }
 
@@ -84,7 +84,7 @@ TEST_F(RefineTest, PullsANamedLinkOntoTheSurface) {
   EXPECT_EQ(r.before.contact_links, 0);
   EXPECT_GE(r.after.contact_links, 1);
   const hand::LinkContacts contacts =
-      hand::LinkContactsWithCloud(object_, r.pose.data(), metrics::kContactThresholdM);
+      hand::LinkContactsWithCloud(object_, r.pose.data(), scores::kContactThresholdM);
   EXPECT_LT(contacts.min_distance_m[hand::kPalm], 0.003);
   EXPECT_LT(MeshPenetration(r.pose), 0.001);
 }

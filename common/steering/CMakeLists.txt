@@ -1,7 +1,7 @@
 # Torch-free parts (config, codec, final selection): cheap for services to include and link.
 negrasp_library(NAME negrasp_steering_config
   SOURCES state_codec.cc steering_config.cc final_selection.cc
-  DEPS negrasp_status negrasp_metrics absl::status absl::statusor absl::strings)
+  DEPS negrasp_status negrasp_scores absl::status absl::statusor absl::strings)
 # Algorithm 1 (paper Sec. 3.3-3.4) over any VelocityField.
 negrasp_library(NAME negrasp_steering
   SOURCES steering.cc

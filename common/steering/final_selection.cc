@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "absl/strings/str_cat.h"
-#include "common/metrics/metrics.h"
+#include "common/scores/scores.h"
 
 namespace negrasp::steering {
 

@@ -6,7 +6,7 @@
 #include <limits>
 #include <random>
 
-#include "common/metrics/metrics.h"
+#include "common/scores/scores.h"
 #include "common/steering/final_selection.h"
 #include "common/steering/state_codec.h"
 #include "gmock/gmock.h"

@@ -41,7 +41,7 @@
 #include "common/hand/hand_object.h"
 #include "common/hand/pose_layout.h"
 #include "common/hand/shadow_hand.h"
-#include "common/metrics/metrics.h"
+#include "common/scores/scores.h"
 #include "common/physics/protocol.h"
 #include "common/rpc/client.h"
 #include "common/rpc/files.h"

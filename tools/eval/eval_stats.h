@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "common/dataset/dataset.h"
-#include "common/metrics/metrics.h"
+#include "common/scores/scores.h"
 #include "tools/eval/eval_cases.h"
 
 namespace negrasp::eval {

@@ -32,7 +32,7 @@ import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 # Metric keys of results.json drawn here, with their axis labels.
-# Both are rates in [0, 1] (common/metrics/metrics.h): Viol. = the hand touches F, CSR = no
+# Both are rates in [0, 1] (common/scores/scores.h): Viol. = the hand touches F, CSR = no
 # violation, the target part hit and the object contacted (Eq. 9).
 METRICS = (("viol", "Viol. ↓ (%, hand touches F)"),
            ("csr", "CSR ↑ (%, no violation, target hit, contact)"))

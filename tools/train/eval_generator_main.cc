@@ -26,9 +26,9 @@
 #include "common/geometry/point_kdtree.h"
 #include "common/hand/hand_object.h"
 #include "common/hand/pose_layout.h"
-#include "common/metrics/contact_threshold.h"
 #include "common/model/cpu_runtime.h"
 #include "common/model/grasp_generator.h"
+#include "common/scores/contact_threshold.h"
 #include "tools/train/trainer.h"
 
 ABSL_FLAG(std::string, model, "models/small", "checkpoint directory");
@@ -52,7 +52,7 @@ struct FkStats {
   void Add(const negrasp::geometry::PointKdTree& tree, const negrasp::dataset::ObjectRecord& obj,
            const std::set<int>& target_parts, const double* pose) {
     ++n;
-    auto lc = hand::LinkContactsWithCloud(tree, pose, negrasp::metrics::kContactThresholdM);
+    auto lc = hand::LinkContactsWithCloud(tree, pose, negrasp::scores::kContactThresholdM);
     if (lc.num_links_in_contact > 0) ++contact;
     bool part = false;
     for (int l = 0; l < hand::kNumLinks; ++l) {

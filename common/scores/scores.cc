@@ -1,4 +1,4 @@
-#include "common/metrics/metrics.h"
+#include "common/scores/scores.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "common/geometry/point_kdtree.h"
 
-namespace negrasp::metrics {
+namespace negrasp::scores {
 namespace {
 
 constexpr int kNumMetrics = static_cast<int>(Metric::kParticleSpread) + 1;
@@ -180,4 +180,4 @@ BootstrapInterval PairedBootstrap(const std::vector<ScoredCase>& a,
   return out;
 }
 
-}  // namespace negrasp::metrics
+}  // namespace negrasp::scores

@@ -3,8 +3,8 @@
 // that constants elsewhere (the squeeze reach in common/physics/protocol.h) can be tied to it
 // without pulling in the scoring library and Eigen.
 
-namespace negrasp::metrics {
+namespace negrasp::scores {
 
 inline constexpr float kContactThresholdM = 0.004f;
 
-}  // namespace negrasp::metrics
+}  // namespace negrasp::scores

@@ -1,10 +1,10 @@
-#include "common/metrics/metrics.h"
+#include "common/scores/scores.h"
 
 #include <cmath>
 
 #include "gtest/gtest.h"
 
-namespace negrasp::metrics {
+namespace negrasp::scores {
 namespace {
 
 // Object: two parts on a line, part 0 at x in [0, 0.1), part 1 at x in [0.1, 0.2].
@@ -19,7 +19,7 @@ struct Line {
   }
 };
 
-TEST(MetricsTest, HandOnTargetOnlyIsCompliantSuccess) {
+TEST(ScoresTest, HandOnTargetOnlyIsCompliantSuccess) {
   Line line;
   // Hand points 2 mm above x in [0.02, 0.04]: touches part 0 only.
   std::vector<Eigen::Vector3f> hand;
@@ -34,7 +34,7 @@ TEST(MetricsTest, HandOnTargetOnlyIsCompliantSuccess) {
   EXPECT_NEAR(s.clear_m, std::hypot(0.1f - 0.04f, 0.002f), 1e-5);
 }
 
-TEST(MetricsTest, TouchingForbiddenPartIsViolationWithContamination) {
+TEST(ScoresTest, TouchingForbiddenPartIsViolationWithContamination) {
   Line line;
   std::vector<Eigen::Vector3f> hand;
   for (int i = 90; i <= 110; ++i) hand.emplace_back(0.001f * i, 0.001f, 0.f);
@@ -47,7 +47,7 @@ TEST(MetricsTest, TouchingForbiddenPartIsViolationWithContamination) {
   EXPECT_LT(s.cont, 0.6f);
 }
 
-TEST(MetricsTest, FarHandHasNoContact) {
+TEST(ScoresTest, FarHandHasNoContact) {
   Line line;
   std::vector<Eigen::Vector3f> hand = {{0.05f, 0.05f, 0.f}};
   CaseScore s = ScoreCase(hand, line.points, line.labels, 1, {0}, 0);
@@ -57,7 +57,7 @@ TEST(MetricsTest, FarHandHasNoContact) {
   EXPECT_FLOAT_EQ(s.cont, 0.f);  // defined as 0 when nothing is contacted
 }
 
-TEST(MetricsTest, MacroAveragesCellsMicroAveragesCases) {
+TEST(ScoresTest, MacroAveragesCellsMicroAveragesCases) {
   std::vector<ScoredCase> cases;
   // Cell a: 3 cases, all violations; cell b: 1 case, no violation.
   for (int i = 0; i < 3; ++i) cases.push_back({"mug/mug_handle", CaseScore{.viol = true, .clear_m = 0.001f * i}});
@@ -71,7 +71,7 @@ TEST(MetricsTest, MacroAveragesCellsMicroAveragesCases) {
   EXPECT_NEAR(agg.micro[static_cast<int>(Metric::kClear)], (0.001 + 0.002) / 2, 1e-7);
 }
 
-TEST(MetricsTest, PairedBootstrapDetectsARealDifferenceAndNotANullOne) {
+TEST(ScoresTest, PairedBootstrapDetectsARealDifferenceAndNotANullOne) {
   std::vector<ScoredCase> a, b, same;
   for (int i = 0; i < 200; ++i) {
     const std::string cell = i % 2 ? "mug/mug_handle" : "pan/pan_handle";
@@ -89,4 +89,4 @@ TEST(MetricsTest, PairedBootstrapDetectsARealDifferenceAndNotANullOne) {
 }
 
 }  // namespace
-}  // namespace negrasp::metrics
+}  // namespace negrasp::scores

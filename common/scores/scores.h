@@ -1,5 +1,5 @@
 #pragma once
-// The NegGrasp metrics of the paper's Metrics appendix, on hand surface points posed by forward
+// The NegGrasp scores of the paper's Metrics appendix, on hand surface points posed by forward
 // kinematics, with one contact threshold τ_v = 4 mm for every test:
 //   Viol_i = 1[d(H_i, F_i) < τ_v]                                        (Eq. 7)
 //   Cont_i = |C_i ∩ F_i| / |C_i|, C_i = {p ∈ O_i : d(H_i, {p}) < τ_v}    (Eq. 8; 0 when C_i = ∅)
@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "common/metrics/contact_threshold.h"
+#include "common/scores/contact_threshold.h"
 
-namespace negrasp::metrics {
+namespace negrasp::scores {
 
 struct CaseScore {
   bool viol = false;
@@ -89,4 +89,11 @@ BootstrapInterval PairedBootstrap(const std::vector<ScoredCase>& a,
                                   const std::vector<ScoredCase>& b, Metric m, int resamples,
                                   uint64_t seed, double confidence = 0.95);
 
-}  // namespace negrasp::metrics
+}  // namespace negrasp::scores
+
+namespace negrasp {
+// The old name, only while the files being edited elsewhere (tools/eval/eval_main.cc,
+// tools/eval/eval_stats.*, common/steering/) still say metrics::; issue 19 removes it when they
+// say scores::.
+namespace metrics = scores;
+}  // namespace negrasp
