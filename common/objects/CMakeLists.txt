@@ -1,5 +1,6 @@
 negrasp_library(NAME negrasp_objects
-  SOURCES objects.cc internal/shapes.cc internal/sweep.cc
+  SOURCES objects.cc internal/shapes.cc internal/shapes_vessels.cc internal/shapes_tools.cc
+          internal/shapes_wearables.cc internal/shape_helpers.cc internal/sweep.cc
   DEPS negrasp_geometry negrasp_ontology negrasp_status Eigen3::Eigen absl::status
        absl::statusor absl::strings)
 

@@ -218,9 +218,9 @@ absl::StatusOr<std::vector<ObjectInstance>> MakeSplit(std::string_view category,
   return out;
 }
 
-// Each family moves one or two settings beyond the training range (shapes.cc) by a margin of at
-// least a tenth of that range, to sizes real objects have (a cleaver's 6 cm blade, a stubby
-// screwdriver's 4 cm shaft); geometry that depends on them follows.
+// Each family moves one or two settings beyond the training range (internal/shapes_*.cc) by a
+// margin of at least a tenth of that range, to sizes real objects have (a cleaver's 6 cm blade, a
+// stubby screwdriver's 4 cm shaft); geometry that depends on them follows.
 const std::vector<ShapeFamily>& ShapeFamilies() {
   static const auto* families = new std::vector<ShapeFamily>{
       {"tall_narrow",
