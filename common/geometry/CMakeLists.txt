@@ -1,5 +1,6 @@
 negrasp_library(NAME negrasp_geometry
-  SOURCES point_kdtree.cc triangle_mesh.cc primitives.cc mesh_io.cc
+  SOURCES point_kdtree.cc triangle_mesh.cc primitives.cc mesh_io.cc mesh_io_ply_read.cc
+          mesh_io_ply_write.cc mesh_io_obj.cc internal/mesh_io_common.cc
   DEPS Eigen3::Eigen negrasp_status absl::status absl::statusor absl::strings absl::span
        absl::flat_hash_map)
 
