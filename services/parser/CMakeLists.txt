@@ -18,10 +18,10 @@ negrasp_test(NAME parser_rules_test
   SOURCES rules/tokenizer_test.cc rules/lexicon_test.cc rules/cues_test.cc rules/analysis_test.cc
   DEPS negrasp_parser)
 negrasp_test(NAME parser_rule_test SOURCES rule_parser_test.cc
-  DEPS negrasp_parser negrasp_instructions absl::strings)
+  DEPS negrasp_parser negrasp_instructions negrasp_testing absl::strings)
 # The held-out negation table (testdata/heldout_negations.tsv): scored here, read by no rule code.
 negrasp_test(NAME parser_heldout_test SOURCES rule_parser_heldout_test.cc
-  DEPS negrasp_parser negrasp_ontology absl::strings)
+  DEPS negrasp_parser negrasp_ontology negrasp_testing absl::strings)
 
 # Test-only: a real HTTP/1.1 server on loopback with scripted replies.
 negrasp_library(NAME negrasp_parser_test_http SOURCES scripted_http_server.cc

@@ -6,22 +6,17 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include "absl/strings/str_split.h"
+#include "common/testing/source_dir.h"
 
 namespace negrasp::parser {
 
 inline std::string TestDataPath(const std::string& file_name) {
-  // $NEGRASP_SOURCE_DIR wins, so a test binary moved out of the tree still finds its tables.
-  if (const char* root = std::getenv("NEGRASP_SOURCE_DIR")) {
-    return std::string(root) + "/services/parser/testdata/" + file_name;
-  }
-  const std::string here = __FILE__;
-  return here.substr(0, here.rfind('/')) + "/testdata/" + file_name;
+  return negrasp::testing::SourceDir() + "/services/parser/testdata/" + file_name;
 }
 
 inline std::vector<std::vector<std::string>> ReadTestTable(const std::string& file_name,
