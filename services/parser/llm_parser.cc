@@ -22,6 +22,59 @@ CircuitBreaker::Options BreakerOptions(const LlmParserOptions& o) {
   return b;
 }
 
+// The first request for one instruction: the prompts (Appendix "LLM Instruction Parser"), the
+// optional worked example, and the reply schema over the category's vocabulary.
+ChatRequest FirstRequest(const ReplyContext& ctx, std::string_view instruction, bool few_shot) {
+  ChatRequest request;
+  request.schema = ReplySchema(ctx.vocabulary);
+  request.schema_name = kSchemaName;
+  request.messages.push_back({"system", SystemPrompt()});
+  request.messages.push_back({"system", UnresolvedPrompt()});
+  if (few_shot) {
+    request.messages.push_back({"user", FewShotUser()});
+    request.messages.push_back({"assistant", FewShotAssistant()});
+  }
+  request.messages.push_back({"user", UserMessage(ctx.category, instruction)});
+  return request;
+}
+
+// A validated reply as the parser's result. `spec` is the category's ontology entry, null for an
+// unknown `category`.
+ParseResult ToParseResult(const ValidatedReply& reply, const ontology::CategorySpec* spec,
+                          std::string_view category, int attempts) {
+  ParseResult r;
+  r.backend = "llm";
+  r.attempts = attempts;
+  r.positive_instruction = reply.positive_instruction;
+  r.unresolved = reply.unresolved;
+  // The first flagged part in the model's order is the one used (the paper).
+  for (const PartFlag& p : reply.parts) {
+    if (p.forbidden) {
+      r.forbidden_part = p.name;
+      break;
+    }
+  }
+  if (spec != nullptr) {
+    // The output is always the ontology's complete vocabulary, in its order.
+    for (const auto& part : spec->parts) {
+      bool forbidden = false;
+      for (const PartFlag& p : reply.parts) {
+        if (p.name == part.name) forbidden = p.forbidden;
+      }
+      r.parts.push_back({part.name, forbidden});
+    }
+    if (!r.forbidden_part.empty()) {
+      r.prompt_b =
+          ontology::PromptB(*spec, spec->parts[ontology::PartIndex(*spec, r.forbidden_part)]);
+    }
+  } else {
+    r.parts = reply.parts;
+    if (!r.forbidden_part.empty()) r.prompt_b = ontology::PromptB(category, r.forbidden_part);
+  }
+  r.prompt_a = r.positive_instruction;
+  return r;
+}
+
 }  // namespace
 
 double LlmParser::Temperature(double initial, int i, int n) {
@@ -57,6 +110,29 @@ void LlmParser::Publish() {
   if (metrics_ != nullptr) metrics_->SetCircuitState(static_cast<int>(breaker_.state()));
 }
 
+bool LlmParser::AnswerWithoutModel(const std::string& key, absl::Time deadline, LlmOutcome* out) {
+  if (std::optional<ParseResult> hit = cache_.Get(key)) {
+    if (metrics_ != nullptr) metrics_->CountCacheHit();
+    hit->cache_hit = true;
+    hit->attempts = 0;
+    out->result = *std::move(hit);
+    return true;
+  }
+  // A caller with no time left gets the rules at once; that is not the endpoint's failure.
+  if (deadline != absl::InfiniteFuture() && deadline - absl::Now() <= kFallbackReserve) {
+    out->failure = "timeout";
+    out->result = absl::DeadlineExceededError("llm: no time left before the caller's deadline");
+    return true;
+  }
+  if (!breaker_.Allow()) {
+    out->failure = "circuit_open";
+    out->result = absl::UnavailableError("llm: circuit open");
+    Publish();
+    return true;
+  }
+  return false;
+}
+
 LlmOutcome LlmParser::Parse(std::string_view category, std::string_view instruction,
                             absl::Time deadline) {
   LlmOutcome out;
@@ -64,25 +140,7 @@ LlmOutcome LlmParser::Parse(std::string_view category, std::string_view instruct
   // The model sees the ontology's category id ("frying_pan"), as in the paper's prompt.
   const std::string category_id = spec ? spec->name : ontology::NormalizeName(category);
   const std::string key = category_id + '\x1f' + std::string(instruction);
-  if (std::optional<ParseResult> hit = cache_.Get(key)) {
-    if (metrics_ != nullptr) metrics_->CountCacheHit();
-    hit->cache_hit = true;
-    hit->attempts = 0;
-    out.result = *std::move(hit);
-    return out;
-  }
-  // A caller with no time left gets the rules at once; that is not the endpoint's failure.
-  if (deadline != absl::InfiniteFuture() && deadline - absl::Now() <= kFallbackReserve) {
-    out.failure = "timeout";
-    out.result = absl::DeadlineExceededError("llm: no time left before the caller's deadline");
-    return out;
-  }
-  if (!breaker_.Allow()) {
-    out.failure = "circuit_open";
-    out.result = absl::UnavailableError("llm: circuit open");
-    Publish();
-    return out;
-  }
+  if (AnswerWithoutModel(key, deadline, &out)) return out;
 
   ReplyContext ctx;
   ctx.category = category_id;
@@ -91,16 +149,7 @@ LlmOutcome LlmParser::Parse(std::string_view category, std::string_view instruct
   if (spec != nullptr) {
     for (const auto& p : spec->parts) ctx.vocabulary.push_back(p.name);
   }
-  ChatRequest request;
-  request.schema = ReplySchema(ctx.vocabulary);
-  request.schema_name = kSchemaName;
-  request.messages.push_back({"system", SystemPrompt()});
-  request.messages.push_back({"system", UnresolvedPrompt()});
-  if (options_.few_shot) {
-    request.messages.push_back({"user", FewShotUser()});
-    request.messages.push_back({"assistant", FewShotAssistant()});
-  }
-  request.messages.push_back({"user", UserMessage(category_id, instruction)});
+  ChatRequest request = FirstRequest(ctx, instruction, options_.few_shot);
 
   absl::Status last = absl::UnknownError("llm: no attempt made");
   for (int i = 0; i < options_.max_attempts; ++i) {
@@ -133,36 +182,7 @@ LlmOutcome LlmParser::Parse(std::string_view category, std::string_view instruct
                                 ". Reply again with only the corrected JSON object.")});
       continue;
     }
-    ParseResult r;
-    r.backend = "llm";
-    r.attempts = out.attempts;
-    r.positive_instruction = reply->positive_instruction;
-    r.unresolved = reply->unresolved;
-    // The first flagged part in the model's order is the one used (the paper).
-    for (const PartFlag& p : reply->parts) {
-      if (p.forbidden) {
-        r.forbidden_part = p.name;
-        break;
-      }
-    }
-    if (spec != nullptr) {
-      // The output is always the ontology's complete vocabulary, in its order.
-      for (const auto& part : spec->parts) {
-        bool forbidden = false;
-        for (const PartFlag& p : reply->parts) {
-          if (p.name == part.name) forbidden = p.forbidden;
-        }
-        r.parts.push_back({part.name, forbidden});
-      }
-      if (!r.forbidden_part.empty()) {
-        r.prompt_b =
-            ontology::PromptB(*spec, spec->parts[ontology::PartIndex(*spec, r.forbidden_part)]);
-      }
-    } else {
-      r.parts = reply->parts;
-      if (!r.forbidden_part.empty()) r.prompt_b = ontology::PromptB(category, r.forbidden_part);
-    }
-    r.prompt_a = r.positive_instruction;
+    ParseResult r = ToParseResult(*reply, spec, category, out.attempts);
     breaker_.RecordSuccess();
     cache_.Put(key, r);
     out.result = std::move(r);

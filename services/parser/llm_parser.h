@@ -70,6 +70,9 @@ class LlmParser {
   LlmParser(LlmParserOptions options, std::unique_ptr<ChatClient> client, const RuleParser* rules,
             ParserMetrics* metrics);
   void Publish();
+  // True when the cache, the caller's deadline or the open circuit answers `key` without a call
+  // to the model; `*out` then holds that answer.
+  bool AnswerWithoutModel(const std::string& key, absl::Time deadline, LlmOutcome* out);
 
   const LlmParserOptions options_;
   std::unique_ptr<ChatClient> client_;
