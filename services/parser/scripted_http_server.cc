@@ -21,6 +21,28 @@ std::string Lower(std::string s) {
   return s;
 }
 
+// The request line and headers of `data`, whose head ends at `header_end` (its "\r\n\r\n").
+void ParseHead(const std::string& data, size_t header_end, ReceivedRequest* request) {
+  size_t line_end = data.find("\r\n");
+  const std::string first = data.substr(0, line_end);
+  const size_t sp1 = first.find(' ');
+  const size_t sp2 = first.find(' ', sp1 + 1);
+  request->method = first.substr(0, sp1);
+  request->path = first.substr(sp1 + 1, sp2 - sp1 - 1);
+  size_t pos = line_end + 2;
+  while (pos < header_end) {
+    const size_t eol = data.find("\r\n", pos);
+    const std::string line = data.substr(pos, eol - pos);
+    const size_t colon = line.find(':');
+    if (colon != std::string::npos) {
+      std::string value = line.substr(colon + 1);
+      while (!value.empty() && value.front() == ' ') value.erase(0, 1);
+      request->headers.emplace_back(Lower(line.substr(0, colon)), value);
+    }
+    pos = eol + 2;
+  }
+}
+
 const char* Reason(int status) {
   switch (status) {
     case 200:
@@ -159,24 +181,7 @@ void ScriptedHttpServer::Serve(int client) {
     if (header_end == std::string::npos) {
       header_end = data.find("\r\n\r\n");
       if (header_end == std::string::npos) continue;
-      size_t line_end = data.find("\r\n");
-      const std::string first = data.substr(0, line_end);
-      const size_t sp1 = first.find(' ');
-      const size_t sp2 = first.find(' ', sp1 + 1);
-      request.method = first.substr(0, sp1);
-      request.path = first.substr(sp1 + 1, sp2 - sp1 - 1);
-      size_t pos = line_end + 2;
-      while (pos < header_end) {
-        const size_t eol = data.find("\r\n", pos);
-        const std::string line = data.substr(pos, eol - pos);
-        const size_t colon = line.find(':');
-        if (colon != std::string::npos) {
-          std::string value = line.substr(colon + 1);
-          while (!value.empty() && value.front() == ' ') value.erase(0, 1);
-          request.headers.emplace_back(Lower(line.substr(0, colon)), value);
-        }
-        pos = eol + 2;
-      }
+      ParseHead(data, header_end, &request);
       const std::string cl = request.Header("content-length");
       if (!cl.empty()) absl::SimpleAtoi(cl, &content_length);
       if (request.Header("expect") == "100-continue") {
