@@ -237,20 +237,21 @@ TEST(VelocityFieldTest, StacksPromptsInOneCallAndMatchesGenerator) {
   auto x = torch::randn({6, kStateDim});
   auto rows_a = torch::arange(6, torch::kLong);
   auto rows_b = torch::tensor({1, 4}, torch::kLong);
-  auto v = (*field)->Velocity(x, 0.5f, rows_a, rows_b);
+  auto v = (*field)->Velocity(x, 0.5f, rows_a, {rows_b});
   ASSERT_TRUE(v.ok()) << v.status();
   EXPECT_EQ((*field)->calls(), 1);
   EXPECT_EQ((*field)->rows_evaluated(), 8);
   ASSERT_EQ(v->a.sizes(), (std::vector<int64_t>{6, kStateDim}));
-  ASSERT_EQ(v->b.sizes(), (std::vector<int64_t>{2, kStateDim}));
+  ASSERT_EQ(v->b.size(), 1u);
+  ASSERT_EQ(v->b[0].sizes(), (std::vector<int64_t>{2, kStateDim}));
   auto memory = gen->PrepareMemory(points, {kPromptA, kPromptB});
   ASSERT_TRUE(memory.ok());
   auto ref_b = gen->Velocity(x.index_select(0, rows_b), 0.5f, **memory, {1, 1});
   ASSERT_TRUE(ref_b.ok());
-  EXPECT_TRUE(torch::allclose(v->b, ref_b->velocity, 1e-5, 1e-6));
-  auto empty_b = (*field)->Velocity(x, 0.5f, rows_a, torch::empty({0}, torch::kLong));
+  EXPECT_TRUE(torch::allclose(v->b[0], ref_b->velocity, 1e-5, 1e-6));
+  auto empty_b = (*field)->Velocity(x, 0.5f, rows_a, {torch::empty({0}, torch::kLong)});
   ASSERT_TRUE(empty_b.ok());
-  EXPECT_FALSE(empty_b->b.defined());
+  EXPECT_FALSE(empty_b->b[0].defined());
   EXPECT_TRUE(torch::allclose(empty_b->a, v->a, 1e-5, 1e-6));
 
   StateStats stats = StateStats::Identity();

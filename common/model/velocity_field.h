@@ -1,9 +1,9 @@
 #pragma once
 // DitVelocityField: the steering's VelocityField (common/steering/steering.h) backed by a
-// GraspGenerator and one request's CachedMemory, prompt 0 = A (positive rewrite) and 1 = B
-// ("Grasp the {category} by the {part}"). Rows under A and under B are stacked and evaluated in
-// ONE batched forward; geometry and both prompts' keys/values were computed once by
-// PrepareMemory.
+// GraspGenerator and one request's CachedMemory, prompt 0 = A (positive rewrite) and 1 + k = B_k
+// ("Grasp the {category} by the {part}", one per forbidden part; usually just B). Rows under A
+// and under each B are stacked and evaluated in ONE batched forward; geometry and every
+// prompt's keys/values were computed once by PrepareMemory.
 //
 //   ASSIGN_OR_RETURN(auto field, DitVelocityField::Create(*gen, points, prompt_a, prompt_b));
 //   ASSIGN_OR_RETURN(steering::StateCodec codec, MakeStateCodec(*gen));
@@ -28,9 +28,10 @@ class DitVelocityField : public steering::VelocityField {
       const GraspGenerator& generator, const torch::Tensor& points, const std::string& prompt_a,
       const std::string& prompt_b);
 
+  // rows_b[k] runs under the memory's prompt 1 + k.
   absl::StatusOr<steering::VelocityBatch> Velocity(const at::Tensor& x, float t,
                                                    const at::Tensor& rows_a,
-                                                   const at::Tensor& rows_b) override;
+                                                   const std::vector<at::Tensor>& rows_b) override;
 
   int64_t rows_evaluated() const { return rows_evaluated_; }
   int calls() const { return calls_; }

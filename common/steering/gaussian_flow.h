@@ -2,7 +2,8 @@
 // GaussianFlowField: a VelocityField whose velocity is known in closed form, so tests and
 // benchmarks exercise the mathematics of steering rather than a trained network.
 //
-// Data x_1 ~ N(μ_p, diag σ_p²) per prompt p ∈ {A, B}, noise x_0 ~ N(0, I), rectified path
+// Data x_1 ~ N(μ_p, diag σ_p²) per prompt p ∈ {A, B_1, ..., B_K} (K ≥ 1 negative prompts),
+// noise x_0 ~ N(0, I), rectified path
 // x_t = (1 − t) x_0 + t x_1. Per dimension (x_t, x_1 − x_0) is jointly Gaussian with
 //   E[x_t] = t μ,  Var[x_t] = (1 − t)² + t² σ²,  E[x_1 − x_0] = μ,
 //   Cov[x_1 − x_0, x_t] = t σ² − (1 − t),
@@ -37,30 +38,37 @@ class GaussianFlowField : public VelocityField {
   // REQUIRES: 60 finite means and 60 finite positive standard deviations per target.
   static absl::StatusOr<std::unique_ptr<GaussianFlowField>> Create(GaussianTarget a,
                                                                    GaussianTarget b);
+  // One negative prompt B_k per entry of `negatives` (non-empty), in that order.
+  static absl::StatusOr<std::unique_ptr<GaussianFlowField>> Create(
+      GaussianTarget a, std::vector<GaussianTarget> negatives);
 
   // The closed-form velocity above for every row of x ([N, 60]).
   static at::Tensor ExactVelocity(const at::Tensor& x, float t, const at::Tensor& mean,
                                   const at::Tensor& stddev);
 
+  // INVALID_ARGUMENT when rows_b has more entries than the field has negative prompts.
   absl::StatusOr<VelocityBatch> Velocity(const at::Tensor& x, float t, const at::Tensor& rows_a,
-                                         const at::Tensor& rows_b) override;
+                                         const std::vector<at::Tensor>& rows_b) override;
 
   int calls() const { return calls_; }
   int64_t rows_a() const { return rows_a_; }
-  int64_t rows_b() const { return rows_b_; }
-  // rows_b of every call, in call order (empty vectors for calls without prompt B).
-  const std::vector<std::vector<int64_t>>& b_rows_log() const { return b_rows_log_; }
+  int64_t rows_b() const { return rows_b_; }  // under every negative prompt.
+  // The rows evaluated under B_k in every call, in call order (empty vectors for calls without
+  // it).
+  const std::vector<std::vector<int64_t>>& b_rows_log(int k = 0) const { return b_rows_log_[k]; }
+  // B means B_1.
   const at::Tensor& mean(Prompt which) const;
   const at::Tensor& stddev(Prompt which) const;
 
  private:
   GaussianFlowField() = default;
 
-  at::Tensor mean_a_, std_a_, mean_b_, std_b_;  // [1, 60] each.
+  at::Tensor mean_a_, std_a_;               // [1, 60] each.
+  std::vector<at::Tensor> mean_b_, std_b_;  // per negative prompt, [1, 60] each.
   int calls_ = 0;
   int64_t rows_a_ = 0;
   int64_t rows_b_ = 0;
-  std::vector<std::vector<int64_t>> b_rows_log_;
+  std::vector<std::vector<std::vector<int64_t>>> b_rows_log_;  // [K][calls][rows]
 };
 
 }  // namespace negrasp::steering

@@ -64,6 +64,38 @@ absl::StatusOr<at::Tensor> CheckVelocity(const at::Tensor& v, int64_t rows, cons
 
 // ---------------------------------------------------------------------------------------------
 
+StackedRows StackPromptRows(const at::Tensor& rows_a, const std::vector<at::Tensor>& rows_b) {
+  StackedRows out;
+  std::vector<at::Tensor> pieces;
+  for (size_t p = 0; p <= rows_b.size(); ++p) {
+    const at::Tensor& rows = p == 0 ? rows_a : rows_b[p - 1];
+    const int64_t m = rows.defined() ? rows.numel() : 0;
+    out.counts.push_back(m);
+    if (m == 0) continue;
+    pieces.push_back(rows.to(torch::kLong).reshape({m}));
+    out.prompt_of_row.insert(out.prompt_of_row.end(), m, static_cast<int>(p));
+  }
+  out.rows = pieces.empty() ? EmptyRows() : torch::cat(pieces, 0);
+  return out;
+}
+
+VelocityBatch SplitStackedVelocity(const at::Tensor& v, const StackedRows& stacked) {
+  VelocityBatch out;
+  out.b.resize(stacked.counts.empty() ? 0 : stacked.counts.size() - 1);
+  int64_t offset = 0;
+  for (size_t p = 0; p < stacked.counts.size(); ++p) {
+    if (stacked.counts[p] == 0) continue;
+    at::Tensor slice = v.narrow(0, offset, stacked.counts[p]);
+    if (p == 0) {
+      out.a = slice;
+    } else {
+      out.b[p - 1] = slice;
+    }
+    offset += stacked.counts[p];
+  }
+  return out;
+}
+
 at::Generator MakeSteeringGenerator(uint64_t seed) { return at::detail::createCPUGenerator(seed); }
 
 at::Tensor DenormaliseStates(const at::Tensor& x, const StateCodec& codec) {
@@ -148,6 +180,29 @@ at::Tensor ApplyGatedGuidance(const at::Tensor& v_a, const at::Tensor& v_b_rows,
   guided.narrow(1, kContactOffset, kContactDim).copy_(new_c);
   at::Tensor out = v_a.clone();
   out.index_copy_(0, rows, guided);
+  return out;
+}
+
+at::Tensor ApplySummedGatedGuidance(const at::Tensor& v_a, const std::vector<at::Tensor>& v_b_rows,
+                                    const std::vector<at::Tensor>& rows, float w) {
+  at::Tensor out = v_a;  // cloned before the first write.
+  bool copied = false;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    if (rows[k].numel() == 0) continue;
+    if (!copied) {
+      out = v_a.clone();
+      copied = true;
+    }
+    // The rows as guided so far (earlier parts' terms included), a fresh copy; each term's orth
+    // is taken against the unguided v_c^A.
+    at::Tensor guided = out.index_select(0, rows[k]);
+    const at::Tensor v_c_a = v_a.index_select(0, rows[k]).narrow(1, kContactOffset, kContactDim);
+    const at::Tensor v_c_b = v_b_rows[k].narrow(1, kContactOffset, kContactDim);
+    const at::Tensor v_c = guided.narrow(1, kContactOffset, kContactDim);
+    const at::Tensor new_c = v_c + w * PerpendicularGuidance(v_c_a, v_c_b);
+    v_c.copy_(new_c);
+    out.index_copy_(0, rows[k], guided);
+  }
   return out;
 }
 
@@ -371,15 +426,26 @@ absl::StatusOr<SteeringResult> RunSteeredSamplerImpl(
   particles.x = at::randn({n, kStateDim}, generator, torch::kFloat);
   particles.phi_max.assign(n, 0.f);
 
-  auto call_field = [&](const at::Tensor& rows_a, const at::Tensor& rows_b,
+  // The regions of the negative prompts B_k (one, F itself, unless the caller gave several).
+  const std::vector<const geometry::PointKdTree*> regions =
+      options.negative_regions.empty() ? std::vector<const geometry::PointKdTree*>{&forbidden}
+                                       : options.negative_regions;
+  const size_t num_negatives = regions.size();
+  const std::vector<at::Tensor> no_b_rows;
+  const std::vector<at::Tensor> all_b_rows(num_negatives, all_rows);
+
+  auto call_field = [&](const at::Tensor& rows_a, const std::vector<at::Tensor>& rows_b,
                         float t) -> absl::StatusOr<VelocityBatch> {
     StageTimer timer(&timings.model_s);
     ASSIGN_OR_RETURN(VelocityBatch out, field.Velocity(particles.x, t, rows_a, rows_b));
     ++diag.model_calls;
     diag.model_rows_a += rows_a.numel();
-    diag.model_rows_b += rows_b.numel();
     ASSIGN_OR_RETURN(out.a, CheckVelocity(out.a, rows_a.numel(), "A"));
-    ASSIGN_OR_RETURN(out.b, CheckVelocity(out.b, rows_b.numel(), "B"));
+    if (out.b.size() < rows_b.size()) out.b.resize(rows_b.size());
+    for (size_t k = 0; k < rows_b.size(); ++k) {
+      diag.model_rows_b += rows_b[k].numel();
+      ASSIGN_OR_RETURN(out.b[k], CheckVelocity(out.b[k], rows_b[k].numel(), "B"));
+    }
     return out;
   };
 
@@ -393,7 +459,7 @@ absl::StatusOr<SteeringResult> RunSteeredSamplerImpl(
 
     // Line 4: v ← v_θ(x, t; A) (and, with kWithA, prompt B for everyone in the same pass).
     ASSIGN_OR_RETURN(VelocityBatch velocity,
-                     call_field(all_rows, speculative_b ? all_rows : no_rows, t));
+                     call_field(all_rows, speculative_b ? all_b_rows : no_b_rows, t));
     particles.v = velocity.a;
 
     // Line 5: look-ahead from the UNGUIDED v^A (Eq. 2), then its distances and Φ (Eq. 4).
@@ -416,25 +482,41 @@ absl::StatusOr<SteeringResult> RunSteeredSamplerImpl(
       phi = Potential(d_forbidden, d_object, config.tau_m, config.delta_m);
     }
 
-    // Lines 6-9: gated perpendicular guidance (Eq. 3), prompt B only for gated rows.
+    // Lines 6-9: gated perpendicular guidance (Eq. 3), prompt B only for gated rows; with K
+    // forbidden parts one term per part, gated by that part's own region.
     float fire_rate = 0.f;
     if (InGuidanceWindow(config, i)) {
-      at::Tensor rows;
-      {
-        StageTimer timer(&timings.guidance_s);
-        rows = GatedRows(d_forbidden, config.gate_m);
-      }
-      fire_rate = static_cast<float>(rows.numel()) / static_cast<float>(n);
-      if (guidance_active && rows.numel() > 0) {
-        at::Tensor v_b_rows;
-        if (speculative_b) {
-          v_b_rows = velocity.b.index_select(0, rows);
-        } else {
-          ASSIGN_OR_RETURN(VelocityBatch vb, call_field(no_rows, rows, t));
-          v_b_rows = vb.b;
+      std::vector<at::Tensor> rows(num_negatives);
+      std::vector<bool> gated_any(n, false);
+      int64_t gated_rows = 0, fired = 0;
+      for (size_t k = 0; k < num_negatives; ++k) {
+        std::vector<float> d_part;
+        if (regions[k] != &forbidden) {
+          StageTimer timer(&timings.distances_s);
+          d_part = ContactSetDistance(lookahead, codec, *regions[k]);
         }
         StageTimer timer(&timings.guidance_s);
-        particles.v = ApplyGatedGuidance(particles.v, v_b_rows, rows, config.guidance_weight);
+        rows[k] = GatedRows(regions[k] == &forbidden ? d_forbidden : d_part, config.gate_m);
+        gated_rows += rows[k].numel();
+        const int64_t* r = rows[k].data_ptr<int64_t>();
+        for (int64_t j = 0; j < rows[k].numel(); ++j) {
+          if (!gated_any[r[j]]) ++fired;
+          gated_any[r[j]] = true;
+        }
+      }
+      fire_rate = static_cast<float>(fired) / static_cast<float>(n);
+      if (guidance_active && gated_rows > 0) {
+        std::vector<at::Tensor> v_b_rows(num_negatives);
+        if (speculative_b) {
+          for (size_t k = 0; k < num_negatives; ++k) {
+            v_b_rows[k] = velocity.b[k].index_select(0, rows[k]);
+          }
+        } else {
+          ASSIGN_OR_RETURN(VelocityBatch vb, call_field(no_rows, rows, t));
+          v_b_rows = std::move(vb.b);
+        }
+        StageTimer timer(&timings.guidance_s);
+        particles.v = ApplySummedGatedGuidance(particles.v, v_b_rows, rows, config.guidance_weight);
       }
     }
     diag.guidance_fire_rate.push_back(fire_rate);

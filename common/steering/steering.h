@@ -9,6 +9,8 @@
 //   if i ∈ [lo, hi]:
 //     v_c  ← v_c + w 1[d(x̂_c, F) < gate] orth(v_c − v_c^B, v_c)   ApplyGatedGuidance, Eq. 3;
 //                                                                    prompt B only for gated rows
+//     (K forbidden parts, SamplerOptions::negative_regions: the sum over k of the same term under
+//      prompt B_k, gated by d(x̂_c, F_k)                        ApplySummedGatedGuidance)
 //   if i ∈ R:
 //     Φ_max ← max(Φ_max, Φ(x̂_c))                             Potential, Eq. 4
 //     x, v, Φ_max ← Resample(exp(λ Φ_max))                   MaxPotentialWeights, Eq. 5
@@ -59,13 +61,16 @@ namespace negrasp::steering {
 // The network boundary.
 
 // A: the positive rewrite, the only text the generator conditions on. B: "Grasp the {category}
-// by the {forbidden part}" (paper Sec. 3.2), used only for guidance.
+// by the {forbidden part}" (paper Sec. 3.2), used only for guidance; with several forbidden parts
+// there is one B_k per part (B_1 = B).
 enum class Prompt { kA, kB };
 
-// v_θ for both prompts of one evaluation.
+// v_θ for prompt A and every negative prompt B_k of one evaluation.
 struct VelocityBatch {
   at::Tensor a;  // [len(rows_a), 60] v_θ(x[rows_a], t; A); undefined or empty when rows_a is.
-  at::Tensor b;  // [len(rows_b), 60] v_θ(x[rows_b], t; B); undefined or empty when rows_b is.
+  // One per entry of rows_b: [len(rows_b[k]), 60] v_θ(x[rows_b[k]], t; B_k); an entry may be
+  // undefined or empty when its rows are (and the vector empty when rows_b is).
+  std::vector<at::Tensor> b;
 };
 
 // The velocity field v_θ(x, t; prompt) of one request, with its prompts A and B and its geometry
@@ -74,16 +79,29 @@ class VelocityField {
  public:
   virtual ~VelocityField() = default;
 
-  // Evaluates prompt A on the particles `rows_a` and prompt B on `rows_b` (int64 1-D CPU index
-  // tensors into x, either may be empty, rows may appear in both). An implementation should run
-  // both in ONE batched forward pass (stack x[rows_a] under A and x[rows_b] under B), so the
-  // sampler's SamplerOptions::BPass::kWithA costs one call per step.
+  // Evaluates prompt A on the particles `rows_a` and negative prompt B_k on `rows_b[k]` (int64
+  // 1-D CPU index tensors into x, any may be empty, rows may appear in several). rows_b has one
+  // entry per negative prompt the field was built with, or none. An implementation should run
+  // them all in ONE batched forward pass (stack x[rows_a] under A and each x[rows_b[k]] under
+  // B_k), so the sampler's SamplerOptions::BPass::kWithA costs one call per step.
   // REQUIRES: x is [N, 60] float32 CPU contiguous, 0 <= t < 1.
   // Returns tensors convertible to CPU float32 of the shapes above; any error aborts the request.
   virtual absl::StatusOr<VelocityBatch> Velocity(const at::Tensor& x, float t,
                                                  const at::Tensor& rows_a,
-                                                 const at::Tensor& rows_b) = 0;
+                                                 const std::vector<at::Tensor>& rows_b) = 0;
 };
+
+// For a VelocityField that runs every prompt in one forward: the rows to evaluate, rows_a then
+// each rows_b[k] concatenated (x.index_select(0, rows) is the batch), the prompt of each (0 = A,
+// 1 + k = B_k), and the count per prompt to split the result back with SplitStackedVelocity.
+struct StackedRows {
+  at::Tensor rows;                 // int64 [M].
+  std::vector<int> prompt_of_row;  // [M].
+  std::vector<int64_t> counts;     // [1 + len(rows_b)].
+};
+StackedRows StackPromptRows(const at::Tensor& rows_a, const std::vector<at::Tensor>& rows_b);
+// v: [M, 60] the velocities of stacked.rows in order; a prompt without rows stays undefined.
+VelocityBatch SplitStackedVelocity(const at::Tensor& v, const StackedRows& stacked);
 
 // What the caller's forward kinematics makes of the final particles: one ParticleGeometry per row
 // of `final_states_denormalised` ([N, 60], metres / radians).
@@ -133,6 +151,14 @@ bool InGuidanceWindow(const SteeringConfig& config, int step);
 // prompt-B velocities of `rows` in the same order; rows: int64 [M].
 at::Tensor ApplyGatedGuidance(const at::Tensor& v_a, const at::Tensor& v_b_rows,
                               const at::Tensor& rows, float w);
+
+// Eq. 3 summed over K forbidden parts (Perp-Neg with several negatives): v_c ← v_c^A +
+// Σ_k w 1[k gates the row] orth(v_c^A − v_c^{B_k}, v_c^A), every orth taken against the UNGUIDED
+// v_c^A, the terms added in the order k = 0..K−1. rows[k]: int64 [M_k], the rows part k's gate
+// fired for; v_b_rows[k]: [M_k, 60] their prompt-B_k velocities. With K = 1 the result is
+// ApplyGatedGuidance's, bit for bit.
+at::Tensor ApplySummedGatedGuidance(const at::Tensor& v_a, const std::vector<at::Tensor>& v_b_rows,
+                                    const std::vector<at::Tensor>& rows, float w);
 
 // ψ(d; s) = clamp(d / s, 0, 1) (Eq. 4). +inf → 1, NaN → NaN.
 float Psi(float distance_m, float saturation_m);
@@ -209,9 +235,10 @@ struct StageTimings {
 };
 
 struct SteeringDiagnostics {
-  std::vector<int> unique_particles;      // [S] distinct particles after each step.
-  std::vector<float> guidance_fire_rate;  // [S] fraction of particles gated (0 outside window).
-  std::vector<std::vector<float>> phi;    // [S][N] Φ(x̂_c) of each step, before resampling.
+  std::vector<int> unique_particles;  // [S] distinct particles after each step.
+  // [S] fraction of particles gated (by any part's gate; 0 outside the window).
+  std::vector<float> guidance_fire_rate;
+  std::vector<std::vector<float>> phi;  // [S][N] Φ(x̂_c) of each step, before resampling.
   std::vector<std::vector<float>> forbidden_distance_m;  // [S][N] d(x̂_c, F), same order.
   std::vector<ResamplingEvent> resampling;               // one per executed resampling.
   std::vector<ParticleGeometry> final_geometry;          // [N] from the FinalGeometryFn.
@@ -220,7 +247,7 @@ struct SteeringDiagnostics {
   std::vector<at::Tensor> lookahead_contacts;
   int model_calls = 0;
   int64_t model_rows_a = 0;  // particle-evaluations under prompt A over the request.
-  int64_t model_rows_b = 0;  // under prompt B.
+  int64_t model_rows_b = 0;  // under prompt B (every B_k's rows summed).
   StageTimings timings;
 };
 
@@ -247,6 +274,12 @@ struct SamplerOptions {
   // plays them). Off by default: S x N x 32 floats. Only reads: the result is the same bit for
   // bit with and without it.
   bool record_lookahead = false;
+  // Several forbidden parts (Perp-Neg with several negatives): the region F_k of each negative
+  // prompt B_k, in the field's order (the field evaluates rows_b[k] under B_k). Term k of Eq. 3
+  // fires for the particles with d(x̂_c, F_k) < gate and runs prompt B_k on those rows only;
+  // `forbidden` (F: the potential, the selection) should be their union. Empty (the default): one
+  // negative prompt whose region is `forbidden` itself. The trees must outlive the call.
+  std::vector<const geometry::PointKdTree*> negative_regions;
 };
 
 // Runs Algorithm 1. Validates `config` first (InvalidArgument naming the field). Φ_max is updated

@@ -94,7 +94,7 @@ class CpuTimedField : public VelocityField {
  public:
   explicit CpuTimedField(std::unique_ptr<GaussianFlowField> inner) : inner_(std::move(inner)) {}
   absl::StatusOr<VelocityBatch> Velocity(const at::Tensor& x, float t, const at::Tensor& rows_a,
-                                         const at::Tensor& rows_b) override {
+                                         const std::vector<at::Tensor>& rows_b) override {
     const double start = ThreadCpuSeconds();
     auto out = inner_->Velocity(x, t, rows_a, rows_b);
     cpu_s_ += ThreadCpuSeconds() - start;

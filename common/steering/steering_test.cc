@@ -410,6 +410,178 @@ TEST_F(SteeringTest, BatchedPromptBPassGivesTheSameResultInFewerCalls) {
   EXPECT_EQ(one->diagnostics.model_rows_b, c.num_steps * c.num_particles);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Several forbidden parts: Eq. 3 summed over one prompt B_k per part (Perp-Neg with several
+// negatives), each term gated by its own part's region.
+
+TEST_F(SteeringTest, SummedGuidanceWithOnePartIsApplyGatedGuidanceBitForBit) {
+  at::Generator gen = MakeSteeringGenerator(3);
+  const at::Tensor v_a = at::randn({6, kStateDim}, gen, torch::kFloat);
+  const at::Tensor v_b_all = at::randn({6, kStateDim}, gen, torch::kFloat);
+  const at::Tensor rows = torch::tensor({0, 3, 4}, torch::kLong);
+  const at::Tensor v_b_rows = v_b_all.index_select(0, rows);
+  const at::Tensor one = ApplyGatedGuidance(v_a, v_b_rows, rows, 1.5f);
+  const at::Tensor summed = ApplySummedGatedGuidance(v_a, {v_b_rows}, {rows}, 1.5f);
+  EXPECT_TRUE(torch::equal(one, summed));
+  EXPECT_FALSE(torch::equal(one, v_a));  // the guidance did change something.
+  // No gated row in any part: v^A unchanged.
+  const at::Tensor none = torch::empty({0}, torch::kLong);
+  EXPECT_TRUE(torch::equal(
+      ApplySummedGatedGuidance(v_a, {torch::empty({0, kStateDim}), torch::empty({0, kStateDim})},
+                               {none, none}, 1.5f),
+      v_a));
+}
+
+TEST_F(SteeringTest, SummedGuidanceIsEquation3SummedOnAHandComputedCase) {
+  // Three particles, v_c^A = e_0 each and pose channels 0.7. Part 1 gates rows {0, 1} with
+  // v_c^{B_1} = e_1: orth(e_0 − e_1, e_0) = −e_1. Part 2 gates rows {0, 2} with v_c^{B_2} =
+  // e_0 + 2 e_2: orth(−2 e_2, e_0) = −2 e_2. With w = 0.5: row 0 gets both terms (e_0 − 0.5 e_1 −
+  // e_2), row 1 only part 1's (e_0 − 0.5 e_1), row 2 only part 2's (e_0 − e_2).
+  at::Tensor v_a = torch::full({3, kStateDim}, 0.7f);
+  v_a.narrow(1, kContactOffset, kContactDim).zero_();
+  v_a.select(1, kContactOffset).fill_(1.f);
+  at::Tensor v_b1 = torch::zeros({2, kStateDim});
+  v_b1.select(1, kContactOffset + 1).fill_(1.f);
+  at::Tensor v_b2 = torch::zeros({2, kStateDim});
+  v_b2.select(1, kContactOffset).fill_(1.f);
+  v_b2.select(1, kContactOffset + 2).fill_(2.f);
+  const at::Tensor v = ApplySummedGatedGuidance(
+      v_a, {v_b1, v_b2}, {torch::tensor({0, 1}, torch::kLong), torch::tensor({0, 2}, torch::kLong)},
+      0.5f);
+  at::Tensor expect = v_a.clone();
+  expect[0][kContactOffset + 1].fill_(-0.5f);
+  expect[0][kContactOffset + 2].fill_(-1.f);
+  expect[1][kContactOffset + 1].fill_(-0.5f);
+  expect[2][kContactOffset + 2].fill_(-1.f);
+  EXPECT_TRUE(torch::equal(v, expect)) << v.narrow(1, kContactOffset, 3);
+}
+
+TEST_F(SteeringTest, OneNegativeRegionGivesTheSinglePromptResultBitForBit) {
+  // negative_regions = {a tree of F's own points} runs the per-part code with K = 1: the same
+  // particles, Φ_max, selection and prompt-B rows as the default (one B gated by F), in both
+  // prompt-B passes.
+  const PointKdTree same_region(Cap(SpherePoints(2000, kRadius)));
+  for (const auto pass : {SamplerOptions::BPass::kGatedRowsOnly, SamplerOptions::BPass::kWithA}) {
+    SteeringConfig c = ConfigForMode(SteeringMode::kFull);
+    c.seed = 11;
+    SamplerOptions plain, per_part;
+    plain.b_pass = per_part.b_pass = pass;
+    per_part.negative_regions = {&same_region};
+    const SteeringResult a = MustRun(c, nullptr, plain);
+    const SteeringResult b = MustRun(c, nullptr, per_part);
+    EXPECT_TRUE(torch::equal(a.states, b.states));
+    EXPECT_EQ(a.phi_max, b.phi_max);
+    EXPECT_EQ(a.selected, b.selected);
+    EXPECT_EQ(a.diagnostics.guidance_fire_rate, b.diagnostics.guidance_fire_rate);
+    EXPECT_EQ(a.diagnostics.model_rows_b, b.diagnostics.model_rows_b);
+    EXPECT_GT(a.diagnostics.model_rows_b, 0);
+  }
+}
+
+TEST_F(SteeringTest, APartsTermFiresOnlyNearItsOwnPart) {
+  // Part "cap" is where prompt A's contacts go; part "far" is 17 m away. Whichever order they
+  // come in, the far part's prompt B is never evaluated and the particles are those of the cap
+  // alone, bit for bit (F = cap ∪ far measures like the cap).
+  std::vector<Eigen::Vector3f> both = Cap(SpherePoints(2000, kRadius));
+  both.emplace_back(10.f, 10.f, 10.f);
+  const PointKdTree union_f(both);
+  GaussianTarget other = target_b_;
+  for (float& m : other.mean) m = -m;
+  const SteeringConfig c = ConfigForMode(SteeringMode::kCfg);
+  auto alone_field = Field();
+  auto alone = Run(c, alone_field.get());
+  ASSERT_TRUE(alone.ok()) << alone.status();
+  ASSERT_GT(alone_field->rows_b(), 0);
+  for (int cap_index : {0, 1}) {
+    auto field = *GaussianFlowField::Create(
+        target_a_, cap_index == 0 ? std::vector<GaussianTarget>{target_b_, other}
+                                  : std::vector<GaussianTarget>{other, target_b_});
+    SamplerOptions options;
+    options.negative_regions = cap_index == 0
+                                   ? std::vector<const PointKdTree*>{&forbidden_, &far_forbidden_}
+                                   : std::vector<const PointKdTree*>{&far_forbidden_, &forbidden_};
+    auto r = RunSteeredSampler(*field, c, codec_, union_f, object_,
+                               MakeContactProxyGeometryFn(union_f, object_), options);
+    ASSERT_TRUE(r.ok()) << r.status();
+    for (const auto& rows : field->b_rows_log(1 - cap_index)) EXPECT_TRUE(rows.empty());
+    std::vector<std::vector<int64_t>> cap_rows, alone_rows;
+    for (const auto& rows : field->b_rows_log(cap_index)) {
+      if (!rows.empty()) cap_rows.push_back(rows);
+    }
+    for (const auto& rows : alone_field->b_rows_log()) {
+      if (!rows.empty()) alone_rows.push_back(rows);
+    }
+    EXPECT_EQ(cap_rows, alone_rows) << "cap at " << cap_index;
+    EXPECT_TRUE(torch::equal(r->states, alone->states)) << "cap at " << cap_index;
+    EXPECT_EQ(r->diagnostics.model_rows_b, alone->diagnostics.model_rows_b);
+  }
+}
+
+TEST_F(SteeringTest, EachPartsPromptBRunsExactlyWhereItsOwnGateFires) {
+  // The cap split into two halves (x >= 0, x < 0), one prompt B each: at every step the rows
+  // evaluated under B_k are the particles whose look-ahead contacts lie within the gate of half
+  // k, recomputed here from the recorded look-ahead, and both terms change the result.
+  std::vector<Eigen::Vector3f> east, west;
+  for (const Eigen::Vector3f& p : Cap(SpherePoints(2000, kRadius))) {
+    (p.x() >= 0.f ? east : west).push_back(p);
+  }
+  const PointKdTree east_tree(east), west_tree(west);
+  GaussianTarget west_b = target_b_;
+  for (int s = 0; s < kNumContactSlots; ++s)
+    west_b.mean[kContactOffset + s * kContactSlotDim] *= -1.f;
+  SteeringConfig c = ConfigForMode(SteeringMode::kCfg);
+  c.seed = 5;
+  SamplerOptions options;
+  options.record_lookahead = true;
+  options.negative_regions = {&east_tree, &west_tree};
+  auto field =
+      *GaussianFlowField::Create(target_a_, std::vector<GaussianTarget>{target_b_, west_b});
+  auto r = Run(c, field.get(), &forbidden_, options);
+  ASSERT_TRUE(r.ok()) << r.status();
+
+  const StateCodec identity;  // the recorded look-ahead is in metres already.
+  std::vector<std::vector<int64_t>> expected[2], seen[2];
+  int64_t expected_rows = 0;
+  for (int i = 0; i < c.num_steps; ++i) {
+    if (!InGuidanceWindow(c, i)) continue;
+    std::vector<int64_t> rows[2];
+    for (int k = 0; k < 2; ++k) {
+      const std::vector<float> d = ContactSetDistance(r->diagnostics.lookahead_contacts[i],
+                                                      identity, k == 0 ? east_tree : west_tree);
+      for (int j = 0; j < c.num_particles; ++j) {
+        if (d[j] < c.gate_m) rows[k].push_back(j);
+      }
+      expected_rows += static_cast<int64_t>(rows[k].size());
+    }
+    if (rows[0].empty() && rows[1].empty()) continue;  // no prompt-B call at this step.
+    for (int k = 0; k < 2; ++k) expected[k].push_back(rows[k]);
+  }
+  const int calls = field->calls();
+  for (int call = 0; call < calls; ++call) {
+    if (field->b_rows_log(0)[call].empty() && field->b_rows_log(1)[call].empty()) continue;
+    for (int k = 0; k < 2; ++k) seen[k].push_back(field->b_rows_log(k)[call]);
+  }
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(seen[k], expected[k]) << "part " << k;
+  EXPECT_EQ(r->diagnostics.model_rows_b, expected_rows);
+  int64_t east_fired = 0, west_fired = 0;
+  for (int k = 0; k < 2; ++k) {
+    for (const auto& rows : expected[k]) (k == 0 ? east_fired : west_fired) += rows.size();
+  }
+  EXPECT_GT(east_fired, 0);
+  EXPECT_GT(west_fired, 0);
+
+  // Dropping either part's term changes the particles: both terms act.
+  for (int k = 0; k < 2; ++k) {
+    SamplerOptions one = options;
+    one.record_lookahead = false;
+    one.negative_regions = {k == 0 ? &east_tree : &west_tree};
+    auto single = *GaussianFlowField::Create(target_a_, k == 0 ? target_b_ : west_b);
+    auto s = Run(c, single.get(), &forbidden_, one);
+    ASSERT_TRUE(s.ok()) << s.status();
+    EXPECT_FALSE(torch::equal(s->states, r->states)) << "only part " << k;
+  }
+}
+
 TEST_F(SteeringTest, GuidancePushesContactsAwayFromForbiddenRegion) {
   // Averaged over seeds: CFG's final contacts end farther from F than best-of-N's.
   double bon_sum = 0, cfg_sum = 0;
@@ -699,8 +871,8 @@ TEST_F(SteeringTest, RecordingTheLookaheadChangesNothingAndMatchesTheDistances) 
 class BadShapeField : public VelocityField {
  public:
   absl::StatusOr<VelocityBatch> Velocity(const at::Tensor& x, float, const at::Tensor& rows_a,
-                                         const at::Tensor&) override {
-    return VelocityBatch{torch::zeros({rows_a.numel(), 59}), at::Tensor()};
+                                         const std::vector<at::Tensor>&) override {
+    return VelocityBatch{torch::zeros({rows_a.numel(), 59}), {}};
   }
 };
 

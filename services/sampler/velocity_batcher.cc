@@ -199,31 +199,17 @@ void VelocityBatcher::RunBatch(std::vector<std::shared_ptr<Job>>& jobs) {
   }
 }
 
-absl::StatusOr<steering::VelocityBatch> BatchedField::Velocity(const at::Tensor& x, float t,
-                                                               const at::Tensor& rows_a,
-                                                               const at::Tensor& rows_b) {
+absl::StatusOr<steering::VelocityBatch> BatchedField::Velocity(
+    const at::Tensor& x, float t, const at::Tensor& rows_a,
+    const std::vector<at::Tensor>& rows_b) {
   const absl::Time start = absl::Now();
-  const int64_t na = rows_a.defined() ? rows_a.numel() : 0;
-  const int64_t nb = rows_b.defined() ? rows_b.numel() : 0;
-  std::vector<at::Tensor> parts;
-  std::vector<int> prompt_of_row;
-  if (na > 0) {
-    parts.push_back(x.index_select(0, rows_a));
-    prompt_of_row.insert(prompt_of_row.end(), na, 0);
-  }
-  if (nb > 0) {
-    parts.push_back(x.index_select(0, rows_b));
-    prompt_of_row.insert(prompt_of_row.end(), nb, 1);
-  }
-  steering::VelocityBatch out;
-  if (parts.empty()) return out;
-  absl::StatusOr<at::Tensor> v =
-      batcher_->Submit(memory_, torch::cat(parts, 0), t, std::move(prompt_of_row), cancelled_);
+  steering::StackedRows stacked = steering::StackPromptRows(rows_a, rows_b);
+  if (stacked.prompt_of_row.empty()) return steering::SplitStackedVelocity({}, stacked);
+  absl::StatusOr<at::Tensor> v = batcher_->Submit(memory_, x.index_select(0, stacked.rows), t,
+                                                  stacked.prompt_of_row, cancelled_);
   model_seconds_ += absl::ToDoubleSeconds(absl::Now() - start);
   if (!v.ok()) return v.status();
-  if (na > 0) out.a = v->narrow(0, 0, na);
-  if (nb > 0) out.b = v->narrow(0, na, nb);
-  return out;
+  return steering::SplitStackedVelocity(*v, stacked);
 }
 
 }  // namespace negrasp::sampler

@@ -86,7 +86,7 @@ class VelocityBatcher {
 };
 
 // The steering's VelocityField for one request, evaluated through the batcher: rows under A and
-// under B are submitted as one job.
+// under each negative prompt B_k (memory prompt 1 + k) are submitted as one job.
 class BatchedField : public steering::VelocityField {
  public:
   BatchedField(VelocityBatcher* batcher, std::shared_ptr<const model::CachedMemory> memory,
@@ -95,7 +95,7 @@ class BatchedField : public steering::VelocityField {
 
   absl::StatusOr<steering::VelocityBatch> Velocity(const at::Tensor& x, float t,
                                                    const at::Tensor& rows_a,
-                                                   const at::Tensor& rows_b) override;
+                                                   const std::vector<at::Tensor>& rows_b) override;
 
   double model_seconds() const { return model_seconds_; }
 
