@@ -9,6 +9,8 @@ inline constexpr int kMaxObjectPoints = 20000;      // GraspRequest / SampleRequ
 inline constexpr int kMaxInstructionChars = 1000;   // GraspRequest / ParseRequest instruction.
 inline constexpr int kMaxPromptChars = 1000;        // SampleRequest prompt A and prompt B.
 inline constexpr int kMaxCategoryChars = 64;        // object category names.
+// SampleRequest.forbidden_parts: one prompt B (encoded once per request) each.
+inline constexpr int kMaxForbiddenParts = 16;
 // Points the gateway samples from a mesh sent without points; a client that samples a labelled
 // mesh itself (so its labels travel with the points) takes the same number.
 inline constexpr int kMeshSamplePoints = 2048;

@@ -38,6 +38,18 @@ absl::Status Invalid(const std::string& field, const std::string& what) {
   return absl::InvalidArgumentError(absl::StrCat(field, ": ", what));
 }
 
+// INVALID_ARGUMENT naming `field`[i] for the first index outside [0, n).
+absl::Status CheckIndices(const google::protobuf::RepeatedField<int32_t>& indices, int n,
+                          const std::string& field) {
+  for (int i = 0; i < indices.size(); ++i) {
+    if (indices[i] < 0 || indices[i] >= n) {
+      return Invalid(absl::StrCat(field, "[", i, "]"),
+                     absl::StrCat(indices[i], " outside [0, ", n, ")"));
+    }
+  }
+  return absl::OkStatus();
+}
+
 absl::Status ValidateRequest(const v1::SampleRequest& r) {
   const auto& xyz = r.points().xyz();
   if (xyz.size() % 3 != 0) {
@@ -66,12 +78,31 @@ absl::Status ValidateRequest(const v1::SampleRequest& r) {
                      absl::StrCat("longer than ", kMaxPromptChars, " bytes"));
     }
   }
-  for (int i = 0; i < r.forbidden_indices_size(); ++i) {
-    const int idx = r.forbidden_indices(i);
-    if (idx < 0 || idx >= n) {
-      return Invalid(absl::StrCat("forbidden_indices[", i, "]"),
-                     absl::StrCat(idx, " outside [0, ", n, ")"));
+  RETURN_IF_ERROR(CheckIndices(r.forbidden_indices(), n, "forbidden_indices"));
+  // One prompt B and region per part, or the single-part fields: never both.
+  if (r.forbidden_parts_size() > 0) {
+    if (!r.prompt_b().empty()) {
+      return Invalid("prompt_b", "set alongside forbidden_parts (give each part its prompt_b)");
     }
+    if (r.forbidden_indices_size() > 0) {
+      return Invalid("forbidden_indices",
+                     "set alongside forbidden_parts (give each part its forbidden_indices)");
+    }
+  }
+  if (r.forbidden_parts_size() > v1::kMaxForbiddenParts) {
+    return Invalid("forbidden_parts", absl::StrCat(r.forbidden_parts_size(),
+                                                   " parts exceed the limit of ",
+                                                   v1::kMaxForbiddenParts));
+  }
+  for (int k = 0; k < r.forbidden_parts_size(); ++k) {
+    const v1::ForbiddenPart& part = r.forbidden_parts(k);
+    const std::string at = absl::StrCat("forbidden_parts[", k, "]");
+    if (part.prompt_b().empty()) return Invalid(at + ".prompt_b", "empty");
+    if (static_cast<int>(part.prompt_b().size()) > kMaxPromptChars) {
+      return Invalid(at + ".prompt_b", absl::StrCat("longer than ", kMaxPromptChars, " bytes"));
+    }
+    if (part.forbidden_indices_size() == 0) return Invalid(at + ".forbidden_indices", "empty");
+    RETURN_IF_ERROR(CheckIndices(part.forbidden_indices(), n, at + ".forbidden_indices"));
   }
   return absl::OkStatus();
 }
@@ -269,8 +300,31 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
         convert::CheckLookaheadSize(config.num_particles, config.num_steps, "record_lookahead"));
   }
   if (config.seed == 0) config.seed = std::random_device{}() | 1ull;
-  const bool has_b = !request.prompt_b().empty() && request.forbidden_indices_size() > 0;
-  if (!has_b) config.enable_guidance = false;
+  // The negative prompts B_k and their regions F_k: the single-part fields, or one per
+  // forbidden part; F is their union.
+  std::vector<std::string> prompts_b;
+  std::vector<std::vector<int>> part_indices;
+  if (request.forbidden_parts_size() > 0) {
+    for (const v1::ForbiddenPart& part : request.forbidden_parts()) {
+      prompts_b.push_back(part.prompt_b());
+      part_indices.emplace_back(part.forbidden_indices().begin(), part.forbidden_indices().end());
+    }
+  } else if (!request.prompt_b().empty() && request.forbidden_indices_size() > 0) {
+    prompts_b.push_back(request.prompt_b());
+  }
+  std::vector<int> forbidden_indices(request.forbidden_indices().begin(),
+                                     request.forbidden_indices().end());
+  if (part_indices.size() == 1) {
+    forbidden_indices = part_indices[0];
+  } else if (part_indices.size() > 1) {
+    for (const std::vector<int>& indices : part_indices) {
+      forbidden_indices.insert(forbidden_indices.end(), indices.begin(), indices.end());
+    }
+    std::sort(forbidden_indices.begin(), forbidden_indices.end());
+    forbidden_indices.erase(std::unique(forbidden_indices.begin(), forbidden_indices.end()),
+                            forbidden_indices.end());
+  }
+  if (prompts_b.empty()) config.enable_guidance = false;
 
   const int n = request.points().xyz_size() / 3;
   std::vector<Eigen::Vector3f> object_points(n), forbidden_points, object_normals;
@@ -285,10 +339,21 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
       object_normals[i] = Eigen::Vector3f(nv[3 * i], nv[3 * i + 1], nv[3 * i + 2]).normalized();
     }
   }
-  forbidden_points.reserve(request.forbidden_indices_size());
-  for (int idx : request.forbidden_indices()) forbidden_points.push_back(object_points[idx]);
+  forbidden_points.reserve(forbidden_indices.size());
+  for (int idx : forbidden_indices) forbidden_points.push_back(object_points[idx]);
   const geometry::PointKdTree object_tree(object_points);
   const geometry::PointKdTree forbidden_tree(forbidden_points);
+  // Each part's own region gates its term of Eq. 3 (several parts only: one part's is F).
+  std::vector<geometry::PointKdTree> part_trees;
+  part_trees.reserve(part_indices.size());
+  if (part_indices.size() > 1) {
+    for (const std::vector<int>& indices : part_indices) {
+      std::vector<Eigen::Vector3f> region;
+      region.reserve(indices.size());
+      for (int idx : indices) region.push_back(object_points[idx]);
+      part_trees.emplace_back(std::move(region));
+    }
+  }
 
   // Conditioning once per request: geometry tokens and every block's K/V (docs/design.md,
   // Sampler speed).
@@ -297,7 +362,7 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
       torch::from_blob(const_cast<float*>(request.points().xyz().data()), {n, 3}, torch::kFloat)
           .clone();
   std::vector<std::string> prompts = {request.prompt_a()};
-  if (has_b) prompts.push_back(request.prompt_b());
+  prompts.insert(prompts.end(), prompts_b.begin(), prompts_b.end());
   ASSIGN_OR_RETURN(std::shared_ptr<const model::CachedMemory> memory,
                    generator_->PrepareMemory(points, prompts));
   const double encode_s = absl::ToDoubleSeconds(absl::Now() - encode_start);
@@ -323,6 +388,7 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
   options.b_pass = prompt_b_with_a_ ? steering::SamplerOptions::BPass::kWithA
                                     : steering::SamplerOptions::BPass::kGatedRowsOnly;
   options.record_lookahead = request.record_lookahead();
+  for (const geometry::PointKdTree& tree : part_trees) options.negative_regions.push_back(&tree);
   options.before_step = [&](int step) -> absl::Status {
     if (cancelled && cancelled()) {
       return absl::DeadlineExceededError(absl::StrCat("cancelled or past deadline at step ", step));

@@ -7,9 +7,12 @@
 #include <grpcpp/grpcpp.h>
 #include <torch/torch.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <thread>
+#include <utility>
 
 #include "absl/strings/str_cat.h"
 #include "common/convert/convert.h"
@@ -19,6 +22,7 @@
 #include "common/testing/service_process.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "services/sampler/selection_geometry.h"
 #include "services/sampler/velocity_batcher.h"
 
 namespace negrasp::sampler {
@@ -104,6 +108,130 @@ TEST_F(SamplerServiceTest, LimitsAreExplicitInvalidArguments) {
     absl::Status s = service_->Run(request, nullptr, &response);
     EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << c.message << ": " << s;
     EXPECT_THAT(std::string(s.message()), HasSubstr(c.message));
+  }
+}
+
+// The teapot's spout (label 1) and handle (label 2) as two forbidden parts, one prompt B each.
+v1::SampleRequest TwoPartRequest(uint64_t seed) {
+  auto object = objects::MakeObject("teapot", 4);
+  EXPECT_TRUE(object.ok());
+  geometry::PointCloud cloud = objects::SampleObjectPoints(*object, 1024, 5);
+  v1::SampleRequest r;
+  convert::CloudToProto(cloud, r.mutable_points());
+  r.set_prompt_a("Grasp the teapot by the body.");
+  for (const auto& [label, prompt] :
+       std::vector<std::pair<int, std::string>>{{2, "Grasp the teapot by the handle"},
+                                                {1, "Grasp the teapot by the spout"}}) {
+    v1::ForbiddenPart* part = r.add_forbidden_parts();
+    part->set_prompt_b(prompt);
+    for (int i = 0; i < static_cast<int>(cloud.labels.size()); ++i) {
+      if (cloud.labels[i] == label) part->add_forbidden_indices(i);
+    }
+    EXPECT_GT(part->forbidden_indices_size(), 0) << prompt;
+  }
+  r.mutable_steering()->set_num_particles(8);
+  r.mutable_steering()->set_num_steps(12);
+  r.mutable_steering()->set_seed(seed);
+  return r;
+}
+
+TEST_F(SamplerServiceTest, ForbiddenPartsAreValidatedNamingTheField) {
+  struct Case {
+    std::function<void(v1::SampleRequest*)> mutate;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {[](v1::SampleRequest* r) { r->set_prompt_b("Grasp the teapot by the lid"); },
+       "prompt_b: set alongside forbidden_parts"},
+      {[](v1::SampleRequest* r) { r->add_forbidden_indices(0); },
+       "forbidden_indices: set alongside forbidden_parts"},
+      {[](v1::SampleRequest* r) { r->mutable_forbidden_parts(1)->clear_prompt_b(); },
+       "forbidden_parts[1].prompt_b: empty"},
+      {[](v1::SampleRequest* r) {
+         r->mutable_forbidden_parts(0)->set_prompt_b(std::string(kMaxPromptChars + 1, 'b'));
+       }, "forbidden_parts[0].prompt_b: longer than 1000"},
+      {[](v1::SampleRequest* r) { r->mutable_forbidden_parts(1)->clear_forbidden_indices(); },
+       "forbidden_parts[1].forbidden_indices: empty"},
+      {[](v1::SampleRequest* r) { r->mutable_forbidden_parts(1)->set_forbidden_indices(2, 1024); },
+       "forbidden_parts[1].forbidden_indices[2]: 1024 outside [0, 1024)"},
+      {[](v1::SampleRequest* r) { r->mutable_forbidden_parts(0)->set_forbidden_indices(0, -1); },
+       "forbidden_parts[0].forbidden_indices[0]: -1 outside"},
+      {[](v1::SampleRequest* r) {
+         while (r->forbidden_parts_size() <= v1::kMaxForbiddenParts) {
+           *r->add_forbidden_parts() = r->forbidden_parts(0);
+         }
+       }, "forbidden_parts: 17 parts exceed the limit of 16"},
+  };
+  for (const Case& c : cases) {
+    v1::SampleRequest request = TwoPartRequest(1);
+    c.mutate(&request);
+    v1::SampleResponse response;
+    absl::Status s = service_->Run(request, nullptr, &response);
+    EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << c.message << ": " << s;
+    EXPECT_THAT(std::string(s.message()), HasSubstr(c.message));
+  }
+}
+
+TEST_F(SamplerServiceTest, OneForbiddenPartIsThePromptBFieldsBitForBit) {
+  const v1::SampleRequest single = Request("mug", 3, 9);
+  v1::SampleRequest listed = single;
+  listed.clear_prompt_b();
+  listed.clear_forbidden_indices();
+  v1::ForbiddenPart* part = listed.add_forbidden_parts();
+  part->set_prompt_b(single.prompt_b());
+  *part->mutable_forbidden_indices() = single.forbidden_indices();
+  v1::SampleResponse a, b;
+  ASSERT_TRUE(service_->Run(single, nullptr, &a).ok());
+  ASSERT_TRUE(service_->Run(listed, nullptr, &b).ok());
+  ASSERT_EQ(a.particles_size(), b.particles_size());
+  for (int k = 0; k < a.particles_size(); ++k) {
+    EXPECT_EQ(a.particles(k).SerializeAsString(), b.particles(k).SerializeAsString()) << k;
+  }
+  EXPECT_EQ(a.selected(), b.selected());
+  EXPECT_EQ(a.diagnostics().prompt_b_rows(), b.diagnostics().prompt_b_rows());
+  EXPECT_GT(a.diagnostics().prompt_b_rows(), 0);
+}
+
+TEST_F(SamplerServiceTest, SeveralForbiddenPartsMeasureClearanceFromTheirUnion) {
+  v1::SampleRequest two = TwoPartRequest(3);
+  // Unrefined, so each particle's clearance is its returned pose's.
+  two.mutable_steering()->mutable_refine()->set_mode(v1::REFINE_MODE_OFF);
+  v1::SampleResponse response;
+  absl::Status s = service_->Run(two, nullptr, &response);
+  ASSERT_TRUE(s.ok()) << s;
+  ASSERT_EQ(response.particles_size(), 8);
+  EXPECT_GT(response.diagnostics().prompt_b_rows(), 0);
+
+  const auto& xyz = two.points().xyz();
+  auto region = [&](const std::vector<const v1::ForbiddenPart*>& parts) {
+    std::vector<Eigen::Vector3f> points;
+    for (const v1::ForbiddenPart* part : parts) {
+      for (int i : part->forbidden_indices()) {
+        points.emplace_back(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+      }
+    }
+    return geometry::PointKdTree(points);
+  };
+  const geometry::PointKdTree both = region({&two.forbidden_parts(0), &two.forbidden_parts(1)});
+  const geometry::PointKdTree first = region({&two.forbidden_parts(0)});
+  const geometry::PointKdTree second = region({&two.forbidden_parts(1)});
+  int nearer_than_first = 0, nearer_than_second = 0;
+  for (const v1::Particle& p : response.particles()) {
+    const std::array<float, hand::kPoseDim> pose_f = convert::PoseFromProto(p.pose());
+    std::array<double, hand::kPoseDim> pose;
+    std::copy(pose_f.begin(), pose_f.end(), pose.begin());
+    EXPECT_NEAR(p.clearance_m(), SignedForbiddenClearance(both, pose.data()), 1e-4);
+    nearer_than_first += p.clearance_m() < SignedForbiddenClearance(first, pose.data()) - 1e-4;
+    nearer_than_second += p.clearance_m() < SignedForbiddenClearance(second, pose.data()) - 1e-4;
+  }
+  // Neither part alone is the F measured: some hand is nearer to the other part.
+  EXPECT_GT(nearer_than_first + nearer_than_second, 0);
+
+  // The same request again: the same particles (per-part guidance is seeded like the rest).
+  v1::SampleResponse again;
+  ASSERT_TRUE(service_->Run(two, nullptr, &again).ok());
+  for (int k = 0; k < response.particles_size(); ++k) {
+    EXPECT_EQ(response.particles(k).SerializeAsString(), again.particles(k).SerializeAsString());
   }
 }
 
