@@ -27,6 +27,7 @@
 #include "common/rpc/status_convert.h"
 #include "common/status/status_macros.h"
 #include "services/gateway/example_object.h"
+#include "services/gateway/forbidden_parts.h"
 #include "services/gateway/request_validation.h"
 
 namespace negrasp::gateway {
@@ -153,6 +154,18 @@ std::string RequestIdOf(const grpc::ServerContext* context, const v1::GraspReque
   return it == md.end() ? "" : std::string(it->second.data(), it->second.size());
 }
 
+// One JSON log line on stderr for `event` of `request`, with `fields` added.
+void LogEvent(const grpc::ServerContext* context, const v1::GraspRequest& request,
+              const char* event, const nlohmann::json& fields) {
+  nlohmann::json line = {{"ts", absl::FormatTime(absl::Now(), absl::UTCTimeZone())},
+                         {"service", "gateway"},
+                         {"event", event},
+                         {"request_id", RequestIdOf(context, request)}};
+  line.update(fields);
+  const std::string text = line.dump() + "\n";
+  std::fwrite(text.data(), 1, text.size(), stderr);
+}
+
 }  // namespace
 
 struct GatewayService::Metrics {
@@ -194,7 +207,8 @@ GatewayService::GatewayService(GatewayOptions options, rpc::ServiceHost* host,
            .Name("negrasp_gateway_unenforced_constraints_total")
            .Help(
                "Stated constraints that could not be enforced (an unresolved negation, a "
-               "forbidden part with no point), by stage and outcome (refused or accepted)")
+               "forbidden part with no point, a part left out by forbidden_region FIRST_PART), "
+               "by stage and outcome (refused or accepted)")
            .Register(*registry);
   metrics_->stream_requests = &prometheus::BuildCounter()
                                    .Name("negrasp_gateway_stream_requests_total")
@@ -210,14 +224,17 @@ GatewayService::GatewayService(GatewayOptions options, rpc::ServiceHost* host,
 void GatewayService::CountNonFinite(grpc::ServerContext* context, const v1::GraspRequest& request,
                                     const char* stage, absl::string_view detail) {
   metrics_->nonfinite->Add({{"stage", stage}}).Increment();
-  nlohmann::json line = {{"ts", absl::FormatTime(absl::Now(), absl::UTCTimeZone())},
-                         {"service", "gateway"},
-                         {"event", "nonfinite_result"},
-                         {"stage", stage},
-                         {"request_id", RequestIdOf(context, request)},
-                         {"detail", std::string(detail)}};
-  const std::string text = line.dump() + "\n";
-  std::fwrite(text.data(), 1, text.size(), stderr);
+  LogEvent(context, request, "nonfinite_result",
+           {{"stage", stage}, {"detail", std::string(detail)}});
+}
+
+void GatewayService::LogUnenforcedParts(grpc::ServerContext* context,
+                                        const v1::GraspRequest& request,
+                                        const std::vector<std::string>& parts) {
+  metrics_->unenforced->Add({{"stage", "forbidden_region"}, {"outcome", "accepted"}})
+      .Increment(static_cast<double>(parts.size()));
+  LogEvent(context, request, "unenforced_forbidden_parts",
+           {{"forbidden_region", "first_part"}, {"parts", parts}});
 }
 
 absl::Status GatewayService::NonFinite(grpc::ServerContext* context,
@@ -320,20 +337,24 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
                                metrics_->unenforced, response));
   }
 
-  // 2. Ground: every flagged part forms F (paper Sec. 3.2).
+  // 2. Ground the enforced forbidden parts: every flagged part (forbidden_region UNION) or the
+  // first named only (FIRST_PART, the paper's Sec. 3.2); F is their union.
+  std::vector<std::string> unenforced_parts;
+  const std::vector<std::string> enforced_parts =
+      EnforcedForbiddenParts(*parse, request.forbidden_region(), &unenforced_parts);
+  if (!unenforced_parts.empty()) {
+    LogUnenforcedParts(context, request, unenforced_parts);
+    for (const std::string& name : unenforced_parts) response->add_unenforced_forbidden_parts(name);
+  }
   std::vector<int> forbidden_indices;
-  std::string prompt_b = parse->prompt_b();
-  bool any_forbidden = false;
-  for (const auto& part : parse->parts()) any_forbidden = any_forbidden || part.forbidden();
-  if (any_forbidden) {
+  std::vector<ForbiddenPart> forbidden_parts;
+  if (!enforced_parts.empty()) {
     v1::GroundRequest ground_request;
     *ground_request.mutable_points() = object.points();
     ground_request.set_category(object.category());
     ground_request.set_backend(request.grounding_backend());
-    for (const auto& part : parse->parts()) {
-      ground_request.add_vocabulary(part.name());
-      if (part.forbidden()) ground_request.add_forbidden(part.name());
-    }
+    for (const auto& part : parse->parts()) ground_request.add_vocabulary(part.name());
+    for (const std::string& name : enforced_parts) ground_request.add_forbidden(name);
     if (object.point_labels_size() > 0) {
       *ground_request.mutable_object_point_labels() = object.point_labels();
       *ground_request.mutable_object_part_names() = object.part_names();
@@ -369,7 +390,6 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
       // Counted like the paper's ungrounded cases (Appendix "Metrics").
       response->set_no_region(true);
       metrics_->no_region->Add({}).Increment();
-      prompt_b.clear();
     }
     // Every forbidden part needs points: one that grounds to none would be dropped silently.
     const std::vector<std::string> missing = UngroundedForbidden(ground_request, ground);
@@ -380,12 +400,15 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
                        ground.empty_reason().empty() ? "" : " (" + ground.empty_reason() + ")"),
           metrics_->unenforced, response));
     }
+    // One prompt B and region per part left with points (a part dropped above has none).
+    ASSIGN_OR_RETURN(forbidden_parts,
+                     SplitForbiddenRegion(enforced_parts, object.category(), ground_request,
+                                          ground, forbidden_indices));
   } else {
     v1::StageReport* report = response->add_stages();
     report->set_stage("ground");
     report->set_code("SKIPPED");
     report->set_message("instruction forbids no part");
-    prompt_b.clear();
   }
   response->set_forbidden_points(static_cast<int>(forbidden_indices.size()));
 
@@ -393,14 +416,14 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
   v1::SampleRequest sample_request;
   *sample_request.mutable_points() = object.points();
   sample_request.set_prompt_a(parse->prompt_a());
-  sample_request.set_prompt_b(prompt_b);
-  for (int idx : forbidden_indices) sample_request.add_forbidden_indices(idx);
+  SetSamplerForbiddenParts(forbidden_parts, forbidden_indices, &sample_request);
   *sample_request.mutable_steering() = request.steering();
   sample_request.set_record_lookahead(request.return_lookahead());
   if (request.steering().mode() == v1::STEERING_MODE_SINGLE) {
-    // The baseline row conditions on the raw (mixed) instruction, unsteered.
+    // The baseline row conditions on the raw (mixed) instruction, unsteered; F stays for the
+    // selection and the clearances.
     sample_request.set_prompt_a(request.instruction());
-    sample_request.set_prompt_b("");
+    SetSamplerForbiddenParts({}, forbidden_indices, &sample_request);
   }
   v1::SampleResponse* sample = response->mutable_sample();
   {

@@ -12,6 +12,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "absl/status/statusor.h"
 #include "common/rpc/auth.h"
@@ -82,6 +83,11 @@ class GatewayService final : public v1::GraspGateway::Service {
   // Runs one request end to end; `deadline` is the caller's.
   absl::Status RunPipeline(grpc::ServerContext* context, const v1::GraspRequest& request,
                            v1::GraspResponse* response);
+  // Logs the forbidden parts forbidden_region FIRST_PART leaves unenforced (a JSON line, event
+  // "unenforced_forbidden_parts") and counts them in
+  // negrasp_gateway_unenforced_constraints_total{stage="forbidden_region"}.
+  void LogUnenforcedParts(grpc::ServerContext* context, const v1::GraspRequest& request,
+                          const std::vector<std::string>& parts);
   // Counts a non-finite stage result in negrasp_gateway_nonfinite_results_total{stage} and logs
   // it with the request id (a JSON line, event "nonfinite_result").
   void CountNonFinite(grpc::ServerContext* context, const v1::GraspRequest& request,

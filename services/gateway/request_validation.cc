@@ -219,6 +219,9 @@ absl::Status ValidateGraspRequest(const v1::GraspRequest& request) {
     const int steps = s.num_steps() > 0 ? s.num_steps() : defaults.num_steps;
     RETURN_IF_ERROR(convert::CheckLookaheadSize(n, steps, "return_lookahead"));
   }
+  if (!v1::ForbiddenRegion_IsValid(request.forbidden_region())) {
+    return Invalid("forbidden_region", absl::StrCat("unknown value ", request.forbidden_region()));
+  }
   const std::string& backend = request.parser_backend();
   if (!backend.empty() && backend != "rules" && backend != "llm") {
     return Invalid("parser_backend", absl::StrCat("'", backend, "' is not one of '', rules, llm"));

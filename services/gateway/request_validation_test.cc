@@ -169,5 +169,17 @@ TEST(RequestValidationTest, GroundingBackendIsOneTheServiceHas) {
   EXPECT_TRUE(ValidateGraspRequest(r).ok()) << ValidateGraspRequest(r);
 }
 
+TEST(RequestValidationTest, ForbiddenRegionIsOneOfTheEnum) {
+  auto r = GoodRequest();
+  for (const v1::ForbiddenRegion region :
+       {v1::FORBIDDEN_REGION_UNSPECIFIED, v1::FORBIDDEN_REGION_UNION,
+        v1::FORBIDDEN_REGION_FIRST_PART}) {
+    r.set_forbidden_region(region);
+    EXPECT_TRUE(ValidateGraspRequest(r).ok()) << ValidateGraspRequest(r);
+  }
+  r.set_forbidden_region(static_cast<v1::ForbiddenRegion>(7));
+  ExpectInvalid(r, "forbidden_region: unknown value 7");
+}
+
 }  // namespace
 }  // namespace negrasp::gateway

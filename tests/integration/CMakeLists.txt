@@ -7,7 +7,7 @@ negrasp_test(NAME security_integration_test SOURCES security_test.cc TIMEOUT 300
 negrasp_test(NAME fault_load_test SOURCES fault_load_test.cc TIMEOUT 600 LABELS integration
   DEPS negrasp_test_cluster negrasp_proto absl::strings)
 negrasp_test(NAME negation_safety_test SOURCES negation_safety_test.cc TIMEOUT 300 LABELS integration
-  DEPS negrasp_test_cluster negrasp_proto absl::str_format)
+  DEPS negrasp_test_cluster negrasp_proto negrasp_objects negrasp_convert absl::str_format)
 negrasp_test(NAME grasp_json_integration_test SOURCES grasp_json_test.cc TIMEOUT 300
   LABELS integration DEPS negrasp_test_cluster negrasp_testing negrasp_proto
   nlohmann_json::nlohmann_json absl::strings)

@@ -3,14 +3,19 @@
 // caller opted in (GraspRequest.accept_unresolved_negation); with the opt-in the grasp comes back
 // with a warning naming what was not enforced. A forbidden part whose points all have a
 // grounding confidence below the gateway's --min_forbidden_confidence counts as one with no
-// point (issue 22, item 3).
+// point (issue 22, item 3). With several forbidden parts every one is avoided unless the caller
+// asks for the paper's first-part rule, which names the parts it leaves out (issue 16, item 4).
 #include <grpcpp/grpcpp.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <set>
 
 #include "absl/strings/str_format.h"
+#include "common/convert/convert.h"
+#include "common/objects/objects.h"
 #include "gateway.grpc.pb.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -19,7 +24,9 @@
 namespace negrasp {
 namespace {
 
+using ::testing::ElementsAre;
 using ::testing::HasSubstr;
+using ::testing::IsEmpty;
 
 constexpr char kSampleMethod[] = "GraspSampler/Sample";
 
@@ -241,6 +248,145 @@ TEST_F(NegationSafetyTest, ResolvedNegationHasNoWarning) {
   EXPECT_EQ(response.parse().unresolved_size(), 0);
   EXPECT_EQ(response.warnings_size(), 0);
   EXPECT_GT(response.forbidden_points(), 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// GraspRequest.forbidden_region (issue 16, item 4): an instruction that forbids two parts of a
+// teapot is steered away from both (UNION, the default: one prompt B per part, F their union) or,
+// with FIRST_PART (the paper's rule), from the first one named only, the other reported in
+// unenforced_forbidden_parts and logged. With one forbidden part both give the same grasp.
+
+constexpr char kTeapotInstruction[] =
+    "Grasp the teapot by the body but do not touch the handle or the spout";
+
+// A procedural teapot with its points' part labels (the `labels` grounding backend), so F is
+// exactly the labelled points of the forbidden parts.
+v1::GraspRequest TeapotRequest(v1::ForbiddenRegion region) {
+  auto teapot = objects::MakeObject("teapot", 3);
+  EXPECT_TRUE(teapot.ok()) << teapot.status();
+  const geometry::PointCloud cloud = objects::SampleObjectPoints(*teapot, 2048, 4);
+  v1::GraspRequest r;
+  r.set_request_id("teapot");
+  r.set_instruction(kTeapotInstruction);
+  r.mutable_object()->set_category("teapot");
+  convert::CloudToProto(cloud, r.mutable_object()->mutable_points());
+  r.mutable_object()->mutable_point_labels()->Add(cloud.labels.begin(), cloud.labels.end());
+  for (const std::string& name : teapot->part_names) r.mutable_object()->add_part_names(name);
+  r.set_grounding_backend("labels");
+  r.set_parser_backend("rules");
+  r.set_return_grounding(true);
+  r.set_return_all_particles(true);
+  r.set_forbidden_region(region);
+  r.mutable_steering()->set_seed(7);
+  r.mutable_steering()->set_num_particles(8);
+  r.mutable_steering()->set_num_steps(10);
+  return r;
+}
+
+// The indices of the request's points labelled `part` (a name of object.part_names).
+std::set<int> PointsOf(const v1::GraspRequest& request, const std::string& part) {
+  const auto& names = request.object().part_names();
+  const int label = static_cast<int>(std::find(names.begin(), names.end(), part) - names.begin());
+  std::set<int> out;
+  for (int i = 0; i < request.object().point_labels_size(); ++i) {
+    if (request.object().point_labels(i) == label) out.insert(i);
+  }
+  return out;
+}
+
+// Nearest distance (m) from the occupied contact slots of `p` to the request's points `set`.
+double ContactDistance(const v1::GraspRequest& request, const v1::Particle& p,
+                       const std::set<int>& set) {
+  const auto& xyz = request.object().points().xyz();
+  double best = INFINITY;
+  for (const v1::ContactSlot& c : p.contacts()) {
+    if (!(c.occupancy() > 0.5f)) continue;
+    for (int i : set) {
+      best = std::min<double>(best, std::hypot(c.xyz(0) - xyz[3 * i], c.xyz(1) - xyz[3 * i + 1],
+                                               c.xyz(2) - xyz[3 * i + 2]));
+    }
+  }
+  return best;
+}
+
+TEST_F(NegationSafetyTest, UnionAvoidsBothPartsWithOnePromptBEach) {
+  const v1::GraspRequest request = TeapotRequest(v1::FORBIDDEN_REGION_UNSPECIFIED);
+  v1::GraspResponse r;
+  const grpc::Status s = Grasp(request, &r);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  // The rule parser flags both parts; the handle is named first.
+  std::vector<std::string> flagged;
+  for (const auto& part : r.parse().parts()) {
+    if (part.forbidden()) flagged.push_back(part.name());
+  }
+  ASSERT_THAT(flagged, ElementsAre("teapot_spout", "teapot_handle"));
+  EXPECT_EQ(r.parse().forbidden_part(), "teapot_handle");
+  EXPECT_THAT(r.unenforced_forbidden_parts(), IsEmpty());
+  EXPECT_THAT(r.warnings(), IsEmpty());
+
+  // F is the union of both parts' points.
+  const std::set<int> handle = PointsOf(request, "teapot_handle");
+  const std::set<int> spout = PointsOf(request, "teapot_spout");
+  ASSERT_FALSE(handle.empty());
+  ASSERT_FALSE(spout.empty());
+  std::set<int> both = handle;
+  both.insert(spout.begin(), spout.end());
+  const std::set<int> f(r.grounding().forbidden_indices().begin(),
+                        r.grounding().forbidden_indices().end());
+  EXPECT_EQ(f, both);
+  EXPECT_EQ(r.forbidden_points(), static_cast<int>(both.size()));
+
+  // The returned grasp keeps clear of both parts: the hand surface's clearance from F (the
+  // union) is positive, and no occupied contact lies on either part.
+  ASSERT_EQ(r.sample().particles_size(), 8);
+  const v1::Particle& chosen = r.sample().particles(r.sample().selected());
+  EXPECT_GT(chosen.clearance_m(), 0.f);
+  EXPECT_GT(ContactDistance(request, chosen, handle), 0.005);
+  EXPECT_GT(ContactDistance(request, chosen, spout), 0.005);
+  const auto& d = r.sample().diagnostics();
+  std::printf(
+      "union (2 prompts B): prompt_b_rows %d, forward passes %d, model %.3f s, total %.3f s\n",
+      d.prompt_b_rows(), d.forward_passes(), d.timings().model_s(), d.timings().total_s());
+}
+
+TEST_F(NegationSafetyTest, FirstPartEnforcesTheFirstNamedAndReportsTheOther) {
+  const v1::GraspRequest request = TeapotRequest(v1::FORBIDDEN_REGION_FIRST_PART);
+  v1::GraspResponse r;
+  const grpc::Status s = Grasp(request, &r);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  EXPECT_THAT(r.unenforced_forbidden_parts(), ElementsAre("teapot_spout"));
+  // F and prompt B are the handle's alone.
+  const std::set<int> f(r.grounding().forbidden_indices().begin(),
+                        r.grounding().forbidden_indices().end());
+  EXPECT_EQ(f, PointsOf(request, "teapot_handle"));
+  EXPECT_EQ(r.forbidden_points(), static_cast<int>(f.size()));
+  EXPECT_EQ(r.parse().prompt_b(), "Grasp the teapot by the handle");
+  EXPECT_THAT(cluster_->gateway().ReadLog(), HasSubstr("\"event\":\"unenforced_forbidden_parts\""));
+  const auto& d = r.sample().diagnostics();
+  std::printf(
+      "first_part (1 prompt B): prompt_b_rows %d, forward passes %d, model %.3f s, "
+      "total %.3f s\n",
+      d.prompt_b_rows(), d.forward_passes(), d.timings().model_s(), d.timings().total_s());
+}
+
+TEST_F(NegationSafetyTest, OneForbiddenPartGivesTheSameGraspInBothModes) {
+  v1::GraspRequest request = TeapotRequest(v1::FORBIDDEN_REGION_UNION);
+  request.set_instruction("Grasp the teapot by the body but do not touch the handle");
+  v1::GraspResponse a, b;
+  ASSERT_TRUE(Grasp(request, &a).ok());
+  request.set_forbidden_region(v1::FORBIDDEN_REGION_FIRST_PART);
+  ASSERT_TRUE(Grasp(request, &b).ok());
+  EXPECT_THAT(a.unenforced_forbidden_parts(), IsEmpty());
+  EXPECT_THAT(b.unenforced_forbidden_parts(), IsEmpty());
+  EXPECT_EQ(a.forbidden_points(), b.forbidden_points());
+  EXPECT_GT(a.forbidden_points(), 0);
+  EXPECT_EQ(a.pose().SerializeAsString(), b.pose().SerializeAsString());
+  ASSERT_EQ(a.sample().particles_size(), b.sample().particles_size());
+  for (int k = 0; k < a.sample().particles_size(); ++k) {
+    EXPECT_EQ(a.sample().particles(k).SerializeAsString(),
+              b.sample().particles(k).SerializeAsString());
+  }
+  EXPECT_EQ(a.sample().diagnostics().prompt_b_rows(), b.sample().diagnostics().prompt_b_rows());
 }
 
 }  // namespace
