@@ -40,6 +40,12 @@ TEST(CliTest, UnknownEnumValuesAreRefusedBeforeAnyCall) {
   const CliRun backend = RunCli({"grasp", "--target=127.0.0.1:1", "--parser_backend=gpt"}, true);
   EXPECT_EQ(backend.exit_code, 2);
   EXPECT_THAT(backend.output, HasSubstr("--parser_backend: unknown value 'gpt'"));
+  const CliRun region =
+      RunCli({"grasp", "--target=127.0.0.1:1", "--forbidden_region=intersection"}, true);
+  EXPECT_EQ(region.exit_code, 2);
+  EXPECT_EQ(region.output,
+            "grasp: --forbidden_region: unknown value 'intersection' (expected one of: union, "
+            "first_part)\n");
 }
 
 // A mug of two boxes, mug_body for x < 0.02 m and mug_handle (the part the instruction forbids)

@@ -6,6 +6,7 @@
 //                       --instruction="Grasp the mug by the body but never touch the handle"
 //                       [--object=mug.ply] [--grounding_backend=labels|learned]
 //                       [--mode=full] [--particles=16] [--seed=1] [--return_grounding]
+//                       [--forbidden_region=union|first_part]
 //                       [--validate] [--all_particles] [--token_file=FILE] [--json]
 //                       [--scene=grasp.glb|grasp.ply [--scene_particles]] [--lookahead]
 //   negrasp-cli scene   --response_file=r.json [--request_file=req.pb | the grasp flags]
@@ -69,6 +70,9 @@ ABSL_FLAG(bool, return_grounding, false,
           "confidences (object_points, grounding in --json)");
 ABSL_FLAG(uint64_t, example_seed, 1, "Seed of the built-in example object");
 ABSL_FLAG(std::string, mode, "full", "Steering mode: full | bon | cfg | smc | single");
+ABSL_FLAG(std::string, forbidden_region, "union",
+          "With several forbidden parts: union (avoid every one) | first_part (the paper's rule: "
+          "F and prompt B from the first named; the others are reported unenforced)");
 ABSL_FLAG(int, particles, 0, "Particles N (0 = default 16)");
 ABSL_FLAG(int, steps, 0, "Steps S (0 = default 25)");
 ABSL_FLAG(uint64_t, seed, 1, "Sampler seed (0 = random)");
@@ -153,6 +157,10 @@ absl::StatusOr<v1::GraspRequest> RequestFromFlags() {
   absl::StatusOr<int> mode = cli::ParseEnumFlag("mode", absl::GetFlag(FLAGS_mode),
                                                 v1::SteeringMode_descriptor(), "STEERING_MODE_");
   if (!mode.ok()) return mode.status();
+  absl::StatusOr<int> forbidden_region =
+      cli::ParseEnumFlag("forbidden_region", absl::GetFlag(FLAGS_forbidden_region),
+                         v1::ForbiddenRegion_descriptor(), "FORBIDDEN_REGION_");
+  if (!forbidden_region.ok()) return forbidden_region.status();
   RETURN_IF_ERROR(cli::CheckChoiceFlag("parser_backend", absl::GetFlag(FLAGS_parser_backend),
                                        {"", "rules", "llm"}));
   const std::string grounding_backend = absl::GetFlag(FLAGS_grounding_backend);
@@ -169,6 +177,7 @@ absl::StatusOr<v1::GraspRequest> RequestFromFlags() {
   request.set_instruction(absl::GetFlag(FLAGS_instruction));
   request.mutable_object()->set_category(absl::GetFlag(FLAGS_category));
   request.set_example_seed(absl::GetFlag(FLAGS_example_seed));
+  request.set_forbidden_region(static_cast<v1::ForbiddenRegion>(*forbidden_region));
   const std::string path = absl::GetFlag(FLAGS_object);
   if (!path.empty()) {
     request.mutable_object()->set_id(path);

@@ -49,6 +49,10 @@ void AppendParse(const v1::GraspResponse& r, std::string* out) {
   } else {
     absl::StrAppend(out, "forbidden region F: ", r.forbidden_points(), " points\n");
   }
+  if (r.unenforced_forbidden_parts_size() > 0) {
+    absl::StrAppend(out, "  NOT avoided     ", absl::StrJoin(r.unenforced_forbidden_parts(), ", "),
+                    " (forbidden_region first_part)\n");
+  }
 }
 
 // "6.1 -> 0.8 mm": a measure before and after refinement (the same when it was not accepted).

@@ -117,6 +117,16 @@ TEST(GraspSummaryTest, RecordedLookaheadIsCountedWithItsNearestApproachToF) {
   EXPECT_THAT(GraspSummary(Parse(kValidated)), Not(HasSubstr("look-ahead")));
 }
 
+TEST(GraspSummaryTest, SaysWhichForbiddenPartsWereNotAvoided) {
+  v1::GraspResponse r = Parse(kValidated);
+  EXPECT_THAT(GraspSummary(r), Not(HasSubstr("NOT avoided")));
+  r.add_unenforced_forbidden_parts("mug_rim");
+  r.add_unenforced_forbidden_parts("mug_base");
+  EXPECT_THAT(GraspSummary(r),
+              HasSubstr("forbidden region F: 412 points\n  NOT avoided     mug_rim, mug_base "
+                        "(forbidden_region first_part)\n"));
+}
+
 TEST(GraspSummaryTest, SaysWhatDidNotRun) {
   const std::string s = GraspSummary(Parse(R"pb(
     parse { backend: "rules" prompt_a: "Grasp the mug" }
