@@ -570,6 +570,19 @@ TEST_F(SteeringTest, EachPartsPromptBRunsExactlyWhereItsOwnGateFires) {
   EXPECT_GT(east_fired, 0);
   EXPECT_GT(west_fired, 0);
 
+  // With prompt B in A's pass every part's B runs on every row inside the window, and the
+  // result is the gated-only one.
+  SamplerOptions with_a = options;
+  with_a.b_pass = SamplerOptions::BPass::kWithA;
+  auto batched_field =
+      *GaussianFlowField::Create(target_a_, std::vector<GaussianTarget>{target_b_, west_b});
+  auto batched = Run(c, batched_field.get(), &forbidden_, with_a);
+  ASSERT_TRUE(batched.ok()) << batched.status();
+  EXPECT_TRUE(torch::allclose(batched->states, r->states, 1e-5, 1e-5));
+  EXPECT_EQ(batched->diagnostics.model_calls, c.num_steps);
+  EXPECT_EQ(batched->diagnostics.model_rows_b,
+            2 * (c.window_hi - c.window_lo + 1) * c.num_particles);
+
   // Dropping either part's term changes the particles: both terms act.
   for (int k = 0; k < 2; ++k) {
     SamplerOptions one = options;
