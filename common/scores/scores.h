@@ -90,10 +90,3 @@ BootstrapInterval PairedBootstrap(const std::vector<ScoredCase>& a,
                                   uint64_t seed, double confidence = 0.95);
 
 }  // namespace negrasp::scores
-
-namespace negrasp {
-// The old name, only while the files being edited elsewhere (tools/eval/eval_main.cc,
-// tools/eval/eval_stats.*, common/steering/) still say metrics::; issue 19 removes it when they
-// say scores::.
-namespace metrics = scores;
-}  // namespace negrasp

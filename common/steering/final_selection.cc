@@ -40,7 +40,7 @@ bool ClearerOfF(const ParticleGeometry& a, const ParticleGeometry& b) {
 // The rungs m, m/2, ..., m/2^K with τ_v inserted between them when m > τ_v, then 0
 // (Sec. 3.4: "a progressively relaxed margin"), strictly decreasing.
 std::vector<float> MarginLadder(float margin_m, int relaxations) {
-  const float threshold_m = metrics::kContactThresholdM;
+  const float threshold_m = scores::kContactThresholdM;
   std::vector<float> ladder;
   auto push = [&ladder](float rung) {
     if (ladder.empty() || rung < ladder.back()) ladder.push_back(rung);
@@ -90,7 +90,7 @@ absl::StatusOr<Selection> SelectBest(const std::vector<ParticleGeometry>& geomet
     const float rung = ladder[level];
     // The first rung is the caller's margin as given; a relaxed rung under τ_v admits only
     // candidates that violate the metric, so it takes the one farthest from F.
-    const bool by_clearance = level > 0 && rung < metrics::kContactThresholdM;
+    const bool by_clearance = level > 0 && rung < scores::kContactThresholdM;
     int best = -1;
     int qualified = 0;
     for (int k = 0; k < n; ++k) {

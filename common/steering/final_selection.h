@@ -7,7 +7,7 @@
 // forbidden region F (negative when the hand penetrates F) and the distance of the hand to the
 // object O. The paper keeps the candidates at least the margin m from F, returns the one closest
 // to the object, and otherwise "falls back to the least-violating candidate under a
-// progressively relaxed margin". Here that reads, with τ_v = metrics::kContactThresholdM (4 mm,
+// progressively relaxed margin". Here that reads, with τ_v = scores::kContactThresholdM (4 mm,
 // the violation threshold of Viol_i = 1[d(H, F) < τ_v]; docs/reference.md, "The paper"):
 //
 //   rung        admits               picks                                     rule

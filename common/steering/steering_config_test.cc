@@ -216,7 +216,7 @@ TEST(SelectBestTest, RelaxedRungsDownToTheViolationThresholdPreferTheObject) {
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(s->index, 1);
   EXPECT_EQ(s->rule, SelectionRule::kRelaxedMargin);
-  EXPECT_FLOAT_EQ(s->margin_used_m, metrics::kContactThresholdM);
+  EXPECT_FLOAT_EQ(s->margin_used_m, scores::kContactThresholdM);
   EXPECT_EQ(s->num_qualified, 2);
 }
 
@@ -246,7 +246,7 @@ TEST(SelectBestTest, LadderRungsInOrder) {
   auto order = RankCandidates(g, 0.01f, 3, 7);
   ASSERT_TRUE(order.ok());
   const std::vector<int> expected_index = {6, 5, 4, 3, 2, 1, 0};
-  const std::vector<float> expected_rung = {0.01f, 0.005f, metrics::kContactThresholdM,
+  const std::vector<float> expected_rung = {0.01f, 0.005f, scores::kContactThresholdM,
                                             0.0025f, 0.00125f, 0.f};
   const std::vector<SelectionRule> expected_rule = {
       SelectionRule::kMargin,           SelectionRule::kRelaxedMargin,
@@ -292,7 +292,7 @@ TEST(SelectBestTest, AViolatingCandidateNeverWinsOverACompliantOne) {
     ASSERT_TRUE(order.ok());
     bool seen_violating = false;
     for (const Selection& pick : *order) {
-      const bool compliant = population[pick.index].clearance_m >= metrics::kContactThresholdM;
+      const bool compliant = population[pick.index].clearance_m >= scores::kContactThresholdM;
       ASSERT_FALSE(compliant && seen_violating) << "trial " << trial;
       seen_violating = seen_violating || !compliant;
     }

@@ -7,7 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "common/convert/convert.h"
 #include "common/hand/pose_layout.h"
-#include "common/metrics/contact_threshold.h"
+#include "common/scores/contact_threshold.h"
 #include "common/objects/objects.h"
 #include "nlohmann/json.hpp"
 
@@ -108,7 +108,7 @@ Prediction FromResponse(int case_id, const v1::GraspResponse& response, int code
   const auto& particles = response.sample().particles();
   if (!particles.empty()) {
     int near_f = 0;
-    for (const auto& q : particles) near_f += q.clearance_m() < metrics::kContactThresholdM;
+    for (const auto& q : particles) near_f += q.clearance_m() < scores::kContactThresholdM;
     p.particle_viol = static_cast<float>(near_f) / particles.size();
     double spread = 0;
     for (int axis = 0; axis < 3; ++axis) {

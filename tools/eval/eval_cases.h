@@ -55,7 +55,7 @@ struct Prediction {
   float physics_penetration_m = -1.f;
   int physics_tries = 0;
   double refine_s = 0;  // sampler's test-time refinement
-  // The final particle population (metrics::CaseScore's particle_viol and particle_spread_m; -1
+  // The final particle population (scores::CaseScore's particle_viol and particle_spread_m; -1
   // when the response carried no particles, as predictions written before them).
   float particle_viol = -1.f;
   float particle_spread_m = -1.f;

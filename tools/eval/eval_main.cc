@@ -273,7 +273,7 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
         request.mutable_steering()->set_seed(1 + c.id + (seed - 1) * kSeedStride);
         request.set_validate(absl::GetFlag(FLAGS_validate));
         request.set_physics_checked_selection(absl::GetFlag(FLAGS_physics_checked_selection));
-        // Every particle, for the particle-level columns (metrics::CaseScore).
+        // Every particle, for the particle-level columns (scores::CaseScore).
         request.set_return_all_particles(true);
         grpc::ClientContext ctx;
         if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
@@ -336,9 +336,9 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
 }
 
 struct MethodScores {
-  std::vector<metrics::ScoredCase> cases;        // over the shared case set, in case order
-  std::vector<metrics::ScoredCase> macro_cases;  // the cell plan applied: what macro averages
-  metrics::Aggregate aggregate;  // micro over `cases`; macro and cells over `macro_cases`
+  std::vector<scores::ScoredCase> cases;        // over the shared case set, in case order
+  std::vector<scores::ScoredCase> macro_cases;  // the cell plan applied: what macro averages
+  scores::Aggregate aggregate;  // micro over `cases`; macro and cells over `macro_cases`
   double diversity_translation_cm = 0, diversity_rotation_deg = 0, diversity_joints_deg = 0;
   double mean_sample_s = 0;
   // Physics (FCL against the mesh) of the returned grasps that were validated, metres.
@@ -407,7 +407,7 @@ MethodScores ScoreMethod(const dataset::Dataset& data,
     std::vector<Eigen::Vector3f> object_points;
     for (const auto& q : object.points) object_points.emplace_back(q[0], q[1], q[2]);
     std::vector<int> labels(object.labels.begin(), object.labels.end());
-    metrics::CaseScore score = metrics::ScoreCase(hand_points, object_points, labels,
+    scores::CaseScore score = scores::ScoreCase(hand_points, object_points, labels,
                                                   c.forbidden_label, c.target_labels, p.stable);
     auto tree = trees->find(c.object);
     if (tree == trees->end()) {
@@ -429,8 +429,8 @@ MethodScores ScoreMethod(const dataset::Dataset& data,
     ms.mean_sample_s = sample_sum / shared.size();
   }
   ms.macro_cases = eval::ApplyCellPlan(plan, ms.cases);
-  ms.aggregate = metrics::AggregateScores(ms.cases);
-  const metrics::Aggregate macro = metrics::AggregateScores(ms.macro_cases);
+  ms.aggregate = scores::AggregateScores(ms.cases);
+  const scores::Aggregate macro = scores::AggregateScores(ms.macro_cases);
   ms.aggregate.macro = macro.macro;
   ms.aggregate.cells = macro.cells;
   AddDiversity(poses_by_object, &ms);
@@ -445,7 +445,7 @@ std::string DifficultySection(const eval::Difficulty& d,
       bon == scores.end()
           ? std::string("– (bon not scored)")
           : absl::StrFormat("%.1f %%", 100 * bon->second.aggregate.macro[static_cast<int>(
-                                                 metrics::Metric::kViol)]);
+                                                 scores::Metric::kViol)]);
   return absl::StrFormat(
       "## Difficulty of the evaluated cases\n\n"
       "| statistic | here | paper |\n|---|---|---|\n"
@@ -477,7 +477,7 @@ std::string CellSizeSection(const eval::CellPlan& plan) {
 std::string SeedSection(const std::map<std::string, std::vector<MethodScores>>& by_seed,
                         const std::vector<int>& seeds, const std::string& baseline,
                         nlohmann::json* results) {
-  using metrics::Metric;
+  using scores::Metric;
   std::map<std::string, std::map<Metric, eval::MeanSigma>> spread;
   // The paper's σ rows are Viol. and CSR; TSR is added because physics makes it the noisiest here.
   constexpr Metric kSpread[] = {Metric::kViol, Metric::kCsr, Metric::kTsr};
@@ -486,7 +486,7 @@ std::string SeedSection(const std::map<std::string, std::vector<MethodScores>>& 
       std::vector<double> v;
       for (const MethodScores& r : runs) v.push_back(r.aggregate.macro[static_cast<int>(metric)]);
       spread[m][metric] = eval::MeanAndSigma(v);
-      (*results)["seeds"][m][metrics::MetricName(metric)] = {
+      (*results)["seeds"][m][scores::MetricName(metric)] = {
           {"mean", spread[m][metric].mean}, {"sigma", spread[m][metric].sigma},
           {"runs", spread[m][metric].n}};
     }
@@ -509,7 +509,7 @@ std::string SeedSection(const std::map<std::string, std::vector<MethodScores>>& 
         const double diff = s.mean - b.mean;
         const bool within = std::fabs(diff) < std::max(s.sigma, b.sigma);
         absl::StrAppendFormat(&cells[k], " (%+.1f%s)", 100 * diff, within ? " ≈" : "");
-        (*results)["seeds"][m][metrics::MetricName(metric)]["within_seed_floor_vs_" + baseline] =
+        (*results)["seeds"][m][scores::MetricName(metric)]["within_seed_floor_vs_" + baseline] =
             within;
       }
       ++k;
@@ -588,7 +588,7 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
     }
   }
   // JSON results.
-  using metrics::Metric;
+  using scores::Metric;
   const std::vector<Metric> table = {Metric::kViol, Metric::kCont, Metric::kClear, Metric::kCsr,
                                      Metric::kTsr,  Metric::kHit,  Metric::kContact,
                                      Metric::kStable, Metric::kPenetration,
@@ -613,8 +613,8 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
     const MethodScores& ms = scores[m];
     nlohmann::json jm;
     for (Metric metric : table) {
-      jm["macro"][metrics::MetricName(metric)] = ms.aggregate.macro[static_cast<int>(metric)];
-      jm["micro"][metrics::MetricName(metric)] = ms.aggregate.micro[static_cast<int>(metric)];
+      jm["macro"][scores::MetricName(metric)] = ms.aggregate.macro[static_cast<int>(metric)];
+      jm["micro"][scores::MetricName(metric)] = ms.aggregate.micro[static_cast<int>(metric)];
     }
     jm["cells"] = ms.aggregate.cells;
     jm["diversity"] = {{"translation_cm", ms.diversity_translation_cm},
@@ -633,40 +633,40 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
   }
   const std::string baseline = absl::GetFlag(FLAGS_baseline);
   const int B = absl::GetFlag(FLAGS_bootstrap);
-  std::map<std::string, std::map<Metric, metrics::BootstrapInterval>> intervals;
+  std::map<std::string, std::map<Metric, scores::BootstrapInterval>> intervals;
   std::map<std::string, int> varying_cells;  // Viol cells that contribute variance, per method
   if (scores.count(baseline)) {
     const auto& base = scores[baseline].macro_cases;
     for (const auto& m : methods) {
       if (m == baseline) continue;
       for (Metric metric : {Metric::kViol, Metric::kCont, Metric::kClear, Metric::kCsr, Metric::kTsr}) {
-        auto d = metrics::PairedBootstrap(base, scores[m].macro_cases, metric, B, 17);
+        auto d = scores::PairedBootstrap(base, scores[m].macro_cases, metric, B, 17);
         const int varying =
             eval::CellsContributingVariance(base, scores[m].macro_cases, metric);
         if (metric == Metric::kViol) varying_cells[m] = varying;
         intervals[m][metric] = d;
-        results["bootstrap_vs_" + baseline][m][metrics::MetricName(metric)] = {
+        results["bootstrap_vs_" + baseline][m][scores::MetricName(metric)] = {
             {"difference", d.difference}, {"low", d.low}, {"high", d.high},
             {"excludes_zero", d.excludes_zero()}, {"cells_contributing_variance", varying}};
       }
     }
   }
   // The sweep tables' differences are to the final configuration, `full`.
-  std::map<std::string, std::map<Metric, metrics::BootstrapInterval>> vs_full;
+  std::map<std::string, std::map<Metric, scores::BootstrapInterval>> vs_full;
   if (scores.count("full")) {
     for (const std::string& m : eval::SweepMethods()) {
       if (!scores.count(m) || m.rfind("full@", 0) != 0) continue;
       for (Metric metric : {Metric::kViol, Metric::kCsr, Metric::kTsr}) {
         vs_full[m][metric] =
-            metrics::PairedBootstrap(scores["full"].macro_cases, scores[m].macro_cases, metric, B, 19);
+            scores::PairedBootstrap(scores["full"].macro_cases, scores[m].macro_cases, metric, B, 19);
         const auto& d = vs_full[m][metric];
-        results["bootstrap_vs_full"][m][metrics::MetricName(metric)] = {
+        results["bootstrap_vs_full"][m][scores::MetricName(metric)] = {
             {"difference", d.difference}, {"low", d.low}, {"high", d.high},
             {"excludes_zero", d.excludes_zero()}};
       }
     }
   }
-  std::map<std::string, const std::vector<metrics::ScoredCase>*> macro_cases;
+  std::map<std::string, const std::vector<scores::ScoredCase>*> macro_cases;
   for (const auto& [m, ms] : scores) macro_cases[m] = &ms.macro_cases;
   const std::string churn_md = eval::ChurnCheckSection(macro_cases, B, &results);
   const std::string seed_md =

@@ -13,7 +13,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Case indices per cell, in first-seen order of the cases.
 std::map<std::string, std::vector<int>> IndicesByCell(
-    const std::vector<metrics::ScoredCase>& cases) {
+    const std::vector<scores::ScoredCase>& cases) {
   std::map<std::string, std::vector<int>> cells;
   for (int i = 0; i < static_cast<int>(cases.size()); ++i) cells[cases[i].cell].push_back(i);
   return cells;
@@ -73,13 +73,13 @@ CellPlan PlanCells(const std::vector<std::string>& case_cells, int min_cases) {
   return plan;
 }
 
-std::vector<metrics::ScoredCase> ApplyCellPlan(const CellPlan& plan,
-                                               const std::vector<metrics::ScoredCase>& cases) {
+std::vector<scores::ScoredCase> ApplyCellPlan(const CellPlan& plan,
+                                               const std::vector<scores::ScoredCase>& cases) {
   std::map<std::string, std::string> macro_of;
   for (const CellFate& f : plan.cells) macro_of[f.cell] = f.macro_cell;
-  std::vector<metrics::ScoredCase> out;
+  std::vector<scores::ScoredCase> out;
   out.reserve(cases.size());
-  for (const metrics::ScoredCase& c : cases) {
+  for (const scores::ScoredCase& c : cases) {
     const auto it = macro_of.find(c.cell);
     if (it == macro_of.end() || it->second.empty()) continue;
     out.push_back({it->second, c.score});
@@ -87,16 +87,16 @@ std::vector<metrics::ScoredCase> ApplyCellPlan(const CellPlan& plan,
   return out;
 }
 
-int CellsContributingVariance(const std::vector<metrics::ScoredCase>& a,
-                              const std::vector<metrics::ScoredCase>& b, metrics::Metric m) {
+int CellsContributingVariance(const std::vector<scores::ScoredCase>& a,
+                              const std::vector<scores::ScoredCase>& b, scores::Metric m) {
   int contributing = 0;
   for (const auto& [cell, idx] : IndicesByCell(a)) {
     if (idx.size() < 2) continue;
     bool varies = false;
     for (size_t j = 1; j < idx.size() && !varies; ++j) {
-      const double a0 = metrics::Value(a[idx[0]].score, m), aj = metrics::Value(a[idx[j]].score, m);
-      const double b0 = metrics::Value(b[idx[0]].score, m), bj = metrics::Value(b[idx[j]].score, m);
-      varies = m == metrics::Metric::kClear ? (aj != a0 || bj != b0) : (bj - aj != b0 - a0);
+      const double a0 = scores::Value(a[idx[0]].score, m), aj = scores::Value(a[idx[j]].score, m);
+      const double b0 = scores::Value(b[idx[0]].score, m), bj = scores::Value(b[idx[j]].score, m);
+      varies = m == scores::Metric::kClear ? (aj != a0 || bj != b0) : (bj - aj != b0 - a0);
     }
     contributing += varies;
   }

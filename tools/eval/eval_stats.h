@@ -4,9 +4,9 @@
 // interval, how hard the evaluated cases are, and the spread over seeds.
 //
 //   CellPlan plan = PlanCells(cells_of_cases, kMinCellCases);
-//   std::vector<metrics::ScoredCase> macro_cases = ApplyCellPlan(plan, cases);
-//   metrics::Aggregate macro = metrics::AggregateScores(macro_cases);   // macro from here
-//   int k = CellsContributingVariance(macro_bon, macro_full, metrics::Metric::kViol);
+//   std::vector<scores::ScoredCase> macro_cases = ApplyCellPlan(plan, cases);
+//   scores::Aggregate macro = scores::AggregateScores(macro_cases);   // macro from here
+//   int k = CellsContributingVariance(macro_bon, macro_full, scores::Metric::kViol);
 //
 // The cell-size rule. A cell (category, forbidden part) with at least `min_cases` cases enters
 // the macro average as it is. The cells of one category that are each below the floor are pooled
@@ -16,7 +16,7 @@
 // no cell is kept, merged or dropped silently. Why: one case in a singleton cell moves a macro
 // figure by 100/|C| points, and a stratified bootstrap holds a singleton cell fixed.
 //
-// Not the metrics: those are common/metrics (Eq. 7-11 of the paper's Metrics appendix).
+// Not the scores: those are common/scores (Eq. 7-11 of the paper's Metrics appendix).
 
 #include <map>
 #include <string>
@@ -53,15 +53,15 @@ struct CellPlan {
 CellPlan PlanCells(const std::vector<std::string>& case_cells, int min_cases);
 
 // The cases that enter the macro average, relabelled with their macro cell (order kept).
-std::vector<metrics::ScoredCase> ApplyCellPlan(const CellPlan& plan,
-                                               const std::vector<metrics::ScoredCase>& cases);
+std::vector<scores::ScoredCase> ApplyCellPlan(const CellPlan& plan,
+                                               const std::vector<scores::ScoredCase>& cases);
 
 // Cells in which the paired bootstrap of macro(b) − macro(a) can vary: at least two cases and,
 // for a mean metric, per-case differences b_i − a_i that are not all equal (for Clear, a median:
 // values of a or b not all equal). A cell outside this count is held fixed by every draw.
 // REQUIRES: a and b score the same cases in the same order.
-int CellsContributingVariance(const std::vector<metrics::ScoredCase>& a,
-                              const std::vector<metrics::ScoredCase>& b, metrics::Metric m);
+int CellsContributingVariance(const std::vector<scores::ScoredCase>& a,
+                              const std::vector<scores::ScoredCase>& b, scores::Metric m);
 
 // How hard the evaluated cases are (paper Appendix "Datasets", step 1 mining protocol).
 struct Difficulty {

@@ -11,8 +11,8 @@
 namespace negrasp::eval {
 namespace {
 
-using metrics::Metric;
-using metrics::ScoredCase;
+using scores::Metric;
+using scores::ScoredCase;
 
 // `n` cases of `cell`, the first `violating` of them violating.
 void AddCell(const std::string& cell, int n, int violating, std::vector<ScoredCase>* out) {
@@ -63,8 +63,8 @@ TEST(CellPlanTest, SmallCellsAreMergedPerCategoryOrDroppedAndEveryFateIsListed) 
   // the macro average (it stays in micro).
   const std::vector<ScoredCase> macro_cases = ApplyCellPlan(plan, cases);
   EXPECT_EQ(macro_cases.size(), cases.size() - 35);
-  EXPECT_NEAR(metrics::Macro(cases, Metric::kViol), 1.0 / 6.0, 1e-12);
-  EXPECT_EQ(metrics::Macro(macro_cases, Metric::kViol), 0.0);
+  EXPECT_NEAR(scores::Macro(cases, Metric::kViol), 1.0 / 6.0, 1e-12);
+  EXPECT_EQ(scores::Macro(macro_cases, Metric::kViol), 0.0);
   int merged = 0;
   for (const ScoredCase& c : macro_cases) merged += c.cell == "bottle/(merged)";
   EXPECT_EQ(merged, 32);
@@ -95,7 +95,7 @@ TEST(BootstrapTest, WithinCellResamplingMatchesTheClosedFormVariance) {
   AddCell("solo/part", 1, 1, &b);
   const double cells = static_cast<double>(violating.size() + 1);
   variance /= cells * cells;
-  const metrics::BootstrapInterval d = metrics::PairedBootstrap(a, b, Metric::kViol, 20000, 3);
+  const scores::BootstrapInterval d = scores::PairedBootstrap(a, b, Metric::kViol, 20000, 3);
   EXPECT_NEAR(d.difference, (0.5 + 0.25 + 0.1 + 0 + 1) / cells, 1e-12);
   const double half_width = 0.5 * (d.high - d.low);
   EXPECT_NEAR(half_width, 1.96 * std::sqrt(variance), 0.1 * 1.96 * std::sqrt(variance));

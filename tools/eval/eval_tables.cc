@@ -88,21 +88,21 @@ std::vector<std::string> SweepMethods() {
   return out;
 }
 
-std::vector<EquivalenceTest> CheckEquivalence(const std::vector<metrics::ScoredCase>& base,
-                                              const std::vector<metrics::ScoredCase>& other,
+std::vector<EquivalenceTest> CheckEquivalence(const std::vector<scores::ScoredCase>& base,
+                                              const std::vector<scores::ScoredCase>& other,
                                               const EquivalenceMargins& margins, int resamples,
                                               uint64_t seed) {
-  using metrics::Metric;
+  using scores::Metric;
   std::vector<EquivalenceTest> out;
-  const double base_spread = metrics::Macro(base, Metric::kParticleSpread);
+  const double base_spread = scores::Macro(base, Metric::kParticleSpread);
   const std::pair<Metric, double> tests[] = {{Metric::kViol, margins.viol},
                                              {Metric::kCsr, margins.csr},
                                              {Metric::kTsr, margins.tsr},
                                              {Metric::kParticleSpread,
                                               margins.spread_rel * base_spread}};
   for (const auto& [metric, margin] : tests) {
-    const double reference = metrics::Macro(base, metric);
-    if (!std::isfinite(reference) || !std::isfinite(metrics::Macro(other, metric))) continue;
+    const double reference = scores::Macro(base, metric);
+    if (!std::isfinite(reference) || !std::isfinite(scores::Macro(other, metric))) continue;
     // Without physics every case's stable is unknown and TSR is 0 for all: nothing to test.
     if (metric == Metric::kTsr) {
       bool any_physics = false;
@@ -113,7 +113,7 @@ std::vector<EquivalenceTest> CheckEquivalence(const std::vector<metrics::ScoredC
     t.metric = metric;
     t.margin = margin;
     t.interval =
-        metrics::PairedBootstrap(base, other, metric, resamples, seed, kEquivalenceConfidence);
+        scores::PairedBootstrap(base, other, metric, resamples, seed, kEquivalenceConfidence);
     t.equivalent = t.interval.low >= -margin && t.interval.high <= margin;
     out.push_back(t);
   }
@@ -157,9 +157,9 @@ std::string SweepTablesSection(const std::function<std::string(const SweepRow&)>
 }
 
 std::string ChurnCheckSection(
-    const std::map<std::string, const std::vector<metrics::ScoredCase>*>& macro_cases,
+    const std::map<std::string, const std::vector<scores::ScoredCase>*>& macro_cases,
     int resamples, nlohmann::json* results) {
-  using metrics::Metric;
+  using scores::Metric;
   const auto& rows = ChurnCheckRows();
   const auto base = macro_cases.find(rows.front().method);
   if (base == macro_cases.end()) return "";
@@ -178,7 +178,7 @@ std::string ChurnCheckSection(
                                        s * t.interval.low, s * t.interval.high,
                                        t.equivalent ? "≡" : "✗");
       all = all && t.equivalent;
-      (*results)["churn_check"][rows[i].method][metrics::MetricName(t.metric)] = {
+      (*results)["churn_check"][rows[i].method][scores::MetricName(t.metric)] = {
           {"difference", t.interval.difference}, {"low", t.interval.low},
           {"high", t.interval.high},             {"margin", t.margin},
           {"equivalent", t.equivalent}};
@@ -192,7 +192,7 @@ std::string ChurnCheckSection(
                          " |\n");
   }
   if (body.empty()) return "";
-  const double base_spread_mm = 1000 * metrics::Macro(*base->second, Metric::kParticleSpread);
+  const double base_spread_mm = 1000 * scores::Macro(*base->second, Metric::kParticleSpread);
   return absl::StrFormat(
       "\n## Churn equivalence check (guidance and resampling off)\n\n"
       "`bon` with churn at each η against η = 0 (`bon`), on the same cases and seeds: churn "

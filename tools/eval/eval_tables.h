@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "common/metrics/metrics.h"
+#include "common/scores/scores.h"
 #include "nlohmann/json.hpp"
 
 namespace negrasp::eval {
@@ -59,8 +59,8 @@ struct EquivalenceMargins {
 inline constexpr double kEquivalenceConfidence = 0.90;
 
 struct EquivalenceTest {
-  metrics::Metric metric;
-  metrics::BootstrapInterval interval;  // at kEquivalenceConfidence
+  scores::Metric metric;
+  scores::BootstrapInterval interval;  // at kEquivalenceConfidence
   double margin = 0;                    // absolute, in the metric's units
   bool equivalent = false;              // interval inside [-margin, +margin]
 };
@@ -68,8 +68,8 @@ struct EquivalenceTest {
 // The churn check of `other` against `base` (η = 0) on the same cases in the same order, one
 // test per metric (Viol., CSR, TSR, particle spread). A metric that is not finite on `base`
 // (no physics, no particles) is left out.
-std::vector<EquivalenceTest> CheckEquivalence(const std::vector<metrics::ScoredCase>& base,
-                                              const std::vector<metrics::ScoredCase>& other,
+std::vector<EquivalenceTest> CheckEquivalence(const std::vector<scores::ScoredCase>& base,
+                                              const std::vector<scores::ScoredCase>& other,
                                               const EquivalenceMargins& margins, int resamples,
                                               uint64_t seed);
 
@@ -85,7 +85,7 @@ std::string SweepTablesSection(const std::function<std::string(const SweepRow&)>
 // ChurnCheckRows() that were scored; `macro_cases` holds each method's cases with the cell plan
 // applied. Empty when bon or every churned row is missing.
 std::string ChurnCheckSection(
-    const std::map<std::string, const std::vector<metrics::ScoredCase>*>& macro_cases,
+    const std::map<std::string, const std::vector<scores::ScoredCase>*>& macro_cases,
     int resamples, nlohmann::json* results);
 
 }  // namespace negrasp::eval

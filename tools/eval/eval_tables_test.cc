@@ -11,8 +11,8 @@
 namespace negrasp::eval {
 namespace {
 
-using metrics::Metric;
-using metrics::ScoredCase;
+using scores::Metric;
+using scores::ScoredCase;
 
 TEST(PaperSweepTablesTest, EveryBlockHoldsTheFinalConfigurationOnceAndParses) {
   int blocks = 0;
@@ -66,7 +66,7 @@ TEST(CheckEquivalenceTest, IdenticalRunsAreEquivalentOnEveryMetric) {
   const std::vector<EquivalenceTest> tests = CheckEquivalence(base, base, {}, 2000, 1);
   ASSERT_EQ(tests.size(), 4u);
   for (const EquivalenceTest& t : tests) {
-    EXPECT_TRUE(t.equivalent) << metrics::MetricName(t.metric);
+    EXPECT_TRUE(t.equivalent) << scores::MetricName(t.metric);
     EXPECT_EQ(t.interval.low, 0);
     EXPECT_EQ(t.interval.high, 0);
   }
@@ -78,7 +78,7 @@ TEST(CheckEquivalenceTest, AShiftBeyondTheMarginFailsAndTheSpreadMarginIsRelativ
   const auto violating = Cases(4, 0.02f);
   for (const EquivalenceTest& t : CheckEquivalence(base, violating, {}, 2000, 1)) {
     if (t.metric == Metric::kViol || t.metric == Metric::kCsr || t.metric == Metric::kTsr) {
-      EXPECT_FALSE(t.equivalent) << metrics::MetricName(t.metric);
+      EXPECT_FALSE(t.equivalent) << scores::MetricName(t.metric);
       EXPECT_GT(std::abs(t.interval.difference), 0.2);
     } else {
       EXPECT_TRUE(t.equivalent);  // same spread
@@ -91,7 +91,7 @@ TEST(CheckEquivalenceTest, AShiftBeyondTheMarginFailsAndTheSpreadMarginIsRelativ
     }
     return EquivalenceTest{};
   };
-  const double reference = metrics::Macro(base, Metric::kParticleSpread);
+  const double reference = scores::Macro(base, Metric::kParticleSpread);
   const EquivalenceTest far = spread_test(0.02f - 0.2f * static_cast<float>(reference));
   EXPECT_EQ(far.metric, Metric::kParticleSpread);
   EXPECT_FALSE(far.equivalent);
