@@ -74,7 +74,7 @@ CellPlan PlanCells(const std::vector<std::string>& case_cells, int min_cases) {
 }
 
 std::vector<scores::ScoredCase> ApplyCellPlan(const CellPlan& plan,
-                                               const std::vector<scores::ScoredCase>& cases) {
+                                              const std::vector<scores::ScoredCase>& cases) {
   std::map<std::string, std::string> macro_of;
   for (const CellFate& f : plan.cells) macro_of[f.cell] = f.macro_cell;
   std::vector<scores::ScoredCase> out;

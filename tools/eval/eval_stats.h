@@ -54,7 +54,7 @@ CellPlan PlanCells(const std::vector<std::string>& case_cells, int min_cases);
 
 // The cases that enter the macro average, relabelled with their macro cell (order kept).
 std::vector<scores::ScoredCase> ApplyCellPlan(const CellPlan& plan,
-                                               const std::vector<scores::ScoredCase>& cases);
+                                              const std::vector<scores::ScoredCase>& cases);
 
 // Cells in which the paired bootstrap of macro(b) − macro(a) can vary: at least two cases and,
 // for a mean metric, per-case differences b_i − a_i that are not all equal (for Clear, a median:

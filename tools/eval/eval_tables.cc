@@ -58,9 +58,7 @@ const std::vector<SweepTable>& PaperSweepTables() {
           {"τ = 40", "full@tau=40"},
           {"τ = 80", "full@tau=80"}}},
         {"Object saturation δ (mm)",
-         {{"δ = 15", "full@delta=15"},
-          {"δ = 30 (final)", "full"},
-          {"δ = 60", "full@delta=60"}}}}}};
+         {{"δ = 15", "full@delta=15"}, {"δ = 30 (final)", "full"}, {"δ = 60", "full@delta=60"}}}}}};
   return *tables;
 }
 
@@ -95,11 +93,11 @@ std::vector<EquivalenceTest> CheckEquivalence(const std::vector<scores::ScoredCa
   using scores::Metric;
   std::vector<EquivalenceTest> out;
   const double base_spread = scores::Macro(base, Metric::kParticleSpread);
-  const std::pair<Metric, double> tests[] = {{Metric::kViol, margins.viol},
-                                             {Metric::kCsr, margins.csr},
-                                             {Metric::kTsr, margins.tsr},
-                                             {Metric::kParticleSpread,
-                                              margins.spread_rel * base_spread}};
+  const std::pair<Metric, double> tests[] = {
+      {Metric::kViol, margins.viol},
+      {Metric::kCsr, margins.csr},
+      {Metric::kTsr, margins.tsr},
+      {Metric::kParticleSpread, margins.spread_rel * base_spread}};
   for (const auto& [metric, margin] : tests) {
     const double reference = scores::Macro(base, metric);
     if (!std::isfinite(reference) || !std::isfinite(scores::Macro(other, metric))) continue;
@@ -157,8 +155,8 @@ std::string SweepTablesSection(const std::function<std::string(const SweepRow&)>
 }
 
 std::string ChurnCheckSection(
-    const std::map<std::string, const std::vector<scores::ScoredCase>*>& macro_cases,
-    int resamples, nlohmann::json* results) {
+    const std::map<std::string, const std::vector<scores::ScoredCase>*>& macro_cases, int resamples,
+    nlohmann::json* results) {
   using scores::Metric;
   const auto& rows = ChurnCheckRows();
   const auto base = macro_cases.find(rows.front().method);
@@ -174,13 +172,15 @@ std::string ChurnCheckSection(
     std::map<Metric, std::string> cell;
     for (const EquivalenceTest& t : tests) {
       const double s = t.metric == Metric::kParticleSpread ? 1000 : 100;  // mm or points
-      cell[t.metric] = absl::StrFormat("%+.1f [%+.1f, %+.1f] %s", s * t.interval.difference,
-                                       s * t.interval.low, s * t.interval.high,
-                                       t.equivalent ? "≡" : "✗");
+      cell[t.metric] =
+          absl::StrFormat("%+.1f [%+.1f, %+.1f] %s", s * t.interval.difference, s * t.interval.low,
+                          s * t.interval.high, t.equivalent ? "≡" : "✗");
       all = all && t.equivalent;
       (*results)["churn_check"][rows[i].method][scores::MetricName(t.metric)] = {
-          {"difference", t.interval.difference}, {"low", t.interval.low},
-          {"high", t.interval.high},             {"margin", t.margin},
+          {"difference", t.interval.difference},
+          {"low", t.interval.low},
+          {"high", t.interval.high},
+          {"margin", t.margin},
           {"equivalent", t.equivalent}};
     }
     (*results)["churn_check"][rows[i].method]["passes"] = all;
@@ -188,8 +188,8 @@ std::string ChurnCheckSection(
     for (Metric m : {Metric::kViol, Metric::kCsr, Metric::kTsr, Metric::kParticleSpread}) {
       cells += absl::StrCat(" ", cell.count(m) ? cell[m] : "–", " |");
     }
-    body += absl::StrCat("| ", rows[i].label, " |", cells, " ", all ? "**passes**" : "fails",
-                         " |\n");
+    body +=
+        absl::StrCat("| ", rows[i].label, " |", cells, " ", all ? "**passes**" : "fails", " |\n");
   }
   if (body.empty()) return "";
   const double base_spread_mm = 1000 * scores::Macro(*base->second, Metric::kParticleSpread);

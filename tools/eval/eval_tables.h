@@ -51,18 +51,18 @@ std::vector<std::string> SweepMethods();
 // Pre-registered equivalence margins of the churn check: the 90 % paired interval (two one-sided
 // tests at 5 %) of the difference to η = 0 must lie inside ± margin.
 struct EquivalenceMargins {
-  double viol = 0.02;         // macro Viol., absolute (2 points)
-  double csr = 0.03;          // macro CSR, absolute
-  double tsr = 0.03;          // macro TSR, absolute
-  double spread_rel = 0.10;   // macro particle spread, relative to η = 0's
+  double viol = 0.02;        // macro Viol., absolute (2 points)
+  double csr = 0.03;         // macro CSR, absolute
+  double tsr = 0.03;         // macro TSR, absolute
+  double spread_rel = 0.10;  // macro particle spread, relative to η = 0's
 };
 inline constexpr double kEquivalenceConfidence = 0.90;
 
 struct EquivalenceTest {
   scores::Metric metric;
   scores::BootstrapInterval interval;  // at kEquivalenceConfidence
-  double margin = 0;                    // absolute, in the metric's units
-  bool equivalent = false;              // interval inside [-margin, +margin]
+  double margin = 0;                   // absolute, in the metric's units
+  bool equivalent = false;             // interval inside [-margin, +margin]
 };
 
 // The churn check of `other` against `base` (η = 0) on the same cases in the same order, one
@@ -85,7 +85,7 @@ std::string SweepTablesSection(const std::function<std::string(const SweepRow&)>
 // ChurnCheckRows() that were scored; `macro_cases` holds each method's cases with the cell plan
 // applied. Empty when bon or every churned row is missing.
 std::string ChurnCheckSection(
-    const std::map<std::string, const std::vector<scores::ScoredCase>*>& macro_cases,
-    int resamples, nlohmann::json* results);
+    const std::map<std::string, const std::vector<scores::ScoredCase>*>& macro_cases, int resamples,
+    nlohmann::json* results);
 
 }  // namespace negrasp::eval
