@@ -2,8 +2,9 @@
 """Tests of the negrasp_client Python package.
 
 RequestTest (unit, no server): the generated stubs import, build_request() fills every field
-  it is given and the request survives serialization, bad input raises ValueError, the
-  generated grpc.health.v1 stubs encode the wire format, summarize() reads a response.
+  it is given and the request survives serialization, bad input raises ValueError (an unknown
+  forbidden_region name included), the generated grpc.health.v1 stubs encode the wire format,
+  summarize() reads a response.
 MeshLabelsTest (unit, no server): read_mesh() returns the part labels of PLY (vertex and face
   `label` with `comment part` names) and OBJ (groups), also of the files export_objects writes;
   labelled_points() and build_request(point_labels=...) carry them; bad labels raise ValueError.
@@ -13,9 +14,11 @@ GatewayTest (integration, loopback only): starts the real negrasp-gateway on eph
   with its workers pointed at a closed port, and checks through GraspClient: health of the
   server and of negrasp.v1.GraspGateway, INVALID_ARGUMENT for an empty instruction,
   UNAVAILABLE naming the parse stage for a valid request (so the request crossed the wire
-  intact), the client-side deadline, GraspStream (one response per request, matched by
-  request_id), the bearer token (none / wrong -> UNAUTHENTICATED, right -> admitted) and TLS
-  (verified against a test CA; plaintext refused); the gateway drains and exits 0 on SIGTERM.
+  intact; also with forbidden_region="first_part"), INVALID_ARGUMENT naming forbidden_region
+  for a number outside the enum, the client-side deadline, GraspStream (one response per
+  request, matched by request_id), the bearer token (none / wrong -> UNAUTHENTICATED, right ->
+  admitted) and TLS (verified against a test CA; plaintext refused); the gateway drains and
+  exits 0 on SIGTERM.
 EndToEndTest (integration): when all five service binaries are built and models/small holds a
   checkpoint, starts them all and requires a real grasp of the example mug with physics
   validation: pose sizes 3 + 3 + 22, contacts, the handle as forbidden part, stages, a physics
@@ -116,6 +119,22 @@ class RequestTest(unittest.TestCase):
             build_request("x", points=[(0, 1)])
         with self.assertRaisesRegex(ValueError, "normals must have one row per point"):
             build_request("x", points=[(0, 1, 2)], normals=[(0, 0, 1), (0, 1, 0)])
+
+    def test_forbidden_region_by_name(self):
+        from negrasp_client import FORBIDDEN_REGIONS, build_request, summarize
+        from negrasp_client.v1 import gateway_pb2
+        self.assertEqual(build_request("x").forbidden_region, gateway_pb2.FORBIDDEN_REGION_UNION)
+        r = build_request("x", forbidden_region="first_part")
+        back = gateway_pb2.GraspRequest.FromString(r.SerializeToString())
+        self.assertEqual(back.forbidden_region, gateway_pb2.FORBIDDEN_REGION_FIRST_PART)
+        self.assertEqual(sorted(FORBIDDEN_REGIONS), ["first_part", "union"])
+        with self.assertRaisesRegex(ValueError,
+                                    r"forbidden_region must be one of \['first_part', 'union'\], "
+                                    r"got 'first'"):
+            build_request("x", forbidden_region="first")
+        response = gateway_pb2.GraspResponse(unenforced_forbidden_parts=["teapot_spout"])
+        self.assertEqual(summarize(response)["unenforced_forbidden_parts"], ["teapot_spout"])
+        self.assertEqual(summarize(gateway_pb2.GraspResponse())["unenforced_forbidden_parts"], [])
 
     def test_lookahead_is_asked_for_and_read_per_step(self):
         from negrasp_client import build_request, lookahead_steps
@@ -417,6 +436,25 @@ class GatewayTest(unittest.TestCase):
                 c.grasp("", category="mug")
             self.assertEqual(e.exception.code, grpc.StatusCode.INVALID_ARGUMENT)
             self.assertIn("instruction", e.exception.details)
+
+    def test_forbidden_region_reaches_the_gateway(self):
+        """With "first_part" the request passes validation (and fails at the absent parse
+        stage); a number this client has no name for (a newer enum value, say: proto3 enums are
+        open) is answered INVALID_ARGUMENT naming the field."""
+        import grpc
+        from negrasp_client import GraspError, build_request
+        with self.client() as c:
+            with self.assertRaises(GraspError) as e:
+                c.grasp("Grasp the teapot by the body but do not touch the handle or the spout",
+                        category="teapot", forbidden_region="first_part")
+            self.assertEqual(e.exception.code, grpc.StatusCode.UNAVAILABLE, str(e.exception))
+            self.assertIn("pars", e.exception.details)
+            request = build_request("Grasp the mug by the body", category="mug",
+                                    request_id="region-7")
+            request.forbidden_region = 7
+            [response] = list(c.grasp_stream([request]))
+        self.assertEqual(response.code, grpc.StatusCode.INVALID_ARGUMENT.value[0], response.error)
+        self.assertIn("forbidden_region: unknown value 7", response.error)
 
     def test_valid_request_reaches_the_parse_stage(self):
         import grpc

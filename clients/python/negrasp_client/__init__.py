@@ -11,9 +11,9 @@ import pkgutil
 
 __path__ = pkgutil.extend_path(__path__, __name__)
 
-from .client import (GraspClient, GraspError, MODES, build_request,  # noqa: E402
-                     lookahead_steps, save_scene, summarize)
+from .client import (FORBIDDEN_REGIONS, GraspClient, GraspError, MODES,  # noqa: E402
+                     build_request, lookahead_steps, save_scene, summarize)
 from .mesh_io import Mesh, labelled_points, read_mesh  # noqa: E402
 
-__all__ = ["GraspClient", "GraspError", "MODES", "Mesh", "build_request", "labelled_points",
-           "lookahead_steps", "read_mesh", "save_scene", "summarize"]
+__all__ = ["FORBIDDEN_REGIONS", "GraspClient", "GraspError", "MODES", "Mesh", "build_request",
+           "labelled_points", "lookahead_steps", "read_mesh", "save_scene", "summarize"]

@@ -36,6 +36,13 @@ MODES = {
     "single": common_pb2.STEERING_MODE_SINGLE,
 }
 
+# Which forbidden parts form F and prompt B when an instruction forbids several, by name
+# (gateway.proto ForbiddenRegion): every part ("union"), or the paper's first named part only.
+FORBIDDEN_REGIONS = {
+    "union": gateway_pb2.FORBIDDEN_REGION_UNION,
+    "first_part": gateway_pb2.FORBIDDEN_REGION_FIRST_PART,
+}
+
 DEFAULT_MAX_MESSAGE_BYTES = 64 << 20  # the servers' --max_message_bytes default
 
 
@@ -181,7 +188,7 @@ def build_request(instruction, *, category=None, points=None, normals=None, mesh
                   seed=1, validate=False, physics_required=False, return_all_particles=False,
                   parser_backend="", request_id=None, steering=None, return_lookahead=False,
                   return_grounding=False, point_labels=None, part_names=None,
-                  grounding_backend=""):
+                  grounding_backend="", forbidden_region="union"):
     """A gateway_pb2.GraspRequest from plain values.
 
     Args:
@@ -208,9 +215,15 @@ def build_request(instruction, *, category=None, points=None, normals=None, mesh
         a labelled file (see mesh_io.py for the label formats).
       grounding_backend: "" (labels when point_labels are given, else the server default),
         "labels", "learned" or "torchscript".
+      forbidden_region: for an instruction that forbids several parts, "union" (every part is
+        avoided) or "first_part" (the paper's rule: only the first named part; the others come
+        back in response.unenforced_forbidden_parts).
     """
     if mode not in MODES:
         raise ValueError(f"mode must be one of {sorted(MODES)}, got {mode!r}")
+    if forbidden_region not in FORBIDDEN_REGIONS:
+        raise ValueError(f"forbidden_region must be one of {sorted(FORBIDDEN_REGIONS)}, "
+                         f"got {forbidden_region!r}")
     request = gateway_pb2.GraspRequest(
         request_id=request_id or uuid.uuid4().hex,
         instruction=instruction,
@@ -221,7 +234,8 @@ def build_request(instruction, *, category=None, points=None, normals=None, mesh
         example_seed=example_seed,
         return_lookahead=return_lookahead,
         return_grounding=return_grounding,
-        grounding_backend=grounding_backend)
+        grounding_backend=grounding_backend,
+        forbidden_region=FORBIDDEN_REGIONS[forbidden_region])
     obj = request.object
     obj.id = object_id
     if category:
@@ -288,6 +302,8 @@ def summarize(response):
             "backend": response.parse.backend,
         },
         "forbidden_points": response.forbidden_points,
+        # Forbidden parts the grasp may touch (forbidden_region="first_part" only).
+        "unenforced_forbidden_parts": list(response.unenforced_forbidden_parts),
         "physics": {"state": response.physics.state or "skipped"},
         "stages": [{"stage": s.stage, "code": s.code, "duration_s": s.duration_s,
                     "attempts": s.attempts} for s in response.stages],
@@ -394,4 +410,5 @@ def save_scene(response, path, request, *, particles=False, cli=None, timeout_s=
     return done.stderr.strip()
 
 
-__all__ = ["GraspClient", "GraspError", "MODES", "build_request", "save_scene", "summarize"]
+__all__ = ["FORBIDDEN_REGIONS", "GraspClient", "GraspError", "MODES", "build_request", "save_scene",
+           "summarize"]
