@@ -65,7 +65,7 @@ TEST(GraspJsonTest, SameResultAsGrpcAndErrorsAsHttpStatuses) {
   EXPECT_EQ(over_http.forbidden_points(), over_grpc.forbidden_points());
   EXPECT_EQ(over_http.contacts_size(), over_grpc.contacts_size());
 
-  // Input errors: not JSON, an unknown field, and the gateway's own validation.
+  // Input errors: not JSON, an unknown field or enum name, and the gateway's own validation.
   ExpectError(HttpPost(GraspUrl(cluster.gateway()), "not json"), 400, 3,
               "body is not a GraspRequest in proto3 JSON");
   ExpectError(HttpPost(GraspUrl(cluster.gateway()), R"({"instructionn": "x"})"), 400, 3,
@@ -73,6 +73,18 @@ TEST(GraspJsonTest, SameResultAsGrpcAndErrorsAsHttpStatuses) {
   ExpectError(HttpPost(GraspUrl(cluster.gateway()),
                        R"({"instruction": "", "object": {"category": "mug"}})"),
               400, 3, "instruction");
+  // forbidden_region by its enum name gets past the JSON parse (to the empty instruction); an
+  // unknown name or number is refused naming the field.
+  ExpectError(HttpPost(GraspUrl(cluster.gateway()),
+                       R"({"instruction": "", "forbiddenRegion": "FORBIDDEN_REGION_FIRST_PART"})"),
+              400, 3, "instruction");
+  const std::string mug = R"("instruction": "Grasp the mug", "object": {"category": "mug"})";
+  ExpectError(HttpPost(GraspUrl(cluster.gateway()),
+                       absl::StrCat("{", mug, R"(, "forbiddenRegion": "FIRST_PART"})")),
+              400, 3, "forbidden_region");
+  ExpectError(
+      HttpPost(GraspUrl(cluster.gateway()), absl::StrCat("{", mug, R"(, "forbiddenRegion": 7})")),
+      400, 3, "forbidden_region: unknown value 7");
   auto get = testing::HttpGet(GraspUrl(cluster.gateway()));
   EXPECT_FALSE(get.ok());  // only POST is routed
 }
