@@ -4,14 +4,18 @@
 // with a warning naming what was not enforced. A forbidden part whose points all have a
 // grounding confidence below the gateway's --min_forbidden_confidence counts as one with no
 // point (issue 22, item 3). With several forbidden parts every one is avoided unless the caller
-// asks for the paper's first-part rule, which names the parts it leaves out (issue 16, item 4).
+// asks for the paper's first-part rule, which names the parts it leaves out, and a part dropped
+// for low confidence leaves the others enforced (issue 16, item 4).
 #include <grpcpp/grpcpp.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <set>
+#include <string>
+#include <utility>
 
 #include "absl/strings/str_format.h"
 #include "common/convert/convert.h"
@@ -30,6 +34,27 @@ using ::testing::IsEmpty;
 
 constexpr char kSampleMethod[] = "GraspSampler/Sample";
 
+// The points a return_grounding response labels `part` (a parse.parts name): how many, and the
+// highest grounding confidence among them.
+struct PartConfidence {
+  int points = 0;
+  float highest = 0;
+};
+PartConfidence ConfidenceOf(const v1::GraspResponse& response, const std::string& part) {
+  int label = -1;
+  for (int k = 0; k < response.parse().parts_size(); ++k) {
+    if (response.parse().parts(k).name() == part) label = k;
+  }
+  PartConfidence out;
+  const v1::GroundResponse& ground = response.grounding();
+  for (int i = 0; i < ground.labels_size(); ++i) {
+    if (ground.labels(i) != label) continue;
+    ++out.points;
+    out.highest = std::max(out.highest, ground.confidence(i));
+  }
+  return out;
+}
+
 class NegationSafetyTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -44,11 +69,27 @@ class NegationSafetyTest : public ::testing::Test {
     cluster_ = nullptr;
   }
 
-  grpc::Status Grasp(const v1::GraspRequest& request, v1::GraspResponse* response) {
-    auto stub = cluster_->GatewayStub();
+  static grpc::Status GraspOn(const testing::ServiceProcess& gateway,
+                              const v1::GraspRequest& request, v1::GraspResponse* response) {
+    auto stub = v1::GraspGateway::NewStub(testing::ChannelTo(gateway));
     grpc::ClientContext ctx;
     ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(120));
     return stub->Grasp(&ctx, request, response);
+  }
+  grpc::Status Grasp(const v1::GraspRequest& request, v1::GraspResponse* response) {
+    return GraspOn(cluster_->gateway(), request, response);
+  }
+  // A gateway on the cluster's workers that drops a forbidden part whose points all have a
+  // grounding confidence below `threshold` (--min_forbidden_confidence).
+  static absl::StatusOr<std::unique_ptr<testing::ServiceProcess>> StrictGateway(double threshold) {
+    auto gateway = testing::ServiceProcess::Start(
+        "negrasp-gateway", {"--parser=" + cluster_->parser().address(),
+                            "--grounding=" + cluster_->grounding().address(),
+                            "--sampler=" + cluster_->sampler().address(), "--physics=127.0.0.1:1",
+                            absl::StrFormat("--min_forbidden_confidence=%.9g", threshold)});
+    if (!gateway.ok()) return gateway.status();
+    if (absl::Status serving = (*gateway)->WaitServing(); !serving.ok()) return serving;
+    return gateway;
   }
   static int SamplerCalls() {
     const std::string log = cluster_->sampler().ReadLog();
@@ -58,6 +99,34 @@ class NegationSafetyTest : public ::testing::Test {
       ++n;
     }
     return n;
+  }
+
+  // On a gateway with --min_forbidden_confidence=`threshold`, `request` is refused before the
+  // sampler for `part` (whose points' confidences are `c`) and, with accept_unresolved_negation,
+  // grasped with that as its one warning: the answer is `accepted`.
+  void ExpectDroppedForLowConfidence(v1::GraspRequest request, double threshold,
+                                     const std::string& part, const PartConfidence& c,
+                                     v1::GraspResponse* accepted) {
+    const std::string dropped = absl::StrFormat(
+        "ground: the region of %s was dropped for low confidence (its %d points all below "
+        "min_forbidden_confidence %g, highest %g)",
+        part, c.points, threshold, c.highest);
+    auto strict = StrictGateway(threshold);
+    ASSERT_TRUE(strict.ok()) << strict.status();
+    request.set_accept_unresolved_negation(false);
+    const int before = SamplerCalls();
+    v1::GraspResponse refused;
+    grpc::Status s = GraspOn(**strict, request, &refused);
+    EXPECT_EQ(s.error_code(), grpc::StatusCode::FAILED_PRECONDITION) << s.error_message();
+    EXPECT_EQ(s.error_message(),
+              dropped + "; set accept_unresolved_negation to grasp without this constraint");
+    EXPECT_EQ(SamplerCalls(), before);
+
+    request.set_accept_unresolved_negation(true);
+    s = GraspOn(**strict, request, accepted);
+    ASSERT_TRUE(s.ok()) << s.error_message();
+    EXPECT_THAT(accepted->warnings(), ElementsAre(dropped));
+    EXPECT_EQ(accepted->pose().joints_size(), 22);
   }
 
   // FAILED_PRECONDITION with exactly `message`, and the sampler was never called.
@@ -186,57 +255,17 @@ TEST_F(NegationSafetyTest, LowConfidenceForbiddenPartCountsAsNoRegion) {
   v1::GraspResponse measured;
   ASSERT_TRUE(Grasp(request, &measured).ok());
   ASSERT_EQ(measured.grounding().backend(), "learned");
-  const v1::GroundResponse& ground = measured.grounding();
-  int handle = -1;
-  for (int k = 0; k < measured.parse().parts_size(); ++k) {
-    if (measured.parse().parts(k).name() == "mug_handle") handle = k;
-  }
-  float highest = 0;
-  int points = 0;
-  for (int i = 0; i < ground.labels_size(); ++i) {
-    if (ground.labels(i) != handle) continue;
-    ++points;
-    highest = std::max(highest, ground.confidence(i));
-  }
-  ASSERT_GT(points, 0);
-  ASSERT_LT(highest, 1.f) << "no threshold can lie above the handle's confidence";
-  EXPECT_GE(highest, 0.5f) << "the default threshold would drop the example's handle";
-  const double threshold = (highest + 1.0) / 2;
+  const PartConfidence handle = ConfidenceOf(measured, "mug_handle");
+  ASSERT_GT(handle.points, 0);
+  ASSERT_LT(handle.highest, 1.f) << "no threshold can lie above the handle's confidence";
+  EXPECT_GE(handle.highest, 0.5f) << "the default threshold would drop the example's handle";
+  const double threshold = (handle.highest + 1.0) / 2;
 
-  auto strict = testing::ServiceProcess::Start(
-      "negrasp-gateway",
-      {"--parser=" + cluster_->parser().address(), "--grounding=" + cluster_->grounding().address(),
-       "--sampler=" + cluster_->sampler().address(), "--physics=127.0.0.1:1",
-       absl::StrFormat("--min_forbidden_confidence=%.9g", threshold)});
-  ASSERT_TRUE(strict.ok()) << strict.status();
-  ASSERT_TRUE((*strict)->WaitServing().ok());
-  auto stub = v1::GraspGateway::NewStub(testing::ChannelTo(**strict));
-  const auto grasp = [&](const v1::GraspRequest& r, v1::GraspResponse* response) {
-    grpc::ClientContext ctx;
-    ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(120));
-    return stub->Grasp(&ctx, r, response);
-  };
-  const std::string dropped = absl::StrFormat(
-      "ground: the region of mug_handle was dropped for low confidence (its %d points all below "
-      "min_forbidden_confidence %g, highest %g)",
-      points, threshold, highest);
-  const int before = SamplerCalls();
   v1::GraspResponse response;
-  grpc::Status s = grasp(request, &response);
-  EXPECT_EQ(s.error_code(), grpc::StatusCode::FAILED_PRECONDITION) << s.error_message();
-  EXPECT_EQ(s.error_message(),
-            dropped + "; set accept_unresolved_negation to grasp without this constraint");
-  EXPECT_EQ(SamplerCalls(), before);
-
-  request.set_accept_unresolved_negation(true);
-  response.Clear();
-  s = grasp(request, &response);
-  ASSERT_TRUE(s.ok()) << s.error_message();
+  ASSERT_NO_FATAL_FAILURE(
+      ExpectDroppedForLowConfidence(request, threshold, "mug_handle", handle, &response));
   EXPECT_TRUE(response.no_region());
   EXPECT_EQ(response.forbidden_points(), 0);
-  ASSERT_EQ(response.warnings_size(), 1);
-  EXPECT_EQ(response.warnings(0), dropped);
-  EXPECT_EQ(response.pose().joints_size(), 22);
 }
 
 TEST_F(NegationSafetyTest, ResolvedNegationHasNoWarning) {
@@ -367,6 +396,38 @@ TEST_F(NegationSafetyTest, FirstPartEnforcesTheFirstNamedAndReportsTheOther) {
       "first_part (1 prompt B): prompt_b_rows %d, forward passes %d, model %.3f s, "
       "total %.3f s\n",
       d.prompt_b_rows(), d.forward_passes(), d.timings().model_s(), d.timings().total_s());
+}
+
+// The low-confidence rule applies to each part (UNION): with the threshold between the two
+// parts' highest confidences, the less certain part is dropped (refused unless accepted, then
+// one warning) while the other stays enforced: F is its points alone.
+TEST_F(NegationSafetyTest, LowConfidencePartIsDroppedWhileTheOtherIsEnforced) {
+  v1::GraspRequest request = TeapotRequest(v1::FORBIDDEN_REGION_UNION);
+  request.mutable_object()->clear_point_labels();  // the learned backend's confidences
+  request.mutable_object()->clear_part_names();
+  request.set_grounding_backend("learned");
+  request.set_accept_unresolved_negation(true);  // the default threshold may drop a part too
+  v1::GraspResponse measured;
+  ASSERT_TRUE(Grasp(request, &measured).ok());
+  ASSERT_EQ(measured.grounding().backend(), "learned");
+  std::string low = "teapot_spout", kept = "teapot_handle";
+  if (ConfidenceOf(measured, low).highest > ConfidenceOf(measured, kept).highest) {
+    std::swap(low, kept);
+  }
+  const PartConfidence low_c = ConfidenceOf(measured, low);
+  const PartConfidence kept_c = ConfidenceOf(measured, kept);
+  ASSERT_GT(low_c.points, 0);
+  ASSERT_GT(kept_c.points, 0);
+  ASSERT_LT(low_c.highest, kept_c.highest) << "no threshold separates the two parts";
+  const double threshold = (low_c.highest + kept_c.highest) / 2;
+  std::printf("dropped %s (highest %.3f), kept %s (highest %.3f), threshold %.3f\n", low.c_str(),
+              low_c.highest, kept.c_str(), kept_c.highest, threshold);
+
+  v1::GraspResponse response;
+  ASSERT_NO_FATAL_FAILURE(ExpectDroppedForLowConfidence(request, threshold, low, low_c, &response));
+  EXPECT_THAT(response.unenforced_forbidden_parts(), IsEmpty());
+  EXPECT_FALSE(response.no_region());
+  EXPECT_EQ(response.forbidden_points(), kept_c.points);
 }
 
 TEST_F(NegationSafetyTest, OneForbiddenPartGivesTheSameGraspInBothModes) {
