@@ -21,12 +21,9 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
-#include <mutex>
 #include <set>
 #include <thread>
 
@@ -37,12 +34,6 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
-#include "common/geometry/point_kdtree.h"
-#include "common/hand/hand_object.h"
-#include "common/hand/pose_layout.h"
-#include "common/hand/shadow_hand.h"
-#include "common/scores/scores.h"
-#include "common/physics/protocol.h"
 #include "common/rpc/client.h"
 #include "common/rpc/files.h"
 #include "gateway.grpc.pb.h"
@@ -52,6 +43,8 @@
 #include "tools/eval/eval_merge.h"
 #include "tools/eval/eval_methods.h"
 #include "tools/eval/eval_plots.h"
+#include "tools/eval/eval_report.h"
+#include "tools/eval/eval_scoring.h"
 #include "tools/eval/eval_shards.h"
 #include "tools/eval/eval_stats.h"
 #include "tools/eval/eval_tables.h"
@@ -335,191 +328,30 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
   return 0;
 }
 
-struct MethodScores {
-  std::vector<scores::ScoredCase> cases;        // over the shared case set, in case order
-  std::vector<scores::ScoredCase> macro_cases;  // the cell plan applied: what macro averages
-  scores::Aggregate aggregate;  // micro over `cases`; macro and cells over `macro_cases`
-  double diversity_translation_cm = 0, diversity_rotation_deg = 0, diversity_joints_deg = 0;
-  double mean_sample_s = 0;
-  // Physics (FCL against the mesh) of the returned grasps that were validated, metres.
-  std::vector<float> physics_penetration_m;
-  double mean_refine_s = 0, mean_physics_tries = 0;
-};
-
-using eval::Quantile;
-
-// Predictions per method, then per seed, then per case id.
-using PredictionTable = std::map<std::string, std::map<int, std::map<int, eval::Prediction>>>;
-
-// Diversity (DexGYS): per object, std of translation (cm), rotation (deg), joints (deg),
-// averaged over objects with at least two grasps.
-void AddDiversity(
-    const std::map<int, std::vector<std::array<double, hand::kPoseDim>>>& poses_by_object,
-    MethodScores* ms) {
-  int objects_counted = 0;
-  for (const auto& [o, poses] : poses_by_object) {
-    if (poses.size() < 2) continue;
-    auto stdev = [&poses](int lo, int hi) {
-      double total = 0;
-      for (int k = lo; k < hi; ++k) {
-        double mean = 0, sq = 0;
-        for (const auto& q : poses) mean += q[k];
-        mean /= poses.size();
-        for (const auto& q : poses) sq += (q[k] - mean) * (q[k] - mean);
-        total += std::sqrt(sq / poses.size());
+// Every method's predictions under every seed into *preds; a method without the first seed's
+// is left out. Returns the methods kept, in --methods order.
+std::vector<std::string> ReadPredictionTable(const fs::path& out, const std::vector<int>& seeds,
+                                             eval::PredictionTable* preds) {
+  std::vector<std::string> methods;
+  for (const std::string& method : Methods()) {
+    for (int seed : seeds) {
+      auto rows = eval::ReadPredictions(eval::PredictionFile(out.string(), method, seed));
+      if (!rows.ok()) {
+        std::cerr << "skipping " << method << " seed " << seed << ": " << rows.status() << "\n";
+        continue;
       }
-      return total / (hi - lo);
-    };
-    ms->diversity_translation_cm += 100 * stdev(hand::kTranslationOffset, hand::kRotationOffset);
-    ms->diversity_rotation_deg += 180 / M_PI * stdev(hand::kRotationOffset, hand::kJointOffset);
-    ms->diversity_joints_deg += 180 / M_PI * stdev(hand::kJointOffset, hand::kPoseDim);
-    ++objects_counted;
-  }
-  if (objects_counted > 0) {
-    ms->diversity_translation_cm /= objects_counted;
-    ms->diversity_rotation_deg /= objects_counted;
-    ms->diversity_joints_deg /= objects_counted;
-  }
-}
-
-// One method's predictions on the shared cases S, scored by Eq. 7-9, with the cell plan applied
-// to the macro averages (eval_stats.h) and micro averages over all of S.
-MethodScores ScoreMethod(const dataset::Dataset& data,
-                         const std::map<int, const eval::EvalCase*>& by_id,
-                         const std::vector<int>& shared,
-                         const std::map<int, eval::Prediction>& preds,
-                         const eval::CellPlan& plan, std::map<int, geometry::PointKdTree>* trees) {
-  const hand::ShadowHandModel& hand_model = hand::ShadowHandModel::Default();
-  MethodScores ms;
-  std::map<int, std::vector<std::array<double, hand::kPoseDim>>> poses_by_object;
-  double sample_sum = 0;
-  for (int id : shared) {
-    const eval::EvalCase& c = *by_id.at(id);
-    const eval::Prediction& p = preds.at(id);
-    const dataset::ObjectRecord& object = data.objects[c.object];
-    std::array<double, hand::kPoseDim> pose{};
-    for (int k = 0; k < hand::kPoseDim; ++k) pose[k] = p.pose[k];
-    poses_by_object[c.object].push_back(pose);
-    const auto surface = hand_model.SurfacePointsEigen(pose.data());
-    std::vector<Eigen::Vector3f> hand_points;
-    hand_points.reserve(surface.size());
-    for (const auto& q : surface) hand_points.push_back(q.cast<float>());
-    std::vector<Eigen::Vector3f> object_points;
-    for (const auto& q : object.points) object_points.emplace_back(q[0], q[1], q[2]);
-    std::vector<int> labels(object.labels.begin(), object.labels.end());
-    scores::CaseScore score = scores::ScoreCase(hand_points, object_points, labels,
-                                                  c.forbidden_label, c.target_labels, p.stable);
-    auto tree = trees->find(c.object);
-    if (tree == trees->end()) {
-      tree = trees->emplace(c.object, geometry::PointKdTree(object_points)).first;
+      for (auto& p : *rows) (*preds)[method][seed][p.case_id] = p;
     }
-    score.penetration_m =
-        static_cast<float>(hand::MaxObjectPointDepthInHand(tree->second, pose.data()));
-    if (p.particle_viol >= 0) score.particle_viol = p.particle_viol;
-    if (p.particle_spread_m >= 0) score.particle_spread_m = p.particle_spread_m;
-    ms.cases.push_back({c.cell(), score});
-    sample_sum += p.sample_s;
-    if (p.physics_penetration_m >= 0) ms.physics_penetration_m.push_back(p.physics_penetration_m);
-    ms.mean_refine_s += p.refine_s;
-    ms.mean_physics_tries += p.physics_tries;
-  }
-  if (!shared.empty()) {
-    ms.mean_refine_s /= shared.size();
-    ms.mean_physics_tries /= shared.size();
-    ms.mean_sample_s = sample_sum / shared.size();
-  }
-  ms.macro_cases = eval::ApplyCellPlan(plan, ms.cases);
-  ms.aggregate = scores::AggregateScores(ms.cases);
-  const scores::Aggregate macro = scores::AggregateScores(ms.macro_cases);
-  ms.aggregate.macro = macro.macro;
-  ms.aggregate.cells = macro.cells;
-  AddDiversity(poses_by_object, &ms);
-  return ms;
-}
-
-// Markdown: the difficulty of the evaluated cases beside the paper's (issue 16, item 2).
-std::string DifficultySection(const eval::Difficulty& d,
-                              const std::map<std::string, MethodScores>& scores) {
-  const auto bon = scores.find("bon");
-  const std::string bon_viol =
-      bon == scores.end()
-          ? std::string("– (bon not scored)")
-          : absl::StrFormat("%.1f %%", 100 * bon->second.aggregate.macro[static_cast<int>(
-                                                 scores::Metric::kViol)]);
-  return absl::StrFormat(
-      "## Difficulty of the evaluated cases\n\n"
-      "| statistic | here | paper |\n|---|---|---|\n"
-      "| median avoidance margin of the reference grasp (mm) | %.1f | 26.4 |\n"
-      "| ground-truth grasps per object touching the forbidden part (median / mean over %d "
-      "(object, part) pairs) | %.1f %% / %.1f %% | – |\n"
-      "| BoN Viol. (macro) | %s | 19.6 %% |\n\n",
-      d.median_avoid_margin_mm, d.object_part_pairs, 100 * d.median_touching_share,
-      100 * d.mean_touching_share, bon_viol);
-}
-
-// Markdown: every cell's size and fate under the cell-size rule (eval_stats.h).
-std::string CellSizeSection(const eval::CellPlan& plan) {
-  std::string md = absl::StrFormat(
-      "## Cell sizes (floor %d cases)\n\nCells under the floor are pooled per category into "
-      "`<category>/(merged)`; a pool still under the floor is dropped from the macro averages "
-      "(micro keeps every case). %d macro cells; %d cases outside the macro averages.\n\n"
-      "| cell | n | fate | averaged in |\n|---|---|---|---|\n",
-      plan.min_cases, plan.macro_cells, plan.dropped_cases);
-  for (const eval::CellFate& f : plan.cells) {
-    md += absl::StrFormat("| %s | %d | %s | %s |\n", f.cell, f.cases, eval::CellFateName(f.kind),
-                          f.macro_cell.empty() ? "–" : f.macro_cell);
-  }
-  return md;
-}
-
-// Markdown and JSON: macro Viol and CSR over seeds, mean ± σ (issue 16, item 5), and which
-// differences to the baseline are under the larger σ of the two.
-std::string SeedSection(const std::map<std::string, std::vector<MethodScores>>& by_seed,
-                        const std::vector<int>& seeds, const std::string& baseline,
-                        nlohmann::json* results) {
-  using scores::Metric;
-  std::map<std::string, std::map<Metric, eval::MeanSigma>> spread;
-  // The paper's σ rows are Viol. and CSR; TSR is added because physics makes it the noisiest here.
-  constexpr Metric kSpread[] = {Metric::kViol, Metric::kCsr, Metric::kTsr};
-  for (const auto& [m, runs] : by_seed) {
-    for (Metric metric : kSpread) {
-      std::vector<double> v;
-      for (const MethodScores& r : runs) v.push_back(r.aggregate.macro[static_cast<int>(metric)]);
-      spread[m][metric] = eval::MeanAndSigma(v);
-      (*results)["seeds"][m][scores::MetricName(metric)] = {
-          {"mean", spread[m][metric].mean}, {"sigma", spread[m][metric].sigma},
-          {"runs", spread[m][metric].n}};
+    if ((*preds)[method].count(seeds.front())) {
+      methods.push_back(method);
+    } else {
+      preds->erase(method);
     }
   }
-  std::string md = absl::StrFormat(
-      "## Run-to-run variance (seeds %s)\n\nMacro over the same cells; mean ± σ (sample standard "
-      "deviation over seeds). A difference to `%s` smaller than the larger σ of the two is "
-      "marked ≈ (within the seed floor).\n\n"
-      "| Method | runs | Viol. (%%) | CSR (%%) | TSR (%%) |\n|---|---|---|---|---|\n",
-      absl::StrJoin(seeds, ","), baseline);
-  for (const auto& [m, per_metric] : spread) {
-    std::string cells[std::size(kSpread)];
-    int k = 0;
-    for (Metric metric : kSpread) {
-      const eval::MeanSigma& s = per_metric.at(metric);
-      cells[k] = absl::StrFormat("%.1f ± %.1f", 100 * s.mean, 100 * s.sigma);
-      const auto base = spread.find(baseline);
-      if (m != baseline && base != spread.end()) {
-        const eval::MeanSigma& b = base->second.at(metric);
-        const double diff = s.mean - b.mean;
-        const bool within = std::fabs(diff) < std::max(s.sigma, b.sigma);
-        absl::StrAppendFormat(&cells[k], " (%+.1f%s)", 100 * diff, within ? " ≈" : "");
-        (*results)["seeds"][m][scores::MetricName(metric)]["within_seed_floor_vs_" + baseline] =
-            within;
-      }
-      ++k;
-    }
-    md += absl::StrFormat("| %s | %d | %s | %s | %s |\n", m, per_metric.at(Metric::kViol).n,
-                          cells[0], cells[1], cells[2]);
-  }
-  return md + "\n";
+  return methods;
 }
 
+// score: eval_scoring.h, then eval_report.h, then the figures (eval_plots.h).
 int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases) {
   const fs::path out = absl::GetFlag(FLAGS_out);
   absl::StatusOr<std::vector<int>> seeds = Seeds();
@@ -527,300 +359,31 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
     std::cerr << seeds.status() << "\n";
     return 2;
   }
-  std::map<int, const eval::EvalCase*> by_id;
-  for (const auto& c : cases) by_id[c.id] = &c;
-  std::vector<std::string> methods;
-  PredictionTable preds;
-  for (const std::string& method : Methods()) {
-    for (int seed : *seeds) {
-      auto rows = eval::ReadPredictions(eval::PredictionFile(out.string(), method, seed));
-      if (!rows.ok()) {
-        std::cerr << "skipping " << method << " seed " << seed << ": " << rows.status() << "\n";
-        continue;
-      }
-      for (auto& p : *rows) preds[method][seed][p.case_id] = p;
-    }
-    if (preds[method].count(seeds->front())) methods.push_back(method);
-    else preds.erase(method);
-  }
+  eval::PredictionTable preds;
+  const std::vector<std::string> methods = ReadPredictionTable(out, *seeds, &preds);
   if (methods.empty()) {
     std::cerr << "no predictions under " << out << "\n";
     return 1;
   }
-  // The evaluated set S: grounded and answered in every method and seed (shared, as in the paper).
-  std::vector<int> shared;
-  int no_region = 0, failed = 0;
-  for (const auto& c : cases) {
-    bool ok = true, grounded = true;
-    for (const auto& [m, per_seed] : preds) {
-      for (const auto& [seed, rows] : per_seed) {
-        auto it = rows.find(c.id);
-        if (it == rows.end() || it->second.code != 0) ok = false;
-        else if (it->second.no_region) grounded = false;
-      }
-    }
-    if (!ok) ++failed;
-    else if (!grounded) ++no_region;
-    else shared.push_back(c.id);
-  }
-  std::vector<std::string> shared_cells;
-  std::vector<eval::EvalCase> shared_cases;
-  for (int id : shared) {
-    shared_cells.push_back(by_id[id]->cell());
-    shared_cases.push_back(*by_id[id]);
-  }
-  const eval::CellPlan plan = eval::PlanCells(shared_cells, absl::GetFlag(FLAGS_min_cell_cases));
-  if (plan.macro_cells == 0) {
-    std::cerr << "negrasp-eval: every cell is under the floor of " << plan.min_cases
+  const eval::ScoredRun run =
+      eval::ScoreRun(data, cases, preds, methods, *seeds, absl::GetFlag(FLAGS_min_cell_cases));
+  if (run.plan.macro_cells == 0) {
+    std::cerr << "negrasp-eval: every cell is under the floor of " << run.plan.min_cases
               << " cases: no macro average (lower --min_cell_cases to see one)\n";
   }
-  const eval::Difficulty difficulty = eval::ComputeDifficulty(data, shared_cases);
-  std::map<int, geometry::PointKdTree> trees;
-  std::map<std::string, MethodScores> scores;
-  std::map<std::string, std::vector<MethodScores>> by_seed;  // methods with several seeds
-  for (const auto& m : methods) {
-    scores[m] = ScoreMethod(data, by_id, shared, preds[m][seeds->front()], plan, &trees);
-    if (preds[m].size() < 2) continue;
-    for (const auto& [seed, rows] : preds[m]) {
-      by_seed[m].push_back(seed == seeds->front() ? scores[m]
-                                                  : ScoreMethod(data, by_id, shared, rows, plan,
-                                                                &trees));
-    }
-  }
-  // JSON results.
-  using scores::Metric;
-  const std::vector<Metric> table = {Metric::kViol, Metric::kCont, Metric::kClear, Metric::kCsr,
-                                     Metric::kTsr,  Metric::kHit,  Metric::kContact,
-                                     Metric::kStable, Metric::kPenetration,
-                                     Metric::kParticleViol, Metric::kParticleSpread};
-  nlohmann::json results;
-  results["cases_total"] = cases.size();
-  results["cases_evaluated"] = shared.size();
-  results["cases_no_region"] = no_region;
-  results["cases_failed"] = failed;
-  results["difficulty"] = {{"median_avoid_margin_mm", difficulty.median_avoid_margin_mm},
-                           {"object_part_pairs", difficulty.object_part_pairs},
-                           {"median_touching_share", difficulty.median_touching_share},
-                           {"mean_touching_share", difficulty.mean_touching_share}};
-  results["cell_plan"]["min_cases"] = plan.min_cases;
-  results["cell_plan"]["macro_cells"] = plan.macro_cells;
-  results["cell_plan"]["dropped_cases"] = plan.dropped_cases;
-  for (const eval::CellFate& f : plan.cells) {
-    results["cell_plan"]["cells"][f.cell] = {
-        {"cases", f.cases}, {"fate", eval::CellFateName(f.kind)}, {"macro_cell", f.macro_cell}};
-  }
-  for (const auto& m : methods) {
-    const MethodScores& ms = scores[m];
-    nlohmann::json jm;
-    for (Metric metric : table) {
-      jm["macro"][scores::MetricName(metric)] = ms.aggregate.macro[static_cast<int>(metric)];
-      jm["micro"][scores::MetricName(metric)] = ms.aggregate.micro[static_cast<int>(metric)];
-    }
-    jm["cells"] = ms.aggregate.cells;
-    jm["diversity"] = {{"translation_cm", ms.diversity_translation_cm},
-                       {"rotation_deg", ms.diversity_rotation_deg},
-                       {"joints_deg", ms.diversity_joints_deg}};
-    jm["mean_sample_s"] = ms.mean_sample_s;
-    jm["mean_refine_s"] = ms.mean_refine_s;
-    jm["mean_physics_tries"] = ms.mean_physics_tries;
-    jm["physics_validated"] = ms.physics_penetration_m.size();
-    if (!ms.physics_penetration_m.empty()) {
-      jm["physics_penetration_mm"] = {
-          {"median", 1000 * Quantile(ms.physics_penetration_m, 0.5)},
-          {"p90", 1000 * Quantile(ms.physics_penetration_m, 0.9)}};
-    }
-    results["methods"][m] = jm;
-  }
-  const std::string baseline = absl::GetFlag(FLAGS_baseline);
-  const int B = absl::GetFlag(FLAGS_bootstrap);
-  std::map<std::string, std::map<Metric, scores::BootstrapInterval>> intervals;
-  std::map<std::string, int> varying_cells;  // Viol cells that contribute variance, per method
-  if (scores.count(baseline)) {
-    const auto& base = scores[baseline].macro_cases;
-    for (const auto& m : methods) {
-      if (m == baseline) continue;
-      for (Metric metric : {Metric::kViol, Metric::kCont, Metric::kClear, Metric::kCsr, Metric::kTsr}) {
-        auto d = scores::PairedBootstrap(base, scores[m].macro_cases, metric, B, 17);
-        const int varying =
-            eval::CellsContributingVariance(base, scores[m].macro_cases, metric);
-        if (metric == Metric::kViol) varying_cells[m] = varying;
-        intervals[m][metric] = d;
-        results["bootstrap_vs_" + baseline][m][scores::MetricName(metric)] = {
-            {"difference", d.difference}, {"low", d.low}, {"high", d.high},
-            {"excludes_zero", d.excludes_zero()}, {"cells_contributing_variance", varying}};
-      }
-    }
-  }
-  // The sweep tables' differences are to the final configuration, `full`.
-  std::map<std::string, std::map<Metric, scores::BootstrapInterval>> vs_full;
-  if (scores.count("full")) {
-    for (const std::string& m : eval::SweepMethods()) {
-      if (!scores.count(m) || m.rfind("full@", 0) != 0) continue;
-      for (Metric metric : {Metric::kViol, Metric::kCsr, Metric::kTsr}) {
-        vs_full[m][metric] =
-            scores::PairedBootstrap(scores["full"].macro_cases, scores[m].macro_cases, metric, B, 19);
-        const auto& d = vs_full[m][metric];
-        results["bootstrap_vs_full"][m][scores::MetricName(metric)] = {
-            {"difference", d.difference}, {"low", d.low}, {"high", d.high},
-            {"excludes_zero", d.excludes_zero()}};
-      }
-    }
-  }
-  std::map<std::string, const std::vector<scores::ScoredCase>*> macro_cases;
-  for (const auto& [m, ms] : scores) macro_cases[m] = &ms.macro_cases;
-  const std::string churn_md = eval::ChurnCheckSection(macro_cases, B, &results);
-  const std::string seed_md =
-      by_seed.empty() ? std::string() : SeedSection(by_seed, *seeds, baseline, &results);
-  std::ofstream(out / "results.json") << results.dump(2) << "\n";
-
-  // Markdown report laid out like the paper's Tables 1-3.
-  auto pct = [](double v) { return std::isfinite(v) ? absl::StrFormat("%.1f", 100 * v) : std::string("–"); };
-  auto mm = [](double v) { return std::isfinite(v) ? absl::StrFormat("%.1f", 1000 * v) : std::string("–"); };
-  auto ci = [&](const std::string& m, Metric metric, bool percent) -> std::string {
-    auto it = intervals.find(m);
-    if (it == intervals.end()) return "";
-    const auto& d = it->second[metric];
-    const double s = percent ? 100 : 1000;
-    return absl::StrFormat(" (%+.1f [%+.1f, %+.1f]%s)", s * d.difference, s * d.low, s * d.high,
-                           d.excludes_zero() ? "*" : "");
-  };
-  auto row = [&](const std::string& label, const std::string& m) {
-    const auto& a = scores[m].aggregate.macro;
-    return absl::StrCat("| ", label, " | ", pct(a[0]), ci(m, Metric::kViol, true), " | ", pct(a[1]),
-                        " | ", mm(a[2]), " | ", pct(a[3]), ci(m, Metric::kCsr, true), " | ",
-                        pct(a[4]), ci(m, Metric::kTsr, true), " |\n");
-  };
-  std::string md = absl::StrCat("# NegGrasp evaluation (synthetic ", absl::GetFlag(FLAGS_split),
-                                " split)\n\n");
-  absl::StrAppendFormat(&md,
-                        "%zu test cases; %zu evaluated (grounded and answered by every method), "
-                        "%d with no grounded region, %d failed calls. Macro averages over %d "
-                        "(category, forbidden part) cells of at least %d cases (see Cell sizes); "
-                        "τ_v = 4 mm. In parentheses: the difference to `%s` with its 95%% "
-                        "stratified paired bootstrap interval (B = %d, cases resampled within "
-                        "cells); * marks an interval excluding zero.",
-                        cases.size(), shared.size(), no_region, failed,
-                        scores.begin()->second.aggregate.cells, plan.min_cases, baseline, B);
-  if (!varying_cells.empty()) {
-    md += " Cells contributing variance to the Viol. interval:";
-    for (const auto& [m, k] : varying_cells) {
-      absl::StrAppendFormat(&md, " %s %d of %d;", m, k, plan.macro_cells);
-    }
-    md.back() = '.';
-  }
-  md += "\n\n" + DifficultySection(difficulty, scores);
-  const std::string header =
-      "| Method | Viol. ↓ (%) | Cont. ↓ (%) | Clear. ↑ (mm) | CSR ↑ (%) | TSR ↑ (%) |\n"
-      "|---|---|---|---|---|---|\n";
-  md += "## Table 1: main comparison (same generator)\n\n" + header;
-  const std::vector<std::pair<std::string, std::string>> main_rows = {
-      {"single (mixed instruction)", "single"}, {"best-of-N (decomposed)", "bon"},
-      {"ours: BoN + steering (full)", "full"}};
-  for (const auto& [label, m] : main_rows) {
-    if (scores.count(m)) md += row(label, m);
-  }
-  md += "\n## Table 2: ablation\n\n" + header;
-  for (const auto& [label, m] : std::vector<std::pair<std::string, std::string>>{
-           {"BoN", "bon"}, {"+ CFG", "cfg"}, {"+ CFG + SMC (η = 0)", "smc"},
-           {"+ CFG + SMC + churn (full)", "full"}}) {
-    if (scores.count(m)) md += row(label, m);
-  }
-  auto sweep_row = [&](const eval::SweepRow& r) {
-    const auto& a = scores[r.method].aggregate.macro;
-    auto d = [&](Metric metric) -> std::string {
-      auto it = vs_full.find(r.method);
-      if (it == vs_full.end()) return "";
-      const auto& iv = it->second[metric];
-      return absl::StrFormat(" (%+.1f [%+.1f, %+.1f]%s)", 100 * iv.difference, 100 * iv.low,
-                             100 * iv.high, iv.excludes_zero() ? "*" : "");
-    };
-    return absl::StrCat("| ", r.label, " | ", pct(a[0]), d(Metric::kViol), " | ", pct(a[1]),
-                        " | ", mm(a[2]), " | ", pct(a[3]), d(Metric::kCsr), " | ", pct(a[4]),
-                        d(Metric::kTsr), " |\n");
-  };
-  md += eval::SweepTablesSection(sweep_row, [&](const std::string& m) { return scores.count(m) > 0; },
-                                 &results);
-  md += churn_md;
-  // Settings outside the paper's tables (e.g. full@refine=off, full@margin=20).
-  std::string other_rows;
-  const std::vector<std::string> swept = eval::SweepMethods();
-  for (const auto& m : methods) {
-    if (m.find('@') != std::string::npos &&
-        std::find(swept.begin(), swept.end(), m) == swept.end()) {
-      other_rows += row(m, m);
-    }
-  }
-  if (!other_rows.empty()) md += "\n## Other settings (differences to `" + baseline + "`)\n\n" + header + other_rows;
-  md += "\n## Extras (DexGYS columns, micro over the evaluated cases)\n\n"
-        "| Method | penetration (mm, mean) | Hit (%) | Contact (%) | Stable (%) | diversity t (cm) / R (°) / q (°) | particles within τ_v of F (%, macro) | particle spread (mm, macro) | sampler time (s, mean) |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& m : methods) {
-    const auto& ms = scores[m];
-    const auto& a = ms.aggregate.micro;
-    const auto& macro = ms.aggregate.macro;
-    md += absl::StrFormat("| %s | %.1f | %s | %s | %s | %.2f / %.1f / %.1f | %s | %s | %.2f |\n", m,
-                          1000 * a[static_cast<int>(Metric::kPenetration)],
-                          pct(a[static_cast<int>(Metric::kHit)]),
-                          pct(a[static_cast<int>(Metric::kContact)]),
-                          pct(a[static_cast<int>(Metric::kStable)]), ms.diversity_translation_cm,
-                          ms.diversity_rotation_deg, ms.diversity_joints_deg,
-                          pct(macro[static_cast<int>(Metric::kParticleViol)]),
-                          mm(macro[static_cast<int>(Metric::kParticleSpread)]), ms.mean_sample_s);
-  }
-  md += absl::StrFormat(
-      "\n## Executability (physics: FCL against the mesh, limit %.0f mm; micro)\n\n"
-      "| Method | validated | penetration median / p90 (mm) | under the limit (%%) | Stable (%%) | "
-      "validations per request | refinement time (s, mean) |\n|---|---|---|---|---|---|---|\n",
-      1000 * physics::kPenetrationThreshold_m);
-  for (const auto& m : methods) {
-    const auto& ms = scores[m];
-    const auto& pen = ms.physics_penetration_m;
-    const double under =
-        pen.empty() ? std::nan("")
-                    : static_cast<double>(std::count_if(pen.begin(), pen.end(), [](float v) {
-                        return v < physics::kPenetrationThreshold_m;
-                      })) / pen.size();
-    md += absl::StrFormat("| %s | %d | %.1f / %.1f | %s | %s | %.2f | %.3f |\n", m, pen.size(),
-                          1000 * Quantile(pen, 0.5), 1000 * Quantile(pen, 0.9), pct(under),
-                          pct(ms.aggregate.micro[static_cast<int>(Metric::kStable)]),
-                          ms.mean_physics_tries, ms.mean_refine_s);
-  }
-  md += "\n## Micro averages\n\n" + header;
-  for (const auto& m : methods) {
-    const auto& a = scores[m].aggregate.micro;
-    md += absl::StrCat("| ", m, " | ", pct(a[0]), " | ", pct(a[1]), " | ", mm(a[2]), " | ",
-                       pct(a[3]), " | ", pct(a[4]), " |\n");
-  }
-  md += "\n" + seed_md + CellSizeSection(plan);
-  // Per-cell table for the main methods.
-  md += "\n## Per cell (Viol. / CSR, %)\n\n| cell | n |";
-  for (const auto& m : methods) md += " " + m + " |";
-  md += "\n|---|---|";
-  for (size_t i = 0; i < methods.size(); ++i) md += "---|";
-  md += "\n";
-  std::map<std::string, std::vector<int>> cell_rows;
-  const auto& first = scores[methods[0]].cases;
-  for (int i = 0; i < static_cast<int>(first.size()); ++i) cell_rows[first[i].cell].push_back(i);
+  eval::ReportOptions options;
+  options.split = absl::GetFlag(FLAGS_split);
+  options.baseline = absl::GetFlag(FLAGS_baseline);
+  options.bootstrap_resamples = absl::GetFlag(FLAGS_bootstrap);
+  const eval::Report report = eval::MakeReport(run, options);
+  // The figures are drawn from these two files.
+  std::ofstream(out / "results.json") << report.results.dump(2) << "\n";
+  std::ofstream(out / "report.md") << report.markdown;
   // Full steering per cell for the per-cell plot (the last method when full was not run).
   const bool has_full = std::find(methods.begin(), methods.end(), "full") != methods.end();
-  const std::string cell_method = has_full ? "full" : methods.back();
-  for (const auto& [cell, idx] : cell_rows) {
-    md += absl::StrCat("| ", cell, " | ", idx.size(), " |");
-    for (const auto& m : methods) {
-      double v = 0, s = 0;
-      for (int i : idx) {
-        v += scores[m].cases[i].score.viol;
-        s += scores[m].cases[i].score.csr;
-      }
-      md += absl::StrFormat(" %.0f / %.0f |", 100 * v / idx.size(), 100 * s / idx.size());
-    }
-    md += "\n";
-  }
-  // The figures are drawn from results.json (again: the sweep tables' layout joined it above)
-  // and this report's per-cell table.
-  std::ofstream(out / "results.json") << results.dump(2) << "\n";
-  std::ofstream(out / "report.md") << md;
-  if (auto figures = eval::WritePlots(out.string(), cell_method); figures.ok()) {
+  std::string md = report.markdown;
+  if (auto figures = eval::WritePlots(out.string(), has_full ? "full" : methods.back());
+      figures.ok()) {
     md += *figures;
     std::ofstream(out / "report.md") << md;
   } else {
