@@ -16,6 +16,7 @@ negrasp_test(NAME eval_stats_test SOURCES eval_stats_test.cc DEPS negrasp_eval_l
 negrasp_test(NAME eval_shards_test SOURCES eval_shards_test.cc DEPS negrasp_eval_lib)
 negrasp_test(NAME eval_methods_test SOURCES eval_methods_test.cc DEPS negrasp_eval_lib)
 negrasp_test(NAME eval_tables_test SOURCES eval_tables_test.cc DEPS negrasp_eval_lib)
+negrasp_test(NAME eval_report_test SOURCES eval_report_test.cc DEPS negrasp_eval_lib)
 negrasp_executable(NAME negrasp-eval SOURCES eval_main.cc eval_candidates.cc
   DEPS negrasp_eval_lib negrasp_rpc_client absl::flags absl::flags_parse absl::str_format)
 # The shard/merge identity: the real negrasp-eval against a real local stack on data/tiny.
