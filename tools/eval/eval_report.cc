@@ -137,6 +137,15 @@ Differences Bootstrap(const ScoredRun& run, const ReportOptions& options, nlohma
         j["cells_contributing_variance"] = varying;
         (*results)["bootstrap_vs_" + baseline][m][scores::MetricName(metric)] = j;
       }
+      // The particle-level violation share, when both runs carried their particles.
+      if (std::isfinite(scores::Macro(base, Metric::kParticleViol)) &&
+          std::isfinite(scores::Macro(other, Metric::kParticleViol))) {
+        const scores::BootstrapInterval d =
+            scores::PairedBootstrap(base, other, Metric::kParticleViol, B, 17);
+        out.vs_baseline[m][Metric::kParticleViol] = d;
+        (*results)["bootstrap_vs_" + baseline][m][scores::MetricName(Metric::kParticleViol)] =
+            IntervalJson(d);
+      }
     }
   }
   if (!run.scores.count("full")) return out;
@@ -234,22 +243,28 @@ std::string OtherSettingsSection(const ScoredRun& run, const ReportOptions& opti
          rows;
 }
 
-std::string ExtrasSection(const ScoredRun& run) {
+std::string ExtrasSection(const ScoredRun& run, const Differences& d) {
   std::string md =
       "\n## Extras (DexGYS columns, micro over the evaluated cases)\n\n"
       "| Method | penetration (mm, mean) | Hit (%) | Contact (%) | Stable (%) | diversity t (cm) / "
-      "R (°) / q (°) | particles within τ_v of F (%, macro) | particle spread (mm, macro) | "
+      "R (°) / q (°) | final particles within τ_v of F (%, macro, Δ to the baseline) | "
+      "particle spread (mm, macro) | "
       "sampler time (s, mean) |\n"
       "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& m : run.methods) {
     const MethodScores& ms = run.scores.at(m);
     const auto& a = ms.aggregate.micro;
     const auto& macro = ms.aggregate.macro;
+    const Intervals* vs = Find(d.vs_baseline, m);
+    const std::string particle_viol =
+        Pct(At(macro, Metric::kParticleViol)) + (vs != nullptr && vs->count(Metric::kParticleViol)
+                                                     ? Difference(vs, Metric::kParticleViol)
+                                                     : std::string());
     md += absl::StrFormat("| %s | %.1f | %s | %s | %s | %.2f / %.1f / %.1f | %s | %s | %.2f |\n", m,
                           1000 * At(a, Metric::kPenetration), Pct(At(a, Metric::kHit)),
                           Pct(At(a, Metric::kContact)), Pct(At(a, Metric::kStable)),
                           ms.diversity_translation_cm, ms.diversity_rotation_deg,
-                          ms.diversity_joints_deg, Pct(At(macro, Metric::kParticleViol)),
+                          ms.diversity_joints_deg, particle_viol,
                           Mm(At(macro, Metric::kParticleSpread)), ms.mean_sample_s);
   }
   return md;
@@ -393,8 +408,8 @@ Report MakeReport(const ScoredRun& run, const ReportOptions& options) {
   report.markdown =
       absl::StrCat(Intro(run, options, d), DifficultySection(run.difficulty, run.scores),
                    MainTables(run, d), sweeps_md, churn_md, OtherSettingsSection(run, options, d),
-                   ExtrasSection(run), ExecutabilitySection(run), MicroSection(run), "\n", seed_md,
-                   CellSizeSection(run.plan), PerCellSection(run));
+                   ExtrasSection(run, d), ExecutabilitySection(run), MicroSection(run), "\n",
+                   seed_md, CellSizeSection(run.plan), PerCellSection(run));
   return report;
 }
 

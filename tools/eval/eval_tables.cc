@@ -113,9 +113,31 @@ std::vector<EquivalenceTest> CheckEquivalence(const std::vector<scores::ScoredCa
     t.interval =
         scores::PairedBootstrap(base, other, metric, resamples, seed, kEquivalenceConfidence);
     t.equivalent = t.interval.low >= -margin && t.interval.high <= margin;
+    t.distorted = t.interval.low > margin || t.interval.high < -margin;
     out.push_back(t);
   }
   return out;
+}
+
+EquivalenceVerdict Verdict(const std::vector<EquivalenceTest>& tests) {
+  bool all = !tests.empty();
+  for (const EquivalenceTest& t : tests) {
+    if (t.distorted) return EquivalenceVerdict::kFails;
+    all = all && t.equivalent;
+  }
+  return all ? EquivalenceVerdict::kPasses : EquivalenceVerdict::kInconclusive;
+}
+
+const char* VerdictName(EquivalenceVerdict v) {
+  switch (v) {
+    case EquivalenceVerdict::kPasses:
+      return "passes";
+    case EquivalenceVerdict::kFails:
+      return "fails";
+    case EquivalenceVerdict::kInconclusive:
+      return "inconclusive";
+  }
+  return "?";
 }
 
 std::string SweepTablesSection(const std::function<std::string(const SweepRow&)>& row,
@@ -168,28 +190,31 @@ std::string ChurnCheckSection(
     if (other == macro_cases.end()) continue;
     const std::vector<EquivalenceTest> tests =
         CheckEquivalence(*base->second, *other->second, margins, resamples, 23);
-    bool all = !tests.empty();
     std::map<Metric, std::string> cell;
     for (const EquivalenceTest& t : tests) {
       const double s = t.metric == Metric::kParticleSpread ? 1000 : 100;  // mm or points
-      cell[t.metric] =
-          absl::StrFormat("%+.1f [%+.1f, %+.1f] %s", s * t.interval.difference, s * t.interval.low,
-                          s * t.interval.high, t.equivalent ? "≡" : "✗");
-      all = all && t.equivalent;
+      cell[t.metric] = absl::StrFormat("%+.1f [%+.1f, %+.1f] %s", s * t.interval.difference,
+                                       s * t.interval.low, s * t.interval.high,
+                                       t.equivalent  ? "≡"
+                                       : t.distorted ? "≠"
+                                                     : "?");
       (*results)["churn_check"][rows[i].method][scores::MetricName(t.metric)] = {
           {"difference", t.interval.difference},
           {"low", t.interval.low},
           {"high", t.interval.high},
           {"margin", t.margin},
-          {"equivalent", t.equivalent}};
+          {"equivalent", t.equivalent},
+          {"distorted", t.distorted}};
     }
-    (*results)["churn_check"][rows[i].method]["passes"] = all;
+    const EquivalenceVerdict verdict = Verdict(tests);
+    (*results)["churn_check"][rows[i].method]["verdict"] = VerdictName(verdict);
     std::string cells;
     for (Metric m : {Metric::kViol, Metric::kCsr, Metric::kTsr, Metric::kParticleSpread}) {
       cells += absl::StrCat(" ", cell.count(m) ? cell[m] : "–", " |");
     }
-    body +=
-        absl::StrCat("| ", rows[i].label, " |", cells, " ", all ? "**passes**" : "fails", " |\n");
+    body += absl::StrCat(
+        "| ", rows[i].label, " |", cells, " ",
+        verdict == EquivalenceVerdict::kPasses ? "**passes**" : VerdictName(verdict), " |\n");
   }
   if (body.empty()) return "";
   const double base_spread_mm = 1000 * scores::Macro(*base->second, Metric::kParticleSpread);
@@ -200,8 +225,10 @@ std::string ChurnCheckSection(
       "margins is distortion, not steering (paper, Appendix, churn strength). Each cell: the "
       "difference with its %.0f %% stratified paired interval; ≡ when the interval lies inside "
       "the pre-registered margin (Viol. ± %.0f, CSR ± %.0f, TSR ± %.0f points, particle spread "
-      "± %.0f %% of η = 0's %.1f mm; tools/eval/eval_tables.h). A metric missing from a row "
-      "was not measurable (no physics).\n\n"
+      "± %.0f %% of η = 0's %.1f mm; tools/eval/eval_tables.h), ≠ when it lies wholly beyond "
+      "it, ? when it straddles it (too few cases to tell). An η passes when every metric is ≡, "
+      "fails when one is ≠, and is inconclusive otherwise. A metric missing from a row was not "
+      "measurable (no physics).\n\n"
       "| η | Δ Viol. (points) | Δ CSR | Δ TSR | Δ particle spread (mm) | verdict |\n"
       "|---|---|---|---|---|---|\n%s",
       100 * kEquivalenceConfidence, 100 * margins.viol, 100 * margins.csr, 100 * margins.tsr,

@@ -63,7 +63,15 @@ struct EquivalenceTest {
   scores::BootstrapInterval interval;  // at kEquivalenceConfidence
   double margin = 0;                   // absolute, in the metric's units
   bool equivalent = false;             // interval inside [-margin, +margin]
+  bool distorted = false;              // interval wholly beyond +margin or -margin
+  // Neither: the interval straddles a margin, so the cases cannot tell (too few for the margin).
 };
+
+// The verdict of one η over its tests: equivalent on every metric ("passes"), distorted on at
+// least one ("fails"), else "inconclusive".
+enum class EquivalenceVerdict { kPasses, kFails, kInconclusive };
+EquivalenceVerdict Verdict(const std::vector<EquivalenceTest>& tests);
+const char* VerdictName(EquivalenceVerdict v);
 
 // The churn check of `other` against `base` (η = 0) on the same cases in the same order, one
 // test per metric (Viol., CSR, TSR, particle spread). A metric that is not finite on `base`

@@ -99,6 +99,27 @@ TEST(CheckEquivalenceTest, AShiftBeyondTheMarginFailsAndTheSpreadMarginIsRelativ
   EXPECT_TRUE(spread_test(0.02f - 0.05f * static_cast<float>(reference)).equivalent);
 }
 
+TEST(CheckEquivalenceTest, VerdictSeparatesDistortionFromTooFewCases) {
+  const auto base = Cases(0, 0.02f);
+  EXPECT_EQ(Verdict(CheckEquivalence(base, base, {}, 2000, 1)), EquivalenceVerdict::kPasses);
+  // +25 points of violation in every cell: the interval lies wholly beyond the margin.
+  const std::vector<EquivalenceTest> far = CheckEquivalence(base, Cases(4, 0.02f), {}, 2000, 1);
+  EXPECT_TRUE(far[0].distorted);
+  EXPECT_EQ(Verdict(far), EquivalenceVerdict::kFails);
+  // One violating case in 80: the difference (+1.25 points) is inside a 1.5-point margin but its
+  // interval reaches past it, so the cases cannot tell.
+  auto one = base;
+  one[0].score.viol = true;
+  one[0].score.csr = one[0].score.tsr = false;
+  EquivalenceMargins tight;
+  tight.viol = 0.015;
+  const std::vector<EquivalenceTest> straddling = CheckEquivalence(base, one, tight, 2000, 1);
+  EXPECT_FALSE(straddling[0].equivalent);
+  EXPECT_FALSE(straddling[0].distorted);
+  EXPECT_EQ(Verdict(straddling), EquivalenceVerdict::kInconclusive);
+  EXPECT_STREQ(VerdictName(EquivalenceVerdict::kInconclusive), "inconclusive");
+}
+
 TEST(CheckEquivalenceTest, MetricsWithoutDataAreLeftOut) {
   auto base = Cases(10, 0.02f);
   for (ScoredCase& c : base) {
