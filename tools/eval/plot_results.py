@@ -302,11 +302,11 @@ def plot_sweeps(results, path, title):
             ax.axvline(i, color="#bbbbbb", ls=":", zorder=0)
         ax.set_xticks(xs)
         ax.set_xticklabels(labels, rotation=20, ha="right", fontsize=8)
-        ax.set_ylim(-5, 105)
+        ax.set_ylim(-5, 118)  # room above 100 % for the legend, clear of every point
         ax.set_ylabel("macro rate (%)")
         ax.set_title(block["axis"], fontsize=10)
         ax.grid(color="#dddddd")
-        ax.legend(fontsize=7, loc="center right")
+        ax.legend(fontsize=7, loc="upper center", ncol=3)
     for ax in list(axes.flat)[len(blocks):]:
         ax.axis("off")
     fig.suptitle("%s: the paper's sweep tables (* = final configuration)\n%s"
