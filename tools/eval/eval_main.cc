@@ -144,6 +144,221 @@ absl::StatusOr<eval::RunConfig> CurrentConfig(const std::vector<int>& seeds, int
   return c;
 }
 
+// The gateway this run asks, the physics service that validates the candidates (null without
+// --candidates_physics) and the bearer token (empty without --token_file).
+struct Clients {
+  std::unique_ptr<v1::GraspGateway::Stub> gateway;
+  std::unique_ptr<v1::PhysicsValidator::Stub> physics;
+  std::string token;
+};
+
+// The clients from --target, --ca, --token_file and --candidates_physics; the error is the line
+// to print.
+absl::StatusOr<Clients> MakeClients() {
+  rpc::ChannelOptions channel_options;
+  channel_options.ca_file = absl::GetFlag(FLAGS_ca);
+  Clients clients;
+  if (const std::string path = absl::GetFlag(FLAGS_token_file); !path.empty()) {
+    absl::StatusOr<std::string> read = rpc::ReadBearerToken(path);
+    if (!read.ok()) return read.status();
+    clients.token = *read;
+  }
+  absl::StatusOr<std::shared_ptr<grpc::Channel>> channel =
+      rpc::MakeChannel(absl::GetFlag(FLAGS_target), channel_options);
+  if (!channel.ok()) {
+    return absl::Status(channel.status().code(),
+                        absl::StrCat("negrasp-eval: --ca: ", channel.status().message()));
+  }
+  clients.gateway = v1::GraspGateway::NewStub(*channel);
+  if (const std::string target = absl::GetFlag(FLAGS_candidates_physics); !target.empty()) {
+    absl::StatusOr<std::shared_ptr<grpc::Channel>> physics_channel =
+        rpc::MakeChannel(target, channel_options);
+    if (!physics_channel.ok()) {
+      return absl::Status(physics_channel.status().code(),
+                          absl::StrCat("negrasp-eval: --candidates_physics: ",
+                                       physics_channel.status().ToString()));
+    }
+    clients.physics = v1::PhysicsValidator::NewStub(*physics_channel);
+  }
+  return clients;
+}
+
+// The object model of every object the cases ask about, indexed by object (the others empty).
+absl::StatusOr<std::vector<v1::ObjectModel>> CaseObjects(const dataset::Dataset& data,
+                                                         const std::vector<eval::EvalCase>& cases) {
+  std::vector<v1::ObjectModel> objects(data.objects.size());
+  std::vector<bool> have(data.objects.size(), false);
+  for (const auto& c : cases) {
+    if (have[c.object]) continue;
+    absl::StatusOr<v1::ObjectModel> o = eval::ObjectForCase(data, c);
+    if (!o.ok()) return o.status();
+    objects[c.object] = *o;
+    have[c.object] = true;
+  }
+  return objects;
+}
+
+// --resume: whether the predictions file of `method` under `seed` answers every case.
+bool AlreadyAnswered(const fs::path& out, const std::string& method, int seed,
+                     const std::vector<eval::EvalCase>& cases) {
+  auto done = eval::ReadPredictions(eval::PredictionFile(out.string(), method, seed));
+  std::set<int> answered;
+  if (done.ok()) {
+    for (const eval::Prediction& p : *done) {
+      if (p.code == 0) answered.insert(p.case_id);
+    }
+  }
+  return std::all_of(cases.begin(), cases.end(),
+                     [&](const eval::EvalCase& c) { return answered.count(c.id) > 0; });
+}
+
+// One method under one seed, as the run sends it for every case.
+struct MethodSeed {
+  std::string method;
+  int seed = 1;
+  v1::SteeringConfig config;
+};
+
+// Case `c` of `run`: its prediction, and with clients.physics its candidates line into
+// *candidate_row.
+eval::Prediction SendCase(const Clients& clients, const MethodSeed& run,
+                          const v1::ObjectModel& object, const eval::EvalCase& c,
+                          std::string* candidate_row) {
+  v1::GraspRequest request;
+  request.set_request_id(absl::StrCat(eval::MethodFileName(run.method), "-", c.id));
+  *request.mutable_object() = object;
+  request.set_instruction(c.instruction);
+  *request.mutable_steering() = run.config;
+  request.mutable_steering()->set_seed(1 + c.id + (run.seed - 1) * kSeedStride);
+  request.set_validate(absl::GetFlag(FLAGS_validate));
+  request.set_physics_checked_selection(absl::GetFlag(FLAGS_physics_checked_selection));
+  // Every particle, for the particle-level columns (scores::CaseScore).
+  request.set_return_all_particles(true);
+  grpc::ClientContext ctx;
+  if (!clients.token.empty()) ctx.AddMetadata("authorization", "Bearer " + clients.token);
+  ctx.set_deadline(
+      std::chrono::system_clock::now() +
+      std::chrono::milliseconds(static_cast<int64_t>(absl::GetFlag(FLAGS_timeout_s) * 1000)));
+  v1::GraspResponse response;
+  const auto s0 = std::chrono::steady_clock::now();
+  grpc::Status s = clients.gateway->Grasp(&ctx, request, &response);
+  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+  eval::Prediction prediction =
+      eval::FromResponse(c.id, response, s.error_code(), s.error_message(), dt);
+  if (clients.physics && s.ok()) {
+    absl::StatusOr<nlohmann::json> row = eval::ValidateCandidates(
+        *clients.physics, object, response, absl::GetFlag(FLAGS_timeout_s));
+    nlohmann::json line = row.ok() ? *row : nlohmann::json{{"error", row.status().ToString()}};
+    line["case"] = c.id;
+    *candidate_row = line.dump();
+  }
+  return prediction;
+}
+
+// What one method under one seed gave: a prediction per case, a candidates line per case (empty
+// where none) and the wall time of the whole.
+struct MethodResult {
+  std::vector<eval::Prediction> rows;
+  std::vector<std::string> candidate_rows;
+  double wall_s = 0;
+};
+
+// Every case of `run` through --concurrency workers, with the progress on stderr.
+MethodResult SendCases(const Clients& clients, const MethodSeed& run,
+                       const std::vector<v1::ObjectModel>& objects,
+                       const std::vector<eval::EvalCase>& cases) {
+  MethodResult result;
+  result.rows.resize(cases.size());
+  result.candidate_rows.resize(cases.size());
+  std::atomic<size_t> next{0};
+  std::atomic<int> done{0};
+  const auto t0 = std::chrono::steady_clock::now();
+  auto worker = [&] {
+    for (size_t i = next++; i < cases.size(); i = next++) {
+      const eval::EvalCase& c = cases[i];
+      result.rows[i] = SendCase(clients, run, objects[c.object], c, &result.candidate_rows[i]);
+      const int n = ++done;
+      if (n % 10 == 0 || n == static_cast<int>(cases.size())) {
+        const double el =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::cerr << absl::StrFormat("\r[%s seed %d] %d/%zu cases  %.1f s  ETA %.0f s   ",
+                                     run.method, run.seed, n, cases.size(), el,
+                                     el / n * (cases.size() - n));
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int w = 0; w < std::max(1, absl::GetFlag(FLAGS_concurrency)); ++w) {
+    threads.emplace_back(worker);
+  }
+  for (auto& t : threads) t.join();
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cerr << "\n";
+  return result;
+}
+
+// The candidates file (with --candidates_physics), then the predictions file of `run`.
+absl::Status WriteMethodResult(const fs::path& out, const MethodSeed& run, bool with_candidates,
+                               const MethodResult& result) {
+  const std::string predictions = eval::PredictionFile(out.string(), run.method, run.seed);
+  if (with_candidates) {
+    fs::create_directories(out / "candidates");
+    std::ofstream candidates_out(out / "candidates" / fs::path(predictions).filename());
+    for (const std::string& line : result.candidate_rows) {
+      if (!line.empty()) candidates_out << line << "\n";
+    }
+  }
+  return eval::WritePredictions(predictions, result.rows);
+}
+
+// Timings of earlier runs into the same folder stay (run-tables.sh runs in several calls).
+nlohmann::json EarlierTiming(const fs::path& out) {
+  if (std::ifstream in(out / "run_timing.json"); in) {
+    nlohmann::json earlier = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    if (earlier.is_object()) return earlier;
+  }
+  return nlohmann::json::object();
+}
+
+// Every method under every seed over `cases`, each into its predictions file, then
+// run_timing.json; the models that answered into *models. Returns the exit code.
+int RunMethods(const fs::path& out, const Clients& clients,
+               const std::vector<v1::ObjectModel>& objects,
+               const std::vector<eval::EvalCase>& cases, const std::vector<int>& seeds,
+               std::set<std::string>* models) {
+  nlohmann::json timing = EarlierTiming(out);
+  // Every method under the first seed, then under the next, and so on.
+  for (int seed : seeds) {
+    for (const std::string& method : Methods()) {
+      absl::StatusOr<v1::SteeringConfig> config = eval::MethodConfig(method);
+      if (!config.ok()) {
+        std::cerr << config.status() << "\n";
+        return 2;
+      }
+      if (absl::GetFlag(FLAGS_resume) && AlreadyAnswered(out, method, seed, cases)) {
+        std::cerr << "negrasp-eval: " << method << " seed " << seed << " already answered, "
+                  << "skipped (--resume)\n";
+        continue;
+      }
+      const MethodSeed run{method, seed, *config};
+      const MethodResult result = SendCases(clients, run, objects, cases);
+      timing[seed == 1 ? method : absl::StrCat(method, " seed ", seed)] = {
+          {"wall_s", result.wall_s}, {"cases", cases.size()}};
+      absl::Status w = WriteMethodResult(out, run, clients.physics != nullptr, result);
+      if (!w.ok()) {
+        std::cerr << w << "\n";
+        return 1;
+      }
+      for (const eval::Prediction& p : result.rows) {
+        if (!p.model.empty()) models->insert(p.model);
+      }
+    }
+  }
+  std::ofstream(out / "run_timing.json") << timing.dump(2) << "\n";
+  return 0;
+}
+
+// run: this shard's cases under every method and seed, then shard.json (eval_shards.h).
 int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cases) {
   const fs::path out = absl::GetFlag(FLAGS_out);
   eval::ShardManifest manifest;
@@ -161,45 +376,15 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
               << cases.size() << " cases\n";
   }
   fs::create_directories(out / "predictions");
-  rpc::ChannelOptions channel_options;
-  channel_options.ca_file = absl::GetFlag(FLAGS_ca);
-  std::string token;
-  if (const std::string path = absl::GetFlag(FLAGS_token_file); !path.empty()) {
-    absl::StatusOr<std::string> read = rpc::ReadBearerToken(path);
-    if (!read.ok()) {
-      std::cerr << read.status().message() << "\n";
-      return 2;
-    }
-    token = *read;
-  }
-  absl::StatusOr<std::shared_ptr<grpc::Channel>> channel =
-      rpc::MakeChannel(absl::GetFlag(FLAGS_target), channel_options);
-  if (!channel.ok()) {
-    std::cerr << "negrasp-eval: --ca: " << channel.status().message() << "\n";
+  absl::StatusOr<Clients> clients = MakeClients();
+  if (!clients.ok()) {
+    std::cerr << clients.status().message() << "\n";
     return 2;
   }
-  auto stub = v1::GraspGateway::NewStub(*channel);
-  std::unique_ptr<v1::PhysicsValidator::Stub> physics_stub;
-  if (const std::string target = absl::GetFlag(FLAGS_candidates_physics); !target.empty()) {
-    absl::StatusOr<std::shared_ptr<grpc::Channel>> physics_channel =
-        rpc::MakeChannel(target, channel_options);
-    if (!physics_channel.ok()) {
-      std::cerr << "negrasp-eval: --candidates_physics: " << physics_channel.status() << "\n";
-      return 2;
-    }
-    physics_stub = v1::PhysicsValidator::NewStub(*physics_channel);
-  }
-  std::vector<v1::ObjectModel> objects(data.objects.size());
-  std::vector<bool> have(data.objects.size(), false);
-  for (const auto& c : cases) {
-    if (have[c.object]) continue;
-    auto o = eval::ObjectForCase(data, c);
-    if (!o.ok()) {
-      std::cerr << o.status() << "\n";
-      return 1;
-    }
-    objects[c.object] = *o;
-    have[c.object] = true;
+  absl::StatusOr<std::vector<v1::ObjectModel>> objects = CaseObjects(data, cases);
+  if (!objects.ok()) {
+    std::cerr << objects.status() << "\n";
+    return 1;
   }
   absl::StatusOr<std::vector<int>> seeds = Seeds();
   if (!seeds.ok()) {
@@ -214,112 +399,9 @@ int Run(const dataset::Dataset& data, const std::vector<eval::EvalCase>& all_cas
   manifest.config = *run_config;
   manifest.case_ids = eval::CaseIds(cases);
   std::set<std::string> models;
-  // Every method under the first seed, then under the next, and so on.
-  std::vector<std::pair<int, std::string>> runs;
-  for (int seed : *seeds) {
-    for (const std::string& method : Methods()) runs.emplace_back(seed, method);
+  if (const int rc = RunMethods(out, *clients, *objects, cases, *seeds, &models); rc != 0) {
+    return rc;
   }
-  // Timings of earlier runs into the same folder stay (run-tables.sh runs in several calls).
-  nlohmann::json timing = nlohmann::json::object();
-  if (std::ifstream in(out / "run_timing.json"); in) {
-    nlohmann::json earlier = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-    if (earlier.is_object()) timing = earlier;
-  }
-  for (const auto& run : runs) {
-    const int seed = run.first;
-    const std::string& method = run.second;
-    auto config = eval::MethodConfig(method);
-    if (!config.ok()) {
-      std::cerr << config.status() << "\n";
-      return 2;
-    }
-    if (absl::GetFlag(FLAGS_resume)) {
-      auto done = eval::ReadPredictions(eval::PredictionFile(out.string(), method, seed));
-      std::set<int> answered;
-      if (done.ok()) {
-        for (const eval::Prediction& p : *done) {
-          if (p.code == 0) answered.insert(p.case_id);
-        }
-      }
-      const bool complete = std::all_of(cases.begin(), cases.end(), [&](const eval::EvalCase& c) {
-        return answered.count(c.id) > 0;
-      });
-      if (complete) {
-        std::cerr << "negrasp-eval: " << method << " seed " << seed << " already answered, "
-                  << "skipped (--resume)\n";
-        continue;
-      }
-    }
-    std::vector<eval::Prediction> rows(cases.size());
-    std::vector<std::string> candidate_rows(cases.size());
-    std::atomic<size_t> next{0};
-    std::atomic<int> done{0};
-    const auto t0 = std::chrono::steady_clock::now();
-    auto worker = [&] {
-      for (size_t i = next++; i < cases.size(); i = next++) {
-        const eval::EvalCase& c = cases[i];
-        v1::GraspRequest request;
-        request.set_request_id(absl::StrCat(eval::MethodFileName(method), "-", c.id));
-        *request.mutable_object() = objects[c.object];
-        request.set_instruction(c.instruction);
-        *request.mutable_steering() = *config;
-        request.mutable_steering()->set_seed(1 + c.id + (seed - 1) * kSeedStride);
-        request.set_validate(absl::GetFlag(FLAGS_validate));
-        request.set_physics_checked_selection(absl::GetFlag(FLAGS_physics_checked_selection));
-        // Every particle, for the particle-level columns (scores::CaseScore).
-        request.set_return_all_particles(true);
-        grpc::ClientContext ctx;
-        if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
-        ctx.set_deadline(std::chrono::system_clock::now() +
-                         std::chrono::milliseconds(
-                             static_cast<int64_t>(absl::GetFlag(FLAGS_timeout_s) * 1000)));
-        v1::GraspResponse response;
-        const auto s0 = std::chrono::steady_clock::now();
-        grpc::Status s = stub->Grasp(&ctx, request, &response);
-        const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
-        rows[i] = eval::FromResponse(c.id, response, s.error_code(), s.error_message(), dt);
-        if (physics_stub && s.ok()) {
-          absl::StatusOr<nlohmann::json> row = eval::ValidateCandidates(
-              *physics_stub, objects[c.object], response, absl::GetFlag(FLAGS_timeout_s));
-          nlohmann::json line = row.ok() ? *row : nlohmann::json{{"error", row.status().ToString()}};
-          line["case"] = c.id;
-          candidate_rows[i] = line.dump();
-        }
-        const int n = ++done;
-        if (n % 10 == 0 || n == static_cast<int>(cases.size())) {
-          const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          std::cerr << absl::StrFormat("\r[%s seed %d] %d/%zu cases  %.1f s  ETA %.0f s   ",
-                                       method, seed, n, cases.size(), el,
-                                       el / n * (cases.size() - n));
-        }
-      }
-    };
-    std::vector<std::thread> threads;
-    for (int w = 0; w < std::max(1, absl::GetFlag(FLAGS_concurrency)); ++w) threads.emplace_back(worker);
-    for (auto& t : threads) t.join();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cerr << "\n";
-    timing[seed == 1 ? method : absl::StrCat(method, " seed ", seed)] = {{"wall_s", wall},
-                                                                          {"cases", cases.size()}};
-    if (physics_stub) {
-      const fs::path file = fs::path(eval::PredictionFile(out.string(), method, seed));
-      fs::create_directories(out / "candidates");
-      std::ofstream candidates_out(out / "candidates" / file.filename());
-      for (const std::string& line : candidate_rows) {
-        if (!line.empty()) candidates_out << line << "\n";
-      }
-    }
-    absl::Status w =
-        eval::WritePredictions(eval::PredictionFile(out.string(), method, seed), rows);
-    if (!w.ok()) {
-      std::cerr << w << "\n";
-      return 1;
-    }
-    for (const eval::Prediction& p : rows) {
-      if (!p.model.empty()) models.insert(p.model);
-    }
-  }
-  std::ofstream(out / "run_timing.json") << timing.dump(2) << "\n";
   manifest.models.assign(models.begin(), models.end());
   if (absl::Status w = eval::WriteShardManifest(out.string(), manifest); !w.ok()) {
     std::cerr << w << "\n";
@@ -396,9 +478,10 @@ int Score(const dataset::Dataset& data, const std::vector<eval::EvalCase>& cases
 // merge: eval_merge.h, then scored as the shards ran: their methods, seeds, split, limit and
 // validation, not this command's flags.
 int Merge(const dataset::Dataset& data) {
-  absl::StatusOr<eval::MergedRun> merged = eval::MergeShards(
-      data, absl::GetFlag(FLAGS_dataset),
-      absl::StrSplit(absl::GetFlag(FLAGS_inputs), ',', absl::SkipEmpty()), absl::GetFlag(FLAGS_out));
+  absl::StatusOr<eval::MergedRun> merged =
+      eval::MergeShards(data, absl::GetFlag(FLAGS_dataset),
+                        absl::StrSplit(absl::GetFlag(FLAGS_inputs), ',', absl::SkipEmpty()),
+                        absl::GetFlag(FLAGS_out));
   if (!merged.ok()) {
     std::cerr << "negrasp-eval merge: " << merged.status() << "\n";
     return merged.status().code() == absl::StatusCode::kInvalidArgument ? 2 : 1;
