@@ -9,8 +9,8 @@
 namespace negrasp::eval {
 
 // The axes and values of the paper's Table 3 (Sec. 4.5) and Table 5 (Appendix, hyperparameter
-// sensitivity), in its order; "full" is the final configuration (N 16, w 4, R {10, 20}, λ 20,
-// η 0.1, gate 50 mm, window [0, 24], τ 20 mm, δ 30 mm).
+// sensitivity), in its order; "full" is the final configuration, the defaults of
+// common/steering/steering_config.h. The labels name each row's value for the reader.
 const std::vector<SweepTable>& PaperSweepTables() {
   static const auto* tables = new std::vector<SweepTable>{
       {"Table 3: resampling schedule and guidance weight",
