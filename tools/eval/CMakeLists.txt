@@ -15,7 +15,8 @@ negrasp_library(NAME negrasp_eval_lib SOURCES eval_cases.cc eval_stats.cc eval_s
 negrasp_test(NAME eval_stats_test SOURCES eval_stats_test.cc DEPS negrasp_eval_lib TIMEOUT 60)
 negrasp_test(NAME eval_shards_test SOURCES eval_shards_test.cc DEPS negrasp_eval_lib)
 negrasp_test(NAME eval_methods_test SOURCES eval_methods_test.cc DEPS negrasp_eval_lib)
-negrasp_test(NAME eval_tables_test SOURCES eval_tables_test.cc DEPS negrasp_eval_lib)
+negrasp_test(NAME eval_tables_test SOURCES eval_tables_test.cc
+  DEPS negrasp_eval_lib negrasp_steering_config)
 negrasp_test(NAME eval_report_test SOURCES eval_report_test.cc DEPS negrasp_eval_lib)
 negrasp_executable(NAME negrasp-eval SOURCES eval_main.cc eval_candidates.cc
   DEPS negrasp_eval_lib negrasp_rpc_client absl::flags absl::flags_parse absl::str_format)

@@ -6,6 +6,9 @@
 
 #include <set>
 
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "common/steering/steering_config.h"
 #include "tools/eval/eval_methods.h"
 
 namespace negrasp::eval {
@@ -31,6 +34,34 @@ TEST(PaperSweepTablesTest, EveryBlockHoldsTheFinalConfigurationOnceAndParses) {
     }
   }
   EXPECT_EQ(blocks, 9);  // Table 3: R, w; Table 5: N, λ, η, gate, window, τ, δ
+}
+
+// The "(final)" labels name the sampler's defaults; a changed default must change the label.
+TEST(PaperSweepTablesTest, TheFinalRowsLabelsAreTheSamplersDefaults) {
+  const steering::SteeringConfig d;
+  std::string expected[] = {
+      absl::StrCat("R = {", d.resample_steps[0], ", ", d.resample_steps[1], "} (n = 2, final)"),
+      absl::StrFormat("w = %g (final)", d.guidance_weight),
+      absl::StrCat("N = ", d.num_particles, " (final)"),
+      absl::StrFormat("λ = %g (final)", d.lambda),
+      absl::StrFormat("η = %g (final)", d.churn_eta),
+      absl::StrFormat("gate = %g (final)", 1000 * d.gate_m),
+      absl::StrCat("[", d.window_lo, ", ", d.window_hi, "] (final)"),
+      absl::StrFormat("τ = %g (final)", 1000 * d.tau_m),
+      absl::StrFormat("δ = %g (final)", 1000 * d.delta_m)};
+  ASSERT_EQ(d.resample_steps.size(), 2u);
+  int k = 0;
+  for (const SweepTable& t : PaperSweepTables()) {
+    for (const SweepBlock& b : t.blocks) {
+      for (const SweepRow& r : b.rows) {
+        if (r.method == "full") {
+          EXPECT_EQ(r.label, expected[k]) << b.axis;
+        }
+      }
+      ++k;
+    }
+  }
+  EXPECT_EQ(k, 9);
 }
 
 TEST(PaperSweepTablesTest, SweepMethodsAreUniqueAndLeaveOutTheReferenceRows) {
