@@ -82,9 +82,9 @@ std::vector<EquivalenceTest> CheckEquivalence(const std::vector<scores::ScoredCa
                                               uint64_t seed);
 
 // Markdown of the sweep tables present in a run: one table per paper table, one sub-header per
-// block, a row per setting rendered by `row` (which returns "" for a method that was not
-// scored); blocks with no scored row but the final one are left out. Also records the layout
-// in (*results)["sweep_tables"] for tools/eval/plot_results.py.
+// block, a row per setting for which `scored` holds, rendered by `row`; blocks with no scored row
+// but the final one are left out. Also records the layout in (*results)["sweep_tables"] for
+// tools/eval/plot_results.py.
 std::string SweepTablesSection(const std::function<std::string(const SweepRow&)>& row,
                                const std::function<bool(const std::string&)>& scored,
                                nlohmann::json* results);
