@@ -5,10 +5,10 @@
 
 namespace negrasp::v1 {
 
-inline constexpr int kMaxObjectPoints = 20000;      // GraspRequest / SampleRequest points.
-inline constexpr int kMaxInstructionChars = 1000;   // GraspRequest / ParseRequest instruction.
-inline constexpr int kMaxPromptChars = 1000;        // SampleRequest prompt A and prompt B.
-inline constexpr int kMaxCategoryChars = 64;        // object category names.
+inline constexpr int kMaxObjectPoints = 20000;     // GraspRequest / SampleRequest points.
+inline constexpr int kMaxInstructionChars = 1000;  // GraspRequest / ParseRequest instruction.
+inline constexpr int kMaxPromptChars = 1000;       // SampleRequest prompt A and prompt B.
+inline constexpr int kMaxCategoryChars = 64;       // object category names.
 // SampleRequest.forbidden_parts: one prompt B (encoded once per request) each.
 inline constexpr int kMaxForbiddenParts = 16;
 // Points the gateway samples from a mesh sent without points; a client that samples a labelled

@@ -167,7 +167,8 @@ std::string LoadReport::Text(const std::string& title) const {
     }
   }
   out += "\nStatus code distribution:\n";
-  for (const auto& [code, n] : codes) absl::StrAppendFormat(&out, "  [%s]\t%d responses\n", code, n);
+  for (const auto& [code, n] : codes)
+    absl::StrAppendFormat(&out, "  [%s]\t%d responses\n", code, n);
   if (const auto stages = Stages(); !stages.empty()) {
     out +=
         "\nServer stages (successful requests; ms):\n  stage       n     mean    p50    p90    "
@@ -182,10 +183,9 @@ std::string LoadReport::Text(const std::string& title) const {
     out += "\nError distribution:\n";
     for (const auto& [e, n] : errors) absl::StrAppendFormat(&out, "  [%d]\t%s\n", n, e);
   }
-  absl::StrAppendFormat(&out, "\nAccounting: %d sent, %d responses, %d lost, %d duplicated: %s\n",
-                        sent, received, lost, dup,
-                        lost == 0 && dup == 0 ? "every request got exactly one response"
-                                              : "MISMATCH");
+  absl::StrAppendFormat(
+      &out, "\nAccounting: %d sent, %d responses, %d lost, %d duplicated: %s\n", sent, received,
+      lost, dup, lost == 0 && dup == 0 ? "every request got exactly one response" : "MISMATCH");
   return out;
 }
 

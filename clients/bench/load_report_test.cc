@@ -12,10 +12,10 @@ TEST(LoadReportTest, AccountsLostAndDuplicated) {
   r.Sent("b");
   r.Sent("c");
   r.Record("a", 0.1, "OK", "");
-  r.Record("a", 0.1, "OK", "");           // duplicate
+  r.Record("a", 0.1, "OK", "");  // duplicate
   r.Record("b", 0.2, "RESOURCE_EXHAUSTED", "queue full");
-  r.Record("zzz", 0.2, "OK", "");         // never sent
-  EXPECT_EQ(r.lost(), 1);                 // c
+  r.Record("zzz", 0.2, "OK", "");  // never sent
+  EXPECT_EQ(r.lost(), 1);          // c
   EXPECT_EQ(r.duplicated(), 2);
   EXPECT_FALSE(r.Complete());
   EXPECT_EQ(r.codes().at("OK"), 1);

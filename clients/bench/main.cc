@@ -163,8 +163,8 @@ class Pacer {
   void Wait() {
     if (rate_ <= 0) return;
     const int64_t n = issued_.fetch_add(1);
-    std::this_thread::sleep_until(start_ + std::chrono::microseconds(
-                                               static_cast<int64_t>(1e6 * n / rate_)));
+    std::this_thread::sleep_until(start_ +
+                                  std::chrono::microseconds(static_cast<int64_t>(1e6 * n / rate_)));
   }
 
  private:
@@ -194,9 +194,9 @@ void RunUnary(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, in
       pacer.Wait();
       v1::GraspRequest request = MakeRequest(mix, i, level);
       grpc::ClientContext ctx;
-      ctx.set_deadline(std::chrono::system_clock::now() +
-                       std::chrono::milliseconds(
-                           static_cast<int64_t>(absl::GetFlag(FLAGS_timeout_s) * 1000)));
+      ctx.set_deadline(
+          std::chrono::system_clock::now() +
+          std::chrono::milliseconds(static_cast<int64_t>(absl::GetFlag(FLAGS_timeout_s) * 1000)));
       ctx.AddMetadata("x-request-id", request.request_id());
       if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
       report->Sent(request.request_id());
@@ -205,7 +205,8 @@ void RunUnary(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, in
       in_flight->Up();
       grpc::Status s = stub->Grasp(&ctx, request, &response);
       in_flight->Down();
-      const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double dt =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       report->Record(request.request_id(), dt, CodeName(s.error_code()), s.error_message(),
                      StageTimes(response));
     }
@@ -227,9 +228,9 @@ void RunStream(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, i
   std::atomic<int64_t> next{0};
   auto one_stream = [&] {
     grpc::ClientContext ctx;
-    ctx.set_deadline(std::chrono::system_clock::now() +
-                     std::chrono::milliseconds(
-                         static_cast<int64_t>(absl::GetFlag(FLAGS_timeout_s) * 1000)));
+    ctx.set_deadline(
+        std::chrono::system_clock::now() +
+        std::chrono::milliseconds(static_cast<int64_t>(absl::GetFlag(FLAGS_timeout_s) * 1000)));
     if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
     auto stream = stub->GraspStream(&ctx);
     absl::Mutex mu;       // a waiter in Await wakes when a change under mu makes its wait false
@@ -281,8 +282,9 @@ void RunStream(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, i
     stream->WritesDone();
     reader.join();
     grpc::Status s = stream->Finish();
-    if (!s.ok()) std::cerr << "stream finished with " << CodeName(s.error_code()) << ": "
-                           << s.error_message() << "\n";
+    if (!s.ok())
+      std::cerr << "stream finished with " << CodeName(s.error_code()) << ": " << s.error_message()
+                << "\n";
   };
   std::vector<std::thread> threads;
   for (int w = 0; w < level; ++w) threads.emplace_back(one_stream);
@@ -376,9 +378,10 @@ int main(int argc, char** argv) {
     } else {
       RunUnary(stub.get(), mix, level, &report, &in_flight);
     }
-    report.SetWallTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    std::cout << report.Text(absl::StrCat("== ", absl::GetFlag(FLAGS_mode), ", concurrency ",
-                                          level, " =="));
+    report.SetWallTime(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    std::cout << report.Text(
+        absl::StrCat("== ", absl::GetFlag(FLAGS_mode), ", concurrency ", level, " =="));
     rows.push_back(report.CsvRow(level));
     if (csv.is_open()) csv << rows.back() << "\n";
     complete = complete && report.Complete();

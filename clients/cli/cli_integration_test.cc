@@ -124,9 +124,14 @@ class CliClusterTest : public ::testing::Test {
   static CliRun GraspMug(const std::vector<std::string>& flags, bool capture_stderr = false) {
     if (cluster_ == nullptr) return {};
     std::vector<std::string> args = {
-        "grasp", "--target=" + cluster_->gateway().address(), "--category=mug",
-        "--instruction=Grasp the mug by the body but never touch the handle", "--example_seed=3",
-        "--seed=7", "--particles=4", "--steps=5"};
+        "grasp",
+        "--target=" + cluster_->gateway().address(),
+        "--category=mug",
+        "--instruction=Grasp the mug by the body but never touch the handle",
+        "--example_seed=3",
+        "--seed=7",
+        "--particles=4",
+        "--steps=5"};
     args.insert(args.end(), flags.begin(), flags.end());
     return RunCli(args, capture_stderr);
   }
@@ -164,7 +169,8 @@ TEST_F(CliClusterTest, SceneWritesTheGraspForAViewer) {
   const std::string path = ::testing::TempDir() + "/cli_mug.glb";
   const CliRun run = GraspMug({"--scene=" + path, "--scene_particles"}, /*capture_stderr=*/true);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_THAT(run.output, HasSubstr("scene: wrote " + path + " (7 meshes; F drawn as object part "
+  EXPECT_THAT(run.output, HasSubstr("scene: wrote " + path +
+                                    " (7 meshes; F drawn as object part "
                                     "mug_handle; the grounding's F: "));
   absl::StatusOr<scene::GlbContents> glb = scene::ReadGlb(path);
   ASSERT_TRUE(glb.ok()) << glb.status();

@@ -12,9 +12,9 @@ namespace {
 
 absl::Status Unknown(absl::string_view flag, absl::string_view value,
                      const std::vector<std::string>& accepted) {
-  return absl::InvalidArgumentError(absl::StrCat("--", flag, ": unknown value '", value,
-                                                 "' (expected one of: ",
-                                                 absl::StrJoin(accepted, ", "), ")"));
+  return absl::InvalidArgumentError(
+      absl::StrCat("--", flag, ": unknown value '", value,
+                   "' (expected one of: ", absl::StrJoin(accepted, ", "), ")"));
 }
 
 }  // namespace

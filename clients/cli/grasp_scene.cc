@@ -16,8 +16,8 @@ namespace {
 absl::StatusOr<hand::Pose> PoseOf(const v1::HandPose& pose, const std::string& what) {
   if (pose.translation_size() != 3 || pose.axis_angle_size() != 3 ||
       pose.joints_size() != hand::kNumJoints) {
-    return absl::InvalidArgumentError(absl::StrCat(what, ": pose needs 3 + 3 + ",
-                                                   hand::kNumJoints, " values"));
+    return absl::InvalidArgumentError(
+        absl::StrCat(what, ": pose needs 3 + 3 + ", hand::kNumJoints, " values"));
   }
   const auto values = convert::PoseFromProto(pose);
   hand::Pose out;
@@ -90,8 +90,8 @@ absl::StatusOr<GraspScene> GraspSceneOf(const v1::GraspRequest& request,
   std::vector<hand::Pose> others;
   if (particles) {
     for (int i = 0; i < response.sample().particles_size(); ++i) {
-      ASSIGN_OR_RETURN(hand::Pose p, PoseOf(response.sample().particles(i).pose(),
-                                            absl::StrCat("particle ", i)));
+      ASSIGN_OR_RETURN(hand::Pose p,
+                       PoseOf(response.sample().particles(i).pose(), absl::StrCat("particle ", i)));
       others.push_back(p);
     }
   }
@@ -117,9 +117,9 @@ absl::StatusOr<GraspScene> GraspSceneOf(const v1::GraspRequest& request,
     absl::StatusOr<objects::ObjectInstance> example =
         objects::MakeObject(object.category(), request.example_seed());
     if (!example.ok()) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "scene: the request has no mesh or points and '", object.category(),
-          "' is not a built-in category: ", example.status().message()));
+      return absl::InvalidArgumentError(
+          absl::StrCat("scene: the request has no mesh or points and '", object.category(),
+                       "' is not a built-in category: ", example.status().message()));
     }
     const absl::flat_hash_set<int> labels =
         ForbiddenLabels(response.parse(), example->part_names, &forbidden);

@@ -24,7 +24,8 @@ class GraspSceneTest : public ::testing::Test {
     convert::PoseToProto(pose.data(), response_.mutable_pose());
     for (int i = 0; i < 2; ++i) {
       pose[0] = 0.01f * i;
-      convert::PoseToProto(pose.data(), response_.mutable_sample()->add_particles()->mutable_pose());
+      convert::PoseToProto(pose.data(),
+                           response_.mutable_sample()->add_particles()->mutable_pose());
     }
     auto* parse = response_.mutable_parse();
     parse->add_parts()->set_name("mug_body");
@@ -74,8 +75,9 @@ TEST_F(GraspSceneTest, CallerMeshesHaveNoPartsAndBadResponsesAreRefused) {
   auto s = GraspSceneOf(request_, response_, /*particles=*/false);
   ASSERT_TRUE(s.ok()) << s.status();
   EXPECT_THAT(Names(s->scene), ElementsAre("object", "hand"));
-  EXPECT_EQ(s->note, "no F drawn (the object has no labelled part the parser forbade); the "
-                     "grounding's F: 412 points");
+  EXPECT_EQ(s->note,
+            "no F drawn (the object has no labelled part the parser forbade); the "
+            "grounding's F: 412 points");
 
   v1::GraspResponse no_pose = response_;
   no_pose.mutable_pose()->clear_joints();

@@ -27,9 +27,9 @@
 
 #include <chrono>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <optional>
-#include <iostream>
 #include <sstream>
 #include <thread>
 
@@ -86,8 +86,9 @@ ABSL_FLAG(int, refine_top_k, 0,
           "Candidates refined, in the selection's order (0 = default 16; at most 64 and N)");
 ABSL_FLAG(std::string, parser_backend, "", "'' (server default) | rules | llm");
 ABSL_FLAG(bool, json, false, "grasp: print the full response as JSON instead of the summary");
-ABSL_FLAG(std::string, scene, "",
-          "grasp, scene: write the object (parts coloured, F red) and the hand to this .glb or .ply");
+ABSL_FLAG(
+    std::string, scene, "",
+    "grasp, scene: write the object (parts coloured, F red) and the hand to this .glb or .ply");
 ABSL_FLAG(bool, scene_particles, false,
           "grasp, scene: add every particle's hand to --scene, translucent");
 ABSL_FLAG(bool, lookahead, false,
@@ -127,9 +128,9 @@ int Health(bool wait) {
     return 2;
   }
   auto stub = grpc::health::v1::Health::NewStub(*channel);
-  const auto give_up = std::chrono::steady_clock::now() +
-                       std::chrono::milliseconds(
-                           static_cast<int64_t>(absl::GetFlag(FLAGS_timeout_s) * 1000));
+  const auto give_up =
+      std::chrono::steady_clock::now() +
+      std::chrono::milliseconds(static_cast<int64_t>(absl::GetFlag(FLAGS_timeout_s) * 1000));
   for (;;) {
     grpc::ClientContext ctx;
     SetDeadline(&ctx, wait ? 2.0 : absl::GetFlag(FLAGS_timeout_s));
@@ -225,9 +226,8 @@ int WriteScene(const v1::GraspRequest& request, const v1::GraspResponse& respons
       labelled = std::move(file->mesh);
     }
   }
-  absl::StatusOr<cli::GraspScene> scene =
-      cli::GraspSceneOf(request, response, absl::GetFlag(FLAGS_scene_particles),
-                        labelled ? &*labelled : nullptr);
+  absl::StatusOr<cli::GraspScene> scene = cli::GraspSceneOf(
+      request, response, absl::GetFlag(FLAGS_scene_particles), labelled ? &*labelled : nullptr);
   absl::Status written = scene.ok() ? scene::WriteSceneFile(scene->scene, path) : scene.status();
   if (!written.ok()) {
     std::cerr << "scene: " << written.message() << "\n";

@@ -41,8 +41,8 @@ void AppendParse(const v1::GraspResponse& r, std::string* out) {
   absl::StrAppend(out, "parse (", p.backend().empty() ? "?" : p.backend(), ")",
                   p.fell_back() ? absl::StrCat(", fell back: ", p.fallback_reason()) : "", "\n");
   absl::StrAppend(out, "  prompt A        ", p.prompt_a(), "\n");
-  absl::StrAppend(out, "  forbidden part  ", p.forbidden_part().empty() ? "none" : p.forbidden_part(),
-                  "\n");
+  absl::StrAppend(out, "  forbidden part  ",
+                  p.forbidden_part().empty() ? "none" : p.forbidden_part(), "\n");
   absl::StrAppend(out, "  prompt B        ", p.prompt_b().empty() ? "none" : p.prompt_b(), "\n");
   if (r.no_region()) {
     absl::StrAppend(out, "forbidden region F: none grounded (sampled unsteered)\n");
@@ -77,9 +77,10 @@ void AppendRefinement(const v1::Particle& chosen, bool refined, std::string* out
       ": penetration ", BeforeAfter(b.max_penetration_mm(), a.max_penetration_mm(), "mm"),
       ", distance to F ",
       no_f ? "no F" : BeforeAfter(b.forbidden_distance_mm(), a.forbidden_distance_mm(), "mm"),
-      ", links in contact ", b.contact_links() == a.contact_links()
-                                 ? absl::StrCat(a.contact_links())
-                                 : absl::StrCat(b.contact_links(), " -> ", a.contact_links()),
+      ", links in contact ",
+      b.contact_links() == a.contact_links()
+          ? absl::StrCat(a.contact_links())
+          : absl::StrCat(b.contact_links(), " -> ", a.contact_links()),
       " (point-cloud estimates)\n");
 }
 
@@ -90,16 +91,14 @@ void AppendGrasp(const v1::GraspResponse& r, std::string* out) {
     return;
   }
   const v1::Particle& chosen = s.particles(s.selected());
-  absl::StrAppend(out, "grasp", s.particles_size() > 1
-                                    ? absl::StrCat(" (particle ", s.selected(), " of ",
-                                                   s.particles_size(), ")")
-                                    : "",
+  absl::StrAppend(out, "grasp",
+                  s.particles_size() > 1
+                      ? absl::StrCat(" (particle ", s.selected(), " of ", s.particles_size(), ")")
+                      : "",
                   s.model().empty() ? "" : absl::StrCat(", model ", s.model()), ", seed ",
                   s.diagnostics().seed(), "\n");
   absl::StrAppend(out, "  distance to F       ",
-                  chosen.clearance_m() >= kNoRegion ? "no F"
-                                                               : Mm(chosen.clearance_m()),
-                  "\n");
+                  chosen.clearance_m() >= kNoRegion ? "no F" : Mm(chosen.clearance_m()), "\n");
   absl::StrAppend(out, "  distance to object  ", Mm(chosen.object_distance_m()), "\n");
   AppendRefinement(chosen, s.diagnostics().refined(), out);
   // Occupied slots, each link once in slot order (two slots may name the same link).
@@ -155,22 +154,21 @@ void AppendPhysics(const v1::GraspResponse& r, std::string* out) {
     return;
   }
   const v1::PoseResult& result = physics.result();
-  absl::StrAppend(out, "physics: ", result.stable() ? "stable" : "UNSTABLE",
-                  result.reason().empty() ? "" : absl::StrCat(" (", result.reason(), ")"),
-                  ", max penetration ", Mm(result.max_penetration_m()),
-                  r.physics_candidates_tried() > 1
-                      ? absl::StrCat(", after validating ", r.physics_candidates_tried(),
-                                     " candidates")
-                      : "",
-                  "\n");
+  absl::StrAppend(
+      out, "physics: ", result.stable() ? "stable" : "UNSTABLE",
+      result.reason().empty() ? "" : absl::StrCat(" (", result.reason(), ")"), ", max penetration ",
+      Mm(result.max_penetration_m()),
+      r.physics_candidates_tried() > 1
+          ? absl::StrCat(", after validating ", r.physics_candidates_tried(), " candidates")
+          : "",
+      "\n");
   for (const v1::DirectionResult& d : result.directions()) {
-    absl::StrAppend(out,
-                    absl::StrFormat("  gravity %-4s %-7s moved %9s, turned %5.1f deg, "
-                                    "%d contacts\n",
-                                    DirectionName(d), d.held() ? "held" : "DROPPED",
-                                    Distance(d.displacement_m()),
-                                    d.rotation_rad() * 180.0 / 3.14159265358979323846,
-                                    d.contact_count()));
+    absl::StrAppend(
+        out, absl::StrFormat("  gravity %-4s %-7s moved %9s, turned %5.1f deg, "
+                             "%d contacts\n",
+                             DirectionName(d), d.held() ? "held" : "DROPPED",
+                             Distance(d.displacement_m()),
+                             d.rotation_rad() * 180.0 / 3.14159265358979323846, d.contact_count()));
   }
 }
 
@@ -186,10 +184,9 @@ void AppendTimings(const v1::GraspResponse& r, std::string* out) {
   const v1::StageTimings& t = r.sample().diagnostics().timings();
   if (t.total_s() > 0) {
     absl::StrAppend(out, "  sampler: queue ", Sec(t.queue_s()), ", encode ", Sec(t.encode_s()),
-                    ", model ", Sec(t.model_s()), ", guidance ", Sec(t.guidance_s()),
-                    ", distance ", Sec(t.distance_s()), ", resample ", Sec(t.resample_s()),
-                    ", refine ", Sec(t.refine_s()), ", selection ", Sec(t.selection_s()),
-                    "\n");
+                    ", model ", Sec(t.model_s()), ", guidance ", Sec(t.guidance_s()), ", distance ",
+                    Sec(t.distance_s()), ", resample ", Sec(t.resample_s()), ", refine ",
+                    Sec(t.refine_s()), ", selection ", Sec(t.selection_s()), "\n");
   }
 }
 

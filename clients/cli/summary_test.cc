@@ -60,8 +60,18 @@ constexpr char kValidated[] = R"pb(
       stable: false
       reason: "lost contact under +x"
       max_penetration_m: 0.0031
-      directions { gravity: [ 0, 0, -1 ] held: true displacement_m: 0.0004 contact_count: 3 }
-      directions { gravity: [ 1, 0, 0 ] held: false displacement_m: 9.4666 rotation_rad: 0.5 }
+      directions {
+        gravity: [ 0, 0, -1 ]
+        held: true
+        displacement_m: 0.0004
+        contact_count: 3
+      }
+      directions {
+        gravity: [ 1, 0, 0 ]
+        held: false
+        displacement_m: 9.4666
+        rotation_rad: 0.5
+      }
     }
   }
   stages { stage: "parse" code: "OK" duration_s: 0.002 attempts: 1 }
@@ -92,8 +102,10 @@ TEST(GraspSummaryTest, SaysWhatAPersonChecksFirst) {
                            "(point-cloud estimates)\n"));
   EXPECT_THAT(s, HasSubstr("physics: UNSTABLE (lost contact under +x), max penetration 3.1 mm, "
                            "after validating 2 candidates\n"));
-  EXPECT_THAT(s, HasSubstr("  gravity -z   held    moved    0.4 mm, turned   0.0 deg, 3 contacts\n"));
-  EXPECT_THAT(s, HasSubstr("  gravity +x   DROPPED moved    9.47 m, turned  28.6 deg, 0 contacts\n"));
+  EXPECT_THAT(s,
+              HasSubstr("  gravity -z   held    moved    0.4 mm, turned   0.0 deg, 3 contacts\n"));
+  EXPECT_THAT(s,
+              HasSubstr("  gravity +x   DROPPED moved    9.47 m, turned  28.6 deg, 0 contacts\n"));
   EXPECT_THAT(s, HasSubstr("time 0.410 s: parse 0.002 s, ground 0.050 s, sample 0.310 s "
                            "(2 attempts), validate 0.040 s\n"));
   EXPECT_THAT(s, HasSubstr("  sampler: queue 0.001 s, encode 0.010 s, model 0.200 s"));
@@ -171,7 +183,8 @@ TEST(GraspSummaryTest, RefusedRefinementSaysWhy) {
   EXPECT_THAT(s, HasSubstr("  refinement          not accepted (closer to the forbidden region): "
                            "penetration 2.0 mm, distance to F no F, links in contact 4 "
                            "(point-cloud estimates)\n"));
-  v1::GraspResponse unrefined = Parse("sample { particles {} selected: 0 diagnostics { refined: true } }");
+  v1::GraspResponse unrefined =
+      Parse("sample { particles {} selected: 0 diagnostics { refined: true } }");
   EXPECT_THAT(GraspSummary(unrefined),
               HasSubstr("  refinement          not among the refined candidates\n"));
 }

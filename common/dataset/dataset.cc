@@ -106,8 +106,8 @@ class ByteReader {
  private:
   absl::Status Need(size_t n) const {
     if (data_.size() - pos_ < n) {
-      return Error(absl::StrCat("truncated record (need ", n, " bytes, ", data_.size() - pos_,
-                                " left)"));
+      return Error(
+          absl::StrCat("truncated record (need ", n, " bytes, ", data_.size() - pos_, " left)"));
     }
     return absl::OkStatus();
   }
@@ -157,9 +157,8 @@ std::string FrameBinary(uint32_t kind, uint64_t count, const std::string& payloa
 absl::Status UnframeBinary(const std::string& file, const std::string& bytes, uint32_t kind,
                            std::string* payload, uint64_t* count) {
   if (bytes.size() < kHeaderBytes + 4) {
-    return absl::DataLossError(
-        absl::StrCat(file, ": truncated file (", bytes.size(), " bytes, header needs ",
-                     kHeaderBytes + 4, ")"));
+    return absl::DataLossError(absl::StrCat(file, ": truncated file (", bytes.size(),
+                                            " bytes, header needs ", kHeaderBytes + 4, ")"));
   }
   if (std::memcmp(bytes.data(), kMagic, 8) != 0) {
     return absl::DataLossError(absl::StrCat(file, ": bad magic, not a negrasp dataset file"));
@@ -175,13 +174,12 @@ absl::Status UnframeBinary(const std::string& file, const std::string& bytes, ui
         file, ": format version ", version, ", this build reads version ", kFormatVersion));
   }
   if (file_kind != kind) {
-    return absl::DataLossError(
-        absl::StrCat(file, ": file kind ", file_kind, ", expected ", kind));
+    return absl::DataLossError(absl::StrCat(file, ": file kind ", file_kind, ", expected ", kind));
   }
   if (bytes.size() != kHeaderBytes + payload_bytes + 4) {
     return absl::DataLossError(absl::StrCat(file, ": size ", bytes.size(),
-                                            " bytes does not match header (payload ",
-                                            payload_bytes, " bytes): truncated or padded"));
+                                            " bytes does not match header (payload ", payload_bytes,
+                                            " bytes): truncated or padded"));
   }
   payload->assign(bytes, kHeaderBytes, payload_bytes);
   uint32_t stored_crc;
@@ -272,11 +270,16 @@ absl::Status ReadGrasp(ByteReader* r, GraspRecord* g) {
 }
 
 json InstructionToJson(const InstructionRecord& in) {
-  return json{{"grasp_index", in.grasp_index},       {"object_id", in.object_id},
-              {"text", in.text},                     {"kind", InstructionKindName(in.kind)},
-              {"forbidden_part", in.forbidden_part}, {"target_parts", in.target_parts},
-              {"intent", in.intent},                 {"tone", in.tone},
-              {"clause_order", in.clause_order},     {"expression", in.expression},
+  return json{{"grasp_index", in.grasp_index},
+              {"object_id", in.object_id},
+              {"text", in.text},
+              {"kind", InstructionKindName(in.kind)},
+              {"forbidden_part", in.forbidden_part},
+              {"target_parts", in.target_parts},
+              {"intent", in.intent},
+              {"tone", in.tone},
+              {"clause_order", in.clause_order},
+              {"expression", in.expression},
               {"has_reason", in.has_reason}};
 }
 
@@ -475,7 +478,8 @@ absl::Status Dataset::Save(const std::string& dir) {
   RETURN_IF_ERROR(Validate());
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) return absl::PermissionDeniedError(absl::StrCat("cannot create ", dir, ": ", ec.message()));
+  if (ec)
+    return absl::PermissionDeniedError(absl::StrCat("cannot create ", dir, ": ", ec.message()));
 
   ByteWriter objects_w;
   for (const auto& o : objects) WriteObject(o, &objects_w);
@@ -508,8 +512,8 @@ absl::Status Dataset::Save(const std::string& dir) {
               {"neggrasp", "neggrasp.jsonl"}}}};
 
   const fs::path root(dir);
-  RETURN_IF_ERROR(
-      WriteFile(root / "objects.bin", FrameBinary(kKindObjects, objects.size(), objects_w.bytes())));
+  RETURN_IF_ERROR(WriteFile(root / "objects.bin",
+                            FrameBinary(kKindObjects, objects.size(), objects_w.bytes())));
   RETURN_IF_ERROR(
       WriteFile(root / "grasps.bin", FrameBinary(kKindGrasps, grasps.size(), grasps_w.bytes())));
   RETURN_IF_ERROR(WriteFile(root / "positives.jsonl", WriteJsonLines(positives)));
@@ -547,8 +551,8 @@ absl::StatusOr<Dataset> Dataset::Load(const std::string& dir) {
   RETURN_IF_ERROR(ReadFramed(root / "objects.bin", kKindObjects, ReadObject, &ds.objects));
   RETURN_IF_ERROR(ReadFramed(root / "grasps.bin", kKindGrasps, ReadGrasp, &ds.grasps));
 
-  for (auto [name, list] : {std::pair{"positives.jsonl", &ds.positives},
-                            std::pair{"neggrasp.jsonl", &ds.neggrasp}}) {
+  for (auto [name, list] :
+       {std::pair{"positives.jsonl", &ds.positives}, std::pair{"neggrasp.jsonl", &ds.neggrasp}}) {
     ASSIGN_OR_RETURN(std::string text, ReadFile(root / name));
     RETURN_IF_ERROR(ReadJsonLines((root / name).string(), text, list));
   }

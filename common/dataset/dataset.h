@@ -83,8 +83,8 @@ struct ObjectRecord {
 // One contact slot of the state x_c.
 struct ContactSlot {
   std::array<float, 3> xyz = {0.f, 0.f, 0.f};  // m, object frame, a point on the object surface.
-  float occupied = 0.f;                         // 1 when the slot holds a contact, else 0.
-  int32_t link = kNoLink;                       // 0..16, kNoLink when unoccupied.
+  float occupied = 0.f;                        // 1 when the slot holds a contact, else 0.
+  int32_t link = kNoLink;                      // 0..16, kNoLink when unoccupied.
 };
 
 // One ground-truth grasp of an object and its measured contact record.
@@ -119,13 +119,14 @@ struct InstructionRecord {
   std::string object_id;
   std::string text;
   InstructionKind kind = InstructionKind::kPositive;
-  std::string forbidden_part;             // ontology part name; "" for positive.
-  std::vector<std::string> target_parts;  // parts the instruction directs the hand to (may be empty)
-  std::string intent;                     // "use" / "hold" / "lift" / "hand over" ("" if none).
-  std::string tone;                       // negated only: one of the 5 tones; "" otherwise.
-  std::string clause_order;               // negated only: "negation_first" / "negation_last" /
-                                          // "negation_only".
-  std::string expression;                 // negated only: the avoidance expression id.
+  std::string forbidden_part;  // ontology part name; "" for positive.
+  std::vector<std::string>
+      target_parts;          // parts the instruction directs the hand to (may be empty)
+  std::string intent;        // "use" / "hold" / "lift" / "hand over" ("" if none).
+  std::string tone;          // negated only: one of the 5 tones; "" otherwise.
+  std::string clause_order;  // negated only: "negation_first" / "negation_last" /
+                             // "negation_only".
+  std::string expression;    // negated only: the avoidance expression id.
   bool has_reason = false;
 };
 

@@ -37,8 +37,8 @@ class BoundedNearest {
   float dist_sq_;
 };
 
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<
-    nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>, CloudAdaptor, 3, uint32_t>;
+using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>,
+                                                 CloudAdaptor, 3, uint32_t>;
 }  // namespace
 
 struct PointKdTree::Index {

@@ -12,7 +12,8 @@ namespace {
 int BruteNearest(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& q) {
   int best = 0;
   for (size_t i = 1; i < points.size(); ++i) {
-    if ((points[i] - q).squaredNorm() < (points[best] - q).squaredNorm()) best = static_cast<int>(i);
+    if ((points[i] - q).squaredNorm() < (points[best] - q).squaredNorm())
+      best = static_cast<int>(i);
   }
   return best;
 }

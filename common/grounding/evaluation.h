@@ -56,10 +56,10 @@ struct PartScore {
 struct CategoryScore {
   std::string category;
   int objects = 0;
-  double miou = 0;           // mean over objects of the mean part IoU
-  int neggrasp_cases = 0;    // NegGrasp cases on these objects
-  double forbidden_iou = 0;  // mean IoU of F against the forbidden part, over cases
-  int empty_regions = 0;     // cases whose F came back empty
+  double miou = 0;               // mean over objects of the mean part IoU
+  int neggrasp_cases = 0;        // NegGrasp cases on these objects
+  double forbidden_iou = 0;      // mean IoU of F against the forbidden part, over cases
+  int empty_regions = 0;         // cases whose F came back empty
   std::vector<PartScore> parts;  // in part_names order; empty on the "all" row
 };
 

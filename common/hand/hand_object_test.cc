@@ -122,8 +122,7 @@ class GraspSceneTest : public ::testing::Test {
   void SetUp() override {
     geometry::TriangleMesh body = geometry::MakeCylinder(0.04f, 0.1f, 24);
     geometry::SetAllFaceLabels(&body, 0, "mug_body");
-    geometry::TriangleMesh handle =
-        geometry::MakeTorusSegment(0.03f, 0.006f, -1.5f, 1.5f, 12, 8);
+    geometry::TriangleMesh handle = geometry::MakeTorusSegment(0.03f, 0.006f, -1.5f, 1.5f, 12, 8);
     geometry::SetAllFaceLabels(&handle, 1, "mug_handle");
     body_faces_ = body.triangles.size();
     handle_faces_ = handle.triangles.size();
@@ -183,8 +182,7 @@ TEST_F(GraspSceneTest, PointCloudsBecomeMarkersAndBadPosesAreRefused) {
   EXPECT_EQ(back->triangles.size(), 4u * 300);
   Pose bad{};
   bad[5] = std::nan("");
-  EXPECT_EQ(MakeGraspScene(cloud, {}, bad.data()).status().message(),
-            "hand pose[5] is not finite");
+  EXPECT_EQ(MakeGraspScene(cloud, {}, bad.data()).status().message(), "hand pose[5] is not finite");
   EXPECT_EQ(MakeGraspScene(mug_, {}, nullptr, {chosen_, bad}).status().message(),
             "particle 1 pose[5] is not finite");
 }

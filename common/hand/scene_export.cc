@@ -23,15 +23,15 @@ scene::Rgba PartColour(int label) {
 
 std::string PartName(int label, const std::vector<std::string>& names) {
   if (label < 0) return "object";
-  const std::string name = label < static_cast<int>(names.size()) ? names[label]
-                                                                   : absl::StrCat("part ", label);
+  const std::string name =
+      label < static_cast<int>(names.size()) ? names[label] : absl::StrCat("part ", label);
   return absl::StrCat("object/", name);
 }
 
 // Appends one mesh per label (faces of that label, vertices renumbered).
 void AppendParts(const geometry::TriangleMesh& object, const std::vector<int>& face_labels,
-                 const std::vector<std::string>& names,
-                 const absl::flat_hash_set<int>& forbidden, scene::Scene* out) {
+                 const std::vector<std::string>& names, const absl::flat_hash_set<int>& forbidden,
+                 scene::Scene* out) {
   std::map<int, scene::SceneMesh> parts;  // by label, so the order is stable
   std::map<int, std::vector<int>> renumber;
   for (size_t f = 0; f < object.triangles.size(); ++f) {
@@ -91,7 +91,8 @@ absl::Status AppendHands(const double* chosen, const std::vector<Pose>& particle
 
 absl::StatusOr<scene::Scene> MakeGraspScene(const geometry::TriangleMesh& object,
                                             const absl::flat_hash_set<int>& forbidden_labels,
-                                            const double* chosen, const std::vector<Pose>& particles,
+                                            const double* chosen,
+                                            const std::vector<Pose>& particles,
                                             const SceneExportOptions& options) {
   RETURN_IF_ERROR(geometry::ValidateMesh(object));
   scene::Scene out;
@@ -102,7 +103,8 @@ absl::StatusOr<scene::Scene> MakeGraspScene(const geometry::TriangleMesh& object
 
 absl::StatusOr<scene::Scene> MakeGraspScene(const geometry::PointCloud& object,
                                             const absl::flat_hash_set<int>& forbidden_labels,
-                                            const double* chosen, const std::vector<Pose>& particles,
+                                            const double* chosen,
+                                            const std::vector<Pose>& particles,
                                             const SceneExportOptions& options) {
   RETURN_IF_ERROR(geometry::ValidatePointCloud(object));
   // A regular tetrahedron of edge ~ marker_size_m around each point, labelled like the point.

@@ -115,14 +115,13 @@ TEST(ShadowHandTorchTest, ShapeSignedDistancesMatchThePlainPath) {
   torch::Tensor poses = RandomPoses(4, 5, torch::kFloat64);
   torch::manual_seed(3);
   // Points around the hand: its own surface points pushed in and out along random offsets.
-  const torch::Tensor points =
-      hand.SurfacePoints(poses).slice(1, 0, 400, 7) +
-      0.01 * torch::randn({4, (400 + 6) / 7, 3}, torch::kFloat64);
+  const torch::Tensor points = hand.SurfacePoints(poses).slice(1, 0, 400, 7) +
+                               0.01 * torch::randn({4, (400 + 6) / 7, 3}, torch::kFloat64);
   const torch::Tensor frames = hand.LinkTransforms(poses);
   const torch::Tensor sd = hand.ShapeSignedDistances(frames, points);
   const auto& shapes = hand.CollisionShapes();
-  ASSERT_EQ(sd.sizes(), (std::vector<int64_t>{4, points.size(1),
-                                              static_cast<int64_t>(shapes.size())}));
+  ASSERT_EQ(sd.sizes(),
+            (std::vector<int64_t>{4, points.size(1), static_cast<int64_t>(shapes.size())}));
   int inside = 0;
   for (int b = 0; b < 4; ++b) {
     const auto pose = Row(poses, b);

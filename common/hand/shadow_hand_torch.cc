@@ -65,7 +65,7 @@ struct ShadowHandModel::TorchData {
   torch::Tensor points_local;      // [P, 3] float64
   torch::Tensor point_links;       // [P] int64
   std::vector<TreeLevel> levels;   // levels 1.. of the body tree (level 0 is the palm alone)
-  torch::Tensor link_slots;  // [17] int64: position of each link's body in the levels' concat
+  torch::Tensor link_slots;        // [17] int64: position of each link's body in the levels' concat
 };
 
 const ShadowHandModel::TorchData& ShadowHandModel::torch_data() const {
@@ -141,8 +141,8 @@ namespace {
 // tree at a time (TreeLevel).
 std::pair<torch::Tensor, torch::Tensor> LinkFrames(
     const torch::Tensor& pose, const torch::Tensor& fixed_rot, const torch::Tensor& fixed_pos,
-    const torch::Tensor& axis_k, const torch::Tensor& axis_k2,
-    const std::vector<TreeLevel>& levels, const torch::Tensor& link_slots) {
+    const torch::Tensor& axis_k, const torch::Tensor& axis_k2, const std::vector<TreeLevel>& levels,
+    const torch::Tensor& link_slots) {
   TORCH_CHECK(pose.dim() == 2 && pose.size(1) == kPoseDim, "ShadowHandModel: pose must be [B, ",
               kPoseDim, "], got ", pose.sizes());
   TORCH_CHECK(pose.is_floating_point(), "ShadowHandModel: pose must be floating point");
@@ -222,8 +222,8 @@ torch::Tensor ShadowHandModel::ShapeSignedDistances(const torch::Tensor& frames,
     const torch::Tensor local = torch::matmul(points - pos.unsqueeze(1), rot);  // [B, P, 3]
     if (s.type == CollisionShape::Type::kCapsule) {
       const torch::Tensor z = local.select(-1, 2);
-      const torch::Tensor axis = torch::stack(
-          {torch::zeros_like(z), torch::zeros_like(z), z.clamp(0.0, s.length_m)}, -1);
+      const torch::Tensor axis =
+          torch::stack({torch::zeros_like(z), torch::zeros_like(z), z.clamp(0.0, s.length_m)}, -1);
       out.push_back((local - axis).pow(2).sum(-1).add(kNormEpsilon_m2).sqrt() - s.radius_m);
     } else {
       const torch::Tensor center =

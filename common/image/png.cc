@@ -14,9 +14,9 @@ absl::Status WriteRgbPng(const std::string& path, int width, int height,
   }
   const size_t expected = size_t{3} * width * height;
   if (rgb.size() != expected) {
-    return absl::InvalidArgumentError(absl::StrCat("WriteRgbPng: ", rgb.size(),
-                                                   " bytes for a ", width, " x ", height,
-                                                   " RGB image (", expected, " expected)"));
+    return absl::InvalidArgumentError(absl::StrCat("WriteRgbPng: ", rgb.size(), " bytes for a ",
+                                                   width, " x ", height, " RGB image (", expected,
+                                                   " expected)"));
   }
   // stb reports only success or failure; failing to open the file is the one way it fails here.
   if (stbi_write_png(path.c_str(), width, height, /*comp=*/3, rgb.data(),

@@ -29,10 +29,8 @@ TEST(PngTest, RejectsWrongSizesAndUnwritablePaths) {
   EXPECT_EQ(WriteRgbPng("/tmp/x.png", 0, 4, rgb).code(), absl::StatusCode::kInvalidArgument);
   const absl::Status short_buffer = WriteRgbPng("/tmp/x.png", 4, 4, rgb);
   EXPECT_EQ(short_buffer.code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_EQ(short_buffer.message(),
-            "WriteRgbPng: 12 bytes for a 4 x 4 RGB image (48 expected)");
-  EXPECT_EQ(WriteRgbPng("/nonexistent-dir/x.png", 2, 2, rgb).code(),
-            absl::StatusCode::kNotFound);
+  EXPECT_EQ(short_buffer.message(), "WriteRgbPng: 12 bytes for a 4 x 4 RGB image (48 expected)");
+  EXPECT_EQ(WriteRgbPng("/nonexistent-dir/x.png", 2, 2, rgb).code(), absl::StatusCode::kNotFound);
 }
 
 }  // namespace

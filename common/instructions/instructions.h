@@ -99,7 +99,7 @@ struct Directive {
   const NegatedRequest* request = nullptr;
   std::string tone;
   std::string clause_order;
-  int expression = 0;                     // index into AvoidanceExpressions().
+  int expression = 0;  // index into AvoidanceExpressions().
   bool want_reason = false;
   std::string reason;                     // suggested reason when want_reason, e.g. "it is hot".
   std::vector<std::string> target_parts;  // where to grasp; empty = do not name a target.
@@ -113,12 +113,12 @@ std::optional<std::string> TemplateWriter(const Directive& directive);
 
 struct NegGraspOptions {
   uint64_t seed = 0;
-  double reason_share = 0.15;     // Appendix "Datasets": 15 % state a reason.
-  double target_share = 0.75;     // "roughly three quarters" name where to grasp.
-  double max_similarity = 0.55;   // 4-gram similarity bound within a (category, part) group.
-  double expression_cap = 0.25;   // no expression above a quarter of the split.
-  int max_attempts = 40;          // regenerations before a case is dropped.
-  SentenceWriter writer;          // empty = TemplateWriter.
+  double reason_share = 0.15;    // Appendix "Datasets": 15 % state a reason.
+  double target_share = 0.75;    // "roughly three quarters" name where to grasp.
+  double max_similarity = 0.55;  // 4-gram similarity bound within a (category, part) group.
+  double expression_cap = 0.25;  // no expression above a quarter of the split.
+  int max_attempts = 40;         // regenerations before a case is dropped.
+  SentenceWriter writer;         // empty = TemplateWriter.
 };
 
 struct NegatedInstruction {
@@ -180,7 +180,8 @@ SentenceWriter MakeWriter(WriterKind kind);
 // ---- Filter and similarity (exposed for tests and statistics) ----
 // True when some clause of `text` (split at , ; : . ! ? and dashes) contains a negation cue and
 // one of `part_mentions` as whole words.
-bool HasExplicitNegativeNaming(std::string_view text, const std::vector<std::string>& part_mentions);
+bool HasExplicitNegativeNaming(std::string_view text,
+                               const std::vector<std::string>& part_mentions);
 // Jaccard similarity of the sets of lower-cased word 4-grams (punctuation dropped); texts with
 // fewer than 4 words use their whole word sequence as one gram.
 double FourGramSimilarity(std::string_view a, std::string_view b);

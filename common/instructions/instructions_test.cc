@@ -79,8 +79,8 @@ TEST(Filter, AcceptsOnlyANegativeNamingThePart) {
   EXPECT_FALSE(HasExplicitNegativeNaming("Never touch the body.", handle));
   // Whole-word matching: "handles" is not "handle", "note" is not "not".
   EXPECT_FALSE(HasExplicitNegativeNaming("Note the handles here.", {"handle"}));
-  EXPECT_TRUE(HasExplicitNegativeNaming("Avoid the left ear cup - hold the band.",
-                                        {"left ear cup"}));
+  EXPECT_TRUE(
+      HasExplicitNegativeNaming("Avoid the left ear cup - hold the band.", {"left ear cup"}));
 }
 
 TEST(Similarity, FourGramJaccard) {
@@ -158,8 +158,8 @@ TEST_F(NegGraspTest, EveryInstructionNamesItsForbiddenPartWithANegative) {
     if (!inst) continue;
     const NegatedRequest& req = (*requests_)[i];
     EXPECT_EQ(inst->forbidden_part, req.forbidden_part);
-    EXPECT_TRUE(HasExplicitNegativeNaming(inst->text,
-                                          PartMentions(req.facts.category, req.forbidden_part)))
+    EXPECT_TRUE(
+        HasExplicitNegativeNaming(inst->text, PartMentions(req.facts.category, req.forbidden_part)))
         << inst->text;
     for (const auto& t : inst->target_parts) EXPECT_NE(t, req.forbidden_part);
   }
@@ -176,8 +176,7 @@ TEST_F(NegGraspTest, WithinGroupSimilarityBounded) {
   for (const auto& [key, texts] : groups) {
     for (size_t a = 0; a < texts.size(); ++a) {
       for (size_t b = a + 1; b < texts.size(); ++b) {
-        ASSERT_LE(FourGramSimilarity(texts[a], texts[b]), 0.55)
-            << texts[a] << " | " << texts[b];
+        ASSERT_LE(FourGramSimilarity(texts[a], texts[b]), 0.55) << texts[a] << " | " << texts[b];
       }
     }
   }
@@ -289,9 +288,9 @@ namespace {
 TEST(Grammar, PluralObjectsAndWraps) {
   std::vector<NegatedRequest> requests;
   for (int i = 0; i < 120; ++i) {
-    requests.push_back({Facts("scissors", {"scissors_blades", "scissors_handles"},
-                              {{3, 1}, {6, 1}, {16, 1}}),
-                        "scissors_blades", 0.02f});
+    requests.push_back(
+        {Facts("scissors", {"scissors_blades", "scissors_handles"}, {{3, 1}, {6, 1}, {16, 1}}),
+         "scissors_blades", 0.02f});
   }
   NegGraspOptions options;
   options.seed = 5;
@@ -299,8 +298,8 @@ TEST(Grammar, PluralObjectsAndWraps) {
   ASSERT_GT(r.stats.accepted, 100);
   for (const auto& inst : r.instructions) {
     if (!inst) continue;
-    for (const char* bad : {" hold it", " lift it", " grab it", " use it", " pass it",
-                            " hand it", " raise it", " its "}) {
+    for (const char* bad : {" hold it", " lift it", " grab it", " use it", " pass it", " hand it",
+                            " raise it", " its "}) {
       EXPECT_EQ(inst->text.find(bad), std::string::npos) << inst->text;
     }
     for (const char* bad : {"Please without", "Please except", "Please the ", "Please your",
@@ -308,9 +307,9 @@ TEST(Grammar, PluralObjectsAndWraps) {
       EXPECT_NE(inst->text.rfind(bad, 0), 0u) << inst->text;
     }
   }
-  GraspFacts f = Facts("eyeglasses", {"glasses_frame", "glasses_left_temple",
-                                      "glasses_right_temple"},
-                       {{3, 0}, {16, 0}});
+  GraspFacts f =
+      Facts("eyeglasses", {"glasses_frame", "glasses_left_temple", "glasses_right_temple"},
+            {{3, 0}, {16, 0}});
   for (uint64_t seed = 0; seed < 40; ++seed) {
     const std::string text = WritePositive(f, seed).text;
     EXPECT_EQ(text.find(" it"), std::string::npos) << text;
@@ -329,8 +328,8 @@ TEST(FamilyWriter, EveryFamilyWritesAFilteredSentenceForEveryRequest) {
     for (uint64_t seed = 0; seed < 60; ++seed) {
       Directive d;
       d.request = &requests[i];
-      d.target_parts = i % 2 ? std::vector<std::string>{} : std::vector<std::string>{
-                                                               requests[i].facts.part_names[0]};
+      d.target_parts = i % 2 ? std::vector<std::string>{}
+                             : std::vector<std::string>{requests[i].facts.part_names[0]};
       d.want_reason = seed % 3 == 0;
       d.reason = "it is hot";
       d.forbidden_mention = PartMentions(requests[i].facts.category, requests[i].forbidden_part)[0];
@@ -409,9 +408,9 @@ TEST(FamilyWriter, SelectableAndThroughTheNegGraspPipeline) {
   int differ = 0;
   for (size_t i = 0; i < requests.size(); ++i) {
     if (!families.instructions[i] || !templates.instructions[i]) continue;
-    EXPECT_TRUE(HasExplicitNegativeNaming(families.instructions[i]->text,
-                                          PartMentions(requests[i].facts.category,
-                                                       requests[i].forbidden_part)))
+    EXPECT_TRUE(HasExplicitNegativeNaming(
+        families.instructions[i]->text,
+        PartMentions(requests[i].facts.category, requests[i].forbidden_part)))
         << families.instructions[i]->text;
     differ += families.instructions[i]->text != templates.instructions[i]->text;
   }

@@ -61,7 +61,8 @@ class ScriptedPointEncoder : public PointEncoder {
       PointEncoding enc;
       if (out.isTuple()) {
         auto elems = out.toTuple()->elements();
-        if (elems.empty()) return absl::InvalidArgumentError("TorchScript point encoder: empty tuple");
+        if (elems.empty())
+          return absl::InvalidArgumentError("TorchScript point encoder: empty tuple");
         enc.tokens = elems[0].toTensor();
         if (elems.size() > 1) enc.point_features = elems[1].toTensor();
         if (elems.size() > 2) enc.centers = elems[2].toTensor().to(torch::kFloat);
@@ -69,9 +70,9 @@ class ScriptedPointEncoder : public PointEncoder {
         enc.tokens = out.toTensor();
       }
       if (enc.tokens.dim() != 3 || enc.tokens.size(2) != width_) {
-        return absl::InvalidArgumentError(absl::StrCat(
-            "TorchScript point encoder returned tokens of shape ",
-            c10::str(enc.tokens.sizes()), ", expected [B, M, ", width_, "]"));
+        return absl::InvalidArgumentError(
+            absl::StrCat("TorchScript point encoder returned tokens of shape ",
+                         c10::str(enc.tokens.sizes()), ", expected [B, M, ", width_, "]"));
       }
       if (!enc.centers.defined()) {
         enc.centers = torch::zeros({enc.tokens.size(0), enc.tokens.size(1), 3});
@@ -137,9 +138,9 @@ class ScriptedTextEncoder : public TextEncoder {
       torch::NoGradGuard no_grad;  // frozen: never trained here
       auto out = module_.forward({ids, valid}).toTensor();
       if (out.dim() != 3 || out.size(2) != width_) {
-        return absl::InvalidArgumentError(
-            absl::StrCat("TorchScript text encoder returned shape ", c10::str(out.sizes()),
-                         ", expected [B, T, ", width_, "]"));
+        return absl::InvalidArgumentError(absl::StrCat("TorchScript text encoder returned shape ",
+                                                       c10::str(out.sizes()), ", expected [B, T, ",
+                                                       width_, "]"));
       }
       return out.to(torch::kFloat);
     } catch (const c10::Error& e) {

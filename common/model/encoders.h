@@ -10,8 +10,8 @@
 //   ASSIGN_OR_RETURN(PointEncoding e, enc->Encode(points));   // points [1, P, 3] float32, m
 //
 // TorchScript contracts: a point module's forward(points [B, P, 3] float32) returns either the
-// tokens or a tuple (tokens, point_features[, centers [B, M, 3]]); a text module's forward(ids [B, T] int64,
-// valid [B, T] bool) returns [B, T, D]. Token widths must equal the configured widths.
+// tokens or a tuple (tokens, point_features[, centers [B, M, 3]]); a text module's forward(ids [B,
+// T] int64, valid [B, T] bool) returns [B, T, D]. Token widths must equal the configured widths.
 // TorchScript encoders are never trained here; the builtin text encoder trains with the DiT
 // (it has no pretrained prior to protect) and the builtin point encoder is pretrained on part
 // segmentation, then frozen.

@@ -1,8 +1,7 @@
 #include "common/model/grasp_generator.h"
 
-#include <torch/torch.h>
-
 #include <ATen/CPUGeneratorImpl.h>
+#include <torch/torch.h>
 
 #include <filesystem>
 #include <fstream>
@@ -58,8 +57,8 @@ absl::Status CheckVelocityInputs(const torch::Tensor& x, const CachedMemory& mem
 GraspGenerator::~GraspGenerator() = default;
 
 absl::StatusOr<std::unique_ptr<GraspGenerator>> GraspGenerator::Create(ModelConfig config,
-                                                                      Tokenizer tokenizer,
-                                                                      StateStats stats) {
+                                                                       Tokenizer tokenizer,
+                                                                       StateStats stats) {
   config.text.vocab_size = tokenizer.vocab_size();
   RETURN_IF_ERROR(config.Validate());
   std::unique_ptr<GraspGenerator> gen(new GraspGenerator());
@@ -242,8 +241,8 @@ absl::StatusOr<VelocityOutput> GraspGenerator::VelocityPerRowTime(
   RETURN_IF_ERROR(CheckVelocityInputs(x, memory, prompt_of_row, &t_of_row));
   try {
     torch::NoGradGuard no_grad;
-    DiTOutput out = dit_->VelocityPerRowTime(x.to(torch::kFloat).contiguous(), t_of_row, memory,
-                                             prompt_of_row);
+    DiTOutput out =
+        dit_->VelocityPerRowTime(x.to(torch::kFloat).contiguous(), t_of_row, memory, prompt_of_row);
     return VelocityOutput{out.velocity, out.link_logits};
   } catch (const c10::Error& e) {
     return TorchError("velocity", e);
@@ -266,12 +265,8 @@ absl::StatusOr<torch::Tensor> GraspGenerator::SampleEuler(const CachedMemory& me
   return x;
 }
 
-torch::Tensor GraspGenerator::Normalize(const torch::Tensor& x) const {
-  return (x - mean_) / std_;
-}
-torch::Tensor GraspGenerator::Denormalize(const torch::Tensor& x) const {
-  return x * std_ + mean_;
-}
+torch::Tensor GraspGenerator::Normalize(const torch::Tensor& x) const { return (x - mean_) / std_; }
+torch::Tensor GraspGenerator::Denormalize(const torch::Tensor& x) const { return x * std_ + mean_; }
 
 std::vector<torch::Tensor> GraspGenerator::TrainableParameters() const {
   auto params = dit_->parameters();

@@ -103,7 +103,7 @@ class GraspGenerator {
   const Tokenizer& tokenizer() const { return tokenizer_; }
   const StateStats& stats() const { return stats_; }
   void set_stats(const StateStats& stats);
-  int64_t NumParameters() const;        // DiT + text encoder (the trained parts)
+  int64_t NumParameters() const;         // DiT + text encoder (the trained parts)
   int64_t NumEncoderParameters() const;  // point encoder
 
   // For the trainer.

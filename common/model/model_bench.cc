@@ -112,8 +112,8 @@ int main(int argc, char** argv) {
   for (std::string preset : {"tiny", "small", "paper"}) {
     for (std::string mode : {"cached", "uncached", "per_row"}) {
       if (preset == "paper" && mode == "per_row") continue;
-      auto* b = benchmark::RegisterBenchmark(("Forward/" + preset + "/" + mode).c_str(),
-                                             BM_Forward, preset, mode);
+      auto* b = benchmark::RegisterBenchmark(("Forward/" + preset + "/" + mode).c_str(), BM_Forward,
+                                             preset, mode);
       b->Unit(benchmark::kMillisecond)->MinTime(preset == "paper" ? 2.0 : 1.0);
     }
     benchmark::RegisterBenchmark(("GeometryEncoder/" + preset).c_str(),

@@ -299,8 +299,8 @@ absl::StatusOr<StateStats> StateStats::FromJson(const json& j) {
     auto m = j.at("mean").get<std::vector<float>>();
     auto s = j.at("std").get<std::vector<float>>();
     if (m.size() != kStateDim || s.size() != kStateDim) {
-      return absl::InvalidArgumentError(absl::StrCat("state stats need ", kStateDim,
-                                                     " dims, got ", m.size(), "/", s.size()));
+      return absl::InvalidArgumentError(
+          absl::StrCat("state stats need ", kStateDim, " dims, got ", m.size(), "/", s.size()));
     }
     StateStats out;
     for (int i = 0; i < kStateDim; ++i) {

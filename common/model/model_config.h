@@ -52,11 +52,11 @@ struct EncoderSource {
 
 struct PointEncoderConfig {
   EncoderSource source;
-  int num_points = 1024;   // points sampled from the object cloud before encoding
-  int num_patches = 64;    // farthest-point-sampled patch centres = geometry tokens
-  int patch_k = 32;        // kNN points per patch
-  int width = 128;         // patch token width (output of the encoder)
-  int layers = 2;          // self-attention layers among patches
+  int num_points = 1024;  // points sampled from the object cloud before encoding
+  int num_patches = 64;   // farthest-point-sampled patch centres = geometry tokens
+  int patch_k = 32;       // kNN points per patch
+  int width = 128;        // patch token width (output of the encoder)
+  int layers = 2;         // self-attention layers among patches
   int heads = 4;
   int point_feature_dim = 64;  // per-point feature width (part segmentation, grounding)
   int num_part_classes = 0;    // global part vocabulary size (0: no segmentation head)
@@ -91,7 +91,7 @@ struct ModelConfig {
 struct TrainConfig {
   int batch_size = 64;
   int steps = 6000;
-  double lr = 2e-4;       // paper Sec. 4.2
+  double lr = 2e-4;         // paper Sec. 4.2
   int warmup_steps = 1000;  // paper Sec. 4.2; scaled down for short runs
   double weight_decay = 0.01;
   double grad_clip = 1.0;
@@ -105,7 +105,7 @@ struct TrainConfig {
   // checkpoints up to session 3). The weights ramp linearly from 0 over physics_warmup_steps.
   double w_penetration = 0.0, w_slot_link = 0.0, w_slot_object = 0.0;
   int physics_warmup_steps = 1000;
-  int physics_points = 256;  // object points per row that the penetration term sees
+  int physics_points = 256;   // object points per row that the penetration term sees
   int grasps_per_object = 2;  // batch = batch_size/grasps_per_object objects, shared geometry
   // Point encoder pretraining on part segmentation, then frozen.
   int seg_steps = 400;

@@ -169,8 +169,7 @@ TEST(GraspGeneratorTest, SaveLoadGivesIdenticalOutputs) {
   EXPECT_EQ(f1->sizes(), (std::vector<int64_t>{250, gen->config().point.point_feature_dim}));
   EXPECT_TRUE(torch::equal(*f1, *f2));
 
-  EXPECT_EQ(GraspGenerator::Load(dir + "/missing").status().code(),
-            absl::StatusCode::kNotFound);
+  EXPECT_EQ(GraspGenerator::Load(dir + "/missing").status().code(), absl::StatusCode::kNotFound);
   std::filesystem::remove(dir + "/dit.pt");
   EXPECT_FALSE(GraspGenerator::Load(dir).ok());
 }
@@ -221,11 +220,10 @@ def forward(self, points):
   EXPECT_EQ((*bad)->GeometryTokens(Cloud(100, 6)).status().code(),
             absl::StatusCode::kInvalidArgument);
   config.point.source.torchscript_path = path + ".missing";
-  EXPECT_EQ(
-      GraspGenerator::Create(config, Tokenizer::Build({kPromptA}), StateStats::Identity())
-          .status()
-          .code(),
-      absl::StatusCode::kNotFound);
+  EXPECT_EQ(GraspGenerator::Create(config, Tokenizer::Build({kPromptA}), StateStats::Identity())
+                .status()
+                .code(),
+            absl::StatusCode::kNotFound);
 }
 
 TEST(VelocityFieldTest, StacksPromptsInOneCallAndMatchesGenerator) {

@@ -102,26 +102,24 @@ PatchGroups GroupPatches(const torch::Tensor& points, int num_patches, int k) {
   return g;
 }
 
-PatchPointEncoderImpl::PatchPointEncoderImpl(const PointEncoderConfig& config)
-    : config_(config) {
+PatchPointEncoderImpl::PatchPointEncoderImpl(const PointEncoderConfig& config) : config_(config) {
   const int w = config.width, half = std::max(8, w / 2);
-  local_mlp_ = register_module(
-      "local_mlp", torch::nn::Sequential(torch::nn::Linear(3, half), torch::nn::GELU(),
-                                         torch::nn::Linear(half, w)));
+  local_mlp_ = register_module("local_mlp",
+                               torch::nn::Sequential(torch::nn::Linear(3, half), torch::nn::GELU(),
+                                                     torch::nn::Linear(half, w)));
   center_mlp_ = register_module(
-      "center_mlp", torch::nn::Sequential(torch::nn::Linear(3, w), torch::nn::GELU(),
-                                          torch::nn::Linear(w, w)));
+      "center_mlp",
+      torch::nn::Sequential(torch::nn::Linear(3, w), torch::nn::GELU(), torch::nn::Linear(w, w)));
   for (int i = 0; i < config.layers; ++i) {
     blocks_.push_back(register_module("block" + std::to_string(i), EncoderBlock(w, config.heads)));
   }
   final_ln_ = register_module("final_ln", torch::nn::LayerNorm(torch::nn::LayerNormOptions({w})));
-  point_mlp_ = register_module(
-      "point_mlp", torch::nn::Sequential(torch::nn::Linear(3, half), torch::nn::GELU(),
-                                         torch::nn::Linear(half, half)));
+  point_mlp_ = register_module("point_mlp",
+                               torch::nn::Sequential(torch::nn::Linear(3, half), torch::nn::GELU(),
+                                                     torch::nn::Linear(half, half)));
   fuse_mlp_ = register_module(
-      "fuse_mlp",
-      torch::nn::Sequential(torch::nn::Linear(half + w, w), torch::nn::GELU(),
-                            torch::nn::Linear(w, config.point_feature_dim)));
+      "fuse_mlp", torch::nn::Sequential(torch::nn::Linear(half + w, w), torch::nn::GELU(),
+                                        torch::nn::Linear(w, config.point_feature_dim)));
   if (config.num_part_classes > 0) {
     seg_head_ = register_module(
         "seg_head", torch::nn::Linear(config.point_feature_dim, config.num_part_classes));
@@ -242,7 +240,7 @@ torch::Tensor DiTBlockImpl::ForwardCached(
     auto qp = rows.defined() ? q.index_select(0, rows) : q;
     const int64_t np = qp.size(0);
     auto qh = qp.reshape({np * l, heads_, dh}).transpose(0, 1).contiguous();  // [H, n·9, dh]
-    auto attn = torch::bmm(qh, pm.keys_t[block]).softmax(-1);                // [H, n·9, L]
+    auto attn = torch::bmm(qh, pm.keys_t[block]).softmax(-1);                 // [H, n·9, L]
     auto op = torch::bmm(attn, pm.values[block]).transpose(0, 1).reshape({np, l, width_});
     if (!rows.defined()) {
       o = op;
@@ -262,24 +260,24 @@ FlowDiTImpl::FlowDiTImpl(const ModelConfig& config, int text_dim, int geometry_d
   in_grasp_ = register_module("in_grasp", torch::nn::Linear(kGraspDim, w));
   in_slot_ = register_module("in_slot", torch::nn::Linear(kSlotDim, w));
   positions_ = register_parameter("positions", torch::zeros({kNumTokens, w}));
-  time_mlp_ = register_module(
-      "time_mlp", torch::nn::Sequential(torch::nn::Linear(config.time_frequency_dim, w),
-                                        torch::nn::SiLU(), torch::nn::Linear(w, w)));
-  text_ln_ = register_module("text_ln",
-                             torch::nn::LayerNorm(torch::nn::LayerNormOptions({text_dim})));
-  geo_ln_ = register_module("geo_ln",
-                            torch::nn::LayerNorm(torch::nn::LayerNormOptions({geometry_dim})));
+  time_mlp_ = register_module("time_mlp",
+                              torch::nn::Sequential(torch::nn::Linear(config.time_frequency_dim, w),
+                                                    torch::nn::SiLU(), torch::nn::Linear(w, w)));
+  text_ln_ =
+      register_module("text_ln", torch::nn::LayerNorm(torch::nn::LayerNormOptions({text_dim})));
+  geo_ln_ =
+      register_module("geo_ln", torch::nn::LayerNorm(torch::nn::LayerNormOptions({geometry_dim})));
   text_proj_ = register_module("text_proj", torch::nn::Linear(text_dim, w));
   geo_proj_ = register_module("geo_proj", torch::nn::Linear(geometry_dim, w));
   geo_pos_ = register_module(
-      "geo_pos", torch::nn::Sequential(torch::nn::Linear(3, w), torch::nn::GELU(),
-                                       torch::nn::Linear(w, w)));
+      "geo_pos",
+      torch::nn::Sequential(torch::nn::Linear(3, w), torch::nn::GELU(), torch::nn::Linear(w, w)));
   geometry_dim_ = geometry_dim;
   modality_ = register_parameter("modality", torch::zeros({2, w}));
   null_text_ = register_parameter("null_text", torch::zeros({1, w}));
   for (int i = 0; i < config.depth; ++i) {
-    blocks_.push_back(register_module("block" + std::to_string(i),
-                                      DiTBlock(w, config.heads, config.mlp_ratio)));
+    blocks_.push_back(
+        register_module("block" + std::to_string(i), DiTBlock(w, config.heads, config.mlp_ratio)));
   }
   final_ln_ = register_module("final_ln", PlainLayerNorm(w));
   final_ada_ = register_module("final_ada", torch::nn::Linear(w, 2 * w));
@@ -318,15 +316,14 @@ torch::Tensor FlowDiTImpl::GeometryMemory(const torch::Tensor& geometry) {
               geometry_dim_, ") + centre (3), got ", geometry.size(-1));
   auto tokens = geometry.narrow(-1, 0, geometry_dim_);
   auto centers = geometry.narrow(-1, geometry_dim_, 3);
-  return geo_proj_(geo_ln_(tokens)) + geo_pos_->forward(centers * kCoordinateScale) +
-         modality_[1];
+  return geo_proj_(geo_ln_(tokens)) + geo_pos_->forward(centers * kCoordinateScale) + modality_[1];
 }
 
 torch::Tensor FlowDiTImpl::EmbedState(const torch::Tensor& x) {
   const int64_t b = x.size(0);
   auto grasp = in_grasp_(x.index({Slice(), Slice(0, kGraspDim)})).unsqueeze(1);
-  auto slots = in_slot_(x.index({Slice(), Slice(kGraspDim, kStateDim)}).reshape({b, kNumSlots,
-                                                                                  kSlotDim}));
+  auto slots =
+      in_slot_(x.index({Slice(), Slice(kGraspDim, kStateDim)}).reshape({b, kNumSlots, kSlotDim}));
   return torch::cat({grasp, slots}, 1) + positions_;
 }
 
@@ -358,8 +355,8 @@ DiTOutput FlowDiTImpl::forward(const torch::Tensor& x, const torch::Tensor& t,
   txt = torch::where((drop & first).unsqueeze(-1), null_row, txt);
   auto valid_text = torch::where(drop, first.expand({b, tt}), text_valid);
   auto geo = GeometryMemory(geometry);  // [U, M, W]
-  auto valid = torch::cat(
-      {valid_text, torch::ones({b, geometry.size(1)}, valid_text.options())}, 1);
+  auto valid =
+      torch::cat({valid_text, torch::ones({b, geometry.size(1)}, valid_text.options())}, 1);
   for (auto& block : blocks_) {
     auto [kt, vt] = block->MemoryKV(txt);
     auto [kg, vg] = block->MemoryKV(geo);  // once per distinct object, then shared by rows

@@ -21,7 +21,7 @@
 namespace negrasp::model {
 
 // Object coordinates are scaled by this before entering a network: objects are ~0.05–0.3 m.
-inline constexpr float kCoordinateScale = 10.f;      // 1 / 0.1 m
+inline constexpr float kCoordinateScale = 10.f;       // 1 / 0.1 m
 inline constexpr float kLocalCoordinateScale = 30.f;  // patch offsets, 1 / (≈3.3 cm)
 
 // Pre-LayerNorm transformer encoder block (self-attention + GELU MLP) with a key padding mask.
@@ -138,8 +138,8 @@ class DiTBlockImpl : public torch::nn::Module {
   torch::Tensor SelfAttention(const torch::Tensor& h);
   int width_, heads_;
   torch::nn::LayerNorm ln1_{nullptr}, ln2_{nullptr}, ln3_{nullptr};
-  torch::nn::Linear ada_{nullptr}, qkv_{nullptr}, self_out_{nullptr}, q_{nullptr},
-      kv_{nullptr}, cross_out_{nullptr}, fc1_{nullptr}, fc2_{nullptr};
+  torch::nn::Linear ada_{nullptr}, qkv_{nullptr}, self_out_{nullptr}, q_{nullptr}, kv_{nullptr},
+      cross_out_{nullptr}, fc1_{nullptr}, fc2_{nullptr};
 };
 TORCH_MODULE(DiTBlock);
 
@@ -156,8 +156,8 @@ class FlowDiTImpl : public torch::nn::Module {
                     const torch::Tensor& text_valid, const torch::Tensor& drop_text,
                     const torch::Tensor& geometry, const torch::Tensor& object_of_row);
 
-  // Inference: geometry [M, geometry_dim + 3] (tokens ; centres); texts[p] = [T_p, text_dim], or an undefined tensor
-  // for the null token. Computes every block's K/V once.
+  // Inference: geometry [M, geometry_dim + 3] (tokens ; centres); texts[p] = [T_p, text_dim], or an
+  // undefined tensor for the null token. Computes every block's K/V once.
   CachedMemory PrepareMemory(const torch::Tensor& geometry,
                              const std::vector<torch::Tensor>& texts);
   // x [N, 60]; one flow time t for all rows; prompt_of_row[i] indexes memory.prompts.
@@ -177,7 +177,7 @@ class FlowDiTImpl : public torch::nn::Module {
       int64_t n, const CachedMemory& memory, const std::vector<int>& prompt_of_row);
   // [.., M, geometry_dim + 3] -> [.., M, W]: projected tokens + centre embedding + modality.
   torch::Tensor GeometryMemory(const torch::Tensor& geometry);
-  torch::Tensor EmbedState(const torch::Tensor& x);     // [B, 60] -> [B, 9, W]
+  torch::Tensor EmbedState(const torch::Tensor& x);  // [B, 60] -> [B, 9, W]
   DiTOutput Heads(const torch::Tensor& h, const torch::Tensor& c);
 
   ModelConfig config_;

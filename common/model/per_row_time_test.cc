@@ -13,17 +13,17 @@ TEST(PerRowTimeTest, EqualsPerTimeVelocityRowByRow) {
   torch::manual_seed(3);
   auto config = ModelConfig::Preset("tiny");
   ASSERT_TRUE(config.ok());
-  auto gen = GraspGenerator::Create(*config, Tokenizer::Build({"grasp the mug by the body",
-                                                               "grasp the mug by the handle"}),
-                                    StateStats::Identity());
+  auto gen = GraspGenerator::Create(
+      *config, Tokenizer::Build({"grasp the mug by the body", "grasp the mug by the handle"}),
+      StateStats::Identity());
   ASSERT_TRUE(gen.ok()) << gen.status();
   // Give the zero-initialised heads and gates values, so the velocity is not identically zero.
   {
     torch::NoGradGuard no_grad;
     for (auto& p : (*gen)->TrainableParameters()) p.add_(0.05 * torch::randn_like(p));
   }
-  auto memory = (*gen)->PrepareMemory(torch::rand({256, 3}) * 0.1, {"grasp the mug by the body",
-                                                                   "grasp the mug by the handle"});
+  auto memory = (*gen)->PrepareMemory(torch::rand({256, 3}) * 0.1,
+                                      {"grasp the mug by the body", "grasp the mug by the handle"});
   ASSERT_TRUE(memory.ok()) << memory.status();
   const auto x = torch::randn({6, 60});
   const std::vector<float> t = {0.f, 0.5f, 0.5f, 0.9f, 0.f, 0.2f};

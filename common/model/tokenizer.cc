@@ -21,9 +21,7 @@ void Tokenizer::Add(const std::string& word) {
   words_.push_back(word);
 }
 
-std::vector<std::string> Tokenizer::Words(std::string_view text) {
-  return text::LowerWords(text);
-}
+std::vector<std::string> Tokenizer::Words(std::string_view text) { return text::LowerWords(text); }
 
 Tokenizer Tokenizer::Build(const std::vector<std::string>& texts) {
   std::set<std::string> vocab;

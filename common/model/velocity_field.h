@@ -24,9 +24,10 @@ class DitVelocityField : public steering::VelocityField {
  public:
   // `generator` must outlive the field.
   DitVelocityField(const GraspGenerator& generator, std::shared_ptr<const CachedMemory> memory);
-  static absl::StatusOr<std::unique_ptr<DitVelocityField>> Create(
-      const GraspGenerator& generator, const torch::Tensor& points, const std::string& prompt_a,
-      const std::string& prompt_b);
+  static absl::StatusOr<std::unique_ptr<DitVelocityField>> Create(const GraspGenerator& generator,
+                                                                  const torch::Tensor& points,
+                                                                  const std::string& prompt_a,
+                                                                  const std::string& prompt_b);
 
   // rows_b[k] runs under the memory's prompt 1 + k.
   absl::StatusOr<steering::VelocityBatch> Velocity(const at::Tensor& x, float t,

@@ -24,9 +24,9 @@ struct PartSpec {
 };
 
 struct CategorySpec {
-  std::string name;                  // snake_case category id, e.g. "frying_pan".
-  std::string display;               // e.g. "frying pan"; prompt B says "Grasp the {display} by ...".
-  std::string noun;                  // shortened object noun of part names, e.g. "pan".
+  std::string name;     // snake_case category id, e.g. "frying_pan".
+  std::string display;  // e.g. "frying pan"; prompt B says "Grasp the {display} by ...".
+  std::string noun;     // shortened object noun of part names, e.g. "pan".
   std::vector<std::string> aliases;  // other words for the object, e.g. {"pan", "skillet"}.
   std::vector<PartSpec> parts;
 };

@@ -35,7 +35,8 @@ TEST(OntologyTest, FindsByNameDisplayAndAlias) {
 TEST(OntologyTest, PromptBIsAffirmative) {
   const CategorySpec* mug = FindCategory("mug");
   ASSERT_NE(mug, nullptr);
-  EXPECT_EQ(PromptB(*mug, mug->parts[PartIndex(*mug, "mug_handle")]), "Grasp the mug by the handle");
+  EXPECT_EQ(PromptB(*mug, mug->parts[PartIndex(*mug, "mug_handle")]),
+            "Grasp the mug by the handle");
   EXPECT_EQ(PromptB("frying_pan", "pan_handle"), "Grasp the frying pan by the handle");
   EXPECT_EQ(PromptB("robot", "robot_left_arm"), "Grasp the robot by the left arm");
 }

@@ -1,7 +1,7 @@
 // refine_bench: wall time of one refinement at the sampler's scale (2048 object points with
-// normals, the default RefineConfig) for k = 1, 2, 4 and 8 candidates, on one thread. The budget is the sampler's:
-// refinement adds at most 30 % to the p50 of a `full` request, which sampler_bench checks end to
-// end.
+// normals, the default RefineConfig) for k = 1, 2, 4 and 8 candidates, on one thread. The budget is
+// the sampler's: refinement adds at most 30 % to the p50 of a `full` request, which sampler_bench
+// checks end to end.
 //
 //   build/bench/refine_bench [--benchmark_filter=...]
 

@@ -34,9 +34,11 @@ TEST(AuthTest, EmptyOrMissingFileIsAnError) {
   EXPECT_EQ(TokenAuthenticator::FromFile("/nonexistent/tokens").status().code(),
             absl::StatusCode::kNotFound);
   const std::string path = ::testing::TempDir() + "/empty_tokens";
-  { std::ofstream out(path); out << "# nothing\n"; }
-  EXPECT_EQ(TokenAuthenticator::FromFile(path).status().code(),
-            absl::StatusCode::kInvalidArgument);
+  {
+    std::ofstream out(path);
+    out << "# nothing\n";
+  }
+  EXPECT_EQ(TokenAuthenticator::FromFile(path).status().code(), absl::StatusCode::kInvalidArgument);
 }
 
 TEST(AuthTest, DisabledAdmitsEveryone) {

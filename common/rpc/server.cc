@@ -60,7 +60,6 @@ std::string CodeName(grpc::StatusCode code) {
   return absl::StatusCodeToString(static_cast<absl::StatusCode>(code));
 }
 
-
 // Shared metric families of the scaffold.
 struct RpcMetrics {
   prometheus::Family<prometheus::Counter>* requests;
@@ -210,8 +209,8 @@ ServiceHost::ServiceHost(ServerOptions options)
                                      .Name("negrasp_rpc_rejected_total")
                                      .Help("Calls refused by admission control, by reason")
                                      .Register(reg);
-  impl_->rejected_overload =
-      &impl_->rpc_metrics.rejected->Add({{"service", options_.service_name}, {"reason", "overload"}});
+  impl_->rejected_overload = &impl_->rpc_metrics.rejected->Add(
+      {{"service", options_.service_name}, {"reason", "overload"}});
   impl_->rejected_deadline = &impl_->rpc_metrics.rejected->Add(
       {{"service", options_.service_name}, {"reason", "deadline_expired"}});
   prometheus::BuildGauge()
@@ -259,8 +258,8 @@ absl::Status ServiceHost::Start() {
     if (!options_.tls.client_ca_file.empty()) {
       ssl.pem_root_certs = ReadTextFile(options_.tls.client_ca_file);
       if (ssl.pem_root_certs.empty()) {
-        return absl::InvalidArgumentError(absl::StrCat("tls: cannot read --tls_client_ca '",
-                                                       options_.tls.client_ca_file, "'"));
+        return absl::InvalidArgumentError(
+            absl::StrCat("tls: cannot read --tls_client_ca '", options_.tls.client_ca_file, "'"));
       }
     }
     creds = grpc::SslServerCredentials(ssl);

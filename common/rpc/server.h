@@ -46,16 +46,16 @@ struct TlsOptions {
 };
 
 struct ServerOptions {
-  std::string service_name;              // short name: "parser", "sampler", ... (metrics label).
-  std::string listen = "127.0.0.1:0";    // gRPC address; port 0 picks a free port.
+  std::string service_name;            // short name: "parser", "sampler", ... (metrics label).
+  std::string listen = "127.0.0.1:0";  // gRPC address; port 0 picks a free port.
   std::string metrics_listen = "127.0.0.1:0";  // Prometheus HTTP; "" disables.
-  int max_message_bytes = 64 << 20;      // both directions; larger → RESOURCE_EXHAUSTED.
+  int max_message_bytes = 64 << 20;            // both directions; larger → RESOURCE_EXHAUSTED.
   std::chrono::milliseconds drain_timeout{10000};  // graceful-shutdown bound.
-  int max_inflight = 64;                 // concurrent calls admitted; more → RESOURCE_EXHAUSTED.
-  int max_threads = 32;                  // sync-server thread cap (ResourceQuota).
-  std::string port_file;                 // if set, "grpc_port=N\nmetrics_port=M\n" is written here.
+  int max_inflight = 64;  // concurrent calls admitted; more → RESOURCE_EXHAUSTED.
+  int max_threads = 32;   // sync-server thread cap (ResourceQuota).
+  std::string port_file;  // if set, "grpc_port=N\nmetrics_port=M\n" is written here.
   TlsOptions tls;
-  bool log_requests = true;              // one JSON line per request on stderr.
+  bool log_requests = true;  // one JSON line per request on stderr.
 };
 
 // Reads the common flags (--listen, --metrics_listen, --max_message_bytes, --drain_timeout_ms,

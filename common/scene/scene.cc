@@ -71,8 +71,8 @@ void AddMesh(const SceneMesh& m, tinygltf::Model* model) {
     for (int k = 0; k < 3; ++k) indices.push_back(static_cast<uint32_t>(t[k]));
   }
   tinygltf::Accessor positions;
-  positions.bufferView = AddView(model, xyz.data(), xyz.size() * sizeof(float),
-                                 TINYGLTF_TARGET_ARRAY_BUFFER);
+  positions.bufferView =
+      AddView(model, xyz.data(), xyz.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER);
   positions.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
   positions.type = TINYGLTF_TYPE_VEC3;
   positions.count = m.mesh.vertices.size();
@@ -128,7 +128,8 @@ absl::StatusOr<std::vector<T>> ReadAccessor(const tinygltf::Model& model, int in
   const size_t stride = view.byteStride > 0 ? view.byteStride : width * sizeof(T);
   const size_t start = view.byteOffset + a.byteOffset;
   if (a.count > 0 && start + (a.count - 1) * stride + width * sizeof(T) > data.size()) {
-    return absl::InvalidArgumentError(absl::StrCat("glb: accessor ", index, " runs past its buffer"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("glb: accessor ", index, " runs past its buffer"));
   }
   std::vector<T> out(a.count * width);
   for (size_t i = 0; i < a.count; ++i) {
@@ -226,8 +227,8 @@ absl::StatusOr<GlbContents> ReadGlb(const std::string& path) {
   }
   GlbContents out;
   const tinygltf::Node& root = model.nodes[model.scenes[0].nodes[0]];
-  if (root.rotation.size() == 4) std::copy(root.rotation.begin(), root.rotation.end(),
-                                           out.root_rotation.begin());
+  if (root.rotation.size() == 4)
+    std::copy(root.rotation.begin(), root.rotation.end(), out.root_rotation.begin());
   for (int child : root.children) {
     const tinygltf::Node& node = model.nodes[child];
     if (node.mesh < 0) continue;
@@ -236,8 +237,8 @@ absl::StatusOr<GlbContents> ReadGlb(const std::string& path) {
     std::array<float, 3> lo{}, hi{};
     for (const tinygltf::Primitive& p : model.meshes[node.mesh].primitives) {
       if (p.mode != TINYGLTF_MODE_TRIANGLES || !p.attributes.count("POSITION")) {
-        return absl::InvalidArgumentError(absl::StrCat("glb: mesh '", m.name,
-                                                       "' has a non-triangle primitive"));
+        return absl::InvalidArgumentError(
+            absl::StrCat("glb: mesh '", m.name, "' has a non-triangle primitive"));
       }
       const int position_index = p.attributes.at("POSITION");
       ASSIGN_OR_RETURN(std::vector<float> xyz,

@@ -54,7 +54,7 @@ absl::Status WriteSceneFile(const Scene& scene, const std::string& path);
 
 // What a .glb holds, read back with tinygltf: for tests and tools that check a written file.
 struct GlbContents {
-  Scene scene;                     // node names, vertices (object frame), triangles, colours
+  Scene scene;  // node names, vertices (object frame), triangles, colours
   std::array<double, 4> root_rotation = {0, 0, 0, 1};
   // Accessor min/max of each mesh's POSITION, as written in the file.
   std::vector<std::array<float, 3>> position_min, position_max;

@@ -92,34 +92,56 @@ CaseScore ScoreCase(const std::vector<Eigen::Vector3f>& hand_points,
 
 const char* MetricName(Metric m) {
   switch (m) {
-    case Metric::kViol: return "viol";
-    case Metric::kCont: return "cont";
-    case Metric::kClear: return "clear_m";
-    case Metric::kCsr: return "csr";
-    case Metric::kTsr: return "tsr";
-    case Metric::kHit: return "hit";
-    case Metric::kContact: return "contact";
-    case Metric::kStable: return "stable";
-    case Metric::kPenetration: return "penetration_m";
-    case Metric::kParticleViol: return "particle_viol";
-    case Metric::kParticleSpread: return "particle_spread_m";
+    case Metric::kViol:
+      return "viol";
+    case Metric::kCont:
+      return "cont";
+    case Metric::kClear:
+      return "clear_m";
+    case Metric::kCsr:
+      return "csr";
+    case Metric::kTsr:
+      return "tsr";
+    case Metric::kHit:
+      return "hit";
+    case Metric::kContact:
+      return "contact";
+    case Metric::kStable:
+      return "stable";
+    case Metric::kPenetration:
+      return "penetration_m";
+    case Metric::kParticleViol:
+      return "particle_viol";
+    case Metric::kParticleSpread:
+      return "particle_spread_m";
   }
   return "?";
 }
 
 double Value(const CaseScore& s, Metric m) {
   switch (m) {
-    case Metric::kViol: return s.viol;
-    case Metric::kCont: return s.cont;
-    case Metric::kClear: return s.clear_m;
-    case Metric::kCsr: return s.csr;
-    case Metric::kTsr: return s.tsr;
-    case Metric::kHit: return s.hit;
-    case Metric::kContact: return s.contact;
-    case Metric::kStable: return s.stable == 1;
-    case Metric::kPenetration: return s.penetration_m;
-    case Metric::kParticleViol: return s.particle_viol;
-    case Metric::kParticleSpread: return s.particle_spread_m;
+    case Metric::kViol:
+      return s.viol;
+    case Metric::kCont:
+      return s.cont;
+    case Metric::kClear:
+      return s.clear_m;
+    case Metric::kCsr:
+      return s.csr;
+    case Metric::kTsr:
+      return s.tsr;
+    case Metric::kHit:
+      return s.hit;
+    case Metric::kContact:
+      return s.contact;
+    case Metric::kStable:
+      return s.stable == 1;
+    case Metric::kPenetration:
+      return s.penetration_m;
+    case Metric::kParticleViol:
+      return s.particle_viol;
+    case Metric::kParticleSpread:
+      return s.particle_spread_m;
   }
   return 0;
 }

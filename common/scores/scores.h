@@ -32,8 +32,8 @@ struct CaseScore {
   bool hit = false;
   bool contact = false;
   bool csr = false;
-  int stable = -1;      // -1 unknown (no physics), 0, 1
-  bool tsr = false;     // stable == 1 && !viol
+  int stable = -1;            // -1 unknown (no physics), 0, 1
+  bool tsr = false;           // stable == 1 && !viol
   float penetration_m = 0.f;  // DexGYS extra: deepest object point inside the hand
   // Particle-level measures of the sampler's final population (NaN when the response carried no
   // particles). They see what selection hides: a method can return a compliant grasp from a
@@ -55,8 +55,17 @@ CaseScore ScoreCase(const std::vector<Eigen::Vector3f>& hand_points,
                     float threshold_m = kContactThresholdM);
 
 enum class Metric {
-  kViol, kCont, kClear, kCsr, kTsr, kHit, kContact, kStable, kPenetration,
-  kParticleViol, kParticleSpread,
+  kViol,
+  kCont,
+  kClear,
+  kCsr,
+  kTsr,
+  kHit,
+  kContact,
+  kStable,
+  kPenetration,
+  kParticleViol,
+  kParticleSpread,
 };
 const char* MetricName(Metric m);
 // Per-case value of a metric (booleans as 0/1, Clear in metres).

@@ -60,7 +60,8 @@ TEST(ScoresTest, FarHandHasNoContact) {
 TEST(ScoresTest, MacroAveragesCellsMicroAveragesCases) {
   std::vector<ScoredCase> cases;
   // Cell a: 3 cases, all violations; cell b: 1 case, no violation.
-  for (int i = 0; i < 3; ++i) cases.push_back({"mug/mug_handle", CaseScore{.viol = true, .clear_m = 0.001f * i}});
+  for (int i = 0; i < 3; ++i)
+    cases.push_back({"mug/mug_handle", CaseScore{.viol = true, .clear_m = 0.001f * i}});
   cases.push_back({"knife/knife_blade", CaseScore{.viol = false, .clear_m = 0.02f}});
   Aggregate agg = AggregateScores(cases);
   EXPECT_EQ(agg.cells, 2);

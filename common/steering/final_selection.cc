@@ -127,8 +127,8 @@ absl::StatusOr<Selection> SelectBest(const std::vector<ParticleGeometry>& geomet
   return s;
 }
 
-absl::StatusOr<std::vector<Selection>> RankCandidates(
-    const std::vector<ParticleGeometry>& geometry, float margin_m, int relaxations, int k) {
+absl::StatusOr<std::vector<Selection>> RankCandidates(const std::vector<ParticleGeometry>& geometry,
+                                                      float margin_m, int relaxations, int k) {
   if (k < 1) {
     return absl::InvalidArgumentError(absl::StrCat("RankCandidates: k must be >= 1, got ", k));
   }

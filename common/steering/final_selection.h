@@ -90,7 +90,7 @@ absl::StatusOr<Selection> SelectBest(const std::vector<ParticleGeometry>& geomet
 // SelectBest's among the candidates left at its turn, with `index` into `geometry`; the first is
 // SelectBest(geometry) itself, and no violating candidate precedes a compliant one. Same
 // REQUIRES as SelectBest, and k >= 1.
-absl::StatusOr<std::vector<Selection>> RankCandidates(
-    const std::vector<ParticleGeometry>& geometry, float margin_m, int relaxations, int k);
+absl::StatusOr<std::vector<Selection>> RankCandidates(const std::vector<ParticleGeometry>& geometry,
+                                                      float margin_m, int relaxations, int k);
 
 }  // namespace negrasp::steering

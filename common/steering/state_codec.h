@@ -26,8 +26,8 @@
 namespace negrasp::steering {
 
 inline constexpr int kGraspDim = hand::kPoseDim;  // x_g: translation 3 + axis-angle 3 + 22 joints.
-inline constexpr int kNumContactSlots = 8;  // x_c: 8 slots (paper Eq. 1).
-inline constexpr int kContactSlotDim = 4;   // xyz (m) + occupancy.
+inline constexpr int kNumContactSlots = 8;        // x_c: 8 slots (paper Eq. 1).
+inline constexpr int kContactSlotDim = 4;         // xyz (m) + occupancy.
 inline constexpr int kContactDim = kNumContactSlots * kContactSlotDim;  // 32.
 inline constexpr int kContactOffset = kGraspDim;                        // x_c starts at 28.
 inline constexpr int kStateDim = kGraspDim + kContactDim;               // 60.

@@ -246,7 +246,7 @@ TEST(SelectBestTest, LadderRungsInOrder) {
   auto order = RankCandidates(g, 0.01f, 3, 7);
   ASSERT_TRUE(order.ok());
   const std::vector<int> expected_index = {6, 5, 4, 3, 2, 1, 0};
-  const std::vector<float> expected_rung = {0.01f, 0.005f, scores::kContactThresholdM,
+  const std::vector<float> expected_rung = {0.01f,   0.005f,   scores::kContactThresholdM,
                                             0.0025f, 0.00125f, 0.f};
   const std::vector<SelectionRule> expected_rule = {
       SelectionRule::kMargin,           SelectionRule::kRelaxedMargin,

@@ -17,9 +17,9 @@ absl::Status CompleteObject(uint64_t example_seed, int mesh_sample_points,
     // labels are not passed on: grounding must find the forbidden part from language alone.
     const ontology::CategorySpec* spec = ontology::FindCategory(object->category());
     if (spec == nullptr) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "object: neither mesh nor points given, and '", object->category(),
-          "' is not a built-in example category"));
+      return absl::InvalidArgumentError(absl::StrCat("object: neither mesh nor points given, and '",
+                                                     object->category(),
+                                                     "' is not a built-in example category"));
     }
     absl::StatusOr<objects::ObjectInstance> instance =
         objects::MakeObject(spec->name, example_seed);

@@ -5,13 +5,12 @@
 #include <prometheus/histogram.h>
 #include <prometheus/registry.h>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <deque>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
@@ -20,8 +19,8 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "absl/synchronization/mutex.h"
-#include "absl/time/time.h"
 #include "absl/time/clock.h"
+#include "absl/time/time.h"
 #include "common/convert/message_checks.h"
 #include "common/rpc/server.h"
 #include "common/rpc/status_convert.h"
@@ -216,8 +215,9 @@ GatewayService::GatewayService(GatewayOptions options, rpc::ServiceHost* host,
                                    .Register(*registry);
   metrics_->nonfinite = &prometheus::BuildCounter()
                              .Name("negrasp_gateway_nonfinite_results_total")
-                             .Help("Stage results with a NaN or infinity, answered INTERNAL, "
-                                   "by stage")
+                             .Help(
+                                 "Stage results with a NaN or infinity, answered INTERNAL, "
+                                 "by stage")
                              .Register(*registry);
 }
 
@@ -273,9 +273,9 @@ absl::Status CallStage(grpc::ServerContext* server_context, const char* stage, i
     }
     status = call(ctx.get());
     if (status.error_code() != grpc::StatusCode::UNAVAILABLE || attempt == max_attempts) break;
-    const auto wake = std::chrono::system_clock::now() +
-                      std::chrono::microseconds(static_cast<int64_t>(
-                          backoff_s * 1e6 * (1 << (attempt - 1))));
+    const auto wake =
+        std::chrono::system_clock::now() +
+        std::chrono::microseconds(static_cast<int64_t>(backoff_s * 1e6 * (1 << (attempt - 1))));
     if (server_context != nullptr &&
         (server_context->IsCancelled() || wake >= server_context->deadline())) {
       break;
@@ -302,11 +302,10 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
   auto record = [&](const v1::StageReport& report) {
     metrics_->stage_seconds
         ->Add({{"stage", report.stage()}},
-              prometheus::Histogram::BucketBoundaries{0.001, 0.005, 0.01, 0.05, 0.1, 0.25, 0.5,
-                                                      1, 2.5, 5, 10, 30})
+              prometheus::Histogram::BucketBoundaries{0.001, 0.005, 0.01, 0.05, 0.1, 0.25, 0.5, 1,
+                                                      2.5, 5, 10, 30})
         .Observe(report.duration_s());
-    metrics_->stage_results->Add({{"stage", report.stage()}, {"code", report.code()}})
-        .Increment();
+    metrics_->stage_results->Add({{"stage", report.stage()}, {"code", report.code()}}).Increment();
   };
 
   // The object the stages see: the caller's, or the built-in example of its category.
@@ -324,10 +323,9 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
   v1::ParseResponse* parse = response->mutable_parse();
   {
     v1::StageReport* report = response->add_stages();
-    absl::Status s = CallStage(context, "parse", options_.max_stage_attempts,
-                               options_.retry_backoff_s, report, [&](grpc::ClientContext* ctx) {
-                                 return parser_->Parse(ctx, parse_request, parse);
-                               });
+    absl::Status s = CallStage(
+        context, "parse", options_.max_stage_attempts, options_.retry_backoff_s, report,
+        [&](grpc::ClientContext* ctx) { return parser_->Parse(ctx, parse_request, parse); });
     record(*report);
     RETURN_IF_ERROR(s);
   }
@@ -361,10 +359,9 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
     }
     v1::GroundResponse ground;
     v1::StageReport* report = response->add_stages();
-    absl::Status s = CallStage(context, "ground", options_.max_stage_attempts,
-                               options_.retry_backoff_s, report, [&](grpc::ClientContext* ctx) {
-                                 return grounding_->Ground(ctx, ground_request, &ground);
-                               });
+    absl::Status s = CallStage(
+        context, "ground", options_.max_stage_attempts, options_.retry_backoff_s, report,
+        [&](grpc::ClientContext* ctx) { return grounding_->Ground(ctx, ground_request, &ground); });
     record(*report);
     RETURN_IF_ERROR(s);
     forbidden_indices.assign(ground.forbidden_indices().begin(), ground.forbidden_indices().end());
@@ -402,8 +399,8 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
     }
     // One prompt B and region per part left with points (a part dropped above has none).
     ASSIGN_OR_RETURN(forbidden_parts,
-                     SplitForbiddenRegion(enforced_parts, object.category(), ground_request,
-                                          ground, forbidden_indices));
+                     SplitForbiddenRegion(enforced_parts, object.category(), ground_request, ground,
+                                          forbidden_indices));
   } else {
     v1::StageReport* report = response->add_stages();
     report->set_stage("ground");
@@ -428,10 +425,9 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
   v1::SampleResponse* sample = response->mutable_sample();
   {
     v1::StageReport* report = response->add_stages();
-    absl::Status s = CallStage(context, "sample", options_.max_stage_attempts,
-                               options_.retry_backoff_s, report, [&](grpc::ClientContext* ctx) {
-                                 return sampler_->Sample(ctx, sample_request, sample);
-                               });
+    absl::Status s = CallStage(
+        context, "sample", options_.max_stage_attempts, options_.retry_backoff_s, report,
+        [&](grpc::ClientContext* ctx) { return sampler_->Sample(ctx, sample_request, sample); });
     record(*report);
     // The sampler's own refusal of a non-finite result counts like the gateway's.
     if (s.code() == absl::StatusCode::kInternal &&

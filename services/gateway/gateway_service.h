@@ -95,8 +95,7 @@ class GatewayService final : public v1::GraspGateway::Service {
   // A stage result with a NaN or infinity (`found` names it): counted and logged, stripped from
   // `response`; returns INTERNAL.
   absl::Status NonFinite(grpc::ServerContext* context, const v1::GraspRequest& request,
-                         const char* stage, const absl::Status& found,
-                         v1::GraspResponse* response);
+                         const char* stage, const absl::Status& found, v1::GraspResponse* response);
 
   GatewayOptions options_;
   rpc::ServiceHost* host_;

@@ -46,26 +46,38 @@ rpc::HttpResponse Error(grpc::StatusCode code, const std::string& message) {
 
 int HttpStatusOf(grpc::StatusCode code) {
   switch (code) {
-    case grpc::StatusCode::OK: return 200;
+    case grpc::StatusCode::OK:
+      return 200;
     case grpc::StatusCode::INVALID_ARGUMENT:
     case grpc::StatusCode::FAILED_PRECONDITION:
-    case grpc::StatusCode::OUT_OF_RANGE: return 400;
-    case grpc::StatusCode::UNAUTHENTICATED: return 401;
-    case grpc::StatusCode::PERMISSION_DENIED: return 403;
-    case grpc::StatusCode::NOT_FOUND: return 404;
+    case grpc::StatusCode::OUT_OF_RANGE:
+      return 400;
+    case grpc::StatusCode::UNAUTHENTICATED:
+      return 401;
+    case grpc::StatusCode::PERMISSION_DENIED:
+      return 403;
+    case grpc::StatusCode::NOT_FOUND:
+      return 404;
     case grpc::StatusCode::ALREADY_EXISTS:
-    case grpc::StatusCode::ABORTED: return 409;
-    case grpc::StatusCode::RESOURCE_EXHAUSTED: return 429;
-    case grpc::StatusCode::CANCELLED: return 499;
-    case grpc::StatusCode::UNIMPLEMENTED: return 501;
-    case grpc::StatusCode::UNAVAILABLE: return 503;
-    case grpc::StatusCode::DEADLINE_EXCEEDED: return 504;
-    default: return 500;
+    case grpc::StatusCode::ABORTED:
+      return 409;
+    case grpc::StatusCode::RESOURCE_EXHAUSTED:
+      return 429;
+    case grpc::StatusCode::CANCELLED:
+      return 499;
+    case grpc::StatusCode::UNIMPLEMENTED:
+      return 501;
+    case grpc::StatusCode::UNAVAILABLE:
+      return 503;
+    case grpc::StatusCode::DEADLINE_EXCEEDED:
+      return 504;
+    default:
+      return 500;
   }
 }
 
 std::function<std::shared_ptr<grpc::Channel>()> SelfChannel(const rpc::ServerOptions& options,
-                                                             const rpc::ServiceHost* host) {
+                                                            const rpc::ServiceHost* host) {
   struct Self {
     absl::once_flag once;
     std::shared_ptr<grpc::Channel> channel;
@@ -115,8 +127,7 @@ rpc::HttpHandler MakeGraspJsonHandler(std::function<std::shared_ptr<grpc::Channe
       }
     }
     v1::GraspResponse response;
-    const grpc::Status status =
-        v1::GraspGateway::NewStub(self)->Grasp(&ctx, request, &response);
+    const grpc::Status status = v1::GraspGateway::NewStub(self)->Grasp(&ctx, request, &response);
     if (!status.ok()) return Error(status.error_code(), status.error_message());
     std::string json;
     (void)google::protobuf::util::MessageToJsonString(response, &json);

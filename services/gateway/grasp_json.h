@@ -12,10 +12,10 @@
 // (docs/reference.md, Serving). Not TLS: the HTTP port is plaintext, so a gateway whose gRPC
 // port uses TLS answers 501 here rather than accept tokens in the clear.
 
+#include <grpcpp/grpcpp.h>
+
 #include <functional>
 #include <memory>
-
-#include <grpcpp/grpcpp.h>
 
 #include "common/rpc/metrics_http.h"
 #include "common/rpc/server.h"
@@ -31,7 +31,7 @@ int HttpStatusOf(grpc::StatusCode code);
 // first call, when the port is known; null when the gRPC port uses TLS. REQUIRES: `host`
 // outlives the returned function.
 std::function<std::shared_ptr<grpc::Channel>()> SelfChannel(const rpc::ServerOptions& options,
-                                                             const rpc::ServiceHost* host);
+                                                            const rpc::ServiceHost* host);
 
 // `channel` is called on each request (after the server started) and returns a channel to the
 // gateway's own gRPC port, or null when there is none to use (TLS). `timeout_s` is the deadline

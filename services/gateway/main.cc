@@ -55,8 +55,8 @@ int main(int argc, char** argv) {
   options.stream_concurrency = absl::GetFlag(FLAGS_stream_concurrency);
   options.min_forbidden_confidence = absl::GetFlag(FLAGS_min_forbidden_confidence);
   if (!(options.min_forbidden_confidence >= 0 && options.min_forbidden_confidence <= 1)) {
-    std::cerr << "negrasp-gateway: --min_forbidden_confidence: "
-              << options.min_forbidden_confidence << " is outside [0, 1]" << std::endl;
+    std::cerr << "negrasp-gateway: --min_forbidden_confidence: " << options.min_forbidden_confidence
+              << " is outside [0, 1]" << std::endl;
     return 2;
   }
 

@@ -1,7 +1,8 @@
 #include "services/gateway/request_validation.h"
 
-#include <cmath>
 #include <google/protobuf/unknown_field_set.h>
+
+#include <cmath>
 
 #include "absl/strings/str_cat.h"
 #include "common/convert/message_checks.h"
@@ -81,12 +82,12 @@ absl::Status ValidateMesh(const v1::Mesh& mesh, const char* field) {
   const std::string vertices = absl::StrCat(field, ".vertices");
   const std::string triangles = absl::StrCat(field, ".triangles");
   if (mesh.vertices_size() % 3 != 0) {
-    return Invalid(vertices, absl::StrCat("length ", mesh.vertices_size(),
-                                          " is not a multiple of 3"));
+    return Invalid(vertices,
+                   absl::StrCat("length ", mesh.vertices_size(), " is not a multiple of 3"));
   }
   if (mesh.triangles_size() % 3 != 0) {
-    return Invalid(triangles, absl::StrCat("length ", mesh.triangles_size(),
-                                           " is not a multiple of 3"));
+    return Invalid(triangles,
+                   absl::StrCat("length ", mesh.triangles_size(), " is not a multiple of 3"));
   }
   const int nv = mesh.vertices_size() / 3;
   if (nv > kMaxMeshVertices) {
@@ -128,9 +129,9 @@ absl::Status ValidateObject(const v1::ObjectModel& object) {
     for (int i = 0; i < n; ++i) {
       const int label = object.point_labels(i);
       if (label < 0 || label >= object.part_names_size()) {
-        return Invalid(absl::StrCat("object.point_labels[", i, "]"),
-                       absl::StrCat("label ", label, " outside part_names (",
-                                    object.part_names_size(), ")"));
+        return Invalid(
+            absl::StrCat("object.point_labels[", i, "]"),
+            absl::StrCat("label ", label, " outside part_names (", object.part_names_size(), ")"));
       }
     }
   }
@@ -147,9 +148,9 @@ absl::Status ValidateSteering(const v1::SteeringConfig& s) {
     return Invalid("steering.num_steps",
                    absl::StrCat(s.num_steps(), " outside [0, ", kMaxSteps, "]"));
   }
-  const float values[] = {s.guidance_weight(), s.gate_m(), s.lambda(), s.churn_eta(),
+  const float values[] = {s.guidance_weight(), s.gate_m(),  s.lambda(),  s.churn_eta(),
                           s.tau_m(),           s.delta_m(), s.margin_m()};
-  const char* names[] = {"guidance_weight", "gate_m", "lambda", "churn_eta",
+  const char* names[] = {"guidance_weight", "gate_m",  "lambda",  "churn_eta",
                          "tau_m",           "delta_m", "margin_m"};
   for (int i = 0; i < 7; ++i) {
     if (!std::isfinite(values[i]) || values[i] < 0) {
@@ -188,7 +189,8 @@ absl::Status ValidateHandPose(const v1::HandPose& pose, const char* field) {
   for (const auto& p : parts) {
     const std::string name = absl::StrCat(field, ".", p.name);
     if (p.values->size() != p.expected) {
-      return Invalid(name, absl::StrCat("expected ", p.expected, " values, got ", p.values->size()));
+      return Invalid(name,
+                     absl::StrCat("expected ", p.expected, " values, got ", p.values->size()));
     }
     RETURN_IF_ERROR(CheckFinite(*p.values, name));
   }

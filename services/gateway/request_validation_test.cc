@@ -25,7 +25,9 @@ void ExpectInvalid(const v1::GraspRequest& r, const std::string& field) {
   EXPECT_THAT(std::string(s.message()), HasSubstr(field));
 }
 
-TEST(RequestValidationTest, AcceptsGoodRequest) { EXPECT_TRUE(ValidateGraspRequest(GoodRequest()).ok()); }
+TEST(RequestValidationTest, AcceptsGoodRequest) {
+  EXPECT_TRUE(ValidateGraspRequest(GoodRequest()).ok());
+}
 
 TEST(RequestValidationTest, RejectsNanCoordinates) {
   auto r = GoodRequest();

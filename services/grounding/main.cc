@@ -46,7 +46,6 @@ ABSL_FLAG(int, intra_op_threads, 1, "libtorch intra-op threads");
 
 namespace {
 
-
 void LogEvent(const std::string& event, const nlohmann::json& fields) {
   nlohmann::json j = {{"service", "grounding"}, {"event", event}};
   j.update(fields);

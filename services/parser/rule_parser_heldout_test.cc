@@ -104,7 +104,9 @@ Tally ScoreTable(const std::string& file_name) {
     }
   }
   const auto pct = [](int k, int n) { return n == 0 ? 0.0 : 100.0 * k / n; };
-  std::cout << "\n" << file_name << ":\n| family | rows | correct | silent drops | wrong part | bad prompt A |\n"
+  std::cout << "\n"
+            << file_name
+            << ":\n| family | rows | correct | silent drops | wrong part | bad prompt A |\n"
             << "|---|---|---|---|---|---|\n"
             << std::fixed << std::setprecision(1);
   for (const auto& [family, t] : by_family) {

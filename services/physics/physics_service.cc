@@ -143,8 +143,9 @@ PhysicsService::PhysicsService(rpc::ServiceHost* host,
                                                             0.1, 0.2, 0.5, 1.0, 2.0});
   nonfinite_results_ = &prometheus::BuildCounter()
                             .Name("negrasp_physics_nonfinite_results_total")
-                            .Help("Simulated poses whose result held a NaN or infinity "
-                                  "(answered with PoseResult.code INTERNAL)")
+                            .Help(
+                                "Simulated poses whose result held a NaN or infinity "
+                                "(answered with PoseResult.code INTERNAL)")
                             .Register(registry)
                             .Add({});
 }
@@ -189,8 +190,8 @@ grpc::Status PhysicsService::Validate(grpc::ServerContext* context,
       nonfinite_results_->Increment();
       out->Clear();
       out->set_code(static_cast<int>(absl::StatusCode::kInternal));
-      out->set_error(absl::StrCat("physics: ", convert::kNonFiniteResult, " (", finite.message(),
-                                  ")"));
+      out->set_error(
+          absl::StrCat("physics: ", convert::kNonFiniteResult, " (", finite.message(), ")"));
       continue;
     }
     simulation_seconds_->Observe(r.sim_time_s);

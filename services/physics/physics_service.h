@@ -41,7 +41,7 @@ namespace negrasp::physics_service {
 struct ValidateInputs {
   geometry::TriangleMesh mesh;
   std::vector<physics::GraspPose> poses;
-  std::vector<absl::Status> pose_status;        // one per pose
+  std::vector<absl::Status> pose_status;         // one per pose
   std::vector<std::vector<int>> clamped_joints;  // one per pose; empty without clamp_to_limits
   physics::SimConfig config;
 };

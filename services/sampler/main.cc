@@ -32,7 +32,6 @@ ABSL_FLAG(std::string, prompt_b_pass, "gated",
           "docs/design.md, Sampler speed) or 'with_a' (every row under A and B in one pass)");
 ABSL_FLAG(int, max_queued_jobs, 256, "Batcher queue bound; beyond it RESOURCE_EXHAUSTED");
 
-
 int main(int argc, char** argv) {
   absl::SetProgramUsageMessage("negrasp-sampler --listen=HOST:PORT [--model_dir=DIR]");
   absl::ParseCommandLine(argc, argv);

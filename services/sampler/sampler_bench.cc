@@ -136,7 +136,8 @@ Stats Measure(sampler::SamplerService& service, const model::ModelConfig& config
   st.p90 = latency[std::min(latency.size() - 1, static_cast<size_t>(0.9 * latency.size()))];
   st.rows = rows / requests;
   const int prompts = mode == v1::STEERING_MODE_BON || mode == v1::STEERING_MODE_SINGLE ? 1 : 2;
-  st.flops = st.rows * RowFlops(config, memory_tokens) + prompts * MemoryFlops(config, memory_tokens);
+  st.flops =
+      st.rows * RowFlops(config, memory_tokens) + prompts * MemoryFlops(config, memory_tokens);
   return st;
 }
 
@@ -147,7 +148,8 @@ std::unique_ptr<model::GraspGenerator> MakeGenerator(const std::string& preset) 
       std::cout << "small: shipped checkpoint " << absl::GetFlag(FLAGS_model_dir) << "\n";
       return std::move(*loaded);
     }
-    std::cout << "small: no checkpoint (" << loaded.status() << "), untrained model of the same shape\n";
+    std::cout << "small: no checkpoint (" << loaded.status()
+              << "), untrained model of the same shape\n";
   }
   auto config = model::ModelConfig::Preset(preset);
   if (!config.ok()) {
@@ -178,7 +180,7 @@ int RefineCost() {
     for (int arm = 0; arm < 2; ++arm) {
       v1::SampleRequest request = MugRequest(v1::STEERING_MODE_FULL, 900 + i);
       request.mutable_steering()->mutable_refine()->set_mode(arm == 1 ? v1::REFINE_MODE_ON
-                                                                       : v1::REFINE_MODE_OFF);
+                                                                      : v1::REFINE_MODE_OFF);
       if (arm == 1 && absl::GetFlag(FLAGS_refine_steps) > 0) {
         request.mutable_steering()->mutable_refine()->set_steps(absl::GetFlag(FLAGS_refine_steps));
       }
@@ -329,10 +331,13 @@ int main(int argc, char** argv) {
   if (absl::GetFlag(FLAGS_op_profile) > 0) OpProfile(absl::GetFlag(FLAGS_op_profile));
   if (absl::GetFlag(FLAGS_only_profile)) return 0;
   const std::vector<std::pair<std::string, v1::SteeringMode>> modes = {
-      {"single", v1::STEERING_MODE_SINGLE}, {"bon", v1::STEERING_MODE_BON},
-      {"cfg", v1::STEERING_MODE_CFG},       {"smc", v1::STEERING_MODE_SMC},
+      {"single", v1::STEERING_MODE_SINGLE},
+      {"bon", v1::STEERING_MODE_BON},
+      {"cfg", v1::STEERING_MODE_CFG},
+      {"smc", v1::STEERING_MODE_SMC},
       {"full", v1::STEERING_MODE_FULL}};
-  std::cout << "model  params     mode    p50_ms   p90_ms   rows   GFLOP/req  GFLOP/s  p50/(FLOPs/matmul)\n";
+  std::cout << "model  params     mode    p50_ms   p90_ms   rows   GFLOP/req  GFLOP/s  "
+               "p50/(FLOPs/matmul)\n";
   for (absl::string_view preset_view : absl::StrSplit(absl::GetFlag(FLAGS_models), ',')) {
     const std::string preset(preset_view);
     auto generator = MakeGenerator(preset);
@@ -343,23 +348,24 @@ int main(int argc, char** argv) {
     no_batching.enabled = false;
     service.SetModel(std::move(generator), preset, no_batching,
                      absl::GetFlag(FLAGS_prompt_b_pass) == "with_a");
-    const int n = preset == "paper" ? absl::GetFlag(FLAGS_paper_requests) : absl::GetFlag(FLAGS_requests);
+    const int n =
+        preset == "paper" ? absl::GetFlag(FLAGS_paper_requests) : absl::GetFlag(FLAGS_requests);
     for (const auto& [name, mode] : modes) {
       if (preset == "paper" && name != "bon" && name != "full") continue;
       if (!absl::StrContains(absl::GetFlag(FLAGS_modes), name)) continue;
       Stats st = Measure(service, config, mode, n);
       const double bound_s = st.flops / (matmul * 1e9);
       std::cout << absl::StrFormat("%-6s %9.2fM %-7s %8.1f %8.1f %6.0f %10.2f %8.1f %8.2f\n",
-                                   preset, params / 1e6, name, 1e3 * st.p50, 1e3 * st.p90,
-                                   st.rows, st.flops / 1e9, st.flops / 1e9 / st.p50,
-                                   st.p50 / bound_s);
+                                   preset, params / 1e6, name, 1e3 * st.p50, 1e3 * st.p90, st.rows,
+                                   st.flops / 1e9, st.flops / 1e9 / st.p50, st.p50 / bound_s);
     }
   }
   int status = 0;
   if (absl::GetFlag(FLAGS_refine_cost)) status = RefineCost();
   if (!absl::GetFlag(FLAGS_throughput)) return status;
   // Throughput with and without cross-request batching.
-  std::cout << "\nthroughput, small, full, N 16, S 25\nbatching  concurrency  requests/s  mean_latency_ms\n";
+  std::cout << "\nthroughput, small, full, N 16, S 25\nbatching  concurrency  requests/s  "
+               "mean_latency_ms\n";
   for (bool batching : {false, true}) {
     auto generator = MakeGenerator("small");
     sampler::SamplerService service(nullptr, nullptr);

@@ -90,9 +90,9 @@ absl::Status ValidateRequest(const v1::SampleRequest& r) {
     }
   }
   if (r.forbidden_parts_size() > v1::kMaxForbiddenParts) {
-    return Invalid("forbidden_parts", absl::StrCat(r.forbidden_parts_size(),
-                                                   " parts exceed the limit of ",
-                                                   v1::kMaxForbiddenParts));
+    return Invalid("forbidden_parts",
+                   absl::StrCat(r.forbidden_parts_size(), " parts exceed the limit of ",
+                                v1::kMaxForbiddenParts));
   }
   for (int k = 0; k < r.forbidden_parts_size(); ++k) {
     const v1::ForbiddenPart& part = r.forbidden_parts(k);
@@ -172,9 +172,15 @@ absl::StatusOr<refine::RefineConfig> RefineConfigFromProto(const v1::SteeringCon
     return Invalid("steering.refine.penetration_tolerance_m", "negative or NaN");
   }
   switch (p.mode()) {
-    case v1::REFINE_MODE_ON: c.enabled = true; break;
-    case v1::REFINE_MODE_OFF: c.enabled = false; break;
-    default: c.enabled = steering.mode() != v1::STEERING_MODE_SINGLE; break;
+    case v1::REFINE_MODE_ON:
+      c.enabled = true;
+      break;
+    case v1::REFINE_MODE_OFF:
+      c.enabled = false;
+      break;
+    default:
+      c.enabled = steering.mode() != v1::STEERING_MODE_SINGLE;
+      break;
   }
   if (p.steps() > 0) c.steps = p.steps();
   if (p.top_k() > 0) c.top_k = p.top_k();
@@ -209,13 +215,20 @@ absl::StatusOr<steering::SteeringConfig> SteeringConfigFromProto(const v1::Steer
     c.window_lo = p.window_lo();
     c.window_hi = p.window_hi();
   }
-  if (p.resample_set()) c.resample_steps.assign(p.resample_steps().begin(), p.resample_steps().end());
+  if (p.resample_set())
+    c.resample_steps.assign(p.resample_steps().begin(), p.resample_steps().end());
   if (p.lambda() != 0) c.lambda = p.lambda();
   switch (p.resampling()) {
-    case v1::RESAMPLING_SCHEME_MULTINOMIAL: c.resampling = steering::ResamplingScheme::kMultinomial; break;
-    case v1::RESAMPLING_SCHEME_SYSTEMATIC: c.resampling = steering::ResamplingScheme::kSystematic; break;
-    case v1::RESAMPLING_SCHEME_UNSPECIFIED: break;
-    default: return Invalid("steering.resampling", absl::StrCat("unknown scheme ", p.resampling()));
+    case v1::RESAMPLING_SCHEME_MULTINOMIAL:
+      c.resampling = steering::ResamplingScheme::kMultinomial;
+      break;
+    case v1::RESAMPLING_SCHEME_SYSTEMATIC:
+      c.resampling = steering::ResamplingScheme::kSystematic;
+      break;
+    case v1::RESAMPLING_SCHEME_UNSPECIFIED:
+      break;
+    default:
+      return Invalid("steering.resampling", absl::StrCat("unknown scheme ", p.resampling()));
   }
   if (p.tau_m() != 0) c.tau_m = p.tau_m();
   if (p.delta_m() != 0) c.delta_m = p.delta_m();
@@ -223,11 +236,20 @@ absl::StatusOr<steering::SteeringConfig> SteeringConfigFromProto(const v1::Steer
   c.seed = p.seed();
   steering::SteeringMode mode = steering::SteeringMode::kFull;
   switch (p.mode()) {
-    case v1::STEERING_MODE_BON: mode = steering::SteeringMode::kBestOfN; break;
-    case v1::STEERING_MODE_CFG: mode = steering::SteeringMode::kCfg; break;
-    case v1::STEERING_MODE_SMC: mode = steering::SteeringMode::kSmc; break;
-    case v1::STEERING_MODE_SINGLE: mode = steering::SteeringMode::kSingle; break;
-    default: break;
+    case v1::STEERING_MODE_BON:
+      mode = steering::SteeringMode::kBestOfN;
+      break;
+    case v1::STEERING_MODE_CFG:
+      mode = steering::SteeringMode::kCfg;
+      break;
+    case v1::STEERING_MODE_SMC:
+      mode = steering::SteeringMode::kSmc;
+      break;
+    case v1::STEERING_MODE_SINGLE:
+      mode = steering::SteeringMode::kSingle;
+      break;
+    default:
+      break;
   }
   c = steering::ConfigForMode(mode, c);
   // An explicit η overrides the mode's 0: bon with churn is the protocol of the paper's churn
@@ -243,8 +265,9 @@ SamplerService::SamplerService(rpc::ServiceHost* host, prometheus::Registry* reg
   if (registry_ != nullptr) {
     nonfinite_outputs_ = &prometheus::BuildCounter()
                               .Name("negrasp_sampler_nonfinite_outputs_total")
-                              .Help("Results with a NaN or infinity in a pose or contact, "
-                                    "answered INTERNAL")
+                              .Help(
+                                  "Results with a NaN or infinity in a pose or contact, "
+                                  "answered INTERNAL")
                               .Register(*registry_)
                               .Add({});
   }
@@ -261,8 +284,7 @@ void SamplerService::SetModel(std::unique_ptr<model::GraspGenerator> generator,
   batcher_ = std::make_unique<VelocityBatcher>(*generator_, batcher, registry_);
 }
 
-grpc::Status SamplerService::Sample(grpc::ServerContext* context,
-                                    const v1::SampleRequest* request,
+grpc::Status SamplerService::Sample(grpc::ServerContext* context, const v1::SampleRequest* request,
                                     v1::SampleResponse* response) {
   rpc::ServiceHost::Ticket ticket;
   if (host_ != nullptr) {
@@ -279,9 +301,9 @@ grpc::Status SamplerService::Sample(grpc::ServerContext* context,
     response->Clear();
   }
   if (!status.ok() && cancelled()) {
-    return grpc::Status(context->IsCancelled() ? grpc::StatusCode::CANCELLED
-                                               : grpc::StatusCode::DEADLINE_EXCEEDED,
-                        absl::StrCat("sampler: stopped: ", status.message()));
+    return grpc::Status(
+        context->IsCancelled() ? grpc::StatusCode::CANCELLED : grpc::StatusCode::DEADLINE_EXCEEDED,
+        absl::StrCat("sampler: stopped: ", status.message()));
   }
   return rpc::ToGrpcStatus(status);
 }
@@ -456,10 +478,10 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
       geometry[top[j]] = refined_geometry[j];
     }
     // The same selection among the refined ones; its first pick is the returned grasp.
-    ASSIGN_OR_RETURN(std::vector<steering::Selection> order,
-                     steering::RankCandidates(refined_geometry, config.margin_m,
-                                              config.margin_relaxations,
-                                              static_cast<int>(top.size())));
+    ASSIGN_OR_RETURN(
+        std::vector<steering::Selection> order,
+        steering::RankCandidates(refined_geometry, config.margin_m, config.margin_relaxations,
+                                 static_cast<int>(top.size())));
     for (const steering::Selection& s : order) candidate_order.push_back(top[s.index]);
     selected = candidate_order[0];
     selection_margin_m = order[0].margin_used_m;
@@ -484,7 +506,8 @@ absl::Status SamplerService::Run(const v1::SampleRequest& request,
     particle->set_max_potential(result.phi_max[k]);
     const auto& g = geometry[k];
     particle->set_clearance_m(std::isfinite(g.clearance_m) ? g.clearance_m : 1e9f);
-    particle->set_object_distance_m(std::isfinite(g.object_distance_m) ? g.object_distance_m : 1e9f);
+    particle->set_object_distance_m(std::isfinite(g.object_distance_m) ? g.object_distance_m
+                                                                       : 1e9f);
     if (report_of[k].has_value()) {
       const refine::RefinedGrasp& r = *report_of[k];
       v1::RefinementReport* report = particle->mutable_refinement();

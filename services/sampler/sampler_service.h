@@ -24,7 +24,7 @@
 namespace prometheus {
 class Counter;
 class Registry;
-}
+}  // namespace prometheus
 namespace negrasp::model {
 class GraspGenerator;
 }

@@ -1,7 +1,6 @@
 // The sampler service: explicit limits, reproducibility under concurrency (cross-request
 // batching must not change a seeded result), and a model that fails to load keeping the binary
 // NOT_SERVING. Uses the shipped checkpoint (models/small, or $NEGRASP_MODEL_DIR).
-#include "common/testing/source_dir.h"
 #include "services/sampler/sampler_service.h"
 
 #include <grpcpp/grpcpp.h>
@@ -20,6 +19,7 @@
 #include "common/model/grasp_generator.h"
 #include "common/objects/objects.h"
 #include "common/testing/service_process.h"
+#include "common/testing/source_dir.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "services/sampler/selection_geometry.h"
@@ -77,7 +77,8 @@ TEST_F(SamplerServiceTest, LimitsAreExplicitInvalidArguments) {
       {[](v1::SampleRequest* r) {
          r->mutable_points()->Clear();
          for (int i = 0; i < 3 * (kMaxPoints + 1); ++i) r->mutable_points()->add_xyz(0.f);
-       }, "exceed the limit of 20000"},
+       },
+       "exceed the limit of 20000"},
       {[](v1::SampleRequest* r) { r->set_prompt_a(std::string(kMaxPromptChars + 1, 'a')); },
        "prompt_a"},
       {[](v1::SampleRequest* r) { r->add_forbidden_indices(1 << 20); }, "forbidden_indices"},
@@ -89,17 +90,20 @@ TEST_F(SamplerServiceTest, LimitsAreExplicitInvalidArguments) {
        "steering.refine.steps"},
       {[](v1::SampleRequest* r) {
          r->mutable_steering()->mutable_refine()->set_penetration_tolerance_m(2.f);
-       }, "steering.refine.penetration_tolerance_m"},
+       },
+       "steering.refine.penetration_tolerance_m"},
       {[](v1::SampleRequest* r) { r->mutable_points()->mutable_normals()->Resize(6, 0.f); },
        "points.normals: length 6"},
       {[](v1::SampleRequest* r) {
          for (int k = 0; k < 3; ++k) r->mutable_points()->set_normals(3 + k, 0.f);
-       }, "points.normals[1]"},
+       },
+       "points.normals[1]"},
       {[](v1::SampleRequest* r) {
          r->mutable_steering()->set_window_set(true);
          r->mutable_steering()->set_window_lo(0);
          r->mutable_steering()->set_window_hi(99);
-       }, "window"},
+       },
+       "window"},
   };
   for (const Case& c : cases) {
     v1::SampleRequest request = Request("mug", 3, 1);
@@ -119,9 +123,8 @@ v1::SampleRequest TwoPartRequest(uint64_t seed) {
   v1::SampleRequest r;
   convert::CloudToProto(cloud, r.mutable_points());
   r.set_prompt_a("Grasp the teapot by the body.");
-  for (const auto& [label, prompt] :
-       std::vector<std::pair<int, std::string>>{{2, "Grasp the teapot by the handle"},
-                                                {1, "Grasp the teapot by the spout"}}) {
+  for (const auto& [label, prompt] : std::vector<std::pair<int, std::string>>{
+           {2, "Grasp the teapot by the handle"}, {1, "Grasp the teapot by the spout"}}) {
     v1::ForbiddenPart* part = r.add_forbidden_parts();
     part->set_prompt_b(prompt);
     for (int i = 0; i < static_cast<int>(cloud.labels.size()); ++i) {
@@ -149,7 +152,8 @@ TEST_F(SamplerServiceTest, ForbiddenPartsAreValidatedNamingTheField) {
        "forbidden_parts[1].prompt_b: empty"},
       {[](v1::SampleRequest* r) {
          r->mutable_forbidden_parts(0)->set_prompt_b(std::string(kMaxPromptChars + 1, 'b'));
-       }, "forbidden_parts[0].prompt_b: longer than 1000"},
+       },
+       "forbidden_parts[0].prompt_b: longer than 1000"},
       {[](v1::SampleRequest* r) { r->mutable_forbidden_parts(1)->clear_forbidden_indices(); },
        "forbidden_parts[1].forbidden_indices: empty"},
       {[](v1::SampleRequest* r) { r->mutable_forbidden_parts(1)->set_forbidden_indices(2, 1024); },
@@ -160,7 +164,8 @@ TEST_F(SamplerServiceTest, ForbiddenPartsAreValidatedNamingTheField) {
          while (r->forbidden_parts_size() <= v1::kMaxForbiddenParts) {
            *r->add_forbidden_parts() = r->forbidden_parts(0);
          }
-       }, "forbidden_parts: 17 parts exceed the limit of 16"},
+       },
+       "forbidden_parts: 17 parts exceed the limit of 16"},
   };
   for (const Case& c : cases) {
     v1::SampleRequest request = TwoPartRequest(1);
@@ -342,8 +347,8 @@ TEST_F(SamplerServiceTest, SeededRequestIsReproducibleAloneAndUnderConcurrency) 
   for (int k = 0; k < alone.particles_size(); ++k) {
     const bool refined = alone.particles(k).has_refinement();
     ASSERT_EQ(concurrent.particles(k).has_refinement(), refined);
-    const auto& a = refined ? alone.particles(k).refinement().unrefined_pose()
-                            : alone.particles(k).pose();
+    const auto& a =
+        refined ? alone.particles(k).refinement().unrefined_pose() : alone.particles(k).pose();
     const auto& b = refined ? concurrent.particles(k).refinement().unrefined_pose()
                             : concurrent.particles(k).pose();
     for (int j = 0; j < 22; ++j) EXPECT_NEAR(a.joints(j), b.joints(j), 1e-5) << k << "/" << j;
@@ -447,8 +452,8 @@ TEST(SamplerBinaryTest, ModelThatFailsToLoadStaysNotServing) {
   EXPECT_THAT(std::string(serving.message()), HasSubstr("NOT_SERVING"));
   EXPECT_THAT((*process)->ReadLog(), HasSubstr("model_load_failed"));
   // The HTTP port answers in a process that loads libtorch (civetweb did not: metrics_http.h).
-  auto metrics = testing::HttpGet(
-      absl::StrCat("http://127.0.0.1:", (*process)->metrics_port(), "/metrics"));
+  auto metrics =
+      testing::HttpGet(absl::StrCat("http://127.0.0.1:", (*process)->metrics_port(), "/metrics"));
   ASSERT_TRUE(metrics.ok()) << metrics.status();
   EXPECT_THAT(*metrics, HasSubstr("negrasp_build_info"));
   EXPECT_EQ((*process)->Terminate(), 0);

@@ -6,7 +6,6 @@
 #include <prometheus/registry.h>
 #include <torch/torch.h>
 
-
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
 #include "common/model/modules.h"
@@ -39,14 +38,14 @@ VelocityBatcher::VelocityBatcher(const model::GraspGenerator& generator, Batcher
                        .Name("negrasp_sampler_batch_size")
                        .Help("Rows (particle evaluations) per forward pass")
                        .Register(*registry)
-                       .Add({}, prometheus::Histogram::BucketBoundaries{1, 2, 4, 8, 16, 32, 64,
-                                                                         128, 256, 512, 1024});
-    batch_jobs_ = &prometheus::BuildHistogram()
-                       .Name("negrasp_sampler_batch_requests")
-                       .Help("Concurrent requests merged into one forward pass")
-                       .Register(*registry)
-                       .Add({}, prometheus::Histogram::BucketBoundaries{1, 2, 3, 4, 6, 8, 12, 16,
-                                                                         32});
+                       .Add({}, prometheus::Histogram::BucketBoundaries{1, 2, 4, 8, 16, 32, 64, 128,
+                                                                        256, 512, 1024});
+    batch_jobs_ =
+        &prometheus::BuildHistogram()
+             .Name("negrasp_sampler_batch_requests")
+             .Help("Concurrent requests merged into one forward pass")
+             .Register(*registry)
+             .Add({}, prometheus::Histogram::BucketBoundaries{1, 2, 3, 4, 6, 8, 12, 16, 32});
     dropped_ = &prometheus::BuildCounter()
                     .Name("negrasp_sampler_dropped_jobs_total")
                     .Help("Queued jobs dropped before the model because their call was over")
@@ -95,9 +94,9 @@ absl::StatusOr<at::Tensor> VelocityBatcher::Submit(
   {
     std::lock_guard<std::mutex> lock(mu_);
     if (static_cast<int>(queue_.size()) >= options_.max_queued_jobs) {
-      return absl::ResourceExhaustedError(absl::StrCat(
-          "sampler: batcher queue full (", queue_.size(), " jobs, limit ",
-          options_.max_queued_jobs, ")"));
+      return absl::ResourceExhaustedError(absl::StrCat("sampler: batcher queue full (",
+                                                       queue_.size(), " jobs, limit ",
+                                                       options_.max_queued_jobs, ")"));
     }
     queue_.push_back(job);
     if (queue_depth_gauge_) queue_depth_gauge_->Set(static_cast<double>(queue_.size()));
@@ -200,8 +199,7 @@ void VelocityBatcher::RunBatch(std::vector<std::shared_ptr<Job>>& jobs) {
 }
 
 absl::StatusOr<steering::VelocityBatch> BatchedField::Velocity(
-    const at::Tensor& x, float t, const at::Tensor& rows_a,
-    const std::vector<at::Tensor>& rows_b) {
+    const at::Tensor& x, float t, const at::Tensor& rows_a, const std::vector<at::Tensor>& rows_b) {
   const absl::Time start = absl::Now();
   steering::StackedRows stacked = steering::StackPromptRows(rows_a, rows_b);
   if (stacked.prompt_of_row.empty()) return steering::SplitStackedVelocity({}, stacked);

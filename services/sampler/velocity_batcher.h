@@ -12,6 +12,8 @@
 //
 // Thread safety: Submit may be called from any number of threads.
 
+#include <torch/types.h>
+
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -21,8 +23,6 @@
 #include <mutex>
 #include <thread>
 #include <vector>
-
-#include <torch/types.h>
 
 #include "absl/status/statusor.h"
 #include "common/model/grasp_generator.h"
@@ -43,9 +43,9 @@ struct BatcherOptions {
   // false: every job runs alone, in the caller's thread (no queue, no worker thread). On a CPU
   // with few cores this is the faster setting: requests run side by side on the cores.
   bool enabled = true;
-  int max_batch_rows = 512;     // rows of one forward pass.
+  int max_batch_rows = 512;       // rows of one forward pass.
   int max_queue_delay_us = 2000;  // how long the first job waits for company.
-  int max_queued_jobs = 256;    // beyond: RESOURCE_EXHAUSTED at once.
+  int max_queued_jobs = 256;      // beyond: RESOURCE_EXHAUSTED at once.
 };
 
 class VelocityBatcher {
@@ -58,8 +58,8 @@ class VelocityBatcher {
 
   // v_θ(x_k, t; prompt_of_row[k]) for every row, blocking until the batch that carries it ran.
   // `cancelled` is polled while queued (deadline passed or caller cancelled).
-  absl::StatusOr<at::Tensor> Submit(std::shared_ptr<const model::CachedMemory> memory,
-                                    at::Tensor x, float t, std::vector<int> prompt_of_row,
+  absl::StatusOr<at::Tensor> Submit(std::shared_ptr<const model::CachedMemory> memory, at::Tensor x,
+                                    float t, std::vector<int> prompt_of_row,
                                     std::function<bool()> cancelled);
 
   int queue_depth() const;

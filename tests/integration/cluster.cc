@@ -13,7 +13,8 @@ absl::StatusOr<std::unique_ptr<ServiceProcess>> StartServing(const std::string& 
   auto process = ServiceProcess::Start(binary, args);
   if (!process.ok()) return process.status();
   absl::Status serving = (*process)->WaitServing(std::chrono::seconds(60));
-  if (!serving.ok()) return absl::Status(serving.code(), absl::StrCat(binary, ": ", serving.message()));
+  if (!serving.ok())
+    return absl::Status(serving.code(), absl::StrCat(binary, ": ", serving.message()));
   return process;
 }
 
@@ -41,10 +42,9 @@ absl::Status LocalCluster::Start(const ClusterOptions& options) {
   }
   // Without physics, point the gateway at a port nobody listens on (physics "down").
   if (physics.empty()) physics.push_back("127.0.0.1:1");
-  std::vector<std::string> args = {"--parser=" + parser_->address(),
-                                   "--grounding=" + grounding_->address(),
-                                   "--sampler=" + absl::StrJoin(samplers, ","),
-                                   "--physics=" + absl::StrJoin(physics, ",")};
+  std::vector<std::string> args = {
+      "--parser=" + parser_->address(), "--grounding=" + grounding_->address(),
+      "--sampler=" + absl::StrJoin(samplers, ","), "--physics=" + absl::StrJoin(physics, ",")};
   args.insert(args.end(), options.gateway_args.begin(), options.gateway_args.end());
   auto gateway = StartServing("negrasp-gateway", args);
   if (!gateway.ok()) return gateway.status();

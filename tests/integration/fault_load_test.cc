@@ -72,9 +72,9 @@ TEST(FaultLoadTest, ConcurrencyRampPastCapacityAnswersEveryRequest) {
               << codes[absl::StrCat(grpc::StatusCode::RESOURCE_EXHAUSTED)]
               << " RESOURCE_EXHAUSTED, p99 of accepted " << p99 << " s\n";
   }
-  EXPECT_GT(testing::ScrapeSample(cluster.gateway(),
-                                  "negrasp_rpc_rejected_total{reason=\"overload\""),
-            0);
+  EXPECT_GT(
+      testing::ScrapeSample(cluster.gateway(), "negrasp_rpc_rejected_total{reason=\"overload\""),
+      0);
 }
 
 TEST(FaultLoadTest, KillingASamplerReplicaMidStreamLosesNoRequest) {

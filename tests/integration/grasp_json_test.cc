@@ -60,7 +60,8 @@ TEST(GraspJsonTest, SameResultAsGrpcAndErrorsAsHttpStatuses) {
   v1::GraspResponse over_grpc;
   ASSERT_TRUE(cluster.GatewayStub()->Grasp(&ctx, request, &over_grpc).ok());
   EXPECT_TRUE(MessageDifferencer::Equals(over_http.pose(), over_grpc.pose()))
-      << over_http.pose().DebugString() << "\nvs\n" << over_grpc.pose().DebugString();
+      << over_http.pose().DebugString() << "\nvs\n"
+      << over_grpc.pose().DebugString();
   EXPECT_TRUE(MessageDifferencer::Equals(over_http.parse(), over_grpc.parse()));
   EXPECT_EQ(over_http.forbidden_points(), over_grpc.forbidden_points());
   EXPECT_EQ(over_http.contacts_size(), over_grpc.contacts_size());
@@ -94,9 +95,9 @@ TEST(GraspJsonTest, BearerTokensAreTheGrpcPortsAndDownStagesAre503) {
   std::ofstream(tokens) << "s3cret\n";
   // No workers: an admitted request fails at the parse stage.
   auto gateway = ServiceProcess::Start(
-      "negrasp-gateway", {"--auth_tokens_file=" + tokens, "--parser=127.0.0.1:1",
-                          "--grounding=127.0.0.1:1", "--sampler=127.0.0.1:1",
-                          "--physics=127.0.0.1:1", "--stage_attempts=1"});
+      "negrasp-gateway",
+      {"--auth_tokens_file=" + tokens, "--parser=127.0.0.1:1", "--grounding=127.0.0.1:1",
+       "--sampler=127.0.0.1:1", "--physics=127.0.0.1:1", "--stage_attempts=1"});
   ASSERT_TRUE(gateway.ok()) << gateway.status();
   const std::string body = R"({"instruction": "Grasp the mug", "object": {"category": "mug"}})";
   ExpectError(HttpPost(GraspUrl(**gateway), body), 401, 16, "");

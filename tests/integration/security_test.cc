@@ -72,8 +72,8 @@ TEST_F(SecurityTest, WorkerWithMutualTlsAdmitsOnlyTheGatewayCertificate) {
   EXPECT_FALSE(HealthOverTls(port, P("rogue-client.pem"), P("rogue-client.key")).ok())
       << "a certificate from another CA must be refused";
   // Plaintext is refused too.
-  auto plain = grpc::health::v1::Health::NewStub(grpc::CreateChannel(
-      "127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials()));
+  auto plain = grpc::health::v1::Health::NewStub(
+      grpc::CreateChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials()));
   grpc::ClientContext ctx;
   ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(3));
   grpc::health::v1::HealthCheckResponse response;
@@ -83,10 +83,10 @@ TEST_F(SecurityTest, WorkerWithMutualTlsAdmitsOnlyTheGatewayCertificate) {
 
 TEST_F(SecurityTest, GatewayRequiresBearerTokenOverTls) {
   auto gateway = ServiceProcess::Start(
-      "negrasp-gateway", {"--tls_cert=" + P("server.pem"), "--tls_key=" + P("server.key"),
-                          "--auth_tokens_file=" + P("tokens.txt"), "--parser=127.0.0.1:1",
-                          "--grounding=127.0.0.1:1", "--sampler=127.0.0.1:1",
-                          "--physics=127.0.0.1:1", "--stage_attempts=1"});
+      "negrasp-gateway",
+      {"--tls_cert=" + P("server.pem"), "--tls_key=" + P("server.key"),
+       "--auth_tokens_file=" + P("tokens.txt"), "--parser=127.0.0.1:1", "--grounding=127.0.0.1:1",
+       "--sampler=127.0.0.1:1", "--physics=127.0.0.1:1", "--stage_attempts=1"});
   ASSERT_TRUE(gateway.ok()) << gateway.status();
   rpc::ChannelOptions options;
   options.ca_file = P("ca.pem");

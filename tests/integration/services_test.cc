@@ -9,19 +9,19 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "common/testing/service_process.h"
-#include "tests/integration/cluster.h"
 #include "gateway.grpc.pb.h"
 #include "gmock/gmock.h"
 #include "grpc/reflection/v1alpha/reflection.grpc.pb.h"
 #include "gtest/gtest.h"
 #include "physics.grpc.pb.h"
 #include "sampler.grpc.pb.h"
+#include "tests/integration/cluster.h"
 
 namespace negrasp {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::ChannelTo;
+using ::testing::HasSubstr;
 using testing::ServiceProcess;
 
 void SetDeadline(grpc::ClientContext* ctx, std::chrono::milliseconds ms) {
@@ -93,22 +93,24 @@ TEST_F(ServicesTest, BadInputGetsInvalidArgumentNamingTheField) {
     std::string field;
   };
   const std::vector<Case> cases = {
-      {"nan", [](v1::GraspRequest* r) {
+      {"nan",
+       [](v1::GraspRequest* r) {
          for (int i = 0; i < 9; ++i) r->mutable_object()->mutable_points()->add_xyz(0.01f * i);
          r->mutable_object()->mutable_points()->set_xyz(5, std::nanf(""));
-       }, "object.points.xyz[5]: not finite"},
+       },
+       "object.points.xyz[5]: not finite"},
       {"empty instruction", [](v1::GraspRequest* r) { r->set_instruction(""); }, "instruction"},
-      {"ragged cloud", [](v1::GraspRequest* r) {
-         r->mutable_object()->mutable_points()->add_xyz(1.f);
-       }, "object.points.xyz"},
+      {"ragged cloud",
+       [](v1::GraspRequest* r) { r->mutable_object()->mutable_points()->add_xyz(1.f); },
+       "object.points.xyz"},
       {"no category", [](v1::GraspRequest* r) { r->mutable_object()->set_category(""); },
        "object.category"},
       {"physics-checked without physics",
        [](v1::GraspRequest* r) { r->set_physics_checked_selection(true); },
        "physics_checked_selection: needs validate"},
-      {"refine top_k", [](v1::GraspRequest* r) {
-         r->mutable_steering()->mutable_refine()->set_top_k(1000);
-       }, "steering.refine.top_k"},
+      {"refine top_k",
+       [](v1::GraspRequest* r) { r->mutable_steering()->mutable_refine()->set_top_k(1000); },
+       "steering.refine.top_k"},
   };
   for (const Case& c : cases) {
     v1::GraspRequest request = MugRequest();

@@ -7,8 +7,8 @@
 #include "absl/strings/str_cat.h"
 #include "common/convert/convert.h"
 #include "common/hand/pose_layout.h"
-#include "common/scores/contact_threshold.h"
 #include "common/objects/objects.h"
+#include "common/scores/contact_threshold.h"
 #include "nlohmann/json.hpp"
 
 namespace negrasp::eval {
@@ -129,11 +129,16 @@ absl::Status WritePredictions(const std::string& path, const std::vector<Predict
   std::ofstream out(path);
   if (!out) return absl::UnavailableError(absl::StrCat("cannot write ", path));
   for (const Prediction& p : rows) {
-    nlohmann::json j = {{"case", p.case_id},           {"code", p.code},
-                        {"error", p.error},            {"pose", p.pose},
-                        {"no_region", p.no_region},    {"parsed_forbidden", p.parsed_forbidden},
-                        {"forbidden_points", p.forbidden_points}, {"stable", p.stable},
-                        {"latency_s", p.latency_s},    {"sample_s", p.sample_s},
+    nlohmann::json j = {{"case", p.case_id},
+                        {"code", p.code},
+                        {"error", p.error},
+                        {"pose", p.pose},
+                        {"no_region", p.no_region},
+                        {"parsed_forbidden", p.parsed_forbidden},
+                        {"forbidden_points", p.forbidden_points},
+                        {"stable", p.stable},
+                        {"latency_s", p.latency_s},
+                        {"sample_s", p.sample_s},
                         {"unique_particles", p.unique_particles},
                         {"firing_rate", p.firing_rate},
                         {"physics_penetration_m", p.physics_penetration_m},

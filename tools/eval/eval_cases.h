@@ -14,12 +14,12 @@
 namespace negrasp::eval {
 
 struct EvalCase {
-  int id = 0;               // index into the dataset's neggrasp list
-  int object = -1;          // index into Dataset::objects
+  int id = 0;       // index into the dataset's neggrasp list
+  int object = -1;  // index into Dataset::objects
   std::string category;
   std::string forbidden_part;
-  int forbidden_label = -1;           // ground-truth part index of F
-  std::vector<int> target_labels;     // T: parts the reference grasp touches, minus F
+  int forbidden_label = -1;        // ground-truth part index of F
+  std::vector<int> target_labels;  // T: parts the reference grasp touches, minus F
   std::string instruction;
   std::string cell() const { return category + "/" + forbidden_part; }
 };
@@ -59,7 +59,7 @@ struct Prediction {
   // when the response carried no particles, as predictions written before them).
   float particle_viol = -1.f;
   float particle_spread_m = -1.f;
-  std::string model;    // the sampler's model identifier (a merge refuses shards of two models)
+  std::string model;  // the sampler's model identifier (a merge refuses shards of two models)
 };
 
 absl::Status WritePredictions(const std::string& path, const std::vector<Prediction>& rows);

@@ -12,12 +12,18 @@ absl::StatusOr<v1::SteeringConfig> MethodConfig(absl::string_view method) {
   v1::SteeringConfig c;
   std::vector<std::string> parts = absl::StrSplit(method, '@');
   const std::string& mode = parts[0];
-  if (mode == "single") c.set_mode(v1::STEERING_MODE_SINGLE);
-  else if (mode == "bon") c.set_mode(v1::STEERING_MODE_BON);
-  else if (mode == "cfg") c.set_mode(v1::STEERING_MODE_CFG);
-  else if (mode == "smc") c.set_mode(v1::STEERING_MODE_SMC);
-  else if (mode == "full") c.set_mode(v1::STEERING_MODE_FULL);
-  else return absl::InvalidArgumentError(absl::StrCat("unknown mode in method '", method, "'"));
+  if (mode == "single")
+    c.set_mode(v1::STEERING_MODE_SINGLE);
+  else if (mode == "bon")
+    c.set_mode(v1::STEERING_MODE_BON);
+  else if (mode == "cfg")
+    c.set_mode(v1::STEERING_MODE_CFG);
+  else if (mode == "smc")
+    c.set_mode(v1::STEERING_MODE_SMC);
+  else if (mode == "full")
+    c.set_mode(v1::STEERING_MODE_FULL);
+  else
+    return absl::InvalidArgumentError(absl::StrCat("unknown mode in method '", method, "'"));
   if (parts.size() > 1) {
     for (absl::string_view kv : absl::StrSplit(parts[1], ';')) {
       std::vector<std::string> p = absl::StrSplit(kv, '=');
@@ -62,18 +68,33 @@ absl::StatusOr<v1::SteeringConfig> MethodConfig(absl::string_view method) {
         continue;
       }
       if (!absl::SimpleAtod(p[1], &v)) return absl::InvalidArgumentError(method);
-      if (p[0] == "N") c.set_num_particles(static_cast<int>(v));
-      else if (p[0] == "S") c.set_num_steps(static_cast<int>(v));
-      else if (p[0] == "w") { c.set_guidance_weight(v); c.set_guidance_weight_set(true); }
-      else if (p[0] == "eta") { c.set_churn_eta(v); c.set_churn_eta_set(true); }
-      else if (p[0] == "lambda") c.set_lambda(v);
-      else if (p[0] == "margin") { c.set_margin_m(v / 1000); c.set_margin_set(true); }
-      else if (p[0] == "gate") c.set_gate_m(v / 1000);
-      else if (p[0] == "tau") c.set_tau_m(v / 1000);
-      else if (p[0] == "delta") c.set_delta_m(v / 1000);
-      else if (p[0] == "refine_steps") c.mutable_refine()->set_steps(static_cast<int>(v));
-      else if (p[0] == "refine_k") c.mutable_refine()->set_top_k(static_cast<int>(v));
-      else return absl::InvalidArgumentError(absl::StrCat("unknown knob '", p[0], "'"));
+      if (p[0] == "N")
+        c.set_num_particles(static_cast<int>(v));
+      else if (p[0] == "S")
+        c.set_num_steps(static_cast<int>(v));
+      else if (p[0] == "w") {
+        c.set_guidance_weight(v);
+        c.set_guidance_weight_set(true);
+      } else if (p[0] == "eta") {
+        c.set_churn_eta(v);
+        c.set_churn_eta_set(true);
+      } else if (p[0] == "lambda")
+        c.set_lambda(v);
+      else if (p[0] == "margin") {
+        c.set_margin_m(v / 1000);
+        c.set_margin_set(true);
+      } else if (p[0] == "gate")
+        c.set_gate_m(v / 1000);
+      else if (p[0] == "tau")
+        c.set_tau_m(v / 1000);
+      else if (p[0] == "delta")
+        c.set_delta_m(v / 1000);
+      else if (p[0] == "refine_steps")
+        c.mutable_refine()->set_steps(static_cast<int>(v));
+      else if (p[0] == "refine_k")
+        c.mutable_refine()->set_top_k(static_cast<int>(v));
+      else
+        return absl::InvalidArgumentError(absl::StrCat("unknown knob '", p[0], "'"));
     }
   }
   return c;

@@ -19,14 +19,12 @@ std::string ShellQuote(const std::string& s) {
 
 }  // namespace
 
-absl::StatusOr<std::string> WritePlots(const std::string& out_dir,
-                                       const std::string& cell_method) {
+absl::StatusOr<std::string> WritePlots(const std::string& out_dir, const std::string& cell_method) {
   const std::string dir = out_dir.empty() ? "." : out_dir;
   const std::string command = absl::StrCat(
       ShellQuote(NEGRASP_PYTHON), " ", ShellQuote(NEGRASP_PLOT_SCRIPT), " ",
       ShellQuote(dir + "/results.json"), " --report=", ShellQuote(dir + "/report.md"),
-      " --out_dir=", ShellQuote(dir), " --cell_method=", ShellQuote(cell_method),
-      " --markdown");
+      " --out_dir=", ShellQuote(dir), " --cell_method=", ShellQuote(cell_method), " --markdown");
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), &pclose);
   if (!pipe) return absl::InternalError(absl::StrCat("cannot run ", NEGRASP_PLOT_SCRIPT));
   std::string output;

@@ -131,25 +131,28 @@ std::string FormatStats(const DatasetStats& s) {
   std::ostringstream o;
   o << absl::StrFormat("objects            %d (train %d, test %d)\n", s.objects, s.objects_train,
                        s.objects_test);
-  o << absl::StrFormat("grasps             %d (mean links in contact %.2f, median penetration "
-                       "%.2f mm)\n",
-                       s.grasps, s.mean_contact_links, s.median_penetration_mm);
+  o << absl::StrFormat(
+      "grasps             %d (mean links in contact %.2f, median penetration "
+      "%.2f mm)\n",
+      s.grasps, s.mean_contact_links, s.median_penetration_mm);
   o << absl::StrFormat("positives          %d\n", s.positives);
-  o << absl::StrFormat("NegGrasp           %d instructions (train %d, test %d)   [paper: 6,928 "
-                       "(4,085 / 2,843)]\n",
-                       s.negated, s.negated_train, s.negated_test);
+  o << absl::StrFormat(
+      "NegGrasp           %d instructions (train %d, test %d)   [paper: 6,928 "
+      "(4,085 / 2,843)]\n",
+      s.negated, s.negated_train, s.negated_test);
   o << absl::StrFormat("scenes             %d   [paper: 672]\n", s.scenes);
   o << absl::StrFormat("(scene, part)      %d   [paper: 787]\n", s.scene_part_pairs);
   o << absl::StrFormat("categories         %d   [paper: 20]\n", s.categories);
-  o << absl::StrFormat("test               %d objects, %d categories, %d cells   [paper: 135, "
-                       "15, 27]\n",
-                       s.test_objects, s.test_categories, s.test_cells);
+  o << absl::StrFormat(
+      "test               %d objects, %d categories, %d cells   [paper: 135, "
+      "15, 27]\n",
+      s.test_objects, s.test_categories, s.test_cells);
   o << absl::StrFormat("avoidance margin   median %.1f mm   [paper: 26.4 mm]\n",
                        s.median_avoid_margin_mm);
-  o << absl::StrFormat("4-gram similarity  median pairwise %.3f, median nearest %.3f, max %.3f "
-                       "  [paper: median 0.292, bound 0.55]\n",
-                       s.median_pairwise_similarity, s.median_nearest_similarity,
-                       s.max_similarity);
+  o << absl::StrFormat(
+      "4-gram similarity  median pairwise %.3f, median nearest %.3f, max %.3f "
+      "  [paper: median 0.292, bound 0.55]\n",
+      s.median_pairwise_similarity, s.median_nearest_similarity, s.max_similarity);
   o << absl::StrFormat("identical pairs    %d\n", s.duplicate_sentences);
   o << absl::StrFormat("mean characters    %.1f   [paper: 107]\n", s.mean_characters);
   o << absl::StrFormat("with a reason      %.1f %%   [paper: 15 %%]\n", 100.0 * s.reason_share);

@@ -1,20 +1,20 @@
 #include "tools/gen_dataset/generate.h"
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
 #include <atomic>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <thread>
 
 #include "absl/strings/str_cat.h"
-#include "common/status/status_macros.h"
 #include "absl/strings/str_format.h"
 #include "absl/synchronization/mutex.h"
 #include "common/objects/objects.h"
 #include "common/ontology/ontology.h"
+#include "common/status/status_macros.h"
 #include "nlohmann/json.hpp"
 
 namespace negrasp::gen_dataset {
@@ -86,9 +86,8 @@ std::string FormatFilterShares(const FilterCounts& t) {
       "%d candidates; placed %.1f %%; energy %.1f %%; penetration <= 5 mm %.1f %%; >= 3 links "
       "within 4 mm %.1f %%; opposition %.1f %%; physics %.1f %%; kept %d (%.1f %%)",
       t.candidates, Share(t.placed, t.candidates), Share(t.pass_energy, t.candidates),
-      Share(t.pass_penetration, t.candidates),
-      Share(t.pass_contact, t.candidates), Share(t.pass_opposition, t.candidates),
-      Share(t.pass_physics, t.candidates), t.kept,
+      Share(t.pass_penetration, t.candidates), Share(t.pass_contact, t.candidates),
+      Share(t.pass_opposition, t.candidates), Share(t.pass_physics, t.candidates), t.kept,
       Share(t.kept, t.candidates));
 }
 
@@ -103,7 +102,8 @@ absl::StatusOr<dataset::Dataset> GenerateDataset(const GenerateConfig& config,
   const int threads = std::max(1, config.threads);
   if (threads > 1 && config.synth.physics &&
       static_cast<int>(config.worker_physics.size()) != threads) {
-    return absl::InvalidArgumentError(absl::StrCat("threads = ", threads, " needs one physics "
+    return absl::InvalidArgumentError(absl::StrCat("threads = ", threads,
+                                                   " needs one physics "
                                                    "filter per worker, got ",
                                                    config.worker_physics.size()));
   }
@@ -142,8 +142,8 @@ absl::StatusOr<dataset::Dataset> GenerateDataset(const GenerateConfig& config,
         continue;
       }
       const uint64_t object_seed = objects::InstanceSeed(category, job.index, config.seed);
-      const geometry::PointCloud cloud = objects::SampleObjectPoints(
-          *inst, dataset::kDefaultPointsPerObject, object_seed ^ 0xC1u);
+      const geometry::PointCloud cloud =
+          objects::SampleObjectPoints(*inst, dataset::kDefaultPointsPerObject, object_seed ^ 0xC1u);
       job.object = ToRecord(*inst, cloud,
                             objects::IsTestInstance(category, job.index) ? dataset::Split::kTest
                                                                          : dataset::Split::kTrain);
@@ -162,10 +162,9 @@ absl::StatusOr<dataset::Dataset> GenerateDataset(const GenerateConfig& config,
         constexpr int kBarWidth = 30;
         const int filled = static_cast<int>(kBarWidth * finished / jobs.size());
         absl::MutexLock lock(&progress_mu);
-        config.progress(absl::StrFormat("[%s%s] %zu/%zu objects, %.0f s elapsed, ETA %.0f s",
-                                        std::string(filled, '#'),
-                                        std::string(kBarWidth - filled, '.'), finished,
-                                        jobs.size(), elapsed, eta));
+        config.progress(absl::StrFormat(
+            "[%s%s] %zu/%zu objects, %.0f s elapsed, ETA %.0f s", std::string(filled, '#'),
+            std::string(kBarWidth - filled, '.'), finished, jobs.size(), elapsed, eta));
       }
     }
   };
@@ -198,9 +197,9 @@ absl::StatusOr<dataset::Dataset> GenerateDataset(const GenerateConfig& config,
     }
   }
   if (!records.empty()) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "grasp records name ", records.size(), " objects this config does not generate, e.g. '",
-        records.begin()->first, "'"));
+    return absl::InvalidArgumentError(absl::StrCat("grasp records name ", records.size(),
+                                                   " objects this config does not generate, e.g. '",
+                                                   records.begin()->first, "'"));
   }
   for (size_t c = 0; c < categories.size(); ++c) {
     CategoryReport& cat = category_reports[c];
@@ -269,19 +268,19 @@ absl::StatusOr<dataset::Dataset> GenerateDataset(const GenerateConfig& config,
   if (synth.anneal_steps > 0) {
     nlohmann::json per_category = nlohmann::json::array();
     for (const CategoryReport& c : category_reports) {
-      per_category.push_back({{"category", c.category},
-                              {"candidates", c.filters.candidates},
-                              {"pass_energy", c.filters.pass_energy},
-                              {"pass_dexgraspnet_thresholds",
-                               c.filters.pass_dexgraspnet_thresholds},
-                              {"validated", c.filters.pass_opposition},
-                              {"stable", c.filters.pass_physics},
-                              {"kept", c.filters.kept},
-                              {"min_grasps_per_object", c.min_grasps_per_object},
-                              {"penetration_p50_mm", c.penetration_p50_mm},
-                              {"penetration_p90_mm", c.penetration_p90_mm},
-                              {"penetration_max_mm", c.penetration_max_mm},
-                              {"mean_contact_links", c.mean_contact_links}});
+      per_category.push_back(
+          {{"category", c.category},
+           {"candidates", c.filters.candidates},
+           {"pass_energy", c.filters.pass_energy},
+           {"pass_dexgraspnet_thresholds", c.filters.pass_dexgraspnet_thresholds},
+           {"validated", c.filters.pass_opposition},
+           {"stable", c.filters.pass_physics},
+           {"kept", c.filters.kept},
+           {"min_grasps_per_object", c.min_grasps_per_object},
+           {"penetration_p50_mm", c.penetration_p50_mm},
+           {"penetration_p90_mm", c.penetration_p90_mm},
+           {"penetration_max_mm", c.penetration_max_mm},
+           {"mean_contact_links", c.mean_contact_links}});
     }
     gen["per_category"] = per_category;
   }
@@ -318,9 +317,8 @@ absl::Status SaveRecords(const dataset::Dataset& ds, const std::string& dir) {
       nlohmann::json::parse(ds.manifest.generator_json, nullptr, false);
   if (!generator.is_object()) return absl::InvalidArgumentError("generator_json is not an object");
   RETURN_IF_ERROR(dataset::SaveGraspRecords(dir + "/grasps.bin", ds.grasps));
-  const nlohmann::json records = {{"seed", ds.manifest.seed},
-                                  {"split", ds.manifest.split},
-                                  {"generator", generator}};
+  const nlohmann::json records = {
+      {"seed", ds.manifest.seed}, {"split", ds.manifest.split}, {"generator", generator}};
   std::ofstream f(dir + "/records.json");
   f << records.dump(2) << "\n";
   if (!f) return absl::PermissionDeniedError(absl::StrCat("cannot write ", dir, "/records.json"));

@@ -29,7 +29,7 @@ struct GenerateConfig {
   int train_objects = 1;                // per category.
   int test_objects = 1;                 // per category.
   uint64_t seed = 0;
-  SynthConfig synth;                    // grasps_per_object, filters, physics hook.
+  SynthConfig synth;  // grasps_per_object, filters, physics hook.
   // Objects synthesised at once. Each object's grasps depend only on its seed, so the dataset is
   // the same for every thread count. With threads > 1 and a physics filter, worker_physics holds
   // one filter per worker (the filters are single-threaded) and synth.physics is ignored.

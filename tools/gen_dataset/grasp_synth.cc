@@ -178,8 +178,7 @@ class Evaluator {
   const CloudSdf& sdf_;
 };
 
-void CloseFinger(const Evaluator& eval, const Finger& f, const SynthConfig& config,
-                 double* pose) {
+void CloseFinger(const Evaluator& eval, const Finger& f, const SynthConfig& config, double* pose) {
   const auto& lower = hand::JointLowerLimits();
   const auto& upper = hand::JointUpperLimits();
   double best = eval.FingerCost(pose, f);
@@ -397,8 +396,8 @@ SynthResult SynthesizeGrasps(const objects::ObjectInstance& object,
   std::vector<int> failed_per_part(object.part_names.size(), 0);
 
   const int budget = config.grasps_per_object * config.candidates_per_grasp;
-  for (int attempt = 0; attempt < budget &&
-                        static_cast<int>(result.grasps.size()) < config.grasps_per_object;
+  for (int attempt = 0;
+       attempt < budget && static_cast<int>(result.grasps.size()) < config.grasps_per_object;
        ++attempt) {
     // Aim at the part with the fewest kept grasps so far, discounting parts that keep failing
     // (ties: cycling order), so the grasps touch different parts.
@@ -487,8 +486,7 @@ SynthResult SynthesizeGrasps(const objects::ObjectInstance& object,
     ++result.counts.pass_energy;
 
     dataset::GraspRecord rec = recorder.Measure(pose);
-    const float dense_depth =
-        static_cast<float>(hand::MaxObjectPointDepthInHand(sdf.tree(), pose));
+    const float dense_depth = static_cast<float>(hand::MaxObjectPointDepthInHand(sdf.tree(), pose));
     rec.penetration_m = std::max(rec.penetration_m, dense_depth);
     // A link swallowed by a thick part has no surface point inside it: catch it by the signed
     // distance of its samples.

@@ -94,8 +94,8 @@ struct SynthConfig {
   // annealed with Metropolis acceptance). 0 = off: approach and close alone (the original
   // pipeline, which data/tiny and data/small reproduce byte for byte with --physics off). > 0:
   // annealing steps from each closed approach pose; only annealed poses whose estimated
-  // penetration is under the physics protocol's 1 mm gate go on to the filters below. Approach and close is then the
-  // initialiser only.
+  // penetration is under the physics protocol's 1 mm gate go on to the filters below. Approach and
+  // close is then the initialiser only.
   int anneal_steps = 0;
   PhysicsFilter physics;  // empty = no physics check (stable stays -1).
 };
@@ -103,8 +103,8 @@ struct SynthConfig {
 // How many candidates passed each filter (cumulative, in this order).
 struct FilterCounts {
   int64_t candidates = 0;
-  int64_t placed = 0;            // approach found the surface.
-  int64_t pass_energy = 0;       // annealed pose under the 1 mm gate (all pass when it is off).
+  int64_t placed = 0;       // approach found the surface.
+  int64_t pass_energy = 0;  // annealed pose under the 1 mm gate (all pass when it is off).
   // Of those, the ones that also meet DexGraspNet's E_fc and E_dis thresholds (counted only).
   int64_t pass_dexgraspnet_thresholds = 0;
   int64_t pass_penetration = 0;  // ≤ max_penetration_m.

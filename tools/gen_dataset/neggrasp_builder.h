@@ -24,10 +24,10 @@
 namespace negrasp::gen_dataset {
 
 struct ContestedPart {
-  int object_index = -1;        // into Dataset::objects.
-  int part = -1;                // index into that object's part_names.
-  std::vector<int> touching;    // grasp indices with clearance < touch threshold.
-  std::vector<int> avoiding;    // grasp indices with clearance > avoid threshold.
+  int object_index = -1;      // into Dataset::objects.
+  int part = -1;              // index into that object's part_names.
+  std::vector<int> touching;  // grasp indices with clearance < touch threshold.
+  std::vector<int> avoiding;  // grasp indices with clearance > avoid threshold.
 };
 
 // Contested parts of every object, ordered by (object, part).

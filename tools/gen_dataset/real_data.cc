@@ -131,8 +131,7 @@ absl::StatusOr<dataset::ObjectRecord> LoadOakInkPartObject(const std::string& ob
   const std::string category = OntologyCategoryForOakInk(oak_category);
   if (category.empty()) {
     return absl::InvalidArgumentError(
-        absl::StrCat("OakInk category '", std::string(oak_category),
-                     "' has no ontology category"));
+        absl::StrCat("OakInk category '", std::string(oak_category), "' has no ontology category"));
   }
   std::error_code ec;
   if (!fs::is_directory(object_dir, ec)) {
@@ -185,8 +184,8 @@ absl::StatusOr<dataset::ObjectRecord> LoadOakInkPartObject(const std::string& ob
   }
   std::vector<int> remap(names.size());
   for (size_t i = 0; i < names.size(); ++i) {
-    remap[i] = static_cast<int>(std::find(ordered.begin(), ordered.end(), names[i]) -
-                                ordered.begin());
+    remap[i] =
+        static_cast<int>(std::find(ordered.begin(), ordered.end(), names[i]) - ordered.begin());
   }
 
   // Bounding-box centre to the origin.
@@ -277,8 +276,7 @@ absl::Status AddDexGysRecords(const std::vector<DexGysRecord>& records, dataset:
                               DexGysConversion* report) {
   DexGysConversion local;
   // One recorder per object, built on first use.
-  std::map<int, std::pair<std::unique_ptr<geometry::PointCloud>,
-                          std::unique_ptr<ContactRecorder>>>
+  std::map<int, std::pair<std::unique_ptr<geometry::PointCloud>, std::unique_ptr<ContactRecorder>>>
       recorders;
   for (const DexGysRecord& r : records) {
     const int oi = ds->ObjectIndex(r.obj_id);

@@ -30,10 +30,9 @@ TEST(OakInkNames, CategoryTableAndPartNames) {
 class OakInkDirTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("negrasp_oakink_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()
-                                            ->current_test_info()
-                                            ->name()) /
+    dir_ = fs::temp_directory_path() /
+           ("negrasp_oakink_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name()) /
            "mug_s001";
     fs::create_directories(dir_);
     // Body: a vertical cylinder r = 4 cm, h = 10 cm, offset by (1, 2, 3) m (shifted on load).
@@ -64,8 +63,7 @@ TEST_F(OakInkDirTest, LoadsPartsCentredWithNormals) {
   OakInkObjectOptions options;
   options.num_points = 256;
   options.split = dataset::Split::kTest;
-  absl::StatusOr<dataset::ObjectRecord> rec =
-      LoadOakInkPartObject(dir_.string(), "mug", options);
+  absl::StatusOr<dataset::ObjectRecord> rec = LoadOakInkPartObject(dir_.string(), "mug", options);
   ASSERT_TRUE(rec.ok()) << rec.status();
   EXPECT_EQ(rec->id, "mug_s001");
   EXPECT_EQ(rec->category, "mug");
@@ -143,8 +141,8 @@ TEST(DexGys, ParseAndConvert) {
   const std::string text =
       R"([{"cate_id": 3, "obj_id": "mug_s001", "action_id": 2, "dex_grasp": [)" + pose +
       R"(], "guidance": "Hold the mug by its handle."},
-          {"cate_id": 3, "obj_id": "other", "action_id": 4, "dex_grasp": [)" + pose +
-      R"(], "guidance": "Hand it over."}])";
+          {"cate_id": 3, "obj_id": "other", "action_id": 4, "dex_grasp": [)" +
+      pose + R"(], "guidance": "Hand it over."}])";
   absl::StatusOr<std::vector<DexGysRecord>> records = ParseDexGysJson(text, "t.json");
   ASSERT_TRUE(records.ok()) << records.status();
   ASSERT_EQ(records->size(), 2u);
@@ -188,8 +186,7 @@ TEST(DexGys, BadRecordsNamed) {
   std::string pose = "0";
   for (int k = 1; k < 28; ++k) pose += ", 0";
   const absl::Status a =
-      ParseDexGysJson(R"([{"obj_id": "a", "action_id": 9, "dex_grasp": [)" + pose + "]}]",
-                      "t.json")
+      ParseDexGysJson(R"([{"obj_id": "a", "action_id": 9, "dex_grasp": [)" + pose + "]}]", "t.json")
           .status();
   EXPECT_NE(a.message().find("action_id 9"), std::string::npos);
 }

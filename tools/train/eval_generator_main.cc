@@ -162,26 +162,25 @@ int main(int argc, char** argv) {
   const double secs =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const int total_samples = sampled.n;
-  nlohmann::json out{
-      {"model", absl::GetFlag(FLAGS_model)},
-      {"data", absl::GetFlag(FLAGS_data)},
-      {"validation",
-       {{"loss", val->total},
-        {"grasp", val->grasp},
-        {"coord", val->coord},
-        {"occ", val->occ},
-        {"link", val->link},
-        {"link_accuracy", val->link_accuracy},
-        {"occupied_link_accuracy", val->occupied_link_accuracy}}},
-      {"instructions", recs.size()},
-      {"euler_steps", absl::GetFlag(FLAGS_steps)},
-      {"samples", sampled.ToJson()},
-      {"dataset_grasps", reference.ToJson()},
-      {"mean_contact_slot_distance_to_object_m",
-       contact_slots ? contact_dist_sum / contact_slots : 0},
-      {"share_samples_without_occupied_slot",
-       total_samples ? double(samples_without_contacts) / total_samples : 0},
-      {"sampling_seconds", secs}};
+  nlohmann::json out{{"model", absl::GetFlag(FLAGS_model)},
+                     {"data", absl::GetFlag(FLAGS_data)},
+                     {"validation",
+                      {{"loss", val->total},
+                       {"grasp", val->grasp},
+                       {"coord", val->coord},
+                       {"occ", val->occ},
+                       {"link", val->link},
+                       {"link_accuracy", val->link_accuracy},
+                       {"occupied_link_accuracy", val->occupied_link_accuracy}}},
+                     {"instructions", recs.size()},
+                     {"euler_steps", absl::GetFlag(FLAGS_steps)},
+                     {"samples", sampled.ToJson()},
+                     {"dataset_grasps", reference.ToJson()},
+                     {"mean_contact_slot_distance_to_object_m",
+                      contact_slots ? contact_dist_sum / contact_slots : 0},
+                     {"share_samples_without_occupied_slot",
+                      total_samples ? double(samples_without_contacts) / total_samples : 0},
+                     {"sampling_seconds", secs}};
   std::printf("%s\n", out.dump(2).c_str());
   if (!absl::GetFlag(FLAGS_json).empty()) {
     std::ofstream f(absl::GetFlag(FLAGS_json));

@@ -101,8 +101,7 @@ int main(int argc, char** argv) {
   }
   if (auto s = (*trainer)->Run(); !s.ok()) return Fail(s);
   auto v = (*trainer)->Validate(train->val_batches);
-  const double secs =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (v.ok()) {
     std::fprintf(stderr,
                  "done in %.1f s: final held-out loss %.4f (grasp %.4f coord %.4f occ %.4f "

@@ -197,9 +197,8 @@ absl::Status Trainer::Init(model::ModelConfig model, bool resume) {
   }
 
   if (generator_) return absl::OkStatus();  // evaluation
-  const bool have_checkpoint =
-      resume && std::filesystem::exists(out_dir_ + "/config.json") &&
-      std::filesystem::exists(out_dir_ + "/trainer_state.json");
+  const bool have_checkpoint = resume && std::filesystem::exists(out_dir_ + "/config.json") &&
+                               std::filesystem::exists(out_dir_ + "/trainer_state.json");
   if (have_checkpoint) {
     ASSIGN_OR_RETURN(generator_, model::GraspGenerator::Load(out_dir_));
     std::ifstream in(out_dir_ + "/trainer_state.json");
@@ -237,8 +236,7 @@ double Trainer::LearningRate(int step) const {
   // Linear warmup then cosine decay to 0 (paper Sec. 4.2: 1k warmup, cosine).
   const int warm = std::max(1, config_.warmup_steps);
   if (step < warm) return config_.lr * (step + 1) / warm;
-  const double progress =
-      std::min(1.0, double(step - warm) / std::max(1, config_.steps - warm));
+  const double progress = std::min(1.0, double(step - warm) / std::max(1, config_.steps - warm));
   return config_.lr * 0.5 * (1.0 + std::cos(M_PI * progress));
 }
 
@@ -357,9 +355,8 @@ absl::StatusOr<Batch> Trainer::MakeBatch(bool test_split, int size, uint64_t see
       const bool o = g.contacts[s].occupied > 0.5f;
       occ[i * kNumSlots + s] = o ? 1.f : 0.f;
       const int link = g.contacts[s].link;
-      links[i * kNumSlots + s] = (o && link >= 0 && link < model::kNoLinkClass)
-                                     ? link
-                                     : model::kNoLinkClass;
+      links[i * kNumSlots + s] =
+          (o && link >= 0 && link < model::kNoLinkClass) ? link : model::kNoLinkClass;
     }
     auto [it, inserted] = slot_of_object.emplace(ex.object, static_cast<int>(b.objects.size()));
     if (inserted) b.objects.push_back(ex.object);
@@ -382,10 +379,10 @@ Trainer::PhysicsTerms Trainer::PhysicsLosses(const Batch& batch, const torch::Te
   constexpr double kMmPerM = 1000.0;
   const hand::ShadowHandModel& hand = hand::ShadowHandModel::Default();
   const model::StateStats& stats = generator_->stats();
-  const torch::Tensor mean = torch::from_blob(const_cast<float*>(stats.mean.data()), {kStateDim},
-                                              torch::kFloat);
-  const torch::Tensor std = torch::from_blob(const_cast<float*>(stats.std.data()), {kStateDim},
-                                             torch::kFloat);
+  const torch::Tensor mean =
+      torch::from_blob(const_cast<float*>(stats.mean.data()), {kStateDim}, torch::kFloat);
+  const torch::Tensor std =
+      torch::from_blob(const_cast<float*>(stats.std.data()), {kStateDim}, torch::kFloat);
   const torch::Tensor x = x1_hat * std + mean;  // metres / radians
   const int64_t b = x.size(0);
   const torch::Tensor pose = x.narrow(1, 0, kGraspDim);
@@ -395,8 +392,8 @@ Trainer::PhysicsTerms Trainer::PhysicsLosses(const Batch& batch, const torch::Te
   const torch::Tensor frames = hand.LinkTransforms(pose);
 
   // Each row's object points, strided down to physics_points.
-  const torch::Tensor objects = torch::tensor(
-      std::vector<int64_t>(batch.objects.begin(), batch.objects.end()), torch::kLong);
+  const torch::Tensor objects =
+      torch::tensor(std::vector<int64_t>(batch.objects.begin(), batch.objects.end()), torch::kLong);
   const int64_t n = points_.size(1);
   const int64_t stride = std::max<int64_t>(1, n / std::max(1, config_.physics_points));
   const torch::Tensor cloud =
@@ -434,16 +431,15 @@ absl::StatusOr<Losses> Trainer::Loss(const Batch& batch, uint64_t seed, torch::T
     auto gen = at::make_generator<at::CPUGeneratorImpl>(seed);
     auto x0 = torch::randn({b, kStateDim}, gen, torch::kFloat);
     auto t = torch::rand({b}, gen, torch::kFloat);
-    auto drop = torch::rand({b}, gen, torch::kFloat) <
-                (drop_text ? config_.text_dropout : 0.0);
+    auto drop = torch::rand({b}, gen, torch::kFloat) < (drop_text ? config_.text_dropout : 0.0);
     auto tt = t.unsqueeze(1);
     auto xt = (1 - tt) * x0 + tt * batch.x1;  // rectified path
     auto target = batch.x1 - x0;
     torch::Tensor valid;
     ASSIGN_OR_RETURN(torch::Tensor text, generator_->EncodeTexts(batch.texts, &valid));
-    auto geo = geometry_.index_select(0, torch::tensor(std::vector<int64_t>(batch.objects.begin(),
-                                                                            batch.objects.end()),
-                                                       torch::kLong));
+    auto geo = geometry_.index_select(
+        0, torch::tensor(std::vector<int64_t>(batch.objects.begin(), batch.objects.end()),
+                         torch::kLong));
     auto out = generator_->dit().forward(xt, t, text, valid, drop, geo, batch.object_of_row);
     auto v = out.velocity;
     auto grasp = F::mse_loss(v.narrow(1, 0, kGraspDim), target.narrow(1, 0, kGraspDim));
@@ -590,8 +586,8 @@ absl::Status Trainer::Run() {
         config_.steps = std::max(step_ + 1, affordable);
       }
     }
-    const bool log = config_.log_every > 0 &&
-                     (step_ % config_.log_every == 0 || step_ == config_.steps);
+    const bool log =
+        config_.log_every > 0 && (step_ % config_.log_every == 0 || step_ == config_.steps);
     if (log) {
       const double rate = (step_ - first) / std::max(1e-9, el);
       const double n = std::max(1, running_n);
@@ -599,9 +595,8 @@ absl::Status Trainer::Run() {
                    "%sstep %d/%d | loss %.4f (grasp %.4f coord %.4f occ %.4f link %.4f) | "
                    "lr %.2e | %.2f steps/s | ETA %s%s",
                    tty ? "\r" : "", step_, config_.steps, running.total / n, running.grasp / n,
-                   running.coord / n, running.occ / n, running.link / n,
-                   LearningRate(step_ - 1), rate,
-                   FormatDuration((config_.steps - step_) / std::max(1e-9, rate)).c_str(),
+                   running.coord / n, running.occ / n, running.link / n, LearningRate(step_ - 1),
+                   rate, FormatDuration((config_.steps - step_) / std::max(1e-9, rate)).c_str(),
                    tty ? "   " : "\n");
       running = Losses{};
       running_n = 0;

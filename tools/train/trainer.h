@@ -45,7 +45,7 @@ struct Losses {
   double total = 0, grasp = 0, coord = 0, occ = 0, link = 0;
   // Physics-aware terms (mm, unweighted; computed when their weight is > 0).
   double penetration_mm = 0, slot_link_mm = 0, slot_object_mm = 0;
-  double link_accuracy = 0;  // over all 8 slots (none included)
+  double link_accuracy = 0;           // over all 8 slots (none included)
   double occupied_link_accuracy = 0;  // over GT-occupied slots
 };
 
@@ -57,10 +57,10 @@ struct Example {
 };
 
 struct Batch {
-  std::vector<int> examples;  // indices into the example list it was drawn from
-  torch::Tensor x1;           // [B, 60] normalised data state
-  torch::Tensor occupied;     // [B, 8] float, GT occupancy
-  torch::Tensor links;        // [B, 8] int64, 0..17
+  std::vector<int> examples;    // indices into the example list it was drawn from
+  torch::Tensor x1;             // [B, 60] normalised data state
+  torch::Tensor occupied;       // [B, 8] float, GT occupancy
+  torch::Tensor links;          // [B, 8] int64, 0..17
   torch::Tensor object_of_row;  // [B] int64 into `objects`
   std::vector<int> objects;     // distinct dataset object indices
   std::vector<std::string> texts;
@@ -143,7 +143,7 @@ class Trainer {
   std::vector<std::string> part_vocab_;
   std::vector<Example> train_, test_;
   std::vector<std::vector<int>> train_by_object_, test_by_object_;  // example ids per object
-  std::vector<int> train_objects_, test_objects_;  // objects with >= 1 example
+  std::vector<int> train_objects_, test_objects_;                   // objects with >= 1 example
   std::unique_ptr<model::GraspGenerator> generator_;
   torch::Tensor points_;       // [O, num_points, 3]
   torch::Tensor part_labels_;  // [O, num_points] int64 global part id

@@ -28,8 +28,8 @@ model::TrainConfig TinyTrain() {
 TEST(TrainerTest, StateStatsAndGraspState) {
   auto ds = MakeDataset(3);
   auto stats = ComputeStateStats(ds, {0, 1, 2});
-  EXPECT_NEAR(stats.mean[0], (ds.grasps[0].pose[0] + ds.grasps[1].pose[0] +
-                              ds.grasps[2].pose[0]) / 3, 1e-6);
+  EXPECT_NEAR(stats.mean[0],
+              (ds.grasps[0].pose[0] + ds.grasps[1].pose[0] + ds.grasps[2].pose[0]) / 3, 1e-6);
   // Slot 5 is never occupied: occupancy mean 0, std floored.
   EXPECT_EQ(stats.mean[model::OccupancyDim(5)], 0.f);
   EXPECT_FLOAT_EQ(stats.std[model::OccupancyDim(5)], 1e-3f);
@@ -140,8 +140,8 @@ TEST(TrainerTest, TinyOverfitsAndEulerSamplingReproducesGrasps) {
   // Each sample must land near its own grasp, and nearer to it than to any other grasp.
   std::vector<torch::Tensor> targets;
   for (const auto& ex : (*trainer)->train_examples()) {
-    targets.push_back(gen.Normalize(
-        torch::tensor(GraspState(ds.grasps[ex.grasp], gen.stats())).unsqueeze(0)));
+    targets.push_back(
+        gen.Normalize(torch::tensor(GraspState(ds.grasps[ex.grasp], gen.stats())).unsqueeze(0)));
   }
   double worst = 0;
   for (size_t e = 0; e < targets.size(); ++e) {

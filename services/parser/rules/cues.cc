@@ -46,8 +46,8 @@ bool IsLabelSeparator(const std::vector<Token>& tokens, size_t k) {
   return t.kind == TokenKind::kColon || t.kind == TokenKind::kDash || t.lower == "=";
 }
 
-const text::NegationCue* LongestCueAt(const std::vector<Token>& tokens, size_t i,
-                                              size_t* length, size_t* close) {
+const text::NegationCue* LongestCueAt(const std::vector<Token>& tokens, size_t i, size_t* length,
+                                      size_t* close) {
   const text::NegationCue* best = nullptr;
   size_t best_words = 0;
   const auto& index = CuesByFirstWord();

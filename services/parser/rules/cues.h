@@ -50,8 +50,8 @@ bool IsLabelSeparator(const std::vector<Token>& tokens, size_t k);
 
 // The longest table cue at tokens[i] (its length in tokens in *length, the closing word of a
 // gapped cue in *close), or null.
-const text::NegationCue* LongestCueAt(const std::vector<Token>& tokens, size_t i,
-                                              size_t* length, size_t* close);
+const text::NegationCue* LongestCueAt(const std::vector<Token>& tokens, size_t i, size_t* length,
+                                      size_t* close);
 
 // True when a cue starts at tokens[i]; fills *cue with its extent and scoping.
 bool CueAt(const std::vector<Token>& tokens, size_t i, Cue* cue);
