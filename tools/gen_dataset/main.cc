@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/strings/str_split.h"
 #include "common/dataset/dataset.h"
 #include "nlohmann/json.hpp"
 #include "tools/gen_dataset/dataset_stats.h"
@@ -53,7 +54,7 @@ using namespace negrasp;
 
 int Usage() {
   std::cerr << "usage: negrasp-gen-dataset --size tiny|small|full --out DIR [--seed S]\n"
-               "                           [--train N] [--test N] [--grasps N]\n"
+               "                           [--train N] [--test N] [--grasps N] [--categories a,b]\n"
                "                           [--opposition X] [--physics on|off] "
                "[--clearance-mm X] [--candidates N]\n"
                "                           [--anneal-steps N] [--threads N] "
@@ -87,6 +88,7 @@ struct Options {
   int candidates = -1;  // candidates tried per wanted grasp (SynthConfig, default 8)
   int anneal_steps = 0, threads = 1;
   std::string save_records, from_records;
+  std::string categories;  // comma-separated; empty = the size's categories
   double penetration_mm = 1000 * physics::kPenetrationThreshold_m;
 };
 
@@ -102,7 +104,8 @@ FlagResult SetFlag(const std::string& a, const std::string& v, Options* o) {
                                                     {"--test-ids", &o->test_ids_file},
                                                     {"--validate-existing", &o->validate},
                                                     {"--save-records", &o->save_records},
-                                                    {"--from-records", &o->from_records}};
+                                                    {"--from-records", &o->from_records},
+                                                    {"--categories", &o->categories}};
   const std::map<std::string, int*> ints = {{"--train", &o->train},
                                             {"--test", &o->test},
                                             {"--every", &o->every},
@@ -313,6 +316,9 @@ std::optional<gen_dataset::GenerateConfig> MakeGenerateConfig(
   if (o.train >= 0) config->train_objects = o.train;
   if (o.test >= 0) config->test_objects = o.test;
   if (o.grasps > 0) config->synth.grasps_per_object = o.grasps;
+  if (!o.categories.empty()) {
+    config->categories = absl::StrSplit(o.categories, ',', absl::SkipEmpty());
+  }
   // With the physics filter on, aim 2 mm off the surface (touching grasps sit >= 1 mm deep in
   // FCL terms and all fail the 1 mm gate) and pre-filter on opposition 0.5 (on data/tiny-sized
   // runs 44 % of opposed grasps were stable against 3 % of the rest, README): both save ODE
