@@ -325,15 +325,9 @@ absl::Status SaveRecords(const dataset::Dataset& ds, const std::string& dir) {
   return absl::OkStatus();
 }
 
-absl::StatusOr<dataset::Dataset> RebuildFromRecords(const std::string& dir, int threads) {
-  std::ifstream f(dir + "/records.json");
-  if (!f) return absl::NotFoundError(absl::StrCat("cannot read ", dir, "/records.json"));
-  const nlohmann::json records = nlohmann::json::parse(f, nullptr, false);
-  if (!records.is_object()) {
-    return absl::DataLossError(absl::StrCat(dir, "/records.json: invalid JSON"));
-  }
-  ASSIGN_OR_RETURN(std::vector<dataset::GraspRecord> grasps,
-                   dataset::LoadGraspRecords(dir + "/grasps.bin"));
+absl::StatusOr<dataset::Dataset> BuildFromGraspRecords(
+    const nlohmann::json& records, const std::vector<dataset::GraspRecord>& grasps, int threads,
+    GenerateReport* report) {
   GenerateConfig config;
   try {
     const nlohmann::json& gen = records.at("generator");
@@ -343,12 +337,30 @@ absl::StatusOr<dataset::Dataset> RebuildFromRecords(const std::string& dir, int 
     config.test_objects = gen.at("test_objects_per_category").get<int>();
     config.seed = records.at("seed").get<uint64_t>();
   } catch (const nlohmann::json::exception& e) {
-    return absl::DataLossError(absl::StrCat(dir, "/records.json: ", e.what()));
+    return absl::DataLossError(absl::StrCat("records.json: ", e.what()));
   }
   config.threads = threads;
   config.grasp_records = &grasps;
+  ASSIGN_OR_RETURN(dataset::Dataset ds, GenerateDataset(config, report));
+  ds.manifest.generator_json = records["generator"].dump();
+  ds.manifest.split = records.value("split", ds.manifest.split);
+  return ds;
+}
+
+absl::StatusOr<dataset::Dataset> RebuildFromRecords(const std::string& dir, int threads) {
+  std::ifstream f(dir + "/records.json");
+  if (!f) return absl::NotFoundError(absl::StrCat("cannot read ", dir, "/records.json"));
+  const nlohmann::json records = nlohmann::json::parse(f, nullptr, false);
+  if (!records.is_object()) {
+    return absl::DataLossError(absl::StrCat(dir, "/records.json: invalid JSON"));
+  }
+  ASSIGN_OR_RETURN(std::vector<dataset::GraspRecord> grasps,
+                   dataset::LoadGraspRecords(dir + "/grasps.bin"));
   GenerateReport report;
-  ASSIGN_OR_RETURN(dataset::Dataset ds, GenerateDataset(config, &report));
+  absl::StatusOr<dataset::Dataset> ds = BuildFromGraspRecords(records, grasps, threads, &report);
+  if (!ds.ok()) {
+    return absl::Status(ds.status().code(), absl::StrCat(dir, "/", ds.status().message()));
+  }
   // The instructions are rebuilt from the same grasps and seed, so their statistics must match
   // the synthesis run's; a mismatch means the code that mines or writes them changed.
   const nlohmann::json& stored = records["generator"]["neggrasp"];
@@ -358,8 +370,6 @@ absl::StatusOr<dataset::Dataset> RebuildFromRecords(const std::string& dir, int 
         "NegGrasp mined from the records differs from the synthesis run (stored ", stored.dump(),
         ", rebuilt ", rebuilt.dump(), "): regenerate the records with this code"));
   }
-  ds.manifest.generator_json = records["generator"].dump();
-  ds.manifest.split = records.value("split", ds.manifest.split);
   return ds;
 }
 

@@ -80,6 +80,12 @@ nlohmann::json NegGraspJson(const BuildReport& build);
 // rebuilt NegGrasp statistics differ from the stored ones.
 absl::Status SaveRecords(const dataset::Dataset& ds, const std::string& dir);
 absl::StatusOr<dataset::Dataset> RebuildFromRecords(const std::string& dir, int threads = 1);
+// The dataset of `grasps` under a records.json document `records` (seed, split, generator entry):
+// objects regenerated, NegGrasp mined into *report. RebuildFromRecords is this plus reading the
+// files and checking the NegGrasp statistics against the stored ones.
+absl::StatusOr<dataset::Dataset> BuildFromGraspRecords(
+    const nlohmann::json& records, const std::vector<dataset::GraspRecord>& grasps, int threads,
+    GenerateReport* report);
 
 // "placed 93.1 %; energy 40.2 %; penetration <= 5 mm 71.0 %; ..." shares of the candidates.
 std::string FormatFilterShares(const FilterCounts& counts);

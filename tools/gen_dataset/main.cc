@@ -60,6 +60,8 @@ int Usage() {
                "                           [--anneal-steps N] [--threads N] "
                "[--save-records DIR]\n"
                "       negrasp-gen-dataset --from-records DIR --out DIR [--threads N]\n"
+               "       negrasp-gen-dataset --revalidate-records DIR --save-records DIR2 "
+               "[--threads N]\n"
                "       negrasp-gen-dataset --validate-existing DIR [--out REPORT.json] "
                "[--every N] [--batch N] [--criterion contact|displacement]\n"
                "                           [--compare-full-length on|off] [--rest-exit on|off]\n"
@@ -87,7 +89,7 @@ struct Options {
   float clearance_mm = -1.f;
   int candidates = -1;  // candidates tried per wanted grasp (SynthConfig, default 8)
   int anneal_steps = 0, threads = 1;
-  std::string save_records, from_records;
+  std::string save_records, from_records, revalidate;
   std::string categories;  // comma-separated; empty = the size's categories
   double penetration_mm = 1000 * physics::kPenetrationThreshold_m;
 };
@@ -105,6 +107,7 @@ FlagResult SetFlag(const std::string& a, const std::string& v, Options* o) {
                                                     {"--validate-existing", &o->validate},
                                                     {"--save-records", &o->save_records},
                                                     {"--from-records", &o->from_records},
+                                                    {"--revalidate-records", &o->revalidate},
                                                     {"--categories", &o->categories}};
   const std::map<std::string, int*> ints = {{"--train", &o->train},
                                             {"--test", &o->test},
@@ -289,6 +292,25 @@ int FromRecordsMode(const Options& o) {
   return 0;
 }
 
+// --revalidate-records: the records' grasps under today's protocol, the stable ones rewritten.
+int RevalidateRecordsMode(const Options& o, const physics::SimConfig& sim) {
+  if (o.save_records.empty()) return Usage();
+  gen_dataset::ValidateOptions opts;
+  opts.sim = sim;
+  opts.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  absl::StatusOr<gen_dataset::RevalidationResult> r =
+      gen_dataset::RevalidateRecords(o.revalidate, o.save_records, opts, o.threads);
+  if (!r.ok()) {
+    std::cerr << "revalidation of " << o.revalidate << " failed: " << r.status() << "\n";
+    return 1;
+  }
+  std::cout << gen_dataset::FormatValidationReport(r->report);
+  std::printf("%s -> %s: %lld grasps kept, %lld dropped; NegGrasp %s\n", o.revalidate.c_str(),
+              o.save_records.c_str(), static_cast<long long>(r->kept),
+              static_cast<long long>(r->dropped), r->neggrasp.dump().c_str());
+  return 0;
+}
+
 // The progress bar rewrites one terminal line; category summaries get their own.
 void PrintProgress(const std::string& line) {
   const bool bar = !line.empty() && line[0] == '[';
@@ -423,5 +445,6 @@ int main(int argc, char** argv) {
   if (!o.oakbase.empty()) return ConvertMode(o);
   if (!o.rebuild.empty()) return RebuildInstructionsMode(o);
   if (!o.from_records.empty()) return FromRecordsMode(o);
+  if (!o.revalidate.empty()) return RevalidateRecordsMode(o, sim);
   return GenerateMode(o, sim);
 }

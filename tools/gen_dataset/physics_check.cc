@@ -11,6 +11,8 @@
 #include "absl/strings/str_format.h"
 #include "common/hand/pose_layout.h"
 #include "common/objects/objects.h"
+#include "common/status/status_macros.h"
+#include "tools/gen_dataset/generate.h"
 
 namespace negrasp::gen_dataset {
 namespace {
@@ -158,6 +160,7 @@ absl::StatusOr<ValidationReport> ValidateExisting(const dataset::Dataset& ds,
   report.batch = options.batch;
   report.opposition_threshold = options.opposition_threshold;
   report.penetration_threshold_m = options.sim.penetration_threshold_m;
+  report.verdicts.assign(ds.grasps.size(), ValidationReport::kNotValidated);
 
   // Grasps of each object, in dataset order, restricted to the deterministic subset.
   std::map<std::string, std::vector<size_t>> by_object;
@@ -227,9 +230,14 @@ absl::StatusOr<ValidationReport> ValidateExisting(const dataset::Dataset& ds,
       const double cpu = ProcessCpuSeconds() - cpu0;
       if (!results.ok()) {
         cat.stats.errors += static_cast<int64_t>(poses.size());
+        for (size_t j = first; j < last; ++j) report.verdicts[grasps[j]] = ValidationReport::kError;
         continue;
       }
       cat.stats.Record(*results, options.sim, wall, cpu);
+      for (size_t j = first; j < last; ++j) {
+        report.verdicts[grasps[j]] =
+            (*results)[j - first].stable ? ValidationReport::kStable : ValidationReport::kUnstable;
+      }
       if (options.compare_full_length) {
         physics::SimConfig full = options.sim;
         full.early_exit = false;
@@ -398,6 +406,71 @@ nlohmann::json ValidationReportJson(const ValidationReport& r) {
             {"configured_cpu_s", r.full_length.configured_cpu_s},
             {"full_length_cpu_s", r.full_length.full_length_cpu_s}}},
           {"categories", cats}};
+}
+
+absl::StatusOr<RevalidationResult> RevalidateRecords(const std::string& dir,
+                                                     const std::string& out_dir,
+                                                     const ValidateOptions& options, int threads) {
+  ASSIGN_OR_RETURN(dataset::Dataset ds, RebuildFromRecords(dir, threads));
+  ValidateOptions every_grasp = options;
+  every_grasp.every = 1;
+  RevalidationResult out;
+  ASSIGN_OR_RETURN(out.report, ValidateExisting(ds, every_grasp));
+  if (out.report.total.objects_mismatched > 0) {
+    return absl::FailedPreconditionError(
+        absl::StrCat(out.report.total.objects_mismatched, " objects of ", dir,
+                     " regenerate differently from their records: synthesise the records again"));
+  }
+  std::map<std::string, std::string> category_of;
+  for (const dataset::ObjectRecord& obj : ds.objects) category_of[obj.id] = obj.category;
+  std::vector<dataset::GraspRecord> kept;
+  std::map<std::string, std::array<int64_t, 2>> validated_dropped;  // by category
+  for (size_t g = 0; g < ds.grasps.size(); ++g) {
+    const ValidationReport::Verdict v = out.report.verdicts[g];
+    if (v != ValidationReport::kStable && v != ValidationReport::kUnstable) {
+      return absl::FailedPreconditionError(
+          absl::StrCat("grasp ", g, " of ", dir, " could not be validated"));
+    }
+    std::array<int64_t, 2>& cat = validated_dropped[category_of[ds.grasps[g].object_id]];
+    ++cat[0];
+    cat[1] += v == ValidationReport::kUnstable ? 1 : 0;
+    if (v == ValidationReport::kStable) {
+      kept.push_back(ds.grasps[g]);
+    } else {
+      ++out.dropped;
+    }
+  }
+  out.kept = static_cast<int64_t>(kept.size());
+  nlohmann::json per_category = nlohmann::json::object();
+  for (const auto& [name, counts] : validated_dropped) {
+    per_category[name] = {{"validated", counts[0]}, {"dropped", counts[1]}};
+  }
+
+  nlohmann::json records = {{"seed", ds.manifest.seed},
+                            {"split", ds.manifest.split},
+                            {"generator", nlohmann::json::parse(ds.manifest.generator_json)}};
+  GenerateReport report;
+  ASSIGN_OR_RETURN(dataset::Dataset rebuilt,
+                   BuildFromGraspRecords(records, kept, threads, &report));
+  nlohmann::json& generator = records["generator"];
+  out.neggrasp = NegGraspJson(report.build);
+  generator["neggrasp"] = out.neggrasp;
+  const physics::SimConfig& sim = options.sim;
+  generator["revalidation"] = {
+      {"validator", "common/physics ODE, DexGraspNet protocol"},
+      {"early_exit", sim.early_exit},
+      {"rest_exit", sim.rest_exit},
+      {"penetration_threshold_m", sim.penetration_threshold_m},
+      {"validated", static_cast<int64_t>(ds.grasps.size())},
+      {"kept", out.kept},
+      {"dropped", out.dropped},
+      {"per_category", per_category},
+      {"note",
+       "filters and per_category above describe the synthesis run; these records keep only its "
+       "grasps that are stable under this protocol"}};
+  rebuilt.manifest.generator_json = generator.dump();
+  RETURN_IF_ERROR(SaveRecords(rebuilt, out_dir));
+  return out;
 }
 
 }  // namespace negrasp::gen_dataset

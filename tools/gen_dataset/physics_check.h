@@ -110,6 +110,10 @@ struct ValidationReport {
   CategoryValidation total;
   FullLengthComparison full_length;  // poses == 0 unless compare_full_length.
   double seconds = 0.0;              // wall-clock of the whole run.
+  // Per ds.grasps index: kStable, kUnstable, kError (the validator refused it) or kNotValidated
+  // (not an `every`-th grasp, or its object regenerated differently).
+  enum Verdict : int8_t { kNotValidated = -2, kError = -1, kUnstable = 0, kStable = 1 };
+  std::vector<Verdict> verdicts;
 };
 
 // Regenerates each object with objects::MakeInstance(category, index, ds.manifest.seed) from its
@@ -118,6 +122,23 @@ struct ValidationReport {
 // the physics test on the selected grasps. InvalidArgument for a malformed id or options.
 absl::StatusOr<ValidationReport> ValidateExisting(const dataset::Dataset& ds,
                                                   const ValidateOptions& options);
+
+// Validates every grasp of the committed records in `dir` (RebuildFromRecords) under `sim` and
+// writes to `out_dir` the records of the stable ones, with NegGrasp mined from them again and a
+// "revalidation" entry in the generator manifest (the protocol, per-category validated and
+// dropped counts). This is how records synthesised under an earlier protocol are brought to the
+// current one without synthesising again. FailedPrecondition when an object regenerates
+// differently or the validator refuses a grasp (nothing is written then).
+struct RevalidationResult {
+  ValidationReport report;
+  int64_t kept = 0;
+  int64_t dropped = 0;
+  nlohmann::json neggrasp;  // NegGrasp statistics of the rewritten records.
+};
+absl::StatusOr<RevalidationResult> RevalidateRecords(const std::string& dir,
+                                                     const std::string& out_dir,
+                                                     const ValidateOptions& options,
+                                                     int threads = 1);
 
 // Median of `v` (0 when empty).
 double Median(std::vector<double> v);

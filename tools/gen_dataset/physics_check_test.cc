@@ -1,10 +1,15 @@
 #include "tools/gen_dataset/physics_check.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "common/hand/pose_layout.h"
 #include "common/objects/objects.h"
 #include "common/physics/testing/grasp_fixtures.h"
+#include "common/testing/source_dir.h"
 #include "tools/gen_dataset/generate.h"
 
 namespace negrasp::gen_dataset {
@@ -217,6 +222,52 @@ TEST(ValidateExisting, RejectsMalformedIds) {
   ds.objects[0].id = "mug7";
   for (auto& g : ds.grasps) g.object_id = "mug7";
   EXPECT_FALSE(ValidateExisting(ds, ValidateOptions{}).ok());
+}
+
+// The committed data/tiny records brought to today's protocol: the rewritten records are exactly
+// the stable grasps, in order, they rebuild (NegGrasp statistics match), and a second pass drops
+// nothing.
+TEST(RevalidateRecords, KeepsExactlyTheStableGraspsAndIsAFixedPoint) {
+  const std::string tiny = negrasp::testing::SourceDir() + "/data/records/tiny";
+  const std::filesystem::path root = std::filesystem::temp_directory_path() /
+                                     ("negrasp_revalidate_test_" + std::to_string(::getpid()));
+  ValidateOptions options;
+  absl::StatusOr<RevalidationResult> first =
+      RevalidateRecords(tiny, (root / "once").string(), options);
+  ASSERT_TRUE(first.ok()) << first.status();
+  absl::StatusOr<dataset::Dataset> input = RebuildFromRecords(tiny);
+  ASSERT_TRUE(input.ok()) << input.status();
+  ASSERT_EQ(first->report.verdicts.size(), input->grasps.size());
+  EXPECT_EQ(first->kept + first->dropped, static_cast<int64_t>(input->grasps.size()));
+  EXPECT_EQ(first->report.total.stats.calls, static_cast<int64_t>(input->grasps.size()));
+
+  absl::StatusOr<dataset::Dataset> once = RebuildFromRecords((root / "once").string());
+  ASSERT_TRUE(once.ok()) << once.status();
+  ASSERT_EQ(static_cast<int64_t>(once->grasps.size()), first->kept);
+  size_t k = 0;
+  for (size_t g = 0; g < input->grasps.size(); ++g) {
+    if (first->report.verdicts[g] != ValidationReport::kStable) continue;
+    ASSERT_LT(k, once->grasps.size());
+    EXPECT_EQ(once->grasps[k].object_id, input->grasps[g].object_id);
+    EXPECT_EQ(once->grasps[k].pose, input->grasps[g].pose);
+    ++k;
+  }
+  const nlohmann::json generator = nlohmann::json::parse(once->manifest.generator_json);
+  EXPECT_EQ(generator["revalidation"]["kept"], first->kept);
+  EXPECT_EQ(generator["revalidation"]["dropped"], first->dropped);
+  EXPECT_EQ(generator["neggrasp"], first->neggrasp);
+
+  absl::StatusOr<RevalidationResult> second =
+      RevalidateRecords((root / "once").string(), (root / "twice").string(), options);
+  ASSERT_TRUE(second.ok()) << second.status();
+  EXPECT_EQ(second->dropped, 0);
+  EXPECT_EQ(second->kept, first->kept);
+
+  // Records that name no readable file are an error, and nothing is written.
+  EXPECT_FALSE(
+      RevalidateRecords((root / "missing").string(), (root / "out").string(), options).ok());
+  EXPECT_FALSE(std::filesystem::exists(root / "out"));
+  std::filesystem::remove_all(root);
 }
 
 TEST(Median, OddAndEven) {
