@@ -4,11 +4,19 @@
 // a mixed batch of 16, with 1 and 2 worker threads, and with the early exits of protocol.h
 // as configured: 0 none (the full 1.67 s per direction), 1 the default (falling clear, exact),
 // 2 the default and the opt-in at-rest exit (not exact; SimConfig.rest_exit).
+// After the benchmarks it checks the target on the stable power grasp, one worker thread, the
+// default (full-length) protocol: CPU ms per stable pose over --target_poses runs (default 10;
+// 0 skips), printed with "met" or "MISSED"; exit status 3 when missed.
+//
+//   physics_bench [--benchmark_filter=...] [--target_poses=10]
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <vector>
 
 #include "common/geometry/primitives.h"
@@ -138,7 +146,62 @@ BENCHMARK(BM_StableFineMesh)
     ->UseRealTime();
 BENCHMARK(BM_Mixed16)->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// docs/design.md, Targets: at most 20 ms per grasp for the six-direction test.
+constexpr double kTargetMsPerStablePose = 20.0;
+
+// The stable power grasp validated `poses` times on one worker thread with the default
+// SimConfig (all 1,200 substeps: only the exact falling-clear exit, which a held grasp never
+// takes). Returns the exit status: 0 met, 3 missed, 1 when the pose is not stable.
+int CheckStablePoseTarget(int poses) {
+  OdeValidatorOptions options;
+  options.num_threads = 1;
+  auto validator = NewOdePhysicsValidator(options);
+  const SimConfig config;
+  const std::vector<GraspPose> batch = {Power().pose};
+  if (!validator->Validate(Power().object, batch, config).ok()) return 1;  // warm-up
+  int substeps = 0;
+  const double cpu0 = ProcessCpuSeconds();
+  const auto wall0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < poses; ++i) {
+    auto results = validator->Validate(Power().object, batch, config);
+    if (!results.ok() || !(*results)[0].stable) {
+      std::fprintf(stderr, "the power grasp is not stable: %s\n",
+                   results.ok() ? (*results)[0].reason.c_str()
+                                : std::string(results.status().message()).c_str());
+      return 1;
+    }
+    substeps = 0;
+    for (const DirectionResult& d : (*results)[0].directions) substeps += d.substeps_simulated;
+  }
+  const double cpu_ms = 1000.0 * (ProcessCpuSeconds() - cpu0) / poses;
+  const double wall_ms =
+      1000.0 * std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() /
+      poses;
+  const bool met = cpu_ms <= kTargetMsPerStablePose;
+  std::printf(
+      "stable pose (power grasp, %zu triangles), 1 thread, %d substeps, %d poses: CPU %.1f ms "
+      "per stable pose (wall %.1f ms), target <= %.0f ms: %s\n",
+      Power().object.triangles.size(), substeps, poses, cpu_ms, wall_ms, kTargetMsPerStablePose,
+      met ? "met" : "MISSED");
+  return met ? 0 : 3;
+}
+
 }  // namespace
 }  // namespace negrasp::physics
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  int target_poses = 10;
+  constexpr const char kFlag[] = "--target_poses=";
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], kFlag, sizeof(kFlag) - 1) == 0) {
+      target_poses = std::atoi(argv[i] + sizeof(kFlag) - 1);
+    } else {
+      std::fprintf(stderr, "unknown argument %s\n", argv[i]);
+      return 1;
+    }
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return target_poses > 0 ? negrasp::physics::CheckStablePoseTarget(target_poses) : 0;
+}
