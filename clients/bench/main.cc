@@ -37,7 +37,7 @@
 #include "common/ontology/ontology.h"
 #include "common/rpc/client.h"
 #include "common/rpc/files.h"
-#include "gateway.grpc.pb.h"
+#include "negrasp/v1/gateway.grpc.pb.h"
 
 ABSL_FLAG(std::string, target, "127.0.0.1:7000", "Gateway address");
 ABSL_FLAG(std::string, mode, "unary", "unary | stream");

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "common.pb.h"
+#include "negrasp/v1/common.pb.h"
 
 namespace negrasp::cli {
 namespace {

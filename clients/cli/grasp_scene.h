@@ -15,7 +15,7 @@
 #include "absl/status/statusor.h"
 #include "common/geometry/triangle_mesh.h"
 #include "common/scene/scene.h"
-#include "gateway.pb.h"
+#include "negrasp/v1/gateway.pb.h"
 
 namespace negrasp::cli {
 

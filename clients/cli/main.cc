@@ -48,8 +48,8 @@
 #include "common/rpc/files.h"
 #include "common/scene/scene.h"
 #include "common/status/status_macros.h"
-#include "gateway.grpc.pb.h"
 #include "grpc/health/v1/health.grpc.pb.h"
+#include "negrasp/v1/gateway.grpc.pb.h"
 
 ABSL_FLAG(std::string, target, "127.0.0.1:7000", "gRPC target (gateway or any service)");
 ABSL_FLAG(std::string, service, "", "Service name for health (empty = whole server)");

@@ -21,8 +21,8 @@
 #include <string>
 
 #include "absl/status/statusor.h"
-#include "common.pb.h"
 #include "common/geometry/triangle_mesh.h"
+#include "negrasp/v1/common.pb.h"
 
 namespace negrasp::cli {
 

@@ -10,7 +10,7 @@
 
 #include <string>
 
-#include "gateway.pb.h"
+#include "negrasp/v1/gateway.pb.h"
 
 namespace negrasp::cli {
 

@@ -1,6 +1,6 @@
 # negrasp_client: the Python client package. The generated stubs come from proto/
-# (negrasp_python_stubs, into build/python/negrasp_client/v1); this folder's sources are copied
-# beside them so PYTHONPATH=build/python holds the whole package.
+# (negrasp_python_stubs, into build/python: negrasp/v1, google/rpc, negrasp_client/health_pb2.py);
+# this folder's sources are copied beside them so PYTHONPATH=build/python holds the whole package.
 if(TARGET negrasp_python_stubs)
   set(_py_pkg ${PROJECT_BINARY_DIR}/python/negrasp_client)
   set(_py_sources __init__.py client.py mesh_io.py)

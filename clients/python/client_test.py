@@ -3,8 +3,9 @@
 
 RequestTest (unit, no server): the generated stubs import, build_request() fills every field
   it is given and the request survives serialization, bad input raises ValueError (an unknown
-  forbidden_region name included), the generated grpc.health.v1 stubs encode the wire format,
-  summarize() reads a response.
+  forbidden_region name included), the generated negrasp.v1 modules import each other by their
+  full names, the grpc.health.v1 messages encode the wire format, summarize() reads a
+  response.
 MeshLabelsTest (unit, no server): read_mesh() returns the part labels of PLY (vertex and face
   `label` with `comment part` names) and OBJ (groups), also of the files export_objects writes;
   labelled_points() and build_request(point_labels=...) carry them; bad labels raise ValueError.
@@ -79,7 +80,7 @@ def stop_service(proc):
 class RequestTest(unittest.TestCase):
     def test_stubs_import_and_request_round_trips(self):
         from negrasp_client import build_request
-        from negrasp_client.v1 import common_pb2, gateway_pb2
+        from negrasp.v1 import common_pb2, gateway_pb2
         r = build_request("Grasp the mug by the body but never touch the handle",
                           category="mug", points=[(0.0, 0.01, 0.02), (0.03, 0.04, 0.05)],
                           normals=[(0, 0, 1), (0, 1, 0)],
@@ -122,7 +123,7 @@ class RequestTest(unittest.TestCase):
 
     def test_forbidden_region_by_name(self):
         from negrasp_client import FORBIDDEN_REGIONS, build_request, summarize
-        from negrasp_client.v1 import gateway_pb2
+        from negrasp.v1 import gateway_pb2
         self.assertEqual(build_request("x").forbidden_region, gateway_pb2.FORBIDDEN_REGION_UNION)
         r = build_request("x", forbidden_region="first_part")
         back = gateway_pb2.GraspRequest.FromString(r.SerializeToString())
@@ -138,7 +139,7 @@ class RequestTest(unittest.TestCase):
 
     def test_lookahead_is_asked_for_and_read_per_step(self):
         from negrasp_client import build_request, lookahead_steps
-        from negrasp_client.v1 import gateway_pb2
+        from negrasp.v1 import gateway_pb2
         r = build_request("Grasp the mug", category="mug", return_lookahead=True,
                           return_grounding=True)
         self.assertTrue(r.return_lookahead and r.return_grounding)
@@ -160,16 +161,25 @@ class RequestTest(unittest.TestCase):
             lookahead_steps(response)
 
     def test_health_stubs_are_generated(self):
-        from negrasp_client.v1 import health_pb2, health_pb2_grpc
+        from negrasp_client import health_pb2
         request = health_pb2.HealthCheckRequest(service="negrasp.v1.GraspGateway")
         self.assertEqual(request.SerializeToString(), b"\x0a\x17negrasp.v1.GraspGateway")
         self.assertEqual(health_pb2.HealthCheckResponse.ServingStatus.Name(1), "SERVING")
         self.assertEqual(health_pb2.DESCRIPTOR.package, "grpc.health.v1")
-        self.assertTrue(hasattr(health_pb2_grpc, "HealthStub"))
+
+    def test_generated_modules_import_by_full_name(self):
+        """negrasp.v1 as protoc lays out proto/negrasp/v1: gateway_pb2 finds common_pb2 by its
+        full name, with no import rewriting."""
+        from negrasp.v1 import common_pb2, gateway_pb2
+        self.assertEqual(gateway_pb2.DESCRIPTOR.name, "negrasp/v1/gateway.proto")
+        self.assertIn("negrasp/v1/common.proto",
+                      [d.name for d in gateway_pb2.DESCRIPTOR.dependencies])
+        self.assertIs(gateway_pb2.GraspRequest.DESCRIPTOR.fields_by_name["steering"].message_type,
+                      common_pb2.SteeringConfig.DESCRIPTOR)
 
     def test_summarize(self):
         from negrasp_client import summarize
-        from negrasp_client.v1 import gateway_pb2
+        from negrasp.v1 import gateway_pb2
         r = gateway_pb2.GraspResponse(request_id="r", total_s=1.5)
         r.pose.translation.extend([0.1, 0.2, 0.3])
         r.pose.joints.extend([0.0] * 22)
@@ -353,7 +363,7 @@ class SceneTest(unittest.TestCase):
 
     def mug(self):
         from negrasp_client import build_request
-        from negrasp_client.v1 import gateway_pb2
+        from negrasp.v1 import gateway_pb2
         request = build_request("Grasp the mug by the body but never touch the handle",
                                 category="mug", example_seed=3)
         response = gateway_pb2.GraspResponse(forbidden_points=412)
@@ -648,7 +658,8 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--bin", required=True, help="folder of the built binaries")
     parser.add_argument("--python_dir", required=True,
-                        help="folder holding the negrasp_client package with its v1 stubs")
+                        help="folder holding negrasp_client and the generated negrasp.v1 and "
+                             "google.rpc modules")
     args, rest = parser.parse_known_args()
     ARGS = args
     sys.path.insert(0, args.python_dir)

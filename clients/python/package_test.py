@@ -2,7 +2,8 @@
 """The installed negrasp_client package: `pip install` of clients/python into a fresh virtual
 environment, then tests that import it from there (never from the source folder or build/python):
 
-* the package and its generated stubs (negrasp.v1 and grpc.health.v1) come from site-packages;
+* the package and its generated stubs (negrasp.v1 and grpc.health.v1) come from site-packages,
+  negrasp.v1's modules importing each other by their full names;
 * read_mesh() reads OBJ (negative indices, a/b/c forms, a quad) and PLY (ascii, binary little
   and big endian) into the (vertices, triangles) build_request(mesh=...) takes, and names the
   file and line of bad input;
@@ -39,7 +40,7 @@ def install(venv):
     with tempfile.TemporaryDirectory() as tmp:
         src = os.path.join(tmp, "python")
         shutil.copytree(HERE, src, ignore=shutil.ignore_patterns("build", "*.egg-info",
-                                                                 "__pycache__", "v1"))
+                                                                 "__pycache__"))
         env = dict(os.environ, NEGRASP_PROTO_DIR=os.path.join(ROOT, "proto"),
                    PIP_DISABLE_PIP_VERSION_CHECK="1")
         out = subprocess.run([python, "-m", "pip", "install", "--no-build-isolation", "--no-deps",
@@ -53,8 +54,9 @@ def install(venv):
 class InstalledPackageTest(unittest.TestCase):
     def test_package_and_stubs_come_from_site_packages(self):
         import negrasp_client
-        from negrasp_client.v1 import gateway_pb2, health_pb2, health_pb2_grpc  # noqa: F401
-        for module in (negrasp_client, gateway_pb2, health_pb2):
+        from negrasp.v1 import common_pb2, gateway_pb2
+        from negrasp_client import health_pb2
+        for module in (negrasp_client, common_pb2, gateway_pb2, health_pb2):
             self.assertIn("site-packages", module.__file__)
             self.assertTrue(module.__file__.startswith(sys.prefix), module.__file__)
         self.assertEqual(health_pb2.DESCRIPTOR.package, "grpc.health.v1")

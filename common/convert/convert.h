@@ -6,9 +6,9 @@
 
 #include <array>
 
-#include "common.pb.h"
 #include "common/geometry/triangle_mesh.h"
 #include "common/hand/pose_layout.h"
+#include "negrasp/v1/common.pb.h"
 
 namespace negrasp::convert {
 

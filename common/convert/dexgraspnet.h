@@ -22,8 +22,8 @@
 
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
-#include "common.pb.h"
 #include "common/hand/pose_layout.h"
+#include "negrasp/v1/common.pb.h"
 
 namespace negrasp::convert {
 

@@ -16,8 +16,8 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/string_view.h"
-#include "common.pb.h"
-#include "physics.pb.h"
+#include "negrasp/v1/common.pb.h"
+#include "negrasp/v1/physics.pb.h"
 #include "proto/request_limits.h"
 
 namespace negrasp::convert {

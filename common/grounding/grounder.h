@@ -34,7 +34,7 @@
 
 namespace negrasp::grounding {
 
-// Request limits (proto/grounding.proto); beyond them INVALID_ARGUMENT naming the field.
+// Request limits (proto/negrasp/v1/grounding.proto); beyond them INVALID_ARGUMENT naming the field.
 inline constexpr int kMaxVocabulary = 64;
 inline constexpr int kMaxNameChars = 64;
 inline constexpr int kMaxPoints = 100000;

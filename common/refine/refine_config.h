@@ -112,7 +112,7 @@ struct RefineConfig {
   float penetration_tolerance_m = static_cast<float>(physics::kPenetrationThreshold_m);
 };
 
-// InvalidArgument naming the field (in proto/common.proto's names: refine.steps, ...).
+// InvalidArgument naming the field (in proto/negrasp/v1/common.proto's names: refine.steps, ...).
 absl::Status ValidateRefineConfig(const RefineConfig& config);
 
 }  // namespace negrasp::refine

@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "absl/status/status.h"
-#include "common.pb.h"
+#include "negrasp/v1/common.pb.h"
 
 namespace negrasp::gateway {
 

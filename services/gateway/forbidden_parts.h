@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "gateway.pb.h"
+#include "negrasp/v1/gateway.pb.h"
 
 namespace negrasp::gateway {
 

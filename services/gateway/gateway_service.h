@@ -16,12 +16,12 @@
 
 #include "absl/status/statusor.h"
 #include "common/rpc/auth.h"
-#include "gateway.grpc.pb.h"
-#include "grounding.grpc.pb.h"
-#include "parser.grpc.pb.h"
-#include "physics.grpc.pb.h"
+#include "negrasp/v1/gateway.grpc.pb.h"
+#include "negrasp/v1/grounding.grpc.pb.h"
+#include "negrasp/v1/parser.grpc.pb.h"
+#include "negrasp/v1/physics.grpc.pb.h"
+#include "negrasp/v1/sampler.grpc.pb.h"
 #include "proto/request_limits.h"
-#include "sampler.grpc.pb.h"
 
 namespace prometheus {
 class Registry;

@@ -7,7 +7,7 @@
 #include "absl/base/call_once.h"
 #include "absl/strings/str_cat.h"
 #include "common/rpc/client.h"
-#include "gateway.grpc.pb.h"
+#include "negrasp/v1/gateway.grpc.pb.h"
 #include "nlohmann/json.hpp"
 
 namespace negrasp::gateway {

@@ -4,9 +4,9 @@
 // The limits are explicit and shared with the tests.
 
 #include "absl/status/status.h"
-#include "common.pb.h"
 #include "common/steering/steering_config.h"
-#include "gateway.pb.h"
+#include "negrasp/v1/common.pb.h"
+#include "negrasp/v1/gateway.pb.h"
 #include "proto/request_limits.h"
 
 namespace negrasp::gateway {

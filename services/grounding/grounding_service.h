@@ -13,7 +13,7 @@
 
 #include "absl/status/status.h"
 #include "common/grounding/grounder.h"
-#include "grounding.grpc.pb.h"
+#include "negrasp/v1/grounding.grpc.pb.h"
 
 namespace prometheus {
 class Registry;

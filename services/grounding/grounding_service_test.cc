@@ -15,7 +15,7 @@
 #include "common/objects/objects.h"
 #include "common/testing/service_process.h"
 #include "common/testing/source_dir.h"
-#include "grounding.grpc.pb.h"
+#include "negrasp/v1/grounding.grpc.pb.h"
 
 namespace negrasp::grounding {
 namespace {

@@ -2,7 +2,7 @@
 // InstructionParser: the parser service's engine. It validates the input, picks the backend
 // (the request's preference, else the server default), runs the LLM parser when configured and
 // falls back to the rule parser whenever the LLM fails or is absent, so the LLM never makes a
-// Parse fail (proto/parser.proto: never UNAVAILABLE because of the LLM).
+// Parse fail (proto/negrasp/v1/parser.proto: never UNAVAILABLE because of the LLM).
 //
 //   ParserOptions options;  options.llm = LlmParserOptions{...};  options.default_backend = "llm";
 //   ASSIGN_OR_RETURN(auto parser, InstructionParser::Create(options, &host.metrics()));

@@ -14,7 +14,7 @@
 #include <atomic>
 
 #include "common/rpc/server.h"
-#include "parser.grpc.pb.h"
+#include "negrasp/v1/parser.grpc.pb.h"
 #include "services/parser/instruction_parser.h"
 
 namespace negrasp::parser {

@@ -14,7 +14,7 @@
 #include "absl/strings/match.h"
 #include "common/testing/service_process.h"
 #include "grpc/health/v1/health.grpc.pb.h"
-#include "parser.grpc.pb.h"
+#include "negrasp/v1/parser.grpc.pb.h"
 #include "services/parser/scripted_http_server.h"
 
 namespace negrasp::parser {

@@ -24,7 +24,7 @@
 #include "absl/synchronization/mutex.h"
 #include "common/physics/physics_validator.h"
 #include "common/rpc/server.h"
-#include "physics.grpc.pb.h"
+#include "negrasp/v1/physics.grpc.pb.h"
 
 namespace prometheus {
 class Counter;

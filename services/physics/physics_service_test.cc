@@ -10,7 +10,7 @@
 #include "gmock/gmock.h"
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "gtest/gtest.h"
-#include "physics.grpc.pb.h"
+#include "negrasp/v1/physics.grpc.pb.h"
 
 namespace negrasp {
 namespace {

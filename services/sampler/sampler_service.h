@@ -18,8 +18,8 @@
 #include "absl/status/statusor.h"
 #include "common/refine/refine_config.h"
 #include "common/steering/steering_config.h"
+#include "negrasp/v1/sampler.grpc.pb.h"
 #include "proto/request_limits.h"
-#include "sampler.grpc.pb.h"
 
 namespace prometheus {
 class Counter;
@@ -41,7 +41,7 @@ inline constexpr int kMaxPoints = v1::kMaxObjectPoints;
 inline constexpr int kMaxPromptChars = v1::kMaxPromptChars;
 
 // The request's knobs over the paper defaults (fields at zero keep the default; see
-// proto/common.proto). InvalidArgument naming the field when out of range.
+// proto/negrasp/v1/common.proto). InvalidArgument naming the field when out of range.
 absl::StatusOr<steering::SteeringConfig> SteeringConfigFromProto(const v1::SteeringConfig& proto);
 // The refinement knobs of a request (steering.refine; zero fields keep refine_config.h's
 // defaults; mode UNSPECIFIED refines every steering mode except SINGLE). InvalidArgument naming

@@ -11,7 +11,7 @@
 
 #include "common/convert/convert.h"
 #include "common/convert/message_checks.h"
-#include "gateway.pb.h"
+#include "negrasp/v1/gateway.pb.h"
 #include "services/gateway/request_validation.h"
 
 namespace {

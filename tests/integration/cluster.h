@@ -14,7 +14,7 @@
 
 #include "absl/status/status.h"
 #include "common/testing/service_process.h"
-#include "gateway.grpc.pb.h"
+#include "negrasp/v1/gateway.grpc.pb.h"
 
 namespace negrasp::testing {
 

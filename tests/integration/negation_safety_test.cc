@@ -20,9 +20,9 @@
 #include "absl/strings/str_format.h"
 #include "common/convert/convert.h"
 #include "common/objects/objects.h"
-#include "gateway.grpc.pb.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "negrasp/v1/gateway.grpc.pb.h"
 #include "tests/integration/cluster.h"
 
 namespace negrasp {

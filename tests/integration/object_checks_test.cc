@@ -12,11 +12,11 @@
 #include <limits>
 
 #include "absl/strings/str_cat.h"
-#include "gateway.grpc.pb.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "physics.grpc.pb.h"
-#include "sampler.grpc.pb.h"
+#include "negrasp/v1/gateway.grpc.pb.h"
+#include "negrasp/v1/physics.grpc.pb.h"
+#include "negrasp/v1/sampler.grpc.pb.h"
 #include "tests/integration/cluster.h"
 
 namespace negrasp {

@@ -9,10 +9,10 @@
 #include "common/rpc/client.h"
 #include "common/testing/service_process.h"
 #include "common/testing/source_dir.h"
-#include "gateway.grpc.pb.h"
 #include "gmock/gmock.h"
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "gtest/gtest.h"
+#include "negrasp/v1/gateway.grpc.pb.h"
 
 namespace negrasp {
 namespace {

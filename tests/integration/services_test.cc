@@ -9,12 +9,12 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "common/testing/service_process.h"
-#include "gateway.grpc.pb.h"
 #include "gmock/gmock.h"
 #include "grpc/reflection/v1alpha/reflection.grpc.pb.h"
 #include "gtest/gtest.h"
-#include "physics.grpc.pb.h"
-#include "sampler.grpc.pb.h"
+#include "negrasp/v1/gateway.grpc.pb.h"
+#include "negrasp/v1/physics.grpc.pb.h"
+#include "negrasp/v1/sampler.grpc.pb.h"
 #include "tests/integration/cluster.h"
 
 namespace negrasp {

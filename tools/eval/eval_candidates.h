@@ -9,9 +9,9 @@
 // Thread safety: stateless; the stub is used as gRPC stubs allow (concurrently).
 
 #include "absl/status/statusor.h"
-#include "gateway.pb.h"
+#include "negrasp/v1/gateway.pb.h"
+#include "negrasp/v1/physics.grpc.pb.h"
 #include "nlohmann/json.hpp"
-#include "physics.grpc.pb.h"
 
 namespace negrasp::eval {
 

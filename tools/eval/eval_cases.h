@@ -9,7 +9,7 @@
 
 #include "absl/status/statusor.h"
 #include "common/dataset/dataset.h"
-#include "gateway.pb.h"
+#include "negrasp/v1/gateway.pb.h"
 
 namespace negrasp::eval {
 

@@ -36,7 +36,7 @@
 #include "absl/strings/str_split.h"
 #include "common/rpc/client.h"
 #include "common/rpc/files.h"
-#include "gateway.grpc.pb.h"
+#include "negrasp/v1/gateway.grpc.pb.h"
 #include "nlohmann/json.hpp"
 #include "tools/eval/eval_candidates.h"
 #include "tools/eval/eval_cases.h"

@@ -8,7 +8,7 @@
 
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
-#include "gateway.pb.h"
+#include "negrasp/v1/gateway.pb.h"
 
 namespace negrasp::eval {
 

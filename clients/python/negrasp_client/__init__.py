@@ -1,11 +1,12 @@
 """negrasp_client: Python client for the negrasp gateway (negrasp.v1.GraspGateway).
 
 `GraspClient` (client.py) is the entry point and `read_mesh` (mesh_io.py) reads OBJ/PLY with
-their part labels (`labelled_points` samples a labelled mesh for the `labels` backend); the
-generated protobuf/gRPC modules, grpc.health.v1 included, are in `negrasp_client.v1` (built by
-CMake into build/python/negrasp_client/v1 from proto/, or by `pip install ./clients/python`). With
-PYTHONPATH=build/python the package is complete; with the source folder clients/python first on
-the path, the generated v1 package is found under build/python too (pkgutil.extend_path).
+their part labels (`labelled_points` samples a labelled mesh for the `labels` backend). The
+generated protobuf/gRPC modules are `negrasp.v1` (as protoc lays out proto/negrasp/v1) and
+`negrasp_client.health_pb2` (grpc.health.v1), built by CMake into build/python from proto/ or by
+`pip install ./clients/python`. With PYTHONPATH=build/python the package is complete; with the
+source folder clients/python first on the path, health_pb2 is found under build/python too
+(pkgutil.extend_path).
 """
 import pkgutil
 

@@ -13,7 +13,7 @@ exception type that carries the gRPC code.
                                 category="mug", validate=True)
         print(list(response.pose.translation), response.physics.state)
 
-It is not an asynchronous client (use grpc.aio with the stubs in negrasp_client.v1 for that),
+It is not an asynchronous client (use grpc.aio with the stubs in negrasp.v1 for that),
 and it does not retry: the gateway already retries each stage on another replica.
 """
 import os
@@ -25,7 +25,9 @@ import uuid
 
 import grpc
 
-from .v1 import common_pb2, gateway_pb2, gateway_pb2_grpc, health_pb2, health_pb2_grpc
+from negrasp.v1 import common_pb2, gateway_pb2, gateway_pb2_grpc
+
+from . import health_pb2
 
 # Steering modes by name (common.proto SteeringMode).
 MODES = {
@@ -107,7 +109,11 @@ class GraspClient:
         else:
             self._channel = grpc.insecure_channel(target, options=options)
         self._stub = gateway_pb2_grpc.GraspGatewayStub(self._channel)
-        self._health = health_pb2_grpc.HealthStub(self._channel)
+        # grpc.health.v1.Health/Check by name: only its messages are generated (setup.py).
+        self._health_check = self._channel.unary_unary(
+            "/grpc.health.v1.Health/Check",
+            request_serializer=health_pb2.HealthCheckRequest.SerializeToString,
+            response_deserializer=health_pb2.HealthCheckResponse.FromString)
 
     # -- lifecycle ----------------------------------------------------------------------------
 
@@ -132,7 +138,7 @@ class GraspClient:
         """grpc.health.v1 status of `service` ("" = the whole server): "SERVING",
         "NOT_SERVING", "SERVICE_UNKNOWN" or "UNKNOWN". Raises GraspError when unreachable."""
         try:
-            reply = self._health.Check(health_pb2.HealthCheckRequest(service=service),
+            reply = self._health_check(health_pb2.HealthCheckRequest(service=service),
                                        timeout=timeout_s, metadata=self._metadata)
         except grpc.RpcError as e:
             if e.code() == grpc.StatusCode.NOT_FOUND:

@@ -10,7 +10,7 @@
 #include "clients/cli/grasp_scene.h"
 #include "common/ontology/ontology.h"
 #include "common/scene/scene.h"
-#include "gateway.pb.h"
+#include "negrasp/v1/gateway.pb.h"
 #include "nlohmann/json.hpp"
 
 namespace negrasp::gateway {
