@@ -38,6 +38,7 @@
 #include "common/rpc/client.h"
 #include "common/rpc/files.h"
 #include "negrasp/v1/gateway.grpc.pb.h"
+#include "proto/enum_names.h"
 
 ABSL_FLAG(std::string, target, "127.0.0.1:7000", "Gateway address");
 ABSL_FLAG(std::string, mode, "unary", "unary | stream");
@@ -151,7 +152,8 @@ class InFlight {
 std::vector<std::pair<std::string, double>> StageTimes(const v1::GraspResponse& response) {
   std::vector<std::pair<std::string, double>> out;
   for (const auto& st : response.stages()) {
-    if (st.code() == "OK") out.emplace_back(st.stage(), st.duration_s());
+    if (st.code() == v1::STAGE_CODE_OK)
+      out.emplace_back(v1::StageName(st.stage()), st.duration_s());
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "proto/enum_names.h"
 
 namespace negrasp::cli {
 namespace {
@@ -148,9 +149,11 @@ void AppendGrasp(const v1::GraspResponse& r, std::string* out) {
 
 void AppendPhysics(const v1::GraspResponse& r, std::string* out) {
   const v1::PhysicsStatus& physics = r.physics();
-  if (physics.state() != "validated") {
-    absl::StrAppend(out, "physics: ", physics.state().empty() ? "not run" : physics.state(),
-                    physics.state() == "skipped" ? " (run with --validate)" : "", "\n");
+  if (physics.state() != v1::PHYSICS_STATE_VALIDATED) {
+    const std::string state = v1::PhysicsStateName(physics.state());
+    absl::StrAppend(out, "physics: ", state.empty() ? "not run" : state,
+                    physics.state() == v1::PHYSICS_STATE_SKIPPED ? " (run with --validate)" : "",
+                    "\n");
     return;
   }
   const v1::PoseResult& result = physics.result();
@@ -175,8 +178,10 @@ void AppendPhysics(const v1::GraspResponse& r, std::string* out) {
 void AppendTimings(const v1::GraspResponse& r, std::string* out) {
   std::vector<std::string> stages;
   for (const v1::StageReport& stage : r.stages()) {
-    std::string line = absl::StrCat(stage.stage(), " ", Sec(stage.duration_s()));
-    if (stage.code() != "OK") absl::StrAppend(&line, " [", stage.code(), "]");
+    std::string line = absl::StrCat(v1::StageName(stage.stage()), " ", Sec(stage.duration_s()));
+    if (stage.code() != v1::STAGE_CODE_OK) {
+      absl::StrAppend(&line, " [", v1::StageCodeName(stage.code()), "]");
+    }
     if (stage.attempts() > 1) absl::StrAppend(&line, " (", stage.attempts(), " attempts)");
     stages.push_back(line);
   }

@@ -55,7 +55,7 @@ constexpr char kValidated[] = R"pb(
   contacts { occupancy: 0.8 link: 3 link_name: "ffdistal" }
   contacts { occupancy: 0.9 link: 17 link_name: "none" }
   physics {
-    state: "validated"
+    state: PHYSICS_STATE_VALIDATED
     result {
       stable: false
       reason: "lost contact under +x"
@@ -74,10 +74,10 @@ constexpr char kValidated[] = R"pb(
       }
     }
   }
-  stages { stage: "parse" code: "OK" duration_s: 0.002 attempts: 1 }
-  stages { stage: "ground" code: "OK" duration_s: 0.05 attempts: 1 }
-  stages { stage: "sample" code: "OK" duration_s: 0.31 attempts: 2 }
-  stages { stage: "validate" code: "OK" duration_s: 0.04 attempts: 1 }
+  stages { stage: STAGE_PARSE code: STAGE_CODE_OK duration_s: 0.002 attempts: 1 }
+  stages { stage: STAGE_GROUND code: STAGE_CODE_OK duration_s: 0.05 attempts: 1 }
+  stages { stage: STAGE_SAMPLE code: STAGE_CODE_OK duration_s: 0.31 attempts: 2 }
+  stages { stage: STAGE_VALIDATE code: STAGE_CODE_OK duration_s: 0.04 attempts: 1 }
   total_s: 0.41
   physics_candidates_tried: 2
 )pb";
@@ -148,8 +148,8 @@ TEST(GraspSummaryTest, SaysWhatDidNotRun) {
       particles { clearance_m: 1e9 }
       selected: 1
     }
-    physics { state: "skipped" }
-    stages { stage: "ground" code: "SKIPPED" }
+    physics { state: PHYSICS_STATE_SKIPPED }
+    stages { stage: STAGE_GROUND code: STAGE_CODE_SKIPPED }
   )pb"));
   EXPECT_EQ(s.rfind("parse (rules)\n", 0), 0u) << "no request line without an id";
   EXPECT_THAT(s, HasSubstr("  forbidden part  none\n"));

@@ -187,7 +187,8 @@ class RequestTest(unittest.TestCase):
         c.xyz.extend([0, 0, 0.01])
         c.occupancy = 0.9
         c.link_name = "ffdistal"
-        r.physics.state = "validated"
+        r.physics.state = gateway_pb2.PHYSICS_STATE_VALIDATED
+        r.stages.add(stage=gateway_pb2.STAGE_GROUND, code=gateway_pb2.STAGE_CODE_SKIPPED)
         r.physics.result.stable = True
         r.physics.result.directions.add().displacement_m = 0.004
         r.physics_candidates_tried = 3
@@ -199,6 +200,10 @@ class RequestTest(unittest.TestCase):
         p.refinement.after.contact_links = 5
         r.sample.diagnostics.timings.refine_s = 0.05
         s = summarize(r)
+        self.assertEqual(s["physics"]["state"], "validated")
+        self.assertEqual(s["stages"][0]["stage"], "ground")
+        self.assertEqual(s["stages"][0]["code"], "SKIPPED")
+        self.assertEqual(summarize(gateway_pb2.GraspResponse())["physics"]["state"], "skipped")
         self.assertEqual(s["physics"]["candidates_tried"], 3)
         self.assertTrue(s["refinement"]["accepted"])
         self.assertAlmostEqual(s["refinement"]["before"]["max_penetration_mm"], 8.5, places=5)

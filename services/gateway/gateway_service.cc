@@ -25,14 +25,13 @@
 #include "common/rpc/server.h"
 #include "common/rpc/status_convert.h"
 #include "common/status/status_macros.h"
+#include "proto/enum_names.h"
 #include "services/gateway/example_object.h"
 #include "services/gateway/forbidden_parts.h"
 #include "services/gateway/request_validation.h"
 
 namespace negrasp::gateway {
 namespace {
-
-std::string CodeName(absl::StatusCode code) { return absl::StatusCodeToString(code); }
 
 double Seconds(absl::Time since) { return absl::ToDoubleSeconds(absl::Now() - since); }
 
@@ -259,7 +258,7 @@ namespace {
 // Calls one stage with the caller's deadline and cancellation propagated, retrying UNAVAILABLE
 // on another replica (round_robin moves on) with backoff, never past the caller's deadline.
 template <typename Call>
-absl::Status CallStage(grpc::ServerContext* server_context, const char* stage, int max_attempts,
+absl::Status CallStage(grpc::ServerContext* server_context, v1::Stage stage, int max_attempts,
                        double backoff_s, v1::StageReport* report, Call call) {
   const absl::Time start = absl::Now();
   grpc::Status status;
@@ -285,9 +284,9 @@ absl::Status CallStage(grpc::ServerContext* server_context, const char* stage, i
   report->set_stage(stage);
   report->set_attempts(std::min(attempt, max_attempts));
   report->set_duration_s(Seconds(start));
-  report->set_code(CodeName(static_cast<absl::StatusCode>(status.error_code())));
+  report->set_code(v1::StageCodeOf(static_cast<absl::StatusCode>(status.error_code())));
   report->set_message(status.error_message());
-  return rpc::Annotate(rpc::FromGrpcStatus(status), stage);
+  return rpc::Annotate(rpc::FromGrpcStatus(status), v1::StageName(stage));
 }
 
 }  // namespace
@@ -301,11 +300,14 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
 
   auto record = [&](const v1::StageReport& report) {
     metrics_->stage_seconds
-        ->Add({{"stage", report.stage()}},
+        ->Add({{"stage", v1::StageName(report.stage())}},
               prometheus::Histogram::BucketBoundaries{0.001, 0.005, 0.01, 0.05, 0.1, 0.25, 0.5, 1,
                                                       2.5, 5, 10, 30})
         .Observe(report.duration_s());
-    metrics_->stage_results->Add({{"stage", report.stage()}, {"code", report.code()}}).Increment();
+    metrics_->stage_results
+        ->Add(
+            {{"stage", v1::StageName(report.stage())}, {"code", v1::StageCodeName(report.code())}})
+        .Increment();
   };
 
   // The object the stages see: the caller's, or the built-in example of its category.
@@ -324,7 +326,7 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
   {
     v1::StageReport* report = response->add_stages();
     absl::Status s = CallStage(
-        context, "parse", options_.max_stage_attempts, options_.retry_backoff_s, report,
+        context, v1::STAGE_PARSE, options_.max_stage_attempts, options_.retry_backoff_s, report,
         [&](grpc::ClientContext* ctx) { return parser_->Parse(ctx, parse_request, parse); });
     record(*report);
     RETURN_IF_ERROR(s);
@@ -360,7 +362,7 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
     v1::GroundResponse ground;
     v1::StageReport* report = response->add_stages();
     absl::Status s = CallStage(
-        context, "ground", options_.max_stage_attempts, options_.retry_backoff_s, report,
+        context, v1::STAGE_GROUND, options_.max_stage_attempts, options_.retry_backoff_s, report,
         [&](grpc::ClientContext* ctx) { return grounding_->Ground(ctx, ground_request, &ground); });
     record(*report);
     RETURN_IF_ERROR(s);
@@ -403,8 +405,8 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
                                           forbidden_indices));
   } else {
     v1::StageReport* report = response->add_stages();
-    report->set_stage("ground");
-    report->set_code("SKIPPED");
+    report->set_stage(v1::STAGE_GROUND);
+    report->set_code(v1::STAGE_CODE_SKIPPED);
     report->set_message("instruction forbids no part");
   }
   response->set_forbidden_points(static_cast<int>(forbidden_indices.size()));
@@ -426,7 +428,7 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
   {
     v1::StageReport* report = response->add_stages();
     absl::Status s = CallStage(
-        context, "sample", options_.max_stage_attempts, options_.retry_backoff_s, report,
+        context, v1::STAGE_SAMPLE, options_.max_stage_attempts, options_.retry_backoff_s, report,
         [&](grpc::ClientContext* ctx) { return sampler_->Sample(ctx, sample_request, sample); });
     record(*report);
     // The sampler's own refusal of a non-finite result counts like the gateway's.
@@ -449,12 +451,12 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
   int chosen_index = sample->selected();
   v1::PhysicsStatus* physics = response->mutable_physics();
   if (!request.validate()) {
-    physics->set_state("skipped");
+    physics->set_state(v1::PHYSICS_STATE_SKIPPED);
   } else if (object.mesh().triangles_size() == 0) {
     if (request.physics_required()) {
       return absl::InvalidArgumentError("validate: object.mesh is required for physics");
     }
-    physics->set_state("unavailable");
+    physics->set_state(v1::PHYSICS_STATE_UNAVAILABLE);
   } else {
     std::vector<int> candidates = {chosen_index};
     if (request.physics_checked_selection()) {
@@ -470,7 +472,7 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
       *validate_request.mutable_config() = request.sim();
       v1::ValidateResponse validated;
       v1::StageReport* report = response->add_stages();
-      absl::Status s = CallStage(context, "validate", options_.max_stage_attempts,
+      absl::Status s = CallStage(context, v1::STAGE_VALIDATE, options_.max_stage_attempts,
                                  options_.retry_backoff_s, report, [&](grpc::ClientContext* ctx) {
                                    return physics_->Validate(ctx, validate_request, &validated);
                                  });
@@ -493,7 +495,7 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
         ++tried;
         // The first candidate's verdict stands unless a later one is stable.
         if (tried == 1 || validated.results(0).stable()) {
-          physics->set_state("validated");
+          physics->set_state(v1::PHYSICS_STATE_VALIDATED);
           *physics->mutable_result() = validated.results(0);
           chosen_index = k;
         }
@@ -503,7 +505,7 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
                  s.code() == absl::StatusCode::kCancelled) {
         return s.ok() ? absl::InternalError("validate: wrong result count") : s;
       } else {
-        if (tried == 0) physics->set_state("unavailable");
+        if (tried == 0) physics->set_state(v1::PHYSICS_STATE_UNAVAILABLE);
         break;
       }
     }

@@ -148,7 +148,7 @@ TEST(FaultLoadTest, PhysicsDownIsReportedOrFailsTheRequestWhenRequired) {
     v1::GraspResponse response;
     grpc::Status s = stub->Grasp(&ctx, request, &response);
     ASSERT_TRUE(s.ok()) << s.error_message();
-    EXPECT_EQ(response.physics().state(), "unavailable");
+    EXPECT_EQ(response.physics().state(), v1::PHYSICS_STATE_UNAVAILABLE);
     EXPECT_EQ(response.pose().joints_size(), 22);
   }
   {

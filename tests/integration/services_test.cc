@@ -15,6 +15,7 @@
 #include "negrasp/v1/gateway.grpc.pb.h"
 #include "negrasp/v1/physics.grpc.pb.h"
 #include "negrasp/v1/sampler.grpc.pb.h"
+#include "proto/enum_names.h"
 #include "tests/integration/cluster.h"
 
 namespace negrasp {
@@ -180,9 +181,11 @@ TEST_F(ServicesTest, GraspRunsEveryStageAndReportsIt) {
   EXPECT_GT(response.forbidden_points(), 0);
   ASSERT_EQ(response.pose().joints_size(), 22);
   std::vector<std::string> stages;
-  for (const auto& st : response.stages()) stages.push_back(st.stage() + ":" + st.code());
+  for (const auto& st : response.stages()) {
+    stages.push_back(v1::StageName(st.stage()) + ":" + v1::StageCodeName(st.code()));
+  }
   EXPECT_THAT(stages, ::testing::ElementsAre("parse:OK", "ground:OK", "sample:OK", "validate:OK"));
-  EXPECT_EQ(response.physics().state(), "validated");
+  EXPECT_EQ(response.physics().state(), v1::PHYSICS_STATE_VALIDATED);
   EXPECT_GT(response.sample().diagnostics().unique_particles_size(), 0);
 }
 
@@ -204,9 +207,9 @@ TEST_F(ServicesTest, PhysicsCheckedSelectionValidatesRefinedCandidatesInOrder) {
   EXPECT_GE(tried, 1);
   EXPECT_LE(tried, 3);
   int validations = 0;
-  for (const auto& st : response.stages()) validations += st.stage() == "validate";
+  for (const auto& st : response.stages()) validations += st.stage() == v1::STAGE_VALIDATE;
   EXPECT_EQ(validations, tried);
-  EXPECT_EQ(response.physics().state(), "validated");
+  EXPECT_EQ(response.physics().state(), v1::PHYSICS_STATE_VALIDATED);
   // The returned grasp is the tried-th candidate when it is stable; otherwise every candidate
   // was tried and the sampler's choice stands.
   const int chosen = response.sample().selected();

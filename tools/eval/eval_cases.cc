@@ -92,13 +92,13 @@ Prediction FromResponse(int case_id, const v1::GraspResponse& response, int code
   p.no_region = response.no_region();
   p.parsed_forbidden = response.parse().forbidden_part();
   p.forbidden_points = response.forbidden_points();
-  if (response.physics().state() == "validated") {
+  if (response.physics().state() == v1::PHYSICS_STATE_VALIDATED) {
     p.stable = response.physics().result().stable();
     p.physics_penetration_m = response.physics().result().max_penetration_m();
   }
   p.physics_tries = response.physics_candidates_tried();
   for (const auto& st : response.stages()) {
-    if (st.stage() == "sample") p.sample_s = st.duration_s();
+    if (st.stage() == v1::STAGE_SAMPLE) p.sample_s = st.duration_s();
   }
   const auto& d = response.sample().diagnostics();
   p.unique_particles.assign(d.unique_particles().begin(), d.unique_particles().end());

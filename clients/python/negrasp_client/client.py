@@ -11,7 +11,7 @@ exception type that carries the gRPC code.
         client.wait_until_serving(timeout_s=30)
         response = client.grasp("Grasp the mug by the body but never touch the handle",
                                 category="mug", validate=True)
-        print(list(response.pose.translation), response.physics.state)
+        print(list(response.pose.translation), summarize(response)["physics"]["state"])
 
 It is not an asynchronous client (use grpc.aio with the stubs in negrasp.v1 for that),
 and it does not retry: the gateway already retries each stage on another replica.
@@ -289,6 +289,13 @@ def _flatten3(rows, what):
     return flat
 
 
+def _enum_text(enum, value, prefix):
+    """An enum value's name without its prefix ("VALIDATED"); "" for UNSPECIFIED, as the C++
+    side's proto/enum_names.h."""
+    name = enum.Name(value) if value in enum.values() else ""
+    return "" if name.endswith("_UNSPECIFIED") else name[len(prefix):]
+
+
 def summarize(response):
     """A plain dict of what an integrator acts on: pose, contacts, parse, physics, timings."""
     pose = response.pose
@@ -310,9 +317,12 @@ def summarize(response):
         "forbidden_points": response.forbidden_points,
         # Forbidden parts the grasp may touch (forbidden_region="first_part" only).
         "unenforced_forbidden_parts": list(response.unenforced_forbidden_parts),
-        "physics": {"state": response.physics.state or "skipped"},
-        "stages": [{"stage": s.stage, "code": s.code, "duration_s": s.duration_s,
-                    "attempts": s.attempts} for s in response.stages],
+        "physics": {"state": _enum_text(gateway_pb2.PhysicsState, response.physics.state,
+                                        "PHYSICS_STATE_").lower() or "skipped"},
+        "stages": [{"stage": _enum_text(gateway_pb2.Stage, s.stage, "STAGE_").lower(),
+                    "code": _enum_text(gateway_pb2.StageCode, s.code, "STAGE_CODE_"),
+                    "duration_s": s.duration_s, "attempts": s.attempts}
+                   for s in response.stages],
         "total_s": response.total_s,
     }
     if response.physics.HasField("result"):

@@ -456,8 +456,17 @@ function makePoints(root, resp) {
 
 // ---- the result in words ---------------------------------------------------------------------
 
+// The text of an enum value in proto3 JSON (its full name, e.g. "PHYSICS_STATE_VALIDATED"),
+// without the prefix: "VALIDATED". The JSON leaves out a value of 0 (UNSPECIFIED): "".
+function enumText(value, prefix) {
+  return typeof value === 'string' && value.startsWith(prefix) ? value.slice(prefix.length) : '';
+}
+
+function physicsState(physics) { return enumText(physics.state, 'PHYSICS_STATE_').toLowerCase(); }
+
 function physicsVerdict(physics) {
-  if (physics.state !== 'validated') return physics.state || 'skipped';
+  const state = physicsState(physics);
+  if (state !== 'validated') return state || 'skipped';
   const r = physics.result || {};
   if (r.stable) return 'STABLE';
   return `UNSTABLE${r.reason ? ` (${r.reason})` : ''}`;
@@ -492,7 +501,7 @@ function summaryText(resp) {
   if (resp.physics) {
     lines.push(`physics         ${physicsVerdict(resp.physics)}`);
     const r = resp.physics.result || {};
-    if (resp.physics.state === 'validated') {
+    if (physicsState(resp.physics) === 'validated') {
       lines.push(`  max penetration ${mm(r.maxPenetrationM)}`);
       for (const d of r.directions || []) {
         const g = (d.gravity || []).map((v) => v.toFixed(0)).join(', ');
@@ -506,7 +515,8 @@ function summaryText(resp) {
   lines.push(`time            ${(resp.totalS || 0).toFixed(3)} s`);
   for (const s of resp.stages || []) {
     const seconds = (s.durationS || 0).toFixed(3);
-    lines.push(`  ${(s.stage || '').padEnd(10)} ${seconds} s ${s.code || ''}`);
+    const stage = enumText(s.stage, 'STAGE_').toLowerCase();
+    lines.push(`  ${stage.padEnd(10)} ${seconds} s ${enumText(s.code, 'STAGE_CODE_')}`);
   }
   return lines.join('\n');
 }
