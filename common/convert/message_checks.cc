@@ -6,6 +6,7 @@
 
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "common/status/field_error.h"
 #include "common/status/status_macros.h"
 
 namespace negrasp::convert {
@@ -63,11 +64,12 @@ double BoundingBoxExtent_m(const FloatField& xyz) {
 absl::Status CheckObjectCoordinates(const FloatField& xyz, absl::string_view field) {
   for (int i = 0; i < xyz.size(); ++i) {
     if (!std::isfinite(xyz[i])) {
-      return absl::InvalidArgumentError(absl::StrCat(field, "[", i, "]: not finite"));
+      return status::InvalidField(absl::StrCat(field, "[", i, "]"), "not finite");
     }
     if (std::fabs(xyz[i]) > v1::kMaxObjectCoordinate_m) {
-      return absl::InvalidArgumentError(
-          absl::StrCat(field, "[", i, "]: ", xyz[i], " m is beyond +-", v1::kMaxObjectCoordinate_m,
+      return status::InvalidField(
+          absl::StrCat(field, "[", i, "]"),
+          absl::StrCat(xyz[i], " m is beyond +-", v1::kMaxObjectCoordinate_m,
                        " m (the object frame is centred on the object's bounding box)"));
     }
   }
@@ -85,11 +87,10 @@ absl::Status CheckObjectExtent(const FloatField& xyz, absl::string_view field) {
                                          " to ", v1::kMaxObjectExtent_m, " m across");
   const std::string hint = UnitHint(extent_m, field);
   if (hint.empty()) {
-    return absl::InvalidArgumentError(
-        absl::StrCat(field, ": extent ", extent_m, " m, but ", range));
+    return status::InvalidField(field, absl::StrCat("extent ", extent_m, " m, but ", range));
   }
-  return absl::InvalidArgumentError(
-      absl::StrCat(field, ": extent ", extent_m, " m: ", hint, " (", range, ")"));
+  return status::InvalidField(field,
+                              absl::StrCat("extent ", extent_m, " m: ", hint, " (", range, ")"));
 }
 
 absl::Status CheckFinite(const v1::HandPose& pose, absl::string_view field) {
@@ -107,10 +108,11 @@ absl::Status CheckLookaheadSize(int num_particles, int num_steps, absl::string_v
   if (v1::LookaheadValues(num_particles, num_steps) <= v1::kMaxLookaheadValues) {
     return absl::OkStatus();
   }
-  return absl::InvalidArgumentError(absl::StrCat(
-      field, ": N ", num_particles, " x S ", num_steps, " x ", v1::kLookaheadValuesPerParticleStep,
-      " values exceed the limit of ", v1::kMaxLookaheadValues,
-      "; lower steering.num_particles or steering.num_steps"));
+  return status::InvalidField(
+      field, absl::StrCat("N ", num_particles, " x S ", num_steps, " x ",
+                          v1::kLookaheadValuesPerParticleStep, " values exceed the limit of ",
+                          v1::kMaxLookaheadValues,
+                          "; lower steering.num_particles or steering.num_steps"));
 }
 
 absl::Status CheckFinite(const FloatField& values, absl::string_view field) {

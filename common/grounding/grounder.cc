@@ -7,12 +7,13 @@
 #include "absl/strings/str_join.h"
 #include "common/grounding/names.h"
 #include "common/ontology/ontology.h"
+#include "common/status/field_error.h"
 
 namespace negrasp::grounding {
 namespace {
 
 absl::Status Invalid(const std::string& field, const std::string& what) {
-  return absl::InvalidArgumentError(absl::StrCat(field, ": ", what));
+  return status::InvalidField(field, what);
 }
 
 class LabelsGrounder final : public Grounder {

@@ -9,6 +9,7 @@
 #include "absl/strings/str_format.h"
 #include "common/hand/shadow_hand.h"
 #include "common/physics/physics_validator.h"
+#include "common/status/field_error.h"
 
 namespace negrasp::physics {
 namespace {
@@ -19,15 +20,16 @@ bool Finite(const Eigen::Vector3f& v) { return v.allFinite(); }
 
 absl::Status CheckMesh(const geometry::TriangleMesh& mesh) {
   if (mesh.vertices.empty()) {
-    return absl::InvalidArgumentError("object.mesh.vertices is empty");
+    return status::InvalidFieldError("object.mesh.vertices", "object.mesh.vertices is empty");
   }
   if (mesh.triangles.empty()) {
-    return absl::InvalidArgumentError("object.mesh.triangles is empty (no triangles)");
+    return status::InvalidFieldError("object.mesh.triangles",
+                                     "object.mesh.triangles is empty (no triangles)");
   }
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
     if (!Finite(mesh.vertices[i])) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("object.mesh.vertices[", i, "] is not finite"));
+      return status::InvalidFieldError(absl::StrCat("object.mesh.vertices[", i, "]"),
+                                       absl::StrCat("object.mesh.vertices[", i, "] is not finite"));
     }
   }
   const int64_t n = static_cast<int64_t>(mesh.vertices.size());
@@ -36,9 +38,10 @@ absl::Status CheckMesh(const geometry::TriangleMesh& mesh) {
     const Eigen::Vector3i& tri = mesh.triangles[t];
     for (int k = 0; k < 3; ++k) {
       if (tri[k] < 0 || tri[k] >= n) {
-        return absl::InvalidArgumentError(absl::StrCat("object.mesh.triangles[", 3 * t + k,
-                                                       "] = ", tri[k], " is out of range (", n,
-                                                       " vertices)"));
+        return status::InvalidFieldError(
+            absl::StrCat("object.mesh.triangles[", 3 * t + k, "]"),
+            absl::StrCat("object.mesh.triangles[", 3 * t + k, "] = ", tri[k], " is out of range (",
+                         n, " vertices)"));
       }
     }
     const Eigen::Vector3d a = mesh.vertices[tri[0]].cast<double>();
@@ -48,10 +51,10 @@ absl::Status CheckMesh(const geometry::TriangleMesh& mesh) {
   }
   // 1 mm^2: below this there is nothing a hand could hold.
   if (!(area_m2 > 1e-6)) {
-    return absl::InvalidArgumentError(
-        absl::StrFormat("object.mesh has zero surface area (%.3g m^2): all "
-                        "triangles are degenerate",
-                        area_m2));
+    return status::InvalidFieldError(
+        "object.mesh", absl::StrFormat("object.mesh has zero surface area (%.3g m^2): all "
+                                       "triangles are degenerate",
+                                       area_m2));
   }
   return absl::OkStatus();
 }
@@ -59,27 +62,33 @@ absl::Status CheckMesh(const geometry::TriangleMesh& mesh) {
 absl::Status CheckPose(const GraspPose& pose, size_t p) {
   for (int k = 0; k < 3; ++k) {
     if (!std::isfinite(pose[hand::kTranslationOffset + k])) {
-      return absl::InvalidArgumentError(
+      return status::InvalidFieldError(
+          absl::StrCat("poses[", p, "].translation[", k, "]"),
           absl::StrCat("poses[", p, "].translation[", k, "] is not finite"));
     }
     if (!std::isfinite(pose[hand::kRotationOffset + k])) {
-      return absl::InvalidArgumentError(
+      return status::InvalidFieldError(
+          absl::StrCat("poses[", p, "].axis_angle[", k, "]"),
           absl::StrCat("poses[", p, "].axis_angle[", k, "] is not finite"));
     }
   }
   for (int j = 0; j < hand::kNumJoints; ++j) {
     const double q = pose[hand::kJointOffset + j];
     if (!std::isfinite(q)) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "poses[", p, "].joints[", j, "] (", std::string(hand::JointName(j)), ") is not finite"));
+      return status::InvalidFieldError(
+          absl::StrCat("poses[", p, "].joints[", j, "]"),
+          absl::StrCat("poses[", p, "].joints[", j, "] (", std::string(hand::JointName(j)),
+                       ") is not finite"));
     }
     const double lo = hand::JointLower(j), hi = hand::JointUpper(j);
     if (q < lo - kJointLimitTolerance_rad || q > hi + kJointLimitTolerance_rad) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "poses[%d].joints[%d] (%s) = %.4f rad is outside "
-          "its limits [%.3f, %.3f] "
-          "(tolerance %.3f rad)",
-          p, j, std::string(hand::JointName(j)), q, lo, hi, kJointLimitTolerance_rad));
+      return status::InvalidFieldError(
+          absl::StrCat("poses[", p, "].joints[", j, "]"),
+          absl::StrFormat("poses[%d].joints[%d] (%s) = %.4f rad is outside "
+                          "its limits [%.3f, %.3f] "
+                          "(tolerance %.3f rad)",
+                          p, j, std::string(hand::JointName(j)), q, lo, hi,
+                          kJointLimitTolerance_rad));
     }
   }
   return absl::OkStatus();
@@ -87,8 +96,9 @@ absl::Status CheckPose(const GraspPose& pose, size_t p) {
 
 absl::Status CheckPoses(absl::Span<const GraspPose> poses) {
   if (static_cast<int>(poses.size()) > kMaxPosesPerCall) {
-    return absl::InvalidArgumentError(absl::StrCat("poses has ", poses.size(), " entries; at most ",
-                                                   kMaxPosesPerCall, " per call"));
+    return status::InvalidFieldError(
+        "poses", absl::StrCat("poses has ", poses.size(), " entries; at most ", kMaxPosesPerCall,
+                              " per call"));
   }
   for (size_t p = 0; p < poses.size(); ++p) {
     if (absl::Status s = CheckPose(poses[p], p); !s.ok()) return s;
@@ -112,14 +122,16 @@ std::vector<int> ClampToJointLimits(GraspPose* pose) {
 absl::Status CheckConfig(const SimConfig& c) {
   auto positive = [](double v, const char* name) -> absl::Status {
     if (!(std::isfinite(v) && v > 0)) {
-      return absl::InvalidArgumentError(
+      return status::InvalidFieldError(
+          absl::StrCat("config.", name),
           absl::StrCat("config.", name, " must be finite and > 0, got ", v));
     }
     return absl::OkStatus();
   };
   auto non_negative = [](double v, const char* name) -> absl::Status {
     if (!(std::isfinite(v) && v >= 0)) {
-      return absl::InvalidArgumentError(
+      return status::InvalidFieldError(
+          absl::StrCat("config.", name),
           absl::StrCat("config.", name, " must be finite and >= 0, got ", v));
     }
     return absl::OkStatus();
@@ -145,15 +157,16 @@ absl::Status CheckConfig(const SimConfig& c) {
   }
   // 10000 control steps (~3 minutes simulated) bounds the work of one call.
   if (c.steps < 1 || c.steps > 10000) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("config.steps must be in [1, 10000], got ", c.steps));
+    return status::InvalidFieldError(
+        "config.steps", absl::StrCat("config.steps must be in [1, 10000], got ", c.steps));
   }
   if (c.substeps < 1 || c.substeps > 100) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("config.substeps must be in [1, 100], got ", c.substeps));
+    return status::InvalidFieldError(
+        "config.substeps", absl::StrCat("config.substeps must be in [1, 100], got ", c.substeps));
   }
   if (c.time_step_s > 0.1) {
-    return absl::InvalidArgumentError(
+    return status::InvalidFieldError(
+        "config.time_step_s",
         absl::StrCat("config.time_step_s must be <= 0.1 s, got ", c.time_step_s));
   }
   return absl::OkStatus();

@@ -1,7 +1,7 @@
 # Test-time grasp refinement. The config is torch-free, for request checks at the gateway.
 negrasp_library(NAME negrasp_refine_config
   SOURCES refine_config.cc
-  DEPS absl::status absl::strings)
+  DEPS negrasp_status absl::status absl::strings)
 negrasp_library(NAME negrasp_refine
   SOURCES refine.cc
   DEPS negrasp_refine_config negrasp_hand_kinematics negrasp_hand_object negrasp_scores

@@ -6,7 +6,8 @@ negrasp_library(NAME negrasp_gateway_lib
        nlohmann_json::nlohmann_json)
 # POST /v1/grasp (proto3 JSON) on the HTTP port, through the gateway's own gRPC port.
 negrasp_library(NAME negrasp_gateway_json SOURCES grasp_json.cc
-  DEPS negrasp_rpc_server negrasp_rpc_client negrasp_proto nlohmann_json::nlohmann_json absl::strings)
+  DEPS negrasp_rpc_server negrasp_rpc_client negrasp_proto negrasp_google_rpc_proto
+       nlohmann_json::nlohmann_json absl::strings)
 # The browser viewer at /viewer and POST /v1/scene (viewer/viewer_http.h).
 add_subdirectory(viewer)
 negrasp_executable(NAME negrasp-gateway SOURCES main.cc

@@ -24,6 +24,7 @@
 #include "common/convert/message_checks.h"
 #include "common/rpc/server.h"
 #include "common/rpc/status_convert.h"
+#include "common/status/field_error.h"
 #include "common/status/status_macros.h"
 #include "proto/enum_names.h"
 #include "services/gateway/example_object.h"
@@ -286,7 +287,11 @@ absl::Status CallStage(grpc::ServerContext* server_context, v1::Stage stage, int
   report->set_duration_s(Seconds(start));
   report->set_code(v1::StageCodeOf(static_cast<absl::StatusCode>(status.error_code())));
   report->set_message(status.error_message());
-  return rpc::Annotate(rpc::FromGrpcStatus(status), v1::StageName(stage));
+  // A stage's BadRequest names a field of the request the gateway built (SampleRequest.points),
+  // not of the caller's: the caller's details name only what the gateway's own checks found.
+  absl::Status result = rpc::FromGrpcStatus(status);
+  result.ErasePayload(status::kFieldPayloadUrl);
+  return rpc::Annotate(result, v1::StageName(stage));
 }
 
 }  // namespace

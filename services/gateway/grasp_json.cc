@@ -7,6 +7,7 @@
 #include "absl/base/call_once.h"
 #include "absl/strings/str_cat.h"
 #include "common/rpc/client.h"
+#include "google/rpc/status.pb.h"
 #include "negrasp/v1/gateway.grpc.pb.h"
 #include "nlohmann/json.hpp"
 
@@ -40,6 +41,23 @@ rpc::HttpResponse Error(grpc::StatusCode code, const std::string& message) {
   const nlohmann::json body = {
       {"code", static_cast<int>(code)}, {"status", CodeName(code)}, {"message", message}};
   return {HttpStatusOf(code), "application/json", body.dump() + "\n"};
+}
+
+// The gateway's error, with the typed details of its google.rpc.Status (a BadRequest naming the
+// field of an INVALID_ARGUMENT) in their proto3 JSON form, "@type" and all.
+rpc::HttpResponse Error(const grpc::Status& status) {
+  rpc::HttpResponse http = Error(status.error_code(), status.error_message());
+  google::rpc::Status details;
+  std::string json;
+  if (status.error_details().empty() || !details.ParseFromString(status.error_details()) ||
+      details.details_size() == 0 ||
+      !google::protobuf::util::MessageToJsonString(details, &json).ok()) {
+    return http;
+  }
+  nlohmann::json body = nlohmann::json::parse(http.body);
+  body["details"] = nlohmann::json::parse(json)["details"];
+  http.body = body.dump() + "\n";
+  return http;
 }
 
 }  // namespace
@@ -128,7 +146,7 @@ rpc::HttpHandler MakeGraspJsonHandler(std::function<std::shared_ptr<grpc::Channe
     }
     v1::GraspResponse response;
     const grpc::Status status = v1::GraspGateway::NewStub(self)->Grasp(&ctx, request, &response);
-    if (!status.ok()) return Error(status.error_code(), status.error_message());
+    if (!status.ok()) return Error(status);
     std::string json;
     (void)google::protobuf::util::MessageToJsonString(response, &json);
     return rpc::HttpResponse{200, "application/json", json + "\n"};

@@ -7,13 +7,14 @@
 #include "absl/strings/str_cat.h"
 #include "common/convert/message_checks.h"
 #include "common/refine/refine_config.h"
+#include "common/status/field_error.h"
 #include "common/status/status_macros.h"
 
 namespace negrasp::gateway {
 namespace {
 
 absl::Status Invalid(absl::string_view field, absl::string_view what) {
-  return absl::InvalidArgumentError(absl::StrCat(field, ": ", what));
+  return status::InvalidField(field, what);
 }
 
 absl::Status CheckFinite(const google::protobuf::RepeatedField<float>& values,

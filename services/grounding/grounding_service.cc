@@ -8,18 +8,19 @@
 #include "absl/strings/str_cat.h"
 #include "common/rpc/server.h"
 #include "common/rpc/status_convert.h"
+#include "common/status/field_error.h"
 
 namespace negrasp::grounding {
 
 absl::StatusOr<GroundingInput> InputFromProto(const v1::GroundRequest& request) {
   const int coords = request.points().xyz_size();
   if (coords % 3 != 0) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("points.xyz: ", coords, " values is not a multiple of 3"));
+    return status::InvalidField("points.xyz",
+                                absl::StrCat(coords, " values is not a multiple of 3"));
   }
   if (coords / 3 > kMaxPoints) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("points: ", coords / 3, " points exceed the limit of ", kMaxPoints));
+    return status::InvalidField(
+        "points", absl::StrCat(coords / 3, " points exceed the limit of ", kMaxPoints));
   }
   GroundingInput in;
   in.points.reserve(coords / 3);

@@ -5,6 +5,7 @@
 
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
+#include "common/status/field_error.h"
 
 namespace negrasp::parser {
 namespace {
@@ -54,21 +55,22 @@ absl::Status ValidateTextField(std::string_view field_name, std::string_view val
     uint32_t cp = 0;
     const int len = DecodeUtf8(value, i, &cp);
     if (len == 0) {
-      return absl::InvalidArgumentError(absl::StrCat(field, ": not valid UTF-8 at byte ", i));
+      return status::InvalidField(field, absl::StrCat("not valid UTF-8 at byte ", i));
     }
     if (cp < 0x20 || cp == 0x7F || (cp >= 0x80 && cp <= 0x9F)) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          field, ": control character U+",
-          absl::AsciiStrToUpper(absl::StrCat(absl::Hex(cp, absl::kZeroPad4))), " at byte ", i));
+      return status::InvalidField(
+          field, absl::StrCat("control character U+",
+                              absl::AsciiStrToUpper(absl::StrCat(absl::Hex(cp, absl::kZeroPad4))),
+                              " at byte ", i));
     }
     if (cp != ' ') blank = false;
     ++chars;
     i += len;
   }
-  if (blank) return absl::InvalidArgumentError(absl::StrCat(field, ": must not be empty"));
+  if (blank) return status::InvalidField(field, "must not be empty");
   if (chars > max_chars) {
-    return absl::InvalidArgumentError(
-        absl::StrCat(field, ": longer than ", max_chars, " characters (got ", chars, ")"));
+    return status::InvalidField(
+        field, absl::StrCat("longer than ", max_chars, " characters (got ", chars, ")"));
   }
   return absl::OkStatus();
 }
@@ -80,8 +82,9 @@ absl::Status ValidateParseInput(std::string_view category, std::string_view inst
   s = ValidateTextField("instruction", instruction, kMaxInstructionChars);
   if (!s.ok()) return s;
   if (!backend.empty() && backend != "rules" && backend != "llm") {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "backend: must be \"\", \"rules\" or \"llm\" (got \"", std::string(backend), "\")"));
+    return status::InvalidField(
+        "backend",
+        absl::StrCat("must be \"\", \"rules\" or \"llm\" (got \"", std::string(backend), "\")"));
   }
   return absl::OkStatus();
 }

@@ -10,6 +10,7 @@
 #include "absl/strings/str_cat.h"
 #include "common/convert/message_checks.h"
 #include "common/rpc/status_convert.h"
+#include "common/status/field_error.h"
 #include "common/status/status_macros.h"
 
 namespace negrasp::physics_service {
@@ -17,7 +18,8 @@ namespace {
 
 absl::Status CheckLength(int size, int want, size_t pose, const char* field) {
   if (size != want) {
-    return absl::InvalidArgumentError(
+    return status::InvalidFieldError(
+        absl::StrCat("poses[", pose, "].", field),
         absl::StrCat("poses[", pose, "].", field, " must have ", want, " values, got ", size));
   }
   return absl::OkStatus();
@@ -29,18 +31,20 @@ absl::StatusOr<ValidateInputs> InputsFromProto(const v1::ValidateRequest& reques
   ValidateInputs in;
   const v1::Mesh& mesh = request.object().mesh();
   if (mesh.vertices_size() % 3 != 0) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "object.mesh.vertices must hold x, y, z triples, got ", mesh.vertices_size(), " values"));
+    return status::InvalidFieldError(
+        "object.mesh.vertices", absl::StrCat("object.mesh.vertices must hold x, y, z triples, got ",
+                                             mesh.vertices_size(), " values"));
   }
   if (mesh.triangles_size() % 3 != 0) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "object.mesh.triangles must hold index triples, got ", mesh.triangles_size(), " values"));
+    return status::InvalidFieldError(
+        "object.mesh.triangles", absl::StrCat("object.mesh.triangles must hold index triples, got ",
+                                              mesh.triangles_size(), " values"));
   }
   // Checked before converting: a huge batch is refused without touching it.
   if (request.poses_size() > physics::kMaxPosesPerCall) {
-    return absl::InvalidArgumentError(absl::StrCat("poses has ", request.poses_size(),
-                                                   " entries; at most ", physics::kMaxPosesPerCall,
-                                                   " per call"));
+    return status::InvalidFieldError(
+        "poses", absl::StrCat("poses has ", request.poses_size(), " entries; at most ",
+                              physics::kMaxPosesPerCall, " per call"));
   }
   RETURN_IF_ERROR(convert::CheckObjectCoordinates(mesh.vertices(), "object.mesh.vertices"));
   in.mesh.vertices.reserve(mesh.vertices_size() / 3);
@@ -84,7 +88,8 @@ absl::StatusOr<ValidateInputs> InputsFromProto(const v1::ValidateRequest& reques
       in.config.criterion = physics::StabilityCriterion::kDisplacement;
       break;
     default:
-      return absl::InvalidArgumentError(
+      return status::InvalidFieldError(
+          "config.criterion",
           absl::StrCat("config.criterion has unknown value ", static_cast<int>(c.criterion())));
   }
   if (c.friction() != 0) in.config.friction = c.friction();

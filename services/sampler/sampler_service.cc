@@ -26,6 +26,7 @@
 #include "common/refine/refine.h"
 #include "common/rpc/server.h"
 #include "common/rpc/status_convert.h"
+#include "common/status/field_error.h"
 #include "common/status/status_macros.h"
 #include "common/steering/steering.h"
 #include "services/sampler/selection_geometry.h"
@@ -35,7 +36,7 @@ namespace negrasp::sampler {
 namespace {
 
 absl::Status Invalid(const std::string& field, const std::string& what) {
-  return absl::InvalidArgumentError(absl::StrCat(field, ": ", what));
+  return status::InvalidField(field, what);
 }
 
 // INVALID_ARGUMENT naming `field`[i] for the first index outside [0, n).
@@ -186,7 +187,10 @@ absl::StatusOr<refine::RefineConfig> RefineConfigFromProto(const v1::SteeringCon
   if (p.top_k() > 0) c.top_k = p.top_k();
   if (p.penetration_tolerance_m() > 0) c.penetration_tolerance_m = p.penetration_tolerance_m();
   absl::Status valid = refine::ValidateRefineConfig(c);
-  if (!valid.ok()) return absl::InvalidArgumentError(absl::StrCat("steering.", valid.message()));
+  if (!valid.ok()) {
+    return status::InvalidFieldError(absl::StrCat("steering.", status::ViolatedField(valid)),
+                                     absl::StrCat("steering.", valid.message()));
+  }
   return c;
 }
 

@@ -1,7 +1,8 @@
 negrasp_library(NAME negrasp_test_cluster SOURCES cluster.cc
   DEPS negrasp_testing negrasp_proto absl::strings)
 negrasp_test(NAME services_integration_test SOURCES services_test.cc TIMEOUT 600 LABELS integration
-  DEPS negrasp_test_cluster negrasp_reflection_client_proto negrasp_proto absl::strings)
+  DEPS negrasp_test_cluster negrasp_reflection_client_proto negrasp_proto
+       negrasp_google_rpc_proto absl::strings)
 negrasp_test(NAME security_integration_test SOURCES security_test.cc TIMEOUT 300 LABELS integration
   DEPS negrasp_testing negrasp_rpc_client negrasp_proto)
 negrasp_test(NAME fault_load_test SOURCES fault_load_test.cc TIMEOUT 600 LABELS integration

@@ -71,9 +71,19 @@ TEST(GraspJsonTest, SameResultAsGrpcAndErrorsAsHttpStatuses) {
               "body is not a GraspRequest in proto3 JSON");
   ExpectError(HttpPost(GraspUrl(cluster.gateway()), R"({"instructionn": "x"})"), 400, 3,
               "body is not a GraspRequest in proto3 JSON");
-  ExpectError(HttpPost(GraspUrl(cluster.gateway()),
-                       R"({"instruction": "", "object": {"category": "mug"}})"),
-              400, 3, "instruction");
+  const auto empty_instruction = HttpPost(GraspUrl(cluster.gateway()),
+                                          R"({"instruction": "", "object": {"category": "mug"}})");
+  ExpectError(empty_instruction, 400, 3, "instruction");
+  // The google.rpc.BadRequest of the gRPC status details, in proto3 JSON.
+  ASSERT_TRUE(empty_instruction.ok());
+  const nlohmann::json details = nlohmann::json::parse(empty_instruction->body, nullptr, false)
+                                     .value("details", nlohmann::json());
+  ASSERT_TRUE(details.is_array() && details.size() == 1) << empty_instruction->body;
+  EXPECT_EQ(details[0].value("@type", ""), "type.googleapis.com/google.rpc.BadRequest");
+  const nlohmann::json violations = details[0].value("fieldViolations", nlohmann::json::array());
+  ASSERT_EQ(violations.size(), 1u) << empty_instruction->body;
+  EXPECT_EQ(violations[0].value("field", ""), "instruction");
+  EXPECT_EQ(violations[0].value("description", ""), "empty");
   // forbidden_region by its enum name gets past the JSON parse (to the empty instruction); an
   // unknown name or number is refused naming the field.
   ExpectError(HttpPost(GraspUrl(cluster.gateway()),

@@ -10,6 +10,8 @@
 #include "absl/strings/str_join.h"
 #include "common/testing/service_process.h"
 #include "gmock/gmock.h"
+#include "google/rpc/error_details.pb.h"
+#include "google/rpc/status.pb.h"
 #include "grpc/reflection/v1alpha/reflection.grpc.pb.h"
 #include "gtest/gtest.h"
 #include "negrasp/v1/gateway.grpc.pb.h"
@@ -27,6 +29,23 @@ using testing::ServiceProcess;
 
 void SetDeadline(grpc::ClientContext* ctx, std::chrono::milliseconds ms) {
   ctx->set_deadline(std::chrono::system_clock::now() + ms);
+}
+
+// The field of the one google.rpc.BadRequest violation in a reply's status details (the
+// grpc-status-details-bin trailer), or why there is none.
+std::string ViolatedFieldOf(const grpc::Status& s) {
+  google::rpc::Status details;
+  if (!details.ParseFromString(s.error_details())) return "(unreadable status details)";
+  if (details.code() != static_cast<int>(s.error_code()) ||
+      details.message() != s.error_message()) {
+    return "(status details disagree with the status)";
+  }
+  google::rpc::BadRequest bad_request;
+  if (details.details_size() != 1 || !details.details(0).UnpackTo(&bad_request) ||
+      bad_request.field_violations_size() != 1) {
+    return "(no single BadRequest field violation)";
+  }
+  return bad_request.field_violations(0).field();
 }
 
 class ServicesTest : public ::testing::Test {
@@ -91,7 +110,8 @@ TEST_F(ServicesTest, BadInputGetsInvalidArgumentNamingTheField) {
   struct Case {
     std::string name;
     std::function<void(v1::GraspRequest*)> mutate;
-    std::string field;
+    std::string message;
+    std::string field;  // the BadRequest field violation's
   };
   const std::vector<Case> cases = {
       {"nan",
@@ -99,19 +119,20 @@ TEST_F(ServicesTest, BadInputGetsInvalidArgumentNamingTheField) {
          for (int i = 0; i < 9; ++i) r->mutable_object()->mutable_points()->add_xyz(0.01f * i);
          r->mutable_object()->mutable_points()->set_xyz(5, std::nanf(""));
        },
-       "object.points.xyz[5]: not finite"},
-      {"empty instruction", [](v1::GraspRequest* r) { r->set_instruction(""); }, "instruction"},
+       "object.points.xyz[5]: not finite", "object.points.xyz[5]"},
+      {"empty instruction", [](v1::GraspRequest* r) { r->set_instruction(""); }, "instruction",
+       "instruction"},
       {"ragged cloud",
        [](v1::GraspRequest* r) { r->mutable_object()->mutable_points()->add_xyz(1.f); },
-       "object.points.xyz"},
+       "object.points.xyz", "object.points.xyz"},
       {"no category", [](v1::GraspRequest* r) { r->mutable_object()->set_category(""); },
-       "object.category"},
+       "object.category", "object.category"},
       {"physics-checked without physics",
        [](v1::GraspRequest* r) { r->set_physics_checked_selection(true); },
-       "physics_checked_selection: needs validate"},
+       "physics_checked_selection: needs validate", "physics_checked_selection"},
       {"refine top_k",
        [](v1::GraspRequest* r) { r->mutable_steering()->mutable_refine()->set_top_k(1000); },
-       "steering.refine.top_k"},
+       "steering.refine.top_k", "steering.refine.top_k"},
   };
   for (const Case& c : cases) {
     v1::GraspRequest request = MugRequest();
@@ -121,7 +142,8 @@ TEST_F(ServicesTest, BadInputGetsInvalidArgumentNamingTheField) {
     v1::GraspResponse response;
     grpc::Status s = stub_->Grasp(&ctx, request, &response);
     EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << c.name;
-    EXPECT_THAT(s.error_message(), HasSubstr(c.field)) << c.name;
+    EXPECT_THAT(s.error_message(), HasSubstr(c.message)) << c.name;
+    EXPECT_EQ(ViolatedFieldOf(s), c.field) << c.name;
   }
   // An empty cloud straight at the sampler, and a wrong-length pose at physics.
   {
@@ -134,6 +156,7 @@ TEST_F(ServicesTest, BadInputGetsInvalidArgumentNamingTheField) {
     grpc::Status s = sampler->Sample(&ctx, request, &response);
     EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
     EXPECT_THAT(s.error_message(), HasSubstr("points"));
+    EXPECT_EQ(ViolatedFieldOf(s), "points");
   }
   {
     auto physics = v1::PhysicsValidator::NewStub(ChannelTo(cluster_.physics()));
@@ -153,6 +176,7 @@ TEST_F(ServicesTest, BadInputGetsInvalidArgumentNamingTheField) {
     grpc::Status s = physics->Validate(&ctx, request, &response);
     EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
     EXPECT_THAT(s.error_message(), HasSubstr("joints"));
+    EXPECT_EQ(ViolatedFieldOf(s), "poses[0].joints");
   }
 }
 
