@@ -4,8 +4,8 @@
 RequestTest (unit, no server): the generated stubs import, build_request() fills every field
   it is given and the request survives serialization, bad input raises ValueError (an unknown
   forbidden_region name included), the generated negrasp.v1 modules import each other by their
-  full names, the grpc.health.v1 messages encode the wire format, summarize() reads a
-  response.
+  full names, the grpc.health.v1 messages encode the wire format, summarize() reads a response
+  (enums as text), GraspError reads the google.rpc.BadRequest of the status details.
 MeshLabelsTest (unit, no server): read_mesh() returns the part labels of PLY (vertex and face
   `label` with `comment part` names) and OBJ (groups), also of the files export_objects writes;
   labelled_points() and build_request(point_labels=...) carry them; bad labels raise ValueError.
@@ -13,7 +13,8 @@ SceneTest (unit, no server; needs the built negrasp-cli): save_scene() writes a 
   header, chunks, node names, materials and hand bounds are checked here with struct and json.
 GatewayTest (integration, loopback only): starts the real negrasp-gateway on ephemeral ports
   with its workers pointed at a closed port, and checks through GraspClient: health of the
-  server and of negrasp.v1.GraspGateway, INVALID_ARGUMENT for an empty instruction,
+  server and of negrasp.v1.GraspGateway, INVALID_ARGUMENT for an empty instruction (its
+  google.rpc.BadRequest naming the field),
   UNAVAILABLE naming the parse stage for a valid request (so the request crossed the wire
   intact; also with forbidden_region="first_part"), INVALID_ARGUMENT naming forbidden_region
   for a number outside the enum, the client-side deadline, GraspStream (one response per
@@ -176,6 +177,21 @@ class RequestTest(unittest.TestCase):
                       [d.name for d in gateway_pb2.DESCRIPTOR.dependencies])
         self.assertIs(gateway_pb2.GraspRequest.DESCRIPTOR.fields_by_name["steering"].message_type,
                       common_pb2.SteeringConfig.DESCRIPTOR)
+
+    def test_field_violations_from_status_details(self):
+        """GraspError reads google.rpc.BadRequest out of grpc-status-details-bin bytes."""
+        import grpc
+        from google.rpc import error_details_pb2, status_pb2
+        from negrasp_client import GraspError
+        bad = error_details_pb2.BadRequest()
+        v = bad.field_violations.add()
+        v.field, v.description = "steering.num_particles", "must be at most 256"
+        status = status_pb2.Status(code=3, message="steering.num_particles: must be at most 256")
+        status.details.add().Pack(bad)
+        e = GraspError(grpc.StatusCode.INVALID_ARGUMENT, status.message,
+                       status.SerializeToString())
+        self.assertEqual(e.field_violations, [("steering.num_particles", "must be at most 256")])
+        self.assertEqual(GraspError(grpc.StatusCode.UNAVAILABLE, "down").field_violations, [])
 
     def test_summarize(self):
         from negrasp_client import summarize
@@ -451,6 +467,10 @@ class GatewayTest(unittest.TestCase):
                 c.grasp("", category="mug")
             self.assertEqual(e.exception.code, grpc.StatusCode.INVALID_ARGUMENT)
             self.assertIn("instruction", e.exception.details)
+            # The google.rpc.BadRequest in the status details names the same field.
+            [(field, description)] = e.exception.field_violations
+            self.assertEqual(field, "instruction")
+            self.assertIn(description, e.exception.details)
 
     def test_forbidden_region_reaches_the_gateway(self):
         """With "first_part" the request passes validation (and fails at the absent parse

@@ -47,8 +47,11 @@ def main():
                                     example_seed=args.example_seed, seed=args.seed,
                                     validate=not args.no_validate)
         except GraspError as e:
-            # e.code is the grpc.StatusCode; the message names the failing stage.
+            # e.code is the grpc.StatusCode; the message names the failing stage, and an
+            # INVALID_ARGUMENT's field_violations name the request field.
             print(f"grasp failed: {e}", file=sys.stderr)
+            for field, description in e.field_violations:
+                print(f"  request field {field}: {description}", file=sys.stderr)
             return 1
 
     s = summarize(response)

@@ -48,16 +48,50 @@ FORBIDDEN_REGIONS = {
 DEFAULT_MAX_MESSAGE_BYTES = 64 << 20  # the servers' --max_message_bytes default
 
 
+# The trailer that carries a google.rpc.Status with the error's typed details (gRPC's
+# grpc-status-details-bin; docs/reference.md, Serving).
+_STATUS_DETAILS_KEY = "grpc-status-details-bin"
+
+
 class GraspError(Exception):
     """A failed call: `code` is the grpc.StatusCode, `details` the server's message.
 
     The gateway names the failing stage in the message ("parse: ...", "sampler: ...").
+    `field_violations` lists (field, description) pairs from the google.rpc.BadRequest an
+    INVALID_ARGUMENT carries, e.g. [("steering.num_particles", "must be at most 256")], so a
+    caller can point at the request field; empty for other errors.
     """
 
-    def __init__(self, code, details):
+    def __init__(self, code, details, status_details=b""):
         super().__init__(f"{code.name}: {details}")
         self.code = code
         self.details = details
+        self._status_details = status_details
+
+    @classmethod
+    def from_rpc_error(cls, error):
+        trailers = dict(error.trailing_metadata() or ())
+        return cls(error.code(), error.details(), trailers.get(_STATUS_DETAILS_KEY, b""))
+
+    @property
+    def field_violations(self):
+        if not self._status_details:
+            return []
+        # google.rpc from googleapis-common-protos (a dependency of the wheel); CMake's
+        # build/python generates the same modules from proto/google/rpc.
+        try:
+            from google.rpc import error_details_pb2, status_pb2
+        except ImportError as e:
+            raise ImportError("GraspError.field_violations needs google.rpc: pip install "
+                              "googleapis-common-protos") from e
+
+        status = status_pb2.Status.FromString(self._status_details)
+        violations = []
+        for detail in status.details:
+            bad_request = error_details_pb2.BadRequest()
+            if detail.Unpack(bad_request):
+                violations.extend((v.field, v.description) for v in bad_request.field_violations)
+        return violations
 
 
 def _read(path):
@@ -143,7 +177,7 @@ class GraspClient:
         except grpc.RpcError as e:
             if e.code() == grpc.StatusCode.NOT_FOUND:
                 return "SERVICE_UNKNOWN"
-            raise GraspError(e.code(), e.details()) from None
+            raise GraspError.from_rpc_error(e) from None
         return health_pb2.HealthCheckResponse.ServingStatus.Name(reply.status)
 
     def wait_until_serving(self, service="", timeout_s=60.0):
@@ -170,7 +204,7 @@ class GraspClient:
             return self._stub.Grasp(request, timeout=self._timeout(timeout_s),
                                     metadata=self._metadata_with(request.request_id))
         except grpc.RpcError as e:
-            raise GraspError(e.code(), e.details()) from None
+            raise GraspError.from_rpc_error(e) from None
 
     def grasp_stream(self, requests, *, timeout_s=None):
         """Batch form: yields one GraspResponse per request (GraspRequest messages, e.g. from
@@ -183,7 +217,7 @@ class GraspClient:
                                                    metadata=self._metadata_with()):
                 yield response
         except grpc.RpcError as e:
-            raise GraspError(e.code(), e.details()) from None
+            raise GraspError.from_rpc_error(e) from None
 
     def _timeout(self, timeout_s):
         return self.timeout_s if timeout_s is None else float(timeout_s)
