@@ -5,6 +5,7 @@
 #include "common/geometry/triangle_mesh.h"
 #include "common/objects/objects.h"
 #include "common/ontology/ontology.h"
+#include "common/status/field_error.h"
 
 namespace negrasp::gateway {
 
@@ -17,9 +18,9 @@ absl::Status CompleteObject(uint64_t example_seed, int mesh_sample_points,
     // labels are not passed on: grounding must find the forbidden part from language alone.
     const ontology::CategorySpec* spec = ontology::FindCategory(object->category());
     if (spec == nullptr) {
-      return absl::InvalidArgumentError(absl::StrCat("object: neither mesh nor points given, and '",
-                                                     object->category(),
-                                                     "' is not a built-in example category"));
+      return status::InvalidField(
+          "object", absl::StrCat("neither mesh nor points given, and '", object->category(),
+                                 "' is not a built-in example category"));
     }
     absl::StatusOr<objects::ObjectInstance> instance =
         objects::MakeObject(spec->name, example_seed);

@@ -459,7 +459,8 @@ absl::Status GatewayService::RunPipeline(grpc::ServerContext* context,
     physics->set_state(v1::PHYSICS_STATE_SKIPPED);
   } else if (object.mesh().triangles_size() == 0) {
     if (request.physics_required()) {
-      return absl::InvalidArgumentError("validate: object.mesh is required for physics");
+      return status::InvalidFieldError("object.mesh",
+                                       "validate: object.mesh is required for physics");
     }
     physics->set_state(v1::PHYSICS_STATE_UNAVAILABLE);
   } else {

@@ -133,6 +133,9 @@ TEST_F(ServicesTest, BadInputGetsInvalidArgumentNamingTheField) {
       {"refine top_k",
        [](v1::GraspRequest* r) { r->mutable_steering()->mutable_refine()->set_top_k(1000); },
        "steering.refine.top_k", "steering.refine.top_k"},
+      {"no geometry and no built-in example",
+       [](v1::GraspRequest* r) { r->mutable_object()->set_category("spaceship"); },
+       "object: neither mesh nor points given", "object"},
   };
   for (const Case& c : cases) {
     v1::GraspRequest request = MugRequest();
