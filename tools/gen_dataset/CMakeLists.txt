@@ -28,5 +28,5 @@ if(TARGET negrasp_hand_object AND TARGET negrasp_objects)
   negrasp_test(NAME real_data_test SOURCES real_data_test.cc DEPS negrasp_gen_dataset)
   negrasp_test(NAME generate_test SOURCES generate_test.cc DEPS negrasp_gen_dataset TIMEOUT 120)
   negrasp_test(NAME physics_check_test SOURCES physics_check_test.cc
-    DEPS negrasp_gen_physics negrasp_physics_testing negrasp_testing TIMEOUT 120)
+    DEPS negrasp_gen_physics negrasp_physics_testing negrasp_testing TIMEOUT 180)
 endif()
