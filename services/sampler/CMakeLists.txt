@@ -1,7 +1,7 @@
 negrasp_library(NAME negrasp_sampler_lib
   SOURCES sampler_service.cc selection_geometry.cc velocity_batcher.cc
   DEPS negrasp_rpc_server negrasp_proto negrasp_convert negrasp_model negrasp_model_steering negrasp_steering negrasp_refine negrasp_hand negrasp_hand_object
-       negrasp_geometry negrasp_status prometheus-cpp::core ${TORCH_LIBRARIES})
+       negrasp_geometry negrasp_status absl::synchronization prometheus-cpp::core ${TORCH_LIBRARIES})
 negrasp_executable(NAME negrasp-sampler SOURCES main.cc
   DEPS negrasp_sampler_lib absl::flags absl::flags_parse absl::flags_usage)
 negrasp_benchmark(NAME sampler_bench SOURCES sampler_bench.cc

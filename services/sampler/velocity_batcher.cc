@@ -18,11 +18,10 @@ struct VelocityBatcher::Job {
   float t = 0;
   std::vector<int> prompt_of_row;
   std::function<bool()> cancelled;
-  // Filled by the worker.
-  std::mutex mu;
-  std::condition_variable cv;
-  bool done = false;
-  absl::StatusOr<at::Tensor> result = absl::UnknownError("not run");
+  // Filled by the worker; Submit's thread waits on mu until done.
+  absl::Mutex mu;
+  bool done ABSL_GUARDED_BY(mu) = false;
+  absl::StatusOr<at::Tensor> result ABSL_GUARDED_BY(mu) = absl::UnknownError("not run");
 };
 
 VelocityBatcher::VelocityBatcher(const model::GraspGenerator& generator, BatcherOptions options,
@@ -59,15 +58,14 @@ VelocityBatcher::VelocityBatcher(const model::GraspGenerator& generator, Batcher
 
 VelocityBatcher::~VelocityBatcher() {
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    absl::MutexLock lock(&mu_);
     stop_ = true;
   }
-  cv_.notify_all();
   if (worker_.joinable()) worker_.join();
 }
 
 int VelocityBatcher::queue_depth() const {
-  std::lock_guard<std::mutex> lock(mu_);
+  absl::MutexLock lock(&mu_);
   return static_cast<int>(queue_.size());
 }
 
@@ -92,7 +90,7 @@ absl::StatusOr<at::Tensor> VelocityBatcher::Submit(
   job->prompt_of_row = std::move(prompt_of_row);
   job->cancelled = std::move(cancelled);
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    absl::MutexLock lock(&mu_);
     if (static_cast<int>(queue_.size()) >= options_.max_queued_jobs) {
       return absl::ResourceExhaustedError(absl::StrCat("sampler: batcher queue full (",
                                                        queue_.size(), " jobs, limit ",
@@ -101,9 +99,8 @@ absl::StatusOr<at::Tensor> VelocityBatcher::Submit(
     queue_.push_back(job);
     if (queue_depth_gauge_) queue_depth_gauge_->Set(static_cast<double>(queue_.size()));
   }
-  cv_.notify_all();
-  std::unique_lock<std::mutex> lock(job->mu);
-  job->cv.wait(lock, [&] { return job->done; });
+  absl::MutexLock lock(&job->mu);
+  job->mu.Await(absl::Condition(&job->done));
   return job->result;
 }
 
@@ -111,20 +108,21 @@ void VelocityBatcher::WorkerLoop() {
   for (;;) {
     std::vector<std::shared_ptr<Job>> batch;
     {
-      std::unique_lock<std::mutex> lock(mu_);
-      cv_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+      absl::MutexLock lock(&mu_);
+      const auto has_work = [this]() ABSL_SHARED_LOCKS_REQUIRED(mu_) {
+        return stop_ || !queue_.empty();
+      };
+      mu_.Await(absl::Condition(&has_work));
       if (stop_ && queue_.empty()) return;
       if (options_.enabled && options_.max_queue_delay_us > 0) {
         // Give concurrent requests a moment to join; stop waiting once the batch is full.
-        const auto until = std::chrono::steady_clock::now() +
-                           std::chrono::microseconds(options_.max_queue_delay_us);
-        auto rows_queued = [&] {
+        const auto batch_full = [this]() ABSL_SHARED_LOCKS_REQUIRED(mu_) {
           int64_t rows = 0;
           for (const auto& j : queue_) rows += j->x.size(0);
-          return rows;
+          return stop_ || rows >= options_.max_batch_rows;
         };
-        cv_.wait_until(lock, until,
-                       [&] { return stop_ || rows_queued() >= options_.max_batch_rows; });
+        mu_.AwaitWithTimeout(absl::Condition(&batch_full),
+                             absl::Microseconds(options_.max_queue_delay_us));
       }
       int64_t rows = 0;
       while (!queue_.empty()) {
@@ -156,10 +154,9 @@ void VelocityBatcher::RunBatch(std::vector<std::shared_ptr<Job>>& jobs) {
   for (auto& job : jobs) {
     if (job->cancelled && job->cancelled()) {
       if (dropped_) dropped_->Increment();
-      std::lock_guard<std::mutex> lock(job->mu);
+      absl::MutexLock lock(&job->mu);
       job->result = absl::CancelledError("sampler: call ended while queued");
       job->done = true;
-      job->cv.notify_all();
     } else {
       live.push_back(job);
     }
@@ -186,7 +183,7 @@ void VelocityBatcher::RunBatch(std::vector<std::shared_ptr<Job>>& jobs) {
   int64_t offset = 0;
   for (auto& job : live) {
     const int64_t n = job->x.size(0);
-    std::lock_guard<std::mutex> lock(job->mu);
+    absl::MutexLock lock(&job->mu);
     if (out.ok()) {
       job->result = out->narrow(0, offset, n).contiguous();
     } else {
@@ -194,7 +191,6 @@ void VelocityBatcher::RunBatch(std::vector<std::shared_ptr<Job>>& jobs) {
     }
     offset += n;
     job->done = true;
-    job->cv.notify_all();
   }
 }
 

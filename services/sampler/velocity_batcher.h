@@ -14,17 +14,15 @@
 
 #include <torch/types.h>
 
-#include <atomic>
-#include <chrono>
-#include <condition_variable>
 #include <deque>
 #include <functional>
 #include <memory>
-#include <mutex>
 #include <thread>
 #include <vector>
 
+#include "absl/base/thread_annotations.h"
 #include "absl/status/statusor.h"
+#include "absl/synchronization/mutex.h"
 #include "common/model/grasp_generator.h"
 #include "common/steering/steering.h"
 
@@ -74,10 +72,11 @@ class VelocityBatcher {
 
   const model::GraspGenerator& generator_;
   BatcherOptions options_;
-  mutable std::mutex mu_;
-  std::condition_variable cv_;
-  std::deque<std::shared_ptr<Job>> queue_;
-  bool stop_ = false;
+  // The worker waits on mu_ with Await: a change made under mu_ that makes its condition true
+  // wakes it, so no separate condition variable is signalled.
+  mutable absl::Mutex mu_;
+  std::deque<std::shared_ptr<Job>> queue_ ABSL_GUARDED_BY(mu_);
+  bool stop_ ABSL_GUARDED_BY(mu_) = false;
   std::thread worker_;
   prometheus::Gauge* queue_depth_gauge_ = nullptr;
   prometheus::Histogram* batch_rows_ = nullptr;
