@@ -1,5 +1,8 @@
 #include "common/model/model_config.h"
 
+#include <type_traits>
+#include <utility>
+
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "common/status/status_macros.h"
@@ -20,68 +23,127 @@ EncoderSource EncoderSourceFromJson(const json& j) {
   return s;
 }
 
+// Every int field of the encoders and the DiT, in one list for ToJson and FromJson: v(key, field,
+// required). A required field must be in the JSON; an optional one keeps its default when absent.
+template <typename Point, typename Visitor>
+void VisitPointFields(Point& p, Visitor&& v) {
+  v("num_points", p.num_points, true);
+  v("num_patches", p.num_patches, true);
+  v("patch_k", p.patch_k, true);
+  v("width", p.width, true);
+  v("layers", p.layers, true);
+  v("heads", p.heads, true);
+  v("point_feature_dim", p.point_feature_dim, true);
+  v("num_part_classes", p.num_part_classes, false);
+}
+
+template <typename Text, typename Visitor>
+void VisitTextFields(Text& t, Visitor&& v) {
+  v("width", t.width, true);
+  v("layers", t.layers, true);
+  v("heads", t.heads, true);
+  v("max_tokens", t.max_tokens, true);
+  v("vocab_size", t.vocab_size, false);
+}
+
+template <typename Model, typename Visitor>
+void VisitModelFields(Model& m, Visitor&& v) {
+  v("width", m.width, true);
+  v("depth", m.depth, true);
+  v("heads", m.heads, true);
+  v("mlp_ratio", m.mlp_ratio, false);
+  v("time_frequency_dim", m.time_frequency_dim, true);
+}
+
+// TrainConfig's fields, all optional: v(key, field).
+template <typename Train, typename Visitor>
+void VisitTrainFields(Train& c, Visitor&& v) {
+  v("batch_size", c.batch_size);
+  v("steps", c.steps);
+  v("lr", c.lr);
+  v("warmup_steps", c.warmup_steps);
+  v("weight_decay", c.weight_decay);
+  v("grad_clip", c.grad_clip);
+  v("text_dropout", c.text_dropout);
+  v("w_grasp", c.w_grasp);
+  v("w_coord", c.w_coord);
+  v("w_occ", c.w_occ);
+  v("w_link", c.w_link);
+  v("w_penetration", c.w_penetration);
+  v("w_slot_link", c.w_slot_link);
+  v("w_slot_object", c.w_slot_object);
+  v("physics_warmup_steps", c.physics_warmup_steps);
+  v("physics_points", c.physics_points);
+  v("grasps_per_object", c.grasps_per_object);
+  v("seg_steps", c.seg_steps);
+  v("seg_batch_objects", c.seg_batch_objects);
+  v("seg_lr", c.seg_lr);
+  v("val_every", c.val_every);
+  v("val_batches", c.val_batches);
+  v("checkpoint_every", c.checkpoint_every);
+  v("log_every", c.log_every);
+  v("seed", c.seed);
+}
+
+// Writes visited fields into `out`.
+auto FieldWriter(json* out) {
+  return [out](const char* key, const auto& value, bool = true) { (*out)[key] = value; };
+}
+
+// Reads visited fields from `in`; json::exception for a missing required field or a wrong type.
+auto FieldReader(const json& in) {
+  return [&in](const char* key, auto& value, bool required = false) {
+    using T = std::decay_t<decltype(value)>;
+    value = required ? in.at(key).get<T>() : in.value(key, value);
+  };
+}
+
+// A model preset's sizes; the encoders' sources stay builtin.
+struct ModelSizes {
+  const char* name;
+  int width, depth, heads, time_frequency_dim;
+  int point_points, point_patches, point_patch_k, point_width, point_layers, point_heads,
+      point_feature_dim;
+  int text_width, text_layers, text_heads, text_max_tokens;
+};
+
+constexpr ModelSizes kModelPresets[] = {
+    // name, DiT: width depth heads time_frequency_dim; point encoder: num_points num_patches
+    // patch_k width layers heads point_feature_dim; text encoder: width layers heads max_tokens.
+    {"tiny", 64, 2, 4, 32, 256, 16, 16, 32, 1, 2, 32, 32, 1, 2, 24},
+    {"small", 160, 4, 4, 128, 1024, 64, 32, 128, 2, 4, 64, 128, 2, 4, 32},
+    // Sec. 4.2 / Appendix "Model": 12 blocks, width 768, 12 heads, MLP ratio 4, 768 geometry
+    // tokens from 10,000 points.
+    {"paper", 768, 12, 12, 768, 10000, 768, 32, 256, 2, 8, 128, 256, 2, 8, 48},
+};
+
 }  // namespace
 
 absl::StatusOr<ModelConfig> ModelConfig::Preset(const std::string& name) {
-  ModelConfig c;
-  c.name = name;
-  if (name == "tiny") {
-    c.width = 64;
-    c.depth = 2;
-    c.heads = 4;
-    c.time_frequency_dim = 32;
-    c.point = PointEncoderConfig{};
-    c.point.num_points = 256;
-    c.point.num_patches = 16;
-    c.point.patch_k = 16;
-    c.point.width = 32;
-    c.point.layers = 1;
-    c.point.heads = 2;
-    c.point.point_feature_dim = 32;
-    c.text.width = 32;
-    c.text.layers = 1;
-    c.text.heads = 2;
-    c.text.max_tokens = 24;
-  } else if (name == "small") {
-    c.width = 160;
-    c.depth = 4;
-    c.heads = 4;
-    c.time_frequency_dim = 128;
-    c.point.num_points = 1024;
-    c.point.num_patches = 64;
-    c.point.patch_k = 32;
-    c.point.width = 128;
-    c.point.layers = 2;
-    c.point.heads = 4;
-    c.point.point_feature_dim = 64;
-    c.text.width = 128;
-    c.text.layers = 2;
-    c.text.heads = 4;
-    c.text.max_tokens = 32;
-  } else if (name == "paper") {
-    // Sec. 4.2 / Appendix "Model": 12 blocks, width 768, 12 heads, MLP ratio 4, 768 geometry
-    // tokens from 10,000 points.
-    c.width = 768;
-    c.depth = 12;
-    c.heads = 12;
-    c.time_frequency_dim = 768;
-    c.point.num_points = 10000;
-    c.point.num_patches = 768;
-    c.point.patch_k = 32;
-    c.point.width = 256;
-    c.point.layers = 2;
-    c.point.heads = 8;
-    c.point.point_feature_dim = 128;
-    c.text.width = 256;
-    c.text.layers = 2;
-    c.text.heads = 8;
-    c.text.max_tokens = 48;
-  } else {
-    return absl::InvalidArgumentError(
-        absl::StrCat("unknown model preset '", name, "' (expected tiny, small or paper)"));
+  for (const ModelSizes& p : kModelPresets) {
+    if (name != p.name) continue;
+    ModelConfig c;
+    c.name = name;
+    c.width = p.width;
+    c.depth = p.depth;
+    c.heads = p.heads;
+    c.time_frequency_dim = p.time_frequency_dim;
+    c.point.num_points = p.point_points;
+    c.point.num_patches = p.point_patches;
+    c.point.patch_k = p.point_patch_k;
+    c.point.width = p.point_width;
+    c.point.layers = p.point_layers;
+    c.point.heads = p.point_heads;
+    c.point.point_feature_dim = p.point_feature_dim;
+    c.text.width = p.text_width;
+    c.text.layers = p.text_layers;
+    c.text.heads = p.text_heads;
+    c.text.max_tokens = p.text_max_tokens;
+    RETURN_IF_ERROR(c.Validate());
+    return c;
   }
-  RETURN_IF_ERROR(c.Validate());
-  return c;
+  return absl::InvalidArgumentError(
+      absl::StrCat("unknown model preset '", name, "' (expected tiny, small or paper)"));
 }
 
 absl::Status ModelConfig::Validate() const {
@@ -126,59 +188,28 @@ absl::Status ModelConfig::Validate() const {
 }
 
 json ModelConfig::ToJson() const {
-  return json{
-      {"name", name},
-      {"width", width},
-      {"depth", depth},
-      {"heads", heads},
-      {"mlp_ratio", mlp_ratio},
-      {"time_frequency_dim", time_frequency_dim},
-      {"point",
-       {{"source", EncoderSourceToJson(point.source)},
-        {"num_points", point.num_points},
-        {"num_patches", point.num_patches},
-        {"patch_k", point.patch_k},
-        {"width", point.width},
-        {"layers", point.layers},
-        {"heads", point.heads},
-        {"point_feature_dim", point.point_feature_dim},
-        {"num_part_classes", point.num_part_classes}}},
-      {"text",
-       {{"source", EncoderSourceToJson(text.source)},
-        {"width", text.width},
-        {"layers", text.layers},
-        {"heads", text.heads},
-        {"max_tokens", text.max_tokens},
-        {"vocab_size", text.vocab_size}}},
-  };
+  json j{{"name", name}};
+  VisitModelFields(*this, FieldWriter(&j));
+  json p{{"source", EncoderSourceToJson(point.source)}};
+  VisitPointFields(point, FieldWriter(&p));
+  json t{{"source", EncoderSourceToJson(text.source)}};
+  VisitTextFields(text, FieldWriter(&t));
+  j["point"] = std::move(p);
+  j["text"] = std::move(t);
+  return j;
 }
 
 absl::StatusOr<ModelConfig> ModelConfig::FromJson(const json& j) {
   try {
     ModelConfig c;
     c.name = j.at("name").get<std::string>();
-    c.width = j.at("width").get<int>();
-    c.depth = j.at("depth").get<int>();
-    c.heads = j.at("heads").get<int>();
-    c.mlp_ratio = j.value("mlp_ratio", 4);
-    c.time_frequency_dim = j.at("time_frequency_dim").get<int>();
+    VisitModelFields(c, FieldReader(j));
     const json& p = j.at("point");
     if (p.contains("source")) c.point.source = EncoderSourceFromJson(p.at("source"));
-    c.point.num_points = p.at("num_points").get<int>();
-    c.point.num_patches = p.at("num_patches").get<int>();
-    c.point.patch_k = p.at("patch_k").get<int>();
-    c.point.width = p.at("width").get<int>();
-    c.point.layers = p.at("layers").get<int>();
-    c.point.heads = p.at("heads").get<int>();
-    c.point.point_feature_dim = p.at("point_feature_dim").get<int>();
-    c.point.num_part_classes = p.value("num_part_classes", 0);
+    VisitPointFields(c.point, FieldReader(p));
     const json& t = j.at("text");
     if (t.contains("source")) c.text.source = EncoderSourceFromJson(t.at("source"));
-    c.text.width = t.at("width").get<int>();
-    c.text.layers = t.at("layers").get<int>();
-    c.text.heads = t.at("heads").get<int>();
-    c.text.max_tokens = t.at("max_tokens").get<int>();
-    c.text.vocab_size = t.value("vocab_size", 0);
+    VisitTextFields(c.text, FieldReader(t));
     RETURN_IF_ERROR(c.Validate());
     return c;
   } catch (const json::exception& e) {
@@ -221,61 +252,15 @@ absl::StatusOr<TrainConfig> TrainConfig::Preset(const std::string& name) {
 }
 
 json TrainConfig::ToJson() const {
-  return json{{"batch_size", batch_size},
-              {"steps", steps},
-              {"lr", lr},
-              {"warmup_steps", warmup_steps},
-              {"weight_decay", weight_decay},
-              {"grad_clip", grad_clip},
-              {"text_dropout", text_dropout},
-              {"w_grasp", w_grasp},
-              {"w_coord", w_coord},
-              {"w_occ", w_occ},
-              {"w_link", w_link},
-              {"w_penetration", w_penetration},
-              {"w_slot_link", w_slot_link},
-              {"w_slot_object", w_slot_object},
-              {"physics_warmup_steps", physics_warmup_steps},
-              {"physics_points", physics_points},
-              {"grasps_per_object", grasps_per_object},
-              {"seg_steps", seg_steps},
-              {"seg_batch_objects", seg_batch_objects},
-              {"seg_lr", seg_lr},
-              {"val_every", val_every},
-              {"val_batches", val_batches},
-              {"checkpoint_every", checkpoint_every},
-              {"log_every", log_every},
-              {"seed", seed}};
+  json j = json::object();
+  VisitTrainFields(*this, FieldWriter(&j));
+  return j;
 }
 
 absl::StatusOr<TrainConfig> TrainConfig::FromJson(const json& j) {
   try {
     TrainConfig c;
-    c.batch_size = j.value("batch_size", c.batch_size);
-    c.steps = j.value("steps", c.steps);
-    c.lr = j.value("lr", c.lr);
-    c.warmup_steps = j.value("warmup_steps", c.warmup_steps);
-    c.weight_decay = j.value("weight_decay", c.weight_decay);
-    c.grad_clip = j.value("grad_clip", c.grad_clip);
-    c.text_dropout = j.value("text_dropout", c.text_dropout);
-    c.w_grasp = j.value("w_grasp", c.w_grasp);
-    c.w_coord = j.value("w_coord", c.w_coord);
-    c.w_occ = j.value("w_occ", c.w_occ);
-    c.w_link = j.value("w_link", c.w_link);
-    c.w_penetration = j.value("w_penetration", c.w_penetration);
-    c.w_slot_link = j.value("w_slot_link", c.w_slot_link);
-    c.w_slot_object = j.value("w_slot_object", c.w_slot_object);
-    c.physics_warmup_steps = j.value("physics_warmup_steps", c.physics_warmup_steps);
-    c.physics_points = j.value("physics_points", c.physics_points);
-    c.grasps_per_object = j.value("grasps_per_object", c.grasps_per_object);
-    c.seg_steps = j.value("seg_steps", c.seg_steps);
-    c.seg_batch_objects = j.value("seg_batch_objects", c.seg_batch_objects);
-    c.seg_lr = j.value("seg_lr", c.seg_lr);
-    c.val_every = j.value("val_every", c.val_every);
-    c.val_batches = j.value("val_batches", c.val_batches);
-    c.checkpoint_every = j.value("checkpoint_every", c.checkpoint_every);
-    c.log_every = j.value("log_every", c.log_every);
-    c.seed = j.value("seed", c.seed);
+    VisitTrainFields(c, FieldReader(j));
     return c;
   } catch (const json::exception& e) {
     return absl::InvalidArgumentError(absl::StrCat("bad train config JSON: ", e.what()));
