@@ -13,6 +13,7 @@
 #include "absl/strings/str_cat.h"
 #include "common/grounding/names.h"
 #include "common/ontology/ontology.h"
+#include "common/random/random.h"
 #include "common/status/status_macros.h"
 
 namespace negrasp::grounding {
@@ -73,7 +74,7 @@ absl::StatusOr<TrainReport> TrainHead(const PointFeatureExtractor& extractor,
     TrainReport report;
     std::vector<double> recent;
     for (int step = 0; step < options.steps; ++step) {
-      std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(step) + 1);
+      std::mt19937_64 rng(options.seed * random::kSplitMixGamma + static_cast<uint64_t>(step) + 1);
       std::uniform_real_distribution<double> u01(0.0, 1.0);
       std::vector<torch::Tensor> feats, targets, weights;
       std::vector<std::vector<std::string>> vocabularies;

@@ -12,6 +12,7 @@
 #include "common/instructions/instructions.h"
 #include "common/instructions/internal/writing.h"
 #include "common/text/negation_vocabulary.h"
+#include "common/text/text.h"
 
 namespace negrasp::instructions {
 
@@ -178,7 +179,7 @@ NegGraspResult GenerateNegGrasp(const std::vector<NegatedRequest>& requests,
   state.usage.assign(AvoidanceExpressions().size(), 0);
   state.cap_count = options.expression_cap * static_cast<double>(requests.size());
   for (size_t i = 0; i < requests.size(); ++i) {
-    result.instructions[i] = WriteCase(requests[i], options.seed * 0x100000001B3ull + i, options,
+    result.instructions[i] = WriteCase(requests[i], options.seed * text::kFnv1aPrime + i, options,
                                        writer, &state, &result.stats);
     if (!result.instructions[i].has_value()) ++result.stats.dropped;
   }

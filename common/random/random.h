@@ -15,29 +15,34 @@
 #include <cstdint>
 #include <string_view>
 
+#include "common/text/text.h"
+
 namespace negrasp::random {
 
-// One SplitMix64 step: a well-mixed 64-bit function of `x`.
-inline uint64_t SplitMix64(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+// SplitMix64's increment: 2^64 divided by the golden ratio, rounded to odd.
+inline constexpr uint64_t kSplitMixGamma = 0x9E3779B97F4A7C15ULL;
+// The two multipliers of SplitMix64's output function.
+inline constexpr uint64_t kSplitMixMul1 = 0xBF58476D1CE4E5B9ULL;
+inline constexpr uint64_t kSplitMixMul2 = 0x94D049BB133111EBULL;
+
+// SplitMix64's output function alone: a bijective scramble of `x`.
+inline uint64_t SplitMixFinalize(uint64_t x) {
+  x = (x ^ (x >> 30)) * kSplitMixMul1;
+  x = (x ^ (x >> 27)) * kSplitMixMul2;
   return x ^ (x >> 31);
 }
+
+// One SplitMix64 step: a well-mixed 64-bit function of `x`.
+inline uint64_t SplitMix64(uint64_t x) { return SplitMixFinalize(x + kSplitMixGamma); }
 
 // Combines two values into one seed (order matters).
 inline uint64_t MixSeed(uint64_t a, uint64_t b) {
   return SplitMix64(a ^ (SplitMix64(b) + 0x632BE59BD9B4E019ULL + (a << 6) + (a >> 2)));
 }
 
-// FNV-1a hash of a string, for seeding from names.
-inline uint64_t HashName(std::string_view text) {
-  uint64_t h = 0xCBF29CE484222325ULL;
-  for (char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001B3ULL;
-  }
-  return h;
+// Standard FNV-1a (the published offset basis) of a string, for seeding from names.
+inline uint64_t HashName(std::string_view name) {
+  return text::Fnv1a(name, text::kFnv1aPublishedBasis);
 }
 
 class Rng {
@@ -47,7 +52,7 @@ class Rng {
   // The SplitMix64 sequence: SplitMix64 of the running state.
   uint64_t Next() {
     const uint64_t out = SplitMix64(state_);
-    state_ += 0x9E3779B97F4A7C15ULL;
+    state_ += kSplitMixGamma;
     return out;
   }
   // Uniform in [0, 1) with 53 random bits.

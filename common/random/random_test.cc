@@ -28,6 +28,13 @@ TEST(RandomTest, UniformStaysInItsRangeAndIsDeterministic) {
   }
 }
 
+// Standard FNV-1a's published test values: seeds drawn from names must not change.
+TEST(RandomTest, HashNameIsTheReferenceFnv1a) {
+  EXPECT_EQ(HashName(""), 0xCBF29CE484222325ULL);
+  EXPECT_EQ(HashName("a"), 0xAF63DC4C8601EC8CULL);
+  EXPECT_EQ(HashName("foobar"), 0x85944171F73967E8ULL);
+}
+
 TEST(RandomTest, MixSeedDependsOnOrder) {
   EXPECT_NE(MixSeed(1, 2), MixSeed(2, 1));
   EXPECT_EQ(HashName("mug"), HashName("mug"));

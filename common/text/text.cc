@@ -49,19 +49,6 @@ std::vector<std::string> LowerWords(std::string_view text, WordOptions options) 
   return words;
 }
 
-uint64_t Fnv1aBytes(const void* data, size_t size, uint64_t hash) {
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  for (size_t i = 0; i < size; ++i) {
-    hash ^= p[i];
-    hash *= kFnv1aPrime;
-  }
-  return hash;
-}
-
-uint64_t Fnv1a(std::string_view bytes, uint64_t hash) {
-  return Fnv1aBytes(bytes.data(), bytes.size(), hash);
-}
-
 std::string HashHex(uint64_t hash) {
   char hex[17];
   std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(hash));

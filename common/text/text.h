@@ -59,9 +59,18 @@ inline constexpr uint64_t kFnv1aPublishedBasis = 14695981039346656037ull;
 inline constexpr uint64_t kFnv1aPrime = 1099511628211ull;
 
 // Hash of `bytes`, continuing from `hash` (feed a long input in pieces by passing the last
-// result).
-uint64_t Fnv1a(std::string_view bytes, uint64_t hash = kFnv1aSeed);
-uint64_t Fnv1aBytes(const void* data, size_t size, uint64_t hash = kFnv1aSeed);
+// result). Inline, so the header-only common/random can hash names with it.
+inline uint64_t Fnv1aBytes(const void* data, size_t size, uint64_t hash = kFnv1aSeed) {
+  const unsigned char* p = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < size; ++i) {
+    hash ^= p[i];
+    hash *= kFnv1aPrime;
+  }
+  return hash;
+}
+inline uint64_t Fnv1a(std::string_view bytes, uint64_t hash = kFnv1aSeed) {
+  return Fnv1aBytes(bytes.data(), bytes.size(), hash);
+}
 
 // `hash` as 16 lower-case hex digits ("00000000000000ff").
 std::string HashHex(uint64_t hash);

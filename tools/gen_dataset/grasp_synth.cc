@@ -9,6 +9,7 @@
 #include "common/hand/hand_object.h"
 #include "common/hand/shadow_hand.h"
 #include "common/physics/protocol.h"
+#include "common/random/random.h"
 #include "common/refine/refine.h"
 
 namespace negrasp::gen_dataset {
@@ -22,17 +23,14 @@ using hand::kPoseDim;
 // Clearance stored for a part that has no points in the cloud (m).
 constexpr float kNoPartClearance_m = 10.f;
 
-uint64_t Mix(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
+using random::SplitMix64;
 
-// Raw mt19937_64 draws so results do not depend on the standard library's distributions.
+// Raw mt19937_64 draws (the engine is specified by the standard; its distributions are not, so
+// none is used). Not common/random's Rng: the committed records (data/records) were synthesised
+// from this sequence, and another generator would change every grasp it makes.
 class Rng {
  public:
-  explicit Rng(uint64_t seed) : gen_(Mix(seed)) {}
+  explicit Rng(uint64_t seed) : gen_(SplitMix64(seed)) {}
   double Real() { return static_cast<double>(gen_() >> 11) * (1.0 / 9007199254740992.0); }
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Real(); }
   int Index(size_t n) { return n <= 1 ? 0 : static_cast<int>(gen_() % n); }
@@ -373,7 +371,8 @@ SynthResult SynthesizeGrasps(const objects::ObjectInstance& object,
                              uint64_t seed) {
   SynthResult result;
   Rng rng(seed);
-  const geometry::PointCloud dense = objects::SampleObjectPoints(object, 6000, Mix(seed + 17));
+  const geometry::PointCloud dense =
+      objects::SampleObjectPoints(object, 6000, SplitMix64(seed + 17));
   const CloudSdf sdf(dense);
   const Evaluator eval(sdf, config.clearance_m);
   const ContactRecorder recorder(cloud, config.contact_threshold_m);
@@ -469,7 +468,7 @@ SynthResult SynthesizeGrasps(const objects::ObjectInstance& object,
       std::copy(pose, pose + kPoseDim, start.begin());
       refine::AnnealConfig anneal;
       anneal.steps = config.anneal_steps;
-      anneal.seed = Mix(seed ^ Mix(static_cast<uint64_t>(attempt) + 1));
+      anneal.seed = SplitMix64(seed ^ SplitMix64(static_cast<uint64_t>(attempt) + 1));
       const absl::StatusOr<refine::AnnealedGrasp> annealed =
           refine::AnnealGrasp(scene, start, InitialContacts(sdf.tree(), pose), anneal);
       // The gate is the protocol's: estimated penetration under 1 mm (with the contact-link and

@@ -17,6 +17,7 @@
 #include "common/hand/shadow_hand.h"
 #include "common/model/modules.h"
 #include "common/ontology/ontology.h"
+#include "common/random/random.h"
 #include "common/status/status_macros.h"
 
 namespace negrasp::train {
@@ -34,10 +35,8 @@ absl::Status TorchError(const char* what, const c10::Error& e) {
 
 // Seeds of step s are derived from (seed, s, stream) so any step can be replayed alone.
 uint64_t Mix(uint64_t seed, uint64_t step, uint64_t stream) {
-  uint64_t z = seed * 0x9E3779B97F4A7C15ULL + step * 0xBF58476D1CE4E5B9ULL + stream + 1;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+  return random::SplitMixFinalize(seed * random::kSplitMixGamma + step * random::kSplitMixMul1 +
+                                  stream + 1);
 }
 
 std::string FormatDuration(double seconds) {
