@@ -59,6 +59,26 @@ void LabelsFromScores(const torch::Tensor& scores, GroundingResult* result) {
   result->confidence.assign(conf.data_ptr<float>(), conf.data_ptr<float>() + p);
 }
 
+// Both backends' Ground: `scores_fn(category)` does the backend's torch work, without autograd,
+// and returns logits [P, K]; they become labels, confidences and the forbidden region. A torch
+// error becomes INTERNAL, prefixed by the backend's name.
+template <typename ScoresFn>
+absl::StatusOr<GroundingResult> GroundWithScores(const std::string& backend,
+                                                 const GroundingInput& input, ScoresFn scores_fn) {
+  try {
+    torch::NoGradGuard no_grad;
+    const std::string category = ResolveCategory(input.category, input.vocabulary);
+    ASSIGN_OR_RETURN(torch::Tensor scores, scores_fn(category));
+    GroundingResult result;
+    result.backend = backend;
+    LabelsFromScores(scores, &result);
+    FillForbiddenRegion(input, &result);
+    return result;
+  } catch (const c10::Error& e) {
+    return TorchError(absl::StrCat(backend, " grounding"), e);
+  }
+}
+
 class LearnedGrounder final : public Grounder {
  public:
   LearnedGrounder(std::shared_ptr<const PointFeatureExtractor> extractor, GroundingHead head)
@@ -70,20 +90,12 @@ class LearnedGrounder final : public Grounder {
   absl::StatusOr<GroundingResult> Ground(const GroundingInput& input) const override {
     model::UseConfiguredThreads();  // called from gRPC's threads (common/model/cpu_runtime.h)
     ASSIGN_OR_RETURN(torch::Tensor features, extractor_->Features(input.points));
-    try {
-      torch::NoGradGuard no_grad;
-      const std::string category = ResolveCategory(input.category, input.vocabulary);
-      auto head = head_.ptr();
-      auto scores =
-          head->Scores(head->EmbedPoints(features), head->EmbedNames(input.vocabulary, category));
-      GroundingResult result;
-      result.backend = name();
-      LabelsFromScores(scores, &result);
-      FillForbiddenRegion(input, &result);
-      return result;
-    } catch (const c10::Error& e) {
-      return TorchError("learned grounding", e);
-    }
+    return GroundWithScores(name(), input,
+                            [&](const std::string& category) -> absl::StatusOr<torch::Tensor> {
+                              auto head = head_.ptr();
+                              return head->Scores(head->EmbedPoints(features),
+                                                  head->EmbedNames(input.vocabulary, category));
+                            });
   }
 
  private:
@@ -102,33 +114,26 @@ class TorchScriptGrounder final : public Grounder {
 
   absl::StatusOr<GroundingResult> Ground(const GroundingInput& input) const override {
     model::UseConfiguredThreads();
-    try {
-      torch::NoGradGuard no_grad;
-      const std::string category = ResolveCategory(input.category, input.vocabulary);
-      auto names = head_.ptr()->EmbedNames(input.vocabulary, category);
-      auto points = PointsTensor(input.points);
-      auto out = module_.forward({points, names});
-      if (!out.isTensor()) {
-        return absl::InternalError("torchscript grounding: forward() did not return a tensor");
-      }
-      auto scores = out.toTensor();
-      const int64_t p = points.size(0), k = names.size(0);
-      if (scores.dim() != 2 || scores.size(0) != p || scores.size(1) != k) {
-        return absl::InternalError(absl::StrCat("torchscript grounding: module returned shape ",
-                                                c10::str(scores.sizes()), ", expected [", p, ", ",
-                                                k, "]"));
-      }
-      if (!torch::isfinite(scores).all().item<bool>()) {
-        return absl::InternalError("torchscript grounding: module returned non-finite scores");
-      }
-      GroundingResult result;
-      result.backend = name();
-      LabelsFromScores(scores, &result);
-      FillForbiddenRegion(input, &result);
-      return result;
-    } catch (const c10::Error& e) {
-      return TorchError("torchscript grounding", e);
-    }
+    return GroundWithScores(
+        name(), input, [&](const std::string& category) -> absl::StatusOr<torch::Tensor> {
+          auto names = head_.ptr()->EmbedNames(input.vocabulary, category);
+          auto points = PointsTensor(input.points);
+          auto out = module_.forward({points, names});
+          if (!out.isTensor()) {
+            return absl::InternalError("torchscript grounding: forward() did not return a tensor");
+          }
+          auto scores = out.toTensor();
+          const int64_t p = points.size(0), k = names.size(0);
+          if (scores.dim() != 2 || scores.size(0) != p || scores.size(1) != k) {
+            return absl::InternalError(absl::StrCat("torchscript grounding: module returned shape ",
+                                                    c10::str(scores.sizes()), ", expected [", p,
+                                                    ", ", k, "]"));
+          }
+          if (!torch::isfinite(scores).all().item<bool>()) {
+            return absl::InternalError("torchscript grounding: module returned non-finite scores");
+          }
+          return scores;
+        });
   }
 
  private:
