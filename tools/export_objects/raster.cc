@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace negrasp::tools {
 
@@ -23,6 +24,55 @@ Rgb Image::Get(int x, int y) const {
   return {p[0], p[1], p[2]};
 }
 
+namespace {
+
+// A camera on the unit sphere at (azimuth, elevation) looking at the origin: c towards the camera,
+// r screen right, u screen up, and the key light from its upper left, so faces turned to the
+// viewer are bright.
+struct Camera {
+  Eigen::Vector3d c, r, u, light;
+};
+
+Camera CameraFor(const View& view) {
+  Camera cam;
+  cam.c = Eigen::Vector3d(std::cos(view.elevation_rad) * std::cos(view.azimuth_rad),
+                          std::cos(view.elevation_rad) * std::sin(view.azimuth_rad),
+                          std::sin(view.elevation_rad));
+  cam.r = Eigen::Vector3d(-std::sin(view.azimuth_rad), std::cos(view.azimuth_rad), 0.0);
+  cam.u = cam.c.cross(cam.r);
+  cam.light = (cam.c + 0.6 * cam.u - 0.5 * cam.r).normalized();
+  return cam;
+}
+
+// `points` in camera coordinates (x right, y up, z towards the camera), with the scale (pixels per
+// metre) and centre that fit them into a width x height box with a margin.
+struct Projection {
+  std::vector<Eigen::Vector3d> screen;
+  double scale = 1, cx = 0, cy = 0;
+};
+
+Projection Project(const std::vector<Eigen::Vector3f>& points, const Camera& cam, int width,
+                   int height) {
+  Projection out;
+  out.screen.reserve(points.size());
+  double xmin = 1e30, xmax = -1e30, ymin = 1e30, ymax = -1e30;
+  for (const Eigen::Vector3f& point : points) {
+    const Eigen::Vector3d p = point.cast<double>();
+    out.screen.emplace_back(p.dot(cam.r), p.dot(cam.u), p.dot(cam.c));
+    xmin = std::min(xmin, out.screen.back().x());
+    xmax = std::max(xmax, out.screen.back().x());
+    ymin = std::min(ymin, out.screen.back().y());
+    ymax = std::max(ymax, out.screen.back().y());
+  }
+  out.scale =
+      0.84 * std::min(width / std::max(xmax - xmin, 1e-6), height / std::max(ymax - ymin, 1e-6));
+  out.cx = 0.5 * (xmin + xmax);
+  out.cy = 0.5 * (ymin + ymax);
+  return out;
+}
+
+}  // namespace
+
 Rgb PartColour(int label) {
   static constexpr Rgb kPalette[] = {{86, 134, 196}, {232, 128, 48}, {84, 172, 92},
                                      {168, 92, 188}, {200, 70, 80},  {60, 170, 170}};
@@ -33,31 +83,14 @@ Rgb PartColour(int label) {
 double DrawMesh(const geometry::TriangleMesh& mesh, const std::vector<Rgb>& face_colours,
                 const View& view, const Cell& cell, Image* image) {
   constexpr int kSuper = 2;  // supersampling factor per axis
-  const Eigen::Vector3d c(std::cos(view.elevation_rad) * std::cos(view.azimuth_rad),
-                          std::cos(view.elevation_rad) * std::sin(view.azimuth_rad),
-                          std::sin(view.elevation_rad));
-  const Eigen::Vector3d r(-std::sin(view.azimuth_rad), std::cos(view.azimuth_rad), 0.0);
-  const Eigen::Vector3d u = c.cross(r);
-  // Key light from the upper left of the camera, so faces turned to the viewer are bright.
-  const Eigen::Vector3d light = (c + 0.6 * u - 0.5 * r).normalized();
-
+  const Camera cam = CameraFor(view);
   const int w = cell.width * kSuper, h = cell.height * kSuper;
-  std::vector<Eigen::Vector3d> screen(mesh.vertices.size());
-  double xmin = 1e30, xmax = -1e30, ymin = 1e30, ymax = -1e30;
-  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-    const Eigen::Vector3d p = mesh.vertices[i].cast<double>();
-    screen[i] = Eigen::Vector3d(p.dot(r), p.dot(u), p.dot(c));
-    xmin = std::min(xmin, screen[i].x());
-    xmax = std::max(xmax, screen[i].x());
-    ymin = std::min(ymin, screen[i].y());
-    ymax = std::max(ymax, screen[i].y());
-  }
-  const double scale =
-      0.84 * std::min(w / std::max(xmax - xmin, 1e-6), h / std::max(ymax - ymin, 1e-6));
-  const double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax);
+  Projection projection = Project(mesh.vertices, cam, w, h);
+  const double scale = projection.scale;
+  std::vector<Eigen::Vector3d>& screen = projection.screen;
   for (auto& s : screen) {
-    s.x() = 0.5 * w + scale * (s.x() - cx);
-    s.y() = 0.5 * h - scale * (s.y() - cy);
+    s.x() = 0.5 * w + scale * (s.x() - projection.cx);
+    s.y() = 0.5 * h - scale * (s.y() - projection.cy);
   }
 
   std::vector<Rgb> colour(w * h);
@@ -69,11 +102,11 @@ double DrawMesh(const geometry::TriangleMesh& mesh, const std::vector<Rgb>& face
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     const Eigen::Vector3i& t = mesh.triangles[f];
     const Eigen::Vector3d n = geometry::FaceNormal(mesh, static_cast<int>(f)).cast<double>();
-    if (n.dot(c) <= 0.0) continue;  // back face of a closed shell
+    if (n.dot(cam.c) <= 0.0) continue;  // back face of a closed shell
     const Eigen::Vector3d &a = screen[t[0]], &b = screen[t[1]], &d = screen[t[2]];
     const double area = (b.x() - a.x()) * (d.y() - a.y()) - (b.y() - a.y()) * (d.x() - a.x());
     if (std::abs(area) < 1e-12) continue;
-    const double shade = 0.38 + 0.62 * std::max(0.0, n.dot(light));
+    const double shade = 0.38 + 0.62 * std::max(0.0, n.dot(cam.light));
     const Rgb base = f < face_colours.size() ? face_colours[f] : Rgb{160, 160, 160};
     const Rgb lit = {static_cast<uint8_t>(std::min(255.0, base[0] * shade)),
                      static_cast<uint8_t>(std::min(255.0, base[1] * shade)),
@@ -130,32 +163,17 @@ double DrawMesh(const geometry::TriangleMesh& mesh, const std::vector<Rgb>& face
 
 double DrawPoints(const geometry::PointCloud& cloud, const std::vector<Rgb>& point_colours,
                   const View& view, const Cell& cell, int radius_px, Image* image) {
-  const Eigen::Vector3d c(std::cos(view.elevation_rad) * std::cos(view.azimuth_rad),
-                          std::cos(view.elevation_rad) * std::sin(view.azimuth_rad),
-                          std::sin(view.elevation_rad));
-  const Eigen::Vector3d r(-std::sin(view.azimuth_rad), std::cos(view.azimuth_rad), 0.0);
-  const Eigen::Vector3d u = c.cross(r);
-  const Eigen::Vector3d light = (c + 0.6 * u - 0.5 * r).normalized();
-  double xmin = 1e30, xmax = -1e30, ymin = 1e30, ymax = -1e30;
-  std::vector<Eigen::Vector3d> screen;
-  for (const auto& p : cloud.points) {
-    const Eigen::Vector3d q = p.cast<double>();
-    screen.emplace_back(q.dot(r), q.dot(u), q.dot(c));
-    xmin = std::min(xmin, screen.back().x());
-    xmax = std::max(xmax, screen.back().x());
-    ymin = std::min(ymin, screen.back().y());
-    ymax = std::max(ymax, screen.back().y());
-  }
-  const double scale = 0.84 * std::min(cell.width / std::max(xmax - xmin, 1e-6),
-                                       cell.height / std::max(ymax - ymin, 1e-6));
-  const double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax);
+  const Camera cam = CameraFor(view);
+  const Projection projection = Project(cloud.points, cam, cell.width, cell.height);
+  const std::vector<Eigen::Vector3d>& screen = projection.screen;
+  const double scale = projection.scale, cx = projection.cx, cy = projection.cy;
   std::vector<double> depth(cell.width * cell.height, -std::numeric_limits<double>::infinity());
   for (size_t i = 0; i < screen.size(); ++i) {
-    const double nc = cloud.has_normals() ? cloud.normals[i].cast<double>().dot(c) : 1.0;
+    const double nc = cloud.has_normals() ? cloud.normals[i].cast<double>().dot(cam.c) : 1.0;
     if (nc <= 0.0) continue;
     const double shade =
         cloud.has_normals()
-            ? 0.45 + 0.55 * std::max(0.0, cloud.normals[i].cast<double>().dot(light))
+            ? 0.45 + 0.55 * std::max(0.0, cloud.normals[i].cast<double>().dot(cam.light))
             : 1.0;
     const Rgb base = i < point_colours.size() ? point_colours[i] : Rgb{160, 160, 160};
     const Rgb lit = {static_cast<uint8_t>(base[0] * shade), static_cast<uint8_t>(base[1] * shade),
