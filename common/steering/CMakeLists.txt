@@ -7,7 +7,8 @@ negrasp_library(NAME negrasp_steering
   SOURCES steering.cc
   DEPS negrasp_steering_config negrasp_geometry ${TORCH_LIBRARIES})
 # The closed-form Gaussian flow used by tests and benchmarks (and usable by other helpers' tests).
-negrasp_library(NAME negrasp_steering_gaussian_flow SOURCES gaussian_flow.cc DEPS negrasp_steering)
+negrasp_library(NAME negrasp_steering_gaussian_flow SOURCES gaussian_flow.cc gaussian_scene.cc
+  DEPS negrasp_steering)
 negrasp_test(NAME steering_config_test SOURCES steering_config_test.cc
   DEPS negrasp_steering_config TIMEOUT 60)
 negrasp_test(NAME steering_test SOURCES steering_test.cc

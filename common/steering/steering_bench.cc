@@ -20,57 +20,23 @@
 #include <vector>
 
 #include "common/steering/gaussian_flow.h"
+#include "common/steering/gaussian_scene.h"
 #include "common/steering/steering.h"
 
 namespace negrasp::steering {
 namespace {
 
 constexpr float kRadius = 0.05f;
-constexpr float kContactScaleM = 0.05f;
 
-std::vector<Eigen::Vector3f> SpherePoints(int n, float r, float z_min) {
-  // Fibonacci lattice restricted to z >= z_min (as a fraction of r).
-  std::vector<Eigen::Vector3f> pts;
-  const float golden = static_cast<float>(M_PI) * (3.f - std::sqrt(5.f));
-  const float z_top = 1.f;
-  for (int i = 0; i < n; ++i) {
-    const float z = z_top - (z_top - z_min) * (i + 0.5f) / n;
-    const float rho = std::sqrt(1.f - z * z);
-    pts.emplace_back(r * rho * std::cos(golden * i), r * rho * std::sin(golden * i), r * z);
-  }
-  return pts;
-}
-
-StateCodec BenchCodec() {
-  std::vector<float> mean(kStateDim, 0.f), std(kStateDim, 1.f);
-  for (int s = 0; s < kNumContactSlots; ++s) {
-    const int base = kContactOffset + s * kContactSlotDim;
-    for (int d = 0; d < 3; ++d) std[base + d] = kContactScaleM;
-    mean[base + 3] = 0.5f;
-    std[base + 3] = 0.5f;
-  }
-  return *StateCodec::Create(mean, std);
-}
-
+// Pose dimensions N(0, 0.5²); contact slots at `slots_m`, normalised spread 0.2 (1 cm).
 GaussianTarget Target(const std::vector<Eigen::Vector3f>& slots_m) {
-  GaussianTarget g;
-  g.mean.assign(kStateDim, 0.f);
-  g.stddev.assign(kStateDim, 0.5f);
-  for (int s = 0; s < kNumContactSlots; ++s) {
-    const int base = kContactOffset + s * kContactSlotDim;
-    const bool occupied = s < static_cast<int>(slots_m.size());
-    for (int d = 0; d < 3; ++d) {
-      g.mean[base + d] = occupied ? slots_m[s][d] / kContactScaleM : 0.f;
-      g.stddev[base + d] = 0.2f;
-    }
-    g.mean[base + 3] = occupied ? 1.f : -1.f;
-    g.stddev[base + 3] = 0.1f;
-  }
+  GaussianTarget g = UniformTarget(0.5f);
+  SetContactSlots(slots_m, 0.2f, &g);
   return g;
 }
 
 struct Scene {
-  StateCodec codec = BenchCodec();
+  StateCodec codec = SceneCodec();
   geometry::PointKdTree object{SpherePoints(2000, kRadius, -1.f)};
   geometry::PointKdTree forbidden{SpherePoints(2000, kRadius, 0.8f)};
   GaussianTarget a = Target({{kRadius, 0, 0},

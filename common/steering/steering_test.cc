@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/steering/gaussian_flow.h"
+#include "common/steering/gaussian_scene.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
@@ -22,65 +23,28 @@ using geometry::PointKdTree;
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-constexpr float kContactScaleM = 0.05f;  // codec std of contact xyz: 1 normalised unit = 5 cm.
 
 std::vector<float> ToVector(const at::Tensor& t) {
   const at::Tensor c = t.to(torch::kFloat).contiguous();
   return std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
 }
 
-// Points on a sphere of radius r (m) centred at the origin (Fibonacci lattice).
-std::vector<Eigen::Vector3f> SpherePoints(int n, float r) {
-  std::vector<Eigen::Vector3f> pts;
-  const float golden = static_cast<float>(M_PI) * (3.f - std::sqrt(5.f));
-  for (int i = 0; i < n; ++i) {
-    const float z = 1.f - 2.f * (i + 0.5f) / n;
-    const float rho = std::sqrt(1.f - z * z);
-    pts.emplace_back(r * rho * std::cos(golden * i), r * rho * std::sin(golden * i), r * z);
-  }
-  return pts;
-}
-
-// Codec: contact xyz metres = 0.05 * normalised; occupancy = 0.5 + 0.5 * normalised, so the
-// normalised values +1 / −1 mean occupied / empty. Pose dimensions stay identity.
-StateCodec TestCodec() {
-  std::vector<float> mean(kStateDim, 0.f), std(kStateDim, 1.f);
-  for (int s = 0; s < kNumContactSlots; ++s) {
-    const int base = kContactOffset + s * kContactSlotDim;
-    for (int d = 0; d < 3; ++d) std[base + d] = kContactScaleM;
-    mean[base + 3] = 0.5f;
-    std[base + 3] = 0.5f;
-  }
-  return *StateCodec::Create(mean, std);
-}
-
-// A target whose first four contact slots sit at `slots_m` (metres) and are occupied, the other
-// four empty; pose dimensions have distinct means and spreads.
+// A target whose first slots_m.size() contact slots sit at `slots_m` (metres) and are occupied,
+// the others empty; pose dimensions have distinct means and spreads.
 GaussianTarget MakeTarget(const std::vector<Eigen::Vector3f>& slots_m, float contact_std_m) {
-  GaussianTarget g;
-  g.mean.assign(kStateDim, 0.f);
-  g.stddev.assign(kStateDim, 1.f);
+  GaussianTarget g = UniformTarget(1.f);
   for (int i = 0; i < kGraspDim; ++i) {
     g.mean[i] = std::sin(1.7f * i);
     g.stddev[i] = 0.3f + 0.04f * i;
   }
-  for (int s = 0; s < kNumContactSlots; ++s) {
-    const int base = kContactOffset + s * kContactSlotDim;
-    const bool occupied = s < static_cast<int>(slots_m.size());
-    for (int d = 0; d < 3; ++d) {
-      g.mean[base + d] = occupied ? slots_m[s][d] / kContactScaleM : 0.f;
-      g.stddev[base + d] = contact_std_m / kContactScaleM;
-    }
-    g.mean[base + 3] = occupied ? 1.f : -1.f;
-    g.stddev[base + 3] = 0.1f;
-  }
+  SetContactSlots(slots_m, contact_std_m / kSceneContactScale_m, &g);
   return g;
 }
 
 class SteeringTest : public ::testing::Test {
  protected:
   SteeringTest()
-      : codec_(TestCodec()),
+      : codec_(SceneCodec()),
         object_(SpherePoints(2000, kRadius)),
         forbidden_(Cap(SpherePoints(2000, kRadius))),
         far_forbidden_(std::vector<Eigen::Vector3f>{{10.f, 10.f, 10.f}}) {
@@ -267,7 +231,7 @@ TEST_F(SteeringTest, ContactDistanceCountsOnlyOccupiedSlots) {
   at::Tensor c = torch::zeros({3, kContactDim});
   c.fill_(-1.f);  // occupancy −1 → 0 after de-normalisation; xyz −0.05 m, irrelevant.
   auto set_slot = [&](int k, int s, Eigen::Vector3f p_m, bool occupied) {
-    for (int d = 0; d < 3; ++d) c[k][s * kContactSlotDim + d] = p_m[d] / kContactScaleM;
+    for (int d = 0; d < 3; ++d) c[k][s * kContactSlotDim + d] = p_m[d] / kSceneContactScale_m;
     c[k][s * kContactSlotDim + 3] = occupied ? 1.f : -1.f;
   };
   set_slot(0, 0, {0.f, 0.f, kRadius}, false);
