@@ -16,7 +16,7 @@
 #include "common/scene/scene.h"
 #include "common/testing/service_process.h"
 #include "google/protobuf/util/json_util.h"
-#include "tests/integration/cluster.h"
+#include "tests/integration/cluster_suite.h"
 
 namespace negrasp {
 namespace {
@@ -109,17 +109,8 @@ TEST(CliTest, BadLabelsAndGroundingBackendsAreRefusedBeforeAnyCall) {
                                " has no part labels (PLY: a `label` property; OBJ: `g` groups)\n");
 }
 
-class CliClusterTest : public ::testing::Test {
+class CliClusterTest : public testing::ClusterSuite {
  protected:
-  static void SetUpTestSuite() {
-    cluster_ = new testing::LocalCluster;
-    const absl::Status started = cluster_->Start();
-    ASSERT_TRUE(started.ok()) << started;
-  }
-  static void TearDownTestSuite() {
-    delete cluster_;
-    cluster_ = nullptr;
-  }
   // The README's mug, small enough for a test, with more flags.
   static CliRun GraspMug(const std::vector<std::string>& flags, bool capture_stderr = false) {
     if (cluster_ == nullptr) return {};
@@ -135,9 +126,7 @@ class CliClusterTest : public ::testing::Test {
     args.insert(args.end(), flags.begin(), flags.end());
     return RunCli(args, capture_stderr);
   }
-  static testing::LocalCluster* cluster_;
 };
-testing::LocalCluster* CliClusterTest::cluster_ = nullptr;
 
 TEST_F(CliClusterTest, GraspPrintsTheSummaryByDefault) {
   const CliRun run = GraspMug({"--validate"});

@@ -23,7 +23,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "negrasp/v1/gateway.grpc.pb.h"
-#include "tests/integration/cluster.h"
+#include "tests/integration/cluster_suite.h"
 
 namespace negrasp {
 namespace {
@@ -55,18 +55,12 @@ PartConfidence ConfidenceOf(const v1::GraspResponse& response, const std::string
   return out;
 }
 
-class NegationSafetyTest : public ::testing::Test {
+class NegationSafetyTest : public testing::ClusterSuite {
  protected:
   static void SetUpTestSuite() {
-    cluster_ = new testing::LocalCluster;
     testing::ClusterOptions options;
     options.start_physics = false;
-    const absl::Status started = cluster_->Start(options);
-    ASSERT_TRUE(started.ok()) << started;
-  }
-  static void TearDownTestSuite() {
-    delete cluster_;
-    cluster_ = nullptr;
+    StartCluster(options);
   }
 
   static grpc::Status GraspOn(const testing::ServiceProcess& gateway,
@@ -169,11 +163,7 @@ class NegationSafetyTest : public ::testing::Test {
     object->add_part_names("mug_handle");
     return r;
   }
-
-  static testing::LocalCluster* cluster_;
 };
-
-testing::LocalCluster* NegationSafetyTest::cluster_ = nullptr;
 
 TEST_F(NegationSafetyTest, UnknownPartFailsBeforeTheSampler) {
   ExpectRefusedBeforeTheSampler(

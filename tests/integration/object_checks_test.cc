@@ -17,7 +17,7 @@
 #include "negrasp/v1/gateway.grpc.pb.h"
 #include "negrasp/v1/physics.grpc.pb.h"
 #include "negrasp/v1/sampler.grpc.pb.h"
-#include "tests/integration/cluster.h"
+#include "tests/integration/cluster_suite.h"
 
 namespace negrasp {
 namespace {
@@ -50,18 +50,8 @@ bool AllFinite(const v1::GraspResponse& r) {
   return ok;
 }
 
-class ObjectChecksTest : public ::testing::Test {
+class ObjectChecksTest : public testing::ClusterSuite {
  protected:
-  static void SetUpTestSuite() {
-    cluster_ = new testing::LocalCluster;
-    const absl::Status started = cluster_->Start();
-    ASSERT_TRUE(started.ok()) << started;
-  }
-  static void TearDownTestSuite() {
-    delete cluster_;
-    cluster_ = nullptr;
-  }
-
   static grpc::Status Grasp(const v1::GraspRequest& request, v1::GraspResponse* response) {
     auto stub = cluster_->GatewayStub();
     grpc::ClientContext ctx;
@@ -75,11 +65,7 @@ class ObjectChecksTest : public ::testing::Test {
     *r.mutable_object()->mutable_mesh() = mesh;
     return r;
   }
-
-  static testing::LocalCluster* cluster_;
 };
-
-testing::LocalCluster* ObjectChecksTest::cluster_ = nullptr;
 
 TEST_F(ObjectChecksTest, HugeCoordinatesAreInvalidEverywhere) {
   v1::GraspResponse response;
