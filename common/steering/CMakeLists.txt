@@ -11,6 +11,9 @@ negrasp_library(NAME negrasp_steering_gaussian_flow SOURCES gaussian_flow.cc gau
   DEPS negrasp_steering)
 negrasp_test(NAME steering_config_test SOURCES steering_config_test.cc
   DEPS negrasp_steering_config TIMEOUT 60)
-negrasp_test(NAME steering_test SOURCES steering_test.cc
+# One binary for Algorithm 1's tests, split by topic over steering_test_fixture.h.
+negrasp_test(NAME steering_test
+  SOURCES steering_churn_test.cc steering_guidance_test.cc steering_resampling_test.cc
+          steering_sampler_test.cc
   DEPS negrasp_steering_gaussian_flow TIMEOUT 120)
 negrasp_benchmark(NAME steering_bench SOURCES steering_bench.cc DEPS negrasp_steering_gaussian_flow)
