@@ -1,5 +1,5 @@
 # The browser viewer at /viewer on the gateway's HTTP port. The page (web/src/index.html) and the
-# committed bundle (web/dist/viewer.js: three.js + web/src/viewer.js by esbuild, rebuilt with
+# committed bundle (web/dist/viewer.js: three.js + web/src/*.js by esbuild, rebuilt with
 # web/build.sh) are compiled into the gateway as byte arrays, so the build needs neither node
 # nor the network.
 set(_viewer_assets)

@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
 # Rebuilds dist/viewer.js, the committed bundle the gateway serves at /viewer/viewer.js, from
-# src/viewer.js and the pinned npm packages (package-lock.json): three.js and esbuild.
+# src/*.js (entry src/viewer.js) and the pinned npm packages (package-lock.json): three.js and
+# esbuild.
 # Needs node and the npm registry; the build of the tree does not (README.md, "Viewer").
 #
-#   services/gateway/viewer/web/build.sh          # after editing src/viewer.js or the lock file
+#   services/gateway/viewer/web/build.sh          # after editing src/*.js or the lock file
 #   services/gateway/viewer/web/build.sh --check  # exit 1 when dist/ is not built from src/
 set -euo pipefail
 cd "$(dirname "$0")"
 
 # The bundle's first line records a hash of what it was built from, so a test can tell a stale
 # bundle without node (viewer_bundle_test).
-source_hash() { cat package.json package-lock.json src/viewer.js | sha256sum | cut -c1-64; }
+source_hash() { cat package.json package-lock.json $(LC_ALL=C ls src/*.js) | sha256sum | cut -c1-64; }
 
 if [ "${1:-}" = "--check" ]; then
   recorded=$(head -1 dist/viewer.js |

@@ -22,10 +22,9 @@
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
-import { OBJLoader } from 'three/addons/loaders/OBJLoader.js';
-import { PLYLoader } from 'three/addons/loaders/PLYLoader.js';
-import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
+
+import { meshFromFile, parseGlb } from './mesh_files.js';
+import { ancestryRows, mm, physicsVerdict, summaryText } from './summary.js';
 
 const kUploaded = '(uploaded file)';
 const kChosenHandColour = 0xd8a25e;  // never red: red is F
@@ -300,23 +299,6 @@ function lookaheadCaption(step) {
          `${events.length ? ', resampled after it' : ''}`;
 }
 
-// Per final particle k, its row at every step: walking back from the end, a resampling at step i
-// (recorded after that step's look-ahead) maps row k to ancestors[k] (sampler.proto).
-function ancestryRows(lookahead, resampling) {
-  const events = new Map(resampling.map((e) => [e.step || 0, e.ancestors || []]));
-  const rows = [];
-  for (let k = 0; k < lookahead.numParticles; ++k) {
-    const path = new Array(lookahead.numSteps);
-    let row = k;
-    for (let i = lookahead.numSteps - 1; i >= 0; --i) {
-      if (events.has(i)) row = events.get(i)[row];
-      path[i] = row;
-    }
-    rows.push(path);
-  }
-  return rows;
-}
-
 // One line per final particle through the mean of its occupied look-ahead contacts at each step
 // (a step without one repeats the previous point); the returned grasp's line in the hand's colour.
 function makePaths(root, resp) {
@@ -454,73 +436,6 @@ function makePoints(root, resp) {
   return points;
 }
 
-// ---- the result in words ---------------------------------------------------------------------
-
-// The text of an enum value in proto3 JSON (its full name, e.g. "PHYSICS_STATE_VALIDATED"),
-// without the prefix: "VALIDATED". The JSON leaves out a value of 0 (UNSPECIFIED): "".
-function enumText(value, prefix) {
-  return typeof value === 'string' && value.startsWith(prefix) ? value.slice(prefix.length) : '';
-}
-
-function physicsState(physics) { return enumText(physics.state, 'PHYSICS_STATE_').toLowerCase(); }
-
-function physicsVerdict(physics) {
-  const state = physicsState(physics);
-  if (state !== 'validated') return state || 'skipped';
-  const r = physics.result || {};
-  if (r.stable) return 'STABLE';
-  return `UNSTABLE${r.reason ? ` (${r.reason})` : ''}`;
-}
-
-function mm(metres) { return `${(1000 * (metres || 0)).toFixed(1)} mm`; }
-
-function summaryText(resp) {
-  const lines = [];
-  const parse = resp.parse || {};
-  lines.push(`prompt A        ${parse.promptA || ''}`);
-  const forbidden = (parse.parts || []).filter((p) => p.forbidden).map((p) => p.name);
-  const forbiddenText = forbidden.join(', ') || parse.forbiddenPart || '(none)';
-  lines.push(`forbidden part  ${forbiddenText}`);
-  lines.push(`prompt B        ${parse.promptB || ''}`);
-  const region = resp.noRegion ? ' (no region)' : '';
-  lines.push(`F               ${resp.forbiddenPoints || 0} points${region}`);
-  const sample = resp.sample || {};
-  const diag = sample.diagnostics || {};
-  const count = (sample.particles || []).length;
-  lines.push(`grasp           particle ${sample.selected || 0} of ${count}`);
-  lines.push(`model           ${sample.model || ''}`);
-  const events = diag.resampling || [];
-  lines.push(`resampling      ${events.length ? '' : 'none'}`);
-  for (const e of events) {
-    const distinct = new Set(e.ancestors || []).size;
-    lines.push(`  step ${e.step || 0}: ESS ${(e.effectiveSampleSize || 0).toFixed(1)}, ` +
-               `${distinct} distinct ancestors`);
-  }
-  const unique = diag.uniqueParticles || [];
-  if (unique.length) lines.push(`unique at end   ${unique[unique.length - 1]}`);
-  if (resp.physics) {
-    lines.push(`physics         ${physicsVerdict(resp.physics)}`);
-    const r = resp.physics.result || {};
-    if (physicsState(resp.physics) === 'validated') {
-      lines.push(`  max penetration ${mm(r.maxPenetrationM)}`);
-      for (const d of r.directions || []) {
-        const g = (d.gravity || []).map((v) => v.toFixed(0)).join(', ');
-        lines.push(`  g (${g}) ${d.held ? 'held   ' : 'DROPPED'} moved ${mm(d.displacementM)}, ` +
-                   `turned ${((d.rotationRad || 0) * 180 / Math.PI).toFixed(1)} deg, ` +
-                   `${d.contactCount || 0} contacts`);
-      }
-    }
-  }
-  for (const w of resp.warnings || []) lines.push(`warning         ${w}`);
-  lines.push(`time            ${(resp.totalS || 0).toFixed(3)} s`);
-  for (const s of resp.stages || []) {
-    const seconds = (s.durationS || 0).toFixed(3);
-    const stage = enumText(s.stage, 'STAGE_').toLowerCase();
-    lines.push(`  ${stage.padEnd(10)} ${seconds} s ${enumText(s.code, 'STAGE_CODE_')}`);
-  }
-  return lines.join('\n');
-}
-
 // ---- the form --------------------------------------------------------------------------------
 
 function setStatus(text, isError = false) {
@@ -551,37 +466,6 @@ async function loadObjects() {
     o.textContent = n === kUploaded ? n : `built-in ${n}`;
     select.append(o);
   }
-}
-
-// An OBJ or PLY file as the contract's Mesh: packed xyz and triangle indices (vertices merged).
-function meshFromFile(name, buffer) {
-  let geometry;
-  if (name.toLowerCase().endsWith('.ply')) {
-    geometry = new PLYLoader().parse(buffer);
-  } else if (name.toLowerCase().endsWith('.obj')) {
-    const group = new OBJLoader().parse(new TextDecoder().decode(buffer));
-    const parts = [];
-    group.traverse((o) => { if (o.isMesh) parts.push(o.geometry); });
-    if (parts.length === 0) throw new Error(`${name}: no faces`);
-    geometry = parts[0];
-    if (parts.length > 1) throw new Error(`${name}: ${parts.length} objects; one mesh expected`);
-  } else {
-    throw new Error(`${name}: the name must end in .obj or .ply`);
-  }
-  for (const key of Object.keys(geometry.attributes)) {
-    if (key !== 'position') geometry.deleteAttribute(key);
-  }
-  geometry = mergeVertices(geometry);
-  const position = geometry.attributes.position;
-  const vertices = Array.from(position.array.slice(0, position.count * 3));
-  let triangles;
-  if (geometry.index) {
-    triangles = Array.from(geometry.index.array);
-  } else {
-    triangles = Array.from({ length: position.count }, (_, i) => i);
-  }
-  if (triangles.length < 3) throw new Error(`${name}: no triangles`);
-  return { vertices, triangles };
 }
 
 // Makes a mesh file the object to grasp; false (and the reason shown) when it cannot be read.
@@ -657,12 +541,6 @@ async function postJson(path, body) {
     throw new Error(message);
   }
   return r;
-}
-
-function parseGlb(buffer) {
-  return new Promise((resolve, reject) => {
-    new GLTFLoader().parse(buffer, '', resolve, (e) => reject(new Error(`glb: ${e.message || e}`)));
-  });
 }
 
 // Looks at the object and the chosen hand from the front right, both in view.
