@@ -17,6 +17,7 @@ PACKAGES=(
   python3-matplotlib libstb-dev libtinygltf-dev
   zlib1g-dev openssl curl ccache
   clang-format  # scripts/check-format.sh
+  clang-tidy  # scripts/tidy.sh
   chromium  # headless, for the viewer's test (tests/integration/viewer_test.cc)
 )
 

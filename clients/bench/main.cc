@@ -187,7 +187,7 @@ void RunUnary(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, in
                        std::chrono::milliseconds(static_cast<int64_t>(duration * 1000));
   std::atomic<int64_t> next{0};
   Pacer pacer(absl::GetFlag(FLAGS_rate));
-  const std::string token = Token();
+  const std::string& token = Token();
   auto worker = [&] {
     for (;;) {
       if (duration > 0 && std::chrono::steady_clock::now() >= stop_at) return;
@@ -225,7 +225,7 @@ void RunStream(v1::GraspGateway::Stub* stub, const std::vector<MixEntry>& mix, i
   const int cap = absl::GetFlag(FLAGS_stream_in_flight);
   const int count = absl::GetFlag(FLAGS_count);
   const double duration = absl::GetFlag(FLAGS_duration_s);
-  const std::string token = Token();
+  const std::string& token = Token();
   Pacer pacer(absl::GetFlag(FLAGS_rate));
   std::atomic<int64_t> next{0};
   auto one_stream = [&] {

@@ -15,8 +15,6 @@
 namespace negrasp::hand {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 struct JointRow {
   const char* name;
   double lower, upper;
@@ -216,7 +214,7 @@ std::vector<CollisionShape> BuildCollisionShapes() {
     s.length_m = len;
     return s;
   };
-  auto box = [](int link, Eigen::Vector3d half, Eigen::Vector3d center) {
+  auto box = [](int link, const Eigen::Vector3d& half, const Eigen::Vector3d& center) {
     CollisionShape s;
     s.type = CollisionShape::Type::kBox;
     s.link = link;

@@ -20,7 +20,6 @@ using internal::ObjectPhrase;
 using internal::Replace;
 using internal::Rng;
 using internal::TargetParts;
-using internal::Words;
 using text::CueRole;
 using text::IsNegative;
 using text::NegationCue;

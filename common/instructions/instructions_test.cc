@@ -11,7 +11,7 @@ namespace negrasp::instructions {
 namespace {
 
 GraspFacts Facts(const std::string& category, std::vector<std::string> parts,
-                 std::vector<std::pair<int, int>> link_parts) {
+                 const std::vector<std::pair<int, int>>& link_parts) {
   GraspFacts f;
   f.category = category;
   f.part_names = std::move(parts);

@@ -344,7 +344,7 @@ geometry::PointCloud SampleObjectPoints(const ObjectInstance& instance, int num_
   // enough samples survive; capped so a degenerate object cannot loop forever.
   for (int round = 0; round < 64 && static_cast<int>(points.size()) < num_points; ++round) {
     const int missing = num_points - static_cast<int>(points.size());
-    const double draw = missing + missing / 3 + 16;
+    const int draw = missing + missing / 3 + 16;
     for (size_t c = 0; c < parts.size(); ++c) {
       // Stochastic rounding keeps the expected count exactly area-proportional.
       const double want = draw * areas[c] / total_area;

@@ -18,10 +18,10 @@
     if (!negrasp_status_.ok()) return negrasp_status_; \
   } while (0)
 
-#define NEGRASP_ASSIGN_OR_RETURN_IMPL(tmp, lhs, expr) \
-  auto tmp = (expr);                                  \
-  if (!tmp.ok()) return tmp.status();                 \
-  lhs = std::move(tmp).value()
+#define NEGRASP_ASSIGN_OR_RETURN_IMPL(tmp, lhs, expr)                               \
+  auto tmp = (expr); /* NOLINT(bugprone-macro-parentheses): tmp names a variable */ \
+  if (!tmp.ok()) return tmp.status(); /* NOLINT(bugprone-macro-parentheses) */      \
+  lhs = std::move(tmp).value()        /* NOLINT(bugprone-macro-parentheses): lhs declares */
 
 #define ASSIGN_OR_RETURN(lhs, expr) \
   NEGRASP_ASSIGN_OR_RETURN_IMPL(NEGRASP_STATUS_CONCAT(negrasp_statusor_, __LINE__), lhs, expr)

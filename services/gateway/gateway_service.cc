@@ -566,7 +566,7 @@ grpc::Status GatewayService::GraspStream(
   const int workers = std::max(1, options_.stream_concurrency);
   const auto has_work = [&] { return !queue.empty() || done_reading; };
   // Back-pressure: hold reading while the queue is deep.
-  const auto has_room = [&] { return queue.size() < static_cast<size_t>(2 * workers); };
+  const auto has_room = [&] { return queue.size() < 2 * static_cast<size_t>(workers); };
 
   auto worker = [&] {
     for (;;) {
