@@ -93,7 +93,7 @@ class LearnedGrounder final : public Grounder {
     return GroundWithScores(name(), input,
                             [&](const std::string& category) -> absl::StatusOr<torch::Tensor> {
                               auto head = head_.ptr();
-                              return head->Scores(head->EmbedPoints(features),
+                              return head->Scores(head->EmbedCloud(features),
                                                   head->EmbedNames(input.vocabulary, category));
                             });
   }
@@ -144,11 +144,16 @@ class TorchScriptGrounder final : public Grounder {
 
 }  // namespace
 
+int HeadConfig::input_dim() const {
+  return context == kHeadContextGlobal ? 3 * feature_dim : feature_dim;
+}
+
 nlohmann::json HeadConfig::ToJson() const {
   return {{"feature_dim", feature_dim},
           {"hidden", hidden},
           {"embed_dim", embed_dim},
-          {"num_buckets", num_buckets}};
+          {"num_buckets", num_buckets},
+          {"context", context}};
 }
 
 absl::StatusOr<HeadConfig> HeadConfig::FromJson(const nlohmann::json& j) {
@@ -158,11 +163,16 @@ absl::StatusOr<HeadConfig> HeadConfig::FromJson(const nlohmann::json& j) {
     c.hidden = j.at("hidden").get<int>();
     c.embed_dim = j.at("embed_dim").get<int>();
     c.num_buckets = j.at("num_buckets").get<int>();
+    c.context = j.value("context", std::string(kHeadContextNone));  // absent before issue 22
   } catch (const nlohmann::json::exception& e) {
     return absl::DataLossError(absl::StrCat("grounding head config: ", e.what()));
   }
   if (c.feature_dim <= 0 || c.hidden <= 0 || c.embed_dim <= 0 || c.num_buckets <= 0) {
     return absl::DataLossError("grounding head config: sizes must be positive");
+  }
+  if (c.context != kHeadContextNone && c.context != kHeadContextGlobal) {
+    return absl::DataLossError(
+        absl::StrCat("grounding head config: unknown context '", c.context, "'"));
   }
   return c;
 }
@@ -170,8 +180,8 @@ absl::StatusOr<HeadConfig> HeadConfig::FromJson(const nlohmann::json& j) {
 GroundingHeadImpl::GroundingHeadImpl(const HeadConfig& config) : config_(config) {
   point_mlp_ = register_module(
       "point_mlp",
-      torch::nn::Sequential(torch::nn::LayerNorm(torch::nn::LayerNormOptions({config.feature_dim})),
-                            torch::nn::Linear(config.feature_dim, config.hidden), torch::nn::GELU(),
+      torch::nn::Sequential(torch::nn::LayerNorm(torch::nn::LayerNormOptions({config.input_dim()})),
+                            torch::nn::Linear(config.input_dim(), config.hidden), torch::nn::GELU(),
                             torch::nn::Linear(config.hidden, config.embed_dim)));
   name_bag_ = register_module(
       "name_bag",
@@ -184,10 +194,26 @@ GroundingHeadImpl::GroundingHeadImpl(const HeadConfig& config) : config_(config)
   name_bag_->weight.normal_(0, 0.01);
 }
 
-torch::Tensor GroundingHeadImpl::EmbedPoints(const torch::Tensor& features) {
+torch::Tensor GroundingHeadImpl::CloudContext(const torch::Tensor& cloud_features) {
+  auto f = cloud_features.to(torch::kFloat);
+  return torch::cat({f.mean(0, /*keepdim=*/true), std::get<0>(f.max(0, /*keepdim=*/true))}, 1);
+}
+
+torch::Tensor GroundingHeadImpl::EmbedPoints(const torch::Tensor& features,
+                                             const torch::Tensor& context) {
+  torch::Tensor input = features.to(torch::kFloat);
+  if (config_.context == kHeadContextGlobal) {
+    TORCH_CHECK(context.defined(), "the grounding head's global context is missing");
+    input = torch::cat({input, context.to(torch::kFloat).expand({input.size(0), -1})}, 1);
+  }
   return torch::nn::functional::normalize(
-      point_mlp_->forward(features.to(torch::kFloat)),
-      torch::nn::functional::NormalizeFuncOptions().dim(1).eps(1e-6));
+      point_mlp_->forward(input), torch::nn::functional::NormalizeFuncOptions().dim(1).eps(1e-6));
+}
+
+torch::Tensor GroundingHeadImpl::EmbedCloud(const torch::Tensor& cloud_features) {
+  return EmbedPoints(cloud_features, config_.context == kHeadContextGlobal
+                                         ? CloudContext(cloud_features)
+                                         : torch::Tensor());
 }
 
 torch::Tensor GroundingHeadImpl::EmbedNames(const std::vector<std::string>& names,
@@ -234,36 +260,53 @@ absl::StatusOr<std::string> FileFingerprint(const std::string& path) {
 }
 
 absl::StatusOr<std::unique_ptr<PointFeatureExtractor>> PointFeatureExtractor::Load(
-    const std::string& model_dir) {
+    const std::string& model_dir, const std::string& weights_path) {
   ASSIGN_OR_RETURN(nlohmann::json j, ReadJson(model_dir + "/config.json"));
   if (!j.contains("model")) {
     return absl::DataLossError(absl::StrCat(model_dir, "/config.json: no \"model\" section"));
   }
   ASSIGN_OR_RETURN(model::ModelConfig config, model::ModelConfig::FromJson(j.at("model")));
   ASSIGN_OR_RETURN(auto encoder, model::MakePointEncoder(config.point));
-  const std::string weights = model_dir + "/point_encoder.pt";
+  const std::string weights = weights_path.empty() ? model_dir + "/point_encoder.pt" : weights_path;
   std::unique_ptr<PointFeatureExtractor> out(new PointFeatureExtractor());
   RETURN_IF_ERROR(encoder->Load(weights));
-  if (model::PatchPointEncoderImpl* builtin = encoder->builtin()) {
-    // Of the weights, not the file: every checkpoint of a training run rewrites the frozen
-    // encoder, and the head must keep matching it.
-    uint64_t h = text::kFnv1aSeed;
-    for (const auto& item : builtin->named_parameters(/*recurse=*/true)) {
-      h = text::Fnv1a(item.key(), h);
-      torch::Tensor t = item.value().detach().to(torch::kFloat).contiguous();
-      h = text::Fnv1aBytes(t.data_ptr<float>(), t.numel() * sizeof(float), h);
-    }
-    out->fingerprint_ = text::HashHex(h);
-  } else {
-    ASSIGN_OR_RETURN(out->fingerprint_, FileFingerprint(weights));
-  }
   out->encoder_ = std::move(encoder);
   out->num_points_ = config.point.num_points;
   out->feature_dim_ = config.point.point_feature_dim;
+  if (out->encoder_->builtin() != nullptr) {
+    out->UpdateFingerprint();
+  } else {
+    ASSIGN_OR_RETURN(out->fingerprint_, FileFingerprint(weights));
+  }
   return out;
 }
 
 PointFeatureExtractor::~PointFeatureExtractor() = default;
+
+model::PatchPointEncoderImpl* PointFeatureExtractor::trainable_encoder() {
+  return encoder_->builtin();
+}
+
+void PointFeatureExtractor::UpdateFingerprint() {
+  model::PatchPointEncoderImpl* builtin = encoder_->builtin();
+  if (builtin == nullptr) return;  // a TorchScript encoder's fingerprint is its file's
+  // Of the weights, not the file: every checkpoint of a training run rewrites the frozen
+  // encoder, and the head must keep matching it.
+  uint64_t h = text::kFnv1aSeed;
+  for (const auto& item : builtin->named_parameters(/*recurse=*/true)) {
+    h = text::Fnv1a(item.key(), h);
+    torch::Tensor t = item.value().detach().to(torch::kFloat).contiguous();
+    h = text::Fnv1aBytes(t.data_ptr<float>(), t.numel() * sizeof(float), h);
+  }
+  fingerprint_ = text::HashHex(h);
+}
+
+absl::Status PointFeatureExtractor::SaveWeights(const std::string& path) const {
+  if (encoder_->builtin() == nullptr) {
+    return absl::FailedPreconditionError("a TorchScript point encoder is never fine-tuned");
+  }
+  return encoder_->Save(path);
+}
 
 absl::StatusOr<torch::Tensor> PointFeatureExtractor::Features(
     const std::vector<Eigen::Vector3f>& points) const {
@@ -299,7 +342,8 @@ absl::StatusOr<torch::Tensor> PointFeatureExtractor::Features(
 }
 
 absl::Status SaveHead(GroundingHead& head, const std::string& encoder_fingerprint,
-                      const nlohmann::json& metadata, const std::string& dir) {
+                      const nlohmann::json& metadata, const std::string& dir,
+                      const PointFeatureExtractor* own_encoder) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return absl::InternalError(absl::StrCat("cannot create ", dir, ": ", ec.message()));
@@ -313,6 +357,10 @@ absl::Status SaveHead(GroundingHead& head, const std::string& encoder_fingerprin
                       {"encoder_fingerprint", encoder_fingerprint},
                       {"scale", head->scale()},
                       {"training", metadata}};
+  if (own_encoder != nullptr) {
+    RETURN_IF_ERROR(own_encoder->SaveWeights(dir + "/" + kOwnEncoderFile));
+    j["own_encoder"] = {{"file", kOwnEncoderFile}, {"fingerprint", own_encoder->fingerprint()}};
+  }
   std::ofstream out(dir + "/config.json");
   out << j.dump(1) << "\n";
   if (!out) return absl::InternalError(absl::StrCat("cannot write ", dir, "/config.json"));
@@ -348,14 +396,21 @@ std::unique_ptr<Grounder> MakeLearnedGrounder(
 absl::StatusOr<std::unique_ptr<Grounder>> LoadLearnedGrounder(const std::string& model_dir,
                                                               std::string head_dir) {
   if (head_dir.empty()) head_dir = model_dir + "/grounding";
-  ASSIGN_OR_RETURN(auto extractor, PointFeatureExtractor::Load(model_dir));
   std::string fingerprint;
   ASSIGN_OR_RETURN(GroundingHead head, LoadHead(head_dir, &fingerprint));
+  ASSIGN_OR_RETURN(nlohmann::json j, ReadJson(head_dir + "/config.json"));
+  std::string encoder_path = model_dir + "/point_encoder.pt";
+  if (j.contains("own_encoder")) {
+    // The head's own fine-tuned encoder: the generator's weights do not matter to it.
+    const nlohmann::json& own = j.at("own_encoder");
+    encoder_path = head_dir + "/" + own.value("file", std::string(kOwnEncoderFile));
+    fingerprint = own.value("fingerprint", "");
+  }
+  ASSIGN_OR_RETURN(auto extractor, PointFeatureExtractor::Load(model_dir, encoder_path));
   if (fingerprint != extractor->fingerprint()) {
     return absl::FailedPreconditionError(
-        absl::StrCat(head_dir, " was trained on point encoder ", fingerprint, " but ", model_dir,
-                     "/point_encoder.pt is ", extractor->fingerprint(),
-                     "; retrain with negrasp-train-grounding"));
+        absl::StrCat(head_dir, " was trained on point encoder ", fingerprint, " but ", encoder_path,
+                     " is ", extractor->fingerprint(), "; retrain with negrasp-train-grounding"));
   }
   if (head->config().feature_dim != extractor->feature_dim()) {
     return absl::FailedPreconditionError(

@@ -16,10 +16,19 @@
 // ResampleIndices as its pretraining); every other point takes the feature of its nearest
 // resampled point, so clouds of any density get the features the encoder was trained on.
 //
+// Context (HeadConfig::context "global"): each point's feature is concatenated with the cloud's
+// descriptor, the mean and the max of every point's feature, so the head sees which shape the
+// point belongs to (a part's size relative to the rest) and not only its neighbourhood.
+//
 // Weights: DIR/grounding/config.json (format "negrasp-grounding-v1", head sizes, the encoder's
 // fingerprint, training metadata) and DIR/grounding/head.pt. A head trained on another encoder
 // (fingerprint mismatch) is refused with FAILED_PRECONDITION: retrain it with
-// negrasp-train-grounding after replacing the checkpoint.
+// negrasp-train-grounding after replacing the checkpoint. A head trained with its own fine-tuned
+// copy of the encoder (negrasp-train-grounding --finetune_encoder) stores it as
+// DIR/grounding/point_encoder.pt, named in config.json's "own_encoder" with its fingerprint and
+// the fingerprint of the generator encoder it started from; the generator's point_encoder.pt is
+// then never read for its weights (only the architecture in DIR/config.json), so it stays the
+// generator's. Configs without "context" or "own_encoder" (heads before issue 22) load as before.
 //
 // Thread safety: const methods may run concurrently after loading (inference only).
 
@@ -39,17 +48,25 @@
 
 namespace negrasp::model {
 class PointEncoder;
-}
+class PatchPointEncoderImpl;
+}  // namespace negrasp::model
 
 namespace negrasp::grounding {
 
 inline constexpr char kHeadFormat[] = "negrasp-grounding-v1";
+// HeadConfig::context values.
+inline constexpr char kHeadContextNone[] = "none";
+inline constexpr char kHeadContextGlobal[] = "global";
 
 struct HeadConfig {
   int feature_dim = 64;    // the encoder's point_feature_dim
   int hidden = 128;        // point projection MLP width
   int embed_dim = 64;      // E: the joint point/name embedding width
   int num_buckets = 8192;  // hashed name-feature buckets
+  // "none": the point's feature alone; "global": also the cloud's descriptor (CloudContext).
+  std::string context = kHeadContextNone;
+  // Width of the point MLP's input: feature_dim, or 3 x feature_dim with the global context.
+  int input_dim() const;
   nlohmann::json ToJson() const;
   static absl::StatusOr<HeadConfig> FromJson(const nlohmann::json& j);
 };
@@ -58,8 +75,15 @@ struct HeadConfig {
 class GroundingHeadImpl : public torch::nn::Module {
  public:
   explicit GroundingHeadImpl(const HeadConfig& config);
-  // features [P, F] -> unit embeddings [P, E].
-  torch::Tensor EmbedPoints(const torch::Tensor& features);
+  // The cloud's descriptor for the "global" context: [1, 2F] = (mean, max) over the cloud's
+  // point features [P, F].
+  static torch::Tensor CloudContext(const torch::Tensor& cloud_features);
+  // features [P, F] -> unit embeddings [P, E]. With the "global" context, `context` is
+  // CloudContext of the cloud ([1, 2F], or one row per point [P, 2F]); it is ignored otherwise.
+  torch::Tensor EmbedPoints(const torch::Tensor& features,
+                            const torch::Tensor& context = torch::Tensor());
+  // EmbedPoints of a whole cloud: the context is the cloud's own.
+  torch::Tensor EmbedCloud(const torch::Tensor& cloud_features);
   // One unit embedding per name, [K, E] (names of the call, `category` an ontology name or "").
   // `keep` (training only) filters each name's features (feature dropout); nullptr keeps all.
   torch::Tensor EmbedNames(const std::vector<std::string>& names, const std::string& category,
@@ -78,17 +102,27 @@ class GroundingHeadImpl : public torch::nn::Module {
 TORCH_MODULE(GroundingHead);
 
 // Per-point features of the frozen point encoder of a generator checkpoint directory (reads
-// config.json's "model" and point_encoder.pt; the DiT is not loaded).
+// config.json's "model" and point_encoder.pt, or `weights` instead of the latter; the DiT is not
+// loaded).
 class PointFeatureExtractor {
  public:
-  static absl::StatusOr<std::unique_ptr<PointFeatureExtractor>> Load(const std::string& model_dir);
+  static absl::StatusOr<std::unique_ptr<PointFeatureExtractor>> Load(
+      const std::string& model_dir, const std::string& weights = "");
   ~PointFeatureExtractor();
   // points (m) -> [P, feature_dim] float32.
   absl::StatusOr<torch::Tensor> Features(const std::vector<Eigen::Vector3f>& points) const;
   int feature_dim() const { return feature_dim_; }
+  // Points the encoder sees (the cloud is resampled to them, model::ResampleIndices).
+  int num_points() const { return num_points_; }
   // FNV-1a 64 of the encoder's parameters (of point_encoder.pt for a TorchScript encoder), hex:
   // ties a trained head to its encoder.
   const std::string& fingerprint() const { return fingerprint_; }
+  // The builtin encoder, for fine-tuning (training.h); nullptr for a TorchScript encoder. Call
+  // UpdateFingerprint() after changing its weights.
+  model::PatchPointEncoderImpl* trainable_encoder();
+  void UpdateFingerprint();
+  // Writes the encoder's weights (builtin only; FailedPrecondition for TorchScript).
+  absl::Status SaveWeights(const std::string& path) const;
 
  private:
   PointFeatureExtractor() = default;
@@ -102,16 +136,22 @@ class PointFeatureExtractor {
 absl::StatusOr<std::string> FileFingerprint(const std::string& path);
 
 // Saves/loads a head: DIR/config.json + DIR/head.pt. `metadata` goes under "training".
+// `own_encoder` (optional): the head's fine-tuned encoder, written to DIR/point_encoder.pt;
+// `encoder_fingerprint` is then the generator encoder it was initialised from.
 absl::Status SaveHead(GroundingHead& head, const std::string& encoder_fingerprint,
-                      const nlohmann::json& metadata, const std::string& dir);
+                      const nlohmann::json& metadata, const std::string& dir,
+                      const PointFeatureExtractor* own_encoder = nullptr);
 absl::StatusOr<GroundingHead> LoadHead(const std::string& dir, std::string* encoder_fingerprint,
                                        nlohmann::json* metadata = nullptr);
+// File name of a head's own encoder inside its directory.
+inline constexpr char kOwnEncoderFile[] = "point_encoder.pt";
 
 // The learned backend over a loaded extractor and head.
 std::unique_ptr<Grounder> MakeLearnedGrounder(
     std::shared_ptr<const PointFeatureExtractor> extractor, GroundingHead head);
 // Loads model_dir's encoder and head_dir's head (default model_dir/grounding) and checks that
-// the head was trained on this encoder.
+// the head was trained on this encoder; a head with its own encoder gets that one (model_dir's
+// architecture, head_dir's weights, checked against the fingerprint the head recorded).
 absl::StatusOr<std::unique_ptr<Grounder>> LoadLearnedGrounder(const std::string& model_dir,
                                                               std::string head_dir = "");
 

@@ -196,6 +196,93 @@ TEST_F(LearnedGrounderTest, SavedHeadScoresLikeTheTrainedOne) {
   EXPECT_TRUE(torch::allclose(a, b));
 }
 
+TEST(HeadConfigTest, ContextDefaultsToNoneAndUnknownOnesAreRefused) {
+  // A config written before the context existed (the head shipped on 2026-12-12).
+  auto old = HeadConfig::FromJson(
+      {{"feature_dim", 64}, {"hidden", 128}, {"embed_dim", 64}, {"num_buckets", 8192}});
+  ASSERT_TRUE(old.ok()) << old.status();
+  EXPECT_EQ(old->context, kHeadContextNone);
+  EXPECT_EQ(old->input_dim(), 64);
+  HeadConfig global = *old;
+  global.context = kHeadContextGlobal;
+  auto back = HeadConfig::FromJson(global.ToJson());
+  ASSERT_TRUE(back.ok()) << back.status();
+  EXPECT_EQ(back->context, kHeadContextGlobal);
+  EXPECT_EQ(back->input_dim(), 3 * 64);
+  nlohmann::json bad = global.ToJson();
+  bad["context"] = "patches";
+  EXPECT_EQ(HeadConfig::FromJson(bad).status().code(), absl::StatusCode::kDataLoss);
+}
+
+TEST_F(LearnedGrounderTest, GlobalContextSeesTheWholeCloud) {
+  HeadConfig config = (*head_)->config();
+  config.context = kHeadContextGlobal;
+  torch::manual_seed(4);
+  GroundingHead head(config);
+  torch::NoGradGuard no_grad;
+  auto f = extractor_->Features(CloudFromRecord(data_->objects.front()).points);
+  ASSERT_TRUE(f.ok());
+  const torch::Tensor context = GroundingHeadImpl::CloudContext(*f);
+  ASSERT_EQ(context.sizes(), (std::vector<int64_t>{1, 2 * f->size(1)}));
+  EXPECT_TRUE(torch::allclose(context.narrow(1, 0, f->size(1))[0], f->mean(0)));
+  // The same point in another cloud gets another embedding; EmbedCloud uses the cloud's own.
+  const torch::Tensor first = f->narrow(0, 0, 8);
+  auto own = head->EmbedCloud(*f).narrow(0, 0, 8);
+  // (batch sizes change the matmul's summation order: float tolerance)
+  EXPECT_TRUE(torch::allclose(own, head->EmbedPoints(first, context), 1e-4, 1e-5));
+  EXPECT_FALSE(
+      torch::allclose(own, head->EmbedPoints(first, GroundingHeadImpl::CloudContext(first))));
+}
+
+TEST_F(LearnedGrounderTest, FineTunedEncoderIsTheHeadsOwnAndTheGeneratorsStaysUnchanged) {
+  const std::string model = *root_ + "/model";
+  auto generator_file = FileFingerprint(model + "/point_encoder.pt");
+  ASSERT_TRUE(generator_file.ok());
+  auto extractor = PointFeatureExtractor::Load(model);
+  ASSERT_TRUE(extractor.ok()) << extractor.status();
+  const std::string base = (*extractor)->fingerprint();
+  HeadConfig config = (*head_)->config();
+  config.context = kHeadContextGlobal;
+  torch::manual_seed(0);
+  GroundingHead head(config);
+  TrainOptions options;
+  options.steps = 60;
+  options.objects_per_step = 4;
+  options.points_per_object = 64;
+  options.class_balance_power = 1.0;
+  options.finetune_encoder = true;
+  options.encoder_lr = 1e-3;
+  auto report =
+      TrainHead(**extractor, CloudsOfSplit(*data_, dataset::Split::kTrain), options, &head);
+  ASSERT_TRUE(report.ok()) << report.status();
+  EXPECT_LT(report->final_loss, report->first_loss);
+  EXPECT_NE((*extractor)->fingerprint(), base) << "the encoder was not trained";
+  const std::string dir = *root_ + "/finetuned";
+  ASSERT_TRUE(SaveHead(head, base, {}, dir, extractor->get()).ok());
+  EXPECT_EQ(*FileFingerprint(model + "/point_encoder.pt"), *generator_file);
+  ASSERT_TRUE(std::filesystem::exists(dir + "/" + kOwnEncoderFile));
+
+  // Loaded, it answers what the trained pair answers.
+  auto loaded = LoadLearnedGrounder(model, dir);
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  const GroundingInput in = MugInput(data_->objects.front());
+  auto a = (*loaded)->Ground(in);
+  auto trained = MakeLearnedGrounder(
+      std::shared_ptr<const PointFeatureExtractor>(std::move(*extractor)), head);
+  auto b = trained->Ground(in);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->labels, b->labels);
+  for (size_t i = 0; i < a->confidence.size(); ++i) {
+    ASSERT_NEAR(a->confidence[i], b->confidence[i], 1e-5f) << i;
+  }
+  // The generator's weights in the head's place are refused.
+  std::filesystem::copy_file(model + "/point_encoder.pt", dir + "/" + kOwnEncoderFile,
+                             std::filesystem::copy_options::overwrite_existing);
+  auto swapped = LoadLearnedGrounder(model, dir);
+  EXPECT_EQ(swapped.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(std::string(swapped.status().message()), HasSubstr(kOwnEncoderFile));
+}
+
 // A scripted scorer standing in for an exported Find3D: scores = (points W) names^T.
 std::string WriteScriptedScorer(const std::string& path, int embed_dim, bool wrong_shape) {
   torch::jit::Module m("TinyScorer");

@@ -12,6 +12,8 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/grounding/names.h"
+#include "common/model/encoders.h"
+#include "common/model/modules.h"
 #include "common/ontology/ontology.h"
 #include "common/random/random.h"
 #include "common/status/status_macros.h"
@@ -23,20 +25,45 @@ struct PreparedCloud {
   const LabelledCloud* cloud = nullptr;
   const ontology::CategorySpec* spec = nullptr;
   std::vector<int> part_of_label;  // label -> ontology part index (-1 unknown)
-  torch::Tensor features;          // [P, F]
+  // Frozen encoder: the features of every point [P, F] and the cloud's context [1, 2F].
+  torch::Tensor features, context;
+  // Fine-tuned encoder: the resampled cloud the encoder sees [N, 3], the index of each of its
+  // points in `cloud` and its patch groups (batch of one), all fixed over training.
+  torch::Tensor sampled_points;
+  std::vector<int64_t> sampled;
+  model::PatchGroups groups;
 };
+
+// The groups of several clouds as one batch (each field concatenated along the batch).
+model::PatchGroups BatchGroups(const std::vector<const model::PatchGroups*>& groups) {
+  std::vector<torch::Tensor> centers, neighbours, interp_idx, interp_w;
+  for (const model::PatchGroups* g : groups) {
+    centers.push_back(g->centers);
+    neighbours.push_back(g->neighbours);
+    interp_idx.push_back(g->interp_idx);
+    interp_w.push_back(g->interp_w);
+  }
+  return {torch::cat(centers, 0), torch::cat(neighbours, 0), torch::cat(interp_idx, 0),
+          torch::cat(interp_w, 0)};
+}
 
 }  // namespace
 
-absl::StatusOr<TrainReport> TrainHead(const PointFeatureExtractor& extractor,
+absl::StatusOr<TrainReport> TrainHead(PointFeatureExtractor& extractor,
                                       const std::vector<LabelledCloud>& train,
                                       const TrainOptions& options, GroundingHead* head) {
   if (train.empty()) return absl::InvalidArgumentError("no training objects");
   if (options.steps <= 0 || options.objects_per_step <= 0 || options.points_per_object <= 0) {
     return absl::InvalidArgumentError("steps, objects_per_step and points_per_object must be > 0");
   }
+  model::PatchPointEncoderImpl* encoder =
+      options.finetune_encoder ? extractor.trainable_encoder() : nullptr;
+  if (options.finetune_encoder && encoder == nullptr) {
+    return absl::InvalidArgumentError("only the builtin point encoder can be fine-tuned");
+  }
+  const bool global_context = (*head)->config().context == kHeadContextGlobal;
   const auto start = std::chrono::steady_clock::now();
-  // The encoder is frozen: its features are computed once per object.
+  // A frozen encoder's features are computed once per object; a fine-tuned one's patch groups.
   std::vector<PreparedCloud> clouds;
   for (const LabelledCloud& c : train) {
     PreparedCloud p;
@@ -46,7 +73,20 @@ absl::StatusOr<TrainReport> TrainHead(const PointFeatureExtractor& extractor,
     for (const std::string& name : c.part_names) {
       p.part_of_label.push_back(ontology::PartIndex(*p.spec, name));
     }
-    ASSIGN_OR_RETURN(p.features, extractor.Features(c.points));
+    if (encoder == nullptr) {
+      ASSIGN_OR_RETURN(p.features, extractor.Features(c.points));
+      if (global_context) p.context = GroundingHeadImpl::CloudContext(p.features);
+    } else {
+      p.sampled =
+          model::ResampleIndices(static_cast<int64_t>(c.points.size()), extractor.num_points());
+      p.sampled_points = torch::empty({static_cast<int64_t>(p.sampled.size()), 3});
+      auto acc = p.sampled_points.accessor<float, 2>();
+      for (size_t i = 0; i < p.sampled.size(); ++i) {
+        for (int d = 0; d < 3; ++d) acc[i][d] = c.points[p.sampled[i]][d];
+      }
+      p.groups = model::GroupPatches(p.sampled_points.unsqueeze(0), encoder->config().num_patches,
+                                     encoder->config().patch_k);
+    }
     clouds.push_back(std::move(p));
   }
   if (clouds.empty()) return absl::InvalidArgumentError("no training object of a known category");
@@ -68,19 +108,46 @@ absl::StatusOr<TrainReport> TrainHead(const PointFeatureExtractor& extractor,
 
   try {
     (*head)->train();
-    torch::optim::AdamW optimizer(
+    std::vector<torch::optim::OptimizerParamGroup> groups;
+    groups.emplace_back(
         (*head)->parameters(),
-        torch::optim::AdamWOptions(options.lr).weight_decay(options.weight_decay));
+        std::make_unique<torch::optim::AdamWOptions>(
+            torch::optim::AdamWOptions(options.lr).weight_decay(options.weight_decay)));
+    if (encoder != nullptr) {
+      encoder->train();
+      groups.emplace_back(
+          encoder->parameters(),
+          std::make_unique<torch::optim::AdamWOptions>(
+              torch::optim::AdamWOptions(options.encoder_lr).weight_decay(options.weight_decay)));
+    }
+    torch::optim::AdamW optimizer(std::move(groups));
     TrainReport report;
     std::vector<double> recent;
     for (int step = 0; step < options.steps; ++step) {
       std::mt19937_64 rng(options.seed * random::kSplitMixGamma + static_cast<uint64_t>(step) + 1);
       std::uniform_real_distribution<double> u01(0.0, 1.0);
-      std::vector<torch::Tensor> feats, targets, weights;
+      std::vector<torch::Tensor> feats, contexts, targets, weights;
       std::vector<std::vector<std::string>> vocabularies;
       std::vector<std::string> call_categories;
+      // A fine-tuned encoder encodes the step's clouds with gradients, as one batch, so they are
+      // drawn first (a frozen one draws each in turn, the draws of the head shipped before).
+      std::vector<const PreparedCloud*> chosen;
+      torch::Tensor encoded;  // [objects, N, F]
+      if (encoder != nullptr) {
+        for (int o = 0; o < options.objects_per_step; ++o) {
+          chosen.push_back(&clouds[rng() % clouds.size()]);
+        }
+        std::vector<torch::Tensor> points;
+        std::vector<const model::PatchGroups*> patch_groups;
+        for (const PreparedCloud* pc : chosen) {
+          points.push_back(pc->sampled_points);
+          patch_groups.push_back(&pc->groups);
+        }
+        encoded =
+            encoder->Forward(torch::stack(points, 0), BatchGroups(patch_groups)).point_features;
+      }
       for (int o = 0; o < options.objects_per_step; ++o) {
-        const PreparedCloud& pc = clouds[rng() % clouds.size()];
+        const PreparedCloud& pc = encoder != nullptr ? *chosen[o] : clouds[rng() % clouds.size()];
         const LabelledCloud& cloud = *pc.cloud;
         const int num_labels = static_cast<int>(cloud.part_names.size());
         // Candidates: every part of the object under a random name, plus distractors.
@@ -107,29 +174,46 @@ absl::StatusOr<TrainReport> TrainHead(const PointFeatureExtractor& extractor,
             vocab.push_back(categories[c].parts[p].name);
           }
         }
-        // Points, with class-balancing weights 1/sqrt(count) (small parts such as handles
-        // weigh as much as the mIoU counts them).
-        const int64_t n = static_cast<int64_t>(cloud.points.size());
+        // Points (of the resampled cloud when the encoder is fine-tuned), with class-balancing
+        // weights count^-power (small parts such as handles weigh as the mIoU counts them).
+        const int64_t n = encoder != nullptr ? static_cast<int64_t>(pc.sampled.size())
+                                             : static_cast<int64_t>(cloud.points.size());
         const int k = std::min<int64_t>(options.points_per_object, n);
         std::vector<int64_t> idx(k);
         for (int i = 0; i < k; ++i) idx[i] = static_cast<int64_t>(rng() % n);
+        auto label_of = [&](int i) {
+          return cloud.labels[encoder != nullptr ? pc.sampled[idx[i]] : idx[i]];
+        };
         std::vector<int64_t> target(k);
         std::vector<int> count(num_labels, 0);
-        for (int i = 0; i < k; ++i) count[cloud.labels[idx[i]]]++;
+        for (int i = 0; i < k; ++i) count[label_of(i)]++;
         std::vector<float> w(k);
         for (int i = 0; i < k; ++i) {
-          const int label = cloud.labels[idx[i]];
+          const int label = label_of(i);
           target[i] = position_of_label[label];
-          w[i] = 1.f / std::sqrt(static_cast<float>(count[label]));
+          const float c = static_cast<float>(count[label]);
+          // sqrt for 0.5: bit for bit the weights of the head shipped before the option.
+          w[i] = 1.f / (options.class_balance_power == 0.5
+                            ? std::sqrt(c)
+                            : std::pow(c, static_cast<float>(options.class_balance_power)));
         }
-        feats.push_back(pc.features.index_select(0, torch::tensor(idx, torch::kLong)));
+        const torch::Tensor index = torch::tensor(idx, torch::kLong);
+        if (encoder != nullptr) {
+          feats.push_back(encoded[o].index_select(0, index));
+          if (global_context) contexts.push_back(GroundingHeadImpl::CloudContext(encoded[o]));
+        } else {
+          feats.push_back(pc.features.index_select(0, index));
+          if (global_context) contexts.push_back(pc.context);
+        }
+        if (global_context) contexts.back() = contexts.back().expand({k, -1});
         targets.push_back(torch::tensor(target, torch::kLong));
         weights.push_back(torch::tensor(w, torch::kFloat));
         vocabularies.push_back(std::move(vocab));
         call_categories.push_back(u01(rng) < options.drop_category_prob ? "" : pc.spec->name);
       }
       // One projection for every point of the step, then each object's own candidate set.
-      auto point_emb = (*head)->EmbedPoints(torch::cat(feats, 0));
+      auto point_emb = (*head)->EmbedPoints(
+          torch::cat(feats, 0), global_context ? torch::cat(contexts, 0) : torch::Tensor());
       torch::Tensor loss = torch::zeros({}, torch::kFloat);
       int64_t offset = 0;
       for (size_t o = 0; o < feats.size(); ++o) {
@@ -165,6 +249,10 @@ absl::StatusOr<TrainReport> TrainHead(const PointFeatureExtractor& extractor,
       }
     }
     (*head)->eval();
+    if (encoder != nullptr) {
+      encoder->eval();
+      extractor.UpdateFingerprint();
+    }
     report.steps = options.steps;
     report.final_loss = std::accumulate(recent.begin(), recent.end(), 0.0) / recent.size();
     report.seconds =

@@ -53,11 +53,11 @@ const ConditionScore* FindCondition(const FamilyEval& eval, const std::string& n
 
 absl::StatusOr<std::vector<grounding::LabelledCloud>> FamilyClouds(
     const std::vector<objects::ScanAugmentation>& augmentations, int instances, int num_points,
-    uint64_t dataset_seed, uint64_t seed) {
+    uint64_t dataset_seed, uint64_t seed, int first_instance) {
   if (instances < 1) return absl::InvalidArgumentError("instances must be >= 1");
   std::vector<grounding::LabelledCloud> out;
   for (const objects::ShapeFamily& family : objects::ShapeFamilies()) {
-    for (int i = 0; i < instances; ++i) {
+    for (int i = first_instance; i < first_instance + instances; ++i) {
       ASSIGN_OR_RETURN(objects::ObjectInstance instance,
                        objects::MakeFamilyInstance(family.name, i, dataset_seed));
       ASSIGN_OR_RETURN(
@@ -163,6 +163,34 @@ absl::StatusOr<FamilyEval> EvaluateFamilies(const grounding::Grounder& grounder,
     eval.reliability.push_back(std::move(r));
   }
   return eval;
+}
+
+absl::StatusOr<std::vector<ConditionScore>> EvaluateValidation(
+    const grounding::Grounder& grounder, const std::vector<grounding::LabelledCloud>& held_out,
+    const FamilyEvalOptions& options, int first_instance, uint64_t dataset_seed) {
+  if (first_instance < options.instances) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("validation families from instance ", first_instance,
+                     " would overlap the reported ones (0..", options.instances - 1, ")"));
+  }
+  if (held_out.empty()) return absl::InvalidArgumentError("no held-out training object");
+  std::vector<ConditionScore> scores;
+  ASSIGN_OR_RETURN(
+      std::vector<grounding::CategoryScore> rows,
+      grounding::EvaluateCategories(grounder, held_out, {}, grounding::NameStyle::kParser));
+  scores.push_back({"validation objects", std::move(rows)});
+  const std::vector<std::pair<std::string, std::vector<objects::ScanAugmentation>>> conds = {
+      {"validation families clean", {}},
+      {"validation families single_view", {objects::ScanAugmentation::kSingleView}}};
+  for (const auto& [name, augs] : conds) {
+    ASSIGN_OR_RETURN(std::vector<grounding::LabelledCloud> clouds,
+                     FamilyClouds(augs, options.instances, options.num_points, dataset_seed,
+                                  options.seed, first_instance));
+    ASSIGN_OR_RETURN(
+        rows, grounding::EvaluateCategories(grounder, clouds, {}, grounding::NameStyle::kParser));
+    scores.push_back({name, std::move(rows)});
+  }
+  return scores;
 }
 
 std::string FormatFamilyReport(const FamilyEval& eval) {

@@ -24,11 +24,12 @@
 namespace negrasp::grounding_tools {
 
 // `instances` objects of every held-out family (objects::MakeFamilyInstance with
-// `dataset_seed`), each drawn as one cloud of `num_points` under `augmentations` (seeds from
-// `seed` and the object id). Categories are the families' categories.
+// `dataset_seed`, indices first_instance..first_instance + instances - 1), each drawn as one
+// cloud of `num_points` under `augmentations` (seeds from `seed` and the object id). Categories
+// are the families' categories.
 absl::StatusOr<std::vector<grounding::LabelledCloud>> FamilyClouds(
     const std::vector<objects::ScanAugmentation>& augmentations, int instances, int num_points,
-    uint64_t dataset_seed, uint64_t seed);
+    uint64_t dataset_seed, uint64_t seed, int first_instance = 0);
 
 // Confidence bins [lo, hi) (the last one closed at 1) against the share of points whose
 // predicted label is right.
@@ -78,6 +79,15 @@ absl::StatusOr<FamilyEval> EvaluateFamilies(const grounding::Grounder& grounder,
 // issue's target (held-out-family mIoU >= 0.80, no part below 0.5) met or not, FormatScanReport's
 // tables, and one reliability table per condition.
 std::string FormatFamilyReport(const FamilyEval& eval);
+
+// The validation set for choosing training settings, disjoint from every reported figure:
+// `held_out` (training objects left out of training, their stored clouds: "validation objects")
+// and the families' objects from `first_instance` (the reported ones are 0..instances-1), clean
+// and single-view ("validation families clean", "validation families single_view"), with
+// parser names. InvalidArgument when first_instance < options.instances (the reported ones).
+absl::StatusOr<std::vector<ConditionScore>> EvaluateValidation(
+    const grounding::Grounder& grounder, const std::vector<grounding::LabelledCloud>& held_out,
+    const FamilyEvalOptions& options, int first_instance, uint64_t dataset_seed);
 
 // condition,lo,hi,points,mean_confidence,accuracy: one line per bin, for the plot script.
 std::string ReliabilityCsv(const FamilyEval& eval);

@@ -10,7 +10,17 @@
 //   negrasp-train-grounding --data=data/small --model_dir=models/small --augment=noise,holes
 //
 // --augment=COND;COND;... adds --augment_copies scan-like clouds of every training object per
-// condition (scan_eval.h, AugmentedTrainingClouds) to the stored ones.
+// condition (scan_eval.h, AugmentedTrainingClouds) to the stored ones (--augment_stretch_min/max:
+// the stretch range).
+//
+// Head and loss (issue 22): --context=global gives every point the cloud's descriptor,
+// --hidden its MLP width, --class_balance_power=1 weighs every part of an object equally, and
+// --finetune_encoder trains the head's own copy of the encoder (saved as --out/point_encoder.pt;
+// <model_dir>/point_encoder.pt, the generator's, is never written).
+//
+// --val_every=N leaves every N-th training object out of training (its augmented copies too) and
+// scores the trained head on them and on the families' objects from --val_family_first (the
+// reported family figures use 0..--family_instances-1): the set for choosing these settings.
 //
 // --family_eval instead scores the head in --out on the held-out shape families
 // (objects::ShapeFamilies; family_eval.h) beside the test objects, full and single-view, with the
@@ -25,6 +35,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <set>
 
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
@@ -36,6 +47,7 @@
 #include "common/grounding/learned_grounder.h"
 #include "common/grounding/training.h"
 #include "common/model/cpu_runtime.h"
+#include "common/objects/scan_augment.h"
 #include "tools/train_grounding/family_eval.h"
 #include "tools/train_grounding/scan_eval.h"
 
@@ -69,6 +81,23 @@ ABSL_FLAG(std::string, augment, "",
           "Train also on scan-like copies of the training objects: ';'-separated conditions, each "
           "a comma list of augmentations as in --scan_eval (e.g. noise,holes;single_view)");
 ABSL_FLAG(int, augment_copies, 2, "--augment: copies per training object and condition");
+ABSL_FLAG(double, augment_stretch_min, negrasp::objects::ScanAugmentBounds{}.stretch_min,
+          "--augment: smallest per-axis stretch");
+ABSL_FLAG(double, augment_stretch_max, negrasp::objects::ScanAugmentBounds{}.stretch_max,
+          "--augment: largest per-axis stretch");
+ABSL_FLAG(std::string, context, negrasp::grounding::kHeadContextNone,
+          "Head context: none, or global (the cloud's mean and max feature beside each point's)");
+ABSL_FLAG(int, hidden, negrasp::grounding::HeadConfig{}.hidden, "Head MLP width");
+ABSL_FLAG(double, class_balance_power, negrasp::grounding::TrainOptions{}.class_balance_power,
+          "Point weight count^-power of its part in the object's sample (1: parts equal)");
+ABSL_FLAG(bool, finetune_encoder, false,
+          "Fine-tune the head's own copy of the point encoder (saved with the head)");
+ABSL_FLAG(double, encoder_lr, negrasp::grounding::TrainOptions{}.encoder_lr,
+          "--finetune_encoder: the encoder's learning rate");
+ABSL_FLAG(int, val_every, 0,
+          "Leave every N-th training object out of training and report the validation set (0: "
+          "none)");
+ABSL_FLAG(int, val_family_first, 5, "--val_every: first family instance of the validation set");
 
 namespace {
 
@@ -94,6 +123,9 @@ int main(int argc, char** argv) {
   if (!data.ok()) return Fail(data.status());
   auto extractor = grounding::PointFeatureExtractor::Load(model_dir);
   if (!extractor.ok()) return Fail(extractor.status());
+  objects::ScanAugmentBounds stretch_bounds;
+  stretch_bounds.stretch_min = static_cast<float>(absl::GetFlag(FLAGS_augment_stretch_min));
+  stretch_bounds.stretch_max = static_cast<float>(absl::GetFlag(FLAGS_augment_stretch_max));
   // The stored training clouds, then --augment's scan-like copies (seeded by --seed).
   absl::StatusOr<std::vector<grounding::LabelledCloud>> augmented =
       grounding_tools::AugmentedTrainingClouds(
@@ -103,9 +135,28 @@ int main(int argc, char** argv) {
               ? ""
               : absl::GetFlag(FLAGS_augment),
           absl::GetFlag(FLAGS_augment_copies), dataset::kDefaultPointsPerObject,
-          absl::GetFlag(FLAGS_seed));
+          absl::GetFlag(FLAGS_seed), stretch_bounds);
   if (!augmented.ok()) return Fail(augmented.status());
-  const std::vector<grounding::LabelledCloud>& train = *augmented;
+  // --val_every: every N-th training object (and its copies) goes to the validation set.
+  std::vector<grounding::LabelledCloud> train, held_out;
+  {
+    std::set<std::string> validation_ids;
+    const int every = absl::GetFlag(FLAGS_val_every);
+    int index = 0;
+    for (const dataset::ObjectRecord& r : data->objects) {
+      if (r.split != dataset::Split::kTrain) continue;
+      if (every > 0 && index++ % every == 0) validation_ids.insert(r.id);
+    }
+    for (grounding::LabelledCloud& c : *augmented) {
+      const bool validation = validation_ids.count(grounding_tools::BaseObjectId(c.id)) > 0;
+      const bool stored = c.id == grounding_tools::BaseObjectId(c.id);
+      if (!validation) {
+        train.push_back(std::move(c));
+      } else if (stored) {
+        held_out.push_back(std::move(c));
+      }
+    }
+  }
   const std::vector<grounding::LabelledCloud> test =
       grounding::CloudsOfSplit(*data, dataset::Split::kTest);
   std::fprintf(
@@ -147,9 +198,17 @@ int main(int argc, char** argv) {
   }
 
   nlohmann::json metadata;
+  // The generator encoder the head starts from, and the head's own fine-tuned copy if any.
+  const std::string base_fingerprint = (*extractor)->fingerprint();
+  const grounding::PointFeatureExtractor* own_encoder = nullptr;
   if (!absl::GetFlag(FLAGS_eval_only)) {
     grounding::HeadConfig config;
     config.feature_dim = (*extractor)->feature_dim();
+    config.hidden = absl::GetFlag(FLAGS_hidden);
+    config.context = absl::GetFlag(FLAGS_context);
+    if (absl::Status s = grounding::HeadConfig::FromJson(config.ToJson()).status(); !s.ok()) {
+      return Fail(absl::InvalidArgumentError(s.message()));
+    }
     torch::manual_seed(absl::GetFlag(FLAGS_seed));
     grounding::GroundingHead head(config);
     grounding::TrainOptions options;
@@ -158,9 +217,13 @@ int main(int argc, char** argv) {
     options.points_per_object = absl::GetFlag(FLAGS_points_per_object);
     options.lr = absl::GetFlag(FLAGS_lr);
     options.seed = absl::GetFlag(FLAGS_seed);
+    options.class_balance_power = absl::GetFlag(FLAGS_class_balance_power);
+    options.finetune_encoder = absl::GetFlag(FLAGS_finetune_encoder);
+    options.encoder_lr = absl::GetFlag(FLAGS_encoder_lr);
     options.log_every = 100;
     auto report = grounding::TrainHead(**extractor, train, options, &head);
     if (!report.ok()) return Fail(report.status());
+    if (options.finetune_encoder) own_encoder = extractor->get();
     std::fprintf(stderr, "trained %d steps in %.1f s: loss %.4f -> %.4f, scale %.2f\n",
                  report->steps, report->seconds, report->first_loss, report->final_loss,
                  head->scale());
@@ -168,6 +231,11 @@ int main(int argc, char** argv) {
                 {"train_objects", train.size()},
                 {"augment", absl::GetFlag(FLAGS_augment)},
                 {"augment_copies", absl::GetFlag(FLAGS_augment_copies)},
+                {"augment_stretch", {stretch_bounds.stretch_min, stretch_bounds.stretch_max}},
+                {"class_balance_power", options.class_balance_power},
+                {"finetune_encoder", options.finetune_encoder},
+                {"encoder_lr", options.encoder_lr},
+                {"val_every", absl::GetFlag(FLAGS_val_every)},
                 {"steps", report->steps},
                 {"objects_per_step", options.objects_per_step},
                 {"points_per_object", options.points_per_object},
@@ -177,7 +245,7 @@ int main(int argc, char** argv) {
                 {"threads", absl::GetFlag(FLAGS_threads)},
                 {"first_loss", report->first_loss},
                 {"final_loss", report->final_loss}};
-    if (absl::Status s = grounding::SaveHead(head, (*extractor)->fingerprint(), metadata, out);
+    if (absl::Status s = grounding::SaveHead(head, base_fingerprint, metadata, out, own_encoder);
         !s.ok()) {
       return Fail(s);
     }
@@ -207,6 +275,20 @@ int main(int argc, char** argv) {
       !s.ok()) {
     return Fail(s);
   }
+  if (!held_out.empty()) {
+    grounding_tools::FamilyEvalOptions options;
+    options.instances = absl::GetFlag(FLAGS_family_instances);
+    options.num_points = absl::GetFlag(FLAGS_scan_points);
+    options.seed = absl::GetFlag(FLAGS_scan_seed);
+    auto validation = grounding_tools::EvaluateValidation(
+        **learned, held_out, options, absl::GetFlag(FLAGS_val_family_first), data->manifest.seed);
+    if (!validation.ok()) return Fail(validation.status());
+    tables += "### Validation (choosing settings)\n\n" +
+              grounding_tools::FormatScanReport(*validation) + "\n";
+    for (const grounding_tools::ConditionScore& v : *validation) {
+      metadata["validation"][v.condition] = v.rows.back().miou;
+    }
+  }
   std::cout << tables;
   if (!absl::GetFlag(FLAGS_report).empty()) {
     std::ofstream(absl::GetFlag(FLAGS_report)) << tables;
@@ -216,7 +298,9 @@ int main(int argc, char** argv) {
     std::string fingerprint;
     auto head = grounding::LoadHead(out, &fingerprint);
     if (!head.ok()) return Fail(head.status());
-    if (auto s = grounding::SaveHead(*head, fingerprint, metadata, out); !s.ok()) return Fail(s);
+    if (auto s = grounding::SaveHead(*head, fingerprint, metadata, out, own_encoder); !s.ok()) {
+      return Fail(s);
+    }
   }
   return 0;
 }

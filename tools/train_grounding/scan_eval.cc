@@ -48,7 +48,7 @@ grounding::LabelledCloud ToLabelledCloud(std::string id, const objects::ObjectIn
 absl::StatusOr<std::vector<grounding::LabelledCloud>> ScanClouds(
     const dataset::Dataset& data, dataset::Split split,
     const std::vector<objects::ScanAugmentation>& augmentations, int num_points, int repeats,
-    uint64_t seed) {
+    uint64_t seed, const objects::ScanAugmentBounds& bounds) {
   std::vector<grounding::LabelledCloud> out;
   for (const dataset::ObjectRecord& record : data.objects) {
     if (record.split != split) continue;
@@ -66,8 +66,9 @@ absl::StatusOr<std::vector<grounding::LabelledCloud>> ScanClouds(
     for (int r = 0; r < repeats; ++r) {
       const uint64_t cloud_seed =
           random::MixSeed(random::MixSeed(seed, r), random::HashName(record.id));
-      ASSIGN_OR_RETURN(objects::ScanCloud scan,
-                       objects::ScanLikeCloud(instance, num_points, augmentations, cloud_seed));
+      ASSIGN_OR_RETURN(
+          objects::ScanCloud scan,
+          objects::ScanLikeCloud(instance, num_points, augmentations, cloud_seed, bounds));
       out.push_back(ToLabelledCloud(repeats > 1 ? absl::StrCat(record.id, "#", r) : record.id,
                                     instance, std::move(scan)));
     }
@@ -77,7 +78,7 @@ absl::StatusOr<std::vector<grounding::LabelledCloud>> ScanClouds(
 
 absl::StatusOr<std::vector<grounding::LabelledCloud>> AugmentedTrainingClouds(
     const dataset::Dataset& data, const std::string& conditions, int copies, int num_points,
-    uint64_t seed) {
+    uint64_t seed, const objects::ScanAugmentBounds& bounds) {
   std::vector<grounding::LabelledCloud> out =
       grounding::CloudsOfSplit(data, dataset::Split::kTrain);
   if (conditions.empty()) return out;
@@ -89,13 +90,17 @@ absl::StatusOr<std::vector<grounding::LabelledCloud>> AugmentedTrainingClouds(
                      objects::ParseAugmentations(condition));
     ASSIGN_OR_RETURN(std::vector<grounding::LabelledCloud> clouds,
                      ScanClouds(data, dataset::Split::kTrain, augs, num_points, copies,
-                                random::MixSeed(train_seed, random::HashName(condition))));
+                                random::MixSeed(train_seed, random::HashName(condition)), bounds));
     for (grounding::LabelledCloud& c : clouds) {
       c.id = absl::StrCat(c.id, "@", objects::AugmentationLabel(augs));
       out.push_back(std::move(c));
     }
   }
   return out;
+}
+
+std::string BaseObjectId(const std::string& cloud_id) {
+  return cloud_id.substr(0, cloud_id.find_first_of("#@"));
 }
 
 absl::StatusOr<std::vector<ConditionScore>> EvaluateScanConditions(

@@ -26,21 +26,27 @@ grounding::LabelledCloud ToLabelledCloud(std::string id, const objects::ObjectIn
 
 // The objects of `data` in `split`, each regenerated and resampled `repeats` times under
 // `augmentations` (seeds from `seed`, the repeat and the object id; ids get a "#r" suffix when
-// repeats > 1). InvalidArgument for an id that is not <category>_<4 digits>, FailedPrecondition
-// when the regenerated object's part names differ from the record's.
+// repeats > 1), with the draws' `bounds`. InvalidArgument for an id that is not
+// <category>_<4 digits>, FailedPrecondition when the regenerated object's part names differ from
+// the record's.
 absl::StatusOr<std::vector<grounding::LabelledCloud>> ScanClouds(
     const dataset::Dataset& data, dataset::Split split,
     const std::vector<objects::ScanAugmentation>& augmentations, int num_points, int repeats,
-    uint64_t seed);
+    uint64_t seed, const objects::ScanAugmentBounds& bounds = {});
 
 // Training clouds for the head (tools/train_grounding --augment): the stored training clouds,
 // then `copies` scan-like clouds per training object for each condition of `conditions` (';'-
 // separated, each a comma list of ParseAugmentations names). "" gives the stored clouds only.
 // Seeds differ from ScanClouds' test draws for the same `seed` (a salt), so a head trained with
-// them is not evaluated on its own draws.
+// them is not evaluated on its own draws. `bounds` widens or narrows the draws (e.g. stretch
+// beyond the default 0.7-1.4). Ids: the record's, then "#copy" and "@condition" for the copies.
 absl::StatusOr<std::vector<grounding::LabelledCloud>> AugmentedTrainingClouds(
     const dataset::Dataset& data, const std::string& conditions, int copies, int num_points,
-    uint64_t seed);
+    uint64_t seed, const objects::ScanAugmentBounds& bounds = {});
+
+// The object id of a training cloud of AugmentedTrainingClouds ("mug_0007#1@noise" ->
+// "mug_0007").
+std::string BaseObjectId(const std::string& cloud_id);
 
 struct ScanEvalOptions {
   // Each a comma-separated ParseAugmentations list ("clean": resampled without augmentation).

@@ -95,6 +95,44 @@ TEST(ScanEvalTest, AugmentedTrainingCloudsFollowTheStoredOnes) {
             absl::StatusCode::kInvalidArgument);
 }
 
+TEST(ScanEvalTest, AugmentedTrainingCloudsStretchWithinTheGivenBounds) {
+  dataset::Dataset data;
+  data.objects = {TestRecord("knife")};
+  data.objects[0].split = dataset::Split::kTrain;
+  objects::ScanAugmentBounds bounds;
+  bounds.stretch_min = 1.5f;  // beyond the default 0.7-1.4 on every axis
+  bounds.stretch_max = 1.6f;
+  auto clouds = AugmentedTrainingClouds(data, "stretch", 2, 2048, 0, bounds);
+  ASSERT_TRUE(clouds.ok()) << clouds.status();
+  ASSERT_EQ(clouds->size(), 3u);
+  auto extent = [](const grounding::LabelledCloud& c) {
+    Eigen::Vector3f lo = c.points[0], hi = c.points[0];
+    for (const Eigen::Vector3f& p : c.points) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    return Eigen::Vector3f(hi - lo);
+  };
+  const Eigen::Vector3f clean = extent((*clouds)[0]);
+  for (size_t c = 1; c < clouds->size(); ++c) {
+    const Eigen::Vector3f stretched = extent((*clouds)[c]);
+    for (int axis = 0; axis < 3; ++axis) {
+      // Both extents are of finite samples of the same surface: a few % of slack.
+      EXPECT_GT(stretched[axis] / clean[axis], 1.5f * 0.95f) << c << " axis " << axis;
+      EXPECT_LT(stretched[axis] / clean[axis], 1.6f * 1.05f) << c << " axis " << axis;
+    }
+  }
+  bounds.stretch_max = 1.0f;  // out of order
+  EXPECT_EQ(AugmentedTrainingClouds(data, "stretch", 1, 64, 0, bounds).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
+TEST(ScanEvalTest, BaseObjectIdStripsCopyAndCondition) {
+  EXPECT_EQ(BaseObjectId("mug_0007"), "mug_0007");
+  EXPECT_EQ(BaseObjectId("mug_0007#1"), "mug_0007");
+  EXPECT_EQ(BaseObjectId("mug_0007#1@holes+noise"), "mug_0007");
+}
+
 TEST(ScanEvalTest, ShippedHeadScoresRegeneratedCloudsLikeStoredOnes) {
   auto grounder = grounding::LoadLearnedGrounder(SourceDir() + "/models/small");
   ASSERT_TRUE(grounder.ok()) << grounder.status();
@@ -151,6 +189,36 @@ TEST(FamilyEvalTest, FamilyCloudsCoverEveryFamilyDeterministically) {
   ASSERT_TRUE(view.ok());
   EXPECT_NE((*view)[3].points, (*full)[3].points);
   EXPECT_EQ(FamilyClouds({}, 0, 128, 0, 0).status().code(), absl::StatusCode::kInvalidArgument);
+  // Later instances (the validation set) are other objects of the same families.
+  auto later = FamilyClouds({}, 2, 128, 0, 0, /*first_instance=*/2);
+  ASSERT_TRUE(later.ok());
+  ASSERT_EQ(later->size(), full->size());
+  EXPECT_EQ((*later)[0].id, objects::ShapeFamilies()[0].category + "." +
+                                objects::InstanceId(objects::ShapeFamilies()[0].name, 2));
+  EXPECT_EQ((*later)[0].category, (*full)[0].category);
+}
+
+TEST(FamilyEvalTest, ValidationNeverOverlapsTheReportedFamilies) {
+  auto grounder = grounding::LoadLearnedGrounder(SourceDir() + "/models/small");
+  ASSERT_TRUE(grounder.ok()) << grounder.status();
+  dataset::Dataset data;
+  data.objects = {TestRecord("mug")};
+  const std::vector<grounding::LabelledCloud> held_out =
+      grounding::CloudsOfSplit(data, dataset::Split::kTest);
+  FamilyEvalOptions options;
+  options.instances = 1;
+  options.num_points = 256;
+  EXPECT_EQ(EvaluateValidation(**grounder, held_out, options, 0, 0).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(EvaluateValidation(**grounder, {}, options, 1, 0).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  auto scores = EvaluateValidation(**grounder, held_out, options, 1, 0);
+  ASSERT_TRUE(scores.ok()) << scores.status();
+  ASSERT_EQ(scores->size(), 3u);
+  EXPECT_EQ((*scores)[0].condition, "validation objects");
+  EXPECT_EQ((*scores)[0].rows.back().objects, 1);
+  EXPECT_EQ((*scores)[1].condition, "validation families clean");
+  EXPECT_EQ((*scores)[2].rows.back().objects, static_cast<int>(objects::ShapeFamilies().size()));
 }
 
 TEST(FamilyEvalTest, ReliabilityBinsAddUpAndBoundTheOverallGap) {
