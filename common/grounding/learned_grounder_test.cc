@@ -30,7 +30,8 @@ using ::testing::HasSubstr;
 using ::negrasp::testing::SourceDir;
 
 // Floors for the shipped head on data/small's test split (measured values in the README).
-// Measured 0.887 / 0.788 / 0.733 with the head shipped on 2026-12-12 (seed 0, 1500 steps).
+// Measured 0.908 / 0.873 (stored test clouds) with the head shipped on 2026-12-24 (own
+// fine-tuned encoder, seed 0, 1500 steps; docs/results/grounding-heldout).
 constexpr double kShippedMinMiou = 0.80;
 constexpr double kShippedMinForbiddenIou = 0.70;
 constexpr double kShippedMinHeldOutMiou = 0.60;
