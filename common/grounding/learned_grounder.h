@@ -1,13 +1,13 @@
 #pragma once
 // The learned grounding backend (paper Sec. 3.2, Find3D's role) and the TorchScript plug-in.
 //
-// Scoring, as Find3D does it: every point's feature from the frozen part-aware point encoder of
-// the shipped generator checkpoint (common/model, PartField's role, pretrained on part
-// segmentation and never retrained here) is projected to a unit embedding; every candidate
-// name of the call gets a unit embedding from a small name encoder (a sum of hashed word,
-// word-pair, character-trigram and category-crossed word embeddings, names.h); the score is
-// the cosine similarity times a learned temperature, the label is the arg-max over the call's
-// candidates and the confidence its softmax probability.
+// Scoring, as Find3D does it: every point's feature from a part-aware point encoder
+// (common/model, PartField's role, pretrained on part segmentation: the generator checkpoint's
+// own, frozen, or the head's fine-tuned copy of it, see "Weights") is projected to a unit
+// embedding; every candidate name of the call gets a unit embedding from a small name encoder
+// (a sum of hashed word, word-pair, character-trigram and category-crossed word embeddings,
+// names.h); the score is the cosine similarity times a learned temperature, the label is the
+// arg-max over the call's candidates and the confidence its softmax probability.
 //
 //   ASSIGN_OR_RETURN(auto g, LoadLearnedGrounder("models/small"));   // + models/small/grounding
 //   ASSIGN_OR_RETURN(GroundingResult r, g->Ground(input));
