@@ -7,7 +7,7 @@
 #   scripts/run-eval.sh [--dataset=data/small-test] [--limit N] [--methods single,bon,cfg,smc,full]
 #                       [--sweeps] [extra negrasp-eval flags]
 #
-# --dataset: data/small (default; 387 test cases) or data/small-test (1,296 test cases on 10 test
+# --dataset: data/small (default; 376 test cases) or data/small-test (1,259 test cases on 10 test
 # objects per category, a superset of data/small's, for cells of at least 30 cases).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
