@@ -421,29 +421,23 @@ absl::StatusOr<RevalidationResult> RevalidateRecords(const std::string& dir,
         absl::StrCat(out.report.total.objects_mismatched, " objects of ", dir,
                      " regenerate differently from their records: synthesise the records again"));
   }
-  std::map<std::string, std::string> category_of;
-  for (const dataset::ObjectRecord& obj : ds.objects) category_of[obj.id] = obj.category;
   std::vector<dataset::GraspRecord> kept;
-  std::map<std::string, std::array<int64_t, 2>> validated_dropped;  // by category
   for (size_t g = 0; g < ds.grasps.size(); ++g) {
     const ValidationReport::Verdict v = out.report.verdicts[g];
     if (v != ValidationReport::kStable && v != ValidationReport::kUnstable) {
       return absl::FailedPreconditionError(
           absl::StrCat("grasp ", g, " of ", dir, " could not be validated"));
     }
-    std::array<int64_t, 2>& cat = validated_dropped[category_of[ds.grasps[g].object_id]];
-    ++cat[0];
-    cat[1] += v == ValidationReport::kUnstable ? 1 : 0;
-    if (v == ValidationReport::kStable) {
-      kept.push_back(ds.grasps[g]);
-    } else {
-      ++out.dropped;
-    }
+    if (v == ValidationReport::kStable) kept.push_back(ds.grasps[g]);
   }
   out.kept = static_cast<int64_t>(kept.size());
+  out.dropped = static_cast<int64_t>(ds.grasps.size()) - out.kept;
+  // Every grasp was validated without error (above), so the report's per-category calls and
+  // unstable counts are the validated and dropped grasps.
   nlohmann::json per_category = nlohmann::json::object();
-  for (const auto& [name, counts] : validated_dropped) {
-    per_category[name] = {{"validated", counts[0]}, {"dropped", counts[1]}};
+  for (const auto& [name, cat] : out.report.categories) {
+    if (cat.stats.calls == 0) continue;
+    per_category[name] = {{"validated", cat.stats.calls}, {"dropped", cat.stats.unstable}};
   }
 
   nlohmann::json records = {{"seed", ds.manifest.seed},
